@@ -1,0 +1,346 @@
+//! `modelDescription.xml`, the GUID and `documentation/index.html`, all generated from
+//! the model's variable table and [`ModelInfo`](crate::ModelInfo).
+use crate::instance::categories;
+use crate::model::FmuModel;
+use crate::variables::{Access, Deps, Variable};
+use model_description::kinds::{initial_rules, needs_start};
+use model_description::units;
+use model_description::*;
+use sha2::{Digest, Sha256};
+use std::collections::BTreeMap;
+
+/// The capability flags this exporter states for every FMU (and honours).
+pub fn capabilities(model_identifier: &str) -> CoSimulation {
+    CoSimulation {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_run_asynchronuously: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    }
+}
+
+/// The description of `M` with the GUID field left empty.
+fn describe_unsigned<M: FmuModel>() -> Result<ModelDescription, String> {
+    let info = M::info();
+    let table = M::table();
+    let fresh = M::new();
+    let index: BTreeMap<u32, u32> = table
+        .iter()
+        .enumerate()
+        .map(|(i, v)| (v.vr, i as u32 + 1))
+        .collect();
+    let deps_text = |who: &str, d: &Deps| -> Result<Option<String>, String> {
+        match d {
+            Deps::All => Ok(None),
+            Deps::Only(vrs) => {
+                let mut idx = Vec::with_capacity(vrs.len());
+                for vr in vrs {
+                    idx.push(*index.get(vr).ok_or_else(|| {
+                        format!("'{who}' depends on unknown value reference {vr}")
+                    })?);
+                }
+                idx.sort_unstable();
+                Ok(Some(
+                    idx.iter()
+                        .map(|i| i.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ))
+            }
+        }
+    };
+
+    // Units: every unit used, in catalogue order, with all its display units.
+    let mut used_units: Vec<&'static units::UnitDef> = Vec::new();
+    for v in table.iter() {
+        if let Some(u) = v.unit {
+            let def = units::lookup(u)
+                .ok_or_else(|| format!("'{}': unit '{u}' is not in the unit catalogue", v.name))?;
+            if let Some(du) = v.display_unit {
+                if !def.display.iter().any(|d| d.name == du) {
+                    return Err(format!(
+                        "'{}': display unit '{du}' is not defined for '{u}'",
+                        v.name
+                    ));
+                }
+            }
+            if !used_units.iter().any(|d| d.name == u) {
+                used_units.push(def);
+            }
+        } else if v.display_unit.is_some() {
+            return Err(format!("'{}': a display unit needs a unit", v.name));
+        }
+    }
+    used_units.sort_by_key(|u| units::CATALOGUE.iter().position(|c| c.name == u.name));
+    let unit_definitions = (!used_units.is_empty()).then(|| UnitDefinitions {
+        units: used_units
+            .iter()
+            .map(|u| Unit {
+                name: u.name.to_string(),
+                base_unit: Some(BaseUnitXml {
+                    kg: u.base.kg,
+                    m: u.base.m,
+                    s: u.base.s,
+                    a: u.base.a,
+                    k: u.base.k,
+                    mol: u.base.mol,
+                    cd: u.base.cd,
+                    rad: u.base.rad,
+                    factor: None,
+                    offset: None,
+                }),
+                display_units: u
+                    .display
+                    .iter()
+                    .map(|d| DisplayUnit {
+                        name: d.name.to_string(),
+                        factor: Some(XsDouble(d.factor)),
+                        offset: (d.offset != 0.0).then_some(XsDouble(d.offset)),
+                    })
+                    .collect(),
+            })
+            .collect(),
+    });
+
+    // Type definitions: one SimpleType per physical quantity.
+    let mut types: BTreeMap<&str, (Option<&str>, Option<&str>)> = BTreeMap::new();
+    for v in table.iter() {
+        if let (Some(q), Access::Real(..)) = (v.quantity, &v.access) {
+            let entry = types.entry(q).or_insert((v.unit, v.display_unit));
+            if entry.0 != v.unit {
+                return Err(format!(
+                    "quantity '{q}' is used with units {:?} and {:?}",
+                    entry.0, v.unit
+                ));
+            }
+        }
+    }
+    let type_definitions = (!types.is_empty()).then(|| TypeDefinitions {
+        simple_types: types
+            .iter()
+            .map(|(q, (u, du))| SimpleType {
+                name: q.to_string(),
+                description: None,
+                real: RealType {
+                    quantity: Some(q.to_string()),
+                    unit: u.map(str::to_string),
+                    display_unit: du.map(str::to_string),
+                },
+            })
+            .collect(),
+    });
+
+    let mut variables = Vec::with_capacity(table.len());
+    let mut outputs = Vec::new();
+    let mut initial_unknowns = Vec::new();
+    for (i, v) in table.iter().enumerate() {
+        let (default_initial, _) = initial_rules(v.causality, v.variability).ok_or_else(|| {
+            format!(
+                "'{}': {} with {} is illegal",
+                v.name,
+                v.causality.as_str(),
+                v.variability.as_str()
+            )
+        })?;
+        let initial = v.initial.or(default_initial);
+        let with_start = needs_start(v.causality, initial);
+        variables.push(scalar_variable(v, &fresh, with_start));
+        let idx = i as u32 + 1;
+        if v.causality == Causality::Output {
+            outputs.push(Unknown {
+                index: idx,
+                dependencies: deps_text(&v.name, &v.output_deps)?,
+                dependencies_kind: None,
+            });
+        }
+        let is_initial_unknown = (v.causality == Causality::Output
+            && matches!(initial, Some(Initial::Approx) | Some(Initial::Calculated)))
+            || v.causality == Causality::CalculatedParameter;
+        if is_initial_unknown {
+            initial_unknowns.push(Unknown {
+                index: idx,
+                dependencies: deps_text(&v.name, &v.initial_deps)?,
+                dependencies_kind: None,
+            });
+        }
+    }
+
+    Ok(ModelDescription {
+        fmi_version: "2.0".into(),
+        model_name: info.model_name.into(),
+        guid: String::new(),
+        description: Some(info.description.into()),
+        author: Some(info.author.into()),
+        version: Some(info.version.into()),
+        copyright: None,
+        license: Some(info.license.into()),
+        generation_tool: Some(format!(
+            "fmu-src {} (Rust FMI 2.0 exporter)",
+            env!("CARGO_PKG_VERSION")
+        )),
+        variable_naming_convention: Some("structured".into()),
+        number_of_event_indicators: Some(0),
+        co_simulation: capabilities(info.model_identifier),
+        unit_definitions,
+        type_definitions,
+        log_categories: Some(LogCategories {
+            categories: categories::<M>()
+                .into_iter()
+                .map(|(n, d)| Category {
+                    name: n.into(),
+                    description: Some(d.into()),
+                })
+                .collect(),
+        }),
+        default_experiment: info
+            .default_experiment
+            .map(|d| model_description::DefaultExperiment {
+                start_time: Some(XsDouble(d.start_time)),
+                stop_time: Some(XsDouble(d.stop_time)),
+                tolerance: d.tolerance.map(XsDouble),
+                step_size: Some(XsDouble(d.step_size)),
+            }),
+        model_variables: ModelVariables { variables },
+        model_structure: ModelStructure {
+            outputs: (!outputs.is_empty()).then_some(UnknownList { unknowns: outputs }),
+            derivatives: None,
+            initial_unknowns: (!initial_unknowns.is_empty()).then_some(UnknownList {
+                unknowns: initial_unknowns,
+            }),
+        },
+    })
+}
+
+fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVariable {
+    let kind = match &v.access {
+        Access::Real(get, _) => VariableKind::Real(RealVariable {
+            declared_type: v.quantity.map(str::to_string),
+            quantity: None,
+            unit: v.unit.map(str::to_string),
+            display_unit: v.display_unit.map(str::to_string),
+            min: v.min.map(XsDouble),
+            max: v.max.map(XsDouble),
+            nominal: v.nominal.map(XsDouble),
+            start: with_start.then(|| XsDouble(get(fresh))),
+        }),
+        Access::Integer(get, _) => VariableKind::Integer(IntegerVariable {
+            quantity: None,
+            min: v.min.map(|x| x as i32),
+            max: v.max.map(|x| x as i32),
+            start: with_start.then(|| get(fresh)),
+        }),
+        Access::Boolean(get, _) => VariableKind::Boolean(BooleanVariable {
+            start: with_start.then(|| get(fresh)),
+        }),
+        Access::String(get, _) => VariableKind::String(StringVariable {
+            start: with_start.then(|| get(fresh)),
+        }),
+    };
+    ScalarVariable {
+        name: v.name.clone(),
+        value_reference: v.vr,
+        description: (!v.description.is_empty()).then(|| v.description.clone()),
+        causality: Some(v.causality),
+        variability: Some(v.variability),
+        initial: v.initial,
+        kind,
+    }
+}
+
+/// The GUID: a SHA-256 of the complete unsigned description, shaped as a UUID. Any
+/// interface change (a variable, a unit, a start value, a flag) changes it, so a stale
+/// modelDescription.xml fails fmi2Instantiate.
+pub fn guid<M: FmuModel>() -> String {
+    let text = match describe_unsigned::<M>() {
+        Ok(md) => format!("{md:?}"),
+        Err(e) => format!("invalid description: {e}"),
+    };
+    let h = Sha256::digest(text.as_bytes());
+    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &x[0..8],
+        &x[8..12],
+        &x[12..16],
+        &x[16..20],
+        &x[20..32]
+    )
+}
+
+/// The complete, signed description, checked against the validators' rules.
+pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
+    let mut md = describe_unsigned::<M>()?;
+    md.guid = guid::<M>();
+    let problems = model_description::rules::check(&md);
+    if problems.is_empty() {
+        Ok(md)
+    } else {
+        Err(problems.join("\n"))
+    }
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `documentation/index.html`: what the model is, its variables with units, how to use it.
+pub fn documentation_html<M: FmuModel>() -> String {
+    let info = M::info();
+    let fresh = M::new();
+    let mut rows = String::new();
+    for v in M::table().iter() {
+        let start = match &v.access {
+            Access::Real(g, _) => format!("{}", g(&fresh)),
+            Access::Integer(g, _) => g(&fresh).to_string(),
+            Access::Boolean(g, _) => g(&fresh).to_string(),
+            Access::String(g, _) => g(&fresh),
+        };
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (a, b) => format!(
+                "[{}, {}]",
+                a.map_or("-∞".into(), |x| x.to_string()),
+                b.map_or("∞".into(), |x| x.to_string())
+            ),
+        };
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.vr,
+            esc(&v.name),
+            v.base_type().name(),
+            v.causality.as_str(),
+            v.variability.as_str(),
+            esc(v.unit.unwrap_or("")),
+            esc(v.display_unit.unwrap_or("")),
+            esc(&start),
+            esc(&format!("{range} {}", v.description)),
+        ));
+    }
+    let de = info
+        .default_experiment
+        .map(|d| {
+            format!(
+                "<p>Default experiment: {} s to {} s, communication step {} s.</p>",
+                d.start_time, d.stop_time, d.step_size
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\n<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}table{{border-collapse:collapse}}</style></head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {ver}. Generated by fmu-src from the model's variable table: this page, modelDescription.xml and the binary's get/set dispatch share one declaration. Values are SI; display units are what a tool shows.</p>\n{de}\n{extra}\n<h2>Use from fmpy</h2>\n<pre>from fmpy import simulate_fmu\nresult = simulate_fmu('{id}.fmu')\nprint(result.dtype.names)</pre>\n<h2>Variables</h2>\n<table><tr><th>vr</th><th>name</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>display</th><th>start</th><th>range, description</th></tr>\n{rows}</table>\n</body></html>\n",
+        name = esc(info.model_name),
+        desc = esc(info.description),
+        id = esc(info.model_identifier),
+        ver = esc(info.version),
+        extra = M::documentation(),
+    )
+}

@@ -1,0 +1,791 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine around a model.
+//!
+//! Everything here is safe Rust; [`crate::ffi`] turns C pointers into the slices and
+//! strings these methods take. Every method checks that it is allowed in the current
+//! state, validates its arguments completely before changing anything (a refused call
+//! loses nothing), and reports through the instance's logger.
+use crate::describe::guid;
+use crate::model::{FmuModel, Log, ModelError, Status, StepEnd};
+use crate::state::{self, Snapshot};
+use crate::variables::{Access, BaseType, Variable};
+use model_description::{Causality, Variability};
+
+/// The FMI 2.0 CS states (FMI 2.0 §4.2.4), as bits so that a function's allowed set is a mask.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[repr(u16)]
+pub enum FmiState {
+    Instantiated = 1,
+    InitializationMode = 2,
+    StepComplete = 4,
+    StepInProgress = 8,
+    StepFailed = 16,
+    StepCanceled = 32,
+    Terminated = 64,
+    Error = 128,
+    Fatal = 256,
+}
+
+pub mod mask {
+    use super::FmiState as S;
+    pub const ANY: u16 = 0x1ff;
+    pub const NOT_FATAL: u16 = ANY & !(S::Fatal as u16);
+    pub const INSTANTIATED: u16 = S::Instantiated as u16;
+    pub const INIT: u16 = S::InitializationMode as u16;
+    pub const STEP_COMPLETE: u16 = S::StepComplete as u16;
+    pub const STEP_IN_PROGRESS: u16 = S::StepInProgress as u16;
+    pub const AFTER_STEP: u16 = S::StepComplete as u16
+        | S::StepFailed as u16
+        | S::StepCanceled as u16
+        | S::Terminated as u16
+        | S::Error as u16;
+    pub const GET: u16 = INIT | AFTER_STEP;
+    pub const SET: u16 = INSTANTIATED | INIT | STEP_COMPLETE;
+    pub const STATE: u16 = INSTANTIATED | GET;
+    pub const TERMINATE: u16 =
+        S::StepComplete as u16 | S::StepFailed as u16 | S::StepCanceled as u16 | S::Error as u16;
+    pub const STATUS: u16 = S::StepComplete as u16
+        | S::StepInProgress as u16
+        | S::StepFailed as u16
+        | S::Terminated as u16;
+    pub const OUTPUT_DERIVATIVES: u16 = AFTER_STEP;
+}
+
+/// Where log lines go: the host's logger behind the FFI, or a closure in tests.
+pub type LogSink = Box<dyn FnMut(Status, &str, &str)>;
+
+/// The standard FMI 2.0 log categories, plus `logCalls` for a trace of every call.
+pub const STANDARD_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Events and informational messages"),
+    ("logStatusWarning", "Calls that returned fmi2Warning"),
+    ("logStatusDiscard", "Calls that returned fmi2Discard"),
+    ("logStatusError", "Calls that returned fmi2Error"),
+    ("logStatusFatal", "Calls that returned fmi2Fatal"),
+    ("logStatusPending", "Calls that returned fmi2Pending"),
+    ("logCalls", "Every FMI call with its arguments"),
+    ("logAll", "All of the above"),
+];
+
+/// Relative part of the communication-point tolerance (times the step size).
+const STEP_TOL: f64 = 1e-6;
+
+/// All log categories of model `M`: the standard ones and the model's own.
+pub fn categories<M: FmuModel>() -> Vec<(&'static str, &'static str)> {
+    let mut c: Vec<_> = STANDARD_CATEGORIES.to_vec();
+    c.extend_from_slice(M::info().log_categories);
+    c
+}
+
+pub struct Instance<M: FmuModel> {
+    pub(crate) name: String,
+    pub(crate) resource_location: Option<String>,
+    sink: LogSink,
+    logging_on: bool,
+    enabled: Vec<bool>,
+    category_names: Vec<&'static str>,
+    pub(crate) state: FmiState,
+    pub(crate) model: M,
+    pub(crate) clock: Clock,
+    /// Set inputs/parameters not yet taken into account during initialisation.
+    pub(crate) init_dirty: bool,
+    pub(crate) terminate_requested: bool,
+    /// Scratch for GetString (pointers stay valid until the next GetString).
+    pub(crate) string_buffer: Vec<std::ffi::CString>,
+    /// This build's GUID and the snapshot tag derived from it (computed once).
+    pub(crate) guid: String,
+    pub(crate) tag: [u8; 16],
+}
+
+/// Simulation time: start + accumulated steps, summed with Kahan compensation so a long
+/// run of 0.01 s steps does not drift.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Clock {
+    pub start: f64,
+    pub stop: Option<f64>,
+    pub time: f64,
+    pub compensation: f64,
+    pub last_successful: f64,
+}
+
+impl Clock {
+    fn new() -> Self {
+        Clock {
+            start: 0.0,
+            stop: None,
+            time: 0.0,
+            compensation: 0.0,
+            last_successful: 0.0,
+        }
+    }
+    fn advance(&mut self, h: f64) {
+        let y = h - self.compensation;
+        let t = self.time + y;
+        self.compensation = (t - self.time) - y;
+        self.time = t;
+    }
+    fn tolerance(&self, h: f64) -> f64 {
+        STEP_TOL * h.abs() + 8.0 * f64::EPSILON * self.time.abs().max(1.0)
+    }
+}
+
+/// The outcome of a call: its status (messages already logged).
+pub type Res = Status;
+
+impl<M: FmuModel> Instance<M> {
+    /// Checks the instantiation arguments and builds the instance; `Err` carries the
+    /// message for the host's logger.
+    pub fn new(
+        name: &str,
+        guid_given: &str,
+        is_cosimulation: bool,
+        resource_location: Option<String>,
+        logging_on: bool,
+        sink: LogSink,
+    ) -> Result<Self, String> {
+        if name.is_empty() {
+            return Err("fmi2Instantiate: instanceName is empty".into());
+        }
+        if !is_cosimulation {
+            return Err(format!(
+                "fmi2Instantiate: {} supports Co-Simulation only (fmuType = fmi2CoSimulation)",
+                M::info().model_identifier
+            ));
+        }
+        let expected = guid::<M>();
+        if guid_given != expected {
+            return Err(format!(
+                "fmi2Instantiate: GUID {guid_given} does not match this binary's {expected}; the modelDescription.xml is from another build"
+            ));
+        }
+        let cats = categories::<M>();
+        Ok(Instance {
+            name: name.to_string(),
+            resource_location,
+            sink,
+            logging_on,
+            // Everything but the call trace, which a host asks for by name.
+            enabled: cats.iter().map(|c| c.0 != "logCalls").collect(),
+            category_names: cats.iter().map(|c| c.0).collect(),
+            state: FmiState::Instantiated,
+            model: M::new(),
+            clock: Clock::new(),
+            init_dirty: true,
+            terminate_requested: false,
+            string_buffer: Vec::new(),
+            tag: state::tag_of(&expected),
+            guid: expected,
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The resource location the host passed (a file URI), if any.
+    pub fn resource_location(&self) -> Option<&str> {
+        self.resource_location.as_deref()
+    }
+    pub fn state(&self) -> FmiState {
+        self.state
+    }
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+    pub fn time(&self) -> f64 {
+        self.clock.time
+    }
+
+    fn category_on(&self, cat: &str) -> bool {
+        let all = self
+            .category_names
+            .iter()
+            .position(|c| *c == "logAll")
+            .map(|i| self.enabled[i])
+            .unwrap_or(false);
+        all || self
+            .category_names
+            .iter()
+            .position(|c| *c == cat)
+            .map(|i| self.enabled[i])
+            .unwrap_or(false)
+    }
+
+    /// Logs `msg`. Warnings and worse always reach the host; the rest only with
+    /// debug logging on and the category enabled.
+    pub fn log(&mut self, status: Status, category: &str, msg: &str) {
+        if status >= Status::Warning && status != Status::Pending
+            || (self.logging_on && self.category_on(category))
+        {
+            (self.sink)(status, category, msg);
+        }
+    }
+
+    /// Logs an error and returns its status.
+    pub fn fail(&mut self, status: Status, msg: &str) -> Res {
+        self.log(status, status.category(), msg);
+        status
+    }
+
+    /// Records a call in the `logCalls` trace.
+    pub fn trace(&mut self, what: impl FnOnce() -> String) {
+        if self.logging_on && self.category_on("logCalls") {
+            let m = what();
+            (self.sink)(Status::Ok, "logCalls", &m);
+        }
+    }
+
+    /// `Err(status)` when `func` is not allowed now.
+    pub fn allowed(&mut self, func: &str, mask: u16) -> Result<(), Res> {
+        if self.state as u16 & mask != 0 {
+            Ok(())
+        } else {
+            let st = self.state;
+            Err(self.fail(
+                Status::Error,
+                &format!("{func}: Illegal call sequence (not allowed in state {st:?})."),
+            ))
+        }
+    }
+
+    fn flush(&mut self, log: Log) {
+        for (st, cat, msg) in log.records {
+            self.log(st, cat, &msg);
+        }
+    }
+
+    /// Maps a model error to its status and the state change FMI prescribes.
+    fn model_failed(&mut self, func: &str, e: &ModelError, during_step: bool) -> Res {
+        let st = e.status();
+        match st {
+            Status::Fatal => self.state = FmiState::Fatal,
+            Status::Discard if during_step => self.state = FmiState::StepFailed,
+            Status::Error if during_step => self.state = FmiState::Error,
+            _ => {}
+        }
+        self.fail(st, &format!("{func}: {e}"))
+    }
+
+    pub fn set_debug_logging(&mut self, on: bool, cats: &[&str]) -> Res {
+        if let Err(s) = self.allowed("fmi2SetDebugLogging", mask::NOT_FATAL) {
+            return s;
+        }
+        let mut idx = Vec::with_capacity(cats.len());
+        for c in cats {
+            match self.category_names.iter().position(|n| n == c) {
+                Some(i) => idx.push(i),
+                None => {
+                    let valid = self.category_names.join(", ");
+                    return self.fail(
+                        Status::Error,
+                        &format!("fmi2SetDebugLogging: unknown log category '{c}'; valid: {valid}"),
+                    );
+                }
+            }
+        }
+        if cats.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = on);
+            self.logging_on = on;
+        } else {
+            for i in idx {
+                self.enabled[i] = on;
+            }
+            self.logging_on = self.enabled.iter().any(|&e| e);
+        }
+        Status::Ok
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Res {
+        if let Err(s) = self.allowed("fmi2SetupExperiment", mask::INSTANTIATED) {
+            return s;
+        }
+        if !start.is_finite() {
+            return self.fail(
+                Status::Error,
+                &format!("fmi2SetupExperiment: startTime {start} is not finite"),
+            );
+        }
+        if let Some(t) = stop {
+            if t.is_nan() || t < start {
+                return self.fail(
+                    Status::Error,
+                    &format!("fmi2SetupExperiment: stopTime {t} is before startTime {start}"),
+                );
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.fail(
+                    Status::Error,
+                    &format!("fmi2SetupExperiment: tolerance {tol} must be positive"),
+                );
+            }
+        }
+        self.clock = Clock {
+            start,
+            stop,
+            time: start,
+            compensation: 0.0,
+            last_successful: start,
+        };
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Res {
+        if let Err(s) = self.allowed("fmi2EnterInitializationMode", mask::INSTANTIATED) {
+            return s;
+        }
+        self.state = FmiState::InitializationMode;
+        self.init_dirty = true;
+        Status::Ok
+    }
+
+    fn ensure_initialized(&mut self, func: &str) -> Result<(), Res> {
+        if self.state == FmiState::InitializationMode && self.init_dirty {
+            let mut log = Log::default();
+            let r = self.model.initialize(self.clock.start, &mut log);
+            self.flush(log);
+            if let Err(e) = r {
+                return Err(self.model_failed(func, &e, false));
+            }
+            self.init_dirty = false;
+        }
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Res {
+        if let Err(s) = self.allowed("fmi2ExitInitializationMode", mask::INIT) {
+            return s;
+        }
+        if let Err(s) = self.ensure_initialized("fmi2ExitInitializationMode") {
+            return s;
+        }
+        if let Some(bad) = first_non_finite_output(&self.model) {
+            return self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {bad}"));
+        }
+        self.state = FmiState::StepComplete;
+        Status::Ok
+    }
+
+    pub fn terminate(&mut self) -> Res {
+        if let Err(s) = self.allowed("fmi2Terminate", mask::TERMINATE) {
+            return s;
+        }
+        self.state = FmiState::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Res {
+        if let Err(s) = self.allowed("fmi2Reset", mask::NOT_FATAL) {
+            return s;
+        }
+        self.model = M::new();
+        self.clock = Clock::new();
+        self.state = FmiState::Instantiated;
+        self.init_dirty = true;
+        self.terminate_requested = false;
+        self.string_buffer.clear();
+        Status::Ok
+    }
+
+    fn lookup(&mut self, func: &str, vr: u32, ty: BaseType) -> Result<&'static Variable<M>, Res> {
+        match M::table().get(vr) {
+            None => Err(self.fail(
+                Status::Error,
+                &format!("{func}: unknown value reference {vr}"),
+            )),
+            Some(v) if v.base_type() != ty => {
+                let msg = format!(
+                    "{func}: value reference {vr} ('{}') is a {}, not a {}",
+                    v.name,
+                    v.base_type().name(),
+                    ty.name()
+                );
+                Err(self.fail(Status::Error, &msg))
+            }
+            Some(v) => Ok(v),
+        }
+    }
+
+    /// Reads `vrs` of type `ty` with `read`, after the state check and lazy initialisation.
+    fn get_with<T>(
+        &mut self,
+        func: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&Access<M>, &M) -> T,
+    ) -> Res {
+        if let Err(s) = self.allowed(func, mask::GET) {
+            return s;
+        }
+        if let Err(s) = self.ensure_initialized(func) {
+            return s;
+        }
+        let mut vars = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            match self.lookup(func, vr, ty) {
+                Ok(v) => vars.push(v),
+                Err(s) => return s,
+            }
+        }
+        for (o, v) in out.iter_mut().zip(vars) {
+            *o = read(&v.access, &self.model);
+        }
+        Status::Ok
+    }
+
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Res {
+        self.get_with("fmi2GetReal", BaseType::Real, vrs, out, |a, m| match a {
+            Access::Real(g, _) => g(m),
+            _ => f64::NAN,
+        })
+    }
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Res {
+        self.get_with(
+            "fmi2GetInteger",
+            BaseType::Integer,
+            vrs,
+            out,
+            |a, m| match a {
+                Access::Integer(g, _) => g(m),
+                _ => 0,
+            },
+        )
+    }
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Res {
+        self.get_with(
+            "fmi2GetBoolean",
+            BaseType::Boolean,
+            vrs,
+            out,
+            |a, m| match a {
+                Access::Boolean(g, _) => g(m),
+                _ => false,
+            },
+        )
+    }
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Res {
+        self.get_with(
+            "fmi2GetString",
+            BaseType::String,
+            vrs,
+            out,
+            |a, m| match a {
+                Access::String(g, _) => g(m),
+                _ => String::new(),
+            },
+        )
+    }
+
+    /// Whether `v` may be set in the current state; `Err` carries the reason.
+    fn settable(&self, v: &Variable<M>) -> Result<(), String> {
+        match v.causality {
+            Causality::Input => return Ok(()),
+            Causality::Parameter => {}
+            c => {
+                return Err(format!(
+                    "'{}' is {} and cannot be set",
+                    v.name,
+                    article(c.as_str())
+                ))
+            }
+        }
+        match (self.state, v.variability) {
+            (FmiState::Instantiated | FmiState::InitializationMode, _) => Ok(()),
+            (FmiState::StepComplete, Variability::Tunable) => Ok(()),
+            (FmiState::StepComplete, Variability::Fixed) => Err(format!(
+                "'{}' is a fixed parameter and cannot change after initialization",
+                v.name
+            )),
+            _ => Err(format!(
+                "'{}' cannot be set in state {:?}",
+                v.name, self.state
+            )),
+        }
+    }
+
+    /// Validates every pair first, then applies them all: a refused call changes nothing.
+    fn set_with<T: Copy>(
+        &mut self,
+        func: &str,
+        ty: BaseType,
+        vrs: &[u32],
+        values: &[T],
+        check: impl Fn(&Variable<M>, T) -> Result<(), String>,
+        write: impl Fn(&Access<M>, &mut M, T),
+    ) -> Res {
+        if let Err(s) = self.allowed(func, mask::SET) {
+            return s;
+        }
+        let mut vars = Vec::with_capacity(vrs.len());
+        for (&vr, &val) in vrs.iter().zip(values) {
+            let v = match self.lookup(func, vr, ty) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if let Err(m) = self.settable(v).and_then(|_| check(v, val)) {
+                return self.fail(Status::Error, &format!("{func}: {m}"));
+            }
+            vars.push(v);
+        }
+        let mut tunable_changed = false;
+        for (v, &val) in vars.iter().zip(values) {
+            write(&v.access, &mut self.model, val);
+            tunable_changed |= v.causality == Causality::Parameter;
+        }
+        match self.state {
+            FmiState::InitializationMode | FmiState::Instantiated => self.init_dirty = true,
+            FmiState::StepComplete if tunable_changed => {
+                let mut log = Log::default();
+                let r = self.model.parameters_changed(&mut log);
+                self.flush(log);
+                if let Err(e) = r {
+                    return self.model_failed(func, &e, false);
+                }
+            }
+            _ => {}
+        }
+        Status::Ok
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Res {
+        self.set_with(
+            "fmi2SetReal",
+            BaseType::Real,
+            vrs,
+            values,
+            |v, x| {
+                if !x.is_finite() {
+                    return Err(format!("'{}' = {x} is not finite", v.name));
+                }
+                if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+                    return Err(format!(
+                        "'{}' = {x} is outside [{}, {}]",
+                        v.name,
+                        v.min.unwrap_or(f64::NEG_INFINITY),
+                        v.max.unwrap_or(f64::INFINITY)
+                    ));
+                }
+                Ok(())
+            },
+            |a, m, x| {
+                if let Access::Real(_, Some(s)) = a {
+                    s(m, x)
+                }
+            },
+        )
+    }
+    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Res {
+        self.set_with(
+            "fmi2SetInteger",
+            BaseType::Integer,
+            vrs,
+            values,
+            |v, x| {
+                let xf = x as f64;
+                if v.min.is_some_and(|lo| xf < lo) || v.max.is_some_and(|hi| xf > hi) {
+                    return Err(format!(
+                        "'{}' = {x} is outside [{}, {}]",
+                        v.name,
+                        v.min.unwrap_or(i32::MIN as f64),
+                        v.max.unwrap_or(i32::MAX as f64)
+                    ));
+                }
+                Ok(())
+            },
+            |a, m, x| {
+                if let Access::Integer(_, Some(s)) = a {
+                    s(m, x)
+                }
+            },
+        )
+    }
+    pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Res {
+        self.set_with(
+            "fmi2SetBoolean",
+            BaseType::Boolean,
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |a, m, x| {
+                if let Access::Boolean(_, Some(s)) = a {
+                    s(m, x)
+                }
+            },
+        )
+    }
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Res {
+        self.set_with(
+            "fmi2SetString",
+            BaseType::String,
+            vrs,
+            values,
+            |_, _| Ok(()),
+            |a, m, x| {
+                if let Access::String(_, Some(s)) = a {
+                    s(m, x.to_string())
+                }
+            },
+        )
+    }
+
+    pub fn do_step(&mut self, current: f64, h: f64) -> Res {
+        if let Err(s) = self.allowed("fmi2DoStep", mask::STEP_COMPLETE) {
+            return s;
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return self.fail(
+                Status::Error,
+                &format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"),
+            );
+        }
+        let t = self.clock.time;
+        let tol = self.clock.tolerance(h);
+        if !current.is_finite() || (current - t).abs() > tol {
+            return self.fail(
+                Status::Error,
+                &format!("fmi2DoStep: currentCommunicationPoint {current} does not match the FMU's time {t}"),
+            );
+        }
+        if let Some(stop) = self.clock.stop {
+            if t + h > stop + tol {
+                return self.fail(
+                    Status::Error,
+                    &format!(
+                        "fmi2DoStep: a step of {h} s from {t} s passes the stop time {stop} s"
+                    ),
+                );
+            }
+        }
+        let before = self.model.clone();
+        let mut log = Log::default();
+        let r = self.model.do_step(t, h, &mut log);
+        self.flush(log);
+        let r = r.and_then(|end| match first_non_finite_output(&self.model) {
+            Some(bad) => Err(ModelError::Invalid(format!(
+                "the step produced {bad}; the state before the step is kept"
+            ))),
+            None => Ok(end),
+        });
+        match r {
+            Ok(end) => {
+                self.clock.advance(h);
+                self.clock.last_successful = self.clock.time;
+                if let StepEnd::Terminate(why) = end {
+                    self.terminate_requested = true;
+                    self.state = FmiState::StepFailed;
+                    return self.fail(
+                        Status::Discard,
+                        &format!("fmi2DoStep: the model ended the simulation: {why}"),
+                    );
+                }
+                Status::Ok
+            }
+            Err(e) => {
+                self.model = before;
+                self.model_failed("fmi2DoStep", &e, true)
+            }
+        }
+    }
+
+    pub fn cancel_step(&mut self) -> Res {
+        // Steps are synchronous: there is never one to cancel.
+        match self.allowed("fmi2CancelStep", mask::STEP_IN_PROGRESS) {
+            Err(s) => s,
+            Ok(()) => Status::Ok,
+        }
+    }
+
+    /// fmi2LastSuccessfulTime (kind 2) is the only Real status.
+    pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Res> {
+        self.allowed("fmi2GetRealStatus", mask::STATUS)?;
+        if kind == 2 {
+            Ok(self.clock.last_successful)
+        } else {
+            Err(self.fail(Status::Discard, &format!("fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)")))
+        }
+    }
+    /// fmi2Terminated (kind 3) is the only Boolean status.
+    pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Res> {
+        self.allowed("fmi2GetBooleanStatus", mask::STATUS)?;
+        if kind == 3 {
+            Ok(self.terminate_requested)
+        } else {
+            Err(self.fail(Status::Discard, &format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)")))
+        }
+    }
+    pub fn get_status_unsupported(&mut self, func: &str, kind: i32) -> Res {
+        if let Err(s) = self.allowed(func, mask::STATUS) {
+            return s;
+        }
+        self.fail(Status::Discard, &format!("{func}: status kind {kind} is not available: this FMU never runs a step asynchronously"))
+    }
+
+    /// Answers a function this FMU does not provide, after the state check.
+    pub fn unsupported(&mut self, func: &str, allowed: u16, why: &str) -> Res {
+        if let Err(s) = self.allowed(func, allowed) {
+            return s;
+        }
+        self.fail(Status::Error, &format!("{func} is not supported: {why}"))
+    }
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            tag: self.tag,
+            model: self.model.clone(),
+            clock: self.clock,
+            state: self.state,
+            init_dirty: self.init_dirty,
+            terminate_requested: self.terminate_requested,
+        }
+    }
+
+    pub fn guid(&self) -> &str {
+        &self.guid
+    }
+
+    pub fn tag(&self) -> [u8; 16] {
+        self.tag
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.model = s.model.clone();
+        self.clock = s.clock;
+        self.state = s.state;
+        self.init_dirty = s.init_dirty;
+        self.terminate_requested = s.terminate_requested;
+    }
+
+    /// Marks the instance unusable after a panic escaped the model.
+    pub fn poison(&mut self, func: &str, what: &str) {
+        self.state = FmiState::Fatal;
+        let msg = format!("{func}: internal error (panic: {what}); the instance can only be freed");
+        self.log(Status::Fatal, "logStatusFatal", &msg);
+    }
+}
+
+fn article(causality: &str) -> String {
+    match causality.as_bytes().first() {
+        Some(b'a' | b'e' | b'i' | b'o' | b'u') => format!("an {causality}"),
+        _ => format!("a {causality}"),
+    }
+}
+
+/// The first Real output or local that is not finite, described.
+fn first_non_finite_output<M: FmuModel>(m: &M) -> Option<String> {
+    M::table().iter().find_map(|v| match &v.access {
+        Access::Real(g, _)
+            if matches!(
+                v.causality,
+                Causality::Output | Causality::Local | Causality::CalculatedParameter
+            ) =>
+        {
+            let x = g(m);
+            (!x.is_finite()).then(|| format!("'{}' = {x}", v.name))
+        }
+        _ => None,
+    })
+}

@@ -1,0 +1,162 @@
+//! What a model implements to become an FMU, and the errors it reports.
+//!
+//! The model owns physics only: it never sees the FMI state machine, pointers or the
+//! host's logger. Its whole state is the value of the type (`Clone` + serde), which is
+//! what FMU state save/restore and serialisation store.
+use crate::variables::VariableTable;
+use serde::{de::DeserializeOwned, Serialize};
+use std::fmt;
+
+/// FMI status codes, in order of severity.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    Ok = 0,
+    Warning = 1,
+    Discard = 2,
+    Error = 3,
+    Fatal = 4,
+    Pending = 5,
+}
+
+impl Status {
+    /// The standard log category a message of this status belongs to.
+    pub fn category(self) -> &'static str {
+        match self {
+            Status::Ok | Status::Pending => "logEvents",
+            Status::Warning => "logStatusWarning",
+            Status::Discard => "logStatusDiscard",
+            Status::Error => "logStatusError",
+            Status::Fatal => "logStatusFatal",
+        }
+    }
+}
+
+/// Fixed facts about a model that go into its description.
+#[derive(Debug, Clone)]
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    /// Also the name of the shared library inside the FMU.
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub license: &'static str,
+    pub default_experiment: Option<DefaultExperiment>,
+    /// Log categories beyond the standard ones, (name, description).
+    pub log_categories: &'static [(&'static str, &'static str)],
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub tolerance: Option<f64>,
+    pub step_size: f64,
+}
+
+/// A model failure; carries the data that explains it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelError {
+    /// A value that must be finite was not.
+    NonFinite { name: String, value: f64 },
+    /// A value outside its admissible range.
+    OutOfRange {
+        name: String,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    /// The step cannot be taken as asked; the host may retry smaller or stop.
+    Discard(String),
+    /// The request is wrong; the instance keeps its state before the call.
+    Invalid(String),
+    /// The model cannot continue.
+    Fatal(String),
+}
+
+impl ModelError {
+    /// The FMI status this error is reported with.
+    pub fn status(&self) -> Status {
+        match self {
+            ModelError::Discard(_) => Status::Discard,
+            ModelError::Fatal(_) => Status::Fatal,
+            _ => Status::Error,
+        }
+    }
+}
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelError::NonFinite { name, value } => write!(f, "{name} = {value} is not finite"),
+            ModelError::OutOfRange {
+                name,
+                value,
+                min,
+                max,
+            } => {
+                write!(f, "{name} = {value} is outside [{min}, {max}]")
+            }
+            ModelError::Discard(m) | ModelError::Invalid(m) | ModelError::Fatal(m) => {
+                f.write_str(m)
+            }
+        }
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+/// Messages a model call wants logged; the glue forwards them to the host.
+#[derive(Debug, Default)]
+pub struct Log {
+    pub records: Vec<(Status, &'static str, String)>,
+}
+
+impl Log {
+    /// An informational message in `category` (shown when the host enables it).
+    pub fn info(&mut self, category: &'static str, msg: impl Into<String>) {
+        self.records.push((Status::Ok, category, msg.into()));
+    }
+    /// A warning (always shown).
+    pub fn warn(&mut self, msg: impl Into<String>) {
+        self.records
+            .push((Status::Warning, "logStatusWarning", msg.into()));
+    }
+}
+
+/// How a step ended when it did not fail.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepEnd {
+    Continue,
+    /// The model has reached its end (reported as Discard + fmi2Terminated = true).
+    Terminate(String),
+}
+
+/// A model that the glue can export as an FMI 2.0 Co-Simulation FMU.
+pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
+    fn info() -> &'static ModelInfo;
+
+    /// The variable table (built once; immutable afterwards).
+    fn table() -> &'static VariableTable<Self>;
+
+    /// A fresh instance holding the start values.
+    fn new() -> Self;
+
+    /// Computes everything that follows from parameters and inputs at `start_time`
+    /// (called in initialisation mode before a value is read, and on exit).
+    fn initialize(&mut self, start_time: f64, log: &mut Log) -> Result<(), ModelError>;
+
+    /// Advances the model from `t` to exactly `t + h`.
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError>;
+
+    /// Called after a tunable parameter changed between steps.
+    fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Extra HTML for `documentation/index.html` (equations, usage).
+    fn documentation() -> String {
+        String::new()
+    }
+}

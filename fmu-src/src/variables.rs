@@ -1,0 +1,320 @@
+//! The variable table: the one declaration of every FMU variable.
+//!
+//! Each [`Variable`] carries its stable value reference, name, causality, variability,
+//! initial, unit, display unit, description, range and the accessor that reads and
+//! writes it on the model. The get/set dispatch, `modelDescription.xml`, the GUID and
+//! the start values all come from this table; nothing restates it.
+use model_description::{Causality, Initial, Variability};
+
+type Get<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
+type Set<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
+
+/// How a variable's value is read from and written to the model.
+pub enum Access<M> {
+    Real(Get<M, f64>, Option<Set<M, f64>>),
+    Integer(Get<M, i32>, Option<Set<M, i32>>),
+    Boolean(Get<M, bool>, Option<Set<M, bool>>),
+    String(Get<M, String>, Option<Set<M, String>>),
+}
+
+/// The FMI base type of a variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl BaseType {
+    pub fn name(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+        }
+    }
+}
+
+impl<M> Access<M> {
+    pub fn base_type(&self) -> BaseType {
+        match self {
+            Access::Real(..) => BaseType::Real,
+            Access::Integer(..) => BaseType::Integer,
+            Access::Boolean(..) => BaseType::Boolean,
+            Access::String(..) => BaseType::String,
+        }
+    }
+    pub fn is_settable(&self) -> bool {
+        match self {
+            Access::Real(_, s) => s.is_some(),
+            Access::Integer(_, s) => s.is_some(),
+            Access::Boolean(_, s) => s.is_some(),
+            Access::String(_, s) => s.is_some(),
+        }
+    }
+}
+
+/// Which knowns an output or calculated variable depends on (ModelStructure).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Deps {
+    /// Omit the attribute: depends on all knowns.
+    All,
+    /// Depends on exactly these value references (empty = none).
+    Only(Vec<u32>),
+}
+
+/// One row of the table.
+pub struct Variable<M> {
+    pub vr: u32,
+    pub name: String,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` = the FMI default for the causality/variability combination.
+    pub initial: Option<Initial>,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub quantity: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    /// Direct dependence of an output on inputs during stepping (ModelStructure/Outputs).
+    pub output_deps: Deps,
+    /// Dependence of an initial unknown on the knowns of initialisation.
+    pub initial_deps: Deps,
+    pub access: Access<M>,
+}
+
+impl<M> Variable<M> {
+    fn new(vr: u32, name: &str, access: Access<M>) -> Self {
+        Variable {
+            vr,
+            name: name.to_string(),
+            description: String::new(),
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            unit: None,
+            display_unit: None,
+            quantity: None,
+            min: None,
+            max: None,
+            nominal: None,
+            output_deps: Deps::All,
+            initial_deps: Deps::All,
+            access,
+        }
+    }
+
+    /// A Real read by `get`; make it settable with [`Variable::set`].
+    pub fn real(vr: u32, name: &str, get: impl Fn(&M) -> f64 + Send + Sync + 'static) -> Self {
+        Self::new(vr, name, Access::Real(Box::new(get), None))
+    }
+    pub fn integer(vr: u32, name: &str, get: impl Fn(&M) -> i32 + Send + Sync + 'static) -> Self {
+        let mut v = Self::new(vr, name, Access::Integer(Box::new(get), None));
+        v.variability = Variability::Discrete;
+        v
+    }
+    pub fn boolean(vr: u32, name: &str, get: impl Fn(&M) -> bool + Send + Sync + 'static) -> Self {
+        let mut v = Self::new(vr, name, Access::Boolean(Box::new(get), None));
+        v.variability = Variability::Discrete;
+        v
+    }
+    pub fn string(vr: u32, name: &str, get: impl Fn(&M) -> String + Send + Sync + 'static) -> Self {
+        let mut v = Self::new(vr, name, Access::String(Box::new(get), None));
+        v.variability = Variability::Discrete;
+        v
+    }
+
+    /// Settable Real (panics at table construction if the variable is not a Real: a
+    /// programming error in the table, caught by the table's own tests).
+    pub fn set_real(mut self, set: impl Fn(&mut M, f64) + Send + Sync + 'static) -> Self {
+        match &mut self.access {
+            Access::Real(_, s) => *s = Some(Box::new(set)),
+            _ => panic!("{}: set_real on a non-Real", self.name),
+        }
+        self
+    }
+    pub fn set_integer(mut self, set: impl Fn(&mut M, i32) + Send + Sync + 'static) -> Self {
+        match &mut self.access {
+            Access::Integer(_, s) => *s = Some(Box::new(set)),
+            _ => panic!("{}: set_integer on a non-Integer", self.name),
+        }
+        self
+    }
+    pub fn set_boolean(mut self, set: impl Fn(&mut M, bool) + Send + Sync + 'static) -> Self {
+        match &mut self.access {
+            Access::Boolean(_, s) => *s = Some(Box::new(set)),
+            _ => panic!("{}: set_boolean on a non-Boolean", self.name),
+        }
+        self
+    }
+    pub fn set_string(mut self, set: impl Fn(&mut M, String) + Send + Sync + 'static) -> Self {
+        match &mut self.access {
+            Access::String(_, s) => *s = Some(Box::new(set)),
+            _ => panic!("{}: set_string on a non-String", self.name),
+        }
+        self
+    }
+
+    /// `causality="parameter" variability="fixed"`.
+    pub fn fixed(mut self) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Fixed;
+        self
+    }
+    /// `causality="parameter" variability="tunable"`.
+    pub fn tunable(mut self) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Tunable;
+        self
+    }
+    /// `causality="input"`; continuous for Real, discrete otherwise.
+    pub fn input(mut self) -> Self {
+        self.causality = Causality::Input;
+        self
+    }
+    /// `causality="output"`; `calculated` initial, no direct feedthrough by default.
+    pub fn output(mut self) -> Self {
+        self.causality = Causality::Output;
+        self.output_deps = Deps::Only(vec![]);
+        self
+    }
+    pub fn local(mut self) -> Self {
+        self.causality = Causality::Local;
+        self
+    }
+    pub fn discrete(mut self) -> Self {
+        self.variability = Variability::Discrete;
+        self
+    }
+    pub fn initial(mut self, i: Initial) -> Self {
+        self.initial = Some(i);
+        self
+    }
+    pub fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+    /// Unit plus the display unit a tool shows by default.
+    pub fn units(mut self, unit: &'static str, display: &'static str) -> Self {
+        self.unit = Some(unit);
+        self.display_unit = Some(display);
+        self
+    }
+    pub fn quantity(mut self, q: &'static str) -> Self {
+        self.quantity = Some(q);
+        self
+    }
+    pub fn describe(mut self, d: &str) -> Self {
+        self.description = d.to_string();
+        self
+    }
+    pub fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+    pub fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+    pub fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+    pub fn nominal(mut self, n: f64) -> Self {
+        self.nominal = Some(n);
+        self
+    }
+    /// Direct feedthrough: the output depends on these inputs within a step.
+    pub fn feedthrough(mut self, vrs: &[u32]) -> Self {
+        self.output_deps = Deps::Only(vrs.to_vec());
+        self
+    }
+    /// At initialisation this unknown depends on exactly these knowns.
+    pub fn initial_depends_on(mut self, vrs: &[u32]) -> Self {
+        self.initial_deps = Deps::Only(vrs.to_vec());
+        self
+    }
+
+    pub fn base_type(&self) -> BaseType {
+        self.access.base_type()
+    }
+}
+
+/// The table of one model, with a lookup by value reference.
+pub struct VariableTable<M> {
+    vars: Vec<Variable<M>>,
+    /// (value reference, index into `vars`), sorted by value reference.
+    by_vr: Vec<(u32, usize)>,
+}
+
+impl<M> VariableTable<M> {
+    /// Builds the table; fails on a duplicate value reference or name, or a settable
+    /// flag that does not fit the causality.
+    pub fn new(vars: Vec<Variable<M>>) -> Result<Self, String> {
+        let mut by_vr: Vec<(u32, usize)> =
+            vars.iter().enumerate().map(|(i, v)| (v.vr, i)).collect();
+        by_vr.sort_unstable();
+        for w in by_vr.windows(2) {
+            if w[0].0 == w[1].0 {
+                return Err(format!(
+                    "value reference {} is used by '{}' and '{}'",
+                    w[0].0, vars[w[0].1].name, vars[w[1].1].name
+                ));
+            }
+        }
+        let mut names: Vec<&str> = vars.iter().map(|v| v.name.as_str()).collect();
+        names.sort_unstable();
+        for w in names.windows(2) {
+            if w[0] == w[1] {
+                return Err(format!("variable name '{}' is used twice", w[0]));
+            }
+        }
+        for v in &vars {
+            let needs_setter = matches!(v.causality, Causality::Parameter | Causality::Input);
+            if needs_setter != v.access.is_settable() {
+                return Err(format!(
+                    "'{}': a {} must {}have a setter",
+                    v.name,
+                    v.causality.as_str(),
+                    if needs_setter { "" } else { "not " }
+                ));
+            }
+        }
+        Ok(VariableTable { vars, by_vr })
+    }
+
+    pub fn get(&self, vr: u32) -> Option<&Variable<M>> {
+        self.by_vr
+            .binary_search_by_key(&vr, |&(v, _)| v)
+            .ok()
+            .map(|i| &self.vars[self.by_vr[i].1])
+    }
+
+    pub fn by_name(&self, name: &str) -> Option<&Variable<M>> {
+        self.vars.iter().find(|v| v.name == name)
+    }
+
+    /// Value reference of `name`; panics if absent (for tables' own constant lookups).
+    pub fn vr(&self, name: &str) -> u32 {
+        self.by_name(name)
+            .map(|v| v.vr)
+            .unwrap_or_else(|| panic!("no variable '{name}'"))
+    }
+
+    pub fn iter(&self) -> std::slice::Iter<'_, Variable<M>> {
+        self.vars.iter()
+    }
+
+    pub fn len(&self) -> usize {
+        self.vars.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.vars.is_empty()
+    }
+}
