@@ -398,10 +398,10 @@ impl<M: FmuModel> Instance<M> {
             )),
             Some(v) if v.base_type() != ty => {
                 let msg = format!(
-                    "{func}: value reference {vr} ('{}') is a {}, not a {}",
+                    "{func}: value reference {vr} ('{}') is {}, not {}",
                     v.name,
-                    v.base_type().name(),
-                    ty.name()
+                    article(v.base_type().name()),
+                    article(ty.name())
                 );
                 Err(self.fail(Status::Error, &msg))
             }
@@ -769,7 +769,7 @@ impl<M: FmuModel> Instance<M> {
 
 fn article(causality: &str) -> String {
     match causality.as_bytes().first() {
-        Some(b'a' | b'e' | b'i' | b'o' | b'u') => format!("an {causality}"),
+        Some(b'a' | b'e' | b'i' | b'o' | b'u' | b'I') => format!("an {causality}"),
         _ => format!("a {causality}"),
     }
 }

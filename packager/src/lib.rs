@@ -21,17 +21,18 @@ fn xml_of<M: FmuModel>() -> Result<String, String> {
     describe::<M>()?.to_xml().map_err(|e| e.to_string())
 }
 
-/// Every FMU of the project.
-pub fn entries() -> Vec<Entry> {
-    vec![Entry {
-        identifier: clog_contact_id(),
-        xml: xml_of::<clog_contact::ClogContact>,
-        html: documentation_html::<clog_contact::ClogContact>,
-    }]
+fn entry<M: FmuModel>() -> Entry {
+    Entry { identifier: M::info().model_identifier, xml: xml_of::<M>, html: documentation_html::<M> }
 }
 
-fn clog_contact_id() -> &'static str {
-    <clog_contact::ClogContact as FmuModel>::info().model_identifier
+/// Every FMU the project ships.
+pub fn entries() -> Vec<Entry> {
+    vec![entry::<clog_contact::ClogContact>()]
+}
+
+/// Test fixtures, packaged into `target/fmu-test`, never shipped.
+pub fn test_entries() -> Vec<Entry> {
+    vec![entry::<GlueProbe::GlueProbe>()]
 }
 
 /// Writes `<out>/<id>.fmu` from the shared library `lib`; returns its path.

@@ -1,0 +1,48 @@
+# Two commands do everything on a fresh machine:
+#   make demo   build the FMUs, run the paper's scenario through fmpy, print Table 6, write plots
+#   make test   the whole test suite (lint, Rust unit + integration tests, fmpy tests)
+# Nothing is installed system-wide: Python packages go into .venv from requirements.txt.
+SHELL := /bin/bash
+VENV := .venv
+PY := $(VENV)/bin/python
+CARGO ?= cargo
+PYTHON ?= python3
+FMU_CRATES := -p clog-contact-fmu -p glue-probe -p packager
+
+.PHONY: all fmu demo test lint rust-test py-test venv clean
+
+all: fmu
+
+## fmu: build every FMU into target/fmu/<modelIdentifier>.fmu (test fixtures into target/fmu-test)
+fmu:
+	$(CARGO) build --release $(FMU_CRATES)
+	target/release/packager fmu target/release target/fmu
+	target/release/packager test-fmu target/release target/fmu-test
+
+$(VENV)/.ready: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	touch $@
+
+## venv: the Python virtual environment with pinned fmpy
+venv: $(VENV)/.ready
+
+## demo: the paper's scenario through fmpy
+demo: fmu venv
+	$(PY) examples/paper_scenario.py
+
+lint:
+	$(CARGO) fmt --all -- --check
+	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+
+rust-test: fmu
+	$(CARGO) test --workspace --release
+
+py-test: fmu venv
+	$(PY) -m pytest tests/python -q
+
+## test: everything CI runs
+test: lint rust-test py-test
+
+clean:
+	rm -rf target/fmu target/fmu-test $(VENV)

@@ -1,0 +1,24 @@
+import pathlib
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU_DIR = ROOT / "target" / "fmu"
+SHIPPED = ["ClogContact"]
+
+
+def fmu_path(name: str) -> str:
+    p = FMU_DIR / f"{name}.fmu"
+    if not p.exists():
+        pytest.fail(f"{p} is missing: run `make fmu` first")
+    return str(p)
+
+
+@pytest.fixture(params=SHIPPED)
+def any_fmu(request):
+    return fmu_path(request.param)
+
+
+@pytest.fixture
+def clog_fmu():
+    return fmu_path("ClogContact")

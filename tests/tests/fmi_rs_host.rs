@@ -1,0 +1,99 @@
+//! The packaged FMUs through fmi-rs, the FMI library behind fmusim: its model
+//! description validation, its import (FMU2Builder) and its Co-Simulation driver.
+use fmi_rs::fmi2::builder::FMU2Builder;
+use fmi_rs::fmi2::types::fmi2Status;
+use fmi_rs::model_description::fmi2::{Causality, ModelDescription};
+use fmi_rs::sim::fmi2::cs::simulate;
+use fmi_rs::sim::fmi2::recorder::Recorder;
+use fmi_rs::sim::fmi2::{SimulationSettings, Trajectories, VariableValue};
+use integration_tests::{fmu_path, Unpacked};
+use std::sync::Arc;
+
+const SHIPPED: &[&str] = &["ClogContact"];
+
+#[test]
+fn fmi_rs_validation_reports_nothing() {
+    for id in SHIPPED {
+        let u = Unpacked::new(id);
+        let md = ModelDescription::from_path(&u.dir.path().join("modelDescription.xml")).expect("fmi-rs reads it");
+        let problems: Vec<String> = md.validate().into_iter().map(|p| p.message).collect();
+        assert!(problems.is_empty(), "{id}: {problems:?}");
+    }
+}
+
+#[test]
+fn fmi_rs_imports_and_steps_the_clog() {
+    let b = FMU2Builder::new(&fmu_path("ClogContact")).expect("fmi-rs opens the FMU");
+    let vr = |n: &str| b.model_description.variable_by_name(n).unwrap().valueReference;
+    let (x_tip, force, broken, peak_vr) = (vr("x_tip"), vr("F_contact.x"), vr("broken"), vr("peak_force"));
+    let fmu = b.instantiate_cs("clog").expect("instantiate");
+    assert_eq!(fmu.setupExperiment(None, 0.0, Some(1.0)), fmi2Status::Ok);
+    assert_eq!(fmu.enterInitializationMode(), fmi2Status::Ok);
+    assert_eq!(fmu.exitInitializationMode(), fmi2Status::Ok);
+    let mut f = [0.0];
+    let mut peak: f64 = 0.0;
+    for k in 0..100 {
+        let t = k as f64 * 0.01;
+        assert_eq!(fmu.setReal(&[x_tip], &[2.756 + 0.00002 * k as f64]), fmi2Status::Ok);
+        assert_eq!(fmu.doStep(t, 0.01, 1), fmi2Status::Ok);
+        assert_eq!(fmu.getReal(&[force], &mut f), fmi2Status::Ok);
+        peak = peak.max(-f[0]);
+    }
+    let mut b_out = [0];
+    assert_eq!(fmu.getBoolean(&[broken], &mut b_out), fmi2Status::Ok);
+    assert_eq!(b_out[0], 1, "the clog breaks at 200 N (peak {peak} N)");
+    // The latch flips at the end of the step whose force reached 200 N.
+    let mut p = [0.0];
+    assert_eq!(fmu.getReal(&[peak_vr], &mut p), fmi2Status::Ok);
+    assert!((200.0 - 1e-9..205.0).contains(&p[0]), "{p:?}");
+    assert!(peak < 200.0 + 1e-9 && peak > 190.0, "{peak}");
+    assert_eq!(fmu.terminate(), fmi2Status::Ok);
+}
+
+/// Runs fmi-rs's own CS simulation loop (the fmusim engine) and returns the output rows.
+pub fn fmi_rs_simulate(id: &str, stop: f64, step: f64, start_values: Vec<(String, String)>) -> Trajectories {
+    let b = FMU2Builder::new(&fmu_path(id)).expect("open");
+    let unzipdir = b.unzipdir;
+    let md = Arc::new(b.model_description);
+    let settings = SimulationSettings {
+        unzipdir: unzipdir.as_ref().to_path_buf(),
+        model_description: md.clone(),
+        start_time: 0.0,
+        stop_time: stop,
+        logging_on: false,
+        set_stop_time: true,
+        output_interval: step,
+        log_time_scale: false,
+        tolerance: 0.0,
+        set_tolerance: false,
+        start_values,
+        log_fmi_calls: false,
+        input_file: None,
+        early_return_allowed: false,
+        event_mode_used: false,
+        log_file: None,
+        initial_fmu_state_file: None,
+        final_fmu_state_file: None,
+    };
+    let outputs = md
+        .modelVariables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i)
+        .collect();
+    let recorder = Arc::new(Recorder::new(Trajectories::new(md, outputs)));
+    simulate(&settings, None, recorder.clone()).expect("fmi-rs simulate");
+    Arc::try_unwrap(recorder).ok().expect("recorder released").into_trajectories()
+}
+
+#[test]
+fn fmi_rs_simulation_loop_runs_the_default_experiment() {
+    let traj = fmi_rs_simulate("ClogContact", 10.0, 0.01, vec![("x_tip".into(), "2.757".into())]);
+    assert_eq!(traj.time.len(), 1001);
+    let last = traj.rows.last().unwrap();
+    let md = &traj.model_description;
+    let idx = traj.variable_indices.iter().position(|&i| md.modelVariables[i].name == "broken").unwrap();
+    assert_eq!(last[idx], VariableValue::Boolean(1));
+    assert!((traj.time.last().unwrap() - 10.0).abs() < 1e-9);
+}
