@@ -1,1 +1,52 @@
+//! # manipulator
+//!
+//! The mechanics of the hydraulically driven 5-DOF leachate-grid cleaning robot
+//! (reference robot of `shared/reference-robot.md` §3), in SI units, with no FMI types.
+//!
+//! Model / Data style: a [`Robot`] is the parameter set (serde, validated); a [`Model`]
+//! is a robot compiled for computation (bodies lumped) and is never mutated by an
+//! algorithm; each algorithm is a free function taking `&Model` and returning a plain
+//! value ([`Kinematics`], [`Vec5`], [`Mat5`]).
+//!
+//! * [`kinematics`]: forward kinematics of every joint frame, the TCP and the drill
+//!   direction; the geometric Jacobian; inverse kinematics with the drill along +X.
+//! * [`dynamics`]: potential energy, generalised gravity (`∂V/∂q`), RNEA, the mass
+//!   matrix, `Jᵀ·F` for a force at the tool.
+//! * [`statics`]: the compliant equilibrium `K(θ − q) = g(q) − Jᵀ(q)F`.
+//! * [`compensator`]: `θ_cmd = θ_d + K̂⁻¹·τ̂(θ_d)`: the paper's lumped J2+J3 model, the
+//!   full model, full + tool force; the compensator's belief is a scaled robot.
+//! * [`trajectory`]: the paper's line B → C with smooth ramps and the Scenario A ripple.
+//! * [`paper`]: the static Table 6 and the Fig 11 torque map.
+//!
+//! Joint convention: θ1 yaw about +Z; θ2 elevation of link 2; θ3 interior elbow angle
+//! (180° = straight), forearm elevation φ3 = θ2 + θ3 − π; θ4 roll about the forearm;
+//! θ5 wrist bend. Tool frame `R = Rz(θ1)·Ry(−φ3)·Rx(θ4)·Ry(θ5)`, drill = `R·e_x`.
 #![forbid(unsafe_code)]
+// Joint-indexed loops over several parallel arrays read clearer with an index.
+#![allow(clippy::needless_range_loop)]
+
+pub mod compensator;
+pub mod dynamics;
+pub mod kinematics;
+pub mod paper;
+pub mod robot;
+pub mod statics;
+pub mod trajectory;
+
+pub use compensator::{compensation_angles, Compensation, CompensatorBelief};
+pub use dynamics::{generalized_gravity, mass_matrix, potential_energy, rnea, tool_force_torque};
+pub use kinematics::{forward, inverse, jacobian_tcp, IkError, Kinematics};
+pub use robot::{Body, Joint, MassElement, Model, Robot, RobotError};
+pub use statics::{compliant_equilibrium, StaticsError};
+
+/// A joint-space vector (rad, N·m, …).
+pub type Vec5 = nalgebra::SVector<f64, 5>;
+/// A joint-space matrix (mass matrix, Jacobians' products).
+pub type Mat5 = nalgebra::SMatrix<f64, 5, 5>;
+pub type Vec3 = nalgebra::Vector3<f64>;
+pub type Mat3 = nalgebra::Matrix3<f64>;
+/// Geometric Jacobian of a point: linear rows 0–2, angular rows 3–5.
+pub type Jac = nalgebra::SMatrix<f64, 6, 5>;
+
+/// Standard gravity (m/s²), acting along −Z.
+pub const G0: f64 = 9.81;

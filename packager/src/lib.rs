@@ -22,7 +22,11 @@ fn xml_of<M: FmuModel>() -> Result<String, String> {
 }
 
 fn entry<M: FmuModel>() -> Entry {
-    Entry { identifier: M::info().model_identifier, xml: xml_of::<M>, html: documentation_html::<M> }
+    Entry {
+        identifier: M::info().model_identifier,
+        xml: xml_of::<M>,
+        html: documentation_html::<M>,
+    }
 }
 
 /// Every FMU the project ships.

@@ -10,7 +10,10 @@ fn main() -> ExitCode {
     let entries = match argv.first() {
         Some(&"fmu") => packager::entries(),
         Some(&"test-fmu") => packager::test_entries(),
-        _ => packager::entries().into_iter().chain(packager::test_entries()).collect(),
+        _ => packager::entries()
+            .into_iter()
+            .chain(packager::test_entries())
+            .collect(),
     };
     match argv.as_slice() {
         ["fmu" | "test-fmu", lib_dir, out] => {
@@ -39,7 +42,10 @@ fn main() -> ExitCode {
             },
             None => {
                 let known: Vec<_> = entries.iter().map(|e| e.identifier).collect();
-                eprintln!("packager: unknown model '{id}'; known: {}", known.join(", "));
+                eprintln!(
+                    "packager: unknown model '{id}'; known: {}",
+                    known.join(", ")
+                );
                 ExitCode::FAILURE
             }
         },

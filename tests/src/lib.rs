@@ -1,7 +1,12 @@
 //! A raw FMI 2.0 host for tests: loads an FMU's shared library with libloading and calls
 //! its C functions exactly as a C master would, with a C logger that formats messages
 //! the way fmpy does. Tests use it to send what tidy hosts never send.
-#![allow(non_snake_case, clippy::missing_safety_doc)]
+// FMU states are opaque handles owned by the library under test, never dereferenced here.
+#![allow(
+    non_snake_case,
+    clippy::missing_safety_doc,
+    clippy::not_unsafe_ptr_arg_deref
+)]
 
 use libloading::Library;
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -19,13 +24,20 @@ pub const FATAL: Status = 4;
 
 /// The workspace root (tests run with the crate directory as cwd).
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("workspace root").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("workspace root")
+        .to_path_buf()
 }
 
 /// `target/fmu/<id>.fmu`, or a panic telling how to build it.
 pub fn fmu_path(id: &str) -> PathBuf {
     let p = root().join("target/fmu").join(format!("{id}.fmu"));
-    assert!(p.exists(), "{} is missing: run `make fmu` first", p.display());
+    assert!(
+        p.exists(),
+        "{} is missing: run `make fmu` first",
+        p.display()
+    );
     p
 }
 
@@ -40,28 +52,46 @@ impl Unpacked {
         Self::from_file(&fmu_path(id), id)
     }
     pub fn from_file(fmu: &Path, id: &str) -> Self {
-        let dir = tempfile::Builder::new().prefix("fmu test %20 ").tempdir().expect("tempdir");
+        let dir = tempfile::Builder::new()
+            .prefix("fmu test %20 ")
+            .tempdir()
+            .expect("tempdir");
         let f = std::fs::File::open(fmu).expect("open fmu");
-        zip::ZipArchive::new(f).expect("zip").extract(dir.path()).expect("extract");
-        Unpacked { dir, id: id.to_string() }
+        zip::ZipArchive::new(f)
+            .expect("zip")
+            .extract(dir.path())
+            .expect("extract");
+        Unpacked {
+            dir,
+            id: id.to_string(),
+        }
     }
     pub fn xml(&self) -> String {
-        std::fs::read_to_string(self.dir.path().join("modelDescription.xml")).expect("modelDescription.xml")
+        std::fs::read_to_string(self.dir.path().join("modelDescription.xml"))
+            .expect("modelDescription.xml")
     }
     pub fn description(&self) -> model_description::ModelDescription {
-        model_description::ModelDescription::from_xml(&self.xml()).expect("parse modelDescription.xml")
+        model_description::ModelDescription::from_xml(&self.xml())
+            .expect("parse modelDescription.xml")
     }
     pub fn guid(&self) -> String {
         self.description().guid
     }
     pub fn library(&self) -> PathBuf {
-        self.dir.path().join("binaries/linux64").join(format!("{}.so", self.id))
+        self.dir
+            .path()
+            .join("binaries/linux64")
+            .join(format!("{}.so", self.id))
     }
     pub fn resource_uri(&self) -> String {
         format!("file://{}/resources", self.dir.path().display())
     }
     pub fn vr(&self, name: &str) -> u32 {
-        self.description().variable(name).unwrap_or_else(|| panic!("no variable {name}")).1.value_reference
+        self.description()
+            .variable(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .1
+            .value_reference
     }
 }
 
@@ -81,7 +111,14 @@ struct TestEnv {
 }
 
 unsafe extern "C" {
-    fn test_logger(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char, ...);
+    fn test_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
 }
 
 /// One logged line: (instance name, status, category, message).
@@ -100,14 +137,25 @@ impl Messages {
     }
     /// The last message text, or "".
     pub fn last(&self) -> String {
-        self.0.lock().unwrap().last().map(|l| l.3.clone()).unwrap_or_default()
+        self.0
+            .lock()
+            .unwrap()
+            .last()
+            .map(|l| l.3.clone())
+            .unwrap_or_default()
     }
     pub fn contains(&self, needle: &str) -> bool {
         self.0.lock().unwrap().iter().any(|l| l.3.contains(needle))
     }
 }
 
-extern "C" fn sink(ctx: *mut c_void, inst: *const c_char, status: c_int, cat: *const c_char, msg: *const c_char) {
+extern "C" fn sink(
+    ctx: *mut c_void,
+    inst: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    msg: *const c_char,
+) {
     // SAFETY: ctx is the Arc<Mutex<..>> pointer installed by `Host::callbacks`; the strings are NUL-terminated.
     unsafe {
         let m = &*(ctx as *const Mutex<Vec<Line>>);
@@ -126,7 +174,10 @@ pub struct LogBox {
 impl LogBox {
     pub fn new() -> Self {
         let messages = Messages::default();
-        let mut env = Box::new(TestEnv { sink, ctx: Arc::as_ptr(&messages.0) as *mut c_void });
+        let mut env = Box::new(TestEnv {
+            sink,
+            ctx: Arc::as_ptr(&messages.0) as *mut c_void,
+        });
         let callbacks = Box::new(CallbackFunctions {
             logger: test_logger as *const c_void,
             allocate: std::ptr::null(),
@@ -134,7 +185,11 @@ impl LogBox {
             step_finished: std::ptr::null(),
             env: &mut *env as *mut TestEnv as *mut c_void,
         });
-        LogBox { _env: env, callbacks, messages }
+        LogBox {
+            _env: env,
+            callbacks,
+            messages,
+        }
     }
 }
 
@@ -153,8 +208,17 @@ pub struct Api {
     _lib: Library,
     pub get_types_platform: unsafe extern "C" fn() -> *const c_char,
     pub get_version: unsafe extern "C" fn() -> *const c_char,
-    pub set_debug_logging: unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
-    pub instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component,
+    pub set_debug_logging:
+        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
+    pub instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const CallbackFunctions,
+        c_int,
+        c_int,
+    ) -> Component,
     pub free_instance: unsafe extern "C" fn(Component),
     pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
     pub enter_initialization_mode: F0,
@@ -173,12 +237,23 @@ pub struct Api {
     pub set_fmu_state: unsafe extern "C" fn(Component, FmuState) -> Status,
     pub free_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
     pub serialized_fmu_state_size: unsafe extern "C" fn(Component, FmuState, *mut usize) -> Status,
-    pub serialize_fmu_state: unsafe extern "C" fn(Component, FmuState, *mut c_char, usize) -> Status,
-    pub deserialize_fmu_state: unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
-    pub get_directional_derivative:
-        unsafe extern "C" fn(Component, *const c_uint, usize, *const c_uint, usize, *const f64, *mut f64) -> Status,
-    pub set_real_input_derivatives: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> Status,
-    pub get_real_output_derivatives: unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *mut f64) -> Status,
+    pub serialize_fmu_state:
+        unsafe extern "C" fn(Component, FmuState, *mut c_char, usize) -> Status,
+    pub deserialize_fmu_state:
+        unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
+    pub get_directional_derivative: unsafe extern "C" fn(
+        Component,
+        *const c_uint,
+        usize,
+        *const c_uint,
+        usize,
+        *const f64,
+        *mut f64,
+    ) -> Status,
+    pub set_real_input_derivatives:
+        unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> Status,
+    pub get_real_output_derivatives:
+        unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *mut f64) -> Status,
     pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
     pub cancel_step: F0,
     pub get_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
@@ -191,7 +266,11 @@ pub struct Api {
 macro_rules! sym {
     ($lib:expr, $name:literal) => {
         // SAFETY: the symbol has the FMI 2.0 signature of the field it fills.
-        unsafe { *$lib.get($name).unwrap_or_else(|e| panic!("missing {}: {e}", String::from_utf8_lossy($name))) }
+        unsafe {
+            *$lib
+                .get($name)
+                .unwrap_or_else(|e| panic!("missing {}: {e}", String::from_utf8_lossy($name)))
+        }
     };
 }
 
@@ -248,13 +327,29 @@ pub struct Inst<'a> {
 
 impl<'a> Inst<'a> {
     /// Instantiates (Co-Simulation) or returns the logger's messages on failure.
-    pub fn new(api: &'a Api, name: &str, guid: &str, resources: &str, logging_on: bool) -> Result<Self, Vec<Line>> {
+    pub fn new(
+        api: &'a Api,
+        name: &str,
+        guid: &str,
+        resources: &str,
+        logging_on: bool,
+    ) -> Result<Self, Vec<Line>> {
         let log = LogBox::new();
         let n = CString::new(name).unwrap();
         let g = CString::new(guid).unwrap();
         let r = CString::new(resources).unwrap();
         // SAFETY: valid strings and callback struct that outlive the call (and the instance).
-        let c = unsafe { (api.instantiate)(n.as_ptr(), 1, g.as_ptr(), r.as_ptr(), &*log.callbacks, 0, logging_on as c_int) };
+        let c = unsafe {
+            (api.instantiate)(
+                n.as_ptr(),
+                1,
+                g.as_ptr(),
+                r.as_ptr(),
+                &*log.callbacks,
+                0,
+                logging_on as c_int,
+            )
+        };
         if c.is_null() {
             Err(log.messages.all())
         } else {
@@ -264,7 +359,16 @@ impl<'a> Inst<'a> {
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
         // SAFETY: live component.
-        unsafe { (self.api.setup_experiment)(self.c, 0, 0.0, start, stop.is_some() as c_int, stop.unwrap_or(0.0)) }
+        unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
     pub fn enter_init(&self) -> Status {
         // SAFETY: live component.
@@ -329,14 +433,24 @@ impl<'a> Inst<'a> {
         unsafe {
             assert_eq!((self.api.serialized_fmu_state_size)(self.c, s, &mut n), OK);
             let mut buf = vec![0u8; n];
-            assert_eq!((self.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n), OK);
+            assert_eq!(
+                (self.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n),
+                OK
+            );
             buf
         }
     }
     pub fn deserialize(&self, blob: &[u8]) -> (Status, FmuState) {
         let mut s: FmuState = std::ptr::null_mut();
         // SAFETY: blob readable for its length.
-        let st = unsafe { (self.api.deserialize_fmu_state)(self.c, blob.as_ptr() as *const c_char, blob.len(), &mut s) };
+        let st = unsafe {
+            (self.api.deserialize_fmu_state)(
+                self.c,
+                blob.as_ptr() as *const c_char,
+                blob.len(),
+                &mut s,
+            )
+        };
         (st, s)
     }
 }
@@ -351,6 +465,10 @@ impl Drop for Inst<'_> {
 /// `target/fmu-test/<id>.fmu` (test fixtures).
 pub fn test_fmu_path(id: &str) -> PathBuf {
     let p = root().join("target/fmu-test").join(format!("{id}.fmu"));
-    assert!(p.exists(), "{} is missing: run `make fmu` first", p.display());
+    assert!(
+        p.exists(),
+        "{} is missing: run `make fmu` first",
+        p.display()
+    );
     p
 }

@@ -20,8 +20,18 @@ fn version_and_platform() {
     let (_u, api) = probe();
     // SAFETY: static strings from the library.
     unsafe {
-        assert_eq!(std::ffi::CStr::from_ptr((api.get_version)()).to_str().unwrap(), "2.0");
-        assert_eq!(std::ffi::CStr::from_ptr((api.get_types_platform)()).to_str().unwrap(), "default");
+        assert_eq!(
+            std::ffi::CStr::from_ptr((api.get_version)())
+                .to_str()
+                .unwrap(),
+            "2.0"
+        );
+        assert_eq!(
+            std::ffi::CStr::from_ptr((api.get_types_platform)())
+                .to_str()
+                .unwrap(),
+            "default"
+        );
     }
 }
 
@@ -29,9 +39,22 @@ fn version_and_platform() {
 fn instantiate_refuses_bad_arguments_with_a_message() {
     let (u, api) = probe();
     let guid = u.guid();
-    let err = Inst::new(&api, "p", "{00000000-0000-0000-0000-000000000000}", "", false).err().expect("wrong GUID refused");
-    assert!(err.iter().any(|l| l.3.contains("does not match")), "{err:?}");
-    let err = Inst::new(&api, "", &guid, "", false).err().expect("empty name refused");
+    let err = Inst::new(
+        &api,
+        "p",
+        "{00000000-0000-0000-0000-000000000000}",
+        "",
+        false,
+    )
+    .err()
+    .expect("wrong GUID refused");
+    assert!(
+        err.iter().any(|l| l.3.contains("does not match")),
+        "{err:?}"
+    );
+    let err = Inst::new(&api, "", &guid, "", false)
+        .err()
+        .expect("empty name refused");
     assert!(err.iter().any(|l| l.3.contains("instanceName")), "{err:?}");
     // NULL callbacks, NULL logger: NULL without a crash.
     let name = CString::new("p").unwrap();
@@ -39,14 +62,21 @@ fn instantiate_refuses_bad_arguments_with_a_message() {
     // SAFETY: deliberately NULL callback pointer; the FMU must not dereference it.
     let c = unsafe { (api.instantiate)(name.as_ptr(), 1, g.as_ptr(), null(), null(), 0, 0) };
     assert!(c.is_null());
-    let cb = CallbackFunctions { logger: null(), allocate: null(), free: null(), step_finished: null(), env: null_mut() };
+    let cb = CallbackFunctions {
+        logger: null(),
+        allocate: null(),
+        free: null(),
+        step_finished: null(),
+        env: null_mut(),
+    };
     // SAFETY: callback struct with a NULL logger.
     let c = unsafe { (api.instantiate)(name.as_ptr(), 1, g.as_ptr(), null(), &cb, 0, 0) };
     assert!(c.is_null());
     // Model Exchange is refused.
     let log = LogBox::new();
     // SAFETY: valid arguments except fmuType = ModelExchange.
-    let c = unsafe { (api.instantiate)(name.as_ptr(), 0, g.as_ptr(), null(), &*log.callbacks, 0, 0) };
+    let c =
+        unsafe { (api.instantiate)(name.as_ptr(), 0, g.as_ptr(), null(), &*log.callbacks, 0, 0) };
     assert!(c.is_null());
     assert!(log.messages.contains("Co-Simulation only"));
     // NULL instance name / GUID.
@@ -67,9 +97,15 @@ fn logger_gets_our_environment_and_the_copied_name_and_percent_survives() {
     assert_eq!(i.step(0.0, 0.1), ERROR);
     let all = i.log.messages.all();
     let last = all.last().unwrap();
-    assert_eq!(last.0, name, "the logger must receive the instance name unformatted");
+    assert_eq!(
+        last.0, name,
+        "the logger must receive the instance name unformatted"
+    );
     assert_eq!(last.1, ERROR);
-    assert!(last.3.contains("fmi2DoStep: Illegal call sequence"), "{last:?}");
+    assert!(
+        last.3.contains("fmi2DoStep: Illegal call sequence"),
+        "{last:?}"
+    );
 }
 
 #[test]
@@ -126,17 +162,26 @@ fn null_pointers_and_zero_counts() {
         assert_eq!((api.set_string)(i.c, vr.as_ptr(), 1, s.as_ptr()), ERROR);
         // NULL component everywhere: fmi2Error, no crash.
         assert_eq!((api.do_step)(null_mut(), 0.0, 0.1, 1), ERROR);
-        assert_eq!((api.get_real)(null_mut(), vr.as_ptr(), 1, null_mut()), ERROR);
+        assert_eq!(
+            (api.get_real)(null_mut(), vr.as_ptr(), 1, null_mut()),
+            ERROR
+        );
         assert_eq!((api.reset)(null_mut()), ERROR);
         (api.free_instance)(null_mut());
         // Huge count.
-        assert_eq!((api.get_real)(i.c, vr.as_ptr(), usize::MAX, null_mut()), ERROR);
+        assert_eq!(
+            (api.get_real)(i.c, vr.as_ptr(), usize::MAX, null_mut()),
+            ERROR
+        );
         // NULL status pointers.
         assert_eq!((api.get_real_status)(i.c, 2, null_mut()), ERROR);
         assert_eq!((api.get_fmu_state)(i.c, null_mut()), ERROR);
         assert_eq!((api.set_fmu_state)(i.c, null_mut()), ERROR);
         let mut n = 0usize;
-        assert_eq!((api.serialized_fmu_state_size)(i.c, null_mut(), &mut n), ERROR);
+        assert_eq!(
+            (api.serialized_fmu_state_size)(i.c, null_mut(), &mut n),
+            ERROR
+        );
         let cats: [*const c_char; 1] = [null()];
         assert_eq!((api.set_debug_logging)(i.c, 1, 1, cats.as_ptr()), ERROR);
         assert_eq!((api.set_debug_logging)(i.c, 1, 1, null()), ERROR);
@@ -148,13 +193,22 @@ fn null_pointers_and_zero_counts() {
 fn set_checks_causality_variability_type_and_value_and_loses_nothing() {
     let (u, api) = clog();
     let i = Inst::new(&api, "c", &u.guid(), "", false).unwrap();
-    let (x_clog, stiffness, x_tip, force) = (u.vr("x_clog"), u.vr("stiffness"), u.vr("x_tip"), u.vr("F_contact.x"));
+    let (x_clog, stiffness, x_tip, force) = (
+        u.vr("x_clog"),
+        u.vr("stiffness"),
+        u.vr("x_tip"),
+        u.vr("F_contact.x"),
+    );
     assert_eq!(i.set_real(x_clog, 2.8), OK);
     i.init(0.0, None);
     assert_eq!(i.get_real(x_clog), 2.8);
     // Fixed parameter after initialisation.
     assert_eq!(i.set_real(x_clog, 2.9), ERROR);
-    assert!(i.log.messages.last().contains("fixed parameter"), "{}", i.log.messages.last());
+    assert!(
+        i.log.messages.last().contains("fixed parameter"),
+        "{}",
+        i.log.messages.last()
+    );
     assert_eq!(i.get_real(x_clog), 2.8);
     // Output cannot be set.
     assert_eq!(i.set_real(force, 1.0), ERROR);
@@ -168,14 +222,21 @@ fn set_checks_causality_variability_type_and_value_and_loses_nothing() {
     assert_eq!(i.get_real(stiffness), 1e5);
     // Unknown vr, wrong type.
     assert_eq!(i.set_real(9999, 1.0), ERROR);
-    assert!(i.log.messages.last().contains("unknown value reference 9999"));
+    assert!(i
+        .log
+        .messages
+        .last()
+        .contains("unknown value reference 9999"));
     assert_eq!(i.set_integer(x_tip, 1), ERROR);
     assert!(i.log.messages.last().contains("is a Real, not an Integer"));
     // A batch with one bad value changes nothing.
     let vrs = [x_tip, stiffness];
     let vals = [2.9, f64::INFINITY];
     // SAFETY: arrays of length 2.
-    assert_eq!(unsafe { (api.set_real)(i.c, vrs.as_ptr(), 2, vals.as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { (api.set_real)(i.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        ERROR
+    );
     assert_eq!(i.get_real(x_tip), 2.656);
 }
 
@@ -232,7 +293,11 @@ fn a_panic_in_the_model_returns_fatal_and_the_host_survives() {
     i.init(0.0, None);
     assert_eq!(i.set_integer(u.vr("mode"), 1), OK);
     assert_eq!(i.step(0.0, 0.1), FATAL);
-    assert!(i.log.messages.contains("panic"), "{:?}", i.log.messages.all());
+    assert!(
+        i.log.messages.contains("panic"),
+        "{:?}",
+        i.log.messages.all()
+    );
     assert!(i.log.messages.contains("100% on purpose"));
     // Only FreeInstance is allowed now.
     assert_eq!(i.step(0.0, 0.1), ERROR);
@@ -254,7 +319,11 @@ fn model_errors_roll_the_step_back() {
     // NaN output: Error, state before the step kept.
     assert_eq!(i.set_integer(mode, 3), OK);
     assert_eq!(i.step(0.1, 0.1), ERROR);
-    assert!(i.log.messages.last().contains("'x' = NaN"), "{}", i.log.messages.last());
+    assert!(
+        i.log.messages.last().contains("'x' = NaN"),
+        "{}",
+        i.log.messages.last()
+    );
     assert!((i.get_real(x) - 0.1).abs() < 1e-15);
     let mut n = [0i32];
     // SAFETY: arrays of length 1.
@@ -309,11 +378,38 @@ fn unsupported_functions_say_so() {
     let order = [1];
     // SAFETY: valid arrays.
     unsafe {
-        assert_eq!((api.get_directional_derivative)(i.c, vr.as_ptr(), 1, vr.as_ptr(), 1, out.as_ptr(), out.as_mut_ptr()), ERROR);
-        assert!(i.log.messages.last().contains("providesDirectionalDerivative"));
-        assert_eq!((api.set_real_input_derivatives)(i.c, vr.as_ptr(), 1, order.as_ptr(), out.as_ptr()), ERROR);
+        assert_eq!(
+            (api.get_directional_derivative)(
+                i.c,
+                vr.as_ptr(),
+                1,
+                vr.as_ptr(),
+                1,
+                out.as_ptr(),
+                out.as_mut_ptr()
+            ),
+            ERROR
+        );
+        assert!(i
+            .log
+            .messages
+            .last()
+            .contains("providesDirectionalDerivative"));
+        assert_eq!(
+            (api.set_real_input_derivatives)(i.c, vr.as_ptr(), 1, order.as_ptr(), out.as_ptr()),
+            ERROR
+        );
         assert!(i.log.messages.last().contains("canInterpolateInputs"));
-        assert_eq!((api.get_real_output_derivatives)(i.c, vr.as_ptr(), 1, order.as_ptr(), out.as_mut_ptr()), ERROR);
+        assert_eq!(
+            (api.get_real_output_derivatives)(
+                i.c,
+                vr.as_ptr(),
+                1,
+                order.as_ptr(),
+                out.as_mut_ptr()
+            ),
+            ERROR
+        );
         assert!(i.log.messages.last().contains("maxOutputDerivativeOrder"));
         let mut st = 0;
         assert_eq!((api.get_status)(i.c, 0, &mut st), DISCARD);
@@ -337,7 +433,10 @@ fn debug_logging_categories() {
         assert_eq!((api.set_debug_logging)(i.c, 1, 1, cats.as_ptr()), ERROR);
     }
     let msg = i.log.messages.last();
-    assert!(msg.contains("logNonsense") && msg.contains("logStatusError"), "{msg}");
+    assert!(
+        msg.contains("logNonsense") && msg.contains("logStatusError"),
+        "{msg}"
+    );
 }
 
 #[test]
@@ -377,7 +476,11 @@ fn state_save_restore_and_serialisation_continue_bit_identically() {
     let mid = bad.len() / 2;
     bad[mid] ^= 0x55;
     assert_eq!(j.deserialize(&bad).0, ERROR);
-    assert!(j.log.messages.last().contains("checksum"), "{}", j.log.messages.last());
+    assert!(
+        j.log.messages.last().contains("checksum"),
+        "{}",
+        j.log.messages.last()
+    );
     assert_eq!(j.deserialize(&blob[..blob.len() - 3]).0, ERROR);
     let mut old = blob.clone();
     old[8] = 0; // format version 0
@@ -386,7 +489,11 @@ fn state_save_restore_and_serialisation_continue_bit_identically() {
     let (pu, papi) = probe();
     let p = Inst::new(&papi, "p", &pu.guid(), "", false).unwrap();
     assert_eq!(p.deserialize(&blob).0, ERROR);
-    assert!(p.log.messages.last().contains("another model"), "{}", p.log.messages.last());
+    assert!(
+        p.log.messages.last().contains("another model"),
+        "{}",
+        p.log.messages.last()
+    );
     // An in-memory state of another FMU is refused too.
     let ps = p.get_state();
     assert_eq!(j.set_state(ps), ERROR);
@@ -407,6 +514,9 @@ fn string_variables_round_trip() {
     // SAFETY: arrays of length 1; the returned string is valid until the next call.
     unsafe {
         assert_eq!((api.get_string)(i.c, &label, 1, out.as_mut_ptr()), OK);
-        assert_eq!(std::ffi::CStr::from_ptr(out[0]).to_str().unwrap(), "grid 7 / aperture 3 — 100%");
+        assert_eq!(
+            std::ffi::CStr::from_ptr(out[0]).to_str().unwrap(),
+            "grid 7 / aperture 3 — 100%"
+        );
     }
 }

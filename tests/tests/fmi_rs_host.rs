@@ -15,7 +15,8 @@ const SHIPPED: &[&str] = &["ClogContact"];
 fn fmi_rs_validation_reports_nothing() {
     for id in SHIPPED {
         let u = Unpacked::new(id);
-        let md = ModelDescription::from_path(&u.dir.path().join("modelDescription.xml")).expect("fmi-rs reads it");
+        let md = ModelDescription::from_path(&u.dir.path().join("modelDescription.xml"))
+            .expect("fmi-rs reads it");
         let problems: Vec<String> = md.validate().into_iter().map(|p| p.message).collect();
         assert!(problems.is_empty(), "{id}: {problems:?}");
     }
@@ -24,8 +25,18 @@ fn fmi_rs_validation_reports_nothing() {
 #[test]
 fn fmi_rs_imports_and_steps_the_clog() {
     let b = FMU2Builder::new(&fmu_path("ClogContact")).expect("fmi-rs opens the FMU");
-    let vr = |n: &str| b.model_description.variable_by_name(n).unwrap().valueReference;
-    let (x_tip, force, broken, peak_vr) = (vr("x_tip"), vr("F_contact.x"), vr("broken"), vr("peak_force"));
+    let vr = |n: &str| {
+        b.model_description
+            .variable_by_name(n)
+            .unwrap()
+            .valueReference
+    };
+    let (x_tip, force, broken, peak_vr) = (
+        vr("x_tip"),
+        vr("F_contact.x"),
+        vr("broken"),
+        vr("peak_force"),
+    );
     let fmu = b.instantiate_cs("clog").expect("instantiate");
     assert_eq!(fmu.setupExperiment(None, 0.0, Some(1.0)), fmi2Status::Ok);
     assert_eq!(fmu.enterInitializationMode(), fmi2Status::Ok);
@@ -34,7 +45,10 @@ fn fmi_rs_imports_and_steps_the_clog() {
     let mut peak: f64 = 0.0;
     for k in 0..100 {
         let t = k as f64 * 0.01;
-        assert_eq!(fmu.setReal(&[x_tip], &[2.756 + 0.00002 * k as f64]), fmi2Status::Ok);
+        assert_eq!(
+            fmu.setReal(&[x_tip], &[2.756 + 0.00002 * k as f64]),
+            fmi2Status::Ok
+        );
         assert_eq!(fmu.doStep(t, 0.01, 1), fmi2Status::Ok);
         assert_eq!(fmu.getReal(&[force], &mut f), fmi2Status::Ok);
         peak = peak.max(-f[0]);
@@ -51,7 +65,12 @@ fn fmi_rs_imports_and_steps_the_clog() {
 }
 
 /// Runs fmi-rs's own CS simulation loop (the fmusim engine) and returns the output rows.
-pub fn fmi_rs_simulate(id: &str, stop: f64, step: f64, start_values: Vec<(String, String)>) -> Trajectories {
+pub fn fmi_rs_simulate(
+    id: &str,
+    stop: f64,
+    step: f64,
+    start_values: Vec<(String, String)>,
+) -> Trajectories {
     let b = FMU2Builder::new(&fmu_path(id)).expect("open");
     let unzipdir = b.unzipdir;
     let md = Arc::new(b.model_description);
@@ -82,18 +101,31 @@ pub fn fmi_rs_simulate(id: &str, stop: f64, step: f64, start_values: Vec<(String
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| i)
         .collect();
+    // fmi-rs's simulate takes an Arc<Recorder>, which is not Sync; one thread only here.
+    #[allow(clippy::arc_with_non_send_sync)]
     let recorder = Arc::new(Recorder::new(Trajectories::new(md, outputs)));
     simulate(&settings, None, recorder.clone()).expect("fmi-rs simulate");
-    Arc::try_unwrap(recorder).ok().expect("recorder released").into_trajectories()
+    Arc::try_unwrap(recorder)
+        .unwrap_or_else(|_| panic!("recorder still shared"))
+        .into_trajectories()
 }
 
 #[test]
 fn fmi_rs_simulation_loop_runs_the_default_experiment() {
-    let traj = fmi_rs_simulate("ClogContact", 10.0, 0.01, vec![("x_tip".into(), "2.757".into())]);
+    let traj = fmi_rs_simulate(
+        "ClogContact",
+        10.0,
+        0.01,
+        vec![("x_tip".into(), "2.757".into())],
+    );
     assert_eq!(traj.time.len(), 1001);
     let last = traj.rows.last().unwrap();
     let md = &traj.model_description;
-    let idx = traj.variable_indices.iter().position(|&i| md.modelVariables[i].name == "broken").unwrap();
+    let idx = traj
+        .variable_indices
+        .iter()
+        .position(|&i| md.modelVariables[i].name == "broken")
+        .unwrap();
     assert_eq!(last[idx], VariableValue::Boolean(1));
     assert!((traj.time.last().unwrap() - 10.0).abs() < 1e-9);
 }

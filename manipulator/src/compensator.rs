@@ -1,0 +1,190 @@
+//! Gravity compensators: `θ_cmd = θ_d + K̂⁻¹·τ̂(θ_d)` (the paper's Eq. 1–2).
+//!
+//! The compensator has its own belief of the robot ([`CompensatorBelief`]): the true
+//! robot with stiffness, masses and lengths scaled, so model error can be studied as
+//! in the paper's Table 7. Because the springs are linear, the full model with a
+//! correct belief is exact: the link then sits at q = θ_d.
+use crate::dynamics::{gravity_from, tool_force_torque};
+use crate::kinematics::forward;
+use crate::robot::{Model, Robot, RobotError};
+use crate::{Vec3, Vec5};
+use serde::{Deserialize, Serialize};
+
+/// Which compensator runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Compensation {
+    /// None: θ_cmd = θ_d.
+    Off,
+    /// The paper's: J2 and J3 only, lumped planar gravity model (Eqs. 3–4).
+    PaperLumped,
+    /// All five joints, full gravity model.
+    Full,
+    /// Full, plus K̂⁻¹·Jᵀ·F for a known or measured tool force.
+    FullToolForce,
+}
+
+impl Compensation {
+    /// From the FMU's integer code (0 off, 1 paper, 2 full, 3 full + tool force).
+    pub fn from_code(c: i32) -> Option<Compensation> {
+        match c {
+            0 => Some(Compensation::Off),
+            1 => Some(Compensation::PaperLumped),
+            2 => Some(Compensation::Full),
+            3 => Some(Compensation::FullToolForce),
+            _ => None,
+        }
+    }
+}
+
+/// What the compensator believes the robot is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompensatorBelief {
+    pub model: Model,
+    /// Believed stiffnesses K̂ (N·m/rad).
+    pub stiffness: Vec5,
+}
+
+impl CompensatorBelief {
+    /// The truth scaled: `stiffness_scale`, `mass_scale`, `length_scale` (1 = exact).
+    pub fn new(
+        truth: &Robot,
+        stiffness_scale: f64,
+        mass_scale: f64,
+        length_scale: f64,
+    ) -> Result<Self, RobotError> {
+        for (name, v) in [
+            ("comp.stiffness_scale", stiffness_scale),
+            ("comp.mass_scale", mass_scale),
+            ("comp.length_scale", length_scale),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(RobotError::Invalid {
+                    name: name.into(),
+                    value: v,
+                    why: "must be positive and finite",
+                });
+            }
+        }
+        let model = Model::new(truth.scaled(mass_scale, length_scale, stiffness_scale))?;
+        let stiffness = model.robot.stiffness_nominal();
+        Ok(CompensatorBelief { model, stiffness })
+    }
+
+    pub fn exact(truth: &Robot) -> Result<Self, RobotError> {
+        Self::new(truth, 1.0, 1.0, 1.0)
+    }
+}
+
+/// The paper's lumped model (Eqs. 3–4): τ̂2 and τ̂3 from the masses of links 2 and 3
+/// and their actuators in the arm plane, with everything beyond the wrist lumped as
+/// a force at J5 (its weight) and a moment (the tool's weight on its lever along the
+/// drill). Only joints 2 and 3; the rest are zero.
+pub fn lumped_gravity(m: &Model, q: &Vec5) -> Vec5 {
+    let k = forward(m, q);
+    let r = &m.robot;
+    let g = r.gravity;
+    let radial = Vec3::new(q[0].cos(), q[0].sin(), 0.0);
+    let (c2, c3) = (q[1].cos(), (q[1] + q[2] - std::f64::consts::PI).cos());
+    // horizontal distance from J2 of each lumped mass
+    let mut tau2 = 0.0;
+    let mut tau3 = 0.0;
+    let x_j3 = r.l2 * c2;
+    for e in &r.masses {
+        let s = e.position[0];
+        match e.body {
+            2 => tau2 += e.mass * g * s * c2,
+            3 => {
+                let x = x_j3 + s * c3;
+                tau2 += e.mass * g * x;
+                tau3 += e.mass * g * (x - x_j3);
+            }
+            _ => {}
+        }
+    }
+    // wrist and tool: force at W plus the moment of their offset from W
+    let x_w = x_j3 + r.l3 * c3;
+    let (mut f_w, mut moment) = (0.0, 0.0);
+    for b in 3..5 {
+        let body = &m.bodies[b];
+        let offset = (k.rot[b] * body.com).dot(&radial);
+        f_w += body.mass * g;
+        moment += body.mass * g * offset;
+    }
+    tau2 += f_w * x_w + moment;
+    tau3 += f_w * (x_w - x_j3) + moment;
+    Vec5::new(0.0, tau2, tau3, 0.0, 0.0)
+}
+
+/// The compensation angles Δθ = θ_cmd − θ_d for desired link angles `theta_d` and the
+/// tool force `force` (N, world) the compensator knows of.
+pub fn compensation_angles(
+    c: Compensation,
+    belief: &CompensatorBelief,
+    theta_d: &Vec5,
+    force: &Vec3,
+) -> Vec5 {
+    let m = &belief.model;
+    let tau = match c {
+        Compensation::Off => return Vec5::zeros(),
+        Compensation::PaperLumped => lumped_gravity(m, theta_d),
+        Compensation::Full => gravity_from(m, &forward(m, theta_d)),
+        Compensation::FullToolForce => {
+            let k = forward(m, theta_d);
+            gravity_from(m, &k) - tool_force_torque(&k, force)
+        }
+    };
+    tau.component_div(&belief.stiffness)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::generalized_gravity;
+    use crate::kinematics::inverse;
+    use crate::statics::compliant_equilibrium;
+
+    #[test]
+    fn lumped_model_equals_the_full_model_on_joints_2_and_3() {
+        let m = Model::reference();
+        for i in 0..=20 {
+            let p = Vec3::new(
+                2.3 + 0.03 * i as f64,
+                -0.3 + 0.03 * i as f64,
+                0.1 + 0.04 * i as f64,
+            );
+            let q = inverse(&m, &p).unwrap();
+            let (l, f) = (lumped_gravity(&m, &q), generalized_gravity(&m, &q));
+            assert!(
+                (l[1] - f[1]).abs() < 1e-9 * f[1].abs(),
+                "{} vs {}",
+                l[1],
+                f[1]
+            );
+            assert!(
+                (l[2] - f[2]).abs() < 1e-9 * f[2].abs().max(1.0),
+                "{} vs {}",
+                l[2],
+                f[2]
+            );
+        }
+    }
+
+    #[test]
+    fn full_compensation_with_an_exact_belief_puts_the_link_on_target() {
+        let m = Model::reference();
+        let b = CompensatorBelief::exact(&m.robot).unwrap();
+        let f = Vec3::new(-200.0, 0.0, 0.0);
+        let qd = inverse(&m, &Vec3::new(2.7, 0.15, 0.389)).unwrap();
+        let k = m.robot.stiffness_nominal();
+        let theta = qd + compensation_angles(Compensation::FullToolForce, &b, &qd, &f);
+        let q = compliant_equilibrium(&m, &theta, &f, &k).unwrap();
+        assert!((q - qd).amax() < 1e-13, "{}", (q - qd).amax());
+    }
+
+    #[test]
+    fn bad_scales_are_named() {
+        let r = Robot::reference();
+        let e = CompensatorBelief::new(&r, 0.0, 1.0, 1.0).unwrap_err();
+        assert!(e.to_string().contains("comp.stiffness_scale"));
+    }
+}

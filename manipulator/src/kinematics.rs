@@ -1,0 +1,301 @@
+//! Forward and inverse kinematics and the geometric Jacobian.
+//!
+//! Frames (world: X toward the grid, Y along the rail, Z up; origin on the J1 axis at
+//! the carriage):
+//!
+//! ```text
+//! R1 = Rz(θ1)                 p1 = 0                       a1 = e_z
+//! R2 = R1·Ry(−θ2)             p2 = R1·(a1, 0, h1)          a2 = R1·(−e_y)
+//! R3 = R2·Ry(π − θ3)          p3 = p2 + R2·(L2, 0, 0)      a3 = R2·(−e_y)
+//! R4 = R3·Rx(θ4)              p4 = W = p3 + R3·(L3, 0, 0)  a4 = R3·e_x
+//! R5 = R4·Ry(θ5)              p5 = W                       a5 = R4·e_y
+//! TCP = W + L5·R5·e_x,  drill = R5·e_x
+//! ```
+//! `Ry(−α)` raises the x axis by α, so R3 = R1·Ry(−φ3) with φ3 = θ2 + θ3 − π.
+use crate::robot::Model;
+use crate::{Jac, Mat3, Vec3, Vec5};
+use std::fmt;
+
+/// Everything forward kinematics computes for one configuration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// Body rotations (world ← body).
+    pub rot: [Mat3; 5],
+    /// Joint positions (points on each joint axis, m).
+    pub pos: [Vec3; 5],
+    /// Joint axes (unit, world).
+    pub axis: [Vec3; 5],
+    /// Tool-centre point (m).
+    pub tcp: Vec3,
+    /// Drill direction (unit).
+    pub drill: Vec3,
+}
+
+fn rot_x(a: f64) -> Mat3 {
+    let (s, c) = a.sin_cos();
+    Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
+}
+fn rot_y(a: f64) -> Mat3 {
+    let (s, c) = a.sin_cos();
+    Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
+}
+fn rot_z(a: f64) -> Mat3 {
+    let (s, c) = a.sin_cos();
+    Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// Forward kinematics of configuration `q` (rad).
+pub fn forward(m: &Model, q: &Vec5) -> Kinematics {
+    let r = &m.robot;
+    let r1 = rot_z(q[0]);
+    let r2 = r1 * rot_y(-q[1]);
+    let r3 = r2 * rot_y(std::f64::consts::PI - q[2]);
+    let r4 = r3 * rot_x(q[3]);
+    let r5 = r4 * rot_y(q[4]);
+    let p1 = Vec3::zeros();
+    let p2 = r1 * Vec3::new(r.a1, 0.0, r.h1);
+    let p3 = p2 + r2 * Vec3::new(r.l2, 0.0, 0.0);
+    let w = p3 + r3 * Vec3::new(r.l3, 0.0, 0.0);
+    let ex = Vec3::x();
+    let ey = Vec3::y();
+    let drill = r5 * ex;
+    Kinematics {
+        rot: [r1, r2, r3, r4, r5],
+        pos: [p1, p2, p3, w, w],
+        axis: [Vec3::z(), -(r1 * ey), -(r2 * ey), r3 * ex, r4 * ey],
+        tcp: w + drill * r.l5,
+        drill,
+    }
+}
+
+/// Geometric Jacobian of a world point `p` that moves with body `body` (1…5): the
+/// columns of joints after `body` are zero.
+pub fn jacobian_point(k: &Kinematics, p: &Vec3, body: usize) -> Jac {
+    let mut j = Jac::zeros();
+    for i in 0..body.min(5) {
+        let lin = k.axis[i].cross(&(p - k.pos[i]));
+        j.fixed_view_mut::<3, 1>(0, i).copy_from(&lin);
+        j.fixed_view_mut::<3, 1>(3, i).copy_from(&k.axis[i]);
+    }
+    j
+}
+
+/// Geometric Jacobian of the TCP (linear rows 0–2, angular rows 3–5).
+pub fn jacobian_tcp(k: &Kinematics) -> Jac {
+    jacobian_point(k, &k.tcp, 5)
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum IkError {
+    /// The wrist centre is out of reach of links 2 and 3.
+    Unreachable {
+        target: [f64; 3],
+        distance: f64,
+        min: f64,
+        max: f64,
+    },
+    /// A solution exists but needs a joint outside its range.
+    JointRange {
+        target: [f64; 3],
+        joint: usize,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    /// The target is not finite.
+    NonFinite { target: [f64; 3] },
+}
+
+impl fmt::Display for IkError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mm = |t: &[f64; 3]| {
+            format!(
+                "({:.1}, {:.1}, {:.1}) mm",
+                t[0] * 1e3,
+                t[1] * 1e3,
+                t[2] * 1e3
+            )
+        };
+        match self {
+            IkError::Unreachable { target, distance, min, max } => write!(
+                f,
+                "TCP target {} is unreachable: the wrist would be {distance:.4} m from J2, links 2 and 3 reach {min:.4}…{max:.4} m",
+                mm(target)
+            ),
+            IkError::JointRange { target, joint, value, min, max } => write!(
+                f,
+                "TCP target {} needs joint {joint} at {:.3}°, outside its range {:.1}°…{:.1}°",
+                mm(target),
+                value.to_degrees(),
+                min.to_degrees(),
+                max.to_degrees()
+            ),
+            IkError::NonFinite { target } => write!(f, "TCP target {target:?} is not finite"),
+        }
+    }
+}
+
+impl std::error::Error for IkError {}
+
+/// Inverse kinematics: the configuration that puts the TCP at `tcp` with the drill
+/// along +X, elbow up. Fails with the target named when it is out of reach or needs a
+/// joint outside its range.
+pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
+    let r = &m.robot;
+    let target = [tcp.x, tcp.y, tcp.z];
+    if !(tcp.x.is_finite() && tcp.y.is_finite() && tcp.z.is_finite()) {
+        return Err(IkError::NonFinite { target });
+    }
+    let w = tcp - Vec3::x() * r.l5;
+    let th1 = w.y.atan2(w.x);
+    let rad = w.x.hypot(w.y) - r.a1;
+    let z = w.z - r.h1;
+    let d = rad.hypot(z);
+    let (dmin, dmax) = ((r.l2 - r.l3).abs(), r.l2 + r.l3);
+    if d > dmax || d < dmin || d == 0.0 {
+        return Err(IkError::Unreachable {
+            target,
+            distance: d,
+            min: dmin,
+            max: dmax,
+        });
+    }
+    let (l2, l3) = (r.l2, r.l3);
+    let c3 = ((l2 * l2 + l3 * l3 - d * d) / (2.0 * l2 * l3)).clamp(-1.0, 1.0);
+    let th3 = c3.acos();
+    let cb = ((l2 * l2 + d * d - l3 * l3) / (2.0 * l2 * d)).clamp(-1.0, 1.0);
+    let th2 = z.atan2(rad) + cb.acos();
+    let phi3 = th2 + th3 - std::f64::consts::PI;
+    // Drill along +X: solve Rx(θ4)·Ry(θ5)·e_x = Ry(φ3)·Rz(−θ1)·e_x =: v.
+    let (s1, c1) = th1.sin_cos();
+    let (sp, cp) = phi3.sin_cos();
+    let v = Vec3::new(c1 * cp, -s1, -c1 * sp);
+    let th5 = -v.x.clamp(-1.0, 1.0).acos();
+    let s5 = th5.sin();
+    let th4 = if s5.abs() < 1e-12 {
+        0.0
+    } else {
+        (v.y / s5).atan2(-v.z / s5)
+    };
+    let q = Vec5::new(th1, th2, th3, th4, th5);
+    for i in 0..5 {
+        let j = &r.joints[i];
+        if q[i] < j.min || q[i] > j.max {
+            return Err(IkError::JointRange {
+                target,
+                joint: i + 1,
+                value: q[i],
+                min: j.min,
+                max: j.max,
+            });
+        }
+    }
+    Ok(q)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const DEG: f64 = std::f64::consts::PI / 180.0;
+
+    #[test]
+    fn pose_a_matches_the_reference_angles() {
+        let r = Model::reference();
+        let q = inverse(&r, &Vec3::new(2.756, 0.150, 0.389)).unwrap();
+        let want = [4.17, 33.98, 76.14, 4.44, -69.94];
+        for i in 0..5 {
+            assert!(
+                (q[i] / DEG - want[i]).abs() < 0.01,
+                "joint {}: {} vs {}",
+                i + 1,
+                q[i] / DEG,
+                want[i]
+            );
+        }
+        let k = forward(&r, &q);
+        assert!((k.drill - Vec3::x()).norm() < 1e-12);
+    }
+
+    #[test]
+    fn ik_of_fk_is_the_identity_along_the_line_and_on_a_grid() {
+        let r = Model::reference();
+        let mut worst: f64 = 0.0;
+        for i in 0..=200 {
+            let p = Vec3::new(2.656 + 0.001 * i as f64, 0.150, 0.389);
+            let q = inverse(&r, &p).unwrap();
+            let k = forward(&r, &q);
+            worst = worst
+                .max((k.tcp - p).norm())
+                .max((k.drill - Vec3::x()).norm());
+        }
+        let mut n = 0;
+        for ix in 0..15 {
+            for iy in 0..9 {
+                for iz in 0..11 {
+                    let p = Vec3::new(
+                        1.6 + 0.1 * ix as f64,
+                        -0.8 + 0.2 * iy as f64,
+                        -0.5 + 0.2 * iz as f64,
+                    );
+                    if let Ok(q) = inverse(&r, &p) {
+                        let k = forward(&r, &q);
+                        worst = worst
+                            .max((k.tcp - p).norm())
+                            .max((k.drill - Vec3::x()).norm());
+                        n += 1;
+                    }
+                }
+            }
+        }
+        assert!(n > 300, "only {n} grid points reachable");
+        assert!(worst < 1e-12, "worst IK∘FK error {worst:e} m");
+    }
+
+    #[test]
+    fn unreachable_and_out_of_range_targets_are_named() {
+        let r = Model::reference();
+        let e = inverse(&r, &Vec3::new(5.0, 0.0, 0.4)).unwrap_err();
+        assert!(matches!(e, IkError::Unreachable { .. }));
+        assert!(e.to_string().contains("5000.0"), "{e}");
+        // Straight up above the base: needs J2 beyond 100°.
+        let e = inverse(&r, &Vec3::new(0.9, 0.0, 3.5)).unwrap_err();
+        assert!(matches!(e, IkError::JointRange { .. }), "{e}");
+        assert!(inverse(&r, &Vec3::new(f64::NAN, 0.0, 0.0)).is_err());
+    }
+
+    #[test]
+    fn jacobian_matches_finite_differences() {
+        let r = Model::reference();
+        let mut seed = 12345u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20 {
+            let q = Vec5::from_fn(|i, _| {
+                let j = &r.robot.joints[i];
+                j.min.max(-2.0) + rnd() * (j.max.min(2.0) - j.min.max(-2.0))
+            });
+            let k = forward(&r, &q);
+            let jac = jacobian_tcp(&k);
+            for i in 0..5 {
+                let h = 1e-6;
+                let mut qp = q;
+                let mut qm = q;
+                qp[i] += h;
+                qm[i] -= h;
+                let (kp, km) = (forward(&r, &qp), forward(&r, &qm));
+                let dp = (kp.tcp - km.tcp) / (2.0 * h);
+                let dd = (kp.drill - km.drill) / (2.0 * h);
+                let lin = jac.fixed_view::<3, 1>(0, i).into_owned();
+                let ang = jac.fixed_view::<3, 1>(3, i).into_owned();
+                assert!((dp - lin).norm() < 1e-8, "joint {i}: {dp} vs {lin}");
+                // the drill direction turns with ω × d
+                assert!((dd - ang.cross(&k.drill)).norm() < 1e-8);
+            }
+        }
+    }
+}

@@ -1,0 +1,391 @@
+//! Robot parameters: geometry, distributed masses, joint stiffnesses and ranges.
+//! Defaults are the reconstructed reference robot (`reference-robot.md` §3).
+use crate::{Mat3, Vec3, Vec5};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// One joint's stiffness and admissible range.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Joint {
+    /// Torsional stiffness at 20 °C (N·m/rad).
+    pub stiffness: f64,
+    /// Admissible range (rad).
+    pub min: f64,
+    pub max: f64,
+}
+
+/// A mass fixed to one body: a point, or a slender rod along the body's x axis
+/// centred at `position` (its inertia m·L²/12 about the two transverse axes).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MassElement {
+    pub name: String,
+    /// The body it rides on, 1…5 (body i moves with joint i).
+    pub body: usize,
+    /// Position of its centre of mass in the body frame (m).
+    pub position: [f64; 3],
+    /// Mass (kg).
+    pub mass: f64,
+    /// Rod length along the body's x axis (m); 0 for a point mass.
+    #[serde(default)]
+    pub rod_length: f64,
+}
+
+/// The robot: everything the mechanics need, SI units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Robot {
+    /// J2 axis forward of the J1 axis (m).
+    pub a1: f64,
+    /// J2 axis above the J1 foot (m).
+    pub h1: f64,
+    /// J2 → J3 (m).
+    pub l2: f64,
+    /// J3 → wrist centre W (m).
+    pub l3: f64,
+    /// W → TCP along the drill (m).
+    pub l5: f64,
+    pub joints: [Joint; 5],
+    pub masses: Vec<MassElement>,
+    /// Relative stiffness change per kelvin from 20 °C (1/K).
+    pub stiffness_temp_coeff: f64,
+    /// Gravitational acceleration (m/s², along −Z).
+    pub gravity: f64,
+}
+
+/// A body's lumped inertial properties in its own frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Body {
+    pub mass: f64,
+    /// Centre of mass in the body frame (m).
+    pub com: Vec3,
+    /// Inertia about the centre of mass, body frame (kg·m²).
+    pub inertia: Mat3,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum RobotError {
+    /// A value outside what physics allows, named.
+    Invalid {
+        name: String,
+        value: f64,
+        why: &'static str,
+    },
+    /// A joint range with min ≥ max.
+    Range { joint: usize, min: f64, max: f64 },
+    /// A mass element on a body that does not exist.
+    Body { name: String, body: usize },
+    /// The file cannot be read or parsed.
+    File(String),
+}
+
+impl fmt::Display for RobotError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RobotError::Invalid { name, value, why } => write!(f, "{name} = {value}: {why}"),
+            RobotError::Range { joint, min, max } => {
+                write!(
+                    f,
+                    "joint {joint}: range [{min}, {max}] rad is empty (min must be below max)"
+                )
+            }
+            RobotError::Body { name, body } => {
+                write!(f, "mass '{name}' is on body {body}; bodies are 1…5")
+            }
+            RobotError::File(m) => f.write_str(m),
+        }
+    }
+}
+
+impl std::error::Error for RobotError {}
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+impl Default for Robot {
+    fn default() -> Self {
+        Robot::reference()
+    }
+}
+
+impl Robot {
+    /// The reconstructed reference robot of `reference-robot.md` §3.
+    pub fn reference() -> Robot {
+        let j = |k: f64, lo: f64, hi: f64| Joint {
+            stiffness: k,
+            min: lo * DEG,
+            max: hi * DEG,
+        };
+        let (l2, l3) = (1.50, 1.65);
+        let m = |name: &str, body: usize, x: f64, mass: f64, rod: f64| MassElement {
+            name: name.into(),
+            body,
+            position: [x, 0.0, 0.0],
+            mass,
+            rod_length: rod,
+        };
+        Robot {
+            a1: 0.25,
+            h1: 1.10,
+            l2,
+            l3,
+            l5: 0.70,
+            joints: [
+                j(2.00e6, -170.0, 170.0),
+                j(2.00e6, 20.0, 100.0),
+                j(1.20e6, 60.0, 180.0),
+                j(0.60e6, -180.0, 180.0),
+                j(0.111e6, -135.0, 135.0),
+            ],
+            masses: vec![
+                m("link 2", 2, 0.45 * l2, 18.0, l2),
+                m("J3 actuator", 2, l2, 15.0, 0.0),
+                m("link 3", 3, 0.45 * l3, 15.0, l3),
+                m("J4 actuator", 3, l3 - 0.15, 8.0, 0.0),
+                m("J5 motor", 4, 0.0, 5.0, 0.0),
+                m("drill assembly", 5, 0.10, 13.0, 0.0),
+            ],
+            stiffness_temp_coeff: -1.25e-3,
+            gravity: crate::G0,
+        }
+    }
+
+    /// Checks every value; the error names the first one that is wrong.
+    pub fn validate(&self) -> Result<(), RobotError> {
+        let positive = |name: &str, v: f64| -> Result<(), RobotError> {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(RobotError::Invalid {
+                    name: name.into(),
+                    value: v,
+                    why: "must be positive and finite",
+                });
+            }
+            Ok(())
+        };
+        let finite = |name: &str, v: f64| -> Result<(), RobotError> {
+            if !v.is_finite() {
+                return Err(RobotError::Invalid {
+                    name: name.into(),
+                    value: v,
+                    why: "must be finite",
+                });
+            }
+            Ok(())
+        };
+        finite("a1", self.a1)?;
+        finite("h1", self.h1)?;
+        positive("l2", self.l2)?;
+        positive("l3", self.l3)?;
+        positive("l5", self.l5)?;
+        finite("gravity", self.gravity)?;
+        finite("stiffness_temp_coeff", self.stiffness_temp_coeff)?;
+        for (i, j) in self.joints.iter().enumerate() {
+            positive(&format!("joints[{}].stiffness", i + 1), j.stiffness)?;
+            finite(&format!("joints[{}].min", i + 1), j.min)?;
+            finite(&format!("joints[{}].max", i + 1), j.max)?;
+            if j.min >= j.max {
+                return Err(RobotError::Range {
+                    joint: i + 1,
+                    min: j.min,
+                    max: j.max,
+                });
+            }
+        }
+        for m in &self.masses {
+            if !(1..=5).contains(&m.body) {
+                return Err(RobotError::Body {
+                    name: m.name.clone(),
+                    body: m.body,
+                });
+            }
+            if !(m.mass.is_finite() && m.mass >= 0.0) {
+                return Err(RobotError::Invalid {
+                    name: format!("mass '{}'", m.name),
+                    value: m.mass,
+                    why: "must be ≥ 0 and finite",
+                });
+            }
+            if !(m.rod_length.is_finite() && m.rod_length >= 0.0) {
+                return Err(RobotError::Invalid {
+                    name: format!("rod_length of '{}'", m.name),
+                    value: m.rod_length,
+                    why: "must be ≥ 0 and finite",
+                });
+            }
+            for (k, p) in m.position.iter().enumerate() {
+                finite(&format!("position[{k}] of '{}'", m.name), *p)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Reads a robot from a `.json` or `.toml` file and validates it.
+    pub fn from_file(path: &std::path::Path) -> Result<Robot, RobotError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| RobotError::File(format!("{}: {e}", path.display())))?;
+        let r: Robot = match path.extension().and_then(|e| e.to_str()) {
+            Some("json") => serde_json::from_str(&text)
+                .map_err(|e| RobotError::File(format!("{}: {e}", path.display())))?,
+            Some("toml") => toml::from_str(&text)
+                .map_err(|e| RobotError::File(format!("{}: {e}", path.display())))?,
+            _ => {
+                return Err(RobotError::File(format!(
+                    "{}: expected a .json or .toml file",
+                    path.display()
+                )))
+            }
+        };
+        r.validate()?;
+        Ok(r)
+    }
+
+    /// Joint stiffnesses at temperature `t_kelvin` (N·m/rad).
+    pub fn stiffness(&self, t_kelvin: f64) -> Vec5 {
+        let f = 1.0 + self.stiffness_temp_coeff * (t_kelvin - 293.15);
+        Vec5::from_fn(|i, _| self.joints[i].stiffness * f)
+    }
+
+    /// Nominal stiffnesses (20 °C).
+    pub fn stiffness_nominal(&self) -> Vec5 {
+        Vec5::from_fn(|i, _| self.joints[i].stiffness)
+    }
+
+    /// The robot as a model with every mass, every length and every stiffness scaled.
+    pub fn scaled(&self, mass: f64, length: f64, stiffness: f64) -> Robot {
+        let mut r = self.clone();
+        r.a1 *= length;
+        r.h1 *= length;
+        r.l2 *= length;
+        r.l3 *= length;
+        r.l5 *= length;
+        for m in &mut r.masses {
+            m.mass *= mass;
+            m.rod_length *= length;
+            m.position.iter_mut().for_each(|p| *p *= length);
+        }
+        for j in &mut r.joints {
+            j.stiffness *= stiffness;
+        }
+        r
+    }
+
+    /// The five bodies' inertial properties, lumped from the mass elements.
+    pub fn bodies(&self) -> [Body; 5] {
+        let mut out = [Body {
+            mass: 0.0,
+            com: Vec3::zeros(),
+            inertia: Mat3::zeros(),
+        }; 5];
+        for (b, body) in out.iter_mut().enumerate() {
+            let elems: Vec<&MassElement> = self.masses.iter().filter(|m| m.body == b + 1).collect();
+            let mass: f64 = elems.iter().map(|m| m.mass).sum();
+            if mass <= 0.0 {
+                continue;
+            }
+            let com = elems.iter().fold(Vec3::zeros(), |acc, m| {
+                acc + Vec3::from(m.position) * m.mass
+            }) / mass;
+            let mut inertia = Mat3::zeros();
+            for m in &elems {
+                let r = Vec3::from(m.position) - com;
+                // parallel axis: I += m (|r|² 1 − r rᵀ)
+                inertia += (Mat3::identity() * r.norm_squared() - r * r.transpose()) * m.mass;
+                let rod = m.mass * m.rod_length * m.rod_length / 12.0;
+                inertia += Mat3::from_diagonal(&Vec3::new(0.0, rod, rod));
+            }
+            *body = Body { mass, com, inertia };
+        }
+        out
+    }
+
+    pub fn total_mass(&self) -> f64 {
+        self.masses.iter().map(|m| m.mass).sum()
+    }
+
+    /// The joint ranges as (min, max) vectors (rad).
+    pub fn limits(&self) -> (Vec5, Vec5) {
+        (
+            Vec5::from_fn(|i, _| self.joints[i].min),
+            Vec5::from_fn(|i, _| self.joints[i].max),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_robot_is_valid_and_weighs_74_kg() {
+        let r = Robot::reference();
+        r.validate().unwrap();
+        assert!((r.total_mass() - 74.0).abs() < 1e-12);
+        assert_eq!(r.joints[1].stiffness, 2.0e6);
+    }
+
+    #[test]
+    fn invalid_values_are_named() {
+        let mut r = Robot::reference();
+        r.masses[2].mass = -1.0;
+        assert!(r.validate().unwrap_err().to_string().contains("link 3"));
+        let mut r = Robot::reference();
+        r.joints[2].stiffness = 0.0;
+        assert!(r
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("joints[3].stiffness"));
+        let mut r = Robot::reference();
+        r.joints[1].min = r.joints[1].max;
+        assert!(matches!(
+            r.validate(),
+            Err(RobotError::Range { joint: 2, .. })
+        ));
+        let mut r = Robot::reference();
+        r.masses[0].body = 7;
+        assert!(r.validate().unwrap_err().to_string().contains("body 7"));
+    }
+
+    #[test]
+    fn robot_round_trips_through_json_and_toml_files() {
+        let dir = std::env::temp_dir().join(format!("robot-test-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let r = Robot::reference();
+        let j = dir.join("r.json");
+        std::fs::write(&j, serde_json::to_string_pretty(&r).unwrap()).unwrap();
+        assert_eq!(Robot::from_file(&j).unwrap(), r);
+        let t = dir.join("r.toml");
+        std::fs::write(&t, toml::to_string(&r).unwrap()).unwrap();
+        assert_eq!(Robot::from_file(&t).unwrap(), r);
+        let mut bad = r.clone();
+        bad.l2 = -1.0;
+        std::fs::write(&j, serde_json::to_string(&bad).unwrap()).unwrap();
+        assert!(Robot::from_file(&j).unwrap_err().to_string().contains("l2"));
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
+    fn temperature_drift_is_five_percent_at_60_celsius() {
+        let r = Robot::reference();
+        let k60 = r.stiffness(333.15)[1];
+        assert!((k60 / 2.0e6 - 0.95).abs() < 1e-12);
+    }
+}
+
+/// A validated robot with its bodies lumped: what the algorithms take (built once,
+/// immutable; one Model serves any number of computations).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    pub robot: Robot,
+    pub bodies: [Body; 5],
+}
+
+impl Model {
+    pub fn new(robot: Robot) -> Result<Model, RobotError> {
+        robot.validate()?;
+        let bodies = robot.bodies();
+        Ok(Model { robot, bodies })
+    }
+
+    /// The reference robot, compiled.
+    pub fn reference() -> Model {
+        Model::new(Robot::reference()).expect("the reference robot is valid")
+    }
+}

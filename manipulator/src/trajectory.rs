@@ -1,0 +1,134 @@
+//! The paper's trajectory: the straight line B → C with the drill along +X, with
+//! smooth (raised-cosine) velocity ramps at both ends, and the Scenario A ripple.
+//!
+//! With duration T, ramp time T_r and length L, the cruise speed is L/(T − T_r), so the
+//! line is covered in exactly T (5.13 mm/s for the paper's 200 mm in 40 s with 1 s
+//! ramps; the paper's 5 mm/s has no ramps).
+use crate::Vec3;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PaperLine {
+    /// B (m).
+    pub start: Vec3,
+    /// C (m).
+    pub end: Vec3,
+    /// Time to cover the line (s).
+    pub duration: f64,
+    /// Length of each velocity ramp (s).
+    pub ramp: f64,
+    /// Scenario A: joint-velocity ripple amplitude A (rad/s), 0 = off.
+    pub ripple_amplitude: f64,
+    /// Scenario A: ripple frequency f (Hz).
+    pub ripple_frequency: f64,
+    /// The joint (1…5) that carries the ripple.
+    pub ripple_joint: usize,
+}
+
+impl Default for PaperLine {
+    fn default() -> Self {
+        PaperLine {
+            start: Vec3::new(2.656, 0.150, 0.389),
+            end: Vec3::new(2.856, 0.150, 0.389),
+            duration: 40.0,
+            ramp: 1.0,
+            ripple_amplitude: 0.0,
+            ripple_frequency: 2.0,
+            ripple_joint: 2,
+        }
+    }
+}
+
+/// The paper's reference / calibration pose A (m).
+pub fn pose_a() -> Vec3 {
+    Vec3::new(2.756, 0.150, 0.389)
+}
+
+impl PaperLine {
+    pub fn length(&self) -> f64 {
+        (self.end - self.start).norm()
+    }
+
+    /// Cruise speed (m/s).
+    pub fn cruise_speed(&self) -> f64 {
+        self.length() / (self.duration - self.ramp)
+    }
+
+    /// Distance travelled at time t (m), clamped to [0, L].
+    pub fn distance(&self, t: f64) -> f64 {
+        let (tr, tt) = (self.ramp.max(0.0), self.duration);
+        let v = self.cruise_speed();
+        if t <= 0.0 {
+            0.0
+        } else if t >= tt {
+            self.length()
+        } else if tr > 0.0 && t < tr {
+            // ∫ v (1 − cos(π τ/T_r))/2 dτ
+            v * 0.5 * (t - tr / PI * (PI * t / tr).sin())
+        } else if tr > 0.0 && t > tt - tr {
+            self.length() - self.distance(tt - t)
+        } else {
+            v * (t - 0.5 * tr)
+        }
+    }
+
+    /// Speed along the line (m/s).
+    pub fn speed(&self, t: f64) -> f64 {
+        let (tr, tt) = (self.ramp.max(0.0), self.duration);
+        let v = self.cruise_speed();
+        if t <= 0.0 || t >= tt {
+            0.0
+        } else if tr > 0.0 && t < tr {
+            v * 0.5 * (1.0 - (PI * t / tr).cos())
+        } else if tr > 0.0 && t > tt - tr {
+            self.speed(tt - t)
+        } else {
+            v
+        }
+    }
+
+    /// TCP target at time t (m).
+    pub fn position(&self, t: f64) -> Vec3 {
+        let l = self.length();
+        let dir = if l > 0.0 {
+            (self.end - self.start) / l
+        } else {
+            Vec3::zeros()
+        };
+        self.start + dir * self.distance(t)
+    }
+
+    /// The ripple's angle added to the ripple joint: ∫ A·sin(2πf t) dt (rad).
+    pub fn ripple_angle(&self, t: f64) -> f64 {
+        if self.ripple_amplitude == 0.0 || self.ripple_frequency <= 0.0 || t <= 0.0 {
+            return 0.0;
+        }
+        let w = 2.0 * PI * self.ripple_frequency;
+        self.ripple_amplitude / w * (1.0 - (w * t).cos())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_is_covered_in_its_duration_with_smooth_ends() {
+        let l = PaperLine::default();
+        assert!((l.position(0.0) - l.start).norm() < 1e-15);
+        assert!((l.position(40.0) - l.end).norm() < 1e-15);
+        assert!((l.distance(20.0) - 0.1).abs() < 1e-12);
+        assert_eq!(l.speed(0.0), 0.0);
+        assert!((l.speed(20.0) - 0.2 / 39.0).abs() < 1e-15);
+        // distance is the integral of speed
+        let n = 40000;
+        let h = 40.0 / n as f64;
+        let integral: f64 = (0..n).map(|i| l.speed((i as f64 + 0.5) * h) * h).sum();
+        assert!((integral - 0.2).abs() < 1e-9, "{integral}");
+        // continuity at the ramp joins
+        for t in [1.0, 39.0] {
+            assert!((l.distance(t - 1e-9) - l.distance(t + 1e-9)).abs() < 1e-10);
+        }
+    }
+}
