@@ -1,1 +1,27 @@
+//! # hydraulics
+//!
+//! Valve-controlled hydraulic rotary actuators, one per joint of the arm, in the style
+//! of Hopsan components: each component is a parameter struct, a state struct, and
+//! equations with their units (`README.md` beside this crate lists them all).
+//!
+//! Per joint: servo valve (first-order spool with deadband and saturation) → critical-
+//! centre 4-way orifice flow → load-pressure dynamics with oil compressibility and
+//! leakage → hydraulic motor → reducer (ratio N, efficiency η) → the compliant joint of
+//! the arm. A position servo closes the loop on the motor-side angle (the encoder sits
+//! before the compliant joint, so it never sees the deflection).
+//!
+//! States are link-referred on the motor side: θ = θ_m/N (rad) and ω = θ̇ (rad/s), so the
+//! arm's joint spring couples as τ_spring = K(θ − q) + D(θ̇ − q̇).
 #![forbid(unsafe_code)]
+
+pub mod actuator;
+pub mod defaults;
+pub mod rig;
+pub mod servo;
+pub mod valve;
+
+pub use actuator::{
+    Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Jacobian, ParamError,
+};
+pub use servo::{Servo, ServoParams, ServoState};
+pub use valve::{deadband, orifice_flow, regularized_sqrt};

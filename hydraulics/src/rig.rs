@@ -1,0 +1,244 @@
+//! A one-joint test rig: actuator + servo driving a link of inertia I through the joint
+//! spring (k, d) against a constant gravity torque. Used by the tests and the example
+//! to check holding, droop and speed figures of one joint in isolation.
+//!
+//! ```text
+//! τ_s = k(θ − q) + d(ω − q̇),   I·q̈ = τ_s − τ_g,   actuator driven by τ_load = τ_s
+//! ```
+use crate::actuator::{Actuator, ActuatorInput, ActuatorState};
+use crate::servo::{Servo, ServoState};
+
+#[derive(Debug, Clone)]
+pub struct Rig {
+    pub actuator: Actuator,
+    pub servo: Servo,
+    pub stiffness: f64,
+    pub damping: f64,
+    pub inertia: f64,
+    pub gravity_torque: f64,
+    pub p_supply: f64,
+}
+
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RigState {
+    pub act: ActuatorState,
+    pub servo: ServoState,
+    pub q: f64,
+    pub qd: f64,
+}
+
+/// Where the rig's command comes from: (θ_cmd, ω_cmd) at time t, or a fixed valve command.
+pub enum Drive<'a> {
+    Position(&'a dyn Fn(f64) -> (f64, f64)),
+    OpenLoop(f64),
+}
+
+impl Rig {
+    /// The state at rest holding the gravity torque at motor angle θ (servo at steady state
+    /// with zero error, load pressure and spool where the leakage needs them).
+    pub fn at_rest(&self, theta: f64) -> RigState {
+        let tau = self.gravity_torque;
+        let p_l = self.actuator.holding_pressure(tau);
+        let mut s = RigState {
+            q: theta - tau / self.stiffness,
+            ..Default::default()
+        };
+        s.act.theta = theta;
+        s.act.p_load = p_l;
+        s
+    }
+
+    fn deriv(&self, t: f64, s: &RigState, drive: &Drive) -> (RigState, f64) {
+        let tau_s = self.stiffness * (s.act.theta - s.q) + self.damping * (s.act.omega - s.qd);
+        let (u, dz) = match drive {
+            Drive::Position(f) => {
+                let (th, w) = f(t);
+                self.servo.command(&s.servo, th, w, &s.act)
+            }
+            Drive::OpenLoop(u) => (*u, 0.0),
+        };
+        let d = self.actuator.derivative(
+            &s.act,
+            &ActuatorInput {
+                command: u,
+                p_supply: self.p_supply,
+                tau_load: tau_s,
+            },
+        );
+        let ds = RigState {
+            act: ActuatorState {
+                spool: d[0],
+                p_load: d[1],
+                omega: d[2],
+                theta: d[3],
+            },
+            servo: ServoState { integral: dz },
+            q: s.qd,
+            qd: (tau_s - self.gravity_torque) / self.inertia,
+        };
+        (ds, u)
+    }
+
+    /// Integrates from t0 for `duration` with classical RK4 at step `h`; calls `probe`
+    /// after every step with the time, the state and the valve command.
+    pub fn run(
+        &self,
+        s0: RigState,
+        t0: f64,
+        duration: f64,
+        h: f64,
+        drive: &Drive,
+        mut probe: impl FnMut(f64, &RigState, f64),
+    ) -> RigState {
+        let n = (duration / h).round() as usize;
+        let mut y = s0.to_array();
+        let f = |t: f64, y: &[f64; 7]| {
+            let (d, u) = self.deriv(t, &RigState::from_array(y), drive);
+            (d.to_array(), u)
+        };
+        let axpy = |a: &[f64; 7], b: &[f64; 7], k: f64| -> [f64; 7] {
+            std::array::from_fn(|i| a[i] + k * b[i])
+        };
+        for i in 0..n {
+            let t = t0 + i as f64 * h;
+            let (k1, u) = f(t, &y);
+            let (k2, _) = f(t + h / 2.0, &axpy(&y, &k1, h / 2.0));
+            let (k3, _) = f(t + h / 2.0, &axpy(&y, &k2, h / 2.0));
+            let (k4, _) = f(t + h, &axpy(&y, &k3, h));
+            y = std::array::from_fn(|j| {
+                y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
+            });
+            probe(t + h, &RigState::from_array(&y), u);
+        }
+        RigState::from_array(&y)
+    }
+}
+
+impl RigState {
+    fn to_array(self) -> [f64; 7] {
+        [
+            self.act.spool,
+            self.act.p_load,
+            self.act.omega,
+            self.act.theta,
+            self.servo.integral,
+            self.q,
+            self.qd,
+        ]
+    }
+    fn from_array(y: &[f64; 7]) -> RigState {
+        RigState {
+            act: ActuatorState {
+                spool: y[0],
+                p_load: y[1],
+                omega: y[2],
+                theta: y[3],
+            },
+            servo: ServoState { integral: y[4] },
+            q: y[5],
+            qd: y[6],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::defaults::{self, SUPPLY_PRESSURE};
+    use crate::servo::ServoParams;
+
+    /// J2 of the reference robot at pose A: I ≈ 183 kg·m², τ_g ≈ 973 N·m, k2 = 2e6.
+    fn j2_rig(servo: ServoParams, gravity_torque: f64) -> Rig {
+        let actuator = Actuator::new(defaults::joint(2)).unwrap();
+        let servo = Servo::new(servo, &actuator, SUPPLY_PRESSURE);
+        Rig {
+            actuator,
+            servo,
+            stiffness: 2.0e6,
+            damping: 2000.0,
+            inertia: 183.0,
+            gravity_torque,
+            p_supply: SUPPLY_PRESSURE,
+        }
+    }
+
+    fn settle(rig: &Rig, theta: f64, seconds: f64) -> (RigState, f64) {
+        let target = move |_t: f64| (theta, 0.0);
+        let mut worst_late: f64 = 0.0;
+        let s0 = rig.at_rest(theta - 1e-3);
+        let s = rig.run(
+            s0,
+            0.0,
+            seconds,
+            1e-4,
+            &Drive::Position(&target),
+            |t, s, _| {
+                if t > seconds - 1.0 {
+                    worst_late = worst_late.max((theta - s.act.theta).abs());
+                }
+            },
+        );
+        (s, worst_late)
+    }
+
+    #[test]
+    fn holding_4000_nm_settles_near_9_2_mpa_inside_supply() {
+        let rig = j2_rig(ServoParams::default(), 4000.0);
+        let (s, _) = settle(&rig, 0.6, 6.0);
+        assert!(
+            (s.act.p_load / 1e6 - 9.245).abs() < 0.05,
+            "{} MPa",
+            s.act.p_load / 1e6
+        );
+        assert!(s.act.p_load < SUPPLY_PRESSURE - defaults::TANK_PRESSURE);
+    }
+
+    #[test]
+    fn j2_reaches_10_degrees_per_second_under_1000_nm() {
+        let rig = j2_rig(ServoParams::default(), 1000.0);
+        let s0 = rig.at_rest(0.6);
+        let mut top: f64 = 0.0;
+        rig.run(s0, 0.0, 1.0, 1e-4, &Drive::OpenLoop(1.0), |_, s, _| {
+            top = top.max(s.act.omega)
+        });
+        assert!(top.to_degrees() >= 10.0, "{} deg/s", top.to_degrees());
+    }
+
+    #[test]
+    fn p_only_servo_droops_and_pi_removes_it() {
+        let tau = 973.0;
+        let p_only = ServoParams {
+            integral_time: 0.0,
+            deadband_compensation: false,
+            ..ServoParams::default()
+        };
+        let rig = j2_rig(p_only, tau);
+        let (s, _) = settle(&rig, 0.6, 8.0);
+        let droop = 0.6 - s.act.theta;
+        // the valve must stay open by the leakage flow plus the deadband: e = u/kp
+        let a = &rig.actuator;
+        let p_l = a.holding_pressure(tau);
+        let q_leak = a.params.leakage * p_l;
+        let x = q_leak
+            / a.load_flow(
+                &ActuatorState {
+                    spool: 1.0,
+                    p_load: p_l,
+                    ..Default::default()
+                },
+                SUPPLY_PRESSURE,
+            );
+        let u = a.params.deadband + x * (1.0 - a.params.deadband);
+        let want = u / rig.servo.kp;
+        assert!(
+            (droop / want - 1.0).abs() < 0.02,
+            "droop {droop:e} rad vs {want:e}"
+        );
+        // at the 2.7 m arm: leakage alone ≈ 0.8 mm, with the deadband ≈ 3.6 mm
+        assert!(droop * 2.7 > 2e-3, "{} mm", droop * 2.7e3);
+
+        let rig = j2_rig(ServoParams::default(), tau);
+        let (_, worst) = settle(&rig, 0.6, 8.0);
+        assert!(worst <= 1e-6, "PI steady-state error {worst:e} rad");
+    }
+}
