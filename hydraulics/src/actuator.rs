@@ -306,6 +306,7 @@ impl Actuator {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::defaults;
