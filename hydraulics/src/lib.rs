@@ -23,5 +23,5 @@ pub mod valve;
 pub use actuator::{
     Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Jacobian, ParamError,
 };
-pub use servo::{Servo, ServoParams, ServoState};
+pub use servo::{Servo, ServoOutput, ServoParams, ServoState};
 pub use valve::{deadband, orifice_flow, regularized_sqrt};

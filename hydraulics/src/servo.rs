@@ -4,7 +4,8 @@
 //! e  = θ_cmd − θ_meas                    (θ_meas: encoder, quantised to `encoder_resolution`)
 //! u  = kp·e + ki·z + kff·ω_cmd + kd·(ω_cmd − ω) + u_db,    ż = e (conditional integration)
 //! kp = K_v/ω_max, ki = kp/T_i, kff = feedforward/ω_max,  ω_max = Q_N·sqrt((p_s−p_t)/Δp_N)/(N·D_m)
-//! u_db = db·tanh(u₀/ε)                     (deadband compensation, optional)
+//! deadband compensation (optional): u = sgn(u₀)(|u₀|(1 − db) + db), the exact inverse of
+//! the valve's deadband, so the spool sees u₀ (continuous through zero)
 //! ```
 //! K_v is the velocity gain of the loop (1/s): the proportional-only loop of the
 //! reference robot loses stability above ≈ 10 s⁻¹ (link mode near 13–17 Hz), and its
@@ -43,6 +44,17 @@ impl Default for ServoParams {
     }
 }
 
+/// The servo's output and its slopes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServoOutput {
+    pub u: f64,
+    pub dz: f64,
+    pub du_dtheta: f64,
+    pub du_domega: f64,
+    pub du_dz: f64,
+    pub integrating: bool,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct ServoState {
     /// ∫e dt (rad·s).
@@ -50,7 +62,7 @@ pub struct ServoState {
 }
 
 /// A servo bound to its actuator's nominal flow gain.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Servo {
     pub params: ServoParams,
     pub kp: f64,
@@ -104,18 +116,68 @@ impl Servo {
         omega_cmd: f64,
         act: &ActuatorState,
     ) -> (f64, f64) {
+        let c = self.command_with_slope(z, theta_cmd, omega_cmd, act);
+        (c.u, c.dz)
+    }
+
+    /// The command with what an implicit integrator needs: ∂u/∂θ, ∂u/∂ω, ∂u/∂z and
+    /// whether the integrator runs.
+    pub fn command_with_slope(
+        &self,
+        z: &ServoState,
+        theta_cmd: f64,
+        omega_cmd: f64,
+        act: &ActuatorState,
+    ) -> ServoOutput {
         let e = theta_cmd - self.measure(act.theta);
-        let integral = (self.ki * z.integral).clamp(-1.0, 1.0);
+        let raw = self.ki * z.integral;
+        let integral = raw.clamp(-1.0, 1.0);
         let u0 = self.kp * e + integral + self.kff * omega_cmd + self.kd * (omega_cmd - act.omega);
-        let u = u0 + self.deadband * (u0 / 2e-3).tanh();
+        // exact inverse of the valve's deadband: deadband(u) = u0 for every u0
+        let db = self.deadband;
+        let u = if u0 > 0.0 {
+            u0 * (1.0 - db) + db
+        } else if u0 < 0.0 {
+            u0 * (1.0 - db) - db
+        } else {
+            0.0
+        };
+        let slope = 1.0 - db;
         let saturated = (u >= 1.0 && e > 0.0) || (u <= -1.0 && e < 0.0);
-        let at_clamp =
-            (self.ki * z.integral >= 1.0 && e > 0.0) || (self.ki * z.integral <= -1.0 && e < 0.0);
-        let dz = if self.ki == 0.0 || saturated || at_clamp {
+        let at_clamp = (raw >= 1.0 && e > 0.0) || (raw <= -1.0 && e < 0.0);
+        let integrating = !(self.ki == 0.0 || saturated || at_clamp);
+        let s = if u.abs() >= 1.0 { 0.0 } else { slope };
+        ServoOutput {
+            u: u.clamp(-1.0, 1.0),
+            dz: if integrating { e } else { 0.0 },
+            du_dtheta: -self.kp * s,
+            du_domega: -self.kd * s,
+            du_dz: if raw.abs() < 1.0 { self.ki * s } else { 0.0 },
+            integrating,
+        }
+    }
+
+    /// Inverts the deadband compensation: the raw command u0 whose output is `u`.
+    fn raw_for(&self, u: f64) -> f64 {
+        crate::valve::deadband(u, self.deadband)
+    }
+
+    /// The integrator value that makes the servo output `u` at zero error and speed
+    /// (the steady state holding a load).
+    pub fn integral_for(&self, u: f64) -> f64 {
+        if self.ki == 0.0 {
             0.0
         } else {
-            e
-        };
-        (u.clamp(-1.0, 1.0), dz)
+            self.raw_for(u) / self.ki
+        }
+    }
+
+    /// The steady error a servo without integrator needs to output `u`.
+    pub fn droop_for(&self, u: f64) -> f64 {
+        if self.ki != 0.0 || self.kp == 0.0 {
+            0.0
+        } else {
+            self.raw_for(u) / self.kp
+        }
     }
 }

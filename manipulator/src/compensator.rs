@@ -37,7 +37,7 @@ impl Compensation {
 }
 
 /// What the compensator believes the robot is.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CompensatorBelief {
     pub model: Model,
     /// Believed stiffnesses K̂ (N·m/rad).

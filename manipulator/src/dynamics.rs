@@ -48,8 +48,12 @@ pub fn generalized_gravity(m: &Model, q: &Vec5) -> Vec5 {
 /// Recursive Newton–Euler: the joint torques for motion (q, q̇, q̈) under gravity,
 /// `M q̈ + C q̇ + g` (N·m). `with_gravity = false` drops g.
 pub fn rnea(m: &Model, q: &Vec5, qd: &Vec5, qdd: &Vec5, with_gravity: bool) -> Vec5 {
-    let k = forward(m, q);
-    let c = body_coms(m, &k);
+    rnea_from(m, &forward(m, q), qd, qdd, with_gravity)
+}
+
+/// [`rnea`] from a computed forward pass.
+pub fn rnea_from(m: &Model, k: &Kinematics, qd: &Vec5, qdd: &Vec5, with_gravity: bool) -> Vec5 {
+    let c = body_coms(m, k);
     let mut w = Vec3::zeros();
     let mut wd = Vec3::zeros();
     // acceleration of the current joint point; gravity enters as a base acceleration

@@ -52,7 +52,7 @@ pub struct Robot {
 }
 
 /// A body's lumped inertial properties in its own frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Body {
     pub mass: f64,
     /// Centre of mass in the body frame (m).
@@ -371,7 +371,7 @@ mod tests {
 
 /// A validated robot with its bodies lumped: what the algorithms take (built once,
 /// immutable; one Model serves any number of computations).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Model {
     pub robot: Robot,
     pub bodies: [Body; 5],

@@ -1,0 +1,408 @@
+//! The coupled plant and its controller, as one ODE system y' = f(t, y).
+//!
+//! ```text
+//! M(q)q̈ + C(q,q̇)q̇ + g(q) = τ_s + Jᵀ(q)F,   τ_s = K(T)(θ − q) + D(θ̇ − q̇)
+//! hydraulics on:  per joint, actuator states (x_v, p_L, ω, θ) driven by τ_load = τ_s_j,
+//!                 servo integrator z_j, valve command from the PI servo on θ_j
+//! hydraulics off: θ = θ_cmd(t), θ̇ = θ̇_cmd(t)   (ideal actuators, the paper's assumption)
+//! θ_cmd = θ_d + K̂⁻¹τ̂(θ_d) [+ K̂⁻¹Jᵀ F] + teach-in offsets
+//! ```
+//! State layout (35): q (0–4), q̇ (5–9), then per joint j: x_v, p_L, ω, θ, z at 10 + 5j.
+use crate::config::{Config, TrajectoryMode};
+use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
+use manipulator::compensator::{compensation_angles, Compensation, CompensatorBelief};
+use manipulator::dynamics::{gravity_from, mass_matrix_from, rnea_from, tool_force_torque};
+use manipulator::kinematics::{forward, inverse};
+use manipulator::statics::compliant_equilibrium;
+use manipulator::trajectory::{pose_a, PaperLine};
+use manipulator::{Model, Vec3, Vec5};
+use serde::{Deserialize, Serialize};
+
+pub const NY: usize = 35;
+pub type Y = nalgebra::SVector<f64, NY>;
+pub type Jmat = nalgebra::SMatrix<f64, NY, NY>;
+
+/// Offset of joint j's actuator states.
+pub const fn act(j: usize) -> usize {
+    10 + 5 * j
+}
+
+/// Inputs held over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    /// Force on the tool (N, world).
+    pub force: Vec3,
+    pub p_supply: f64,
+    /// Structure temperature (K).
+    pub temperature: f64,
+    pub q_target: Vec5,
+    pub tcp_target: Vec3,
+}
+
+/// The controller's command at one time.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Command {
+    /// Desired link angles (rad).
+    pub theta_d: Vec5,
+    /// Compensation angles (rad).
+    pub comp: Vec5,
+    /// Motor-side set-point θ_d + comp + offsets (rad).
+    pub theta_cmd: Vec5,
+    /// Its rate (rad/s).
+    pub omega_cmd: Vec5,
+}
+
+/// The plant compiled from a [`Config`]: immutable while stepping.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plant {
+    pub model: Model,
+    pub actuators: [Actuator; 5],
+    pub servos: [Servo; 5],
+    pub belief: CompensatorBelief,
+    pub damping: Vec5,
+    pub hydraulics: bool,
+    pub compensation: Compensation,
+    pub mode: TrajectoryMode,
+    pub line: PaperLine,
+    /// Teach-in offsets (rad), zero without calibration.
+    pub offsets: Vec5,
+}
+
+/// Everything an output needs, computed from a state.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Outputs {
+    pub tcp: Vec3,
+    pub tcp_ref: Vec3,
+    pub q: Vec5,
+    pub theta: Vec5,
+    pub tau_gravity: Vec5,
+    pub spool: Vec5,
+    pub p_load: Vec5,
+    pub q_supply: f64,
+}
+
+impl Plant {
+    pub fn new(c: &Config, p_supply: f64) -> Result<Plant, String> {
+        let model = Model::new(c.robot.clone()).map_err(|e| e.to_string())?;
+        let mut actuators = Vec::with_capacity(5);
+        for (j, a) in c.actuators.iter().enumerate() {
+            actuators
+                .push(Actuator::new(a.clone()).map_err(|e| format!("actuator J{}: {e}", j + 1))?);
+        }
+        let actuators: [Actuator; 5] = actuators.try_into().expect("five actuators");
+        let servos =
+            std::array::from_fn(|j| Servo::new(c.servos[j].clone(), &actuators[j], p_supply));
+        let belief = CompensatorBelief::new(
+            &c.robot,
+            c.comp_stiffness_scale,
+            c.comp_mass_scale,
+            c.comp_length_scale,
+        )
+        .map_err(|e| e.to_string())?;
+        let compensation = Compensation::from_code(c.compensation)
+            .ok_or_else(|| format!("compensation = {} (0…3)", c.compensation))?;
+        let mode = TrajectoryMode::from_code(c.trajectory)
+            .ok_or_else(|| format!("trajectory = {} (0…2)", c.trajectory))?;
+        for (i, d) in c.joint_damping.iter().enumerate() {
+            if !(d.is_finite() && *d >= 0.0) {
+                return Err(format!("joint_damping[{}] = {d} must be ≥ 0", i + 1));
+            }
+        }
+        Ok(Plant {
+            model,
+            actuators,
+            servos,
+            belief,
+            damping: Vec5::from_column_slice(&c.joint_damping),
+            hydraulics: c.hydraulics,
+            compensation,
+            mode,
+            line: c.line.clone(),
+            offsets: Vec5::zeros(),
+        })
+    }
+
+    pub fn stiffness(&self, temperature: f64) -> Vec5 {
+        self.model.robot.stiffness(temperature)
+    }
+
+    /// Desired link angles on the built-in line at time t (rad).
+    fn line_target(&self, t: f64) -> Result<Vec5, String> {
+        let mut q = inverse(&self.model, &self.line.position(t)).map_err(|e| e.to_string())?;
+        let j = self.line.ripple_joint.clamp(1, 5) - 1;
+        q[j] += self.line.ripple_angle(t);
+        Ok(q)
+    }
+
+    fn set_point(&self, theta_d: &Vec5, force: &Vec3) -> (Vec5, Vec5) {
+        let comp = compensation_angles(self.compensation, &self.belief, theta_d, force);
+        (comp, theta_d + comp + self.offsets)
+    }
+
+    /// The command at time t. `held` is the desired configuration for external
+    /// trajectories (decided at the start of the communication step).
+    pub fn command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
+        match self.mode {
+            TrajectoryMode::PaperLine => {
+                let theta_d = self.line_target(t)?;
+                let (comp, theta_cmd) = self.set_point(&theta_d, &inp.force);
+                // rate by a central difference of the whole set-point chain
+                const DT: f64 = 1e-3;
+                let ahead = self.line_target(t + DT)?;
+                let behind = self.line_target(t - DT)?;
+                let omega_cmd = (self.set_point(&ahead, &inp.force).1
+                    - self.set_point(&behind, &inp.force).1)
+                    / (2.0 * DT);
+                Ok(Command {
+                    theta_d,
+                    comp,
+                    theta_cmd,
+                    omega_cmd,
+                })
+            }
+            _ => {
+                let (comp, theta_cmd) = self.set_point(held, &inp.force);
+                Ok(Command {
+                    theta_d: *held,
+                    comp,
+                    theta_cmd,
+                    omega_cmd: Vec5::zeros(),
+                })
+            }
+        }
+    }
+
+    fn motor_side(&self, y: &Y, cmd: &Command) -> (Vec5, Vec5) {
+        if self.hydraulics {
+            (
+                Vec5::from_fn(|j, _| y[act(j) + 3]),
+                Vec5::from_fn(|j, _| y[act(j) + 2]),
+            )
+        } else {
+            (cmd.theta_cmd, cmd.omega_cmd)
+        }
+    }
+
+    fn actuator_state(y: &Y, j: usize) -> ActuatorState {
+        let o = act(j);
+        ActuatorState {
+            spool: y[o],
+            p_load: y[o + 1],
+            omega: y[o + 2],
+            theta: y[o + 3],
+        }
+    }
+
+    /// The right-hand side.
+    pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Y {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let qd = Vec5::from_fn(|i, _| y[5 + i]);
+        let (theta, omega) = self.motor_side(y, cmd);
+        let kin = forward(&self.model, &q);
+        let mm = mass_matrix_from(&self.model, &kin);
+        let bias = rnea_from(&self.model, &kin, &qd, &Vec5::zeros(), true);
+        let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
+        let rhs = tau_s + tool_force_torque(&kin, &inp.force) - bias;
+        let qdd = mm
+            .cholesky()
+            .map(|c| c.solve(&rhs))
+            .unwrap_or_else(|| Vec5::repeat(f64::NAN));
+        let mut dy = Y::zeros();
+        for i in 0..5 {
+            dy[i] = qd[i];
+            dy[5 + i] = qdd[i];
+        }
+        if self.hydraulics {
+            for j in 0..5 {
+                let s = Self::actuator_state(y, j);
+                let z = ServoState {
+                    integral: y[act(j) + 4],
+                };
+                let (u, dz) = self.servos[j].command(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
+                let d = self.actuators[j].derivative(
+                    &s,
+                    &ActuatorInput {
+                        command: u,
+                        p_supply: inp.p_supply,
+                        tau_load: tau_s[j],
+                    },
+                );
+                let o = act(j);
+                dy[o] = d[0];
+                dy[o + 1] = d[1];
+                dy[o + 2] = d[2];
+                dy[o + 3] = d[3];
+                dy[o + 4] = dz;
+            }
+        }
+        dy
+    }
+
+    /// An approximate Jacobian ∂f/∂y: the springs, dampers, inertia and every actuator
+    /// term; gravity's and Coriolis' state dependence are left out (small next to K,
+    /// and the W-method integrator keeps order 2 with any approximation).
+    pub fn jacobian(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Jmat {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let qd = Vec5::from_fn(|i, _| y[5 + i]);
+        let (theta, omega) = self.motor_side(y, cmd);
+        let kin = forward(&self.model, &q);
+        let mm = mass_matrix_from(&self.model, &kin);
+        let minv = mm.try_inverse().unwrap_or_else(manipulator::Mat5::zeros);
+        let mut jm = Jmat::zeros();
+        for i in 0..5 {
+            jm[(i, 5 + i)] = 1.0;
+            for j in 0..5 {
+                jm[(5 + i, j)] = -minv[(i, j)] * k_spring[j];
+                jm[(5 + i, 5 + j)] = -minv[(i, j)] * self.damping[j];
+            }
+        }
+        if !self.hydraulics {
+            return jm;
+        }
+        let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
+        for j in 0..5 {
+            let o = act(j);
+            for i in 0..5 {
+                jm[(5 + i, o + 3)] = minv[(i, j)] * k_spring[j];
+                jm[(5 + i, o + 2)] = minv[(i, j)] * self.damping[j];
+            }
+            let s = Self::actuator_state(y, j);
+            let z = ServoState { integral: y[o + 4] };
+            let sv = self.servos[j].command_with_slope(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
+            let (_, aj) = self.actuators[j].derivative_and_jacobian(
+                &s,
+                &ActuatorInput {
+                    command: sv.u,
+                    p_supply: inp.p_supply,
+                    tau_load: tau_s[j],
+                },
+            );
+            for r in 0..4 {
+                for c in 0..4 {
+                    jm[(o + r, o + c)] = aj.d_state[r][c];
+                }
+                let dt = aj.d_tau_load[r];
+                jm[(o + r, o + 3)] += dt * k_spring[j];
+                jm[(o + r, o + 2)] += dt * self.damping[j];
+                jm[(o + r, j)] -= dt * k_spring[j];
+                jm[(o + r, 5 + j)] -= dt * self.damping[j];
+                let du = aj.d_command[r];
+                jm[(o + r, o + 3)] += du * sv.du_dtheta;
+                jm[(o + r, o + 2)] += du * sv.du_domega;
+                jm[(o + r, o + 4)] += du * sv.du_dz;
+            }
+            if sv.integrating {
+                jm[(o + 4, o + 3)] = -1.0;
+            }
+        }
+        jm
+    }
+
+    /// Static equilibrium at the command `cmd`: link at rest on its springs, actuators
+    /// holding the spring torques with the valve open just enough for the leakage, servo
+    /// integrators at the values that hold that opening with zero error.
+    pub fn equilibrium(&self, cmd: &Command, inp: &Inputs) -> Result<Y, String> {
+        let k = self.stiffness(inp.temperature);
+        let mut theta = cmd.theta_cmd;
+        let mut y = Y::zeros();
+        for _ in 0..4 {
+            let q = compliant_equilibrium(&self.model, &theta, &inp.force, &k)
+                .map_err(|e| e.to_string())?;
+            for i in 0..5 {
+                y[i] = q[i];
+                y[5 + i] = 0.0;
+            }
+            if !self.hydraulics {
+                return Ok(y);
+            }
+            let mut next = theta;
+            for j in 0..5 {
+                let a = &self.actuators[j];
+                let tau = k[j] * (theta[j] - q[j]);
+                let p_l = a.holding_pressure(tau);
+                if p_l.abs() >= inp.p_supply - a.params.tank_pressure {
+                    return Err(format!(
+                        "J{} needs {:.2} MPa to hold {:.0} N·m, more than the supply {:.2} MPa minus tank can give",
+                        j + 1,
+                        p_l / 1e6,
+                        tau,
+                        inp.p_supply / 1e6
+                    ));
+                }
+                let open = if p_l >= 0.0 { 1.0 } else { -1.0 };
+                let full = a.load_flow(
+                    &ActuatorState {
+                        spool: open,
+                        p_load: p_l,
+                        omega: 0.0,
+                        theta: 0.0,
+                    },
+                    inp.p_supply,
+                );
+                let x = a.params.leakage * p_l / full.abs();
+                let db = a.params.deadband;
+                let u = if x == 0.0 {
+                    0.0
+                } else {
+                    x.signum() * (x.abs() * (1.0 - db) + db)
+                };
+                let o = act(j);
+                y[o] = x;
+                y[o + 1] = p_l;
+                y[o + 2] = 0.0;
+                let droop = self.servos[j].droop_for(u);
+                next[j] = cmd.theta_cmd[j] - droop;
+                y[o + 3] = next[j];
+                y[o + 4] = self.servos[j].integral_for(u);
+            }
+            if (next - theta).amax() < 1e-15 {
+                break;
+            }
+            theta = next;
+        }
+        Ok(y)
+    }
+
+    /// Teach-in calibration at pose A: the joint offsets that put the loaded TCP on A.
+    pub fn teach_in(&self, inp: &Inputs) -> Result<Vec5, String> {
+        let k = self.stiffness(inp.temperature);
+        let qa = inverse(&self.model, &pose_a()).map_err(|e| e.to_string())?;
+        let (_, theta_a) = self.set_point(&qa, &Vec3::zeros());
+        let kin = forward(&self.model, &qa);
+        let needed = qa + gravity_from(&self.model, &kin).component_div(&k);
+        Ok(needed - (theta_a - self.offsets))
+    }
+
+    /// Checks that the built-in line stays reachable (sampled every 1 % of its length).
+    pub fn check_line(&self) -> Result<(), String> {
+        for i in 0..=100 {
+            let t = self.line.duration * i as f64 / 100.0;
+            self.line_target(t)
+                .map_err(|e| format!("the paper line leaves the workspace: {e}"))?;
+        }
+        Ok(())
+    }
+
+    pub fn outputs(&self, y: &Y, cmd: &Command, inp: &Inputs) -> Outputs {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let (theta, _) = self.motor_side(y, cmd);
+        let kin = forward(&self.model, &q);
+        let mut o = Outputs {
+            tcp: kin.tcp,
+            tcp_ref: forward(&self.model, &cmd.theta_d).tcp,
+            q,
+            theta,
+            tau_gravity: gravity_from(&self.model, &kin),
+            ..Default::default()
+        };
+        if self.hydraulics {
+            for j in 0..5 {
+                let s = Self::actuator_state(y, j);
+                o.spool[j] = s.spool;
+                o.p_load[j] = s.p_load;
+                o.q_supply += self.actuators[j].supply_flow(&s, inp.p_supply);
+            }
+        }
+        o
+    }
+}

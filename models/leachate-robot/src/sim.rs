@@ -1,0 +1,173 @@
+//! The native simulator: the plant, its state and the stepping used by doStep. Also
+//! usable without FMI (benchmarks, reference solutions, examples).
+use crate::config::{Config, TrajectoryMode};
+use crate::plant::{Command, Inputs, Outputs, Plant, Y};
+use crate::solver::{ros2_step, Factored};
+use manipulator::kinematics::inverse;
+use manipulator::{Vec3, Vec5};
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Simulator {
+    pub plant: Plant,
+    pub max_step: f64,
+    pub y: Y,
+    /// Desired configuration for external trajectories (last valid one).
+    pub held: Vec5,
+    /// Whether the last external target was valid.
+    pub target_valid: bool,
+    pub cmd: Command,
+    pub out: Outputs,
+    pub time: f64,
+    /// Running max |tcp − tcp_ref| per axis since the start (m).
+    pub max_error: Vec3,
+    /// Sub-steps taken since the start.
+    pub substeps: u64,
+}
+
+impl Simulator {
+    /// Builds the plant, calibrates if asked, and starts in static equilibrium at the
+    /// command of `start_time`.
+    pub fn new(config: &Config, inputs: &Inputs, start_time: f64) -> Result<Simulator, String> {
+        if !(config.max_step.is_finite() && config.max_step > 0.0) {
+            return Err(format!(
+                "solver.max_step = {} must be positive",
+                config.max_step
+            ));
+        }
+        for (j, a) in config.actuators.iter().enumerate() {
+            if config.hydraulics && inputs.p_supply <= a.tank_pressure {
+                return Err(format!(
+                    "p_supply = {} Pa must exceed the tank pressure {} Pa of actuator J{}",
+                    inputs.p_supply,
+                    a.tank_pressure,
+                    j + 1
+                ));
+            }
+        }
+        let mut plant = Plant::new(config, inputs.p_supply)?;
+        if plant.mode == TrajectoryMode::PaperLine {
+            plant.check_line()?;
+        }
+        if config.calibration {
+            plant.offsets = plant.teach_in(inputs)?;
+        }
+        let (held, target_valid) = initial_target(&plant, inputs)?;
+        let cmd = plant.command(start_time, &held, inputs)?;
+        let y = plant.equilibrium(&cmd, inputs)?;
+        let out = plant.outputs(&y, &cmd, inputs);
+        let mut s = Simulator {
+            plant,
+            max_step: config.max_step,
+            y,
+            held,
+            target_valid,
+            cmd,
+            out,
+            time: start_time,
+            max_error: Vec3::zeros(),
+            substeps: 0,
+        };
+        s.track_error();
+        Ok(s)
+    }
+
+    fn track_error(&mut self) {
+        let e = self.out.tcp - self.out.tcp_ref;
+        for i in 0..3 {
+            self.max_error[i] = self.max_error[i].max(e[i].abs());
+        }
+    }
+
+    /// Takes the external target from the inputs if it is valid; otherwise keeps the
+    /// last valid one and returns the reason as a warning.
+    pub fn update_target(&mut self, inp: &Inputs) -> Option<String> {
+        let r = target_of(&self.plant, inp);
+        match r {
+            None => None,
+            Some(Ok(q)) => {
+                self.held = q;
+                self.target_valid = true;
+                None
+            }
+            Some(Err(e)) => {
+                let was = self.target_valid;
+                self.target_valid = false;
+                was.then(|| format!("{e}; holding the last valid command"))
+            }
+        }
+    }
+
+    /// Advances from `t` to exactly `t + h`.
+    pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), String> {
+        let k = self.plant.stiffness(inp.temperature);
+        let a = self.plant.jacobian(&self.y, &self.cmd, inp, &k);
+        let n = (h / self.max_step).ceil().max(1.0) as usize;
+        let hs = h / n as f64;
+        let w = Factored::new(&a, hs).ok_or("the integration matrix is singular")?;
+        let mut y = self.y;
+        let mut cmd0 = self.plant.command(t, &self.held, inp)?;
+        for i in 0..n {
+            let t0 = t + i as f64 * hs;
+            let t1 = if i + 1 == n {
+                t + h
+            } else {
+                t + (i + 1) as f64 * hs
+            };
+            let cmd1 = self.plant.command(t1, &self.held, inp)?;
+            let plant = &self.plant;
+            let hh = t1 - t0;
+            let f1 = plant.rhs(&y, &cmd0, inp, &k);
+            // ∂f/∂t: the command's motion over the sub-step, the state held
+            let ft = (plant.rhs(&y, &cmd1, inp, &k) - f1) / hh;
+            y = ros2_step(&w, t0, hh, &y, &f1, &ft, |_, yy| {
+                plant.rhs(yy, &cmd1, inp, &k)
+            });
+            cmd0 = cmd1;
+        }
+        if let Some(i) = y.iter().position(|v| !v.is_finite()) {
+            return Err(format!("the integration diverged (state {i} = {})", y[i]));
+        }
+        self.substeps += n as u64;
+        self.y = y;
+        self.cmd = cmd0;
+        self.time = t + h;
+        self.out = self.plant.outputs(&self.y, &self.cmd, inp);
+        self.track_error();
+        Ok(())
+    }
+}
+
+/// For external trajectories: the desired configuration the inputs ask for, or why not.
+fn target_of(plant: &Plant, inp: &Inputs) -> Option<Result<Vec5, String>> {
+    match plant.mode {
+        TrajectoryMode::PaperLine => None,
+        TrajectoryMode::TcpTarget => {
+            Some(inverse(&plant.model, &inp.tcp_target).map_err(|e| e.to_string()))
+        }
+        TrajectoryMode::JointTargets => {
+            let r = &plant.model.robot;
+            for i in 0..5 {
+                let (v, j) = (inp.q_target[i], &r.joints[i]);
+                if v < j.min || v > j.max {
+                    return Some(Err(format!(
+                        "q_target[{}] = {:.4}° is outside the joint range {:.1}°…{:.1}°",
+                        i + 1,
+                        v.to_degrees(),
+                        j.min.to_degrees(),
+                        j.max.to_degrees()
+                    )));
+                }
+            }
+            Some(Ok(inp.q_target))
+        }
+    }
+}
+
+fn initial_target(plant: &Plant, inp: &Inputs) -> Result<(Vec5, bool), String> {
+    match target_of(plant, inp) {
+        None => Ok((Vec5::zeros(), true)),
+        Some(Ok(q)) => Ok((q, true)),
+        Some(Err(e)) => Err(format!("the initial target is invalid: {e}")),
+    }
+}
