@@ -7,7 +7,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 PYTHON ?= python3
-FMU_CRATES := -p clog-contact-fmu -p glue-probe -p packager
+FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
 
 .PHONY: all fmu demo test lint rust-test py-test venv clean
 

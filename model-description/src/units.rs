@@ -71,6 +71,11 @@ pub const CATALOGUE: &[UnitDef] = &[
         display: &[d("mm/s", 1e3, 0.0)],
     },
     UnitDef {
+        name: "m/s2",
+        base: b(0, 1, -2, 0, 0),
+        display: &[],
+    },
+    UnitDef {
         name: "m3",
         base: b(0, 3, 0, 0, 0),
         display: &[d("L", 1e3, 0.0), d("cm3", 1e6, 0.0)],

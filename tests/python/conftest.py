@@ -4,7 +4,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
-SHIPPED = ["ClogContact"]
+SHIPPED = ["LeachateRobot", "ClogContact"]
 
 
 def fmu_path(name: str) -> str:
@@ -22,3 +22,8 @@ def any_fmu(request):
 @pytest.fixture
 def clog_fmu():
     return fmu_path("ClogContact")
+
+
+@pytest.fixture
+def robot_fmu():
+    return fmu_path("LeachateRobot")

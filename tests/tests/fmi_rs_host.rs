@@ -9,7 +9,7 @@ use fmi_rs::sim::fmi2::{SimulationSettings, Trajectories, VariableValue};
 use integration_tests::{fmu_path, Unpacked};
 use std::sync::Arc;
 
-const SHIPPED: &[&str] = &["ClogContact"];
+const SHIPPED: &[&str] = &["LeachateRobot", "ClogContact"];
 
 #[test]
 fn fmi_rs_validation_reports_nothing() {
