@@ -31,7 +31,10 @@ fn entry<M: FmuModel>() -> Entry {
 
 /// Every FMU the project ships.
 pub fn entries() -> Vec<Entry> {
-    vec![entry::<leachate_robot::LeachateRobot>(), entry::<clog_contact::ClogContact>()]
+    vec![
+        entry::<leachate_robot::LeachateRobot>(),
+        entry::<clog_contact::ClogContact>(),
+    ]
 }
 
 /// Test fixtures, packaged into `target/fmu-test`, never shipped.
