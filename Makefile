@@ -36,7 +36,7 @@ lint:
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
 rust-test: fmu
-	$(CARGO) test --workspace --release
+	$(CARGO) test --workspace --release --no-fail-fast
 
 py-test: fmu venv
 	$(PY) -m pytest tests/python -q

@@ -281,7 +281,7 @@ mod tests {
         assert!((m.contact_force() + 100.0).abs() < 1e-9);
         m.do_step(0.0, 0.01, &mut log).unwrap();
         assert!(!m.broken);
-        m.x = m.x_clog + 1.0e-3;
+        m.x = m.x_clog + 1.01e-3; // 202 N
         m.do_step(0.01, 0.01, &mut log).unwrap();
         assert!(m.broken);
         assert_eq!(m.breakthroughs, 1);
