@@ -66,7 +66,7 @@ impl Default for Config {
             comp_stiffness_scale: 1.0,
             comp_mass_scale: 1.0,
             comp_length_scale: 1.0,
-            max_step: 4e-3,
+            max_step: 5e-3,
         }
     }
 }

@@ -68,6 +68,16 @@ pub struct Plant {
     pub offsets: Vec5,
 }
 
+/// State-only terms of the arm dynamics at one y.
+#[derive(Debug, Clone)]
+pub struct ArmTerms {
+    pub q: Vec5,
+    pub qd: Vec5,
+    pub chol: Option<nalgebra::Cholesky<f64, nalgebra::Const<5>>>,
+    /// Jᵀ·F − (C q̇ + g) (N·m).
+    pub load: Vec5,
+}
+
 /// Everything an output needs, computed from a state.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
@@ -193,18 +203,43 @@ impl Plant {
         }
     }
 
-    /// The right-hand side.
-    pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Y {
+    /// The arm's state-only terms: what the right-hand side needs from q and q̇ whatever
+    /// the command (one pass of FK, mass matrix, RNEA and Cholesky).
+    pub fn arm_terms(&self, y: &Y, inp: &Inputs) -> ArmTerms {
         let q = Vec5::from_fn(|i, _| y[i]);
         let qd = Vec5::from_fn(|i, _| y[5 + i]);
-        let (theta, omega) = self.motor_side(y, cmd);
         let kin = forward(&self.model, &q);
         let mm = mass_matrix_from(&self.model, &kin);
         let bias = rnea_from(&self.model, &kin, &qd, &Vec5::zeros(), true);
+        ArmTerms {
+            q,
+            qd,
+            chol: mm.cholesky(),
+            load: tool_force_torque(&kin, &inp.force) - bias,
+        }
+    }
+
+    /// The right-hand side.
+    pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Y {
+        self.rhs_with(&self.arm_terms(y, inp), y, cmd, inp, k_spring)
+    }
+
+    /// The right-hand side from precomputed arm terms of the same `y`.
+    pub fn rhs_with(
+        &self,
+        arm: &ArmTerms,
+        y: &Y,
+        cmd: &Command,
+        inp: &Inputs,
+        k_spring: &Vec5,
+    ) -> Y {
+        let (q, qd) = (arm.q, arm.qd);
+        let (theta, omega) = self.motor_side(y, cmd);
         let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
-        let rhs = tau_s + tool_force_torque(&kin, &inp.force) - bias;
-        let qdd = mm
-            .cholesky()
+        let rhs = tau_s + arm.load;
+        let qdd = arm
+            .chol
+            .as_ref()
             .map(|c| c.solve(&rhs))
             .unwrap_or_else(|| Vec5::repeat(f64::NAN));
         let mut dy = Y::zeros();

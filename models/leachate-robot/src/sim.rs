@@ -6,6 +6,7 @@ use crate::solver::{ros2_step, Factored};
 use manipulator::kinematics::inverse;
 use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulator {
@@ -23,6 +24,44 @@ pub struct Simulator {
     pub max_error: Vec3,
     /// Sub-steps taken since the start.
     pub substeps: u64,
+    /// Where the current Jacobian was taken.
+    pub anchor: Option<Anchor>,
+    #[serde(skip)]
+    lu: LuCache,
+}
+
+/// Simulated time after which the integration Jacobian is re-evaluated (s).
+pub const JACOBIAN_REFRESH: f64 = 0.05;
+
+/// The point where the frozen Jacobian was evaluated, and the sub-step it was factorised for.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Anchor {
+    pub y: Y,
+    pub cmd: Command,
+    pub inputs: Inputs,
+    pub hs: f64,
+    pub since: f64,
+}
+
+/// The factorisation, shared between clones (a cache: not part of the serialised state,
+/// rebuilt from the anchor when missing).
+#[derive(Clone, Default)]
+struct LuCache(Option<Arc<Factored>>);
+
+impl std::fmt::Debug for LuCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(if self.0.is_some() {
+            "LuCache(factorised)"
+        } else {
+            "LuCache(empty)"
+        })
+    }
+}
+
+impl PartialEq for LuCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
 }
 
 impl Simulator {
@@ -67,6 +106,8 @@ impl Simulator {
             time: start_time,
             max_error: Vec3::zeros(),
             substeps: 0,
+            anchor: None,
+            lu: LuCache::default(),
         };
         s.track_error();
         Ok(s)
@@ -98,13 +139,48 @@ impl Simulator {
         }
     }
 
+    /// The factorised iteration matrix for sub-step `hs`: reused while the sub-step, the
+    /// supply pressure and the temperature stay the same and the last Jacobian is less
+    /// than [`JACOBIAN_REFRESH`] old; rebuilt deterministically from its anchor after a
+    /// state restore, so a restored run continues bit-identically.
+    fn factored(&mut self, t: f64, hs: f64, inp: &Inputs) -> Result<Arc<Factored>, String> {
+        let fresh = match &self.anchor {
+            Some(a) => {
+                a.hs.to_bits() == hs.to_bits()
+                    && a.inputs.p_supply.to_bits() == inp.p_supply.to_bits()
+                    && a.inputs.temperature.to_bits() == inp.temperature.to_bits()
+                    && t - a.since < JACOBIAN_REFRESH
+            }
+            None => false,
+        };
+        if !fresh {
+            self.anchor = Some(Anchor {
+                y: self.y,
+                cmd: self.cmd,
+                inputs: *inp,
+                hs,
+                since: t,
+            });
+            self.lu = LuCache::default();
+        }
+        if let Some(lu) = &self.lu.0 {
+            return Ok(lu.clone());
+        }
+        let a = self.anchor.as_ref().expect("anchor set above");
+        let k = self.plant.stiffness(a.inputs.temperature);
+        let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+        let lu = Arc::new(Factored::new(&jac, a.hs).ok_or("the integration matrix is singular")?);
+        self.lu = LuCache(Some(lu.clone()));
+        Ok(lu)
+    }
+
     /// Advances from `t` to exactly `t + h`.
     pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), String> {
         let k = self.plant.stiffness(inp.temperature);
-        let a = self.plant.jacobian(&self.y, &self.cmd, inp, &k);
         let n = (h / self.max_step).ceil().max(1.0) as usize;
         let hs = h / n as f64;
-        let w = Factored::new(&a, hs).ok_or("the integration matrix is singular")?;
+        let w = self.factored(t, hs, inp)?;
+        let w = &*w;
         let mut y = self.y;
         let mut cmd0 = self.plant.command(t, &self.held, inp)?;
         for i in 0..n {
@@ -120,7 +196,7 @@ impl Simulator {
             let f1 = plant.rhs(&y, &cmd0, inp, &k);
             // ∂f/∂t: the command's motion over the sub-step, the state held
             let ft = (plant.rhs(&y, &cmd1, inp, &k) - f1) / hh;
-            y = ros2_step(&w, t0, hh, &y, &f1, &ft, |_, yy| {
+            y = ros2_step(w, t0, hh, &y, &f1, &ft, |_, yy| {
                 plant.rhs(yy, &cmd1, inp, &k)
             });
             cmd0 = cmd1;
