@@ -251,13 +251,15 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Maps a model error to its status and the state change FMI prescribes.
+    /// Maps a model error to its status and the state change FMI prescribes: a refused
+    /// request changes nothing, a failure during a step enters the error state (the
+    /// step itself is rolled back by the caller), a discarded step enters StepFailed.
     fn model_failed(&mut self, func: &str, e: &ModelError, during_step: bool) -> Res {
         let st = e.status();
-        match st {
-            Status::Fatal => self.state = FmiState::Fatal,
-            Status::Discard if during_step => self.state = FmiState::StepFailed,
-            Status::Error if during_step => self.state = FmiState::Error,
+        match e {
+            ModelError::Fatal(_) => self.state = FmiState::Fatal,
+            ModelError::Discard(_) if during_step => self.state = FmiState::StepFailed,
+            ModelError::Failed(_) if during_step => self.state = FmiState::Error,
             _ => {}
         }
         self.fail(st, &format!("{func}: {e}"))
@@ -665,7 +667,7 @@ impl<M: FmuModel> Instance<M> {
         let r = self.model.do_step(t, h, &mut log);
         self.flush(log);
         let r = r.and_then(|end| match first_non_finite_output(&self.model) {
-            Some(bad) => Err(ModelError::Invalid(format!(
+            Some(bad) => Err(ModelError::Failed(format!(
                 "the step produced {bad}; the state before the step is kept"
             ))),
             None => Ok(end),

@@ -69,8 +69,12 @@ pub enum ModelError {
     },
     /// The step cannot be taken as asked; the host may retry smaller or stop.
     Discard(String),
-    /// The request is wrong; the instance keeps its state before the call.
+    /// The request is wrong (a bad input or parameter); the call had no effect and the
+    /// instance keeps its state, so the host can correct the value and call again.
     Invalid(String),
+    /// The model failed while computing; the step is rolled back and the instance is in
+    /// the FMI error state (fmi2SetFMUstate, fmi2Reset or fmi2FreeInstance go on).
+    Failed(String),
     /// The model cannot continue.
     Fatal(String),
 }
@@ -98,9 +102,10 @@ impl fmt::Display for ModelError {
             } => {
                 write!(f, "{name} = {value} is outside [{min}, {max}]")
             }
-            ModelError::Discard(m) | ModelError::Invalid(m) | ModelError::Fatal(m) => {
-                f.write_str(m)
-            }
+            ModelError::Discard(m)
+            | ModelError::Invalid(m)
+            | ModelError::Failed(m)
+            | ModelError::Fatal(m) => f.write_str(m),
         }
     }
 }

@@ -727,7 +727,7 @@ impl FmuModel for LeachateRobot {
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
-        sim.step(t, h, &inputs).map_err(ModelError::Invalid)?;
+        sim.step(t, h, &inputs).map_err(ModelError::Failed)?;
         Ok(StepEnd::Continue)
     }
 
