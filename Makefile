@@ -9,7 +9,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick
 
 all: fmu
 
@@ -30,6 +30,20 @@ venv: $(VENV)/.ready
 ## demo: the paper's scenario through fmpy
 demo: fmu venv
 	$(PY) examples/paper_scenario.py
+
+## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv
+studies-quick: fmu venv
+	$(PY) examples/study_table7.py --workers 2 --no-progress
+
+## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8, clog coupling + SSP)
+studies: fmu venv
+	$(PY) examples/study_table7.py --workers 2
+	$(PY) examples/study_montecarlo.py --workers 2 --samples 1000
+	$(PY) examples/study_montecarlo.py --workers 2 --samples 1000 --hydraulics
+	$(PY) examples/study_calibration_temperature.py --workers 2
+	$(PY) examples/study_calibration_temperature.py --workers 2 --hydraulics
+	$(PY) examples/study_table8.py --workers 2
+	$(PY) examples/study_clog_coupling.py --ssp
 
 lint:
 	$(CARGO) fmt --all -- --check

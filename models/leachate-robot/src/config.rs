@@ -48,6 +48,9 @@ pub struct Config {
     pub comp_length_scale: f64,
     /// Largest internal integration step (s).
     pub max_step: f64,
+    /// TCP error the teach-in leaves at pose A (m): the calibration puts the loaded TCP
+    /// at A + residual instead of A (the paper's ±0.02/0.05/0.10 mm study).
+    pub calibration_residual: [f64; 3],
 }
 
 impl Default for Config {
@@ -67,6 +70,7 @@ impl Default for Config {
             comp_mass_scale: 1.0,
             comp_length_scale: 1.0,
             max_step: 5e-3,
+            calibration_residual: [0.0; 3],
         }
     }
 }

@@ -189,6 +189,18 @@ fn table() -> VariableTable<LeachateRobot> {
     ];
     for (k, xyz) in XYZ.iter().enumerate() {
         v.push(
+            V::real(
+                22 + k as u32,
+                &format!("calibration.residual.{xyz}"),
+                move |m| m.config.calibration_residual[k],
+            )
+            .set_real(move |m, x| m.config.calibration_residual[k] = x)
+            .fixed()
+            .units("m", "mm")
+            .range(-0.01, 0.01)
+            .describe("TCP error the teach-in at A leaves (0: perfect calibration)"),
+        );
+        v.push(
             V::real(13 + k as u32, &format!("traj.start.{xyz}"), move |m| {
                 m.config.line.start[k]
             })
@@ -553,6 +565,16 @@ fn table() -> VariableTable<LeachateRobot> {
             "Running maximum of |tcp_error| per axis since the start",
         ),
     ];
+    for (k, xyz) in XYZ.iter().enumerate() {
+        v.push(
+            V::real(312 + k as u32, &format!("tcp_velocity.{xyz}"), move |m| {
+                m.out().tcp_velocity[k]
+            })
+            .output()
+            .units("m/s", "mm/s")
+            .describe("TCP velocity J(q)·q̇"),
+        );
+    }
     for (name, base, f, desc) in outs {
         for (k, xyz) in XYZ.iter().enumerate() {
             v.push(

@@ -82,6 +82,8 @@ pub struct ArmTerms {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Outputs {
     pub tcp: Vec3,
+    /// TCP velocity J(q)·q̇ (m/s).
+    pub tcp_velocity: Vec3,
     pub tcp_ref: Vec3,
     pub q: Vec5,
     pub theta: Vec5,
@@ -398,13 +400,16 @@ impl Plant {
         Ok(y)
     }
 
-    /// Teach-in calibration at pose A: the joint offsets that put the loaded TCP on A.
-    pub fn teach_in(&self, inp: &Inputs) -> Result<Vec5, String> {
+    /// Teach-in calibration at pose A: the joint offsets that put the loaded TCP on
+    /// A + `residual` (a perfect teach-in has residual 0) when the compensated command
+    /// for A is sent.
+    pub fn teach_in(&self, inp: &Inputs, residual: &Vec3) -> Result<Vec5, String> {
         let k = self.stiffness(inp.temperature);
         let qa = inverse(&self.model, &pose_a()).map_err(|e| e.to_string())?;
         let (_, theta_a) = self.set_point(&qa, &Vec3::zeros());
-        let kin = forward(&self.model, &qa);
-        let needed = qa + gravity_from(&self.model, &kin).component_div(&k);
+        let taught = inverse(&self.model, &(pose_a() + residual)).map_err(|e| e.to_string())?;
+        let kin = forward(&self.model, &taught);
+        let needed = taught + gravity_from(&self.model, &kin).component_div(&k);
         Ok(needed - (theta_a - self.offsets))
     }
 
@@ -422,8 +427,14 @@ impl Plant {
         let q = Vec5::from_fn(|i, _| y[i]);
         let (theta, _) = self.motor_side(y, cmd);
         let kin = forward(&self.model, &q);
+        let qd = Vec5::from_fn(|i, _| y[5 + i]);
         let mut o = Outputs {
             tcp: kin.tcp,
+            tcp_velocity: Vec3::from_fn(|r, _| {
+                (0..5)
+                    .map(|i| kin.axis[i].cross(&(kin.tcp - kin.pos[i]))[r] * qd[i])
+                    .sum()
+            }),
             tcp_ref: forward(&self.model, &cmd.theta_d).tcp,
             q,
             theta,

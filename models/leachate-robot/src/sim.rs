@@ -89,7 +89,7 @@ impl Simulator {
             plant.check_line()?;
         }
         if config.calibration {
-            plant.offsets = plant.teach_in(inputs)?;
+            plant.offsets = plant.teach_in(inputs, &Vec3::from(config.calibration_residual))?;
         }
         let (held, target_valid) = initial_target(&plant, inputs)?;
         let cmd = plant.command(start_time, &held, inputs)?;

@@ -1,0 +1,49 @@
+"""Calibration residuals and temperature: a teach-in at A that leaves ±0.02/0.05/0.10 mm
+(in Z) with the paper and full compensators, and a structure temperature of 0…60 °C
+(joint stiffness drift, unknown to the compensator). Writes calibration_temperature.csv.
+"""
+import argparse
+import pathlib
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from studies import common_args, run_cases, write_csv  # noqa: E402
+
+
+def cases(hydraulics=False):
+    out = []
+    for comp in (1, 2):
+        for r in (-0.10, -0.05, -0.02, 0.0, 0.02, 0.05, 0.10):
+            out.append({"id": f"calibration/{comp}/{r}", "params": {
+                "hydraulics": hydraulics, "compensation": comp, "calibration": True,
+                "calibration.residual.z": r * 1e-3}})
+        for t_c in (0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0):
+            out.append({"id": f"temperature/{comp}/{t_c}", "params": {
+                "hydraulics": hydraulics, "compensation": comp, "temperature": 273.15 + t_c}})
+    return out
+
+
+def main(argv=None):
+    p = common_args(argparse.ArgumentParser(description=__doc__))
+    p.add_argument("--hydraulics", action="store_true")
+    a = p.parse_args(argv)
+    cs = cases(a.hydraulics)
+    t0 = time.perf_counter()
+    res = run_cases(cs, workers=a.workers, scheduler=a.scheduler, progress=not a.no_progress)
+    wall = time.perf_counter() - t0
+    rows = []
+    for c, r in zip(cs, res):
+        kind, comp, level = c["id"].split("/")
+        rows.append([kind, int(comp), float(level), *r["max_mm"]])
+    write_csv(pathlib.Path(a.out) / "calibration_temperature.csv",
+              ["study", "compensation", "level", "max_e_x_mm", "max_e_y_mm", "max_e_z_mm"], rows)
+    print(f"calibration residual (mm, Z) and temperature (°C): {len(cs)} cases in {wall:.2f} s")
+    print(f"{'study':<12} {'comp':>4} {'level':>7} {'X mm':>8} {'Y mm':>8} {'Z mm':>8}")
+    for r in rows:
+        print(f"{r[0]:<12} {r[1]:>4} {r[2]:>7} {r[3]:8.4f} {r[4]:8.4f} {r[5]:8.4f}")
+    return rows
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,136 @@
+"""System-level coupling: LeachateRobot pushes its drill into a ClogContact along the
+paper line; a co-simulation master exchanges robot tcp.x / tcp_velocity.x → clog
+x_tip / v_tip and clog F_contact.x → robot F_tool.x every 0.01 s. The clog breaks
+through at 200 N — Scenario B arising from a contact instead of a scripted force.
+
+Also writes the same system as an SSP (target/studies/robot_clog.ssp: SystemStructure.ssd
+plus both FMUs) and, with --ssp, runs it with fmpy's SSP simulator for comparison.
+"""
+import argparse
+import pathlib
+import shutil
+import sys
+import zipfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from studies import CLOG_FMU, OUT, ROBOT_FMU, Runner  # noqa: E402
+
+
+def coupled_run(robot_params=None, clog_params=None, stop=40.0, h=0.01):
+    robot = Runner(ROBOT_FMU, "robot")
+    clog = Runner(CLOG_FMU, "clog")
+    robot.start({"compensation": 3, **(robot_params or {})}, stop)
+    clog.start({"x_clog": 2.70, **(clog_params or {})}, stop)
+    vr_r = [robot.vr(n) for n in ("tcp.x", "tcp_velocity.x", "tcp_error.x", "tcp_error.z")]
+    vr_c = [clog.vr(n) for n in ("F_contact.x",)]
+    x_tip, v_tip, f_tool = clog.vr("x_tip"), clog.vr("v_tip"), robot.vr("F_tool.x")
+    b_broken = clog.vr("broken")
+    n = int(round(stop / h))
+    rows = np.zeros((n + 1, 6))
+    x, v, ex, ez = robot.fmu.getReal(vr_r)
+    force = 0.0
+    rows[0] = [0.0, x, v, force, ex, ez]
+    broke_at = None
+    for k in range(n):
+        t = k * h
+        clog.fmu.setReal([x_tip, v_tip], [x, v])
+        clog.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        force = clog.fmu.getReal(vr_c)[0]
+        if broke_at is None and clog.fmu.getBoolean([b_broken])[0]:
+            broke_at = t + h
+        robot.fmu.setReal([f_tool], [force])
+        robot.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        x, v, ex, ez = robot.fmu.getReal(vr_r)
+        rows[k + 1] = [t + h, x, v, force, ex, ez]
+    peak = float(clog.fmu.getReal([clog.vr("peak_force")])[0])
+    for r in (robot, clog):
+        r.fmu.terminate()
+        r.fmu.freeInstance()
+    return rows, peak, broke_at
+
+
+def write_ssp(path: pathlib.Path, stop=40.0):
+    """The robot + clog system as an SSP 1.0 archive."""
+    ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+  xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="RobotClog">
+  <ssd:System name="RobotClog">
+    <ssd:Elements>
+      <ssd:Component name="robot" source="resources/LeachateRobot.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>
+          <ssd:Connector name="tcp.x" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="tcp_velocity.x" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="tcp_error.x" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="F_tool.x" kind="input"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="clog" source="resources/ClogContact.fmu" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>
+          <ssd:Connector name="x_tip" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="v_tip" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="F_contact.x" kind="output"><ssc:Real/></ssd:Connector>
+        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="robot" startConnector="tcp.x" endElement="clog" endConnector="x_tip"/>
+      <ssd:Connection startElement="robot" startConnector="tcp_velocity.x" endElement="clog" endConnector="v_tip"/>
+      <ssd:Connection startElement="clog" startConnector="F_contact.x" endElement="robot" endConnector="F_tool.x"/>
+    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
+</ssd:SystemStructureDescription>
+"""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
+        z.writestr("SystemStructure.ssd", ssd)
+        z.write(ROBOT_FMU, "resources/LeachateRobot.fmu")
+        z.write(CLOG_FMU, "resources/ClogContact.fmu")
+    return path
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--stop", type=float, default=40.0)
+    p.add_argument("--ssp", action="store_true", help="also run the SSP with fmpy")
+    p.add_argument("--out", default=str(OUT))
+    a = p.parse_args(argv)
+    out = pathlib.Path(a.out)
+    rows, peak, broke_at = coupled_run(stop=a.stop)
+    i_peak = int(np.argmin(rows[:, 3]))
+    print(f"coupled robot + clog: breakthrough at t = {broke_at} s, peak contact force {peak:.1f} N "
+          f"(limit 200 N); max |e_x| {np.abs(rows[:, 4]).max() * 1e3:.3f} mm, max |e_z| {np.abs(rows[:, 5]).max() * 1e3:.3f} mm")
+    print(f"  at the peak (t = {rows[i_peak, 0]:.2f} s): tcp.x {rows[i_peak, 1]:.5f} m, force {rows[i_peak, 3]:.1f} N")
+    out.mkdir(parents=True, exist_ok=True)
+    np.savetxt(out / "clog_coupling.csv", rows, delimiter=",",
+               header="time_s,tcp_x_m,tcp_velocity_x_m_s,F_contact_x_N,tcp_error_x_m,tcp_error_z_m", comments="")
+    fig, ax = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    ax[0].plot(rows[:, 0], rows[:, 3])
+    ax[0].set_ylabel("F_contact.x [N]")
+    ax[1].plot(rows[:, 0], rows[:, 4] * 1e3, label="e_x")
+    ax[1].plot(rows[:, 0], rows[:, 5] * 1e3, label="e_z")
+    ax[1].set_ylabel("tcp_error [mm]")
+    ax[1].set_xlabel("time [s]")
+    ax[1].legend()
+    for x in ax:
+        x.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out / "clog_coupling.png", dpi=100)
+    ssp = write_ssp(out / "robot_clog.ssp", a.stop)
+    print(f"wrote {out / 'clog_coupling.csv'}, clog_coupling.png and {ssp}")
+    if a.ssp:
+        from fmpy.ssp.simulation import simulate_ssp
+        r = simulate_ssp(str(ssp), stop_time=a.stop, step_size=0.01)
+        f = r["clog.F_contact.x"] if "clog.F_contact.x" in r.dtype.names else r[r.dtype.names[-1]]
+        print(f"SSP through fmpy: peak contact force {-np.min(f):.1f} N over {len(r)} steps")
+    return rows, peak, broke_at
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,66 @@
+"""Each study at small size on a real 2-worker Dask LocalCluster (loopback), checked for
+physical sense."""
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples"))
+
+import study_clog_coupling  # noqa: E402
+import study_table7  # noqa: E402
+import study_table8  # noqa: E402
+from studies import run_cases  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from dask.distributed import LocalCluster
+    c = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, host="127.0.0.1")
+    yield c.scheduler_address
+    c.close()
+
+
+def test_sensitivity_error_grows_with_the_model_error(cluster, tmp_path):
+    rows, _ = study_table7.main(["--scheduler", cluster, "--no-progress", "--out", str(tmp_path),
+                                 "--actuators", "ideal"])
+    assert (tmp_path / "sensitivity.csv").exists()
+    assert len(rows) == 19
+    z = {(r[0], r[1]): r[5] for r in rows}
+    assert z[("nominal", 0)] < 0.001
+    for cat in ("stiffness", "mass", "geometry"):
+        for sign in (-1, 1):
+            a, b, c = (z[(cat, sign * lvl)] for lvl in (5, 10, 20))
+            assert z[("nominal", 0)] < a < b < c, (cat, sign, a, b, c)
+    # ±10 % stiffness: the paper's 0.16–0.17 mm in Z
+    assert 0.14 < z[("stiffness", 10)] < 0.2 and 0.14 < z[("stiffness", -10)] < 0.2
+
+
+def test_montecarlo_is_reproducible_from_its_seed(cluster):
+    import study_montecarlo
+    cases = study_montecarlo.cases(n=6, seed=7, spread=0.1)
+    again = study_montecarlo.cases(n=6, seed=7, spread=0.1)
+    assert cases == again
+    a = run_cases(cases, scheduler=cluster, progress=False)
+    b = run_cases(cases, scheduler=cluster, progress=False)
+    assert [r["max_mm"] for r in a] == [r["max_mm"] for r in b]
+    assert all(max(r["max_mm"]) > 0 for r in a)
+
+
+def test_tool_force_feedforward_beats_full_compensation_under_the_200N_step(cluster):
+    cases = [c for c in study_table8.cases(stop=20.0) if c["id"].startswith("B step/ideal")]
+    res = run_cases(cases, scheduler=cluster, progress=False)
+    settled = {c["id"]: study_table8.summarise(c, r)[2] for c, r in zip(cases, res)}
+    comp2, comp3 = settled["B step/ideal/2"], settled["B step/ideal/3"]
+    assert comp2[0] > 0.3 and comp2[2] > 0.3, comp2  # 200 N pushes the tool back by ~0.5 mm
+    assert comp3.max() < 0.01 * comp2.max(), (comp2, comp3)
+
+
+def test_coupled_run_breaks_through_near_200_newtons(tmp_path):
+    rows, peak, broke_at = study_clog_coupling.coupled_run(stop=12.0)
+    assert broke_at is not None and 8.0 < broke_at < 11.0
+    assert 200.0 <= peak < 210.0
+    force = rows[:, 3]
+    after = force[rows[:, 0] > broke_at + 0.1]
+    assert np.all(np.abs(after) <= 20.0 + 1e-9)  # sliding friction only
