@@ -2,7 +2,7 @@
 //! the model's variable table and [`ModelInfo`](crate::ModelInfo).
 use crate::instance::categories;
 use crate::model::FmuModel;
-use crate::variables::{Access, Deps, Variable};
+use crate::variables::{Access, Deps, Variable, VariableTable};
 use model_description::kinds::{initial_rules, needs_start};
 use model_description::units;
 use model_description::*;
@@ -27,9 +27,8 @@ pub fn capabilities(model_identifier: &str) -> CoSimulation {
 }
 
 /// The description of `M` with the GUID field left empty.
-fn describe_unsigned<M: FmuModel>() -> Result<ModelDescription, String> {
+fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescription, String> {
     let info = M::info();
-    let table = M::table();
     let fresh = M::new();
     let index: BTreeMap<u32, u32> = table
         .iter()
@@ -258,7 +257,12 @@ fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVar
 /// interface change (a variable, a unit, a start value, a flag) changes it, so a stale
 /// modelDescription.xml fails fmi2Instantiate.
 pub fn guid<M: FmuModel>() -> String {
-    let text = match describe_unsigned::<M>() {
+    guid_with::<M>(&M::build_table())
+}
+
+/// [`guid`] from an already built table.
+pub fn guid_with<M: FmuModel>(table: &VariableTable<M>) -> String {
+    let text = match describe_unsigned::<M>(table) {
         Ok(md) => format!("{md:?}"),
         Err(e) => format!("invalid description: {e}"),
     };
@@ -276,8 +280,9 @@ pub fn guid<M: FmuModel>() -> String {
 
 /// The complete, signed description, checked against the validators' rules.
 pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
-    let mut md = describe_unsigned::<M>()?;
-    md.guid = guid::<M>();
+    let table = M::build_table();
+    let mut md = describe_unsigned::<M>(&table)?;
+    md.guid = guid_with::<M>(&table);
     let problems = model_description::rules::check(&md);
     if problems.is_empty() {
         Ok(md)
@@ -298,7 +303,7 @@ pub fn documentation_html<M: FmuModel>() -> String {
     let info = M::info();
     let fresh = M::new();
     let mut rows = String::new();
-    for v in M::table().iter() {
+    for v in M::build_table().iter() {
         let start = match &v.access {
             Access::Real(g, _) => format!("{}", g(&fresh)),
             Access::Integer(g, _) => g(&fresh).to_string(),

@@ -4,10 +4,10 @@
 //! strings these methods take. Every method checks that it is allowed in the current
 //! state, validates its arguments completely before changing anything (a refused call
 //! loses nothing), and reports through the instance's logger.
-use crate::describe::guid;
+use crate::describe::guid_with;
 use crate::model::{FmuModel, Log, ModelError, Status, StepEnd};
 use crate::state::{self, Snapshot};
-use crate::variables::{Access, BaseType, Variable};
+use crate::variables::{Access, BaseType, TableHandle, Variable, VariableTable};
 use model_description::{Causality, Variability};
 
 /// The FMI 2.0 CS states (FMI 2.0 §4.2.4), as bits so that a function's allowed set is a mask.
@@ -93,6 +93,7 @@ pub struct Instance<M: FmuModel> {
     /// This build's GUID and the snapshot tag derived from it (computed once).
     pub(crate) guid: String,
     pub(crate) tag: [u8; 16],
+    table: TableHandle<M>,
 }
 
 /// Simulation time: start + accumulated steps, summed with Kahan compensation so a long
@@ -150,7 +151,8 @@ impl<M: FmuModel> Instance<M> {
                 M::info().model_identifier
             ));
         }
-        let expected = guid::<M>();
+        let table = TableHandle::acquire(M::table_cache(), M::build_table);
+        let expected = guid_with::<M>(&table);
         if guid_given != expected {
             return Err(format!(
                 "fmi2Instantiate: GUID {guid_given} does not match this binary's {expected}; the modelDescription.xml is from another build"
@@ -173,6 +175,7 @@ impl<M: FmuModel> Instance<M> {
             string_buffer: Vec::new(),
             tag: state::tag_of(&expected),
             guid: expected,
+            table,
         })
     }
 
@@ -364,7 +367,7 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.ensure_initialized("fmi2ExitInitializationMode") {
             return s;
         }
-        if let Some(bad) = first_non_finite_output(&self.model) {
+        if let Some(bad) = first_non_finite_output(&self.table, &self.model) {
             return self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {bad}"));
         }
         self.state = FmiState::StepComplete;
@@ -392,25 +395,6 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
-    fn lookup(&mut self, func: &str, vr: u32, ty: BaseType) -> Result<&'static Variable<M>, Res> {
-        match M::table().get(vr) {
-            None => Err(self.fail(
-                Status::Error,
-                &format!("{func}: unknown value reference {vr}"),
-            )),
-            Some(v) if v.base_type() != ty => {
-                let msg = format!(
-                    "{func}: value reference {vr} ('{}') is {}, not {}",
-                    v.name,
-                    article(v.base_type().name()),
-                    article(ty.name())
-                );
-                Err(self.fail(Status::Error, &msg))
-            }
-            Some(v) => Ok(v),
-        }
-    }
-
     /// Reads `vrs` of type `ty` with `read`, after the state check and lazy initialisation.
     fn get_with<T>(
         &mut self,
@@ -426,11 +410,12 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.ensure_initialized(func) {
             return s;
         }
+        let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
-            match self.lookup(func, vr, ty) {
+            match lookup(&table, func, vr, ty) {
                 Ok(v) => vars.push(v),
-                Err(s) => return s,
+                Err(m) => return self.fail(Status::Error, &m),
             }
         }
         for (o, v) in out.iter_mut().zip(vars) {
@@ -522,11 +507,12 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(func, mask::SET) {
             return s;
         }
+        let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &val) in vrs.iter().zip(values) {
-            let v = match self.lookup(func, vr, ty) {
+            let v = match lookup(&table, func, vr, ty) {
                 Ok(v) => v,
-                Err(s) => return s,
+                Err(m) => return self.fail(Status::Error, &m),
             };
             if let Err(m) = self.settable(v).and_then(|_| check(v, val)) {
                 return self.fail(Status::Error, &format!("{func}: {m}"));
@@ -666,12 +652,14 @@ impl<M: FmuModel> Instance<M> {
         let mut log = Log::default();
         let r = self.model.do_step(t, h, &mut log);
         self.flush(log);
-        let r = r.and_then(|end| match first_non_finite_output(&self.model) {
-            Some(bad) => Err(ModelError::Failed(format!(
-                "the step produced {bad}; the state before the step is kept"
-            ))),
-            None => Ok(end),
-        });
+        let r = r.and_then(
+            |end| match first_non_finite_output(&self.table, &self.model) {
+                Some(bad) => Err(ModelError::Failed(format!(
+                    "the step produced {bad}; the state before the step is kept"
+                ))),
+                None => Ok(end),
+            },
+        );
         match r {
             Ok(end) => {
                 self.clock.advance(h);
@@ -777,8 +765,8 @@ fn article(causality: &str) -> String {
 }
 
 /// The first Real output or local that is not finite, described.
-fn first_non_finite_output<M: FmuModel>(m: &M) -> Option<String> {
-    M::table().iter().find_map(|v| match &v.access {
+fn first_non_finite_output<M: FmuModel>(table: &VariableTable<M>, m: &M) -> Option<String> {
+    table.iter().find_map(|v| match &v.access {
         Access::Real(g, _)
             if matches!(
                 v.causality,
@@ -790,4 +778,23 @@ fn first_non_finite_output<M: FmuModel>(m: &M) -> Option<String> {
         }
         _ => None,
     })
+}
+
+/// The variable `vr` of type `ty`, or the message why not.
+fn lookup<'t, M>(
+    table: &'t VariableTable<M>,
+    func: &str,
+    vr: u32,
+    ty: BaseType,
+) -> Result<&'t Variable<M>, String> {
+    match table.get(vr) {
+        None => Err(format!("{func}: unknown value reference {vr}")),
+        Some(v) if v.base_type() != ty => Err(format!(
+            "{func}: value reference {vr} ('{}') is {}, not {}",
+            v.name,
+            article(v.base_type().name()),
+            article(ty.name())
+        )),
+        Some(v) => Ok(v),
+    }
 }

@@ -22,4 +22,4 @@ pub mod variables;
 pub use instance::{FmiState, Instance};
 pub use model::{DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, Status, StepEnd};
 pub use model_description;
-pub use variables::{Access, BaseType, Deps, Variable, VariableTable};
+pub use variables::{Access, BaseType, Deps, TableCache, TableHandle, Variable, VariableTable};

@@ -3,7 +3,7 @@
 //! The model owns physics only: it never sees the FMI state machine, pointers or the
 //! host's logger. Its whole state is the value of the type (`Clone` + serde), which is
 //! what FMU state save/restore and serialisation store.
-use crate::variables::VariableTable;
+use crate::variables::{TableCache, VariableTable};
 use serde::{de::DeserializeOwned, Serialize};
 use std::fmt;
 
@@ -142,8 +142,11 @@ pub enum StepEnd {
 pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn info() -> &'static ModelInfo;
 
-    /// The variable table (built once; immutable afterwards).
-    fn table() -> &'static VariableTable<Self>;
+    /// Builds the variable table (called when the first instance needs it).
+    fn build_table() -> VariableTable<Self>;
+
+    /// Where the live instances share the table (a `static` of the model's).
+    fn table_cache() -> &'static TableCache<Self>;
 
     /// A fresh instance holding the start values.
     fn new() -> Self;

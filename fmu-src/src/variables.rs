@@ -5,6 +5,7 @@
 //! writes it on the model. The get/set dispatch, `modelDescription.xml`, the GUID and
 //! the start values all come from this table; nothing restates it.
 use model_description::{Causality, Initial, Variability};
+use std::sync::{Arc, Mutex};
 
 type Get<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
 type Set<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
@@ -316,5 +317,84 @@ impl<M> VariableTable<M> {
 
     pub fn is_empty(&self) -> bool {
         self.vars.is_empty()
+    }
+}
+
+/// A model's table shared by its live instances. The table is built when the first
+/// instance needs it and dropped when the last one is freed, so nothing stays allocated
+/// after every instance is gone (an FMU library unloaded and reloaded many times, as
+/// fmpy does per run, leaks nothing). A model declares one as a `static`:
+///
+/// ```ignore
+/// fn table_cache() -> &'static TableCache<Self> {
+///     static C: TableCache<MyModel> = TableCache::new();
+///     &C
+/// }
+/// ```
+pub struct TableCache<M> {
+    inner: Mutex<(usize, Option<Arc<VariableTable<M>>>)>,
+}
+
+impl<M> TableCache<M> {
+    pub const fn new() -> Self {
+        TableCache {
+            inner: Mutex::new((0, None)),
+        }
+    }
+}
+
+impl<M> Default for TableCache<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// A counted reference to a model's table; releases it on drop.
+pub struct TableHandle<M: 'static> {
+    table: Arc<VariableTable<M>>,
+    cache: &'static TableCache<M>,
+}
+
+impl<M> TableHandle<M> {
+    /// The table of `cache`, built with `build` if no instance holds it now.
+    pub fn acquire(
+        cache: &'static TableCache<M>,
+        build: impl FnOnce() -> VariableTable<M>,
+    ) -> Self {
+        let mut g = cache.inner.lock().unwrap_or_else(|p| p.into_inner());
+        let table = match &g.1 {
+            Some(t) => t.clone(),
+            None => {
+                let t = Arc::new(build());
+                g.1 = Some(t.clone());
+                t
+            }
+        };
+        g.0 += 1;
+        TableHandle { table, cache }
+    }
+}
+
+impl<M> TableHandle<M> {
+    /// Another reference to the same table (for borrowing it while the owner mutates).
+    pub fn shared(&self) -> Arc<VariableTable<M>> {
+        self.table.clone()
+    }
+}
+
+impl<M> std::ops::Deref for TableHandle<M> {
+    type Target = VariableTable<M>;
+    fn deref(&self) -> &VariableTable<M> {
+        &self.table
+    }
+}
+
+impl<M> Drop for TableHandle<M> {
+    fn drop(&mut self) {
+        let mut g = self.cache.inner.lock().unwrap_or_else(|p| p.into_inner());
+        g.0 = g.0.saturating_sub(1);
+        if g.0 == 0 {
+            g.1 = None;
+        }
     }
 }

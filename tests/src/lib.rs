@@ -472,3 +472,48 @@ pub fn test_fmu_path(id: &str) -> PathBuf {
     );
     p
 }
+
+/// The FMI 2.0 headers shipped with the fmi-rs crate (found through `cargo metadata`).
+pub fn fmi2_headers() -> PathBuf {
+    let out = std::process::Command::new(env!("CARGO"))
+        .args(["metadata", "--format-version", "1"])
+        .current_dir(root())
+        .output()
+        .expect("cargo metadata");
+    let text = String::from_utf8_lossy(&out.stdout);
+    let key = "\"manifest_path\":\"";
+    for part in text.split(key).skip(1) {
+        let path = &part[..part.find('"').expect("closing quote")];
+        if path.contains("/fmi-rs-") {
+            let dir = Path::new(path)
+                .parent()
+                .expect("crate dir")
+                .join("src/c/include");
+            if dir.join("fmi2Functions.h").exists() {
+                return dir;
+            }
+        }
+    }
+    panic!("fmi2Functions.h not found in the fmi-rs crate sources");
+}
+
+/// Compiles `tests/c/c_master.c` (once per test binary) and returns its path.
+pub fn c_master() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let exe = root().join("target/c_master");
+            let status = std::process::Command::new("cc")
+                .args(["-O2", "-g", "-Wall", "-o"])
+                .arg(&exe)
+                .arg(root().join("tests/c/c_master.c"))
+                .arg("-I")
+                .arg(fmi2_headers())
+                .arg("-ldl")
+                .status()
+                .expect("run cc");
+            assert!(status.success(), "compiling c_master.c failed");
+            exe
+        })
+        .clone()
+}

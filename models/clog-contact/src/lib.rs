@@ -17,10 +17,10 @@
 #![forbid(unsafe_code)]
 
 use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, Variable, VariableTable,
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
+    VariableTable,
 };
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ClogContact {
@@ -199,9 +199,13 @@ impl FmuModel for ClogContact {
         &INFO
     }
 
-    fn table() -> &'static VariableTable<Self> {
-        static T: OnceLock<VariableTable<ClogContact>> = OnceLock::new();
-        T.get_or_init(table)
+    fn build_table() -> VariableTable<Self> {
+        table()
+    }
+
+    fn table_cache() -> &'static TableCache<Self> {
+        static C: TableCache<ClogContact> = TableCache::new();
+        &C
     }
 
     fn new() -> Self {

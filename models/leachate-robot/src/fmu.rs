@@ -3,12 +3,12 @@ use crate::config::Config;
 use crate::plant::{Inputs, Outputs};
 use crate::sim::Simulator;
 use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, Variable, VariableTable,
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
+    VariableTable,
 };
 use manipulator::kinematics::inverse;
 use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LeachateRobot {
@@ -689,9 +689,13 @@ impl FmuModel for LeachateRobot {
         &INFO
     }
 
-    fn table() -> &'static VariableTable<Self> {
-        static T: OnceLock<VariableTable<LeachateRobot>> = OnceLock::new();
-        T.get_or_init(table)
+    fn build_table() -> VariableTable<Self> {
+        table()
+    }
+
+    fn table_cache() -> &'static TableCache<Self> {
+        static C: TableCache<LeachateRobot> = TableCache::new();
+        &C
     }
 
     fn new() -> Self {

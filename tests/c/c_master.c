@@ -1,0 +1,120 @@
+/* A minimal FMI 2.0 Co-Simulation master, written against the FMI 2.0 headers, that
+ * steps an FMU as any C host would: dlopen the binary, resolve the functions, instantiate,
+ * initialise, step at a fixed communication step and print outputs at full precision.
+ *
+ *   c_master <unzipdir> <modelIdentifier> <guid> run <stop> <step> <vr,vr,...> [rvr=value ...]
+ *       prints "time,out1,out2,..." rows (%.17g) to stdout; rvr=value sets a Real before init
+ *   c_master <unzipdir> <modelIdentifier> <guid> cycles <n> <steps>
+ *       n × (instantiate, initialise, <steps> steps, get/serialise/free state, terminate, free)
+ *       for leak checking under valgrind
+ */
+#include <dlfcn.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    (void)env;
+    char buf[2048];
+    va_list ap;
+    va_start(ap, message);
+    vsnprintf(buf, sizeof buf, message, ap);
+    va_end(ap);
+    if (status != fmi2OK) fprintf(stderr, "[%s %d %s] %s\n", name, status, category, buf);
+}
+
+#define RESOLVE(T, f) T *f = (T *)dlsym(lib, #f); if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
+#define CHECK(x) do { fmi2Status s_ = (x); if (s_ > fmi2Warning) { fprintf(stderr, "%s failed: %d\n", #x, s_); return 3; } } while (0)
+
+int main(int argc, char **argv) {
+    if (argc < 5) { fprintf(stderr, "usage: see the header of c_master.c\n"); return 1; }
+    char path[4096];
+    snprintf(path, sizeof path, "%s/binaries/linux64/%s.so", argv[1], argv[2]);
+    void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) { fprintf(stderr, "dlopen: %s\n", dlerror()); return 2; }
+    RESOLVE(fmi2InstantiateTYPE, fmi2Instantiate)
+    RESOLVE(fmi2FreeInstanceTYPE, fmi2FreeInstance)
+    RESOLVE(fmi2SetupExperimentTYPE, fmi2SetupExperiment)
+    RESOLVE(fmi2EnterInitializationModeTYPE, fmi2EnterInitializationMode)
+    RESOLVE(fmi2ExitInitializationModeTYPE, fmi2ExitInitializationMode)
+    RESOLVE(fmi2TerminateTYPE, fmi2Terminate)
+    RESOLVE(fmi2DoStepTYPE, fmi2DoStep)
+    RESOLVE(fmi2GetRealTYPE, fmi2GetReal)
+    RESOLVE(fmi2SetRealTYPE, fmi2SetReal)
+    RESOLVE(fmi2GetFMUstateTYPE, fmi2GetFMUstate)
+    RESOLVE(fmi2FreeFMUstateTYPE, fmi2FreeFMUstate)
+    RESOLVE(fmi2SerializedFMUstateSizeTYPE, fmi2SerializedFMUstateSize)
+    RESOLVE(fmi2SerializeFMUstateTYPE, fmi2SerializeFMUstate)
+    RESOLVE(fmi2DeSerializeFMUstateTYPE, fmi2DeSerializeFMUstate)
+    fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+    char resources[4200];
+    snprintf(resources, sizeof resources, "file://%s/resources", argv[1]);
+
+    if (strcmp(argv[4], "run") == 0 && argc >= 8) {
+        double stop = atof(argv[5]), h = atof(argv[6]);
+        fmi2ValueReference vr[64];
+        size_t n = 0;
+        for (char *t = strtok(argv[7], ","); t && n < 64; t = strtok(NULL, ",")) vr[n++] = (fmi2ValueReference)atoi(t);
+        fmi2Component c = fmi2Instantiate("c_master", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
+        if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
+        for (int i = 8; i < argc; i++) {
+            fmi2ValueReference r = (fmi2ValueReference)atoi(argv[i]);
+            char *eq = strchr(argv[i], '=');
+            if (!eq) continue;
+            fmi2Real v = atof(eq + 1);
+            CHECK(fmi2SetReal(c, &r, 1, &v));
+        }
+        CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, stop));
+        CHECK(fmi2EnterInitializationMode(c));
+        CHECK(fmi2ExitInitializationMode(c));
+        fmi2Real out[64];
+        long steps = (long)(stop / h + 0.5);
+        CHECK(fmi2GetReal(c, vr, n, out));
+        printf("%.17g", 0.0);
+        for (size_t i = 0; i < n; i++) printf(",%.17g", out[i]);
+        printf("\n");
+        for (long k = 0; k < steps; k++) {
+            double t = k * h;
+            CHECK(fmi2DoStep(c, t, h, fmi2True));
+            CHECK(fmi2GetReal(c, vr, n, out));
+            printf("%.17g", (k + 1) * h);
+            for (size_t i = 0; i < n; i++) printf(",%.17g", out[i]);
+            printf("\n");
+        }
+        CHECK(fmi2Terminate(c));
+        fmi2FreeInstance(c);
+    } else if (strcmp(argv[4], "cycles") == 0 && argc >= 7) {
+        int cycles = atoi(argv[5]), steps = atoi(argv[6]);
+        for (int i = 0; i < cycles; i++) {
+            fmi2Component c = fmi2Instantiate("cycle", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
+            if (!c) { fprintf(stderr, "instantiate failed in cycle %d\n", i); return 3; }
+            CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0));
+            CHECK(fmi2EnterInitializationMode(c));
+            CHECK(fmi2ExitInitializationMode(c));
+            for (int k = 0; k < steps; k++) CHECK(fmi2DoStep(c, k * 0.01, 0.01, fmi2True));
+            fmi2FMUstate s = NULL;
+            CHECK(fmi2GetFMUstate(c, &s));
+            size_t size = 0;
+            CHECK(fmi2SerializedFMUstateSize(c, s, &size));
+            fmi2Byte *buf = malloc(size);
+            CHECK(fmi2SerializeFMUstate(c, s, buf, size));
+            fmi2FMUstate s2 = NULL;
+            CHECK(fmi2DeSerializeFMUstate(c, buf, size, &s2));
+            free(buf);
+            CHECK(fmi2FreeFMUstate(c, &s));
+            CHECK(fmi2FreeFMUstate(c, &s2));
+            CHECK(fmi2Terminate(c));
+            fmi2FreeInstance(c);
+        }
+        printf("%d cycles done\n", cycles);
+    } else {
+        fprintf(stderr, "unknown mode %s\n", argv[4]);
+        return 1;
+    }
+    dlclose(lib);
+    return 0;
+}
