@@ -192,6 +192,14 @@ pub extern "C" fn get_version() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// Panics inside this library are reported through the host's logger (by the guard),
+/// not printed on the host's stderr: the library's own panic hook is silenced once.
+/// The hook belongs to this library's copy of std, so the host's panics are untouched.
+fn quiet_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| std::panic::set_hook(Box::new(|_| {})));
+}
+
 /// # Safety
 /// FMI 2.0 fmi2Instantiate contract.
 pub unsafe fn instantiate<M: FmuModel>(
@@ -203,6 +211,7 @@ pub unsafe fn instantiate<M: FmuModel>(
     _visible: fmi2Boolean,
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
+    quiet_panics();
     let r = catch_unwind(AssertUnwindSafe(|| {
         if functions.is_null() {
             return std::ptr::null_mut();

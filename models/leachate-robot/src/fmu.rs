@@ -753,7 +753,13 @@ impl FmuModel for LeachateRobot {
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
-        sim.step(t, h, &inputs).map_err(ModelError::Failed)?;
+        sim.step(t, h, &inputs).map_err(|e| match e {
+            crate::sim::StepError::TooLong(m) => ModelError::Invalid(m),
+            crate::sim::StepError::Failed(m) => ModelError::Failed(m),
+        })?;
+        for w in sim.supply_warnings(&inputs) {
+            log.warn(w);
+        }
         Ok(StepEnd::Continue)
     }
 

@@ -24,11 +24,37 @@ pub struct Simulator {
     pub max_error: Vec3,
     /// Sub-steps taken since the start.
     pub substeps: u64,
+    /// Joints whose load pressure is at the supply limit (warned once per episode).
+    pub at_supply_limit: [bool; 5],
     /// Where the current Jacobian was taken.
     pub anchor: Option<Anchor>,
     #[serde(skip)]
     lu: LuCache,
 }
+
+/// Internal steps one doStep may take before it is refused (≈ seconds of compute):
+/// a doStep never runs unbounded, whatever step size a host sends.
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// Why a step was not taken.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The request cannot be served (nothing changed).
+    TooLong(String),
+    /// The integration failed (the caller rolls back).
+    Failed(String),
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::TooLong(m) | StepError::Failed(m) => f.write_str(m),
+        }
+    }
+}
+
+/// Communication steps below this (s) take one explicit Euler step instead.
+pub const TINY_STEP: f64 = 1e-9;
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 0.05;
@@ -106,6 +132,7 @@ impl Simulator {
             time: start_time,
             max_error: Vec3::zeros(),
             substeps: 0,
+            at_supply_limit: [false; 5],
             anchor: None,
             lu: LuCache::default(),
         };
@@ -118,6 +145,31 @@ impl Simulator {
         for i in 0..3 {
             self.max_error[i] = self.max_error[i].max(e[i].abs());
         }
+    }
+
+    /// Joints that have just reached the supply limit (|p_L| ≥ 95 % of p_s − p_t): the
+    /// actuator can no longer hold its load and the arm sags; reported once until the
+    /// pressure recovers.
+    pub fn supply_warnings(&mut self, inp: &Inputs) -> Vec<String> {
+        let mut out = vec![];
+        if !self.plant.hydraulics {
+            return out;
+        }
+        for j in 0..5 {
+            let a = &self.plant.actuators[j].params;
+            let limit = 0.95 * (inp.p_supply - a.tank_pressure);
+            let now = self.out.p_load[j].abs() >= limit;
+            if now && !self.at_supply_limit[j] {
+                out.push(format!(
+                    "J{}: load pressure {:.2} MPa is at the limit of the supply ({:.2} MPa): the actuator cannot hold its load",
+                    j + 1,
+                    self.out.p_load[j] / 1e6,
+                    inp.p_supply / 1e6
+                ));
+            }
+            self.at_supply_limit[j] = now;
+        }
+        out
     }
 
     /// Takes the external target from the inputs if it is valid; otherwise keeps the
@@ -175,14 +227,40 @@ impl Simulator {
     }
 
     /// Advances from `t` to exactly `t + h`.
-    pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), String> {
+    pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
+        self.step_inner(t, h, inp)
+    }
+
+    fn step_inner(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
         let k = self.plant.stiffness(inp.temperature);
-        let n = (h / self.max_step).ceil().max(1.0) as usize;
+        let substeps = (h / self.max_step).ceil().max(1.0);
+        if substeps > MAX_SUBSTEPS {
+            return Err(StepError::TooLong(format!(
+                "a communication step of {h} s needs {substeps:.0} internal steps of at most {} s; \
+                 at most {MAX_SUBSTEPS:.0} are taken per doStep (split the step or raise solver.max_step)",
+                self.max_step
+            )));
+        }
+        let n = substeps as usize;
+        if h < TINY_STEP {
+            // Hosts send slivers (OMSimulator's final 4e-11 s, denormals): one explicit
+            // Euler step is exact to O(h²·λ²) ≈ 1e-6 relative for the stiffest mode here,
+            // where the Rosenbrock stage would divide by h to form f_t.
+            let cmd1 = self
+                .plant
+                .command(t + h, &self.held, inp)
+                .map_err(StepError::Failed)?;
+            let y = self.y + self.plant.rhs(&self.y, &self.cmd, inp, &k) * h;
+            return self.finish(y, cmd1, t + h, 0, inp);
+        }
         let hs = h / n as f64;
-        let w = self.factored(t, hs, inp)?;
+        let w = self.factored(t, hs, inp).map_err(StepError::Failed)?;
         let w = &*w;
         let mut y = self.y;
-        let mut cmd0 = self.plant.command(t, &self.held, inp)?;
+        let mut cmd0 = self
+            .plant
+            .command(t, &self.held, inp)
+            .map_err(StepError::Failed)?;
         for i in 0..n {
             let t0 = t + i as f64 * hs;
             let t1 = if i + 1 == n {
@@ -190,7 +268,10 @@ impl Simulator {
             } else {
                 t + (i + 1) as f64 * hs
             };
-            let cmd1 = self.plant.command(t1, &self.held, inp)?;
+            let cmd1 = self
+                .plant
+                .command(t1, &self.held, inp)
+                .map_err(StepError::Failed)?;
             let plant = &self.plant;
             let hh = t1 - t0;
             let f1 = plant.rhs(&y, &cmd0, inp, &k);
@@ -201,13 +282,27 @@ impl Simulator {
             });
             cmd0 = cmd1;
         }
+        self.finish(y, cmd0, t + h, n as u64, inp)
+    }
+
+    fn finish(
+        &mut self,
+        y: Y,
+        cmd: Command,
+        t: f64,
+        substeps: u64,
+        inp: &Inputs,
+    ) -> Result<(), StepError> {
         if let Some(i) = y.iter().position(|v| !v.is_finite()) {
-            return Err(format!("the integration diverged (state {i} = {})", y[i]));
+            return Err(StepError::Failed(format!(
+                "the integration diverged (state {i} = {})",
+                y[i]
+            )));
         }
-        self.substeps += n as u64;
+        self.substeps += substeps;
         self.y = y;
-        self.cmd = cmd0;
-        self.time = t + h;
+        self.cmd = cmd;
+        self.time = t;
         self.out = self.plant.outputs(&self.y, &self.cmd, inp);
         self.track_error();
         Ok(())

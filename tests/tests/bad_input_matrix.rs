@@ -1,0 +1,220 @@
+//! Runs every row of docs/bad-input.md against LeachateRobot.fmu: status and message as
+//! documented, and (where the row says "no effect") the instance unchanged and usable.
+use integration_tests::*;
+use std::ffi::{c_char, CString};
+use std::ptr::{null, null_mut};
+
+struct Row {
+    case: String,
+    status: Option<Status>,
+    message: String,
+}
+
+fn rows() -> Vec<Row> {
+    let text =
+        std::fs::read_to_string(root().join("docs/bad-input.md")).expect("docs/bad-input.md");
+    text.lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| case") && !l.starts_with("|---"))
+        .map(|l| {
+            let cells: Vec<String> = l.split('|').map(|c| c.trim().to_string()).collect();
+            let status = match cells[3].as_str() {
+                "fmi2OK" => Some(OK),
+                "fmi2Warning" => Some(WARNING),
+                "fmi2Discard" => Some(DISCARD),
+                "fmi2Error" => Some(ERROR),
+                "fmi2Fatal" => Some(FATAL),
+                _ => None, // a NULL component
+            };
+            Row {
+                case: cells[1].clone(),
+                status,
+                message: cells[4].clone(),
+            }
+        })
+        .collect()
+}
+
+/// Runs `case`; returns (status, all messages) and checks "no effect" where it applies.
+fn run(case: &str) -> (Option<Status>, Vec<String>) {
+    let u = Unpacked::new("LeachateRobot");
+    let api = Api::load(&u.library());
+    let guid = u.guid();
+    let msgs = |i: &Inst| {
+        i.log
+            .messages
+            .all()
+            .into_iter()
+            .map(|l| l.3)
+            .collect::<Vec<_>>()
+    };
+    if case == "wrong-guid" {
+        let e = Inst::new(
+            &api,
+            "r",
+            "{00000000-0000-0000-0000-000000000000}",
+            "",
+            false,
+        )
+        .err()
+        .expect("refused");
+        return (None, e.into_iter().map(|l| l.3).collect());
+    }
+    let i = Inst::new(&api, "r", &guid, "", false).unwrap();
+    let vr = |n: &str| u.vr(n);
+    // cases before initialisation
+    let pre: Option<Status> = match case {
+        "neg-inf-parameter" => Some(i.set_real(vr("robot.L2"), f64::NEG_INFINITY)),
+        "illegal-sequence" => Some(i.step(0.0, 0.01)),
+        "supply-below-load-at-init" => {
+            assert_eq!(i.set_real(vr("p_supply"), 1.5e6), OK);
+            assert_eq!(i.setup(0.0, None), OK);
+            assert_eq!(i.enter_init(), OK);
+            Some(i.exit_init())
+        }
+        "unreachable-tcp-target" => {
+            assert_eq!(i.set_integer(vr("trajectory"), 1), OK);
+            None
+        }
+        "joint-target-out-of-range" => {
+            assert_eq!(i.set_integer(vr("trajectory"), 0), OK);
+            None
+        }
+        _ => None,
+    };
+    if let Some(s) = pre {
+        return (Some(s), msgs(&i));
+    }
+    i.init(
+        0.0,
+        if case == "past-stop-time" {
+            Some(1.0)
+        } else {
+            None
+        },
+    );
+    assert_eq!(i.step(0.0, 0.01), OK);
+    let probe = [
+        vr("tcp_error.x"),
+        vr("tcp_error.z"),
+        vr("F_tool.x"),
+        vr("p_supply"),
+    ];
+    let before = i.get_reals(&probe).1;
+    let t = 0.01;
+    // SAFETY: pointers are NULL or valid for the counts passed, as each row says.
+    let s = unsafe {
+        match case {
+            "nan-input" => i.set_real(vr("F_tool.x"), f64::NAN),
+            "inf-input" => i.set_real(vr("F_tool.x"), f64::INFINITY),
+            "huge-input" => i.set_real(vr("F_tool.x"), 1e300),
+            "denormal-input" => i.set_real(vr("F_tool.x"), 1e-310),
+            "negative-step" => i.step(t, -0.01),
+            "zero-step" => i.step(t, 0.0),
+            "nan-step" => i.step(t, f64::NAN),
+            "denormal-step" => i.step(t, 1e-310),
+            "huge-step" => i.step(t, 1e9),
+            "wrong-communication-point" => i.step(5.0, 0.01),
+            "past-stop-time" => i.step(t, 2.0),
+            "unknown-vr" => i.set_real(999_999, 1.0),
+            "wrong-type" => i.set_integer(vr("F_tool.x"), 1),
+            "null-vr" => {
+                let mut out = [0.0; 2];
+                (api.get_real)(i.c, null(), 2, out.as_mut_ptr())
+            }
+            "null-value" => {
+                let v = [vr("F_tool.x")];
+                (api.set_real)(i.c, v.as_ptr(), 1, null())
+            }
+            "zero-count-null" => (api.get_real)(i.c, null(), 0, null_mut()),
+            "huge-count" => {
+                let v = [vr("F_tool.x")];
+                let mut out = [0.0];
+                (api.get_real)(i.c, v.as_ptr(), 1 << 30, out.as_mut_ptr())
+            }
+            "fixed-after-init" => i.set_boolean(vr("hydraulics"), false),
+            "tunable-out-of-range" => i.set_integer(vr("compensation"), 7),
+            "output-set" => i.set_real(vr("tcp.x"), 1.0),
+            "unreachable-tcp-target" => {
+                assert_eq!(i.set_real(vr("tcp_target.x"), 9.0), OK);
+                i.step(t, 0.01)
+            }
+            "joint-target-out-of-range" => {
+                assert_eq!(i.set_real(vr("q_target[2]"), 3.0), OK);
+                i.step(t, 0.01)
+            }
+            "supply-below-tank" => {
+                assert_eq!(i.set_real(vr("p_supply"), 0.1e6), OK);
+                let s = i.step(t, 0.01);
+                assert_eq!(i.set_real(vr("p_supply"), 21e6), OK);
+                s
+            }
+            "supply-below-load" => {
+                assert_eq!(i.set_real(vr("p_supply"), 1.5e6), OK);
+                let mut s = OK;
+                for k in 1..50 {
+                    s = s.max(i.step(k as f64 * 0.01, 0.01));
+                }
+                s
+            }
+            "foreign-state" | "old-format-state" | "corrupt-state" => {
+                let blob = if case == "foreign-state" {
+                    let c = Unpacked::new("ClogContact");
+                    let capi = Api::load(&c.library());
+                    let ci = Inst::new(&capi, "c", &c.guid(), "", false).unwrap();
+                    let s = ci.get_state();
+                    let b = ci.serialize(s);
+                    ci.free_state(s);
+                    b
+                } else {
+                    let s = i.get_state();
+                    let mut b = i.serialize(s);
+                    i.free_state(s);
+                    if case == "old-format-state" {
+                        b[8..12].copy_from_slice(&0u32.to_le_bytes());
+                    } else {
+                        let k = b.len() / 3;
+                        b[k] ^= 0x10;
+                    }
+                    b
+                };
+                i.deserialize(&blob).0
+            }
+            "unknown-log-category" => {
+                let c = CString::new("logNonsense").unwrap();
+                let p: [*const c_char; 1] = [c.as_ptr()];
+                (api.set_debug_logging)(i.c, 1, 1, p.as_ptr())
+            }
+            other => panic!("docs/bad-input.md names case '{other}' that this test does not know"),
+        }
+    };
+    let after_msgs = msgs(&i);
+    if s == ERROR {
+        // no effect: values unchanged and the instance steps on
+        assert_eq!(i.get_reals(&probe).1, before, "{case}: values changed");
+        assert_eq!(
+            i.step(t, 0.01),
+            OK,
+            "{case}: not usable after the refused call: {}",
+            i.log.messages.last()
+        );
+    }
+    (Some(s), after_msgs)
+}
+
+#[test]
+fn every_row_of_the_bad_input_matrix_holds() {
+    let rows = rows();
+    assert!(rows.len() >= 30, "only {} rows", rows.len());
+    for r in rows {
+        let (status, messages) = run(&r.case);
+        assert_eq!(status, r.status, "{}: status", r.case);
+        if !r.message.is_empty() {
+            assert!(
+                messages.iter().any(|m| m.contains(&r.message)),
+                "{}: no message containing '{}' in {messages:?}",
+                r.case,
+                r.message
+            );
+        }
+    }
+}
