@@ -233,7 +233,7 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                         (api.get_string)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr())
                     }
                 }
-                13 | 14 | 15 => {
+                13..=15 => {
                     let h = r.pick(&[
                         0.01,
                         0.01,
