@@ -193,6 +193,15 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     Ok(q)
 }
 
+/// Joint rates that move the TCP at `v` (m/s) while the drill keeps its direction along
+/// +X (ω_y = ω_z = 0; the roll about the drill is J4/J5's free combination, fixed by
+/// the 5 × 5 system). `None` at a singular configuration.
+pub fn inverse_rate(k: &Kinematics, v: &Vec3) -> Option<Vec5> {
+    let j = jacobian_tcp(k);
+    let a = nalgebra::SMatrix::<f64, 5, 5>::from_fn(|r, c| j[(if r < 3 { r } else { r + 1 }, c)]);
+    a.lu().solve(&Vec5::new(v.x, v.y, v.z, 0.0, 0.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -262,6 +271,21 @@ mod tests {
         let e = inverse(&r, &Vec3::new(0.9, 0.0, 3.5)).unwrap_err();
         assert!(matches!(e, IkError::JointRange { .. }), "{e}");
         assert!(inverse(&r, &Vec3::new(f64::NAN, 0.0, 0.0)).is_err());
+    }
+
+    #[test]
+    fn inverse_rate_matches_differentiated_ik() {
+        let r = Model::reference();
+        let v = Vec3::new(0.005, 0.001, -0.002);
+        for x in [2.66, 2.75, 2.85] {
+            let p = Vec3::new(x, 0.15, 0.389);
+            let h = 1e-6;
+            let fd = (inverse(&r, &(p + v * h)).unwrap() - inverse(&r, &(p - v * h)).unwrap())
+                / (2.0 * h);
+            let q = inverse(&r, &p).unwrap();
+            let an = inverse_rate(&forward(&r, &q), &v).unwrap();
+            assert!((fd - an).amax() < 1e-8, "{fd} vs {an}");
+        }
     }
 
     #[test]

@@ -99,6 +99,25 @@ impl PaperLine {
         self.start + dir * self.distance(t)
     }
 
+    /// TCP velocity at time t (m/s).
+    pub fn velocity(&self, t: f64) -> Vec3 {
+        let l = self.length();
+        let dir = if l > 0.0 {
+            (self.end - self.start) / l
+        } else {
+            Vec3::zeros()
+        };
+        dir * self.speed(t)
+    }
+
+    /// The ripple's rate A·sin(2πf t) (rad/s).
+    pub fn ripple_rate(&self, t: f64) -> f64 {
+        if self.ripple_amplitude == 0.0 || self.ripple_frequency <= 0.0 || t <= 0.0 {
+            return 0.0;
+        }
+        self.ripple_amplitude * (2.0 * PI * self.ripple_frequency * t).sin()
+    }
+
     /// The ripple's angle added to the ripple joint: ∫ A·sin(2πf t) dt (rad).
     pub fn ripple_angle(&self, t: f64) -> f64 {
         if self.ripple_amplitude == 0.0 || self.ripple_frequency <= 0.0 || t <= 0.0 {

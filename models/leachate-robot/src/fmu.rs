@@ -29,8 +29,9 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 impl LeachateRobot {
-    fn out(&self) -> Outputs {
-        self.sim.as_ref().map(|s| s.out).unwrap_or_default()
+    fn out(&self) -> &Outputs {
+        static NONE: Outputs = Outputs::ZERO;
+        self.sim.as_ref().map_or(&NONE, |s| &s.out)
     }
     fn cmd_comp(&self) -> Vec5 {
         self.sim.as_ref().map(|s| s.cmd.comp).unwrap_or_default()
@@ -50,7 +51,7 @@ impl LeachateRobot {
             let mut plant = crate::plant::Plant::new(&self.config, self.inputs.p_supply)
                 .map_err(ModelError::Invalid)?;
             plant.offsets = offsets;
-            sim.plant = plant;
+            sim.plant = std::sync::Arc::new(plant);
             sim.max_step = self.config.max_step;
         }
         Ok(())

@@ -12,7 +12,7 @@ use crate::config::{Config, TrajectoryMode};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
 use manipulator::compensator::{compensation_angles, Compensation, CompensatorBelief};
 use manipulator::dynamics::{gravity_from, mass_matrix_from, rnea_from, tool_force_torque};
-use manipulator::kinematics::{forward, inverse};
+use manipulator::kinematics::{forward, inverse, inverse_rate};
 use manipulator::statics::compliant_equilibrium;
 use manipulator::trajectory::{pose_a, PaperLine};
 use manipulator::{Model, Vec3, Vec5};
@@ -93,6 +93,21 @@ pub struct Outputs {
     pub q_supply: f64,
 }
 
+impl Outputs {
+    /// All zeros (before initialisation).
+    pub const ZERO: Outputs = Outputs {
+        tcp: Vec3::new(0.0, 0.0, 0.0),
+        tcp_velocity: Vec3::new(0.0, 0.0, 0.0),
+        tcp_ref: Vec3::new(0.0, 0.0, 0.0),
+        q: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        theta: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        tau_gravity: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        spool: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        p_load: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        q_supply: 0.0,
+    };
+}
+
 impl Plant {
     pub fn new(c: &Config, p_supply: f64) -> Result<Plant, String> {
         let model = Model::new(c.robot.clone()).map_err(|e| e.to_string())?;
@@ -158,13 +173,18 @@ impl Plant {
             TrajectoryMode::PaperLine => {
                 let theta_d = self.line_target(t)?;
                 let (comp, theta_cmd) = self.set_point(&theta_d, &inp.force);
-                // rate by a central difference of the whole set-point chain
-                const DT: f64 = 1e-3;
-                let ahead = self.line_target(t + DT)?;
-                let behind = self.line_target(t - DT)?;
-                let omega_cmd = (self.set_point(&ahead, &inp.force).1
-                    - self.set_point(&behind, &inp.force).1)
-                    / (2.0 * DT);
+                // rate: the IK rate of the line velocity (drill direction held), the
+                // ripple's rate, and the compensation's directional derivative
+                let j = self.line.ripple_joint.clamp(1, 5) - 1;
+                let mut theta_d_rate =
+                    inverse_rate(&forward(&self.model, &theta_d), &self.line.velocity(t))
+                        .ok_or_else(|| {
+                            format!("the line passes a singular configuration at t = {t} s")
+                        })?;
+                theta_d_rate[j] += self.line.ripple_rate(t);
+                const EPS: f64 = 1e-3;
+                let (comp_ahead, _) = self.set_point(&(theta_d + theta_d_rate * EPS), &inp.force);
+                let omega_cmd = theta_d_rate + (comp_ahead - comp) / EPS;
                 Ok(Command {
                     theta_d,
                     comp,

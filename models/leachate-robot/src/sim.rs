@@ -10,7 +10,8 @@ use std::sync::Arc;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulator {
-    pub plant: Plant,
+    /// Immutable while stepping; shared by clones (FMU state snapshots, rollback copies).
+    pub plant: Arc<Plant>,
     pub max_step: f64,
     pub y: Y,
     /// Desired configuration for external trajectories (last valid one).
@@ -122,7 +123,7 @@ impl Simulator {
         let y = plant.equilibrium(&cmd, inputs)?;
         let out = plant.outputs(&y, &cmd, inputs);
         let mut s = Simulator {
-            plant,
+            plant: Arc::new(plant),
             max_step: config.max_step,
             y,
             held,
@@ -197,11 +198,16 @@ impl Simulator {
     /// state restore, so a restored run continues bit-identically.
     fn factored(&mut self, t: f64, hs: f64, inp: &Inputs) -> Result<Arc<Factored>, String> {
         let fresh = match &self.anchor {
+            // Tolerances, not bit equality: hosts send 0.00999999999999979 for 0.01 and
+            // drift in the last bits of t; the schedule must not depend on that, or two
+            // hosts stepping the same scenario would refresh at different points. Using
+            // the factorisation for a sub-step within 1e-9 of its own is exact for a
+            // W-method (it is W for a slightly scaled A).
             Some(a) => {
-                a.hs.to_bits() == hs.to_bits()
+                (a.hs - hs).abs() <= 1e-9 * hs
                     && a.inputs.p_supply.to_bits() == inp.p_supply.to_bits()
                     && a.inputs.temperature.to_bits() == inp.temperature.to_bits()
-                    && t - a.since < JACOBIAN_REFRESH
+                    && t - a.since < JACOBIAN_REFRESH - 0.5 * hs
             }
             None => false,
         };
@@ -233,7 +239,8 @@ impl Simulator {
 
     fn step_inner(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
         let k = self.plant.stiffness(inp.temperature);
-        let substeps = (h / self.max_step).ceil().max(1.0);
+        // 0.010000000000000002 / 0.005 must give 2 sub-steps, not 3 (host step jitter)
+        let substeps = (h / self.max_step * (1.0 - 1e-9)).ceil().max(1.0);
         if substeps > MAX_SUBSTEPS {
             return Err(StepError::TooLong(format!(
                 "a communication step of {h} s needs {substeps:.0} internal steps of at most {} s; \

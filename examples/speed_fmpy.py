@@ -1,0 +1,37 @@
+"""Compute time of the 40 s paper run (hydraulics on, full compensator) through fmpy's
+FMU2Slave at 0.01 s steps: doStep only, and doStep + getReal of three outputs per step.
+Median of 7 runs each; also fmpy's ctypes cost of an empty call for reference."""
+import pathlib
+import statistics
+import sys
+import time
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from studies import Runner  # noqa: E402
+
+r = Runner()
+vrs = [r.vr(n) for n in ("tcp_error.x", "tcp_error.y", "tcp_error.z")]
+
+
+def run(read):
+    times = []
+    for _ in range(7):
+        r.start({"hydraulics": True, "compensation": 2}, 40.0)
+        t0 = time.perf_counter()
+        for k in range(4000):
+            r.fmu.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+            if read:
+                r.fmu.getReal(vrs)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), min(times), max(times)
+
+
+for read in (False, True):
+    med, lo, hi = run(read)
+    what = "doStep + getReal(3)" if read else "doStep only"
+    print(f"fmpy FMU2Slave, 4000 × {what}: median {med * 1e3:.1f} ms of 7 (min {lo * 1e3:.1f}, "
+          f"max {hi * 1e3:.1f}) → real-time factor {40.0 / med:.0f}")
+t0 = time.perf_counter()
+for _ in range(4000):
+    r.fmu.getReal(vrs)
+print(f"fmpy's own cost of 4000 getReal calls: {(time.perf_counter() - t0) * 1e3:.1f} ms")

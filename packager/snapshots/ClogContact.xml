@@ -1,0 +1,110 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{9bb1b00d-52ce-0d67-7441-25ac70914797}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ClogContact" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="N/mm" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Events and informational messages"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+    <Category name="logContact" description="Contact events: first touch, breakthrough"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="x_clog" valueReference="1" description="Position of the clog face along X" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="2.756"/>
+    </ScalarVariable>
+    <ScalarVariable name="stiffness" valueReference="2" description="Contact stiffness of the intact clog" causality="parameter" variability="tunable">
+      <Real unit="N/m" displayUnit="N/mm" min="0.001" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="damping" valueReference="3" description="Contact damping of the intact clog" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" min="0" start="500"/>
+    </ScalarVariable>
+    <ScalarVariable name="breakthrough_force" valueReference="4" description="Contact force at which the clog breaks" causality="parameter" variability="tunable">
+      <Real unit="N" min="1e-6" start="200"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_force" valueReference="5" description="Sliding friction after breakthrough" causality="parameter" variability="tunable">
+      <Real unit="N" min="0" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_velocity" valueReference="6" description="Velocity scale of the smoothed friction sign, tanh(v/v_s)" causality="parameter" variability="tunable">
+      <Real unit="m/s" displayUnit="mm/s" min="1e-9" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="length" valueReference="7" description="Clog length along X; no force beyond it" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="1e-6" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="label" valueReference="8" description="Free text naming the clog (reported in log messages)" causality="parameter" variability="fixed">
+      <String start="clog"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_tip" valueReference="10" description="Drill-tip position along X" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="2.656"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_tip" valueReference="11" description="Drill-tip velocity along X" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_contact.x" valueReference="20" description="Force of the clog on the tool along X (negative: pushes the drill back)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="penetration" valueReference="21" description="Tip position past the clog face" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="broken" valueReference="22" description="The clog has broken through" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="breakthroughs" valueReference="23" description="Number of breakthroughs so far (0 or 1)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="breakthrough_time" valueReference="24" description="Time of the breakthrough (−1 before it)" causality="output" variability="discrete">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point" causality="output" variability="discrete">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="11" dependencies="9 10"/>
+      <Unknown index="12" dependencies="9"/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

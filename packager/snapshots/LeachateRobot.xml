@@ -1,0 +1,928 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{a44a05b0-81b2-dbb2-56f3-d9f997e3e21f}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+      <DisplayUnit name="L" factor="1000"/>
+      <DisplayUnit name="cm3" factor="1000000"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="L/min" factor="60000"/>
+    </Unit>
+    <Unit name="m3/rad">
+      <BaseUnit m="3" rad="-1"/>
+      <DisplayUnit name="cm3/rev" factor="6283185.307179586"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+      <DisplayUnit name="L/(min.bar)" factor="6000000000"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kN.m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+      <DisplayUnit name="N.m/deg" factor="0.017453292519943295"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="K">
+      <BaseUnit K="1"/>
+      <DisplayUnit name="degC" factor="1" offset="-273.15"/>
+    </Unit>
+    <Unit name="1/K">
+      <BaseUnit K="-1"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+      <DisplayUnit name="%" factor="100"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Events and informational messages"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+    <Category name="logController" description="Controller events: targets out of reach, holds, calibration"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="compensation" valueReference="1" description="Gravity compensator: 0 off, 1 paper (J2+J3, lumped model), 2 full (all joints), 3 full + tool-force feedforward" causality="parameter" variability="tunable">
+      <Integer min="0" max="3" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="hydraulics" valueReference="2" description="Hydraulic actuators; false: the motor side follows the command exactly (the paper's ideal actuators)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory" valueReference="3" description="Command source: 0 external joint targets q_target, 1 external TCP target tcp_target, 2 the paper's line B→C" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration" valueReference="4" description="Teach-in calibration at pose A (2756, 150, 389) mm before the run" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness_scale" valueReference="5" description="Compensator's belief of the joint stiffnesses relative to the truth" causality="parameter" variability="tunable">
+      <Real min="0.1" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.mass_scale" valueReference="6" description="Compensator's belief of the masses relative to the truth" causality="parameter" variability="tunable">
+      <Real min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.length_scale" valueReference="7" description="Compensator's belief of the lengths (lever arms) relative to the truth" causality="parameter" variability="tunable">
+      <Real min="0.1" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.ripple_amplitude" valueReference="8" description="Scenario A: velocity ripple amplitude A added to the ripple joint, ω + A·sin(2πft)" causality="parameter" variability="tunable">
+      <Real unit="rad/s" displayUnit="deg/s" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.ripple_frequency" valueReference="9" description="Scenario A: ripple frequency f" causality="parameter" variability="tunable">
+      <Real unit="Hz" min="0" max="100" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.ripple_joint" valueReference="10" description="The joint that carries the ripple" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.ramp_time" valueReference="11" description="Raised-cosine velocity ramp at each end of the line (the line still takes traj.duration)" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" max="20" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.duration" valueReference="12" description="Time to travel B→C" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.1" start="40"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the ROS2 integrator" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.gravity" valueReference="20" description="Gravitational acceleration along −Z" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" max="30" start="9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.stiffness_temp_coeff" valueReference="21" description="Relative joint-stiffness change per kelvin from 20 °C" causality="parameter" variability="fixed">
+      <Real unit="1/K" min="-0.01" max="0.01" start="-0.00125"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.a1" valueReference="30" description="J2 axis forward of the J1 axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.h1" valueReference="31" description="J2 axis above the J1 foot" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.L2" valueReference="32" description="Link 2, J2 → J3" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.001" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.L3" valueReference="33" description="Link 3, J3 → wrist centre" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.001" start="1.65"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.L5" valueReference="34" description="Wrist centre → TCP along the drill" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="0.001" start="0.7"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.x" valueReference="22" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.start.x" valueReference="13" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="2.656"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.x" valueReference="16" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="2.856"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.y" valueReference="23" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.start.y" valueReference="14" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.y" valueReference="17" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.z" valueReference="24" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.start.z" valueReference="15" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.z" valueReference="18" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.link2" valueReference="40" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="18"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.link2" valueReference="50" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.675"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.J3_actuator" valueReference="41" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.J3_actuator" valueReference="51" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.link3" valueReference="42" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.link3" valueReference="52" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.7424999999999999"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.J4_actuator" valueReference="43" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.J4_actuator" valueReference="53" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="1.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.J5_motor" valueReference="44" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.J5_motor" valueReference="54" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass.drill" valueReference="45" description="Mass of the element" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" start="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot.mass_position.drill" valueReference="55" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].stiffness" valueReference="1100" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].damping" valueReference="1101" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].min" valueReference="1102" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-2.9670597283903604"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].max" valueReference="1103" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.9670597283903604"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].tau_v" valueReference="1110" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].deadband" valueReference="1111" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].Q_N" valueReference="1112" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].dp_N" valueReference="1113" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].D_m" valueReference="1117" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].J_m" valueReference="1118" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].b_m" valueReference="1119" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].N" valueReference="1120" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].eta" valueReference="1121" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].p_tank" valueReference="1122" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].T_i" valueReference="1131" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].feedforward" valueReference="1132" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].velocity_damping" valueReference="1133" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].stiffness" valueReference="1200" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].damping" valueReference="1201" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].min" valueReference="1202" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].max" valueReference="1203" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].deadband" valueReference="1211" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].Q_N" valueReference="1212" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].dp_N" valueReference="1213" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].D_m" valueReference="1217" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].J_m" valueReference="1218" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].b_m" valueReference="1219" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].N" valueReference="1220" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].eta" valueReference="1221" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].p_tank" valueReference="1222" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].K_v" valueReference="1230" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].T_i" valueReference="1231" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].feedforward" valueReference="1232" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].velocity_damping" valueReference="1233" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].stiffness" valueReference="1300" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="1200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].damping" valueReference="1301" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="700"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].min" valueReference="1302" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].max" valueReference="1303" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].deadband" valueReference="1311" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].Q_N" valueReference="1312" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="8.333333333333334e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].dp_N" valueReference="1313" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0003"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].D_m" valueReference="1317" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="1.9894367886486917e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].J_m" valueReference="1318" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].b_m" valueReference="1319" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].N" valueReference="1320" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].eta" valueReference="1321" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].p_tank" valueReference="1322" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].K_v" valueReference="1330" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].T_i" valueReference="1331" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].feedforward" valueReference="1332" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].velocity_damping" valueReference="1333" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].stiffness" valueReference="1400" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="600000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].damping" valueReference="1401" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].min" valueReference="1402" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].max" valueReference="1403" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].deadband" valueReference="1411" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].Q_N" valueReference="1412" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].dp_N" valueReference="1413" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].D_m" valueReference="1417" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].J_m" valueReference="1418" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].b_m" valueReference="1419" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].N" valueReference="1420" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].eta" valueReference="1421" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].p_tank" valueReference="1422" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].K_v" valueReference="1430" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].T_i" valueReference="1431" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].feedforward" valueReference="1432" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].velocity_damping" valueReference="1433" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].stiffness" valueReference="1500" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="111000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].damping" valueReference="1501" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].min" valueReference="1502" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].max" valueReference="1503" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].deadband" valueReference="1511" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].Q_N" valueReference="1512" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].dp_N" valueReference="1513" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="1e-12"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].D_m" valueReference="1517" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].J_m" valueReference="1518" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].b_m" valueReference="1519" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].N" valueReference="1520" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].eta" valueReference="1521" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].p_tank" valueReference="1522" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].K_v" valueReference="1530" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].T_i" valueReference="1531" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].feedforward" valueReference="1532" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].velocity_damping" valueReference="1533" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tool.x" valueReference="200" description="Force on the tool (world frame)" causality="input" variability="continuous">
+      <Real unit="N" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.x" valueReference="220" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="2.656"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tool.y" valueReference="201" description="Force on the tool (world frame)" causality="input" variability="continuous">
+      <Real unit="N" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.y" valueReference="221" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tool.z" valueReference="202" description="Force on the tool (world frame)" causality="input" variability="continuous">
+      <Real unit="N" min="-100000" max="100000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.z" valueReference="222" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_target[1]" valueReference="210" description="Joint target for trajectory = 0" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.07653731468482425"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_target[2]" valueReference="211" description="Joint target for trajectory = 0" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.6151234736580987"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_target[3]" valueReference="212" description="Joint target for trajectory = 0" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="1.2550901880134695"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_target[4]" valueReference="213" description="Joint target for trajectory = 0" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0800862503897926"/>
+    </ScalarVariable>
+    <ScalarVariable name="q_target[5]" valueReference="214" description="Joint target for trajectory = 0" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-1.2722825949086976"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_supply" valueReference="230" description="Supply pressure of the power unit" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="temperature" valueReference="231" description="Structure temperature (joint stiffness drift)" causality="input" variability="continuous">
+      <Real unit="K" displayUnit="degC" min="200" max="400" start="293.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_velocity.x" valueReference="312" description="TCP velocity J(q)·q̇" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_velocity.y" valueReference="313" description="TCP velocity J(q)·q̇" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_velocity.z" valueReference="314" description="TCP velocity J(q)·q̇" causality="output" variability="continuous">
+      <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp.x" valueReference="300" description="Actual TCP position" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp.y" valueReference="301" description="Actual TCP position" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp.z" valueReference="302" description="Actual TCP position" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_ref.x" valueReference="303" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_ref.y" valueReference="304" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_ref.z" valueReference="305" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error.x" valueReference="306" description="tcp − tcp_ref" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error.y" valueReference="307" description="tcp − tcp_ref" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error.z" valueReference="308" description="tcp − tcp_ref" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error_max.x" valueReference="309" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error_max.y" valueReference="310" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error_max.z" valueReference="311" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[1]" valueReference="321" description="Link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="322" description="Link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="323" description="Link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="324" description="Link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[5]" valueReference="325" description="Link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta[1]" valueReference="331" description="Motor-side angle, link-referred" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta[2]" valueReference="332" description="Motor-side angle, link-referred" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta[3]" valueReference="333" description="Motor-side angle, link-referred" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta[4]" valueReference="334" description="Motor-side angle, link-referred" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta[5]" valueReference="335" description="Motor-side angle, link-referred" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection[1]" valueReference="341" description="Joint deflection θ − q" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection[2]" valueReference="342" description="Joint deflection θ − q" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection[3]" valueReference="343" description="Joint deflection θ − q" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection[4]" valueReference="344" description="Joint deflection θ − q" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="deflection[5]" valueReference="345" description="Joint deflection θ − q" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_gravity[1]" valueReference="351" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_gravity[2]" valueReference="352" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_gravity[3]" valueReference="353" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_gravity[4]" valueReference="354" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_gravity[5]" valueReference="355" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
+      <Real unit="N.m" displayUnit="kN.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp_angle[1]" valueReference="361" description="Compensation angle added to the command" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp_angle[2]" valueReference="362" description="Compensation angle added to the command" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp_angle[3]" valueReference="363" description="Compensation angle added to the command" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp_angle[4]" valueReference="364" description="Compensation angle added to the command" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp_angle[5]" valueReference="365" description="Compensation angle added to the command" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[1]" valueReference="371" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[2]" valueReference="372" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[3]" valueReference="373" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[4]" valueReference="374" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="spool[5]" valueReference="375" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="1" displayUnit="%"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load[1]" valueReference="381" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load[2]" valueReference="382" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load[3]" valueReference="383" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load[4]" valueReference="384" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_load[5]" valueReference="385" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd[1]" valueReference="401" description="Motor-side set-point" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd[2]" valueReference="402" description="Motor-side set-point" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd[3]" valueReference="403" description="Motor-side set-point" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd[4]" valueReference="404" description="Motor-side set-point" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_cmd[5]" valueReference="405" description="Motor-side set-point" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d[1]" valueReference="411" description="Desired link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d[2]" valueReference="412" description="Desired link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d[3]" valueReference="413" description="Desired link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d[4]" valueReference="414" description="Desired link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_d[5]" valueReference="415" description="Desired link angle" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_supply" valueReference="390" description="Flow drawn from the supply" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="command_valid" valueReference="391" description="False while an external target is unreachable and the last valid command is held" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,137 @@
+//! The generated interface under review: snapshots of every modelDescription.xml, value
+//! references append-only, XML that validates against our rules and reads back, and
+//! deterministic .fmu archives.
+//!
+//! After an intended interface change: `UPDATE_SNAPSHOTS=1 cargo test -p packager`, and
+//! review the diff of `packager/snapshots/`.
+use model_description::ModelDescription;
+use std::path::PathBuf;
+
+fn snapshots() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots")
+}
+
+fn all() -> Vec<packager::Entry> {
+    packager::entries()
+        .into_iter()
+        .chain(packager::test_entries())
+        .collect()
+}
+
+#[test]
+fn model_descriptions_match_their_snapshots() {
+    let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();
+    for e in all() {
+        let xml = (e.xml)().unwrap();
+        let path = snapshots().join(format!("{}.xml", e.identifier));
+        if update {
+            std::fs::write(&path, &xml).unwrap();
+            continue;
+        }
+        let old = std::fs::read_to_string(&path)
+            .unwrap_or_else(|_| panic!("{} missing: UPDATE_SNAPSHOTS=1", path.display()));
+        if old != xml {
+            let first = old
+                .lines()
+                .zip(xml.lines())
+                .position(|(a, b)| a != b)
+                .unwrap_or(0);
+            panic!(
+                "{}: the interface changed (first difference at line {}):\n- {}\n+ {}\nreview it and run UPDATE_SNAPSHOTS=1 cargo test -p packager",
+                e.identifier,
+                first + 1,
+                old.lines().nth(first).unwrap_or(""),
+                xml.lines().nth(first).unwrap_or("")
+            );
+        }
+    }
+}
+
+#[test]
+fn value_references_are_append_only() {
+    // Every (vr, name, type) ever released must stay: a host's saved configuration,
+    // parameter sets and SSP connections address variables by these.
+    let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();
+    for e in all() {
+        let md = ModelDescription::from_xml(&(e.xml)().unwrap()).unwrap();
+        let now: Vec<String> = md
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| format!("{} {} {}", v.value_reference, v.name, kind(&v.kind)))
+            .collect();
+        let path = snapshots().join(format!("{}.vrs", e.identifier));
+        let released = std::fs::read_to_string(&path).unwrap_or_default();
+        for line in released.lines().filter(|l| !l.is_empty()) {
+            assert!(
+                now.iter().any(|n| n == line),
+                "{}: released variable '{line}' was removed or renumbered",
+                e.identifier
+            );
+        }
+        if update {
+            let mut all: Vec<String> = released
+                .lines()
+                .filter(|l| !l.is_empty())
+                .map(str::to_string)
+                .collect();
+            for n in &now {
+                if !all.contains(n) {
+                    all.push(n.clone());
+                }
+            }
+            std::fs::write(&path, all.join("\n") + "\n").unwrap();
+        } else {
+            for n in &now {
+                assert!(
+                    released.lines().any(|l| l == n),
+                    "{}: new variable '{n}' not yet recorded: UPDATE_SNAPSHOTS=1",
+                    e.identifier
+                );
+            }
+        }
+    }
+}
+
+fn kind(k: &model_description::VariableKind) -> &'static str {
+    match k {
+        model_description::VariableKind::Real(_) => "Real",
+        model_description::VariableKind::Integer(_) => "Integer",
+        model_description::VariableKind::Boolean(_) => "Boolean",
+        model_description::VariableKind::String(_) => "String",
+    }
+}
+
+#[test]
+fn descriptions_read_back_equal_and_pass_the_rules() {
+    for e in all() {
+        let xml = (e.xml)().unwrap();
+        let md = ModelDescription::from_xml(&xml).unwrap();
+        assert_eq!(
+            md.to_xml().unwrap(),
+            xml,
+            "{}: write → read → write is not stable",
+            e.identifier
+        );
+        let problems = model_description::rules::check(&md);
+        assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
+        assert!(
+            !xml.contains("inf\"") && !xml.contains("NaN\""),
+            "floats as xs:double"
+        );
+    }
+}
+
+#[test]
+fn packaging_is_deterministic() {
+    let dir = std::env::temp_dir().join(format!("pack-{}", std::process::id()));
+    let lib = dir.join("fake.so");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(&lib, b"\x7fELF not really a library").unwrap();
+    let e = &packager::entries()[0];
+    let a = std::fs::read(packager::package(e, &lib, &dir.join("a")).unwrap()).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1100));
+    let b = std::fs::read(packager::package(e, &lib, &dir.join("b")).unwrap()).unwrap();
+    assert_eq!(a, b, "same input, different bytes");
+    std::fs::remove_dir_all(&dir).ok();
+}

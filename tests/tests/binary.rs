@@ -1,0 +1,113 @@
+//! What the shared libraries inside the FMUs export and need.
+use integration_tests::*;
+
+const FMI2_CS: [&str; 34] = [
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
+];
+
+fn tool(cmd: &str, args: &[&str], file: &std::path::Path) -> String {
+    let out = std::process::Command::new(cmd)
+        .args(args)
+        .arg(file)
+        .output()
+        .unwrap_or_else(|e| panic!("{cmd}: {e}"));
+    assert!(out.status.success(), "{cmd} failed");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
+    for id in ["LeachateRobot", "ClogContact"] {
+        let u = Unpacked::new(id);
+        let nm = tool("nm", &["-D", "--defined-only"], &u.library());
+        let mut exported: Vec<&str> = nm
+            .lines()
+            .filter_map(|l| {
+                let f: Vec<&str> = l.split_whitespace().collect();
+                (f.len() == 3 && matches!(f[1], "T" | "D" | "B" | "R" | "W")).then_some(f[2])
+            })
+            .collect();
+        exported.sort_unstable();
+        let mut want = FMI2_CS.to_vec();
+        want.sort_unstable();
+        assert_eq!(exported, want, "{id}: exported symbols");
+        let dynamic = tool("readelf", &["-d"], &u.library());
+        for line in dynamic.lines().filter(|l| l.contains("(NEEDED)")) {
+            let lib = line
+                .split('[')
+                .nth(1)
+                .and_then(|s| s.split(']').next())
+                .unwrap_or("");
+            assert!(
+                [
+                    "libc.so.6",
+                    "libm.so.6",
+                    "libgcc_s.so.1",
+                    "ld-linux-x86-64.so.2"
+                ]
+                .contains(&lib),
+                "{id}: unexpected runtime dependency {lib}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_fmu_archives_hold_what_fmi_requires() {
+    for id in ["LeachateRobot", "ClogContact"] {
+        let f = std::fs::File::open(fmu_path(id)).unwrap();
+        let z = zip::ZipArchive::new(f).unwrap();
+        let names: Vec<String> = (0..z.len())
+            .filter_map(|i| {
+                z.name_for_index(i)
+                    .and_then(|r| r.ok())
+                    .map(|n| n.to_string())
+            })
+            .collect();
+        for want in [
+            "modelDescription.xml".to_string(),
+            format!("binaries/linux64/{id}.so"),
+            "documentation/index.html".to_string(),
+        ] {
+            assert!(names.contains(&want), "{id}: {want} missing from {names:?}");
+        }
+        let u = Unpacked::new(id);
+        let html = std::fs::read_to_string(u.dir.path().join("documentation/index.html")).unwrap();
+        assert!(html.contains("<table") && html.contains(id));
+        let md = u.description();
+        assert_eq!(md.co_simulation.model_identifier, id);
+    }
+}
