@@ -9,7 +9,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench
 
 all: fmu
 
@@ -51,6 +51,17 @@ lint:
 
 rust-test: fmu
 	$(CARGO) test --workspace --release --no-fail-fast
+	$(CARGO) run --release -q -p integration-tests --example long_run
+
+## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)
+memcheck: fmu
+	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
+
+## bench: criterion benches and the speed/footprint examples
+bench: fmu venv
+	$(CARGO) bench -p manipulator -p hydraulics -p leachate-robot
+	$(CARGO) run --release -p leachate-robot --example footprint
+	$(PY) examples/speed_fmpy.py
 
 py-test: fmu venv
 	$(PY) -m pytest tests/python -q
