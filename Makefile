@@ -59,7 +59,9 @@ memcheck: fmu
 
 ## bench: criterion benches and the speed/footprint examples
 bench: fmu venv
-	$(CARGO) bench -p manipulator -p hydraulics -p leachate-robot
+	$(CARGO) bench -p manipulator --bench mechanics
+	$(CARGO) bench -p hydraulics --bench actuator
+	$(CARGO) bench -p leachate-robot --bench scenario
 	$(CARGO) run --release -p leachate-robot --example footprint
 	$(PY) examples/speed_fmpy.py
 

@@ -7,6 +7,11 @@ import pathlib
 import sys
 import time
 
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from studies import common_args, run_cases, write_csv  # noqa: E402
 
@@ -38,6 +43,20 @@ def main(argv=None):
         rows.append([kind, int(comp), float(level), *r["max_mm"]])
     write_csv(pathlib.Path(a.out) / "calibration_temperature.csv",
               ["study", "compensation", "level", "max_e_x_mm", "max_e_y_mm", "max_e_z_mm"], rows)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    for comp, style in ((1, "o-"), (2, "s--")):
+        cal = [(r[2], r[5]) for r in rows if r[0] == "calibration" and r[1] == comp]
+        tmp = [(r[2], r[5]) for r in rows if r[0] == "temperature" and r[1] == comp]
+        axes[0].plot(*zip(*cal), style, label=f"compensation {comp}")
+        axes[1].plot(*zip(*tmp), style, label=f"compensation {comp}")
+    axes[0].set_xlabel("teach-in residual at A, Z [mm]")
+    axes[1].set_xlabel("structure temperature [°C]")
+    for ax in axes:
+        ax.set_ylabel("max |e_z| along B→C [mm]")
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(pathlib.Path(a.out) / "calibration_temperature.png", dpi=100)
     print(f"calibration residual (mm, Z) and temperature (°C): {len(cs)} cases in {wall:.2f} s")
     print(f"{'study':<12} {'comp':>4} {'level':>7} {'X mm':>8} {'Y mm':>8} {'Z mm':>8}")
     for r in rows:

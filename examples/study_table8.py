@@ -9,7 +9,11 @@ import pathlib
 import sys
 import time
 
-import numpy as np
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from studies import common_args, run_cases, write_csv  # noqa: E402
@@ -60,7 +64,25 @@ def main(argv=None):
         rows.append([scen, act, int(comp), *b, *af, *st])
         print(f"{scen:<10} {act:<10} {comp:>4}   {b[0]:.4f} {b[1]:.4f} {b[2]:.4f}      {af[0]:.4f} {af[1]:.4f} {af[2]:.4f}"
               f"      {st[0]:.4f} {st[1]:.4f} {st[2]:.4f}")
-    write_csv(pathlib.Path(a.out) / "disturbances.csv",
+    out = pathlib.Path(a.out)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
+    for (c, r) in zip(cs, res):
+        scen, act, comp = c["id"].split("/")
+        if scen == "baseline":
+            continue
+        ax = axes[0 if act == "ideal" else 1][0 if comp == "2" else 1]
+        ax.plot(r["time"], r["record"]["tcp_error.x"] * 1e3, label=f"{scen} e_x")
+        ax.plot(r["time"], r["record"]["tcp_error.z"] * 1e3, "--", label=f"{scen} e_z")
+        ax.set_title(f"{act} actuators, compensation {comp}")
+        ax.grid(True, alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("time [s]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("tcp_error [mm]")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out / "disturbances.png", dpi=100)
+    write_csv(out / "disturbances.csv",
               ["scenario", "actuators", "compensation", "before_x_mm", "before_y_mm", "before_z_mm",
                "after_x_mm", "after_y_mm", "after_z_mm", "settled_x_mm", "settled_y_mm", "settled_z_mm"], rows)
     return rows
