@@ -447,6 +447,42 @@ mod tests {
     }
 
     #[test]
+    fn spool_step_response_has_the_configured_time_constant() {
+        let a = j2();
+        let tau = a.params.spool_time_constant;
+        let db = a.params.deadband;
+        let u = 0.5 * (1.0 - db) + db; // opens to 0.5 after the deadband
+        let mut s = ActuatorState::default();
+        let inp = ActuatorInput {
+            command: u,
+            p_supply: 21e6,
+            tau_load: 0.0,
+        };
+        let h = tau / 1000.0;
+        let (mut t, mut t63) = (0.0, None);
+        while t < 5.0 * tau {
+            // the spool equation alone (RK4 on its linear first-order dynamics)
+            let f = |x: f64| a.derivative(&ActuatorState { spool: x, ..s }, &inp)[0];
+            let x = s.spool;
+            let k1 = f(x);
+            let k2 = f(x + 0.5 * h * k1);
+            let k3 = f(x + 0.5 * h * k2);
+            let k4 = f(x + h * k3);
+            s.spool = x + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            t += h;
+            if t63.is_none() && s.spool >= 0.5 * (1.0 - (-1.0f64).exp()) {
+                t63 = Some(t);
+            }
+        }
+        let t63 = t63.expect("reaches 63 %");
+        assert!(
+            (t63 / tau - 1.0).abs() < 0.01,
+            "63 % at {t63} s, τ_v = {tau} s"
+        );
+        assert!((s.spool - 0.5).abs() < 0.01);
+    }
+
+    #[test]
     fn bad_parameters_are_named() {
         let mut p = defaults::joint(2);
         p.volume = -1e-4;
