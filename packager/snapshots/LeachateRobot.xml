@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{a44a05b0-81b2-dbb2-56f3-d9f997e3e21f}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{796f9856-8caa-d3d4-504b-f4c0bae9d84f}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -88,6 +88,23 @@
       <DisplayUnit name="%" factor="100"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Angle">
+      <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="Fraction">
+      <Real quantity="Fraction" unit="1" displayUnit="%"/>
+    </SimpleType>
+    <SimpleType name="Length">
+      <Real quantity="Length" unit="m" displayUnit="mm"/>
+    </SimpleType>
+    <SimpleType name="Pressure">
+      <Real quantity="Pressure" unit="Pa" displayUnit="MPa"/>
+    </SimpleType>
+    <SimpleType name="Torque">
+      <Real quantity="Torque" unit="N.m" displayUnit="kN.m"/>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
     <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
@@ -618,175 +635,175 @@
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
     <ScalarVariable name="tcp.x" valueReference="300" description="Actual TCP position" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp.y" valueReference="301" description="Actual TCP position" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp.z" valueReference="302" description="Actual TCP position" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_ref.x" valueReference="303" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_ref.y" valueReference="304" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_ref.z" valueReference="305" description="TCP of an ideal rigid robot at the desired joint angles" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error.x" valueReference="306" description="tcp − tcp_ref" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error.y" valueReference="307" description="tcp − tcp_ref" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error.z" valueReference="308" description="tcp − tcp_ref" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error_max.x" valueReference="309" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error_max.y" valueReference="310" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="tcp_error_max.z" valueReference="311" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
-      <Real unit="m" displayUnit="mm"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="321" description="Link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="q[2]" valueReference="322" description="Link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="q[3]" valueReference="323" description="Link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="q[4]" valueReference="324" description="Link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="q[5]" valueReference="325" description="Link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta[1]" valueReference="331" description="Motor-side angle, link-referred" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta[2]" valueReference="332" description="Motor-side angle, link-referred" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta[3]" valueReference="333" description="Motor-side angle, link-referred" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta[4]" valueReference="334" description="Motor-side angle, link-referred" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta[5]" valueReference="335" description="Motor-side angle, link-referred" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="deflection[1]" valueReference="341" description="Joint deflection θ − q" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="deflection[2]" valueReference="342" description="Joint deflection θ − q" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="deflection[3]" valueReference="343" description="Joint deflection θ − q" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="deflection[4]" valueReference="344" description="Joint deflection θ − q" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="deflection[5]" valueReference="345" description="Joint deflection θ − q" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="tau_gravity[1]" valueReference="351" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="tau_gravity[2]" valueReference="352" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="tau_gravity[3]" valueReference="353" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="tau_gravity[4]" valueReference="354" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="tau_gravity[5]" valueReference="355" description="Gravity torque g(q) at the joint" causality="output" variability="continuous">
-      <Real unit="N.m" displayUnit="kN.m"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <ScalarVariable name="comp_angle[1]" valueReference="361" description="Compensation angle added to the command" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="comp_angle[2]" valueReference="362" description="Compensation angle added to the command" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="comp_angle[3]" valueReference="363" description="Compensation angle added to the command" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="comp_angle[4]" valueReference="364" description="Compensation angle added to the command" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="comp_angle[5]" valueReference="365" description="Compensation angle added to the command" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="spool[1]" valueReference="371" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
+      <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="spool[2]" valueReference="372" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
+      <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="spool[3]" valueReference="373" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
+      <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="spool[4]" valueReference="374" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
+      <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="spool[5]" valueReference="375" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="1" displayUnit="%"/>
+      <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="p_load[1]" valueReference="381" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="MPa"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="p_load[2]" valueReference="382" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="MPa"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="p_load[3]" valueReference="383" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="MPa"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="p_load[4]" valueReference="384" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="MPa"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="p_load[5]" valueReference="385" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
-      <Real unit="Pa" displayUnit="MPa"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[1]" valueReference="401" description="Motor-side set-point" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[2]" valueReference="402" description="Motor-side set-point" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[3]" valueReference="403" description="Motor-side set-point" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[4]" valueReference="404" description="Motor-side set-point" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[5]" valueReference="405" description="Motor-side set-point" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_d[1]" valueReference="411" description="Desired link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_d[2]" valueReference="412" description="Desired link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_d[3]" valueReference="413" description="Desired link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_d[4]" valueReference="414" description="Desired link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="theta_d[5]" valueReference="415" description="Desired link angle" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="Q_supply" valueReference="390" description="Flow drawn from the supply" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>

@@ -72,6 +72,16 @@ fn default_inputs() -> Inputs {
 }
 
 type V = Variable<LeachateRobot>;
+
+/// The TypeDefinitions quantity of an output unit.
+fn quantity_of(unit: &str) -> &'static str {
+    match unit {
+        "rad" => "Angle",
+        "N.m" => "Torque",
+        "Pa" => "Pressure",
+        _ => "Fraction",
+    }
+}
 type Vec3Of = fn(&LeachateRobot) -> Vec3;
 type Vec5Of = fn(&LeachateRobot) -> Vec5;
 
@@ -582,6 +592,7 @@ fn table() -> VariableTable<LeachateRobot> {
                 V::real(base + k as u32, &format!("{name}.{xyz}"), move |m| f(m)[k])
                     .output()
                     .units("m", "mm")
+                    .quantity("Length")
                     .describe(desc),
             );
         }
@@ -663,6 +674,7 @@ fn table() -> VariableTable<LeachateRobot> {
                 )
                 .output()
                 .units(unit, disp)
+                .quantity(quantity_of(unit))
                 .describe(desc),
             );
         }
