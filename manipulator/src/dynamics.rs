@@ -143,22 +143,7 @@ mod tests {
     use crate::kinematics::{inverse, jacobian_tcp};
 
     fn random_configs(m: &Model, n: usize) -> Vec<Vec5> {
-        let mut seed = 777u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        (0..n)
-            .map(|_| {
-                Vec5::from_fn(|i, _| {
-                    let j = &m.robot.joints[i];
-                    let (lo, hi) = (j.min.max(-2.5), j.max.min(2.5));
-                    lo + rnd() * (hi - lo)
-                })
-            })
-            .collect()
+        crate::random_configs(m, n, 777, 2.5)
     }
 
     #[test]

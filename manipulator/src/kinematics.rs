@@ -291,18 +291,7 @@ mod tests {
     #[test]
     fn jacobian_matches_finite_differences() {
         let r = Model::reference();
-        let mut seed = 12345u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for _ in 0..20 {
-            let q = Vec5::from_fn(|i, _| {
-                let j = &r.robot.joints[i];
-                j.min.max(-2.0) + rnd() * (j.max.min(2.0) - j.min.max(-2.0))
-            });
+        for q in crate::random_configs(&r, 20, 12345, 2.0) {
             let k = forward(&r, &q);
             let jac = jacobian_tcp(&k);
             for i in 0..5 {

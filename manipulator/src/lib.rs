@@ -48,5 +48,27 @@ pub type Mat3 = nalgebra::Matrix3<f64>;
 /// Geometric Jacobian of a point: linear rows 0–2, angular rows 3–5.
 pub type Jac = nalgebra::SMatrix<f64, 6, 5>;
 
+/// Seeded random configurations inside the joint ranges (clipped to ±`limit` rad),
+/// for the tests that check one algorithm against another.
+#[cfg(test)]
+pub(crate) fn random_configs(m: &robot::Model, n: usize, seed: u64, limit: f64) -> Vec<Vec5> {
+    let mut state = seed;
+    let mut rnd = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            Vec5::from_fn(|i, _| {
+                let j = &m.robot.joints[i];
+                let (lo, hi) = (j.min.max(-limit), j.max.min(limit));
+                lo + rnd() * (hi - lo)
+            })
+        })
+        .collect()
+}
+
 /// Standard gravity (m/s²), acting along −Z.
 pub const G0: f64 = 9.81;
