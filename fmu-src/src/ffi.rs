@@ -145,7 +145,11 @@ unsafe fn guard<M: FmuModel>(
     // SAFETY: per the contract, a live Box<Instance<M>> leaked by instantiate; the host
     // calls one instance from one thread at a time (FMI 2.0 §2.1.3).
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+    match catch_unwind(AssertUnwindSafe(|| {
+        let s = f(&mut *inst);
+        inst.trace(|| format!("{func} -> {s:?}"));
+        s
+    })) {
         Ok(s) => s as fmi2Status,
         Err(p) => {
             let what = panic_text(&*p);

@@ -164,8 +164,11 @@ impl<M: FmuModel> Instance<M> {
             resource_location,
             sink,
             logging_on,
-            // Everything but the call trace, which a host asks for by name.
-            enabled: cats.iter().map(|c| c.0 != "logCalls").collect(),
+            // Everything but the call trace, which a host asks for by name (or with logAll).
+            enabled: cats
+                .iter()
+                .map(|c| c.0 != "logCalls" && c.0 != "logAll")
+                .collect(),
             category_names: cats.iter().map(|c| c.0).collect(),
             state: FmiState::Instantiated,
             model: M::new(),
@@ -621,6 +624,11 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Res {
+        self.trace(|| {
+            format!(
+                "fmi2DoStep(currentCommunicationPoint = {current}, communicationStepSize = {h})"
+            )
+        });
         if let Err(s) = self.allowed("fmi2DoStep", mask::STEP_COMPLETE) {
             return s;
         }

@@ -432,10 +432,15 @@ fn debug_logging_categories() {
         let cats = [bad.as_ptr()];
         assert_eq!((api.set_debug_logging)(i.c, 1, 1, cats.as_ptr()), ERROR);
     }
-    let msg = i.log.messages.last();
+    // (the call trace of logCalls follows the error message)
     assert!(
-        msg.contains("logNonsense") && msg.contains("logStatusError"),
-        "{msg}"
+        i.log
+            .messages
+            .all()
+            .iter()
+            .any(|l| l.3.contains("logNonsense") && l.3.contains("logStatusError")),
+        "{:?}",
+        i.log.messages.all()
     );
 }
 
@@ -519,4 +524,40 @@ fn string_variables_round_trip() {
             "grid 7 / aperture 3 — 100%"
         );
     }
+}
+
+#[test]
+fn log_calls_traces_every_call_when_asked_for() {
+    let (u, api) = probe();
+    let i = Inst::new(&api, "p", &u.guid(), "", true).unwrap();
+    let cat = CString::new("logCalls").unwrap();
+    let cats = [cat.as_ptr()];
+    // SAFETY: arrays of length 1.
+    unsafe { assert_eq!((api.set_debug_logging)(i.c, 1, 1, cats.as_ptr()), OK) };
+    i.init(0.0, None);
+    assert_eq!(i.step(0.0, 0.1), OK);
+    let calls: Vec<_> = i
+        .log
+        .messages
+        .all()
+        .into_iter()
+        .filter(|l| l.2 == "logCalls")
+        .map(|l| l.3)
+        .collect();
+    assert!(
+        calls
+            .iter()
+            .any(|c| c.starts_with("fmi2DoStep(currentCommunicationPoint = 0")),
+        "{calls:?}"
+    );
+    assert!(
+        calls
+            .iter()
+            .any(|c| c == "fmi2ExitInitializationMode -> Ok"),
+        "{calls:?}"
+    );
+    // without the category nothing is traced
+    let j = Inst::new(&api, "q", &u.guid(), "", true).unwrap();
+    j.init(0.0, None);
+    assert!(j.log.messages.all().iter().all(|l| l.2 != "logCalls"));
 }
