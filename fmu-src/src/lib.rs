@@ -10,6 +10,57 @@
 //! * [`state`]: FMU state snapshots and their versioned, checksummed serialisation;
 //! * [`ffi`]: the C ABI, exported with [`export_fmu!`] from a `cdylib`; the only place
 //!   with `unsafe`, with `catch_unwind` at every entry point.
+//!
+//! A complete model, exercised through the same safe instance API the C ABI wraps
+//! (see `docs/exporting.md` for the cdylib and packaging steps):
+//!
+//! ```
+//! use fmu_src::{DefaultExperiment, FmuModel, Instance, Log, ModelError, ModelInfo, Status, StepEnd, TableCache, Variable, VariableTable};
+//! use serde::{Deserialize, Serialize};
+//!
+//! #[derive(Debug, Clone, Serialize, Deserialize)]
+//! pub struct Tank { pub area: f64, pub inflow: f64, pub level: f64 }
+//!
+//! static INFO: ModelInfo = ModelInfo {
+//!     model_name: "Tank", model_identifier: "Tank", description: "A tank filling up",
+//!     author: "you", version: "1.0", license: "MIT",
+//!     default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 10.0, tolerance: None, step_size: 0.1 }),
+//!     log_categories: &[],
+//! };
+//!
+//! impl FmuModel for Tank {
+//!     fn info() -> &'static ModelInfo { &INFO }
+//!     fn build_table() -> VariableTable<Self> {
+//!         type V = Variable<Tank>;
+//!         VariableTable::new(vec![
+//!             V::real(1, "area", |m| m.area).set_real(|m, x| m.area = x).fixed().unit("m2").min(1e-6),
+//!             V::real(2, "inflow", |m| m.inflow).set_real(|m, x| m.inflow = x).input().units("m3/s", "L/min"),
+//!             V::real(3, "level", |m| m.level).output().units("m", "mm"),
+//!         ]).expect("a consistent table")
+//!     }
+//!     fn table_cache() -> &'static TableCache<Self> { static C: TableCache<Tank> = TableCache::new(); &C }
+//!     fn new() -> Self { Tank { area: 2.0, inflow: 0.001, level: 0.0 } }
+//!     fn initialize(&mut self, _t0: f64, _log: &mut Log) -> Result<(), ModelError> { Ok(()) }
+//!     fn do_step(&mut self, _t: f64, h: f64, _log: &mut Log) -> Result<StepEnd, ModelError> {
+//!         self.level += self.inflow / self.area * h;
+//!         Ok(StepEnd::Continue)
+//!     }
+//! }
+//!
+//! let md = fmu_src::describe::describe::<Tank>().unwrap();          // what the packager writes
+//! assert!(md.to_xml().unwrap().contains(r#"name="level""#));
+//! let mut i = Instance::<Tank>::new("tank", &md.guid, true, None, false, Box::new(|_, _, _| {})).unwrap();
+//! assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
+//! assert_eq!(i.enter_initialization_mode(), Status::Ok);
+//! assert_eq!(i.exit_initialization_mode(), Status::Ok);
+//! for k in 0..100 {
+//!     assert_eq!(i.do_step(k as f64 * 0.1, 0.1), Status::Ok);
+//! }
+//! let mut level = [0.0];
+//! assert_eq!(i.get_real(&[3], &mut level), Status::Ok);
+//! assert!((level[0] - 0.005).abs() < 1e-12);
+//! assert_eq!(i.set_real(&[1], &[3.0]), Status::Error);                // fixed after initialisation
+//! ```
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod describe;

@@ -66,6 +66,11 @@ pub const CATALOGUE: &[UnitDef] = &[
         display: &[d("mm", 1e3, 0.0), d("um", 1e6, 0.0)],
     },
     UnitDef {
+        name: "m2",
+        base: b(0, 2, 0, 0, 0),
+        display: &[d("cm2", 1e4, 0.0)],
+    },
+    UnitDef {
         name: "m/s",
         base: b(0, 1, -1, 0, 0),
         display: &[d("mm/s", 1e3, 0.0)],
