@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{9bb1b00d-52ce-0d67-7441-25ac70914797}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{21935f20-444e-1b78-67bd-1ca304a79a00}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ClogContact" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -99,12 +99,12 @@
       <Unknown index="16" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
+      <Unknown index="11" dependencies="1 2 3 9 10"/>
+      <Unknown index="12" dependencies="1 9"/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="1 2 3 9 10"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

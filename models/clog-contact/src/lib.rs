@@ -168,27 +168,33 @@ fn table() -> VariableTable<ClogContact> {
             .output()
             .unit("N")
             .feedthrough(&[VR_X, VR_V])
+            .initial_depends_on(&[1, 2, 3, VR_X, VR_V])
             .describe("Force of the clog on the tool along X (negative: pushes the drill back)"),
         V::real(21, "penetration", |m| m.penetration())
             .output()
             .units("m", "mm")
             .feedthrough(&[VR_X])
+            .initial_depends_on(&[1, VR_X])
             .describe("Tip position past the clog face"),
         V::boolean(22, "broken", |m| m.broken)
             .output()
+            .initial_depends_on(&[])
             .describe("The clog has broken through"),
         V::integer(23, "breakthroughs", |m| m.breakthroughs)
             .output()
+            .initial_depends_on(&[])
             .describe("Number of breakthroughs so far (0 or 1)"),
         V::real(24, "breakthrough_time", |m| m.breakthrough_time)
             .output()
             .discrete()
             .unit("s")
+            .initial_depends_on(&[])
             .describe("Time of the breakthrough (−1 before it)"),
         V::real(25, "peak_force", |m| m.peak_force)
             .output()
             .discrete()
             .unit("N")
+            .initial_depends_on(&[1, 2, 3, VR_X, VR_V])
             .describe("Largest contact force magnitude seen at a communication point"),
     ];
     VariableTable::new(vars).expect("ClogContact variable table")
