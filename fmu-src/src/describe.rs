@@ -10,7 +10,7 @@ use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 
 /// The capability flags this exporter states for every FMU (and honours).
-pub fn capabilities(model_identifier: &str) -> CoSimulation {
+pub fn capabilities(model_identifier: &str, directional_derivatives: bool) -> CoSimulation {
     CoSimulation {
         model_identifier: model_identifier.to_string(),
         needs_execution_tool: false,
@@ -22,7 +22,7 @@ pub fn capabilities(model_identifier: &str) -> CoSimulation {
         can_not_use_memory_management_functions: true,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
+        provides_directional_derivative: directional_derivatives,
     }
 }
 
@@ -186,7 +186,7 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
         )),
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: Some(0),
-        co_simulation: capabilities(info.model_identifier),
+        co_simulation: capabilities(info.model_identifier, M::PROVIDES_DIRECTIONAL_DERIVATIVE),
         unit_definitions,
         type_definitions,
         log_categories: Some(LogCategories {

@@ -790,6 +790,69 @@ pub unsafe fn unsupported<M: FmuModel>(
 }
 
 /// # Safety
+/// FMI 2.0 contract: the arrays hold `nu` / `nk` elements when those are > 0.
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    nu: usize,
+    knowns: *const fmi2ValueReference,
+    nk: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    if !M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+        // SAFETY: forwarded contract.
+        return unsafe {
+            unsupported::<M>(
+                c,
+                F,
+                mask::GET,
+                "providesDirectionalDerivative=\"false\" for this model",
+            )
+        };
+    }
+    // SAFETY: forwarded contract; slices are built only for non-zero counts and non-NULL pointers.
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let unk = match array_args(
+                inst,
+                F,
+                mask::GET,
+                nu,
+                &[
+                    ("vUnknown_ref", unknowns.is_null()),
+                    ("dvUnknown", dv_unknown.is_null()),
+                ],
+            ) {
+                Err(s) => return s,
+                Ok(false) => return Status::Ok,
+                Ok(true) => std::slice::from_raw_parts(unknowns, nu),
+            };
+            let (kn, dk): (&[u32], &[f64]) = match array_args(
+                inst,
+                F,
+                mask::GET,
+                nk,
+                &[
+                    ("vKnown_ref", knowns.is_null()),
+                    ("dvKnown", dv_known.is_null()),
+                ],
+            ) {
+                Err(s) => return s,
+                Ok(false) => (&[], &[]),
+                Ok(true) => (
+                    std::slice::from_raw_parts(knowns, nk),
+                    std::slice::from_raw_parts(dv_known, nk),
+                ),
+            };
+            let out = std::slice::from_raw_parts_mut(dv_unknown, nu);
+            inst.directional_derivative(unk, kn, dk, out)
+        })
+    }
+}
+
+/// # Safety
 /// `c` as in [`guard`]; `value` NULL or writable.
 pub unsafe fn get_real_status<M: FmuModel>(
     c: fmi2Component,
@@ -853,9 +916,9 @@ pub unsafe fn get_status_unsupported<M: FmuModel>(
 macro_rules! export_fmu {
     ($M:ty) => {
         const _: () = {
+            use std::ffi::c_char;
             use $crate::ffi::*;
             use $crate::instance::mask;
-            use std::ffi::c_char;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -866,7 +929,12 @@ macro_rules! export_fmu {
                 get_version()
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { set_debug_logging::<$M>(c, on, n, cats) }
             }
             #[no_mangle]
@@ -886,16 +954,31 @@ macro_rules! export_fmu {
                 unsafe { free_instance::<$M>(c) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                t0: fmi2Real,
+                sd: fmi2Boolean,
+                t1: fmi2Real,
+            ) -> fmi2Status {
                 unsafe { setup_experiment::<$M>(c, td, tol, t0, sd, t1) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { simple::<$M>(c, "fmi2EnterInitializationMode", |i| i.enter_initialization_mode()) }
+                unsafe {
+                    simple::<$M>(c, "fmi2EnterInitializationMode", |i| {
+                        i.enter_initialization_mode()
+                    })
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { simple::<$M>(c, "fmi2ExitInitializationMode", |i| i.exit_initialization_mode()) }
+                unsafe {
+                    simple::<$M>(c, "fmi2ExitInitializationMode", |i| {
+                        i.exit_initialization_mode()
+                    })
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
@@ -906,79 +989,135 @@ macro_rules! export_fmu {
                 unsafe { simple::<$M>(c, "fmi2Reset", |i| i.reset()) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { get_real::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { get_integer::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { get_boolean::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
                 unsafe { get_string::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
                 unsafe { set_real::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { set_integer::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { set_boolean::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
                 unsafe { set_string::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { get_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { set_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { free_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
                 unsafe { serialized_fmu_state_size::<$M>(c, s, size) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
                 unsafe { serialize_fmu_state::<$M>(c, s, b, size) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
                 unsafe { deserialize_fmu_state::<$M>(c, b, size, s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _k: *const fmi2ValueReference,
-                _nk: usize,
-                _dk: *const fmi2Real,
-                _du: *mut fmi2Real,
+                u: *const fmi2ValueReference,
+                nu: usize,
+                k: *const fmi2ValueReference,
+                nk: usize,
+                dk: *const fmi2Real,
+                du: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    unsupported::<$M>(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        mask::GET,
-                        "providesDirectionalDerivative=\"false\" (a Co-Simulation FMU with internal solver states has no exposed Jacobian)",
-                    )
-                }
+                unsafe { get_directional_derivative::<$M>(c, u, nu, k, nk, dk, du) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -989,7 +1128,12 @@ macro_rules! export_fmu {
                 _v: *const fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    unsupported::<$M>(c, "fmi2SetRealInputDerivatives", mask::SET, "canInterpolateInputs=\"false\": inputs are held constant over a step")
+                    unsupported::<$M>(
+                        c,
+                        "fmi2SetRealInputDerivatives",
+                        mask::SET,
+                        "canInterpolateInputs=\"false\": inputs are held constant over a step",
+                    )
                 }
             }
             #[no_mangle]
@@ -1001,11 +1145,21 @@ macro_rules! export_fmu {
                 _v: *mut fmi2Real,
             ) -> fmi2Status {
                 unsafe {
-                    unsupported::<$M>(c, "fmi2GetRealOutputDerivatives", mask::OUTPUT_DERIVATIVES, "maxOutputDerivativeOrder=\"0\"")
+                    unsupported::<$M>(
+                        c,
+                        "fmi2GetRealOutputDerivatives",
+                        mask::OUTPUT_DERIVATIVES,
+                        "maxOutputDerivativeOrder=\"0\"",
+                    )
                 }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, nsp: fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                nsp: fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { do_step::<$M>(c, t, h, nsp) }
             }
             #[no_mangle]
@@ -1013,23 +1167,43 @@ macro_rules! export_fmu {
                 unsafe { simple::<$M>(c, "fmi2CancelStep", |i| i.cancel_step()) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Status) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2Status,
+            ) -> fmi2Status {
                 unsafe { get_status_unsupported::<$M>(c, "fmi2GetStatus", k) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
                 unsafe { get_real_status::<$M>(c, k, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2Integer) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2Integer,
+            ) -> fmi2Status {
                 unsafe { get_status_unsupported::<$M>(c, "fmi2GetIntegerStatus", k) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
                 unsafe { get_boolean_status::<$M>(c, k, v) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, _v: *mut fmi2String) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                _v: *mut fmi2String,
+            ) -> fmi2Status {
                 unsafe { get_status_unsupported::<$M>(c, "fmi2GetStringStatus", k) }
             }
         };

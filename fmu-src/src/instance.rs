@@ -689,6 +689,76 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
+    /// fmi2GetDirectionalDerivative: dv_unknown = (∂unknowns/∂knowns)·dv_known at the
+    /// current state, from the model's partials over the declared direct dependencies.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Res {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Err(s) = self.allowed(F, mask::GET) {
+            return s;
+        }
+        if let Err(s) = self.ensure_initialized(F) {
+            return s;
+        }
+        if let Some(bad) = dv_known.iter().find(|x| !x.is_finite()) {
+            return self.fail(
+                Status::Error,
+                &format!("{F}: seed value {bad} is not finite"),
+            );
+        }
+        let table = self.table.shared();
+        for &k in knowns {
+            match lookup(&table, F, k, BaseType::Real) {
+                Err(m) => return self.fail(Status::Error, &m),
+                Ok(v) if !matches!(v.causality, Causality::Input | Causality::Parameter) => {
+                    return self.fail(
+                        Status::Error,
+                        &format!("{F}: known '{}' is not an input or parameter", v.name),
+                    );
+                }
+                Ok(_) => {}
+            }
+        }
+        let mut result = vec![0.0; unknowns.len()];
+        for (r, &u) in result.iter_mut().zip(unknowns) {
+            let v = match lookup(&table, F, u, BaseType::Real) {
+                Err(m) => return self.fail(Status::Error, &m),
+                Ok(v) if v.causality != Causality::Output => {
+                    return self.fail(
+                        Status::Error,
+                        &format!("{F}: unknown '{}' is not an output", v.name),
+                    );
+                }
+                Ok(v) => v,
+            };
+            let deps: &[u32] = match &v.output_deps {
+                crate::variables::Deps::Only(d) => d,
+                crate::variables::Deps::All => &[],
+            };
+            for (&k, &dk) in knowns.iter().zip(dv_known) {
+                if !deps.contains(&k) {
+                    continue; // structural zero
+                }
+                match self.model.directional_derivative(u, k) {
+                    Some(d) => *r += d * dk,
+                    None => {
+                        return self.fail(
+                            Status::Error,
+                            &format!("{F}: ∂{}/∂(vr {k}) is not available", v.name),
+                        );
+                    }
+                }
+            }
+        }
+        out.copy_from_slice(&result);
+        Status::Ok
+    }
+
     pub fn cancel_step(&mut self) -> Res {
         // Steps are synchronous: there is never one to cancel.
         match self.allowed("fmi2CancelStep", mask::STEP_IN_PROGRESS) {

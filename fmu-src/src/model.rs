@@ -163,6 +163,17 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
+    /// Whether [`FmuModel::directional_derivative`] is implemented (the
+    /// `providesDirectionalDerivative` flag follows it).
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
+
+    /// ∂unknown/∂known at the current state, for an output `unknown` and an input or
+    /// parameter `known` that it depends on directly (its `feedthrough` list). Pairs
+    /// outside that list are structural zeros and never asked for.
+    fn directional_derivative(&self, _unknown: u32, _known: u32) -> Option<f64> {
+        None
+    }
+
     /// Extra HTML for `documentation/index.html` (equations, usage).
     fn documentation() -> String {
         String::new()

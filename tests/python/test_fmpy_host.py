@@ -224,3 +224,16 @@ def test_error_is_reported_as_status_not_crash(clog_fmu):
     f.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
     f.terminate()
     f.freeInstance()
+
+
+def test_clog_directional_derivative_through_fmpy(clog_fmu):
+    md, f = _slave(clog_fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    _init(f)
+    f.setReal([vr["x_tip"], vr["v_tip"]], [2.7565, 0.002])  # in contact, intact
+    d = f.getDirectionalDerivative([vr["F_contact.x"]], [vr["x_tip"], vr["v_tip"]], [1.0, 0.0])
+    k = f.getReal([vr["stiffness"]])[0]
+    assert d[0] == -k
+    assert md.coSimulation.providesDirectionalDerivative
+    f.terminate()
+    f.freeInstance()

@@ -561,3 +561,96 @@ fn log_calls_traces_every_call_when_asked_for() {
     j.init(0.0, None);
     assert!(j.log.messages.all().iter().all(|l| l.2 != "logCalls"));
 }
+
+#[test]
+fn clog_directional_derivatives_match_finite_differences() {
+    let (u, api) = clog();
+    let i = Inst::new(&api, "c", &u.guid(), "", false).unwrap();
+    let (x, v, f, pen) = (
+        u.vr("x_tip"),
+        u.vr("v_tip"),
+        u.vr("F_contact.x"),
+        u.vr("penetration"),
+    );
+    i.init(0.0, None);
+    let dd = |unknowns: &[u32], knowns: &[u32], seed: &[f64]| -> (Status, Vec<f64>) {
+        let mut out = vec![0.0; unknowns.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            (api.get_directional_derivative)(
+                i.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    };
+    let fd = |vr: u32, at: f64, h: f64| -> f64 {
+        assert_eq!(i.set_real(vr, at + h), OK);
+        let a = i.get_real(f);
+        assert_eq!(i.set_real(vr, at - h), OK);
+        let b = i.get_real(f);
+        assert_eq!(i.set_real(vr, at), OK);
+        (a - b) / (2.0 * h)
+    };
+    // before contact, in contact (intact), then after breakthrough (friction on v)
+    for (xt, vt, step_to_break) in [
+        (2.750, 0.001, false),
+        (2.7565, 0.002, false),
+        (2.7565, 0.002, true),
+    ] {
+        assert_eq!(i.set_real(x, xt), OK);
+        assert_eq!(i.set_real(v, vt), OK);
+        if step_to_break {
+            assert_eq!(i.set_real(x, 2.758), OK); // 400 N: breaks in this step
+            assert_eq!(i.step(0.0, 0.01), OK);
+            assert_eq!(i.set_real(x, xt), OK);
+        }
+        let (s, d) = dd(&[f, pen], &[x, v], &[1.0, 0.0]);
+        assert_eq!(s, OK, "{}", i.log.messages.last());
+        let want_x = fd(x, xt, 1e-7);
+        assert!(
+            (d[0] - want_x).abs() <= 1e-6 * want_x.abs().max(1.0),
+            "∂F/∂x {} vs {want_x}",
+            d[0]
+        );
+        assert_eq!(d[1], 1.0); // ∂penetration/∂x_tip
+        let (_, dv) = dd(&[f], &[v], &[1.0]);
+        let want_v = fd(v, vt, 1e-7);
+        assert!(
+            (dv[0] - want_v).abs() <= 1e-5 * want_v.abs().max(1.0),
+            "∂F/∂v {} vs {want_v}",
+            dv[0]
+        );
+    }
+    // a linear combination of seeds
+    let (_, both) = dd(&[f], &[x, v], &[2.0, 3.0]);
+    let (_, ox) = dd(&[f], &[x], &[1.0]);
+    let (_, ov) = dd(&[f], &[v], &[1.0]);
+    assert!((both[0] - (2.0 * ox[0] + 3.0 * ov[0])).abs() < 1e-9);
+    // wrong roles and NaN seeds are refused
+    assert_eq!(dd(&[x], &[v], &[1.0]).0, ERROR);
+    assert!(i.log.messages.last().contains("is not an output"));
+    assert_eq!(dd(&[f], &[f], &[1.0]).0, ERROR);
+    assert!(i
+        .log
+        .messages
+        .last()
+        .contains("is not an input or parameter"));
+    assert_eq!(dd(&[f], &[x], &[f64::NAN]).0, ERROR);
+    // SAFETY: NULL arrays with non-zero counts must be refused before any read.
+    unsafe {
+        assert_eq!(
+            (api.get_directional_derivative)(i.c, null(), 1, null(), 0, null(), null_mut()),
+            ERROR
+        );
+        assert_eq!(
+            (api.get_directional_derivative)(i.c, null(), 0, null(), 0, null(), null_mut()),
+            OK
+        );
+    }
+}

@@ -65,6 +65,28 @@ impl ClogContact {
         }
     }
 
+    /// (∂F/∂x_tip, ∂F/∂v_tip) of [`ClogContact::contact_force`] (N/m, N·s/m).
+    pub fn contact_force_partials(&self) -> (f64, f64) {
+        let d = self.penetration();
+        if d <= 0.0 {
+            (0.0, 0.0)
+        } else if !self.broken {
+            if self.stiffness * d + self.damping * self.v > 0.0 {
+                (-self.stiffness, -self.damping)
+            } else {
+                (0.0, 0.0)
+            }
+        } else if d < self.length {
+            let th = (self.v / self.friction_velocity).tanh();
+            (
+                0.0,
+                -self.friction_force / self.friction_velocity * (1.0 - th * th),
+            )
+        } else {
+            (0.0, 0.0)
+        }
+    }
+
     fn check(&self) -> Result<(), ModelError> {
         let positive = [
             ("stiffness", self.stiffness),
@@ -243,6 +265,17 @@ impl FmuModel for ClogContact {
 
     fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
         self.check()
+    }
+
+    const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
+
+    fn directional_derivative(&self, unknown: u32, known: u32) -> Option<f64> {
+        match (unknown, known) {
+            (20, VR_X) => Some(self.contact_force_partials().0),
+            (20, VR_V) => Some(self.contact_force_partials().1),
+            (21, VR_X) => Some(1.0),
+            _ => None,
+        }
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
