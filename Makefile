@@ -52,6 +52,7 @@ lint:
 rust-test: fmu
 	$(CARGO) test --workspace --release --no-fail-fast
 	$(CARGO) run --release -q -p integration-tests --example long_run
+	$(CARGO) run --release -q -p manipulator --example paper_statics target/paper
 
 ## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)
 memcheck: fmu
