@@ -59,7 +59,8 @@ def write_ssp(path: pathlib.Path, stop=40.0):
     """The robot + clog system as an SSP 1.0 archive."""
     ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-  xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="RobotClog">
+  xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="RobotClog">
   <ssd:System name="RobotClog">
     <ssd:Elements>
       <ssd:Component name="robot" source="resources/LeachateRobot.fmu" type="application/x-fmu-sharedlibrary">
@@ -68,14 +69,38 @@ def write_ssp(path: pathlib.Path, stop=40.0):
           <ssd:Connector name="tcp_velocity.x" kind="output"><ssc:Real/></ssd:Connector>
           <ssd:Connector name="tcp_error.x" kind="output"><ssc:Real/></ssd:Connector>
           <ssd:Connector name="F_tool.x" kind="input"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="compensation" kind="parameter"><ssc:Integer/></ssd:Connector>
         </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="robot">
+                <ssv:Parameters>
+                  <ssv:Parameter name="compensation"><ssv:Integer value="3"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
       </ssd:Component>
       <ssd:Component name="clog" source="resources/ClogContact.fmu" type="application/x-fmu-sharedlibrary">
         <ssd:Connectors>
           <ssd:Connector name="x_tip" kind="input"><ssc:Real/></ssd:Connector>
           <ssd:Connector name="v_tip" kind="input"><ssc:Real/></ssd:Connector>
           <ssd:Connector name="F_contact.x" kind="output"><ssc:Real/></ssd:Connector>
+          <ssd:Connector name="x_clog" kind="parameter"><ssc:Real/></ssd:Connector>
         </ssd:Connectors>
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="clog">
+                <ssv:Parameters>
+                  <ssv:Parameter name="x_clog"><ssv:Real value="2.70"/></ssv:Parameter>
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
       </ssd:Component>
     </ssd:Elements>
     <ssd:Connections>
@@ -93,6 +118,47 @@ def write_ssp(path: pathlib.Path, stop=40.0):
         z.write(ROBOT_FMU, "resources/LeachateRobot.fmu")
         z.write(CLOG_FMU, "resources/ClogContact.fmu")
     return path
+
+
+class _Param:
+    def __init__(self, name, value):
+        self.name, self.value = name, value
+
+
+class _ParameterSet:
+    """fmpy's SSP simulator takes parameters as an object, not from the SSD's bindings."""
+
+    parameters = [_Param("robot.compensation", 3), _Param("clog.x_clog", 2.70)]
+
+
+def ssp_runs(ssp, stop):
+    """Runs the SSP in the hosts here that read SSP: fmpy's SSP simulator and libcosim."""
+    from fmpy.ssp.simulation import simulate_ssp
+    r = simulate_ssp(str(ssp), stop_time=stop, step_size=0.01, parameter_set=_ParameterSet())
+    f = r["clog.F_contact.x"]
+    print(f"SSP through fmpy (Jacobi, 0.01 s): peak contact force at communication points {-np.min(f):.1f} N")
+    out = {"fmpy_peak": float(-np.min(f))}
+    try:
+        from libcosimpy.CosimEnums import CosimVariableType
+        from libcosimpy.CosimExecution import CosimExecution
+        from libcosimpy.CosimObserver import CosimObserver
+    except ImportError:
+        print("libcosimpy is not installed: SSP through libcosim skipped")
+        return out
+    ex = CosimExecution.from_ssp_file(ssp_path=str(ssp), step_size=int(1e7))
+    clog = ex.slave_index_from_instance_name("clog")
+    obs = CosimObserver.create_time_series()
+    ex.add_observer(observer=obs)
+    vr = {v.name.decode(): v.reference for v in ex.slave_variables(slave_index=clog)}
+    obs.start_time_series(slave_index=clog, value_reference=vr["peak_force"], variable_type=CosimVariableType.REAL)
+    ex.simulate_until(target_time=int(stop * 1e9))
+    _, steps, peak = obs.time_series_real_samples(slave_index=clog, value_reference=vr["peak_force"],
+                                                  from_step=0, sample_count=int(stop / 0.01) + 1)
+    k = int(np.argmax(np.asarray(peak) >= 200.0)) if max(peak) >= 200.0 else None
+    print(f"SSP through libcosim (its parameter bindings, Jacobi, 0.01 s): peak contact force {max(peak):.1f} N"
+          + (f", breakthrough at t = {steps[k] * 0.01:.2f} s" if k is not None else ", no breakthrough"))
+    out["libcosim_peak"] = float(max(peak))
+    return out
 
 
 def main(argv=None):
@@ -125,10 +191,7 @@ def main(argv=None):
     ssp = write_ssp(out / "robot_clog.ssp", a.stop)
     print(f"wrote {out / 'clog_coupling.csv'}, clog_coupling.png and {ssp}")
     if a.ssp:
-        from fmpy.ssp.simulation import simulate_ssp
-        r = simulate_ssp(str(ssp), stop_time=a.stop, step_size=0.01)
-        f = r["clog.F_contact.x"] if "clog.F_contact.x" in r.dtype.names else r[r.dtype.names[-1]]
-        print(f"SSP through fmpy: peak contact force {-np.min(f):.1f} N over {len(r)} steps")
+        ssp_runs(ssp, a.stop)
     return rows, peak, broke_at
 
 
