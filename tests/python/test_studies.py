@@ -64,3 +64,17 @@ def test_coupled_run_breaks_through_near_200_newtons(tmp_path):
     force = rows[:, 3]
     after = force[rows[:, 0] > broke_at + 0.1]
     assert np.all(np.abs(after) <= 20.0 + 1e-9)  # sliding friction only
+
+
+def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluster):
+    import study_calibration_temperature as ct
+    cases = [c for c in ct.cases() if c["id"].split("/")[1] == "2"
+             and c["id"].split("/")[2] in ("0.0", "0.05", "-0.1", "20.0", "40.0", "60.0")]
+    res = run_cases(cases, scheduler=cluster, progress=False)
+    z = {c["id"]: r["max_mm"][2] for c, r in zip(cases, res)}
+    # a teach-in residual r leaves |r| of Z error with the exact full compensator
+    assert z["calibration/2/0.0"] < 0.001
+    assert abs(z["calibration/2/0.05"] - 0.05) < 0.005
+    assert abs(z["calibration/2/-0.1"] - 0.10) < 0.01
+    # stiffness drift the compensator does not know about grows with the temperature offset
+    assert z["temperature/2/20.0"] < 0.001 < z["temperature/2/40.0"] < z["temperature/2/60.0"]
