@@ -9,11 +9,11 @@ use std::collections::{HashMap, HashSet};
 /// or quoted `'...'`, or `der(name)` / `der(name, n)`.
 pub fn is_structured_name(name: &str) -> bool {
     if let Some(inner) = name.strip_prefix("der(").and_then(|r| r.strip_suffix(')')) {
-        let (n, order) = match inner.rsplit_once(',') {
-            Some((n, o)) if o.trim().parse::<u32>().is_ok() => (n, Some(o)),
-            _ => (inner, None),
+        // der(name) or der(name, order)
+        let n = match inner.rsplit_once(',') {
+            Some((n, o)) if o.trim().parse::<u32>().is_ok() => n,
+            _ => inner,
         };
-        let _ = order;
         return is_structured_name(n.trim());
     }
     let b = name.as_bytes();
@@ -320,9 +320,6 @@ fn check_variable(
     }
     match &v.kind {
         VariableKind::Real(r) => {
-            if matches!(var, crate::Variability::Discrete) {
-                // Real discrete is legal; nothing to add.
-            }
             let (mut unit, mut du) = (r.unit.as_deref(), r.display_unit.as_deref());
             if let Some(t) = &r.declared_type {
                 match types.get(t.as_str()) {
