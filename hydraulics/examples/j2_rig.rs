@@ -1,20 +1,10 @@
 //! J2's actuator on the one-joint rig: holding pressure, top speed, servo droop.
 //! `cargo run --release -p hydraulics --example j2_rig`
 use hydraulics::rig::{Drive, Rig};
-use hydraulics::{defaults, Actuator, Servo, ServoParams};
+use hydraulics::ServoParams;
 
 fn rig(servo: ServoParams, tau: f64) -> Rig {
-    let actuator = Actuator::new(defaults::joint(2)).unwrap();
-    let servo = Servo::new(servo, &actuator, defaults::SUPPLY_PRESSURE);
-    Rig {
-        actuator,
-        servo,
-        stiffness: 2.0e6,
-        damping: 2000.0,
-        inertia: 183.0,
-        gravity_torque: tau,
-        p_supply: defaults::SUPPLY_PRESSURE,
-    }
+    Rig::reference_j2(servo, tau)
 }
 
 fn settle(r: &Rig, theta: f64) -> f64 {

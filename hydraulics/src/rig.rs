@@ -34,6 +34,25 @@ pub enum Drive<'a> {
 }
 
 impl Rig {
+    /// J2 of the reference robot at pose A: the default J2 actuator at 21 MPa, k2 = 2·10⁶
+    /// N·m/rad, joint damping 2000 N·m·s/rad, link inertia 183 kg·m², and `gravity_torque`
+    /// (973 N·m at A).
+    pub fn reference_j2(servo: crate::servo::ServoParams, gravity_torque: f64) -> Rig {
+        let actuator =
+            Actuator::new(crate::defaults::joint(2)).expect("the default J2 actuator is valid");
+        let p_supply = crate::defaults::SUPPLY_PRESSURE;
+        let servo = Servo::new(servo, &actuator, p_supply);
+        Rig {
+            actuator,
+            servo,
+            stiffness: 2.0e6,
+            damping: 2000.0,
+            inertia: 183.0,
+            gravity_torque,
+            p_supply,
+        }
+    }
+
     /// The state at rest holding the gravity torque at motor angle θ (servo at steady state
     /// with zero error, load pressure and spool where the leakage needs them).
     pub fn at_rest(&self, theta: f64) -> RigState {
@@ -147,19 +166,8 @@ mod tests {
     use crate::defaults::{self, SUPPLY_PRESSURE};
     use crate::servo::ServoParams;
 
-    /// J2 of the reference robot at pose A: I ≈ 183 kg·m², τ_g ≈ 973 N·m, k2 = 2e6.
     fn j2_rig(servo: ServoParams, gravity_torque: f64) -> Rig {
-        let actuator = Actuator::new(defaults::joint(2)).unwrap();
-        let servo = Servo::new(servo, &actuator, SUPPLY_PRESSURE);
-        Rig {
-            actuator,
-            servo,
-            stiffness: 2.0e6,
-            damping: 2000.0,
-            inertia: 183.0,
-            gravity_torque,
-            p_supply: SUPPLY_PRESSURE,
-        }
+        Rig::reference_j2(servo, gravity_torque)
     }
 
     fn settle(rig: &Rig, theta: f64, seconds: f64) -> (RigState, f64) {
