@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from robotfmu import ROOT, reduction, run_case  # noqa: E402
+from studies import ROOT, reduction, simulate_curve  # noqa: E402
 
 OUT = ROOT / "target" / "demo"
 COMPS = [(0, "off"), (1, "paper (J2+J3)"), (2, "full (all joints)")]
@@ -30,7 +30,7 @@ def main():
     for hyd in (False, True):
         for code, name in COMPS:
             label = f"{'hydraulic' if hyd else 'ideal'} actuators, compensation {name}"
-            results[(hyd, code)] = run_case({"hydraulics": hyd, "compensation": code}, label)
+            results[(hyd, code)] = simulate_curve({"hydraulics": hyd, "compensation": code}, label)
     wall = time.perf_counter() - t0
 
     print("Table 6 — max |e| along B→C [mm] and reduction η [%] (LeachateRobot.fmu through fmpy)")

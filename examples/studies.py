@@ -16,14 +16,42 @@ import os
 import pathlib
 import time as _time
 
+from dataclasses import dataclass
+
 import numpy as np
-from fmpy import extract, read_model_description
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Slave
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 ROBOT_FMU = ROOT / "target" / "fmu" / "LeachateRobot.fmu"
 CLOG_FMU = ROOT / "target" / "fmu" / "ClogContact.fmu"
 OUT = ROOT / "target" / "studies"
+LINE_START_X = 2.656  # B, m
+
+
+@dataclass
+class Curve:
+    """The TCP error along the line of one simulate_fmu run (what make demo plots)."""
+    label: str
+    distance_mm: np.ndarray
+    error_mm: np.ndarray  # (n, 3)
+
+    @property
+    def max_abs_mm(self) -> np.ndarray:
+        return np.abs(self.error_mm).max(axis=0)
+
+
+def simulate_curve(start_values: dict, label: str = "", stop_time: float = 40.0) -> Curve:
+    """The paper scenario through fmpy's simulate_fmu (the reference host), as a Curve."""
+    r = simulate_fmu(str(ROBOT_FMU), start_values=start_values, stop_time=stop_time, output_interval=0.01,
+                     output=["tcp_error.x", "tcp_error.y", "tcp_error.z", "tcp_ref.x"])
+    err = np.column_stack([r["tcp_error.x"], r["tcp_error.y"], r["tcp_error.z"]]) * 1e3
+    return Curve(label or str(start_values), (np.asarray(r["tcp_ref.x"]) - LINE_START_X) * 1e3, err)
+
+
+def reduction(unc: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """η = (e_unc − e_comp)/e_unc per axis, in %."""
+    return 100.0 * (unc - comp) / unc
 
 
 class Runner:

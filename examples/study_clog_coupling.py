@@ -8,7 +8,6 @@ plus both FMUs) and, with --ssp, runs it with fmpy's SSP simulator for compariso
 """
 import argparse
 import pathlib
-import shutil
 import sys
 import zipfile
 
@@ -22,11 +21,26 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from studies import CLOG_FMU, OUT, ROBOT_FMU, Runner  # noqa: E402
 
 
+# The one statement of the coupled set-up: the master loop, the SSD's parameter bindings and
+# the parameter set handed to fmpy's SSP simulator are all made from these.
+PARAMETERS = {
+    "robot": {"compensation": 3},  # full compensation + tool-force feed-forward of the contact force
+    "clog": {"x_clog": 2.70},      # clog face 44 mm past B: reached at about 9 s
+}
+# (start component, start connector, end component, end connector)
+CONNECTIONS = [
+    ("robot", "tcp.x", "clog", "x_tip"),
+    ("robot", "tcp_velocity.x", "clog", "v_tip"),
+    ("clog", "F_contact.x", "robot", "F_tool.x"),
+]
+SOURCES = {"robot": ("LeachateRobot.fmu", ROBOT_FMU), "clog": ("ClogContact.fmu", CLOG_FMU)}
+
+
 def coupled_run(robot_params=None, clog_params=None, stop=40.0, h=0.01):
     robot = Runner(ROBOT_FMU, "robot")
     clog = Runner(CLOG_FMU, "clog")
-    robot.start({"compensation": 3, **(robot_params or {})}, stop)
-    clog.start({"x_clog": 2.70, **(clog_params or {})}, stop)
+    robot.start({**PARAMETERS["robot"], **(robot_params or {})}, stop)
+    clog.start({**PARAMETERS["clog"], **(clog_params or {})}, stop)
     vr_r = [robot.vr(n) for n in ("tcp.x", "tcp_velocity.x", "tcp_error.x", "tcp_error.z")]
     vr_c = [clog.vr(n) for n in ("F_contact.x",)]
     x_tip, v_tip, f_tool = clog.vr("x_tip"), clog.vr("v_tip"), robot.vr("F_tool.x")
@@ -55,59 +69,43 @@ def coupled_run(robot_params=None, clog_params=None, stop=40.0, h=0.01):
     return rows, peak, broke_at
 
 
+def _component(name: str) -> str:
+    """One SSD Component: connectors from CONNECTIONS and PARAMETERS, inline parameter bindings."""
+    kind_of = {}
+    for a, ca, b, cb in CONNECTIONS:
+        if a == name:
+            kind_of[ca] = "output"
+        if b == name:
+            kind_of[cb] = "input"
+    connectors = [f'<ssd:Connector name="{c}" kind="{k}"><ssc:Real/></ssd:Connector>' for c, k in kind_of.items()]
+    params = []
+    for p, v in PARAMETERS[name].items():
+        t = "Integer" if isinstance(v, int) else "Real"
+        connectors.append(f'<ssd:Connector name="{p}" kind="parameter"><ssc:{t}/></ssd:Connector>')
+        params.append(f'<ssv:Parameter name="{p}"><ssv:{t} value="{v}"/></ssv:Parameter>')
+    return f"""      <ssd:Component name="{name}" source="resources/{SOURCES[name][0]}" type="application/x-fmu-sharedlibrary">
+        <ssd:Connectors>{''.join(connectors)}</ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="{name}"><ssv:Parameters>{''.join(params)}</ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+"""
+
+
 def write_ssp(path: pathlib.Path, stop=40.0):
     """The robot + clog system as an SSP 1.0 archive."""
+    connections = "".join(
+        f'      <ssd:Connection startElement="{a}" startConnector="{ca}" endElement="{b}" endConnector="{cb}"/>\n'
+        for a, ca, b, cb in CONNECTIONS)
     ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
   xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
   xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="RobotClog">
   <ssd:System name="RobotClog">
     <ssd:Elements>
-      <ssd:Component name="robot" source="resources/LeachateRobot.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="tcp.x" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="tcp_velocity.x" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="tcp_error.x" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="F_tool.x" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="compensation" kind="parameter"><ssc:Integer/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding>
-            <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="robot">
-                <ssv:Parameters>
-                  <ssv:Parameter name="compensation"><ssv:Integer value="3"/></ssv:Parameter>
-                </ssv:Parameters>
-              </ssv:ParameterSet>
-            </ssd:ParameterValues>
-          </ssd:ParameterBinding>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-      <ssd:Component name="clog" source="resources/ClogContact.fmu" type="application/x-fmu-sharedlibrary">
-        <ssd:Connectors>
-          <ssd:Connector name="x_tip" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="v_tip" kind="input"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="F_contact.x" kind="output"><ssc:Real/></ssd:Connector>
-          <ssd:Connector name="x_clog" kind="parameter"><ssc:Real/></ssd:Connector>
-        </ssd:Connectors>
-        <ssd:ParameterBindings>
-          <ssd:ParameterBinding>
-            <ssd:ParameterValues>
-              <ssv:ParameterSet version="1.0" name="clog">
-                <ssv:Parameters>
-                  <ssv:Parameter name="x_clog"><ssv:Real value="2.70"/></ssv:Parameter>
-                </ssv:Parameters>
-              </ssv:ParameterSet>
-            </ssd:ParameterValues>
-          </ssd:ParameterBinding>
-        </ssd:ParameterBindings>
-      </ssd:Component>
-    </ssd:Elements>
+{''.join(_component(n) for n in SOURCES)}    </ssd:Elements>
     <ssd:Connections>
-      <ssd:Connection startElement="robot" startConnector="tcp.x" endElement="clog" endConnector="x_tip"/>
-      <ssd:Connection startElement="robot" startConnector="tcp_velocity.x" endElement="clog" endConnector="v_tip"/>
-      <ssd:Connection startElement="clog" startConnector="F_contact.x" endElement="robot" endConnector="F_tool.x"/>
-    </ssd:Connections>
+{connections}    </ssd:Connections>
   </ssd:System>
   <ssd:DefaultExperiment startTime="0" stopTime="{stop}"/>
 </ssd:SystemStructureDescription>
@@ -115,8 +113,8 @@ def write_ssp(path: pathlib.Path, stop=40.0):
     path.parent.mkdir(parents=True, exist_ok=True)
     with zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as z:
         z.writestr("SystemStructure.ssd", ssd)
-        z.write(ROBOT_FMU, "resources/LeachateRobot.fmu")
-        z.write(CLOG_FMU, "resources/ClogContact.fmu")
+        for archive_name, fmu in SOURCES.values():
+            z.write(fmu, f"resources/{archive_name}")
     return path
 
 
@@ -128,7 +126,7 @@ class _Param:
 class _ParameterSet:
     """fmpy's SSP simulator takes parameters as an object, not from the SSD's bindings."""
 
-    parameters = [_Param("robot.compensation", 3), _Param("clog.x_clog", 2.70)]
+    parameters = [_Param(f"{c}.{p}", v) for c, ps in PARAMETERS.items() for p, v in ps.items()]
 
 
 def ssp_runs(ssp, stop):

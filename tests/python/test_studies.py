@@ -78,3 +78,12 @@ def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluste
     assert abs(z["calibration/2/-0.1"] - 0.10) < 0.01
     # stiffness drift the compensator does not know about grows with the temperature offset
     assert z["temperature/2/20.0"] < 0.001 < z["temperature/2/40.0"] < z["temperature/2/60.0"]
+
+
+def test_the_coupled_system_as_an_ssp_runs_in_fmpy_and_libcosim(tmp_path):
+    ssp = study_clog_coupling.write_ssp(tmp_path / "robot_clog.ssp", stop=12.0)
+    out = study_clog_coupling.ssp_runs(ssp, 12.0)
+    # both read the system and its bindings (x_clog 2.70 m: contact before 12 s); their
+    # Jacobi exchange lets the stiff contact chatter, so the peaks differ from our master's
+    assert out["fmpy_peak"] > 100.0
+    assert out["libcosim_peak"] >= 200.0
