@@ -54,9 +54,6 @@ impl std::fmt::Display for StepError {
     }
 }
 
-/// Communication steps below this (s) take one explicit Euler step instead.
-pub const TINY_STEP: f64 = 1e-9;
-
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 0.05;
 
@@ -249,17 +246,6 @@ impl Simulator {
             )));
         }
         let n = substeps as usize;
-        if h < TINY_STEP {
-            // Hosts send slivers (OMSimulator's final 4e-11 s, denormals): one explicit
-            // Euler step is exact to O(h²·λ²) ≈ 1e-6 relative for the stiffest mode here,
-            // where the Rosenbrock stage would divide by h to form f_t.
-            let cmd1 = self
-                .plant
-                .command(t + h, &self.held, inp)
-                .map_err(StepError::Failed)?;
-            let y = self.y + self.plant.rhs(&self.y, &self.cmd, inp, &k) * h;
-            return self.finish(y, cmd1, t + h, 0, inp);
-        }
         let hs = h / n as f64;
         let w = self.factored(t, hs, inp).map_err(StepError::Failed)?;
         let w = &*w;
@@ -281,10 +267,14 @@ impl Simulator {
                 .map_err(StepError::Failed)?;
             let plant = &self.plant;
             let hh = t1 - t0;
-            let f1 = plant.rhs(&y, &cmd0, inp, &k);
-            // ∂f/∂t: the command's motion over the sub-step, the state held
-            let ft = (plant.rhs(&y, &cmd1, inp, &k) - f1) / hh;
-            y = ros2_step(w, t0, hh, &y, &f1, &ft, |_, yy| {
+            // The arm terms (FK, M, RNEA, Cholesky) depend on y only: once for both
+            // evaluations at y. Their difference is h·∂f/∂t, the command's motion over the
+            // sub-step with the state held — formed without dividing by h, so slivers
+            // (OMSimulator's 4e-11 s, denormal steps) need no special case.
+            let arm = plant.arm_terms(&y, inp);
+            let f1 = plant.rhs_with(&arm, &y, &cmd0, inp, &k);
+            let df_t = plant.rhs_with(&arm, &y, &cmd1, inp, &k) - f1;
+            y = ros2_step(w, t0, hh, &y, &f1, &df_t, |_, yy| {
                 plant.rhs(yy, &cmd1, inp, &k)
             });
             cmd0 = cmd1;

@@ -107,19 +107,19 @@ impl Factored {
     }
 }
 
-/// One ROS2 sub-step from t to t + h. `f(t, y)` is the right-hand side, `ft` its
-/// partial derivative in time at (t, y) (the non-autonomous term: t treated as a state
-/// with its own Jacobian column).
+/// One ROS2 sub-step from t to t + h. `f1` = f(t, y); `df_t` = h·∂f/∂t at (t, y), the
+/// non-autonomous term (t treated as a state with its own Jacobian column), passed
+/// already multiplied by h; `f(t, y)` evaluates the right-hand side.
 pub fn ros2_step(
     w: &Factored,
     t: f64,
     h: f64,
     y: &Y,
     f1: &Y,
-    ft: &Y,
+    df_t: &Y,
     mut f: impl FnMut(f64, &Y) -> Y,
 ) -> Y {
-    let g = ft * (GAMMA * h);
+    let g = df_t * GAMMA;
     let k1 = w.solve(&(f1 + g));
     let y2 = y + k1 * h;
     let k2 = w.solve(&(f(t + h, &y2) - k1 * 2.0 - g));
@@ -194,7 +194,7 @@ mod tests {
                 let mut ft = Y::zeros();
                 ft[0] = 50.0 * (-t.sin()) - t.cos();
                 let f1 = f(t, &y);
-                y = ros2_step(&w, t, h, &y, &f1, &ft, f);
+                y = ros2_step(&w, t, h, &y, &f1, &(ft * h), f);
             }
             (y[0] - 1f64.cos()).abs()
         };
