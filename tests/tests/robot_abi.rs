@@ -133,3 +133,30 @@ fn unreachable_tcp_target_warns_and_holds() {
     assert!(v.iter().all(|x| x.is_finite()));
     assert!((v[0] - 2.656).abs() < 1e-3, "held near B: {v:?}");
 }
+
+#[test]
+fn restore_after_a_tunable_change_continues_bit_identically() {
+    // Regression: the frozen Jacobian once outlived a plant rebuild, so a restored run
+    // (which rebuilds the factorisation from the new plant) diverged in the last bits.
+    let (u, api) = robot();
+    let vrs: Vec<u32> = ["tcp_error.x", "tcp_error.z", "spool[2]"]
+        .iter()
+        .map(|n| u.vr(n))
+        .collect();
+    let i = Inst::new(&api, "r", &u.guid(), "", false).unwrap();
+    i.init(0.0, None);
+    // the Jacobian is refreshed at t = 3.00 s; change a gain one step later, save one after
+    run(&i, 0, 301, &vrs);
+    assert_eq!(i.set_real(u.vr("servo[2].K_v"), 6.0), OK);
+    run(&i, 301, 302, &vrs);
+    let s = i.get_state();
+    let blob = i.serialize(s);
+    i.free_state(s);
+    let a = run(&i, 302, 700, &vrs);
+    let j = Inst::new(&api, "fresh", &u.guid(), "", false).unwrap();
+    let (st, s2) = j.deserialize(&blob);
+    assert_eq!(st, OK);
+    assert_eq!(j.set_state(s2), OK);
+    j.free_state(s2);
+    assert_eq!(run(&j, 302, 700, &vrs), a);
+}

@@ -51,7 +51,7 @@ impl LeachateRobot {
             let mut plant = crate::plant::Plant::new(&self.config, self.inputs.p_supply)
                 .map_err(ModelError::Invalid)?;
             plant.offsets = offsets;
-            sim.plant = std::sync::Arc::new(plant);
+            sim.set_plant(plant);
             sim.max_step = self.config.max_step;
         }
         Ok(())

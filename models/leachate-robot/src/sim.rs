@@ -31,6 +31,16 @@ pub struct Simulator {
     pub anchor: Option<Anchor>,
     #[serde(skip)]
     lu: LuCache,
+    /// What `cmd` was computed for (a cache key; recomputing gives the same bits).
+    #[serde(skip)]
+    cmd_key: Option<CommandKey>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CommandKey {
+    t: f64,
+    inputs: Inputs,
+    held: Vec5,
 }
 
 /// Internal steps one doStep may take before it is refused (≈ seconds of compute):
@@ -133,6 +143,7 @@ impl Simulator {
             at_supply_limit: [false; 5],
             anchor: None,
             lu: LuCache::default(),
+            cmd_key: None,
         };
         s.track_error();
         Ok(s)
@@ -143,6 +154,15 @@ impl Simulator {
         for i in 0..3 {
             self.max_error[i] = self.max_error[i].max(e[i].abs());
         }
+    }
+
+    /// Replaces the plant (after a tunable parameter changed); cached work derived from
+    /// the old one is dropped.
+    pub fn set_plant(&mut self, plant: Plant) {
+        self.plant = Arc::new(plant);
+        self.cmd_key = None;
+        self.anchor = None;
+        self.lu = LuCache::default();
     }
 
     /// Joints that have just reached the supply limit (|p_L| ≥ 95 % of p_s − p_t): the
@@ -250,10 +270,21 @@ impl Simulator {
         let w = self.factored(t, hs, inp).map_err(StepError::Failed)?;
         let w = &*w;
         let mut y = self.y;
-        let mut cmd0 = self
-            .plant
-            .command(t, &self.held, inp)
-            .map_err(StepError::Failed)?;
+        // The previous step ended with the command at this time: reuse it when nothing it
+        // depends on has changed (same time, inputs, held target; the plant is replaced
+        // only through `set_plant`, which forgets the key).
+        let key = CommandKey {
+            t,
+            inputs: *inp,
+            held: self.held,
+        };
+        let mut cmd0 = if self.cmd_key.as_ref() == Some(&key) {
+            self.cmd
+        } else {
+            self.plant
+                .command(t, &self.held, inp)
+                .map_err(StepError::Failed)?
+        };
         for i in 0..n {
             let t0 = t + i as f64 * hs;
             let t1 = if i + 1 == n {
@@ -299,6 +330,11 @@ impl Simulator {
         self.substeps += substeps;
         self.y = y;
         self.cmd = cmd;
+        self.cmd_key = Some(CommandKey {
+            t,
+            inputs: *inp,
+            held: self.held,
+        });
         self.time = t;
         self.out = self.plant.outputs(&self.y, &self.cmd, inp);
         self.track_error();
