@@ -18,7 +18,7 @@
 //! joint (2.9·10⁶ N·m/rad) matches its spring. J5 (peak gravity torque ≈ 13 N·m of the
 //! drill assembly) is a direct-drive motor: without a reducer its oil stiffness is
 //! 4βD²/V, so a 12.5 cm³/rev motor that would carry the torque gives only 111 N·m/rad
-//! (a 0.1 rad sag under 13 N·m while the servo is busy). It is sized for stiffness
+//! (13 N·m / 111 N·m/rad ≈ 0.12 rad of oil give while the servo catches up). It is sized for stiffness
 //! instead: a 400 cm³/rev low-speed high-torque motor gives 1.1·10⁵ N·m/rad ≈ k5, and
 //! 30× the torque it needs. Its leakage is that of a large motor, 1e-12 m³/(s·Pa).
 use crate::actuator::ActuatorParams;

@@ -9,14 +9,14 @@
 //! It is second order for *any* matrix A (a W-method), so A can be the plant's
 //! approximate analytic Jacobian, frozen over a whole communication step: one LU
 //! factorisation per doStep, two right-hand sides and two triangular solves per
-//! sub-step. L-stability damps the unresolved stiff modes (oil columns near 160 Hz, the
-//! direct-drive wrist near 500 Hz) instead of ringing on them.
+//! sub-step. L-stability damps the unresolved stiff modes (oil columns ≈ 160 Hz and the
+//! direct-drive wrist ≈ 530 Hz, estimated from the linearised oil and joint springs)
+//! instead of ringing on them.
 //!
 //! Why this method (measured by `examples/rk4_vs_ros2.rs`, paper run with hydraulics,
 //! 0.01 s communication steps, against a 25 µs reference): explicit RK4 is unstable at
-//! 1 ms and 2 ms steps (oil columns near 160 Hz, the direct-drive wrist near 500 Hz) and
-//! needs 0.5 ms (400 ms of compute); ROS2 at ≤ 5 ms sub-steps stays within 0.37 µm of
-//! the reference in 32 ms. With 10 ms sub-steps the error grows to 1.25 µm, so 5 ms is
+//! 1 ms and 2 ms steps and needs 0.5 ms (310 ms of compute); ROS2 at ≤ 5 ms sub-steps
+//! stays within 0.37 µm of the reference in 25 ms. With 10 ms sub-steps the error grows to 1.25 µm, so 5 ms is
 //! the default `solver.max_step`. The f_t term (t treated as a state) matters: without it
 //! the stiff joints lag the moving set-point and the ideal-actuator run was 7.7 µm off.
 //!
