@@ -1,0 +1,599 @@
+//! Error-controlled Rosenbrock-W integration of y' = f(t, y), y ∈ ℝᴺ, for stiff systems.
+//!
+//! The integrator owns the method, the step-size control and its carried-over state;
+//! the [`Problem`] owns everything about the system: the right-hand side, an
+//! approximation A of ∂f/∂y and the factorisation of W = I − hγA (so a problem can
+//! exploit its own structure, as the robot's block factorisation does).
+//!
+//! * Methods: [`tableau::ROS34PW2`] (order 3(2), L-stable W-method, the default) and
+//!   [`tableau::ROS2`] (order 2(1)). The equations and coefficients are documented in
+//!   [`tableau`].
+//! * Error per step: `err = sqrt(mean_i((y₁ − ŷ₁)_i / (atol_i + rtol·max(|y_i|, |y₁_i|)))²)`,
+//!   a step is accepted when err ≤ 1 (Hairer & Wanner, *Solving ODEs I*, §II.4).
+//! * Step proposal: `h_new = h·clamp(0.9·err^(−1/(p̂+1)), 0.2, 5)` with p̂ the embedded
+//!   order; no growth right after a rejection. Growth below 20 % is not taken, so the
+//!   factorisation of W is reused over long stretches.
+//! * The steps of one [`Integrator::advance`] divide the interval evenly, so the end
+//!   point is hit exactly and the step stays the same from one interval to the next.
+//! * The proposed step carries over between calls; [`Integrator::restart`] forgets it
+//!   (call it at a discontinuity: the next call starts with a step estimated from the
+//!   derivatives, Hairer & Wanner §II.4) and asks for a fresh Jacobian.
+//! * The Jacobian is refreshed at a restart, after a rejected step taken with an older
+//!   one, and when it is older than [`Settings::jacobian_max_age`] of simulated time.
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+pub mod tableau;
+use tableau::{Transformed, ROS2, ROS34PW2};
+
+pub type Vector<const N: usize> = SVector<f64, N>;
+
+/// What the integrator needs from a system.
+pub trait Problem<const N: usize> {
+    /// f(t, y). An `Err` stops the integration (a failure no smaller step can mend).
+    fn rhs(&mut self, t: f64, y: &Vector<N>) -> Result<Vector<N>, String>;
+
+    /// The first stage of a step of size `h` from (t, y): f(t, y) and h·A_t, where A_t
+    /// is the time column of the method's matrix (an approximation of ∂f/∂t; any value
+    /// fixed over the step keeps the order of a W-method, zero included).
+    fn first_stage(
+        &mut self,
+        t: f64,
+        _h: f64,
+        y: &Vector<N>,
+    ) -> Result<(Vector<N>, Vector<N>), String> {
+        Ok((self.rhs(t, y)?, Vector::zeros()))
+    }
+
+    /// Makes W = I − h_gamma·A ready for [`Problem::solve`]. With `refresh`, A is
+    /// re-evaluated at (t, y); otherwise the last A is kept and W refactorised only if
+    /// `h_gamma` changed. Returns whether a factorisation was computed.
+    fn prepare(
+        &mut self,
+        t: f64,
+        y: &Vector<N>,
+        h_gamma: f64,
+        refresh: bool,
+    ) -> Result<bool, String>;
+
+    /// Solves W·x = b with the prepared factorisation.
+    fn solve(&self, b: &Vector<N>) -> Vector<N>;
+}
+
+/// The methods on offer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Method {
+    Ros34pw2,
+    Ros2,
+}
+
+impl Method {
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Ros34pw2 => ROS34PW2.name,
+            Method::Ros2 => ROS2.name,
+        }
+    }
+    pub fn order(self) -> u32 {
+        match self {
+            Method::Ros34pw2 => ROS34PW2.order,
+            Method::Ros2 => ROS2.order,
+        }
+    }
+}
+
+/// Accuracy and limits.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Settings<const N: usize> {
+    pub method: Method,
+    pub rtol: f64,
+    pub atol: Vector<N>,
+    /// Largest step (s); `f64::INFINITY` for none.
+    pub max_step: f64,
+    /// Simulated time after which the Jacobian is re-evaluated.
+    pub jacobian_max_age: f64,
+    /// Steps (accepted + rejected) one [`Integrator::advance`] may take.
+    pub max_steps: u64,
+}
+
+impl<const N: usize> Settings<N> {
+    pub fn new(rtol: f64, atol: Vector<N>) -> Self {
+        Settings {
+            method: Method::Ros34pw2,
+            rtol,
+            atol,
+            max_step: f64::INFINITY,
+            jacobian_max_age: f64::INFINITY,
+            max_steps: 1_000_000,
+        }
+    }
+
+    /// Checks the settings; the message names the value at fault.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.rtol.is_finite() && self.rtol > 0.0 && self.rtol < 1.0) {
+            return Err(format!(
+                "relative tolerance {} must be in (0, 1)",
+                self.rtol
+            ));
+        }
+        if let Some(i) = self.atol.iter().position(|a| !(a.is_finite() && *a > 0.0)) {
+            return Err(format!(
+                "absolute tolerance of state {i} = {} must be positive and finite",
+                self.atol[i]
+            ));
+        }
+        if self.max_step.is_nan() || self.max_step <= 0.0 {
+            return Err(format!("largest step {} must be positive", self.max_step));
+        }
+        if self.jacobian_max_age.is_nan() || self.jacobian_max_age <= 0.0 {
+            return Err(format!(
+                "Jacobian age limit {} must be positive",
+                self.jacobian_max_age
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// What one [`Integrator::advance`] did.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Stats {
+    pub accepted: u64,
+    pub rejected: u64,
+    /// Smallest and largest accepted step (s); 0 when none was taken.
+    pub h_min: f64,
+    pub h_max: f64,
+    pub rhs_evaluations: u64,
+    pub jacobians: u64,
+    pub factorizations: u64,
+    /// Whether the call started from an estimated step (a restart).
+    pub restarted: bool,
+}
+
+impl Default for Stats {
+    fn default() -> Self {
+        Stats {
+            accepted: 0,
+            rejected: 0,
+            h_min: 0.0,
+            h_max: 0.0,
+            rhs_evaluations: 0,
+            jacobians: 0,
+            factorizations: 0,
+            restarted: false,
+        }
+    }
+}
+
+impl Stats {
+    fn record_accept(&mut self, h: f64) {
+        self.h_min = if self.accepted == 0 {
+            h
+        } else {
+            self.h_min.min(h)
+        };
+        self.h_max = self.h_max.max(h);
+        self.accepted += 1;
+    }
+}
+
+/// Why an integration stopped before the end point (the state is left at `t`).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// The right-hand side or the factorisation failed.
+    Problem { t: f64, message: String },
+    /// The error could not be brought below the tolerance with a representable step.
+    StepCollapse { t: f64, h: f64, err: f64 },
+    /// [`Settings::max_steps`] were spent before the end point.
+    TooManySteps { t: f64, steps: u64 },
+}
+
+impl fmt::Display for Failure {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Failure::Problem { t, message } => write!(f, "at t = {t} s: {message}"),
+            Failure::StepCollapse { t, h, err } => write!(
+                f,
+                "at t = {t} s the step size collapsed to {h:e} s with the error still {err:.3e} times the tolerance"
+            ),
+            Failure::TooManySteps { t, steps } => write!(
+                f,
+                "{steps} steps were not enough to reach the end of the interval (stopped at t = {t} s)"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for Failure {}
+
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 5.0;
+/// Growth smaller than this is not taken (keeps W's factorisation).
+const GROWTH_DEADBAND: f64 = 1.2;
+
+/// The carried-over state of the step-size control.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct Integrator {
+    /// The step the controller proposes for the next step; `None` = estimate it.
+    pub h_next: Option<f64>,
+    /// Time at which the Jacobian in use was evaluated; `None` = refresh it.
+    pub jacobian_time: Option<f64>,
+}
+
+impl Integrator {
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Forgets the step size and the Jacobian: the next step starts afresh.
+    pub fn restart(&mut self) {
+        self.h_next = None;
+        self.jacobian_time = None;
+    }
+
+    /// Advances `y` from `t0` to exactly `t1` (t1 > t0) with error control.
+    pub fn advance<const N: usize, P: Problem<N>>(
+        &mut self,
+        p: &mut P,
+        s: &Settings<N>,
+        t0: f64,
+        t1: f64,
+        y: &mut Vector<N>,
+    ) -> Result<Stats, (Failure, Stats)> {
+        match s.method {
+            Method::Ros34pw2 => self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y),
+            Method::Ros2 => self.advance_with(&ROS2.transformed(), p, s, t0, t1, y),
+        }
+    }
+
+    fn advance_with<const N: usize, const S: usize, P: Problem<N>>(
+        &mut self,
+        tab: &Transformed<S>,
+        p: &mut P,
+        s: &Settings<N>,
+        t0: f64,
+        t1: f64,
+        y: &mut Vector<N>,
+    ) -> Result<Stats, (Failure, Stats)> {
+        let mut st = Stats::default();
+        let mut t = t0;
+        let span = t1 - t0;
+        // a step shorter than this cannot move t (relative resolution of t and span)
+        let h_floor = 16.0 * f64::EPSILON * t0.abs().max(t1.abs()).max(span);
+        let mut h = match self.h_next {
+            Some(h) => h,
+            None => {
+                st.restarted = true;
+                initial_step(p, s, tab.embedded_order, t0, span, y, &mut st)
+                    .map_err(|m| (Failure::Problem { t, message: m }, st))?
+            }
+        };
+        h = h.min(s.max_step);
+        let mut refresh = false;
+        let mut just_rejected = false;
+        let mut last_failed_err = f64::INFINITY;
+        while t < t1 {
+            let remaining = t1 - t;
+            // even division of what remains; the 1e-9 absorbs host jitter in t and h
+            let n = (remaining / h * (1.0 - 1e-9)).ceil().max(1.0);
+            let last = n <= 1.0;
+            let hs = if last { remaining } else { remaining / n };
+            if hs < h_floor {
+                return Err((
+                    Failure::StepCollapse {
+                        t,
+                        h: hs,
+                        err: last_failed_err,
+                    },
+                    st,
+                ));
+            }
+            if st.accepted + st.rejected >= s.max_steps {
+                return Err((
+                    Failure::TooManySteps {
+                        t,
+                        steps: st.accepted + st.rejected,
+                    },
+                    st,
+                ));
+            }
+            let stale = match self.jacobian_time {
+                None => true,
+                Some(tj) => t - tj > s.jacobian_max_age,
+            };
+            let fresh = refresh || stale;
+            let factored = p
+                .prepare(t, y, hs * tab.gamma, fresh)
+                .map_err(|m| (Failure::Problem { t, message: m }, st))?;
+            if fresh {
+                self.jacobian_time = Some(t);
+                st.jacobians += 1;
+            }
+            if factored {
+                st.factorizations += 1;
+            }
+            refresh = false;
+            let (y1, err) = attempt(tab, p, s, t, hs, y, &mut st)
+                .map_err(|m| (Failure::Problem { t, message: m }, st))?;
+            if err <= 1.0 {
+                *y = y1;
+                t = if last { t1 } else { t + hs };
+                st.record_accept(hs);
+                let mut fac = SAFETY
+                    * err
+                        .max(1e-10)
+                        .powf(-1.0 / (tab.embedded_order as f64 + 1.0));
+                fac = fac.clamp(FAC_MIN, if just_rejected { 1.0 } else { FAC_MAX });
+                let proposal = hs * fac;
+                // Inside an interval, growth below 20 % is not taken (the even division
+                // then repeats the same step and W's factorisation is reused). The last
+                // step of an interval may have been shortened to hit t1: its proposal
+                // is taken as it is.
+                // When the clipped step's error is too small to say anything (growth at
+                // its limit), the carried step is kept: slivers do not reset it.
+                h = if last {
+                    if fac >= FAC_MAX {
+                        h.max(proposal)
+                    } else {
+                        proposal
+                    }
+                } else if proposal < hs || proposal >= GROWTH_DEADBAND * hs {
+                    proposal
+                } else {
+                    h
+                };
+                h = h.min(s.max_step);
+                just_rejected = false;
+            } else {
+                st.rejected += 1;
+                last_failed_err = err;
+                let fac = if err.is_finite() {
+                    (SAFETY * err.powf(-1.0 / (tab.embedded_order as f64 + 1.0)))
+                        .clamp(FAC_MIN, 0.9)
+                } else {
+                    0.25
+                };
+                h = hs * fac;
+                // a stale Jacobian may be the reason: take a fresh one for the retry
+                if self.jacobian_time != Some(t) {
+                    refresh = true;
+                }
+                just_rejected = true;
+            }
+        }
+        self.h_next = Some(h);
+        Ok(st)
+    }
+}
+
+/// Weighted RMS norm with the error scale of `y0` and `y1`.
+fn error_norm<const N: usize>(
+    s: &Settings<N>,
+    e: &Vector<N>,
+    y0: &Vector<N>,
+    y1: &Vector<N>,
+) -> f64 {
+    let mut sum = 0.0;
+    for i in 0..N {
+        let sc = s.atol[i] + s.rtol * y0[i].abs().max(y1[i].abs());
+        let r = e[i] / sc;
+        sum += r * r;
+    }
+    let v = (sum / N as f64).sqrt();
+    if v.is_nan() {
+        f64::INFINITY
+    } else {
+        v
+    }
+}
+
+/// One step of size h from (t, y): the new value and its error norm (∞ if a stage
+/// was not finite).
+fn attempt<const N: usize, const S: usize, P: Problem<N>>(
+    tab: &Transformed<S>,
+    p: &mut P,
+    s: &Settings<N>,
+    t: f64,
+    h: f64,
+    y: &Vector<N>,
+    st: &mut Stats,
+) -> Result<(Vector<N>, f64), String> {
+    let hg = h * tab.gamma;
+    let mut u = [Vector::<N>::zeros(); S];
+    let (f1, hft) = p.first_stage(t, h, y)?;
+    st.rhs_evaluations += 1;
+    for i in 0..S {
+        let mut rhs = if i == 0 {
+            f1
+        } else {
+            let mut yi = *y;
+            for j in 0..i {
+                if tab.a[i][j] != 0.0 {
+                    yi += u[j] * tab.a[i][j];
+                }
+            }
+            if !yi.iter().all(|v| v.is_finite()) {
+                return Ok((*y, f64::INFINITY));
+            }
+            st.rhs_evaluations += 1;
+            p.rhs(t + tab.alpha_sum[i] * h, &yi)?
+        };
+        for j in 0..i {
+            rhs += u[j] * (tab.c[i][j] / h);
+        }
+        rhs += hft * tab.gamma_sum[i];
+        u[i] = p.solve(&rhs) * hg;
+    }
+    let mut y1 = *y;
+    let mut e = Vector::<N>::zeros();
+    for j in 0..S {
+        y1 += u[j] * tab.m[j];
+        e += u[j] * tab.e[j];
+    }
+    if !y1.iter().all(|v| v.is_finite()) {
+        return Ok((*y, f64::INFINITY));
+    }
+    Ok((y1, error_norm(s, &e, y, &y1)))
+}
+
+/// Starting step (Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4): from the sizes of
+/// y, f and an estimate of f's rate of change, the step whose local error would be
+/// about 1 % of the tolerance, at most 100 times the first guess and at most the span.
+fn initial_step<const N: usize, P: Problem<N>>(
+    p: &mut P,
+    s: &Settings<N>,
+    order: u32,
+    t: f64,
+    span: f64,
+    y: &Vector<N>,
+    st: &mut Stats,
+) -> Result<f64, String> {
+    let sc = Vector::<N>::from_fn(|i, _| s.atol[i] + s.rtol * y[i].abs());
+    let norm = |v: &Vector<N>| (v.component_div(&sc).norm_squared() / N as f64).sqrt();
+    let f0 = p.rhs(t, y)?;
+    st.rhs_evaluations += 1;
+    let (d0, d1) = (norm(y), norm(&f0));
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+    .min(span)
+    .min(s.max_step);
+    let y1 = y + f0 * h0;
+    let f1 = p.rhs(t + h0, &y1)?;
+    st.rhs_evaluations += 1;
+    let d2 = norm(&(f1 - f0)) / h0;
+    let dm = d1.max(d2);
+    let h1 = if !dm.is_finite() {
+        h0 * 1e-3
+    } else if dm <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / dm).powf(1.0 / (order as f64 + 1.0))
+    };
+    Ok((100.0 * h0).min(h1).min(span).min(s.max_step).max(1e-12))
+}
+
+/// A dense problem: f and its Jacobian as closures, W factorised by LU with partial
+/// pivoting. For small systems and for tests; structured systems implement [`Problem`]
+/// directly.
+pub struct DenseProblem<const N: usize, F, J>
+where
+    F: FnMut(f64, &Vector<N>) -> Vector<N>,
+    J: FnMut(f64, &Vector<N>) -> nalgebra::SMatrix<f64, N, N>,
+{
+    pub f: F,
+    pub jacobian: J,
+    a: Option<nalgebra::SMatrix<f64, N, N>>,
+    lu: Option<(f64, DenseLu<N>)>,
+}
+
+/// LU factors with partial pivoting of an N×N matrix (row-permuted, unit lower).
+#[derive(Debug, Clone)]
+pub struct DenseLu<const N: usize> {
+    lu: nalgebra::SMatrix<f64, N, N>,
+    perm: [usize; N],
+}
+
+impl<const N: usize> DenseLu<N> {
+    /// `None` if a pivot is zero or not finite.
+    pub fn new(mut m: nalgebra::SMatrix<f64, N, N>) -> Option<Self> {
+        let mut perm: [usize; N] = std::array::from_fn(|i| i);
+        for k in 0..N {
+            let (mut best, mut piv) = (k, m[(k, k)].abs());
+            for r in k + 1..N {
+                if m[(r, k)].abs() > piv {
+                    best = r;
+                    piv = m[(r, k)].abs();
+                }
+            }
+            if !(piv.is_finite() && piv > 0.0) {
+                return None;
+            }
+            if best != k {
+                m.swap_rows(k, best);
+                perm.swap(k, best);
+            }
+            let d = m[(k, k)];
+            for r in k + 1..N {
+                let l = m[(r, k)] / d;
+                m[(r, k)] = l;
+                for c in k + 1..N {
+                    m[(r, c)] -= l * m[(k, c)];
+                }
+            }
+        }
+        Some(DenseLu { lu: m, perm })
+    }
+
+    pub fn solve(&self, b: &Vector<N>) -> Vector<N> {
+        let mut x = Vector::<N>::from_fn(|i, _| b[self.perm[i]]);
+        for i in 0..N {
+            for k in 0..i {
+                x[i] -= self.lu[(i, k)] * x[k];
+            }
+        }
+        for i in (0..N).rev() {
+            for k in i + 1..N {
+                x[i] -= self.lu[(i, k)] * x[k];
+            }
+            x[i] /= self.lu[(i, i)];
+        }
+        x
+    }
+}
+
+impl<const N: usize, F, J> DenseProblem<N, F, J>
+where
+    F: FnMut(f64, &Vector<N>) -> Vector<N>,
+    J: FnMut(f64, &Vector<N>) -> nalgebra::SMatrix<f64, N, N>,
+{
+    pub fn new(f: F, jacobian: J) -> Self {
+        DenseProblem {
+            f,
+            jacobian,
+            a: None,
+            lu: None,
+        }
+    }
+}
+
+impl<const N: usize, F, J> Problem<N> for DenseProblem<N, F, J>
+where
+    F: FnMut(f64, &Vector<N>) -> Vector<N>,
+    J: FnMut(f64, &Vector<N>) -> nalgebra::SMatrix<f64, N, N>,
+{
+    fn rhs(&mut self, t: f64, y: &Vector<N>) -> Result<Vector<N>, String> {
+        Ok((self.f)(t, y))
+    }
+
+    fn prepare(&mut self, t: f64, y: &Vector<N>, hg: f64, refresh: bool) -> Result<bool, String> {
+        if refresh || self.a.is_none() {
+            self.a = Some((self.jacobian)(t, y));
+            self.lu = None;
+        }
+        if let Some((h, _)) = &self.lu {
+            if *h == hg {
+                return Ok(false);
+            }
+        }
+        let a = self.a.as_ref().expect("set above");
+        let w = nalgebra::SMatrix::<f64, N, N>::identity() - a * hg;
+        let lu = DenseLu::new(w).ok_or("the iteration matrix I − hγA is singular")?;
+        self.lu = Some((hg, lu));
+        Ok(true)
+    }
+
+    fn solve(&self, b: &Vector<N>) -> Vector<N> {
+        match &self.lu {
+            Some((_, lu)) => lu.solve(b),
+            None => Vector::repeat(f64::NAN),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

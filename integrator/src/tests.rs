@@ -1,0 +1,199 @@
+use super::*;
+use nalgebra::{SMatrix, SVector};
+
+type V1 = SVector<f64, 1>;
+type M1 = SMatrix<f64, 1, 1>;
+
+/// Prothero–Robinson: y' = λ(y − g(t)) + g'(t), exact y = g(t) = cos t.
+fn pr(lambda: f64) -> impl FnMut(f64, &V1) -> V1 {
+    move |t, y| V1::new(lambda * (y[0] - t.cos()) - t.sin())
+}
+
+fn fixed_steps(method: Method, lambda: f64, a: f64, n: usize) -> f64 {
+    let mut p = DenseProblem::new(pr(lambda), move |_, _| M1::new(a));
+    let mut s = Settings::new(0.5, V1::new(1e9));
+    s.method = method;
+    s.max_step = 1.0 / n as f64;
+    let mut it = Integrator::new();
+    it.h_next = Some(s.max_step);
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+    assert_eq!(st.accepted as usize, n, "fixed steps");
+    assert_eq!(st.rejected, 0);
+    (y[0] - 1f64.cos()).abs()
+}
+
+fn observed_order(method: Method, lambda: f64, a: f64) -> f64 {
+    let (e1, e2) = (
+        fixed_steps(method, lambda, a, 80),
+        fixed_steps(method, lambda, a, 160),
+    );
+    (e1 / e2).log2()
+}
+
+#[test]
+fn ros34pw2_has_order_three_with_exact_and_wrong_jacobians() {
+    // a W-method keeps its order whatever matrix stands in for ∂f/∂y (and with the
+    // time column left at zero, as DenseProblem does)
+    for a in [-5.0, -3.5, -8.0, 0.0] {
+        let o = observed_order(Method::Ros34pw2, -5.0, a);
+        assert!(o > 2.8 && o < 3.6, "A = {a}: observed order {o}");
+    }
+}
+
+#[test]
+fn ros2_has_order_two_with_exact_and_wrong_jacobians() {
+    for a in [-5.0, -3.5, -8.0, 0.0] {
+        let o = observed_order(Method::Ros2, -5.0, a);
+        assert!(o > 1.8 && o < 2.4, "A = {a}: observed order {o}");
+    }
+}
+
+#[test]
+fn error_estimate_has_the_embedded_order() {
+    // one step from the exact solution: ‖y₁ − ŷ₁‖ ∝ h^(p̂+1) = h³ (ROS34PW2), h² (ROS2)
+    let tab = ROS34PW2.transformed();
+    let tab2 = ROS2.transformed();
+    let est = |h: f64, which: u32| {
+        let mut p = DenseProblem::new(pr(-2.0), |_, _| M1::new(-2.0));
+        let s = Settings::new(1e-12, V1::new(1.0));
+        let y = V1::new(0.3f64.cos());
+        let mut st = Stats::default();
+        if which == 3 {
+            p.prepare(0.3, &y, h * tab.gamma, true).unwrap();
+            attempt(&tab, &mut p, &s, 0.3, h, &y, &mut st).unwrap().1
+        } else {
+            p.prepare(0.3, &y, h * tab2.gamma, true).unwrap();
+            attempt(&tab2, &mut p, &s, 0.3, h, &y, &mut st).unwrap().1
+        }
+    };
+    let o3 = (est(0.02, 3) / est(0.01, 3)).log2();
+    let o2 = (est(0.02, 2) / est(0.01, 2)).log2();
+    assert!((o3 - 3.0).abs() < 0.3, "ROS34PW2 estimate order {o3}");
+    assert!((o2 - 2.0).abs() < 0.3, "ROS2 estimate order {o2}");
+}
+
+#[test]
+fn global_error_follows_the_tolerance_on_a_stiff_problem() {
+    // λ = −1e4: explicit methods would need h < 3e-4; the error must still be
+    // controlled through transients and the step must grow far past 1/|λ|.
+    let mut prev = f64::INFINITY;
+    for rtol in [1e-4, 1e-6, 1e-8] {
+        let mut p = DenseProblem::new(pr(-1e4), |_, _| M1::new(-1e4));
+        let s = Settings::new(rtol, V1::new(rtol));
+        let mut it = Integrator::new();
+        let mut y = V1::new(1.5); // off the smooth solution: a fast transient first
+        let mut worst: f64 = 0.0;
+        let mut steps = 0;
+        let mut biggest: f64 = 0.0;
+        for k in 0..100 {
+            let (t0, t1) = (k as f64 * 0.1, (k + 1) as f64 * 0.1);
+            let st = it.advance(&mut p, &s, t0, t1, &mut y).unwrap();
+            steps += st.accepted;
+            biggest = biggest.max(st.h_max);
+            if k > 0 {
+                worst = worst.max((y[0] - t1.cos()).abs());
+            }
+        }
+        assert!(worst < 20.0 * rtol, "rtol {rtol}: global error {worst}");
+        assert!(worst < prev, "error must fall with the tolerance");
+        assert!(
+            biggest > 100.0 / 1e4,
+            "rtol {rtol}: steps stayed tiny ({biggest})"
+        );
+        assert!(steps < 20_000, "rtol {rtol}: {steps} steps");
+        prev = worst;
+    }
+}
+
+#[test]
+fn the_step_carries_over_and_a_restart_forgets_it() {
+    let mut p = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+    let s = Settings::new(1e-6, V1::new(1e-6));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let a = it.advance(&mut p, &s, 0.0, 0.5, &mut y).unwrap();
+    assert!(a.restarted);
+    let h = it.h_next.unwrap();
+    let b = it.advance(&mut p, &s, 0.5, 1.0, &mut y).unwrap();
+    assert!(!b.restarted);
+    assert!(b.accepted <= a.accepted, "{b:?} vs {a:?}");
+    assert!(b.h_max >= 0.5 * h);
+    it.restart();
+    assert_eq!(it.h_next, None);
+    let c = it.advance(&mut p, &s, 1.0, 1.5, &mut y).unwrap();
+    assert!(c.restarted && c.jacobians >= 1);
+    assert!((y[0] - 1.5f64.cos()).abs() < 1e-5);
+}
+
+#[test]
+fn short_intervals_do_not_reset_the_carried_step() {
+    let mut p = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+    let s = Settings::new(1e-6, V1::new(1e-6));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+    let h = it.h_next.unwrap();
+    // a 4e-11 s sliver, as some hosts send before an event
+    it.advance(&mut p, &s, 1.0, 1.0 + 4e-11, &mut y).unwrap();
+    assert!(it.h_next.unwrap() >= h, "{} < {h}", it.h_next.unwrap());
+}
+
+#[test]
+fn a_finite_time_blow_up_fails_cleanly() {
+    // y' = y², y(0) = 1 blows up at t = 1
+    let mut p = DenseProblem::new(
+        |_, y: &V1| V1::new(y[0] * y[0]),
+        |_, y: &V1| M1::new(2.0 * y[0]),
+    );
+    let mut s = Settings::new(1e-6, V1::new(1e-6));
+    s.max_steps = 20_000;
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let r = it.advance(&mut p, &s, 0.0, 2.0, &mut y);
+    match r {
+        Err((Failure::StepCollapse { t, .. }, _)) | Err((Failure::TooManySteps { t, .. }, _)) => {
+            assert!(t > 0.9 && t < 1.01, "stopped at {t}")
+        }
+        other => panic!("expected a failure, got {other:?}"),
+    }
+}
+
+#[test]
+fn problem_errors_are_reported_with_the_time() {
+    struct Bad;
+    impl Problem<1> for Bad {
+        fn rhs(&mut self, t: f64, _: &V1) -> Result<V1, String> {
+            if t > 0.25 {
+                Err("the target left the workspace".into())
+            } else {
+                Ok(V1::new(0.0))
+            }
+        }
+        fn prepare(&mut self, _: f64, _: &V1, _: f64, _: bool) -> Result<bool, String> {
+            Ok(false)
+        }
+        fn solve(&self, b: &V1) -> V1 {
+            *b
+        }
+    }
+    let s = Settings::new(1e-6, V1::new(1e-6));
+    let mut it = Integrator::new();
+    let mut y = V1::new(0.0);
+    let r = it.advance(&mut Bad, &s, 0.0, 1.0, &mut y);
+    match r {
+        Err((Failure::Problem { message, .. }, _)) => assert!(message.contains("workspace")),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn settings_are_validated() {
+    let mut s = Settings::new(1e-6, V1::new(1e-6));
+    assert!(s.validate().is_ok());
+    s.rtol = 0.0;
+    assert!(s.validate().unwrap_err().contains("relative tolerance"));
+    s.rtol = 1e-6;
+    s.atol[0] = f64::NAN;
+    assert!(s.validate().unwrap_err().contains("state 0"));
+}
