@@ -391,6 +391,7 @@ fn error_norm<const N: usize>(
 
 /// One step of size h from (t, y): the new value and its error norm (∞ if a stage
 /// was not finite).
+#[allow(clippy::needless_range_loop)]
 fn attempt<const N: usize, const S: usize, P: Problem<N>>(
     tab: &Transformed<S>,
     p: &mut P,

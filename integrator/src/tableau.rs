@@ -23,6 +23,9 @@
 //! approximate and kept over many steps, and the time column of A (the f_t term) may be
 //! any fixed vector over a step, zero included.
 
+// The coefficients are written with every digit the sources print.
+#![allow(clippy::excessive_precision)]
+
 /// An s-stage Rosenbrock-W method with an embedded solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tableau<const S: usize> {
@@ -168,6 +171,7 @@ impl<const S: usize> Tableau<S> {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 
