@@ -199,6 +199,21 @@ impl<M: FmuModel> Instance<M> {
         self.clock.time
     }
 
+    /// A log for one model call, knowing which debug categories are on.
+    fn new_log(&self) -> Log {
+        let mut log = Log::default();
+        if self.logging_on {
+            log.enabled = self
+                .category_names
+                .iter()
+                .zip(&self.enabled)
+                .filter(|(_, on)| **on)
+                .map(|(c, _)| *c)
+                .collect();
+        }
+        log
+    }
+
     fn category_on(&self, cat: &str) -> bool {
         let all = self
             .category_names
@@ -338,6 +353,7 @@ impl<M: FmuModel> Instance<M> {
             compensation: 0.0,
             last_successful: start,
         };
+        self.model.setup_experiment(tolerance, start, stop);
         Status::Ok
     }
 
@@ -352,7 +368,7 @@ impl<M: FmuModel> Instance<M> {
 
     fn ensure_initialized(&mut self, func: &str) -> Result<(), Res> {
         if self.state == FmiState::InitializationMode && self.init_dirty {
-            let mut log = Log::default();
+            let mut log = self.new_log();
             let r = self.model.initialize(self.clock.start, &mut log);
             self.flush(log);
             if let Err(e) = r {
@@ -530,7 +546,7 @@ impl<M: FmuModel> Instance<M> {
         match self.state {
             FmiState::InitializationMode | FmiState::Instantiated => self.init_dirty = true,
             FmiState::StepComplete if tunable_changed => {
-                let mut log = Log::default();
+                let mut log = self.new_log();
                 let r = self.model.parameters_changed(&mut log);
                 self.flush(log);
                 if let Err(e) = r {
@@ -657,7 +673,7 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         let before = self.model.clone();
-        let mut log = Log::default();
+        let mut log = self.new_log();
         let r = self.model.do_step(t, h, &mut log);
         self.flush(log);
         let r = r.and_then(

@@ -116,9 +116,18 @@ impl std::error::Error for ModelError {}
 #[derive(Debug, Default)]
 pub struct Log {
     pub records: Vec<(Status, &'static str, String)>,
+    /// The debug categories the host has switched on (filled by the glue).
+    pub enabled: Vec<&'static str>,
 }
 
 impl Log {
+    /// Whether an informational message in `category` would reach the host, so a model
+    /// can skip formatting messages nobody reads.
+    pub fn wants(&self, category: &str) -> bool {
+        self.enabled
+            .iter()
+            .any(|c| *c == category || *c == "logAll")
+    }
     /// An informational message in `category` (shown when the host enables it).
     pub fn info(&mut self, category: &'static str, msg: impl Into<String>) {
         self.records.push((Status::Ok, category, msg.into()));
@@ -157,6 +166,11 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Advances the model from `t` to exactly `t + h`.
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError>;
+
+    /// The experiment the host announced with fmi2SetupExperiment: its tolerance
+    /// (`None` when `toleranceDefined` is false), start and stop time. Called after the
+    /// glue has checked the values; a model with error control uses the tolerance.
+    fn setup_experiment(&mut self, _tolerance: Option<f64>, _start: f64, _stop: Option<f64>) {}
 
     /// Called after a tunable parameter changed between steps.
     fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {

@@ -316,6 +316,42 @@ mod tests {
     }
 
     #[test]
+    fn command_column_matches_finite_differences_including_zero_command() {
+        // the valve without a deadband (slope 1 at u = 0, where the deadband's own
+        // slope used to read 0) and with one (0 inside the band, 1/(1 − db) outside)
+        for db in [0.0, 0.015] {
+            let mut p = defaults::joint(2);
+            p.deadband = db;
+            let a = Actuator::new(p).unwrap();
+            let s = ActuatorState {
+                spool: 0.01,
+                p_load: 4e6,
+                omega: 0.0,
+                theta: 0.5,
+            };
+            for u in [0.0, 1e-3, -0.2, 0.5, 0.014, 0.016, -0.99] {
+                let inp = |u: f64| ActuatorInput {
+                    command: u,
+                    p_supply: 21e6,
+                    tau_load: 0.0,
+                };
+                let (_, jac) = a.derivative_and_jacobian(&s, &inp(u));
+                let h = 1e-7;
+                let fd = (a.derivative(&s, &inp(u + h))[0] - a.derivative(&s, &inp(u - h))[0])
+                    / (2.0 * h);
+                let an = jac.d_command[0];
+                assert!(
+                    (fd - an).abs() <= 1e-6 * fd.abs().max(1.0),
+                    "db {db}, u {u}: FD {fd} vs {an}"
+                );
+                for r in 1..4 {
+                    assert_eq!(jac.d_command[r], 0.0);
+                }
+            }
+        }
+    }
+
+    #[test]
     fn jacobian_matches_finite_differences() {
         let a = j2();
         let states = [

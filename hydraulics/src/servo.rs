@@ -47,11 +47,16 @@ impl Default for ServoParams {
 /// The servo's output and its slopes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ServoOutput {
+    /// Valve command after deadband compensation and saturation.
     pub u: f64,
+    /// The PI(D) law's value before compensation and saturation.
+    pub u0: f64,
     pub dz: f64,
-    pub du_dtheta: f64,
-    pub du_domega: f64,
-    pub du_dz: f64,
+    /// ∂u0/∂θ, ∂u0/∂ω, ∂u0/∂z (the law's slopes; compose with
+    /// [`Servo::spool_target_slope`] for what the valve sees).
+    pub du0_dtheta: f64,
+    pub du0_domega: f64,
+    pub du0_dz: f64,
     pub integrating: bool,
 }
 
@@ -142,18 +147,43 @@ impl Servo {
         } else {
             0.0
         };
-        let slope = 1.0 - db;
         let saturated = (u >= 1.0 && e > 0.0) || (u <= -1.0 && e < 0.0);
         let at_clamp = (raw >= 1.0 && e > 0.0) || (raw <= -1.0 && e < 0.0);
         let integrating = !(self.ki == 0.0 || saturated || at_clamp);
-        let s = if u.abs() >= 1.0 { 0.0 } else { slope };
         ServoOutput {
             u: u.clamp(-1.0, 1.0),
+            u0,
             dz: if integrating { e } else { 0.0 },
-            du_dtheta: -self.kp * s,
-            du_domega: -self.kd * s,
-            du_dz: if raw.abs() < 1.0 { self.ki * s } else { 0.0 },
+            du0_dtheta: -self.kp,
+            du0_domega: -self.kd,
+            du0_dz: if raw.abs() < 1.0 { self.ki } else { 0.0 },
             integrating,
+        }
+    }
+
+    /// d(spool target)/du0: the compensation, the saturation and the valve's deadband
+    /// `valve_deadband` composed, i.e. the slope of `valve::deadband(u(u0))`.
+    ///
+    /// With the compensation matching the valve the composition is the identity, of
+    /// slope one everywhere, including u0 = 0 where u itself jumps over the band. A
+    /// mismatched compensation has the slope (1 − db_servo)/(1 − db_valve) outside the
+    /// band, and at u0 = 0 that one-sided value if the compensation steps over the
+    /// band, zero if it stays inside. Zero beyond saturation.
+    pub fn spool_target_slope(&self, out: &ServoOutput, valve_deadband: f64) -> f64 {
+        if out.u.abs() >= 1.0 {
+            return 0.0;
+        }
+        let outside = (1.0 - self.deadband) / (1.0 - valve_deadband);
+        if out.u0 == 0.0 {
+            if self.deadband >= valve_deadband {
+                outside
+            } else {
+                0.0
+            }
+        } else if out.u.abs() <= valve_deadband && valve_deadband > 0.0 {
+            0.0
+        } else {
+            outside
         }
     }
 
@@ -178,6 +208,91 @@ impl Servo {
             0.0
         } else {
             self.raw_for(u) / self.kp
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{defaults, valve};
+
+    /// What the valve sees for a state: its deadband applied to the servo's command.
+    fn spool_target(sv: &Servo, db: f64, z: f64, theta_cmd: f64, s: &ActuatorState) -> f64 {
+        let (u, _) = sv.command(&ServoState { integral: z }, theta_cmd, 0.0, s);
+        valve::deadband(u, db)
+    }
+
+    #[test]
+    fn servo_slopes_match_finite_differences_including_zero_command() {
+        for comp in [true, false] {
+            let a = Actuator::new(defaults::joint(1)).unwrap();
+            let db = a.params.deadband;
+            let sv = Servo::new(
+                ServoParams {
+                    deadband_compensation: comp,
+                    ..ServoParams::default()
+                },
+                &a,
+                21e6,
+            );
+            // θ = θ_cmd and z = 0 give exactly zero command: an unloaded joint at rest
+            for (theta, z) in [
+                (0.3, 0.0),
+                (0.3 - 1e-4, 0.0),
+                (0.3 + 2e-3, 1e-3),
+                (0.29, -0.01),
+            ] {
+                let s = ActuatorState {
+                    spool: 0.0,
+                    p_load: 0.0,
+                    omega: 0.0,
+                    theta,
+                };
+                let out = sv.command_with_slope(&ServoState { integral: z }, 0.3, 0.0, &s);
+                let slope = sv.spool_target_slope(&out, db);
+                let h = 1e-9;
+                let (mut sp, mut sm) = (s, s);
+                sp.theta += h;
+                sm.theta -= h;
+                let fd = (spool_target(&sv, db, z, 0.3, &sp) - spool_target(&sv, db, z, 0.3, &sm))
+                    / (2.0 * h);
+                let an = slope * out.du0_dtheta;
+                if comp || out.u0.abs() > 1e-6 {
+                    assert!(
+                        (fd - an).abs() <= 1e-5 * fd.abs().max(1.0),
+                        "comp {comp}, θ {theta}, z {z}: FD {fd} vs {an}"
+                    );
+                }
+                let fz = (spool_target(&sv, db, z + h, 0.3, &s)
+                    - spool_target(&sv, db, z - h, 0.3, &s))
+                    / (2.0 * h);
+                if comp || out.u0.abs() > 1e-6 {
+                    assert!(
+                        (fz - slope * out.du0_dz).abs() <= 1e-5 * fz.abs().max(1.0),
+                        "∂/∂z, comp {comp}, θ {theta}: FD {fz} vs {}",
+                        slope * out.du0_dz
+                    );
+                }
+            }
+            // exactly zero command: with compensation the loop keeps its full slope
+            let s0 = ActuatorState {
+                spool: 0.0,
+                p_load: 0.0,
+                omega: 0.0,
+                theta: 0.3,
+            };
+            let out = sv.command_with_slope(&ServoState { integral: 0.0 }, 0.3, 0.0, &s0);
+            assert_eq!(out.u0, 0.0);
+            let slope = sv.spool_target_slope(&out, db);
+            if comp {
+                assert_eq!(slope, 1.0);
+            } else {
+                assert_eq!(
+                    slope, 0.0,
+                    "inside the uncompensated band the valve is flat"
+                );
+            }
         }
     }
 }

@@ -14,10 +14,11 @@ pub fn deadband(u: f64, db: f64) -> f64 {
     }
 }
 
-/// Slope of [`deadband`] (0 inside the band and beyond saturation).
+/// Slope of [`deadband`] (0 inside the band and beyond saturation; without a band the
+/// slope at u = 0 is 1, not 0).
 pub fn deadband_slope(u: f64, db: f64) -> f64 {
     let a = u.abs();
-    if a <= db || a >= 1.0 {
+    if (db > 0.0 && a <= db) || a >= 1.0 {
         0.0
     } else {
         1.0 / (1.0 - db)

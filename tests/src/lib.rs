@@ -370,6 +370,20 @@ impl<'a> Inst<'a> {
             )
         }
     }
+    /// fmi2SetupExperiment with a defined tolerance.
+    pub fn setup_with_tolerance(&self, start: f64, stop: Option<f64>, tolerance: f64) -> Status {
+        // SAFETY: live component.
+        unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                1,
+                tolerance,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
     pub fn enter_init(&self) -> Status {
         // SAFETY: live component.
         unsafe { (self.api.enter_initialization_mode)(self.c) }

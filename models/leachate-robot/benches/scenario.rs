@@ -1,36 +1,44 @@
 //! The paper's 40 s scenario (hydraulics on, full compensator, 0.01 s communication
-//! steps) natively, and its parts: right-hand side, Jacobian, factorisation, command.
+//! steps) natively, every accuracy scenario at 0.01 s, and the parts of a step:
+//! right-hand side, Jacobian, factorisation, command.
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmu_src::FmuModel;
+use leachate_robot::scenarios::{self, Scenario, Value};
 use leachate_robot::solver::Factored;
 use leachate_robot::{LeachateRobot, Simulator};
 use std::hint::black_box;
 use std::time::Duration;
 
-fn run(m: &LeachateRobot, h: f64) -> f64 {
+fn run(sc: &Scenario, h: f64) -> f64 {
+    let mut m = sc.model().unwrap();
     let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
-    let n = (40.0 / h).round() as usize;
+    let n = (sc.duration / h).round() as usize;
+    let mut ev = 0;
     for k in 0..n {
-        sim.step(k as f64 * h, h, &m.inputs).unwrap();
+        let t = k as f64 * h;
+        while ev < sc.events.len() && sc.events[ev].0 <= t + 0.5 * h {
+            let (_, name, x) = sc.events[ev];
+            Scenario::set(&mut m, name, Value::Real(x)).unwrap();
+            ev += 1;
+        }
+        sim.update_target(&m.inputs);
+        sim.step(t, h, &m.inputs).unwrap();
     }
     sim.max_error.z
 }
 
 fn bench(c: &mut Criterion) {
-    let m = LeachateRobot::new();
     let mut g = c.benchmark_group("scenario");
-    g.sample_size(10).measurement_time(Duration::from_secs(8));
-    g.bench_function("40 s paper run, hydraulics, comp 2, 0.01 s steps", |b| {
-        b.iter(|| run(black_box(&m), 0.01))
-    });
-    let mut ideal = LeachateRobot::new();
-    ideal.config.hydraulics = false;
-    g.bench_function(
-        "40 s paper run, ideal actuators, comp 2, 0.01 s steps",
-        |b| b.iter(|| run(black_box(&ideal), 0.01)),
-    );
+    g.sample_size(10).measurement_time(Duration::from_secs(6));
+    for sc in scenarios::all() {
+        g.bench_function(
+            format!("{} ({} s), 0.01 s steps", sc.name, sc.duration),
+            |b| b.iter(|| run(black_box(&sc), 0.01)),
+        );
+    }
     g.finish();
 
+    let m = LeachateRobot::new();
     let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
     let k = sim.plant.stiffness(m.inputs.temperature);
     c.bench_function("plant rhs (35 states)", |b| {
@@ -43,18 +51,11 @@ fn bench(c: &mut Criterion) {
         })
     });
     let a = sim.plant.jacobian(&sim.y, &sim.cmd, &m.inputs, &k);
-    c.bench_function("LU of W (35x35)", |b| {
+    c.bench_function("LU of W (35x35, block)", |b| {
         b.iter(|| Factored::new(black_box(&a), 4e-3))
     });
-    let w = Factored::new(&a, 5e-3).unwrap();
-    let f1 = sim.plant.rhs(&sim.y, &sim.cmd, &m.inputs, &k);
-    c.bench_function("one ROS2 sub-step", |b| {
-        b.iter(|| {
-            leachate_robot::solver::ros2_step(&w, 1.0, 5e-3, black_box(&sim.y), &f1, &f1, |_, y| {
-                sim.plant.rhs(y, &sim.cmd, &m.inputs, &k)
-            })
-        })
-    });
+    let w = Factored::new(&a, 4e-3).unwrap();
+    c.bench_function("solve with W", |b| b.iter(|| w.solve(black_box(&sim.y))));
     c.bench_function("command (IK + compensator, with rate)", |b| {
         b.iter(|| {
             sim.plant

@@ -1,6 +1,6 @@
 //! The paper's 40 s run natively (no FMI), for each compensator with ideal actuators
 //! and with hydraulics: max |e| per axis and compute time.
-//! `cargo run --release -p leachate-robot --example scenario [comm_step] [max_step]`
+//! `cargo run --release -p leachate-robot --example scenario [comm_step] [tolerance]`
 use fmu_src::FmuModel;
 use leachate_robot::{LeachateRobot, Simulator};
 use std::time::Instant;
@@ -11,22 +11,22 @@ fn main() {
         .filter_map(|a| a.parse().ok())
         .collect();
     let h = args.first().copied().unwrap_or(0.01);
-    let max_step = args.get(1).copied();
+    let tol = args.get(1).copied();
     println!(
-        "comm step {h} s, max internal step {:?}",
-        max_step.unwrap_or(4e-3)
+        "comm step {h} s, relative tolerance {:e}",
+        tol.unwrap_or(leachate_robot::config::DEFAULT_TOLERANCE)
     );
     println!(
         "{:<12} {:<6} {:>9} {:>9} {:>9} {:>9} {:>10}",
-        "actuators", "comp", "X mm", "Y mm", "Z mm", "ms", "substeps"
+        "actuators", "comp", "X mm", "Y mm", "Z mm", "ms", "steps"
     );
     for hydraulics in [false, true] {
         for comp in [0, 1, 2] {
             let mut m = LeachateRobot::new();
             m.config.hydraulics = hydraulics;
             m.config.compensation = comp;
-            if let Some(s) = max_step {
-                m.config.max_step = s;
+            if let Some(t) = tol {
+                m.config.tolerance = t;
             }
             let t0 = Instant::now();
             let mut sim = match Simulator::new(&m.config, &m.inputs, 0.0) {
@@ -53,7 +53,7 @@ fn main() {
                 e[1],
                 e[2],
                 dt,
-                sim.substeps
+                sim.steps
             );
         }
     }

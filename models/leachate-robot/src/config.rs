@@ -28,6 +28,15 @@ impl TrajectoryMode {
     }
 }
 
+/// The relative tolerance when neither `solver.tolerance` nor the host sets one (also
+/// the DefaultExperiment's tolerance).
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+/// Default absolute tolerances (see [`Config::atol_angle`]).
+pub const DEFAULT_ATOL_ANGLE: f64 = 1e-9;
+pub const DEFAULT_ATOL_RATE: f64 = 1e-7;
+pub const DEFAULT_ATOL_PRESSURE: f64 = 10.0;
+pub const DEFAULT_ATOL_SPOOL: f64 = 1e-7;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Config {
     pub robot: Robot,
@@ -46,8 +55,19 @@ pub struct Config {
     pub comp_stiffness_scale: f64,
     pub comp_mass_scale: f64,
     pub comp_length_scale: f64,
-    /// Largest internal integration step (s).
+    /// Largest internal integration step (s); 0 = no limit (the error control decides).
     pub max_step: f64,
+    /// Relative tolerance of the integrator; 0 = the host's fmi2SetupExperiment
+    /// tolerance, or [`DEFAULT_TOLERANCE`] when the host defines none.
+    pub tolerance: f64,
+    /// Absolute tolerances per state group: link and motor angles (rad; the servo
+    /// integrators in rad·s), rates (rad/s), load pressures (Pa), spool positions (1).
+    pub atol_angle: f64,
+    pub atol_rate: f64,
+    pub atol_pressure: f64,
+    pub atol_spool: f64,
+    /// Integration method: 0 ROS34PW2 (order 3(2)), 1 ROS2 (order 2(1)).
+    pub method: i32,
     /// TCP error the teach-in leaves at pose A (m): the calibration puts the loaded TCP
     /// at A + residual instead of A (the paper's ±0.02/0.05/0.10 mm study).
     pub calibration_residual: [f64; 3],
@@ -69,7 +89,13 @@ impl Default for Config {
             comp_stiffness_scale: 1.0,
             comp_mass_scale: 1.0,
             comp_length_scale: 1.0,
-            max_step: 5e-3,
+            max_step: 0.0,
+            tolerance: 0.0,
+            atol_angle: DEFAULT_ATOL_ANGLE,
+            atol_rate: DEFAULT_ATOL_RATE,
+            atol_pressure: DEFAULT_ATOL_PRESSURE,
+            atol_spool: DEFAULT_ATOL_SPOOL,
+            method: 0,
             calibration_residual: [0.0; 3],
         }
     }

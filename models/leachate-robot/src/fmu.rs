@@ -15,6 +15,8 @@ pub struct LeachateRobot {
     pub config: Config,
     pub inputs: Inputs,
     pub sim: Option<Simulator>,
+    /// The tolerance the host gave fmi2SetupExperiment (if it defined one).
+    pub experiment_tolerance: Option<f64>,
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -24,8 +26,11 @@ static INFO: ModelInfo = ModelInfo {
     author: "leachate-robot project",
     version: "0.1.0",
     license: "MIT OR Apache-2.0",
-    default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 40.0, tolerance: None, step_size: 0.01 }),
-    log_categories: &[("logController", "Controller events: targets out of reach, holds, calibration")],
+    default_experiment: Some(DefaultExperiment { start_time: 0.0, stop_time: 40.0, tolerance: Some(crate::config::DEFAULT_TOLERANCE), step_size: 0.01 }),
+    log_categories: &[
+        ("logController", "Controller events: targets out of reach, holds, calibration"),
+        ("logSolver", "Integrator statistics of every doStep: steps, rejections, step sizes, Jacobians, factorisations"),
+    ],
 };
 
 impl LeachateRobot {
@@ -51,8 +56,10 @@ impl LeachateRobot {
             let mut plant = crate::plant::Plant::new(&self.config, self.inputs.p_supply)
                 .map_err(ModelError::Invalid)?;
             plant.offsets = offsets;
+            let settings = crate::sim::settings_of(&self.config, self.experiment_tolerance)
+                .map_err(ModelError::Invalid)?;
             sim.set_plant(plant);
-            sim.max_step = self.config.max_step;
+            sim.set_settings(settings);
         }
         Ok(())
     }
@@ -155,8 +162,41 @@ fn table() -> VariableTable<LeachateRobot> {
             .set_real(|m, x| m.config.max_step = x)
             .tunable()
             .units("s", "ms")
-            .range(1e-6, 0.1)
-            .describe("Largest internal step of the ROS2 integrator"),
+            .range(0.0, 1.0)
+            .describe("Largest internal step of the integrator; 0 = no limit (the error control alone decides)"),
+        V::real(25, "solver.tolerance", |m| m.config.tolerance)
+            .set_real(|m, x| m.config.tolerance = x)
+            .tunable()
+            .range(0.0, 0.1)
+            .describe("Relative tolerance of the integrator; 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none"),
+        V::real(26, "solver.atol_angle", |m| m.config.atol_angle)
+            .set_real(|m, x| m.config.atol_angle = x)
+            .tunable()
+            .unit("rad")
+            .range(1e-15, 1.0)
+            .describe("Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)"),
+        V::real(27, "solver.atol_rate", |m| m.config.atol_rate)
+            .set_real(|m, x| m.config.atol_rate = x)
+            .tunable()
+            .unit("rad/s")
+            .range(1e-15, 1.0)
+            .describe("Absolute tolerance of the link and motor angular rates"),
+        V::real(28, "solver.atol_pressure", |m| m.config.atol_pressure)
+            .set_real(|m, x| m.config.atol_pressure = x)
+            .tunable()
+            .units("Pa", "MPa")
+            .range(1e-6, 1e6)
+            .describe("Absolute tolerance of the load pressures"),
+        V::real(29, "solver.atol_spool", |m| m.config.atol_spool)
+            .set_real(|m, x| m.config.atol_spool = x)
+            .tunable()
+            .range(1e-15, 1.0)
+            .describe("Absolute tolerance of the spool positions (fraction of full opening)"),
+        V::integer(35, "solver.method", |m| m.config.method)
+            .set_integer(|m, x| m.config.method = x)
+            .tunable()
+            .range(0.0, 1.0)
+            .describe("Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)"),
         V::real(20, "robot.gravity", |m| m.config.robot.gravity)
             .set_real(|m, x| m.config.robot.gravity = x)
             .fixed()
@@ -685,6 +725,44 @@ fn table() -> VariableTable<LeachateRobot> {
             .units("m3/s", "L/min")
             .describe("Flow drawn from the supply"),
     );
+    let last = |m: &LeachateRobot| m.sim.as_ref().map(|s| s.last).unwrap_or_default();
+    v.push(
+        V::integer(420, "solver.steps", move |m| {
+            last(m).accepted.min(i32::MAX as u64) as i32
+        })
+        .output()
+        .describe("Integration steps accepted in the last doStep"),
+    );
+    v.push(
+        V::integer(421, "solver.rejected", move |m| {
+            last(m).rejected.min(i32::MAX as u64) as i32
+        })
+        .output()
+        .describe("Integration steps rejected by the error control in the last doStep"),
+    );
+    v.push(
+        V::real(422, "solver.min_step", move |m| last(m).h_min)
+            .output()
+            .units("s", "ms")
+            .describe("Smallest accepted integration step in the last doStep (0 before the first)"),
+    );
+    v.push(
+        V::real(423, "solver.step_size", |m| {
+            m.sim.as_ref().and_then(|s| s.integrator.h_next).unwrap_or(0.0)
+        })
+        .output()
+        .units("s", "ms")
+        .describe("The step the error control proposes next (carried into the next doStep; 0 = estimated anew)"),
+    );
+    v.push(
+        V::integer(424, "solver.total_steps", |m| {
+            m.sim
+                .as_ref()
+                .map_or(0, |s| s.steps.min(i32::MAX as u64) as i32)
+        })
+        .output()
+        .describe("Integration steps accepted since the start"),
+    );
     v.push(
         V::boolean(391, "command_valid", |m| {
             m.sim.as_ref().is_none_or(|s| s.target_valid)
@@ -716,12 +794,18 @@ impl FmuModel for LeachateRobot {
             config: Config::default(),
             inputs: default_inputs(),
             sim: None,
+            experiment_tolerance: None,
         }
     }
 
     fn initialize(&mut self, start_time: f64, log: &mut Log) -> Result<(), ModelError> {
-        let sim =
-            Simulator::new(&self.config, &self.inputs, start_time).map_err(ModelError::Invalid)?;
+        let sim = Simulator::with_experiment(
+            &self.config,
+            &self.inputs,
+            start_time,
+            self.experiment_tolerance,
+        )
+        .map_err(ModelError::Invalid)?;
         if self.config.calibration {
             let o = sim.plant.offsets;
             log.info(
@@ -738,6 +822,10 @@ impl FmuModel for LeachateRobot {
         }
         self.sim = Some(sim);
         Ok(())
+    }
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, _start: f64, _stop: Option<f64>) {
+        self.experiment_tolerance = tolerance;
     }
 
     fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
@@ -766,10 +854,38 @@ impl FmuModel for LeachateRobot {
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
-        sim.step(t, h, &inputs).map_err(|e| match e {
+        let r = sim.step(t, h, &inputs);
+        let st = sim.last;
+        if log.wants("logSolver") {
+            log.info(
+                "logSolver",
+                format!(
+                    "t = {t} s, h = {h} s: {} steps ({} rejected{}), step {:.3e}…{:.3e} s, {} Jacobians, {} factorisations, {} right-hand sides",
+                    st.accepted,
+                    st.rejected,
+                    if st.restarted { ", restarted" } else { "" },
+                    st.h_min,
+                    st.h_max,
+                    st.jacobians,
+                    st.factorizations,
+                    st.rhs_evaluations
+                ),
+            );
+        }
+        r.map_err(|e| match e {
             crate::sim::StepError::TooLong(m) => ModelError::Invalid(m),
+            crate::sim::StepError::Discard(m) => ModelError::Discard(m),
             crate::sim::StepError::Failed(m) => ModelError::Failed(m),
         })?;
+        if st.accepted > 0 && st.h_min < crate::sim::STEP_WARNING && h > crate::sim::STEP_WARNING {
+            log.warn(format!(
+                "the integration step fell to {:.2e} s between t = {t} s and {} s ({} steps, {} rejected): the dynamics are very fast here",
+                st.h_min,
+                t + h,
+                st.accepted,
+                st.rejected
+            ));
+        }
         for w in sim.supply_warnings(&inputs) {
             log.warn(w);
         }

@@ -13,6 +13,7 @@
 pub mod config;
 pub mod fmu;
 pub mod plant;
+pub mod scenarios;
 pub mod sim;
 pub mod solver;
 

@@ -343,11 +343,15 @@ impl Plant {
                 jm[(o + r, o + 2)] += dt * self.damping[j];
                 jm[(o + r, j)] -= dt * k_spring[j];
                 jm[(o + r, 5 + j)] -= dt * self.damping[j];
-                let du = aj.d_command[r];
-                jm[(o + r, o + 3)] += du * sv.du_dtheta;
-                jm[(o + r, o + 2)] += du * sv.du_domega;
-                jm[(o + r, o + 4)] += du * sv.du_dz;
             }
+            // the valve row: ∂ẋ_v/∂(θ, ω, z) through the servo law, its deadband
+            // compensation and the valve's own deadband (slope 1 at zero command when
+            // they match: the loop of an unloaded joint such as J1 stays in A)
+            let a = &self.actuators[j].params;
+            let dx = self.servos[j].spool_target_slope(&sv, a.deadband) / a.spool_time_constant;
+            jm[(o, o + 3)] += dx * sv.du0_dtheta;
+            jm[(o, o + 2)] += dx * sv.du0_domega;
+            jm[(o, o + 4)] += dx * sv.du0_dz;
             if sv.integrating {
                 jm[(o + 4, o + 3)] = -1.0;
             }

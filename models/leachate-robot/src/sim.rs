@@ -1,18 +1,29 @@
-//! The native simulator: the plant, its state and the stepping used by doStep. Also
-//! usable without FMI (benchmarks, reference solutions, examples).
+//! The native simulator: the plant, its state and the error-controlled stepping used by
+//! doStep. Also usable without FMI (benchmarks, reference solutions, examples).
+//!
+//! Inside a communication step the inputs are held; the plant is integrated by the
+//! `integrator` crate (ROS34PW2 by default) with the analytic Jacobian of
+//! [`Plant::jacobian`] factorised by [`Factored`]. The step size carries over from one
+//! doStep to the next; every communication point where an input, the held target or
+//! a parameter changed is a restart (fresh Jacobian, step estimated anew), because
+//! inputs set between steps are steps in time.
 use crate::config::{Config, TrajectoryMode};
-use crate::plant::{Command, Inputs, Outputs, Plant, Y};
-use crate::solver::{ros2_step, Factored};
+use crate::plant::{Command, Inputs, Jmat, Outputs, Plant, Y};
+use crate::solver::Factored;
+use integrator::{Failure, Integrator, Method, Problem, Settings, Stats};
 use manipulator::kinematics::inverse;
 use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
+pub const NY: usize = crate::plant::NY;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Simulator {
     /// Immutable while stepping; shared by clones (FMU state snapshots, rollback copies).
     pub plant: Arc<Plant>,
-    pub max_step: f64,
+    /// Tolerances, method and limits of the integrator.
+    pub settings: Settings<NY>,
     pub y: Y,
     /// Desired configuration for external trajectories (last valid one).
     pub held: Vec5,
@@ -23,35 +34,41 @@ pub struct Simulator {
     pub time: f64,
     /// Running max |tcp − tcp_ref| per axis since the start (m).
     pub max_error: Vec3,
-    /// Sub-steps taken since the start.
-    pub substeps: u64,
+    /// Accepted and rejected integration steps since the start.
+    pub steps: u64,
+    pub rejected: u64,
+    /// What the last doStep's integration did.
+    pub last: Stats,
     /// Joints whose load pressure is at the supply limit (warned once per episode).
     pub at_supply_limit: [bool; 5],
-    /// Where the current Jacobian was taken.
+    /// The step-size control's carried state.
+    pub integrator: Integrator,
+    /// What the last step was taken with (a change is a discontinuity: restart).
+    pub last_inputs: Option<(Inputs, Vec5)>,
+    /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
     #[serde(skip)]
     lu: LuCache,
-    /// What `cmd` was computed for (a cache key; recomputing gives the same bits).
-    #[serde(skip)]
-    cmd_key: Option<CommandKey>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct CommandKey {
-    t: f64,
-    inputs: Inputs,
-    held: Vec5,
-}
-
-/// Internal steps one doStep may take before it is refused (≈ seconds of compute):
+/// Internal steps one doStep may take before it is discarded (≈ seconds of compute):
 /// a doStep never runs unbounded, whatever step size a host sends.
-pub const MAX_SUBSTEPS: f64 = 1e6;
+pub const MAX_STEPS: u64 = 1_000_000;
+
+/// Simulated time after which the integration Jacobian is re-evaluated (s).
+pub const JACOBIAN_REFRESH: f64 = 0.05;
+
+/// A step size below this (s) is reported as a collapse warning.
+pub const STEP_WARNING: f64 = 1e-7;
 
 /// Why a step was not taken.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StepError {
     /// The request cannot be served (nothing changed).
     TooLong(String),
+    /// The error could not be controlled (the caller rolls back; the host may retry
+    /// with a smaller communication step).
+    Discard(String),
     /// The integration failed (the caller rolls back).
     Failed(String),
 }
@@ -59,36 +76,35 @@ pub enum StepError {
 impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            StepError::TooLong(m) | StepError::Failed(m) => f.write_str(m),
+            StepError::TooLong(m) | StepError::Discard(m) | StepError::Failed(m) => f.write_str(m),
         }
     }
 }
 
-/// Simulated time after which the integration Jacobian is re-evaluated (s).
-pub const JACOBIAN_REFRESH: f64 = 0.05;
-
-/// The point where the frozen Jacobian was evaluated, and the sub-step it was factorised for.
+/// The point where the Jacobian was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Anchor {
     pub y: Y,
     pub cmd: Command,
     pub inputs: Inputs,
-    pub hs: f64,
-    pub since: f64,
 }
 
-/// The factorisation, shared between clones (a cache: not part of the serialised state,
-/// rebuilt from the anchor when missing).
+/// The Jacobian and its factorisation, shared between clones (a cache: not part of the
+/// serialised state, rebuilt from the anchor when missing).
 #[derive(Clone, Default)]
-struct LuCache(Option<Arc<Factored>>);
+struct LuCache {
+    jac: Option<Arc<Jmat>>,
+    lu: Option<(f64, Arc<Factored>)>,
+}
 
 impl std::fmt::Debug for LuCache {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(if self.0.is_some() {
-            "LuCache(factorised)"
-        } else {
-            "LuCache(empty)"
-        })
+        write!(
+            f,
+            "LuCache(jacobian: {}, factorised: {})",
+            self.jac.is_some(),
+            self.lu.is_some()
+        )
     }
 }
 
@@ -98,16 +114,163 @@ impl PartialEq for LuCache {
     }
 }
 
+/// The relative tolerance in force: the parameter, else the host's, else the default.
+pub fn relative_tolerance(config: &Config, experiment: Option<f64>) -> f64 {
+    if config.tolerance > 0.0 {
+        config.tolerance
+    } else {
+        experiment.unwrap_or(crate::config::DEFAULT_TOLERANCE)
+    }
+}
+
+/// The integrator settings of a configuration (errors name the parameter).
+pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<NY>, String> {
+    let rtol = relative_tolerance(config, experiment);
+    if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
+        return Err(format!(
+            "the relative tolerance {rtol} (solver.tolerance or the experiment's) must be in (0, 1)"
+        ));
+    }
+    for (name, v) in [
+        ("solver.atol_angle", config.atol_angle),
+        ("solver.atol_rate", config.atol_rate),
+        ("solver.atol_pressure", config.atol_pressure),
+        ("solver.atol_spool", config.atol_spool),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("{name} = {v} must be positive and finite"));
+        }
+    }
+    if !(config.max_step.is_finite() && config.max_step >= 0.0) {
+        return Err(format!(
+            "solver.max_step = {} must be ≥ 0 (0: no limit)",
+            config.max_step
+        ));
+    }
+    let method = match config.method {
+        0 => Method::Ros34pw2,
+        1 => Method::Ros2,
+        m => return Err(format!("solver.method = {m} (0 ROS34PW2, 1 ROS2)")),
+    };
+    let mut atol = Y::zeros();
+    for i in 0..5 {
+        atol[i] = config.atol_angle;
+        atol[5 + i] = config.atol_rate;
+        let o = crate::plant::act(i);
+        atol[o] = config.atol_spool;
+        atol[o + 1] = config.atol_pressure;
+        atol[o + 2] = config.atol_rate;
+        atol[o + 3] = config.atol_angle;
+        atol[o + 4] = config.atol_angle;
+    }
+    let mut s = Settings::new(rtol, atol);
+    s.method = method;
+    s.max_step = if config.max_step > 0.0 {
+        config.max_step
+    } else {
+        f64::INFINITY
+    };
+    s.jacobian_max_age = JACOBIAN_REFRESH;
+    s.max_steps = MAX_STEPS;
+    s.validate()?;
+    Ok(s)
+}
+
+/// The plant seen by the integrator over one communication step (inputs held).
+struct Stepper<'a> {
+    plant: &'a Plant,
+    inp: &'a Inputs,
+    held: &'a Vec5,
+    k: Vec5,
+    /// Commands by time (a handful per step: the stage times and the step ends).
+    cmds: [(u64, Command); 8],
+    next: usize,
+    anchor: &'a mut Option<Anchor>,
+    lu: &'a mut LuCache,
+}
+
+impl Stepper<'_> {
+    fn command(&mut self, t: f64) -> Result<Command, String> {
+        let key = t.to_bits();
+        if let Some((_, c)) = self.cmds.iter().find(|(k, _)| *k == key) {
+            return Ok(*c);
+        }
+        let c = self.plant.command(t, self.held, self.inp)?;
+        self.cmds[self.next] = (key, c);
+        self.next = (self.next + 1) % self.cmds.len();
+        Ok(c)
+    }
+}
+
+impl Problem<NY> for Stepper<'_> {
+    fn rhs(&mut self, t: f64, y: &Y) -> Result<Y, String> {
+        let c = self.command(t)?;
+        Ok(self.plant.rhs(y, &c, self.inp, &self.k))
+    }
+
+    /// f(t, y) and h·A_t = f(t + h, y) − f(t, y) with y held: the command's motion over
+    /// the step. The arm terms (FK, M, RNEA, Cholesky) depend on y only and are formed
+    /// once for both; no division by h, so slivers need no special case.
+    fn first_stage(&mut self, t: f64, h: f64, y: &Y) -> Result<(Y, Y), String> {
+        let c0 = self.command(t)?;
+        let c1 = self.command(t + h)?;
+        let arm = self.plant.arm_terms(y, self.inp);
+        let f0 = self.plant.rhs_with(&arm, y, &c0, self.inp, &self.k);
+        let f1 = self.plant.rhs_with(&arm, y, &c1, self.inp, &self.k);
+        Ok((f0, f1 - f0))
+    }
+
+    fn prepare(&mut self, t: f64, y: &Y, hg: f64, refresh: bool) -> Result<bool, String> {
+        if refresh || self.anchor.is_none() {
+            *self.anchor = Some(Anchor {
+                y: *y,
+                cmd: self.command(t)?,
+                inputs: *self.inp,
+            });
+            self.lu.jac = None;
+        }
+        if self.lu.jac.is_none() {
+            // deterministic: from the anchor alone, so a restored state continues
+            // bit-identically
+            let a = self.anchor.as_ref().expect("anchor set above");
+            let k = self.plant.stiffness(a.inputs.temperature);
+            self.lu.jac = Some(Arc::new(self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k)));
+            self.lu.lu = None;
+        }
+        if let Some((h, _)) = &self.lu.lu {
+            if h.to_bits() == hg.to_bits() {
+                return Ok(false);
+            }
+        }
+        let jac = self.lu.jac.as_ref().expect("set above");
+        let f = Factored::new(jac, hg).ok_or("the integration matrix is singular")?;
+        self.lu.lu = Some((hg, Arc::new(f)));
+        Ok(true)
+    }
+
+    fn solve(&self, b: &Y) -> Y {
+        match &self.lu.lu {
+            Some((_, f)) => f.solve(b),
+            None => Y::repeat(f64::NAN),
+        }
+    }
+}
+
 impl Simulator {
     /// Builds the plant, calibrates if asked, and starts in static equilibrium at the
-    /// command of `start_time`.
+    /// command of `start_time`, with the default tolerance unless `config` sets one.
     pub fn new(config: &Config, inputs: &Inputs, start_time: f64) -> Result<Simulator, String> {
-        if !(config.max_step.is_finite() && config.max_step > 0.0) {
-            return Err(format!(
-                "solver.max_step = {} must be positive",
-                config.max_step
-            ));
-        }
+        Self::with_experiment(config, inputs, start_time, None)
+    }
+
+    /// [`Simulator::new`] with the host's experiment tolerance (if it defined one).
+    pub fn with_experiment(
+        config: &Config,
+        inputs: &Inputs,
+        start_time: f64,
+        experiment_tolerance: Option<f64>,
+    ) -> Result<Simulator, String> {
+        let settings = settings_of(config, experiment_tolerance)?;
         for (j, a) in config.actuators.iter().enumerate() {
             if config.hydraulics && inputs.p_supply <= a.tank_pressure {
                 return Err(format!(
@@ -131,7 +294,7 @@ impl Simulator {
         let out = plant.outputs(&y, &cmd, inputs);
         let mut s = Simulator {
             plant: Arc::new(plant),
-            max_step: config.max_step,
+            settings,
             y,
             held,
             target_valid,
@@ -139,11 +302,14 @@ impl Simulator {
             out,
             time: start_time,
             max_error: Vec3::zeros(),
-            substeps: 0,
+            steps: 0,
+            rejected: 0,
+            last: Stats::default(),
             at_supply_limit: [false; 5],
+            integrator: Integrator::new(),
+            last_inputs: None,
             anchor: None,
             lu: LuCache::default(),
-            cmd_key: None,
         };
         s.track_error();
         Ok(s)
@@ -156,13 +322,27 @@ impl Simulator {
         }
     }
 
-    /// Replaces the plant (after a tunable parameter changed); cached work derived from
-    /// the old one is dropped.
+    /// Replaces the plant (after a tunable parameter changed): cached work derived from
+    /// the old one is dropped and the integration restarts.
     pub fn set_plant(&mut self, plant: Plant) {
         self.plant = Arc::new(plant);
-        self.cmd_key = None;
+        self.restart();
+    }
+
+    /// Replaces the integrator settings (tolerances, method, step limit).
+    pub fn set_settings(&mut self, settings: Settings<NY>) {
+        if settings != self.settings {
+            self.settings = settings;
+            self.restart();
+        }
+    }
+
+    /// Forgets the step size and the Jacobian (a discontinuity).
+    pub fn restart(&mut self) {
+        self.integrator.restart();
         self.anchor = None;
         self.lu = LuCache::default();
+        self.last_inputs = None;
     }
 
     /// Joints that have just reached the supply limit (|p_L| ≥ 95 % of p_s − p_t): the
@@ -209,108 +389,52 @@ impl Simulator {
         }
     }
 
-    /// The factorised iteration matrix for sub-step `hs`: reused while the sub-step, the
-    /// supply pressure and the temperature stay the same and the last Jacobian is less
-    /// than [`JACOBIAN_REFRESH`] old; rebuilt deterministically from its anchor after a
-    /// state restore, so a restored run continues bit-identically.
-    fn factored(&mut self, t: f64, hs: f64, inp: &Inputs) -> Result<Arc<Factored>, String> {
-        let fresh = match &self.anchor {
-            // Tolerances, not bit equality: hosts send 0.00999999999999979 for 0.01 and
-            // drift in the last bits of t; the schedule must not depend on that, or two
-            // hosts stepping the same scenario would refresh at different points. Using
-            // the factorisation for a sub-step within 1e-9 of its own is exact for a
-            // W-method (it is W for a slightly scaled A).
-            Some(a) => {
-                (a.hs - hs).abs() <= 1e-9 * hs
-                    && a.inputs.p_supply.to_bits() == inp.p_supply.to_bits()
-                    && a.inputs.temperature.to_bits() == inp.temperature.to_bits()
-                    && t - a.since < JACOBIAN_REFRESH - 0.5 * hs
-            }
-            None => false,
-        };
-        if !fresh {
-            self.anchor = Some(Anchor {
-                y: self.y,
-                cmd: self.cmd,
-                inputs: *inp,
-                hs,
-                since: t,
-            });
-            self.lu = LuCache::default();
-        }
-        if let Some(lu) = &self.lu.0 {
-            return Ok(lu.clone());
-        }
-        let a = self.anchor.as_ref().expect("anchor set above");
-        let k = self.plant.stiffness(a.inputs.temperature);
-        let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
-        let lu = Arc::new(Factored::new(&jac, a.hs).ok_or("the integration matrix is singular")?);
-        self.lu = LuCache(Some(lu.clone()));
-        Ok(lu)
-    }
-
-    /// Advances from `t` to exactly `t + h`.
+    /// Advances from `t` to exactly `t + h` with the inputs `inp` held.
     pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
-        self.step_inner(t, h, inp)
-    }
-
-    fn step_inner(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
-        let k = self.plant.stiffness(inp.temperature);
-        // 0.010000000000000002 / 0.005 must give 2 sub-steps, not 3 (host step jitter)
-        let substeps = (h / self.max_step * (1.0 - 1e-9)).ceil().max(1.0);
-        if substeps > MAX_SUBSTEPS {
+        if !(h.is_finite() && h > 0.0) {
             return Err(StepError::TooLong(format!(
-                "a communication step of {h} s needs {substeps:.0} internal steps of at most {} s; \
-                 at most {MAX_SUBSTEPS:.0} are taken per doStep (split the step or raise solver.max_step)",
-                self.max_step
+                "a step of {h} s cannot be taken"
             )));
         }
-        let n = substeps as usize;
-        let hs = h / n as f64;
-        let w = self.factored(t, hs, inp).map_err(StepError::Failed)?;
-        let w = &*w;
-        let mut y = self.y;
-        // The previous step ended with the command at this time: reuse it when nothing it
-        // depends on has changed (same time, inputs, held target; the plant is replaced
-        // only through `set_plant`, which forgets the key).
-        let key = CommandKey {
-            t,
-            inputs: *inp,
-            held: self.held,
-        };
-        let mut cmd0 = if self.cmd_key.as_ref() == Some(&key) {
-            self.cmd
-        } else {
-            self.plant
-                .command(t, &self.held, inp)
-                .map_err(StepError::Failed)?
-        };
-        for i in 0..n {
-            let t0 = t + i as f64 * hs;
-            let t1 = if i + 1 == n {
-                t + h
-            } else {
-                t + (i + 1) as f64 * hs
-            };
-            let cmd1 = self
-                .plant
-                .command(t1, &self.held, inp)
-                .map_err(StepError::Failed)?;
-            let plant = &self.plant;
-            let hh = t1 - t0;
-            // The arm terms (FK, M, RNEA, Cholesky) depend on y only: once for both
-            // evaluations at y. Their difference is h·∂f/∂t, the command's motion over the
-            // sub-step with the state held — formed without dividing by h, so slivers
-            // (OMSimulator's 4e-11 s, denormal steps) need no special case.
-            let arm = plant.arm_terms(&y, inp);
-            let f1 = plant.rhs_with(&arm, &y, &cmd0, inp, &k);
-            let df_t = plant.rhs_with(&arm, &y, &cmd1, inp, &k) - f1;
-            y = ros2_step(w, t0, hh, &y, &f1, &df_t, |_, yy| {
-                plant.rhs(yy, &cmd1, inp, &k)
-            });
-            cmd0 = cmd1;
+        if self.last_inputs != Some((*inp, self.held)) {
+            // inputs set between steps are steps in time
+            self.integrator.restart();
         }
-        self.finish(y, cmd0, t + h, n as u64, inp)
+        let k = self.plant.stiffness(inp.temperature);
+        let mut y = self.y;
+        let plant = self.plant.clone();
+        let mut stepper = Stepper {
+            plant: &plant,
+            inp,
+            held: &self.held,
+            k,
+            cmds: [(u64::MAX, Command::default()); 8],
+            next: 0,
+            anchor: &mut self.anchor,
+            lu: &mut self.lu,
+        };
+        let t1 = t + h;
+        let r = self
+            .integrator
+            .advance(&mut stepper, &self.settings, t, t1, &mut y);
+        let stats = match r {
+            Ok(st) => st,
+            Err((f, st)) => {
+                self.last = st;
+                return Err(match f {
+                    Failure::Problem { .. } => StepError::Failed(f.to_string()),
+                    Failure::StepCollapse { .. } | Failure::TooManySteps { .. } => {
+                        StepError::Discard(format!(
+                            "the integration error could not be controlled: {f} (relative tolerance {:e})",
+                            self.settings.rtol
+                        ))
+                    }
+                });
+            }
+        };
+        let cmd = stepper.command(t1).map_err(StepError::Failed)?;
+        self.last_inputs = Some((*inp, self.held));
+        self.finish(y, cmd, t1, stats, inp)
     }
 
     fn finish(
@@ -318,7 +442,7 @@ impl Simulator {
         y: Y,
         cmd: Command,
         t: f64,
-        substeps: u64,
+        stats: Stats,
         inp: &Inputs,
     ) -> Result<(), StepError> {
         if let Some(i) = y.iter().position(|v| !v.is_finite()) {
@@ -327,14 +451,11 @@ impl Simulator {
                 y[i]
             )));
         }
-        self.substeps += substeps;
+        self.steps += stats.accepted;
+        self.rejected += stats.rejected;
+        self.last = stats;
         self.y = y;
         self.cmd = cmd;
-        self.cmd_key = Some(CommandKey {
-            t,
-            inputs: *inp,
-            held: self.held,
-        });
         self.time = t;
         self.out = self.plant.outputs(&self.y, &self.cmd, inp);
         self.track_error();

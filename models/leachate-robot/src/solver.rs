@@ -1,37 +1,13 @@
-//! The integrator inside doStep: ROS2, the two-stage L-stable Rosenbrock-W method of
-//! Verwer et al. (1999), γ = 1 + 1/√2:
-//!
-//! ```text
-//! (I − γhA)·k1 = f(t, y)
-//! (I − γhA)·k2 = f(t + h, y + h·k1) − 2·k1
-//! y⁺ = y + h·(3/2·k1 + 1/2·k2)
-//! ```
-//! It is second order for *any* matrix A (a W-method), so A can be the plant's
-//! approximate analytic Jacobian, frozen over a whole communication step: one LU
-//! factorisation per doStep, two right-hand sides and two triangular solves per
-//! sub-step. L-stability damps the unresolved stiff modes (oil columns ≈ 160 Hz and the
-//! direct-drive wrist ≈ 530 Hz, estimated from the linearised oil and joint springs)
-//! instead of ringing on them.
-//!
-//! Why this method (measured by `examples/rk4_vs_ros2.rs`, paper run with hydraulics,
-//! 0.01 s communication steps, against a 25 µs reference): explicit RK4 is unstable at
-//! 1 ms and 2 ms steps and needs 0.5 ms (310 ms of compute); ROS2 at ≤ 5 ms sub-steps
-//! stays within 0.37 µm of the reference in 25 ms. With 10 ms sub-steps the error grows to 1.25 µm, so 5 ms is
-//! the default `solver.max_step`. The f_t term (t treated as a state) matters: without it
-//! the stiff joints lag the moving set-point and the ideal-actuator run was 7.7 µm off.
-//!
-//! The Jacobian is frozen over [`crate::sim::JACOBIAN_REFRESH`] of simulated time (a
-//! W-method keeps its order with any matrix), and the factorisation exploits the
-//! arm/actuator block structure.
+//! The linear algebra of the integrator inside doStep: W = I − hγ·A for the plant's
+//! approximate Jacobian A, factorised by its block structure. The method and the step
+//! control live in the `integrator` crate (ROS34PW2 by default); see `crate::sim`.
 use crate::plant::{Jmat, Y};
-
-pub const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 
 type M5 = nalgebra::SMatrix<f64, 5, 5>;
 type V5 = nalgebra::SVector<f64, 5>;
 type V10 = nalgebra::SVector<f64, 10>;
 
-/// W = I − γhA for one sub-step size h, factorised by its structure: the arm block
+/// W = I − hγ·A for one value of hγ, factorised by its structure: the arm block
 /// (q, q̇: 10 states) couples to each joint's actuator block (5 states) only through
 /// that joint, so W = [[W11, W12], [W21, W22]] with W22 block-diagonal. We keep LU
 /// factors of the five 5×5 blocks and of the 10×10 Schur complement
@@ -46,8 +22,8 @@ pub struct Factored {
 }
 
 impl Factored {
-    pub fn new(a: &Jmat, h: f64) -> Option<Factored> {
-        let w = Jmat::identity() - a * (GAMMA * h);
+    pub fn new(a: &Jmat, h_gamma: f64) -> Option<Factored> {
+        let w = Jmat::identity() - a * h_gamma;
         let w11 = w.fixed_view::<10, 10>(0, 0).into_owned();
         let w12 = w.fixed_view::<10, 25>(0, 10).into_owned();
         let w21 = w.fixed_view::<25, 10>(10, 0).into_owned();
@@ -86,7 +62,7 @@ impl Factored {
         })
     }
 
-    fn solve(&self, b: &Y) -> Y {
+    pub fn solve(&self, b: &Y) -> Y {
         let mut c = nalgebra::SVector::<f64, 25>::zeros();
         for j in 0..5 {
             let bj: V5 = b.fixed_rows::<5>(10 + 5 * j).into_owned();
@@ -105,25 +81,6 @@ impl Factored {
         x.fixed_rows_mut::<25>(10).copy_from(&x2);
         x
     }
-}
-
-/// One ROS2 sub-step from t to t + h. `f1` = f(t, y); `df_t` = h·∂f/∂t at (t, y), the
-/// non-autonomous term (t treated as a state with its own Jacobian column), passed
-/// already multiplied by h; `f(t, y)` evaluates the right-hand side.
-pub fn ros2_step(
-    w: &Factored,
-    t: f64,
-    h: f64,
-    y: &Y,
-    f1: &Y,
-    df_t: &Y,
-    mut f: impl FnMut(f64, &Y) -> Y,
-) -> Y {
-    let g = df_t * GAMMA;
-    let k1 = w.solve(&(f1 + g));
-    let y2 = y + k1 * h;
-    let k2 = w.solve(&(f(t + h, &y2) - k1 * 2.0 - g));
-    y + (k1 * 1.5 + k2 * 0.5) * h
 }
 
 #[cfg(test)]
@@ -159,10 +116,10 @@ mod tests {
                 a[(10 + 5 * j + r, 5 + j)] = 20.0 * rnd();
             }
         }
-        let h = 5e-3;
+        let h = 5e-3 * 0.435_866_521_508_459;
         let f = Factored::new(&a, h).unwrap();
         let b = Y::from_fn(|i, _| (i as f64 * 0.37).sin());
-        let dense = (Jmat::identity() - a * (GAMMA * h)).lu().solve(&b).unwrap();
+        let dense = (Jmat::identity() - a * h).lu().solve(&b).unwrap();
         let x = f.solve(&b);
         assert!(
             (x - dense).amax() < 1e-12 * dense.amax().max(1.0),
@@ -172,37 +129,5 @@ mod tests {
         // a coupling outside the structure is refused, not dropped
         a[(12, 20)] = 1.0;
         assert!(Factored::new(&a, h).is_none());
-    }
-
-    #[test]
-    fn ros2_is_second_order_even_with_a_wrong_jacobian() {
-        // y' = −50·(y − cos t) − sin t, exact y = cos t; A deliberately 30 % off.
-        let run = |h: f64| {
-            let mut a = Jmat::zeros();
-            a[(0, 0)] = -35.0;
-            let w = Factored::new(&a, h).unwrap();
-            let mut y = Y::zeros();
-            y[0] = 1.0;
-            let n = (1.0 / h).round() as usize;
-            for i in 0..n {
-                let t = i as f64 * h;
-                let f = |t: f64, y: &Y| {
-                    let mut d = Y::zeros();
-                    d[0] = -50.0 * (y[0] - t.cos()) - t.sin();
-                    d
-                };
-                let mut ft = Y::zeros();
-                ft[0] = 50.0 * (-t.sin()) - t.cos();
-                let f1 = f(t, &y);
-                y = ros2_step(&w, t, h, &y, &f1, &(ft * h), f);
-            }
-            (y[0] - 1f64.cos()).abs()
-        };
-        let (e1, e2) = (run(0.002), run(0.001));
-        let order = (e1 / e2).log2();
-        assert!(
-            order > 1.8,
-            "observed order {order} (errors {e1:e}, {e2:e})"
-        );
     }
 }

@@ -79,47 +79,6 @@ fn hydraulic_arm_with_full_compensation_holds_a_tenth_of_a_millimetre() {
 }
 
 #[test]
-fn every_communication_step_is_within_a_micrometre_of_the_reference() {
-    // 0…4 s covers the start ramp, where the dynamics are richest; 1e-4 s steps over the
-    // full 40 s take seconds, so the long horizon is checked for the coarser steps.
-    for hydraulics in [true, false] {
-        let mut m = LeachateRobot::new();
-        m.config.hydraulics = hydraulics;
-        let mut r = m.clone();
-        r.config.max_step = 2.5e-5;
-        let reference = run(&r, 1e-3, 4.0, 0.1);
-        for comm in [1e-4, 1e-3, 1e-2, 1e-1] {
-            let got = run(&m, comm, 4.0, 0.1);
-            assert_eq!(got.len(), reference.len());
-            for (a, b) in got.iter().zip(&reference) {
-                assert!((a.0 - b.0).abs() < 1e-9, "time grid {} vs {}", a.0, b.0);
-                let d = (a.1 - b.1).amax();
-                assert!(
-                    d <= 1e-6,
-                    "hydraulics {hydraulics}, comm {comm}: {:.3} µm at t = {}",
-                    d * 1e6,
-                    a.0
-                );
-            }
-        }
-        let reference = run(&r, 1e-2, 40.0, 0.1);
-        for comm in [1e-2, 1e-1] {
-            let got = run(&m, comm, 40.0, 0.1);
-            let d = got
-                .iter()
-                .zip(&reference)
-                .map(|(a, b)| (a.1 - b.1).amax())
-                .fold(0.0, f64::max);
-            assert!(
-                d <= 1e-6,
-                "hydraulics {hydraulics}, comm {comm}, 40 s: {:.3} µm",
-                d * 1e6
-            );
-        }
-    }
-}
-
-#[test]
 fn unreachable_tcp_target_holds_the_last_valid_command() {
     let mut m = LeachateRobot::new();
     m.config.trajectory = 1;

@@ -1,0 +1,107 @@
+//! `Plant::jacobian` against central finite differences of `Plant::rhs`, at random
+//! states around the equilibrium and at states where every servo command is exactly
+//! zero (the point where the valve slope used to drop out of the Jacobian).
+use fmu_src::FmuModel;
+use leachate_robot::plant::{act, Y};
+use leachate_robot::{LeachateRobot, Simulator};
+
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+}
+
+/// Per-state perturbation scales: angles, rates, spool, pressure, motor, integrator.
+fn scale(i: usize) -> f64 {
+    if i < 5 {
+        1e-3
+    } else if i < 10 {
+        0.05
+    } else {
+        match (i - 10) % 5 {
+            0 => 0.3,
+            1 => 2e6,
+            2 => 0.05,
+            3 => 1e-3,
+            _ => 1e-3,
+        }
+    }
+}
+
+fn check(sim: &Simulator, y: &Y, label: &str) {
+    let plant = &sim.plant;
+    let inp = LeachateRobot::new().inputs;
+    let k = plant.stiffness(inp.temperature);
+    let jac = plant.jacobian(y, &sim.cmd, &inp, &k);
+    for c in 0..35 {
+        let h = 1e-6 * scale(c);
+        let (mut yp, mut ym) = (*y, *y);
+        yp[c] += h;
+        ym[c] -= h;
+        let fd =
+            (plant.rhs(&yp, &sim.cmd, &inp, &k) - plant.rhs(&ym, &sim.cmd, &inp, &k)) / (2.0 * h);
+        for r in 0..35 {
+            let row_scale = (0..35).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
+            let (an, num) = (jac[(r, c)], fd[r]);
+            // The arm rows leave out gravity's, Coriolis' and M(q)'s dependence on the
+            // configuration (documented): bounded by 2 % of the row's spring terms.
+            let tol = if (5..10).contains(&r) && c < 10 {
+                0.02 * row_scale
+            } else {
+                1e-5 * num.abs().max(an.abs()) + 1e-7 * row_scale
+            };
+            assert!(
+                (an - num).abs() <= tol,
+                "{label}: ∂f{r}/∂y{c}: analytic {an:e}, finite differences {num:e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_jacobian_matches_finite_differences_at_random_states() {
+    let m = LeachateRobot::new();
+    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+    let mut seed = 2024;
+    for n in 0..6 {
+        let mut y = sim.y;
+        for i in 0..35 {
+            y[i] += 0.2 * scale(i) * lcg(&mut seed);
+        }
+        check(&sim, &y, &format!("random state {n}"));
+    }
+}
+
+#[test]
+fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
+    // joint-target mode, motor side exactly at the set-point, integrators at zero, at
+    // rest: every PI law outputs exactly 0, the deadband compensation sits on its jump.
+    // (The spool is left slightly open: at exactly x_v = 0 with p_L ≠ 0 the orifice
+    // itself has a kink, where the Jacobian takes the x_v ≥ 0 side.)
+    let mut m = LeachateRobot::new();
+    m.config.trajectory = 0;
+    let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
+    let mut y = sim.y;
+    for j in 0..5 {
+        let o = act(j);
+        y[o] = 1e-4;
+        y[o + 2] = 0.0;
+        y[o + 3] = sim.cmd.theta_cmd[j];
+        y[o + 4] = 0.0;
+    }
+    check(&sim, &y, "zero command");
+    // and the valve rows are not empty there: J1's loop is in the matrix
+    let inp = m.inputs;
+    let k = sim.plant.stiffness(inp.temperature);
+    let jac = sim.plant.jacobian(&y, &sim.cmd, &inp, &k);
+    for j in 0..5 {
+        let o = act(j);
+        assert!(
+            jac[(o, o + 3)] < 0.0,
+            "J{}: ∂ẋ_v/∂θ = {}",
+            j + 1,
+            jac[(o, o + 3)]
+        );
+    }
+}
