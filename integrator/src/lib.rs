@@ -11,8 +11,9 @@
 //! * Error per step: `err = sqrt(mean_i((y₁ − ŷ₁)_i / (atol_i + rtol·max(|y_i|, |y₁_i|)))²)`,
 //!   a step is accepted when err ≤ 1 (Hairer & Wanner, *Solving ODEs I*, §II.4).
 //! * Step proposal: `h_new = h·clamp(0.9·err^(−1/(p̂+1)), 0.2, 5)` with p̂ the embedded
-//!   order; no growth right after a rejection. Growth below 20 % is not taken, so the
-//!   factorisation of W is reused over long stretches.
+//!   order, rounded down to the grid 2^(k/4) ([`quantize`]); no growth right after a
+//!   rejection. Growth below 20 % is not taken, so the factorisation of W is reused over
+//!   long stretches and host jitter in t and h does not change the step sequence.
 //! * The steps of one [`Integrator::advance`] divide the interval evenly, so the end
 //!   point is hit exactly and the step stays the same from one interval to the next.
 //! * The proposed step carries over between calls; [`Integrator::restart`] forgets it
@@ -326,7 +327,7 @@ impl Integrator {
                         .max(1e-10)
                         .powf(-1.0 / (tab.embedded_order as f64 + 1.0));
                 fac = fac.clamp(FAC_MIN, if just_rejected { 1.0 } else { FAC_MAX });
-                let proposal = hs * fac;
+                let proposal = quantize(hs * fac);
                 // Inside an interval, growth below 20 % is not taken (the even division
                 // then repeats the same step and W's factorisation is reused). The last
                 // step of an interval may have been shortened to hit t1: its proposal
@@ -355,7 +356,7 @@ impl Integrator {
                 } else {
                     0.25
                 };
-                h = hs * fac;
+                h = quantize(hs * fac);
                 // a stale Jacobian may be the reason: take a fresh one for the retry
                 if self.jacobian_time != Some(t) {
                     refresh = true;
@@ -366,6 +367,18 @@ impl Integrator {
         self.h_next = Some(h);
         Ok(st)
     }
+}
+
+/// The largest step of the grid 2^(k/4) not above `h`: step proposals move in ratios
+/// of 2^(1/4) ≈ 1.19, so the last bits of a host's time or step size (0.01 sent as
+/// 0.00999999999999979) do not change the step sequence, and W's factorisation is
+/// reused while the proposal stays in one cell.
+pub fn quantize(h: f64) -> f64 {
+    if !(h.is_finite() && h > 0.0) {
+        return h;
+    }
+    let k = (4.0 * h.log2() + 1e-9).floor();
+    (k / 4.0).exp2()
 }
 
 /// Weighted RMS norm with the error scale of `y0` and `y1`.

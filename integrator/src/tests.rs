@@ -197,3 +197,18 @@ fn settings_are_validated() {
     s.atol[0] = f64::NAN;
     assert!(s.validate().unwrap_err().contains("state 0"));
 }
+
+#[test]
+fn proposals_snap_to_a_grid_that_ignores_the_last_bits() {
+    for h in [0.01, 0.00999999999999979, 0.010000000000000002, 3.3e-4, 1.0] {
+        let q = quantize(h);
+        assert!(
+            q <= h * (1.0 + 1e-9) && q > h / 1.19 / (1.0 + 1e-9),
+            "{h} → {q}"
+        );
+        let k = 4.0 * q.log2();
+        assert!((k - k.round()).abs() < 1e-9, "{q} is on the grid");
+    }
+    assert_eq!(quantize(0.01), quantize(0.00999999999999979));
+    assert_eq!(quantize(0.01), quantize(0.010000000000000002));
+}

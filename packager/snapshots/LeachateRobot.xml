@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{796f9856-8caa-d3d4-504b-f4c0bae9d84f}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{40c8a790-388e-b4b7-fee3-f95397d0c682}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -115,8 +115,9 @@
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
     <Category name="logController" description="Controller events: targets out of reach, holds, calibration"/>
+    <Category name="logSolver" description="Integrator statistics of every doStep: steps, rejections, step sizes, Jacobians, factorisations"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="40" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="40" tolerance="1e-6" stepSize="0.01"/>
   <ModelVariables>
     <ScalarVariable name="compensation" valueReference="1" description="Gravity compensator: 0 off, 1 paper (J2+J3, lumped model), 2 full (all joints), 3 full + tool-force feedforward" causality="parameter" variability="tunable">
       <Integer min="0" max="3" start="2"/>
@@ -154,8 +155,26 @@
     <ScalarVariable name="traj.duration" valueReference="12" description="Time to travel B→C" causality="parameter" variability="fixed">
       <Real unit="s" min="0.1" start="40"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the ROS2 integrator" causality="parameter" variability="tunable">
-      <Real unit="s" displayUnit="ms" min="1e-6" max="0.1" start="0.005"/>
+    <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = no limit (the error control alone decides)" causality="parameter" variability="tunable">
+      <Real unit="s" displayUnit="ms" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.tolerance" valueReference="25" description="Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none" causality="parameter" variability="tunable">
+      <Real min="0" max="0.1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol_angle" valueReference="26" description="Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)" causality="parameter" variability="tunable">
+      <Real unit="rad" min="1e-15" max="1" start="1e-9"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol_rate" valueReference="27" description="Absolute tolerance of the link and motor angular rates" causality="parameter" variability="tunable">
+      <Real unit="rad/s" min="1e-15" max="1" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol_pressure" valueReference="28" description="Absolute tolerance of the load pressures" causality="parameter" variability="tunable">
+      <Real unit="Pa" displayUnit="MPa" min="1e-6" max="1000000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol_spool" valueReference="29" description="Absolute tolerance of the spool positions (fraction of full opening)" causality="parameter" variability="tunable">
+      <Real min="1e-15" max="1" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.method" valueReference="35" description="Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)" causality="parameter" variability="tunable">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="robot.gravity" valueReference="20" description="Gravitational acceleration along −Z" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" max="30" start="9.81"/>
@@ -808,18 +827,27 @@
     <ScalarVariable name="Q_supply" valueReference="390" description="Flow drawn from the supply" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
+    <ScalarVariable name="solver.steps" valueReference="420" description="Integration steps accepted in the last doStep" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.rejected" valueReference="421" description="Integration steps rejected by the error control in the last doStep" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.min_step" valueReference="422" description="Smallest accepted integration step in the last doStep (0 before the first)" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.step_size" valueReference="423" description="The step the error control proposes next (carried into the next doStep; 0 = estimated anew)" causality="output" variability="continuous">
+      <Real unit="s" displayUnit="ms"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.total_steps" valueReference="424" description="Integration steps accepted since the start" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
     <ScalarVariable name="command_valid" valueReference="391" description="False while an external target is unreachable and the last valid command is held" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="170" dependencies=""/>
-      <Unknown index="171" dependencies=""/>
-      <Unknown index="172" dependencies=""/>
-      <Unknown index="173" dependencies=""/>
-      <Unknown index="174" dependencies=""/>
-      <Unknown index="175" dependencies=""/>
       <Unknown index="176" dependencies=""/>
       <Unknown index="177" dependencies=""/>
       <Unknown index="178" dependencies=""/>
@@ -876,14 +904,19 @@
       <Unknown index="229" dependencies=""/>
       <Unknown index="230" dependencies=""/>
       <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
       <Unknown index="178"/>
@@ -940,6 +973,17 @@
       <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 """libcosim (through libcosimpy, which bundles libcosim and the FMI Library) runs the paper
-scenario and agrees with the C master compiled against the FMI 2.0 headers to 1e-12."""
+scenario and agrees with the C master compiled against the FMI 2.0 headers to 1e-9 (the last bits of the
+communication points differ between hosts; see test_hosts.py)."""
 import subprocess
 
 import numpy as np
@@ -36,4 +37,4 @@ def test_libcosim_runs_the_paper_scenario_like_the_c_master(tmp_path):
         k = np.asarray(steps)
         ref = c[k, i + 1]
         scale = np.maximum(1.0, np.abs(ref))
-        assert np.max(np.abs(np.asarray(values) - ref) / scale) <= 1e-12, name
+        assert np.max(np.abs(np.asarray(values) - ref) / scale) <= 1e-9, name

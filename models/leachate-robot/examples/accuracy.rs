@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release -p leachate-robot --example accuracy [tolerance] [scenario ...]`
 //! (environment: `METHOD=1` for ROS2, `MAX_STEP=s` for a step limit, `COMM=a,b` for the
-//! communication steps)
+//! communication steps, `ATOL_SCALE=f` to scale every absolute tolerance)
 use leachate_robot::scenarios::{self, Scenario, Value};
 use leachate_robot::Simulator;
 use std::time::Instant;
@@ -34,6 +34,15 @@ fn run(sc: &Scenario, comm: f64, tol: Option<f64>, reference: &[[f64; 3]]) -> (f
     }
     if let Some(h) = std::env::var("MAX_STEP").ok().and_then(|v| v.parse().ok()) {
         m.config.max_step = h;
+    }
+    if let Some(f) = std::env::var("ATOL_SCALE")
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+    {
+        m.config.atol_angle *= f;
+        m.config.atol_rate *= f;
+        m.config.atol_pressure *= f;
+        m.config.atol_spool *= f;
     }
     if let Some(k) = std::env::var("METHOD").ok().and_then(|v| v.parse().ok()) {
         m.config.method = k;

@@ -168,7 +168,7 @@ fn table() -> VariableTable<LeachateRobot> {
             .set_real(|m, x| m.config.tolerance = x)
             .tunable()
             .range(0.0, 0.1)
-            .describe("Relative tolerance of the integrator; 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none"),
+            .describe("Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none"),
         V::real(26, "solver.atol_angle", |m| m.config.atol_angle)
             .set_real(|m, x| m.config.atol_angle = x)
             .tunable()

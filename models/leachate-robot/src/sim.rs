@@ -51,9 +51,12 @@ pub struct Simulator {
     lu: LuCache,
 }
 
-/// Internal steps one doStep may take before it is discarded (≈ seconds of compute):
-/// a doStep never runs unbounded, whatever step size a host sends.
-pub const MAX_STEPS: u64 = 1_000_000;
+/// Internal steps one doStep may take before it is discarded (≈ 2 s of compute): a
+/// doStep never runs unbounded, whatever step size a host sends.
+pub const MAX_STEPS: u64 = 100_000;
+
+/// The smallest relative tolerance accepted (about 4500 ulps of 1).
+pub const MIN_TOLERANCE: f64 = 1e-12;
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 0.05;
@@ -126,9 +129,10 @@ pub fn relative_tolerance(config: &Config, experiment: Option<f64>) -> f64 {
 /// The integrator settings of a configuration (errors name the parameter).
 pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<NY>, String> {
     let rtol = relative_tolerance(config, experiment);
-    if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
+    if !(rtol.is_finite() && (MIN_TOLERANCE..0.1).contains(&rtol)) {
         return Err(format!(
-            "the relative tolerance {rtol} (solver.tolerance or the experiment's) must be in (0, 1)"
+            "the relative tolerance {rtol:e} (solver.tolerance or the host's) must be in [{MIN_TOLERANCE:e}, 0.1): \
+             below it double precision cannot deliver what is asked"
         ));
     }
     for (name, v) in [
@@ -238,7 +242,11 @@ impl Problem<NY> for Stepper<'_> {
             self.lu.lu = None;
         }
         if let Some((h, _)) = &self.lu.lu {
-            if h.to_bits() == hg.to_bits() {
+            // Tolerances, not bit equality: hosts send 0.00999999999999979 for 0.01 and
+            // drift in the last bits of t; reusing the factorisation for an hγ within
+            // 1e-9 of its own is exact for a W-method (it is W for a slightly scaled A),
+            // and keeps the work (and the bits) the same whichever host steps the FMU.
+            if (h - hg).abs() <= 1e-9 * hg {
                 return Ok(false);
             }
         }

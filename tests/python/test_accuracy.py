@@ -1,0 +1,75 @@
+"""LeachateRobot through fmpy's FMU2Slave at the default 0.01 s step and tolerance,
+against the stored RK4 references (models/leachate-robot/tests/reference): the
+transient scenarios a system-level user drives the FMU with stay within 1 µm, and
+the host's tolerance is what the FMU integrates with."""
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+from conftest import ROOT, fmu_path
+
+REFERENCE = ROOT / "models" / "leachate-robot" / "tests" / "reference"
+
+# (scenario, duration s, start values, [(time s, input, value)]) as in
+# leachate_robot::scenarios
+SCENARIOS = {
+    "force_step": (20.0, {}, [(10.0, "F_tool.x", 200.0)]),
+    "force_pulse": (15.0, {}, [(10.0, "F_tool.x", 200.0), (10.5, "F_tool.x", 0.0)]),
+    "supply_drop": (15.0, {}, [(10.0, "p_supply", 5e6)]),
+    "temperature_step": (15.0, {}, [(10.0, "temperature", 333.15)]),
+}
+
+
+def reference(name):
+    rows = np.loadtxt(REFERENCE / f"{name}.csv", delimiter=",", comments="#")
+    return rows[:, 1:] * 1e-6
+
+
+def run(name, step=0.01, tolerance=None):
+    duration, start, events = SCENARIOS[name]
+    path = fmu_path("LeachateRobot")
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    fmu.instantiate()
+    if tolerance is None:
+        fmu.setupExperiment(startTime=0.0)
+    else:
+        fmu.setupExperiment(tolerance=tolerance, startTime=0.0)
+    fmu.enterInitializationMode()
+    for n, x in start.items():
+        fmu.setReal([vr[n]], [x])
+    fmu.exitInitializationMode()
+    out = [fmu.getReal([vr["tcp_error.x"], vr["tcp_error.y"], vr["tcp_error.z"]])]
+    n = int(round(duration / step))
+    pending = list(events)
+    for k in range(n):
+        t = k * step
+        while pending and pending[0][0] <= t + 0.5 * step:
+            _, name_in, x = pending.pop(0)
+            fmu.setReal([vr[name_in]], [x])
+        fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        out.append(fmu.getReal([vr["tcp_error.x"], vr["tcp_error.y"], vr["tcp_error.z"]]))
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.array(out)
+
+
+@pytest.mark.parametrize("name", sorted(SCENARIOS))
+def test_transients_through_fmpy_are_within_a_micrometre_of_rk4(name):
+    got = run(name)
+    ref = reference(name)
+    assert got.shape == ref.shape
+    dev = np.abs(got - ref).max()
+    assert dev <= 1e-6, f"{name}: {dev * 1e6:.3f} µm"
+    # and the transient itself is there: millimetres for the force, not a flat line
+    assert np.abs(ref).max() > 1e-4
+
+
+def test_a_loose_host_tolerance_is_used_and_costs_accuracy():
+    ref = reference("force_pulse")
+    loose = np.abs(run("force_pulse", tolerance=1e-3) - ref).max()
+    default = np.abs(run("force_pulse") - ref).max()
+    assert loose > 5 * default, (loose, default)
