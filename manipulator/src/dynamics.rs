@@ -53,7 +53,36 @@ pub fn rnea(m: &Model, q: &Vec5, qd: &Vec5, qdd: &Vec5, with_gravity: bool) -> V
 
 /// [`rnea`] from a computed forward pass.
 pub fn rnea_from(m: &Model, k: &Kinematics, qd: &Vec5, qdd: &Vec5, with_gravity: bool) -> Vec5 {
-    let c = body_coms(m, k);
+    rnea_with(m, k, &BodyFrames::new(m, k), qd, qdd, with_gravity)
+}
+
+/// Each body's centre of mass and inertia in world axes at one configuration: what the
+/// mass matrix and the RNEA share (formed once per configuration).
+#[derive(Debug, Clone)]
+pub struct BodyFrames {
+    pub com: [Vec3; 5],
+    pub inertia: [crate::Mat3; 5],
+}
+
+impl BodyFrames {
+    pub fn new(m: &Model, k: &Kinematics) -> Self {
+        BodyFrames {
+            com: body_coms(m, k),
+            inertia: std::array::from_fn(|b| k.rot[b] * m.bodies[b].inertia * k.rot[b].transpose()),
+        }
+    }
+}
+
+/// [`rnea_from`] with the body frames given.
+pub fn rnea_with(
+    m: &Model,
+    k: &Kinematics,
+    fr: &BodyFrames,
+    qd: &Vec5,
+    qdd: &Vec5,
+    with_gravity: bool,
+) -> Vec5 {
+    let c = &fr.com;
     let mut w = Vec3::zeros();
     let mut wd = Vec3::zeros();
     // acceleration of the current joint point; gravity enters as a base acceleration
@@ -76,7 +105,7 @@ pub fn rnea_from(m: &Model, k: &Kinematics, qd: &Vec5, qdd: &Vec5, with_gravity:
         let r = c[i] - k.pos[i];
         let ac = ap + wd.cross(&r) + w.cross(&w.cross(&r));
         let b = &m.bodies[i];
-        let iw = k.rot[i] * b.inertia * k.rot[i].transpose();
+        let iw = fr.inertia[i];
         f_com[i] = ac * b.mass;
         n_com[i] = iw * wd + w.cross(&(iw * w));
     }
@@ -99,14 +128,19 @@ pub fn rnea_from(m: &Model, k: &Kinematics, qd: &Vec5, qdd: &Vec5, with_gravity:
 
 /// Joint-space mass matrix M(q) = Σ_b m_b·J_vbᵀJ_vb + J_ωbᵀ·I_b·J_ωb (kg·m²).
 pub fn mass_matrix_from(m: &Model, k: &Kinematics) -> Mat5 {
-    let c = body_coms(m, k);
+    mass_matrix_with(m, k, &BodyFrames::new(m, k))
+}
+
+/// [`mass_matrix_from`] with the body frames given.
+pub fn mass_matrix_with(m: &Model, k: &Kinematics, fr: &BodyFrames) -> Mat5 {
+    let c = &fr.com;
     let mut mm = Mat5::zeros();
     for b in 0..5 {
         let body = &m.bodies[b];
         if body.mass == 0.0 {
             continue;
         }
-        let iw = k.rot[b] * body.inertia * k.rot[b].transpose();
+        let iw = fr.inertia[b];
         let mut jv = [Vec3::zeros(); 5];
         let mut iwa = [Vec3::zeros(); 5];
         for i in 0..=b {

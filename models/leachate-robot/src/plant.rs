@@ -11,7 +11,9 @@
 use crate::config::{Config, TrajectoryMode};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
 use manipulator::compensator::{compensation_angles, Compensation, CompensatorBelief};
-use manipulator::dynamics::{gravity_from, mass_matrix_from, rnea_from, tool_force_torque};
+use manipulator::dynamics::{
+    gravity_from, mass_matrix_from, mass_matrix_with, rnea_with, tool_force_torque, BodyFrames,
+};
 use manipulator::kinematics::{forward, inverse, inverse_rate};
 use manipulator::statics::compliant_equilibrium;
 use manipulator::trajectory::{pose_a, PaperLine};
@@ -231,8 +233,9 @@ impl Plant {
         let q = Vec5::from_fn(|i, _| y[i]);
         let qd = Vec5::from_fn(|i, _| y[5 + i]);
         let kin = forward(&self.model, &q);
-        let mm = mass_matrix_from(&self.model, &kin);
-        let bias = rnea_from(&self.model, &kin, &qd, &Vec5::zeros(), true);
+        let frames = BodyFrames::new(&self.model, &kin);
+        let mm = mass_matrix_with(&self.model, &kin, &frames);
+        let bias = rnea_with(&self.model, &kin, &frames, &qd, &Vec5::zeros(), true);
         ArmTerms {
             q,
             qd,

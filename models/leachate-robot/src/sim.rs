@@ -59,7 +59,7 @@ pub const MAX_STEPS: u64 = 100_000;
 pub const MIN_TOLERANCE: f64 = 1e-12;
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
-pub const JACOBIAN_REFRESH: f64 = 0.05;
+pub const JACOBIAN_REFRESH: f64 = 1.0;
 
 /// A step size below this (s) is reported as a collapse warning.
 pub const STEP_WARNING: f64 = 1e-7;
@@ -408,16 +408,24 @@ impl Simulator {
             // inputs set between steps are steps in time
             self.integrator.restart();
         }
+
         let k = self.plant.stiffness(inp.temperature);
         let mut y = self.y;
         let plant = self.plant.clone();
+        let mut cmds = [(u64::MAX, Command::default()); 8];
+        // The previous step ended with the command at this time (the host's t may
+        // differ from it in the last bits): reuse it when nothing it depends on changed.
+        let continuing = self.last_inputs == Some((*inp, self.held));
+        if continuing && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0) {
+            cmds[0] = (t.to_bits(), self.cmd);
+        }
         let mut stepper = Stepper {
             plant: &plant,
             inp,
             held: &self.held,
             k,
-            cmds: [(u64::MAX, Command::default()); 8],
-            next: 0,
+            cmds,
+            next: 1,
             anchor: &mut self.anchor,
             lu: &mut self.lu,
         };
