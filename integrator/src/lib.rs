@@ -60,6 +60,14 @@ pub trait Problem<const N: usize> {
 
     /// Solves W·x = b with the prepared factorisation.
     fn solve(&self, b: &Vector<N>) -> Vector<N>;
+
+    /// The largest step the problem allows with its current Jacobian (consulted after
+    /// [`Problem::prepare`]): a problem whose linearisation is unstable limits the step
+    /// so the growing mode is resolved instead of damped by the method's L-stability,
+    /// which no error estimate would notice. Default: no limit.
+    fn step_limit(&self) -> f64 {
+        f64::INFINITY
+    }
 }
 
 /// The methods on offer.
@@ -214,6 +222,16 @@ const FAC_MAX: f64 = 5.0;
 /// Growth smaller than this is not taken (keeps W's factorisation).
 const GROWTH_DEADBAND: f64 = 1.2;
 
+/// Where [`Integrator::advance_past`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Past<const N: usize> {
+    /// End of the last step (≥ the requested time).
+    pub t_end: f64,
+    /// Start of the last step: time and value.
+    pub last_start: (f64, Vector<N>),
+    pub stats: Stats,
+}
+
 /// The carried-over state of the step-size control.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct Integrator {
@@ -243,12 +261,49 @@ impl Integrator {
         t1: f64,
         y: &mut Vector<N>,
     ) -> Result<Stats, (Failure, Stats)> {
+        let mut last = (t0, *y);
         match s.method {
-            Method::Ros34pw2 => self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y),
-            Method::Ros2 => self.advance_with(&ROS2.transformed(), p, s, t0, t1, y),
+            Method::Ros34pw2 => {
+                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y, false, &mut last)
+            }
+            Method::Ros2 => {
+                self.advance_with(&ROS2.transformed(), p, s, t0, t1, y, false, &mut last)
+            }
         }
+        .map(|(_, st)| st)
     }
 
+    /// Advances `y` from `t0` past `t_min` in steps of the controller's own size (none
+    /// shortened to hit `t_min`): the last step ends at or after `t_min`. Returns the
+    /// end time, the start (time and value) of the last step, and the statistics; a
+    /// caller interpolates inside the last step for the values at `t_min`.
+    pub fn advance_past<const N: usize, P: Problem<N>>(
+        &mut self,
+        p: &mut P,
+        s: &Settings<N>,
+        t0: f64,
+        t_min: f64,
+        y: &mut Vector<N>,
+    ) -> Result<Past<N>, (Failure, Stats)> {
+        let mut last = (t0, *y);
+        let (t, st) = match s.method {
+            Method::Ros34pw2 => {
+                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t_min, y, true, &mut last)?
+            }
+            Method::Ros2 => {
+                self.advance_with(&ROS2.transformed(), p, s, t0, t_min, y, true, &mut last)?
+            }
+        };
+        Ok(Past {
+            t_end: t,
+            last_start: last,
+            stats: st,
+        })
+    }
+
+    /// With `past`, steps are not shortened to end at t1 and the integration stops at
+    /// the first step end at or after t1 (`last_start` receives that step's start).
+    #[allow(clippy::too_many_arguments)]
     fn advance_with<const N: usize, const S: usize, P: Problem<N>>(
         &mut self,
         tab: &Transformed<S>,
@@ -257,7 +312,9 @@ impl Integrator {
         t0: f64,
         t1: f64,
         y: &mut Vector<N>,
-    ) -> Result<Stats, (Failure, Stats)> {
+        past: bool,
+        last_start: &mut (f64, Vector<N>),
+    ) -> Result<(f64, Stats), (Failure, Stats)> {
         let mut st = Stats::default();
         let mut t = t0;
         let span = t1 - t0;
@@ -279,8 +336,14 @@ impl Integrator {
             let remaining = t1 - t;
             // even division of what remains; the 1e-9 absorbs host jitter in t and h
             let n = (remaining / h * (1.0 - 1e-9)).ceil().max(1.0);
-            let last = n <= 1.0;
-            let hs = if last { remaining } else { remaining / n };
+            let last = n <= 1.0 && !past;
+            let hs = if past {
+                h
+            } else if last {
+                remaining
+            } else {
+                remaining / n
+            };
             if hs < h_floor {
                 return Err((
                     Failure::StepCollapse {
@@ -316,9 +379,16 @@ impl Integrator {
                 st.factorizations += 1;
             }
             refresh = false;
+            let limit = p.step_limit();
+            if hs > limit * (1.0 + 1e-9) {
+                // the fresh Jacobian asks for shorter steps: retake this one shorter
+                h = quantize(limit).min(limit);
+                continue;
+            }
             let (y1, err) = attempt(tab, p, s, t, hs, y, &mut st)
                 .map_err(|m| (Failure::Problem { t, message: m }, st))?;
             if err <= 1.0 {
+                *last_start = (t, *y);
                 *y = y1;
                 t = if last { t1 } else { t + hs };
                 st.record_accept(hs);
@@ -345,7 +415,7 @@ impl Integrator {
                 } else {
                     h
                 };
-                h = h.min(s.max_step);
+                h = h.min(s.max_step).min(p.step_limit());
                 just_rejected = false;
             } else {
                 st.rejected += 1;
@@ -365,7 +435,7 @@ impl Integrator {
             }
         }
         self.h_next = Some(h);
-        Ok(st)
+        Ok((t, st))
     }
 }
 

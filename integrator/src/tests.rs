@@ -212,3 +212,52 @@ fn proposals_snap_to_a_grid_that_ignores_the_last_bits() {
     assert_eq!(quantize(0.01), quantize(0.00999999999999979));
     assert_eq!(quantize(0.01), quantize(0.010000000000000002));
 }
+
+#[test]
+fn advance_past_stops_at_the_first_step_end_after_the_target() {
+    let mut p = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+    let s = Settings::new(1e-8, V1::new(1e-8));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+    let h = it.h_next.unwrap();
+    let r = it
+        .advance_past(&mut p, &s, 1.0, 1.0 + 0.1 * h, &mut y)
+        .unwrap();
+    assert!(r.t_end >= 1.0 + 0.1 * h, "{}", r.t_end);
+    assert!(r.last_start.0 < 1.0 + 0.1 * h);
+    assert_eq!(
+        r.stats.accepted, 1,
+        "one full step, not shortened to the target"
+    );
+    assert!((y[0] - r.t_end.cos()).abs() < 1e-6);
+}
+
+struct Limited<P>(P, f64);
+
+impl<P: Problem<1>> Problem<1> for Limited<P> {
+    fn rhs(&mut self, t: f64, y: &V1) -> Result<V1, String> {
+        self.0.rhs(t, y)
+    }
+    fn prepare(&mut self, t: f64, y: &V1, hg: f64, refresh: bool) -> Result<bool, String> {
+        self.0.prepare(t, y, hg, refresh)
+    }
+    fn solve(&self, b: &V1) -> V1 {
+        self.0.solve(b)
+    }
+    fn step_limit(&self) -> f64 {
+        self.1
+    }
+}
+
+#[test]
+fn the_problems_step_limit_is_obeyed() {
+    let mut p = Limited(DenseProblem::new(pr(-5.0), |_, _| M1::new(-5.0)), 0.003);
+    let s = Settings::new(1e-3, V1::new(1e-3));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+    assert!(st.h_max <= 0.003 * (1.0 + 1e-9), "{}", st.h_max);
+    let r = it.advance_past(&mut p, &s, 1.0, 2.0, &mut y).unwrap();
+    assert!(r.stats.h_max <= 0.003 * (1.0 + 1e-9));
+}

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{40c8a790-388e-b4b7-fee3-f95397d0c682}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{102b7984-0862-458a-a929-32d6bb26d2a3}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -172,6 +172,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.atol_spool" valueReference="29" description="Absolute tolerance of the spool positions (fraction of full opening)" causality="parameter" variability="tunable">
       <Real min="1e-15" max="1" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.interpolate" valueReference="36" description="Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="35" description="Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)" causality="parameter" variability="tunable">
       <Integer min="0" max="1" start="0"/>
@@ -848,7 +851,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="176" dependencies=""/>
       <Unknown index="177" dependencies=""/>
       <Unknown index="178" dependencies=""/>
       <Unknown index="179" dependencies=""/>
@@ -915,9 +917,9 @@
       <Unknown index="240" dependencies=""/>
       <Unknown index="241" dependencies=""/>
       <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="176"/>
       <Unknown index="177"/>
       <Unknown index="178"/>
       <Unknown index="179"/>
@@ -984,6 +986,7 @@
       <Unknown index="240"/>
       <Unknown index="241"/>
       <Unknown index="242"/>
+      <Unknown index="243"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

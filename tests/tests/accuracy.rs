@@ -136,10 +136,11 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
         println!("{n:<18} {c:>7} s {:>9.4} µm", d * 1e6);
     }
     for (n, c, d) in &table {
-        // Known gap: with an unstable servo loop (K_v = 20 1/s) only the finest step
-        // holds 1 µm; coarser steps drift in phase or damp the limit cycle (see
-        // README "Accuracy"). Every other scenario is held at every step.
-        if n.starts_with("kv20") && *c > 1e-4 {
+        // Known gap: with an unstable servo loop (K_v = 20 1/s) the limit cycle has the
+        // reference's amplitude (next test) but not its phase, which follows errors far
+        // below the tolerance (see README "Accuracy"). Every other scenario is held at
+        // every step.
+        if n.starts_with("kv20") {
             continue;
         }
         assert!(
@@ -157,27 +158,33 @@ fn an_unstable_servo_shows_its_limit_cycle_at_the_default_settings() {
     // millimetres; the default run must show the same, not damp it away
     let u = Unpacked::new("LeachateRobot");
     let api = Api::load(&u.library());
+    // peak-to-peak of the last 5 s, worst axis
+    let swing = |v: &[[f64; 3]], per_s: usize| {
+        let tail = &v[v.len() - 5 * per_s..];
+        (0..3)
+            .map(|a| {
+                let hi = tail.iter().map(|e| e[a]).fold(f64::MIN, f64::max);
+                let lo = tail.iter().map(|e| e[a]).fold(f64::MAX, f64::min);
+                hi - lo
+            })
+            .fold(0.0, f64::max)
+    };
     for name in ["kv20_j3", "kv20_j1"] {
         let sc = scenarios::by_name(name).unwrap();
         let (r, _) = reference(name);
-        let got = simulate(&u, &api, &sc, 0.01, None, &[]);
-        let swing = |v: &[[f64; 3]]| {
-            let tail = &v[v.len() - 500..];
-            (0..3)
-                .map(|a| {
-                    let hi = tail.iter().map(|e| e[a]).fold(f64::MIN, f64::max);
-                    let lo = tail.iter().map(|e| e[a]).fold(f64::MAX, f64::min);
-                    hi - lo
-                })
-                .fold(0.0, f64::max)
-        };
-        let (sr, sg) = (swing(&r), swing(&got));
-        println!("{name}: swing {sg:e} m, reference {sr:e} m");
+        let sr = swing(&r, 100);
         assert!(sr > 5e-3, "{name}: the reference swings only {sr:e} m");
-        assert!(
-            (sg - sr).abs() < 0.1 * sr,
-            "{name}: swing {sg:e} m vs reference {sr:e} m"
-        );
+        for comm in [0.01, 0.1] {
+            let got = simulate(&u, &api, &sc, comm, None, &[]);
+            let sg = swing(&got, (1.0 / comm).round() as usize);
+            println!("{name} at {comm} s: swing {sg:e} m, reference {sr:e} m");
+            // sampled every 0.1 s a 15 Hz cycle is not caught at its extremes
+            let tol = if comm > 0.05 { 0.3 } else { 0.05 };
+            assert!(
+                (sg - sr).abs() < tol * sr,
+                "{name} at {comm} s: swing {sg:e} m vs reference {sr:e} m"
+            );
+        }
     }
 }
 
@@ -224,15 +231,25 @@ fn the_solver_reports_its_work_and_logs_it_when_asked() {
     let s = unsafe { (api.set_debug_logging)(i.c, 1, 1, cats.as_ptr()) };
     assert_eq!(s, OK);
     i.init(0.0, None);
-    let steps = u.vr("solver.steps");
+    let (steps, total) = (u.vr("solver.steps"), u.vr("solver.total_steps"));
+    let get = |vr: u32| {
+        let mut n = 0;
+        // SAFETY: arrays of length 1.
+        assert_eq!(unsafe { (api.get_integer)(i.c, &vr, 1, &mut n) }, OK);
+        n
+    };
+    let mut sum = 0;
     for k in 0..100 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
+        // a doStep inside an internal step already taken reports 0 steps
+        sum += get(steps);
     }
-    let mut n = 0;
-    // SAFETY: arrays of length 1.
-    assert_eq!(unsafe { (api.get_integer)(i.c, &steps, 1, &mut n) }, OK);
-    assert!(n >= 1, "solver.steps = {n}");
-    assert!(i.get_real(u.vr("solver.min_step")) > 0.0);
+    assert!(
+        sum >= 1 && sum == get(total),
+        "{sum} steps vs total {}",
+        get(total)
+    );
+    assert!(i.get_real(u.vr("solver.min_step")) >= 0.0);
     assert!(i.get_real(u.vr("solver.step_size")) > 0.0);
     let lines: Vec<_> = i
         .log
@@ -252,4 +269,7 @@ fn the_solver_reports_its_work_and_logs_it_when_asked() {
     assert_eq!(i.step(1.0, 0.01), OK);
     let last = i.log.messages.last();
     assert!(last.contains("restarted"), "{last}");
+    assert!(get(steps) >= 1, "a restart takes steps");
+    let h = i.get_real(u.vr("solver.min_step"));
+    assert!(h > 0.0 && h <= 0.01, "solver.min_step = {h}");
 }

@@ -68,6 +68,10 @@ pub struct Config {
     pub atol_spool: f64,
     /// Integration method: 0 ROS34PW2 (order 3(2)), 1 ROS2 (order 2(1)).
     pub method: i32,
+    /// Let internal steps run past communication points while the inputs stay the same,
+    /// and interpolate the values at the points (false: every doStep ends an internal
+    /// step exactly at its end).
+    pub interpolate: bool,
     /// TCP error the teach-in leaves at pose A (m): the calibration puts the loaded TCP
     /// at A + residual instead of A (the paper's ±0.02/0.05/0.10 mm study).
     pub calibration_residual: [f64; 3],
@@ -96,6 +100,7 @@ impl Default for Config {
             atol_pressure: DEFAULT_ATOL_PRESSURE,
             atol_spool: DEFAULT_ATOL_SPOOL,
             method: 0,
+            interpolate: true,
             calibration_residual: [0.0; 3],
         }
     }

@@ -60,6 +60,7 @@ impl LeachateRobot {
                 .map_err(ModelError::Invalid)?;
             sim.set_plant(plant);
             sim.set_settings(settings);
+            sim.set_interpolate(self.config.interpolate);
         }
         Ok(())
     }
@@ -192,6 +193,10 @@ fn table() -> VariableTable<LeachateRobot> {
             .tunable()
             .range(1e-15, 1.0)
             .describe("Absolute tolerance of the spool positions (fraction of full opening)"),
+        V::boolean(36, "solver.interpolate", |m| m.config.interpolate)
+            .set_boolean(|m, x| m.config.interpolate = x)
+            .tunable()
+            .describe("Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step"),
         V::integer(35, "solver.method", |m| m.config.method)
             .set_integer(|m, x| m.config.method = x)
             .tunable()

@@ -47,6 +47,10 @@ pub struct Simulator {
     pub last_inputs: Option<(Inputs, Vec5)>,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
+    /// Internal steps may run past communication points (see [`Config::interpolate`]).
+    pub interpolate: bool,
+    /// The last internal step, when it ends after the current time.
+    pub ahead: Option<Ahead>,
     #[serde(skip)]
     lu: LuCache,
 }
@@ -84,6 +88,37 @@ impl std::fmt::Display for StepError {
     }
 }
 
+/// An internal step that ends after the current communication point: the values at
+/// points inside it are interpolated (cubic Hermite from the values and derivatives at
+/// both ends, third order like the method).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Ahead {
+    pub t0: f64,
+    pub y0: Y,
+    pub f0: Y,
+    pub t1: f64,
+    pub y1: Y,
+    pub f1: Y,
+    /// The command at t1 (the next step starts there).
+    pub cmd1: Command,
+}
+
+impl Ahead {
+    /// The state at t in [t0, t1].
+    pub fn at(&self, t: f64) -> Y {
+        if t >= self.t1 {
+            return self.y1;
+        }
+        let h = self.t1 - self.t0;
+        let s = ((t - self.t0) / h).clamp(0.0, 1.0);
+        let (s2, s3) = (s * s, s * s * s);
+        self.y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+            + self.f0 * (h * (s3 - 2.0 * s2 + s))
+            + self.y1 * (3.0 * s2 - 2.0 * s3)
+            + self.f1 * (h * (s3 - s2))
+    }
+}
+
 /// The point where the Jacobian was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Anchor {
@@ -94,10 +129,37 @@ pub struct Anchor {
 
 /// The Jacobian and its factorisation, shared between clones (a cache: not part of the
 /// serialised state, rebuilt from the anchor when missing).
-#[derive(Clone, Default)]
+#[derive(Clone)]
 struct LuCache {
     jac: Option<Arc<Jmat>>,
     lu: Option<(f64, Arc<Factored>)>,
+    /// The step limit the Jacobian's unstable eigenvalues set (s).
+    limit: f64,
+}
+
+impl Default for LuCache {
+    fn default() -> Self {
+        LuCache {
+            jac: None,
+            lu: None,
+            limit: f64::INFINITY,
+        }
+    }
+}
+
+/// Growth rates below this (1/s) are not treated as unstable (integrators and slow
+/// drifts have eigenvalues at or near zero).
+pub const UNSTABLE_RATE: f64 = 0.05;
+
+/// The step limit for a Jacobian: 0.5/|λ| for its fastest eigenvalue λ with
+/// Re λ > [`UNSTABLE_RATE`] (an unstable servo loop), none if the linearisation is
+/// stable. Resolving the growing mode keeps the L-stable method from damping it.
+pub fn unstable_step_limit(jac: &Jmat) -> f64 {
+    let ev = jac.complex_eigenvalues();
+    ev.iter()
+        .filter(|l| l.re > UNSTABLE_RATE && l.norm().is_finite())
+        .map(|l| 0.5 / l.norm())
+        .fold(f64::INFINITY, f64::min)
 }
 
 impl std::fmt::Debug for LuCache {
@@ -238,7 +300,9 @@ impl Problem<NY> for Stepper<'_> {
             // bit-identically
             let a = self.anchor.as_ref().expect("anchor set above");
             let k = self.plant.stiffness(a.inputs.temperature);
-            self.lu.jac = Some(Arc::new(self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k)));
+            let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+            self.lu.limit = unstable_step_limit(&jac);
+            self.lu.jac = Some(Arc::new(jac));
             self.lu.lu = None;
         }
         if let Some((h, _)) = &self.lu.lu {
@@ -254,6 +318,10 @@ impl Problem<NY> for Stepper<'_> {
         let f = Factored::new(jac, hg).ok_or("the integration matrix is singular")?;
         self.lu.lu = Some((hg, Arc::new(f)));
         Ok(true)
+    }
+
+    fn step_limit(&self) -> f64 {
+        self.lu.limit
     }
 
     fn solve(&self, b: &Y) -> Y {
@@ -317,6 +385,8 @@ impl Simulator {
             integrator: Integrator::new(),
             last_inputs: None,
             anchor: None,
+            interpolate: config.interpolate,
+            ahead: None,
             lu: LuCache::default(),
         };
         s.track_error();
@@ -345,8 +415,18 @@ impl Simulator {
         }
     }
 
-    /// Forgets the step size and the Jacobian (a discontinuity).
+    /// Switches interpolation past communication points on or off.
+    pub fn set_interpolate(&mut self, on: bool) {
+        if on != self.interpolate {
+            self.interpolate = on;
+            self.restart();
+        }
+    }
+
+    /// Forgets the step size, the Jacobian and any step past the current time (a
+    /// discontinuity); the integration goes on from the current state.
     pub fn restart(&mut self) {
+        self.ahead = None;
         self.integrator.restart();
         self.anchor = None;
         self.lu = LuCache::default();
@@ -404,21 +484,44 @@ impl Simulator {
                 "a step of {h} s cannot be taken"
             )));
         }
-        if self.last_inputs != Some((*inp, self.held)) {
-            // inputs set between steps are steps in time
+        let continuing = self.last_inputs == Some((*inp, self.held));
+        if !continuing {
+            // inputs set between steps are steps in time: restart from the current state
+            self.ahead = None;
             self.integrator.restart();
         }
-
-        let k = self.plant.stiffness(inp.temperature);
-        let mut y = self.y;
+        let t1 = t + h;
         let plant = self.plant.clone();
-        let mut cmds = [(u64::MAX, Command::default()); 8];
-        // The previous step ended with the command at this time (the host's t may
-        // differ from it in the last bits): reuse it when nothing it depends on changed.
-        let continuing = self.last_inputs == Some((*inp, self.held));
-        if continuing && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0) {
-            cmds[0] = (t.to_bits(), self.cmd);
+        if self.interpolate {
+            if let Some(a) = &self.ahead {
+                if t1 <= a.t1 {
+                    // inside the step already taken
+                    let y = a.at(t1);
+                    let cmd = plant
+                        .command(t1, &self.held, inp)
+                        .map_err(StepError::Failed)?;
+                    self.last_inputs = Some((*inp, self.held));
+                    return self.finish(y, cmd, t1, Stats::default(), inp);
+                }
+            }
         }
+        let mut cmds = [(u64::MAX, Command::default()); 8];
+        // from the end of the step already taken, or from the current state
+        let (t_start, mut y) = match (&self.ahead, self.interpolate) {
+            (Some(a), true) => {
+                cmds[0] = (a.t1.to_bits(), a.cmd1);
+                (a.t1, a.y1)
+            }
+            _ => {
+                // the previous step ended with the command at this time (the host's t
+                // may differ from it in the last bits): reuse it
+                if continuing && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0) {
+                    cmds[0] = (t.to_bits(), self.cmd);
+                }
+                (t, self.y)
+            }
+        };
+        let k = plant.stiffness(inp.temperature);
         let mut stepper = Stepper {
             plant: &plant,
             inp,
@@ -429,24 +532,53 @@ impl Simulator {
             anchor: &mut self.anchor,
             lu: &mut self.lu,
         };
-        let t1 = t + h;
+        let fail = |s: &mut Self, f: Failure, st: Stats| {
+            s.last = st;
+            match f {
+                Failure::Problem { .. } => StepError::Failed(f.to_string()),
+                Failure::StepCollapse { .. } | Failure::TooManySteps { .. } => {
+                    StepError::Discard(format!(
+                    "the integration error could not be controlled: {f} (relative tolerance {:e})",
+                    s.settings.rtol
+                ))
+                }
+            }
+        };
+        if self.interpolate {
+            let r = self
+                .integrator
+                .advance_past(&mut stepper, &self.settings, t_start, t1, &mut y);
+            let (t_end, (t_last, y_last), stats) = match r {
+                Ok(v) => (v.t_end, v.last_start, v.stats),
+                Err((f, st)) => return Err(fail(self, f, st)),
+            };
+            let (y_now, cmd, ahead) = if t_end > t1 {
+                let f0 = stepper.rhs(t_last, &y_last).map_err(StepError::Failed)?;
+                let f1 = stepper.rhs(t_end, &y).map_err(StepError::Failed)?;
+                let a = Ahead {
+                    t0: t_last,
+                    y0: y_last,
+                    f0,
+                    t1: t_end,
+                    y1: y,
+                    f1,
+                    cmd1: stepper.command(t_end).map_err(StepError::Failed)?,
+                };
+                let cmd = stepper.command(t1).map_err(StepError::Failed)?;
+                (a.at(t1), cmd, Some(a))
+            } else {
+                (y, stepper.command(t1).map_err(StepError::Failed)?, None)
+            };
+            self.ahead = ahead;
+            self.last_inputs = Some((*inp, self.held));
+            return self.finish(y_now, cmd, t1, stats, inp);
+        }
         let r = self
             .integrator
-            .advance(&mut stepper, &self.settings, t, t1, &mut y);
+            .advance(&mut stepper, &self.settings, t_start, t1, &mut y);
         let stats = match r {
             Ok(st) => st,
-            Err((f, st)) => {
-                self.last = st;
-                return Err(match f {
-                    Failure::Problem { .. } => StepError::Failed(f.to_string()),
-                    Failure::StepCollapse { .. } | Failure::TooManySteps { .. } => {
-                        StepError::Discard(format!(
-                            "the integration error could not be controlled: {f} (relative tolerance {:e})",
-                            self.settings.rtol
-                        ))
-                    }
-                });
-            }
+            Err((f, st)) => return Err(fail(self, f, st)),
         };
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
         self.last_inputs = Some((*inp, self.held));
