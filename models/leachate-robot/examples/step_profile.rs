@@ -31,7 +31,9 @@ fn main() {
                 sim.step(t, comm, &m.inputs).unwrap();
                 acc += sim.last.accepted;
                 rej += sim.last.rejected;
-                hmin = hmin.min(sim.last.h_min);
+                if sim.last.accepted > 0 {
+                    hmin = hmin.min(sim.last.h_min);
+                }
                 hmax = hmax.max(sim.last.h_max);
                 if (k + 1) % per_window == 0 {
                     let t0 = (k + 1 - per_window) as f64 * comm;
@@ -41,7 +43,7 @@ fn main() {
                         t0 + 2.0,
                         acc as f64 / 2.0,
                         rej as f64 / 2.0,
-                        hmin * 1e3,
+                        if hmin.is_finite() { hmin * 1e3 } else { 0.0 },
                         hmax * 1e3
                     );
                     (acc, rej, hmin, hmax) = (0, 0, f64::INFINITY, 0.0);
