@@ -58,7 +58,7 @@ def main():
           f"(here X is fully removed by J2+J3)")
     print(f"  Y: {unc[1]:.3f} mm uncompensated; the paper's Y above 0.5 mm cannot come from J2/J3 sag at a")
     print("  150 mm lateral offset, and its −0.96 mm Z at B needs a 62 % rise of the sag over 200 mm where")
-    print("  gravity gives ≈ 20 % (shared/reference-robot.md §2): those figures are not reproduced.")
+    print("  gravity gives ≈ 20 % (docs/paper.md): those figures are not reproduced.")
     verdict = "holds" if (full_h <= 0.1).all() else "does NOT hold"
     print(f"With hydraulic actuators (valve lag, deadband, oil compressibility, leakage) the full compensator "
           f"gives max |e| = {full_h[0]:.4f} / {full_h[1]:.4f} / {full_h[2]:.4f} mm: the ±0.1 mm claim {verdict}.")

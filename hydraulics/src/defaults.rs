@@ -1,6 +1,6 @@
 //! Default actuators of the five joints.
 //!
-//! J2 and J3 are the reference values of `reference-robot.md` §4. J1, J4 and J5 are
+//! J2 and J3 are the reference values of `docs/paper.md`. J1, J4 and J5 are
 //! sized the same way: (1) holding capacity at ⅔ of the 21 MPa supply at least 1.5× the
 //! joint's peak gravity (or, for J1, inertial) torque; (2) the rated flow gives 10 °/s
 //! with margin under that load; (3) the trapped volume is that of the motor ports and

@@ -1,7 +1,7 @@
 //! # manipulator
 //!
 //! The mechanics of the hydraulically driven 5-DOF leachate-grid cleaning robot
-//! (reference robot of `shared/reference-robot.md` §3), in SI units, with no FMI types.
+//! (the reference robot of `docs/paper.md`), in SI units, with no FMI types.
 //!
 //! Model / Data style: a [`Robot`] is the parameter set (serde, validated); a [`Model`]
 //! is a robot compiled for computation (bodies lumped) and is never mutated by an

@@ -1,5 +1,5 @@
 //! Robot parameters: geometry, distributed masses, joint stiffnesses and ranges.
-//! Defaults are the reconstructed reference robot (`reference-robot.md` §3).
+//! Defaults are the reconstructed reference robot (`docs/paper.md`).
 use crate::{Mat3, Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -106,7 +106,7 @@ impl Default for Robot {
 }
 
 impl Robot {
-    /// The reconstructed reference robot of `reference-robot.md` §3.
+    /// The reconstructed reference robot of `docs/paper.md`.
     pub fn reference() -> Robot {
         let j = |k: f64, lo: f64, hi: f64| Joint {
             stiffness: k,

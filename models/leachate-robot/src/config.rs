@@ -1,6 +1,6 @@
 //! Every parameter of the LeachateRobot: robot, joint damping, actuators, servos,
 //! trajectory, compensator belief, solver. Defaults reproduce the paper's run with the
-//! reference robot (`reference-robot.md` §3–4).
+//! reference robot (`docs/paper.md`).
 use hydraulics::{defaults, ActuatorParams, ServoParams};
 use manipulator::trajectory::PaperLine;
 use manipulator::Robot;
