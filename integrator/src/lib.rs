@@ -262,15 +262,8 @@ impl Integrator {
         y: &mut Vector<N>,
     ) -> Result<Stats, (Failure, Stats)> {
         let mut last = (t0, *y);
-        match s.method {
-            Method::Ros34pw2 => {
-                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y, false, &mut last)
-            }
-            Method::Ros2 => {
-                self.advance_with(&ROS2.transformed(), p, s, t0, t1, y, false, &mut last)
-            }
-        }
-        .map(|(_, st)| st)
+        self.dispatch(p, s, t0, t1, y, false, &mut last)
+            .map(|(_, st)| st)
     }
 
     /// Advances `y` from `t0` past `t_min` in steps of the controller's own size (none
@@ -286,19 +279,32 @@ impl Integrator {
         y: &mut Vector<N>,
     ) -> Result<Past<N>, (Failure, Stats)> {
         let mut last = (t0, *y);
-        let (t, st) = match s.method {
-            Method::Ros34pw2 => {
-                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t_min, y, true, &mut last)?
-            }
-            Method::Ros2 => {
-                self.advance_with(&ROS2.transformed(), p, s, t0, t_min, y, true, &mut last)?
-            }
-        };
+        let (t, st) = self.dispatch(p, s, t0, t_min, y, true, &mut last)?;
         Ok(Past {
             t_end: t,
             last_start: last,
             stats: st,
         })
+    }
+
+    /// The method's tableau, then [`Integrator::advance_with`].
+    #[allow(clippy::too_many_arguments)]
+    fn dispatch<const N: usize, P: Problem<N>>(
+        &mut self,
+        p: &mut P,
+        s: &Settings<N>,
+        t0: f64,
+        t1: f64,
+        y: &mut Vector<N>,
+        past: bool,
+        last: &mut (f64, Vector<N>),
+    ) -> Result<(f64, Stats), (Failure, Stats)> {
+        match s.method {
+            Method::Ros34pw2 => {
+                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y, past, last)
+            }
+            Method::Ros2 => self.advance_with(&ROS2.transformed(), p, s, t0, t1, y, past, last),
+        }
     }
 
     /// With `past`, steps are not shortened to end at t1 and the integration stops at

@@ -5,30 +5,12 @@
 //! which shares no code with the FMU's integrator). Also: the tolerance is honoured,
 //! and the solver reports what it did.
 use integration_tests::*;
-use leachate_robot::scenarios::{self, Scenario, Value};
+use leachate_robot::scenarios::{self, Reference, Scenario, Value};
 use std::ffi::CString;
 
 fn reference(name: &str) -> (Vec<[f64; 3]>, f64) {
-    let p = root()
-        .join("models/leachate-robot/tests/reference")
-        .join(format!("{name}.csv"));
-    let text = std::fs::read_to_string(&p).unwrap_or_else(|_| panic!("{} missing", p.display()));
-    // "# RK4 at 1e-5 s; max |difference| to the RK4 solution at 2e-5 s: X um"
-    let conv = text
-        .lines()
-        .find(|l| l.contains("max |difference|"))
-        .and_then(|l| l.rsplit(':').next())
-        .and_then(|x| x.trim().trim_end_matches("um").trim().parse::<f64>().ok())
-        .expect("convergence line");
-    let rows = text
-        .lines()
-        .filter(|l| !l.starts_with('#'))
-        .map(|l| {
-            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
-            [v[1] * 1e-6, v[2] * 1e-6, v[3] * 1e-6]
-        })
-        .collect();
-    (rows, conv * 1e-6)
+    let r = Reference::read(name).unwrap();
+    (r.rows, r.convergence)
 }
 
 fn set(u: &Unpacked, i: &Inst, name: &str, v: Value) {

@@ -3,28 +3,14 @@
 //! right-hand side, Jacobian, factorisation, command.
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmu_src::FmuModel;
-use leachate_robot::scenarios::{self, Scenario, Value};
+use leachate_robot::scenarios::{self, Scenario};
 use leachate_robot::solver::Factored;
 use leachate_robot::{LeachateRobot, Simulator};
 use std::hint::black_box;
 use std::time::Duration;
 
 fn run(sc: &Scenario, h: f64) -> f64 {
-    let mut m = sc.model().unwrap();
-    let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
-    let n = (sc.duration / h).round() as usize;
-    let mut ev = 0;
-    for k in 0..n {
-        let t = k as f64 * h;
-        while ev < sc.events.len() && sc.events[ev].0 <= t + 0.5 * h {
-            let (_, name, x) = sc.events[ev];
-            Scenario::set(&mut m, name, Value::Real(x)).unwrap();
-            ev += 1;
-        }
-        sim.update_target(&m.inputs);
-        sim.step(t, h, &m.inputs).unwrap();
-    }
-    sim.max_error.z
+    sc.simulate(h, |_| {}, |_, _| {}).unwrap().max_error.z
 }
 
 fn bench(c: &mut Criterion) {

@@ -6,74 +6,47 @@
 //! `cargo run --release -p leachate-robot --example accuracy [tolerance] [scenario ...]`
 //! (environment: `METHOD=1` for ROS2, `MAX_STEP=s` for a step limit, `COMM=a,b` for the
 //! communication steps, `ATOL_SCALE=f` to scale every absolute tolerance)
-use leachate_robot::scenarios::{self, Scenario, Value};
-use leachate_robot::Simulator;
+use leachate_robot::scenarios::{self, Reference, Scenario};
 use std::time::Instant;
-
-pub fn read_reference(name: &str) -> Vec<[f64; 3]> {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/reference")
-        .join(format!("{name}.csv"));
-    let text = std::fs::read_to_string(&p)
-        .unwrap_or_else(|_| panic!("{} missing: run the reference example", p.display()));
-    text.lines()
-        .filter(|l| !l.starts_with('#'))
-        .map(|l| {
-            let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
-            [v[1] * 1e-6, v[2] * 1e-6, v[3] * 1e-6]
-        })
-        .collect()
-}
 
 /// Runs a scenario at communication step `comm`; returns (max deviation from the
 /// reference at the common 10 ms points, compute s, steps, rejected).
 fn run(sc: &Scenario, comm: f64, tol: Option<f64>, reference: &[[f64; 3]]) -> (f64, f64, u64, u64) {
-    let mut m = sc.model().unwrap();
-    if let Some(t) = tol {
-        m.config.tolerance = t;
-    }
-    if let Some(h) = std::env::var("MAX_STEP").ok().and_then(|v| v.parse().ok()) {
-        m.config.max_step = h;
-    }
-    if let Some(f) = std::env::var("ATOL_SCALE")
-        .ok()
-        .and_then(|v| v.parse::<f64>().ok())
-    {
-        m.config.atol_angle *= f;
-        m.config.atol_rate *= f;
-        m.config.atol_pressure *= f;
-        m.config.atol_spool *= f;
-    }
-    if let Some(k) = std::env::var("METHOD").ok().and_then(|v| v.parse().ok()) {
-        m.config.method = k;
-    }
-    let t0 = Instant::now();
-    let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
-    let n = (sc.duration / comm).round() as usize;
     let every = ((0.01 / comm).round() as usize).max(1);
     let stride = ((comm / 0.01).round() as usize).max(1);
-    let mut ev = 0;
     let mut dev: f64 = 0.0;
-    for k in 0..n {
-        let t = k as f64 * comm;
-        while ev < sc.events.len() && sc.events[ev].0 <= t + 0.5 * comm {
-            let (_, name, x) = sc.events[ev];
-            Scenario::set(&mut m, name, Value::Real(x)).unwrap();
-            ev += 1;
+    let t0 = Instant::now();
+    let edit = |m: &mut leachate_robot::LeachateRobot| {
+        if let Some(t) = tol {
+            m.config.tolerance = t;
         }
-        sim.update_target(&m.inputs);
-        if let Err(e) = sim.step(t, comm, &m.inputs) {
-            panic!("{} at t = {t}: {e}", sc.name);
+        if let Some(h) = std::env::var("MAX_STEP").ok().and_then(|v| v.parse().ok()) {
+            m.config.max_step = h;
         }
-        if (k + 1) % every == 0 {
-            let i = (k + 1) / every * stride;
-            let e = sim.out.tcp - sim.out.tcp_ref;
-            let r = reference[i];
-            for a in 0..3 {
-                dev = dev.max((e[a] - r[a]).abs());
+        if let Some(f) = std::env::var("ATOL_SCALE")
+            .ok()
+            .and_then(|v| v.parse::<f64>().ok())
+        {
+            m.config.atol_angle *= f;
+            m.config.atol_rate *= f;
+            m.config.atol_pressure *= f;
+            m.config.atol_spool *= f;
+        }
+        if let Some(k) = std::env::var("METHOD").ok().and_then(|v| v.parse().ok()) {
+            m.config.method = k;
+        }
+    };
+    let sim = sc
+        .simulate(comm, edit, |k, sim| {
+            if (k + 1) % every == 0 {
+                let r = reference[(k + 1) / every * stride];
+                let e = sim.out.tcp - sim.out.tcp_ref;
+                for a in 0..3 {
+                    dev = dev.max((e[a] - r[a]).abs());
+                }
             }
-        }
-    }
+        })
+        .unwrap();
     (dev, t0.elapsed().as_secs_f64(), sim.steps, sim.rejected)
 }
 
@@ -93,7 +66,7 @@ fn main() {
         if !names.is_empty() && !names.iter().any(|n| *n == sc.name) {
             continue;
         }
-        let reference = read_reference(sc.name);
+        let reference = Reference::read(sc.name).unwrap().rows;
         let comms: Vec<f64> = match std::env::var("COMM") {
             Ok(v) => v.split(',').filter_map(|x| x.parse().ok()).collect(),
             Err(_) => vec![1e-4, 1e-3, 1e-2, 1e-1],

@@ -7,7 +7,7 @@
 //!
 //! `cargo run --release -p leachate-robot --example reference [h_s] [scenario ...]`
 use leachate_robot::plant::{Inputs, Y};
-use leachate_robot::scenarios::{self, Scenario, Value};
+use leachate_robot::scenarios::{self, Scenario};
 use leachate_robot::Simulator;
 use std::time::Instant;
 
@@ -26,14 +26,7 @@ fn rk4(sc: &Scenario, h: f64) -> Vec<[f64; 3]> {
     let mut c0 = None;
     for i in 0..n {
         let t = i as f64 * h;
-        let mut changed = false;
-        while ev < sc.events.len() && sc.events[ev].0 <= t + 0.5 * h {
-            let (_, name, x) = sc.events[ev];
-            Scenario::set(&mut m, name, Value::Real(x)).expect("input");
-            ev += 1;
-            changed = true;
-        }
-        if changed {
+        if sc.apply_due(&mut m, t, h, &mut ev).expect("input") {
             inp = m.inputs;
             sim.update_target(&inp);
             c0 = None;

@@ -170,29 +170,6 @@ fn table() -> VariableTable<LeachateRobot> {
             .tunable()
             .range(0.0, 0.1)
             .describe("Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none"),
-        V::real(26, "solver.atol_angle", |m| m.config.atol_angle)
-            .set_real(|m, x| m.config.atol_angle = x)
-            .tunable()
-            .unit("rad")
-            .range(1e-15, 1.0)
-            .describe("Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)"),
-        V::real(27, "solver.atol_rate", |m| m.config.atol_rate)
-            .set_real(|m, x| m.config.atol_rate = x)
-            .tunable()
-            .unit("rad/s")
-            .range(1e-15, 1.0)
-            .describe("Absolute tolerance of the link and motor angular rates"),
-        V::real(28, "solver.atol_pressure", |m| m.config.atol_pressure)
-            .set_real(|m, x| m.config.atol_pressure = x)
-            .tunable()
-            .units("Pa", "MPa")
-            .range(1e-6, 1e6)
-            .describe("Absolute tolerance of the load pressures"),
-        V::real(29, "solver.atol_spool", |m| m.config.atol_spool)
-            .set_real(|m, x| m.config.atol_spool = x)
-            .tunable()
-            .range(1e-15, 1.0)
-            .describe("Absolute tolerance of the spool positions (fraction of full opening)"),
         V::boolean(36, "solver.interpolate", |m| m.config.interpolate)
             .set_boolean(|m, x| m.config.interpolate = x)
             .tunable()
@@ -243,6 +220,52 @@ fn table() -> VariableTable<LeachateRobot> {
             .min(1e-3)
             .describe("Wrist centre → TCP along the drill"),
     ];
+    // absolute tolerances per state group, right after solver.tolerance
+    type Get = fn(&LeachateRobot) -> f64;
+    type Set = fn(&mut LeachateRobot, f64);
+    /// (value reference, group, get, set, unit, display unit, max, description)
+    type Atol = (
+        u32,
+        &'static str,
+        Get,
+        Set,
+        &'static str,
+        Option<&'static str>,
+        f64,
+        &'static str,
+    );
+    let atol: [Atol; 4] = [
+        (26, "angle", |m| m.config.atol_angle, |m, x| m.config.atol_angle = x, "rad", None, 1.0,
+         "Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)"),
+        (27, "rate", |m| m.config.atol_rate, |m, x| m.config.atol_rate = x, "rad/s", None, 1.0,
+         "Absolute tolerance of the link and motor angular rates"),
+        (28, "pressure", |m| m.config.atol_pressure, |m, x| m.config.atol_pressure = x, "Pa", Some("MPa"), 1e6,
+         "Absolute tolerance of the load pressures"),
+        (29, "spool", |m| m.config.atol_spool, |m, x| m.config.atol_spool = x, "", None, 1.0,
+         "Absolute tolerance of the spool positions (fraction of full opening)"),
+    ];
+    let at = v
+        .iter()
+        .position(|x| x.name == "solver.tolerance")
+        .expect("solver.tolerance")
+        + 1;
+    let atol_vars: Vec<V> = atol
+        .into_iter()
+        .map(|(vr, group, get, set, unit, display, max, desc)| {
+            let min = if unit == "Pa" { 1e-6 } else { 1e-15 };
+            let var = V::real(vr, &format!("solver.atol_{group}"), get)
+                .set_real(set)
+                .tunable()
+                .range(min, max)
+                .describe(desc);
+            match (unit, display) {
+                ("", _) => var,
+                (u, Some(d)) => var.units(u, d),
+                (u, None) => var.unit(u),
+            }
+        })
+        .collect();
+    v.splice(at..at, atol_vars);
     for (k, xyz) in XYZ.iter().enumerate() {
         v.push(
             V::real(

@@ -175,3 +175,88 @@ impl Scenario {
         Ok(m)
     }
 }
+
+impl Scenario {
+    /// Applies the input changes due at the communication point `t` of a run stepped at
+    /// `comm` (those at or before t + comm/2 from index `*next` on); returns whether any
+    /// was applied.
+    pub fn apply_due(
+        &self,
+        m: &mut LeachateRobot,
+        t: f64,
+        comm: f64,
+        next: &mut usize,
+    ) -> Result<bool, String> {
+        let mut any = false;
+        while *next < self.events.len() && self.events[*next].0 <= t + 0.5 * comm {
+            let (_, name, x) = self.events[*next];
+            Self::set(m, name, Value::Real(x))?;
+            *next += 1;
+            any = true;
+        }
+        Ok(any)
+    }
+
+    /// Runs the scenario natively (the FMU's own stepping, without the C ABI) at
+    /// communication step `comm`; `edit` adjusts the model first, `after(k, sim)` sees
+    /// the simulator after each step k.
+    pub fn simulate(
+        &self,
+        comm: f64,
+        edit: impl FnOnce(&mut LeachateRobot),
+        mut after: impl FnMut(usize, &crate::Simulator),
+    ) -> Result<crate::Simulator, String> {
+        let mut m = self.model()?;
+        edit(&mut m);
+        let mut sim = crate::Simulator::new(&m.config, &m.inputs, 0.0)?;
+        let n = (self.duration / comm).round() as usize;
+        let mut next = 0;
+        for k in 0..n {
+            let t = k as f64 * comm;
+            self.apply_due(&mut m, t, comm, &mut next)?;
+            sim.update_target(&m.inputs);
+            sim.step(t, comm, &m.inputs)
+                .map_err(|e| format!("{} at t = {t} s: {e}", self.name))?;
+            after(k, &sim);
+        }
+        Ok(sim)
+    }
+}
+
+/// A stored RK4 reference (`tests/reference/<name>.csv`, made by the `reference`
+/// example): tcp_error every 10 ms (m) and its convergence bound (m).
+pub struct Reference {
+    pub rows: Vec<[f64; 3]>,
+    pub convergence: f64,
+}
+
+impl Reference {
+    pub fn path(name: &str) -> std::path::PathBuf {
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/reference")
+            .join(format!("{name}.csv"))
+    }
+
+    pub fn read(name: &str) -> Result<Reference, String> {
+        let p = Self::path(name);
+        let text = std::fs::read_to_string(&p)
+            .map_err(|e| format!("{}: {e} (run the reference example)", p.display()))?;
+        // "# RK4 at 1e-5 s; max |difference| to the RK4 solution at 2e-5 s: X um"
+        let convergence = text
+            .lines()
+            .find(|l| l.contains("max |difference|"))
+            .and_then(|l| l.rsplit(':').next())
+            .and_then(|x| x.trim().trim_end_matches("um").trim().parse::<f64>().ok())
+            .ok_or_else(|| format!("{}: no convergence line", p.display()))?
+            * 1e-6;
+        let mut rows = vec![];
+        for l in text.lines().filter(|l| !l.starts_with('#')) {
+            let v: Vec<f64> = l
+                .split(',')
+                .map(|x| x.parse().map_err(|e| format!("{}: {e}", p.display())))
+                .collect::<Result<_, _>>()?;
+            rows.push([v[1] * 1e-6, v[2] * 1e-6, v[3] * 1e-6]);
+        }
+        Ok(Reference { rows, convergence })
+    }
+}
