@@ -9,7 +9,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states
 
 all: fmu
 
@@ -58,12 +58,17 @@ rust-test: fmu
 memcheck: fmu
 	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
 
+## forged-states: 20 000 forged FMU states per FMU (payload damaged, SHA-256 recomputed), ~20 s
+forged-states: fmu
+	FORGED_MUTANTS=20000 $(CARGO) test --release -p integration-tests --test forged_state -- --nocapture
+
 ## bench: criterion benches and the speed/footprint examples
 bench: fmu venv
 	$(CARGO) bench -p manipulator --bench mechanics
 	$(CARGO) bench -p hydraulics --bench actuator
 	$(CARGO) bench -p leachate-robot --bench scenario
 	$(CARGO) run --release -p leachate-robot --example footprint
+	$(CARGO) run --release -p integration-tests --example state_cost
 	$(PY) examples/speed_fmpy.py
 
 py-test: fmu venv

@@ -13,7 +13,9 @@
     clippy::missing_safety_doc
 )]
 
-use crate::instance::{mask, Instance};
+use crate::instance::{
+    mask, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
+};
 use crate::model::{FmuModel, Status};
 use crate::state::{self, Snapshot};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
@@ -123,6 +125,29 @@ unsafe fn opt_str<'a>(p: *const c_char) -> Option<&'a CStr> {
     }
 }
 
+/// The NUL-terminated string at `p`, read no further than `max` bytes: `Err(())` when
+/// no NUL comes within them, so an overlong string is refused without being scanned
+/// to its end.
+///
+/// # Safety
+/// `p` is non-NULL and points to a NUL-terminated string (FMI strings).
+unsafe fn bounded_str<'a>(p: *const c_char, max: usize) -> Result<&'a CStr, ()> {
+    let mut n = 0;
+    // SAFETY: reading byte by byte up to and including the terminating NUL, which the
+    // caller's contract guarantees exists; the loop stops at the NUL or after `max`.
+    unsafe {
+        while *p.add(n) != 0 {
+            if n == max {
+                return Err(());
+            }
+            n += 1;
+        }
+        Ok(CStr::from_bytes_with_nul_unchecked(
+            std::slice::from_raw_parts(p as *const u8, n + 1),
+        ))
+    }
+}
+
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
@@ -226,8 +251,29 @@ pub unsafe fn instantiate<M: FmuModel>(
             return std::ptr::null_mut();
         };
         let env = cb.componentEnvironment;
-        // SAFETY: FMI strings are NULL or NUL-terminated.
-        let name = unsafe { opt_str(instanceName) }.map(|s| s.to_string_lossy().into_owned());
+        if instanceName.is_null() {
+            // SAFETY: logger and env come from the host's callback struct.
+            unsafe {
+                call_logger(
+                    logger,
+                    env,
+                    c"",
+                    Status::Error,
+                    "logStatusError",
+                    "fmi2Instantiate: instanceName is NULL or empty",
+                )
+            };
+            return std::ptr::null_mut();
+        }
+        // SAFETY: FMI strings are NUL-terminated; the read stops after MAX_NAME_BYTES.
+        let Ok(name) = (unsafe { bounded_str(instanceName, MAX_NAME_BYTES) }) else {
+            // SAFETY: as above.
+            unsafe {
+                call_logger(logger, env, c"", Status::Error, "logStatusError", &format!("fmi2Instantiate: instanceName is longer than the {MAX_NAME_BYTES} bytes accepted"))
+            };
+            return std::ptr::null_mut();
+        };
+        let name = Some(name.to_string_lossy().into_owned());
         let log_now = |name: &str, msg: &str| {
             let n = c_text(name);
             // SAFETY: logger and env come from the host's callback struct.
@@ -242,9 +288,18 @@ pub unsafe fn instantiate<M: FmuModel>(
             log_now(&name, "fmi2Instantiate: fmuGUID is NULL");
             return std::ptr::null_mut();
         };
-        // SAFETY: as above.
-        let resources =
-            unsafe { opt_str(fmuResourceLocation) }.map(|s| s.to_string_lossy().into_owned());
+        let resources = if fmuResourceLocation.is_null() {
+            None
+        } else {
+            // SAFETY: as above; the read stops after MAX_RESOURCE_LOCATION_BYTES.
+            match unsafe { bounded_str(fmuResourceLocation, MAX_RESOURCE_LOCATION_BYTES) } {
+                Ok(r) => Some(r.to_string_lossy().into_owned()),
+                Err(()) => {
+                    log_now(&name, &format!("fmi2Instantiate: fmuResourceLocation is longer than the {MAX_RESOURCE_LOCATION_BYTES} bytes accepted"));
+                    return std::ptr::null_mut();
+                }
+            }
+        };
         let cname = c_text(&name);
         let sink = Box::new(move |st: Status, cat: &str, msg: &str| {
             // SAFETY: the host keeps its logger and environment valid while the instance lives.
@@ -527,18 +582,23 @@ pub unsafe fn set_string<M: FmuModel>(
             let vrs = std::slice::from_raw_parts(vr, nvr);
             let mut vals = Vec::with_capacity(nvr);
             for (i, &p) in std::slice::from_raw_parts(value, nvr).iter().enumerate() {
-                match opt_str(p).map(|s| s.to_str()) {
-                    None => {
-                        return inst
-                            .fail(Status::Error, &format!("fmi2SetString: value {i} is NULL"))
-                    }
-                    Some(Err(_)) => {
+                if p.is_null() {
+                    return inst.fail(Status::Error, &format!("fmi2SetString: value {i} is NULL"));
+                }
+                let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("fmi2SetString: value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"),
+                    );
+                };
+                match text.to_str() {
+                    Err(_) => {
                         return inst.fail(
                             Status::Error,
                             &format!("fmi2SetString: value {i} is not UTF-8"),
                         )
                     }
-                    Some(Ok(s)) => vals.push(s),
+                    Ok(s) => vals.push(s),
                 }
             }
             inst.set_string(vrs, &vals)
@@ -626,8 +686,13 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
                 Err(s) => s,
                 Ok(snap) => {
                     let snap = snap.clone();
-                    inst.restore(&snap);
-                    Status::Ok
+                    match inst.restore(&snap) {
+                        Ok(()) => Status::Ok,
+                        Err(m) => inst.fail(
+                            Status::Error,
+                            &format!("fmi2SetFMUstate: the state is refused and the instance is unchanged: {m}"),
+                        ),
+                    }
                 }
             }
         })
@@ -764,6 +829,12 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
                     return inst.fail(Status::Error, &format!("fmi2DeSerializeFMUstate: {m}"))
                 }
             };
+            if let Err(m) = inst.check_snapshot(&snap) {
+                return inst.fail(
+                    Status::Error,
+                    &format!("fmi2DeSerializeFMUstate: the state is refused: {m}"),
+                );
+            }
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
             } else {

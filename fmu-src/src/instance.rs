@@ -68,6 +68,14 @@ pub const STANDARD_CATEGORIES: &[(&str, &str)] = &[
 /// Relative part of the communication-point tolerance (times the step size).
 const STEP_TOL: f64 = 1e-6;
 
+/// The longest String value a host can set (bytes of UTF-8); longer ones are refused,
+/// so a host cannot make an instance hold unbounded memory through a parameter.
+pub const MAX_STRING_BYTES: usize = 64 * 1024;
+/// The longest instance name accepted by fmi2Instantiate (bytes).
+pub const MAX_NAME_BYTES: usize = 4096;
+/// The longest resource location accepted by fmi2Instantiate (bytes).
+pub const MAX_RESOURCE_LOCATION_BYTES: usize = 64 * 1024;
+
 /// All log categories of model `M`: the standard ones and the model's own.
 pub fn categories<M: FmuModel>() -> Vec<(&'static str, &'static str)> {
     let mut c: Vec<_> = STANDARD_CATEGORIES.to_vec();
@@ -144,6 +152,20 @@ impl<M: FmuModel> Instance<M> {
     ) -> Result<Self, String> {
         if name.is_empty() {
             return Err("fmi2Instantiate: instanceName is empty".into());
+        }
+        if name.len() > MAX_NAME_BYTES {
+            return Err(format!(
+                "fmi2Instantiate: instanceName of {} bytes is longer than the {MAX_NAME_BYTES} bytes accepted",
+                name.len()
+            ));
+        }
+        if let Some(r) = &resource_location {
+            if r.len() > MAX_RESOURCE_LOCATION_BYTES {
+                return Err(format!(
+                    "fmi2Instantiate: fmuResourceLocation of {} bytes is longer than the {MAX_RESOURCE_LOCATION_BYTES} bytes accepted",
+                    r.len()
+                ));
+            }
         }
         if !is_cosimulation {
             return Err(format!(
@@ -513,7 +535,10 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// Validates every pair first, then applies them all: a refused call changes nothing.
+    /// Validates every pair first, then applies them: a refused call changes nothing.
+    /// A parameter changed after initialisation is written on a copy of the model, whose
+    /// own consistency check ([`FmuModel::parameters_changed`]) must accept it before the
+    /// copy replaces the instance's model.
     fn set_with<T: Copy>(
         &mut self,
         func: &str,
@@ -538,22 +563,36 @@ impl<M: FmuModel> Instance<M> {
             }
             vars.push(v);
         }
-        let mut tunable_changed = false;
-        for (v, &val) in vars.iter().zip(values) {
-            write(&v.access, &mut self.model, val);
-            tunable_changed |= v.causality == Causality::Parameter;
-        }
+        let parameters = vars.iter().any(|v| v.causality == Causality::Parameter);
         match self.state {
-            FmiState::InitializationMode | FmiState::Instantiated => self.init_dirty = true,
-            FmiState::StepComplete if tunable_changed => {
+            FmiState::StepComplete if parameters => {
+                let mut copy = self.model.clone();
+                for (v, &val) in vars.iter().zip(values) {
+                    write(&v.access, &mut copy, val);
+                }
                 let mut log = self.new_log();
-                let r = self.model.parameters_changed(&mut log);
+                let r = copy.parameters_changed(&mut log);
                 self.flush(log);
                 if let Err(e) = r {
-                    return self.model_failed(func, &e, false);
+                    let st = e.status();
+                    if st == Status::Fatal {
+                        self.state = FmiState::Fatal;
+                    }
+                    return self.fail(
+                        st,
+                        &format!("{func}: {e}; the call is refused and nothing changed"),
+                    );
+                }
+                self.model = copy;
+            }
+            state => {
+                for (v, &val) in vars.iter().zip(values) {
+                    write(&v.access, &mut self.model, val);
+                }
+                if matches!(state, FmiState::InitializationMode | FmiState::Instantiated) {
+                    self.init_dirty = true;
                 }
             }
-            _ => {}
         }
         Status::Ok
     }
@@ -564,20 +603,7 @@ impl<M: FmuModel> Instance<M> {
             BaseType::Real,
             vrs,
             values,
-            |v, x| {
-                if !x.is_finite() {
-                    return Err(format!("'{}' = {x} is not finite", v.name));
-                }
-                if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-                    return Err(format!(
-                        "'{}' = {x} is outside [{}, {}]",
-                        v.name,
-                        v.min.unwrap_or(f64::NEG_INFINITY),
-                        v.max.unwrap_or(f64::INFINITY)
-                    ));
-                }
-                Ok(())
-            },
+            check_real,
             |a, m, x| {
                 if let Access::Real(_, Some(s)) = a {
                     s(m, x)
@@ -591,18 +617,7 @@ impl<M: FmuModel> Instance<M> {
             BaseType::Integer,
             vrs,
             values,
-            |v, x| {
-                let xf = x as f64;
-                if v.min.is_some_and(|lo| xf < lo) || v.max.is_some_and(|hi| xf > hi) {
-                    return Err(format!(
-                        "'{}' = {x} is outside [{}, {}]",
-                        v.name,
-                        v.min.unwrap_or(i32::MIN as f64),
-                        v.max.unwrap_or(i32::MAX as f64)
-                    ));
-                }
-                Ok(())
-            },
+            check_integer,
             |a, m, x| {
                 if let Access::Integer(_, Some(s)) = a {
                     s(m, x)
@@ -630,7 +645,7 @@ impl<M: FmuModel> Instance<M> {
             BaseType::String,
             vrs,
             values,
-            |_, _| Ok(()),
+            |v, x| check_string(v, x),
             |a, m, x| {
                 if let Access::String(_, Some(s)) = a {
                     s(m, x.to_string())
@@ -835,12 +850,70 @@ impl<M: FmuModel> Instance<M> {
         self.tag
     }
 
-    pub fn restore(&mut self, s: &Snapshot<M>) {
+    /// Checks a snapshot as untrusted input, before it replaces anything: its life-cycle
+    /// state and clock agree with each other, every variable holds a value a set would
+    /// accept (inputs and parameters: type, range, finiteness; every Real finite once
+    /// initialised; Strings within [`MAX_STRING_BYTES`]), and the model's own check passes
+    /// ([`FmuModel::check_restored`]; by default [`FmuModel::parameters_changed`] on a
+    /// copy once initialised). `Err` says which value failed.
+    pub fn check_snapshot(&self, s: &Snapshot<M>) -> Result<(), String> {
+        if s.tag != self.tag {
+            return Err("the state belongs to another model or interface version".into());
+        }
+        let initialised = match s.state {
+            FmiState::Instantiated if !s.init_dirty => {
+                return Err(
+                    "life-cycle state Instantiated with the model marked initialised".into(),
+                )
+            }
+            FmiState::Instantiated => false,
+            FmiState::InitializationMode => !s.init_dirty,
+            FmiState::StepComplete
+            | FmiState::StepFailed
+            | FmiState::Terminated
+            | FmiState::Error => {
+                if s.init_dirty {
+                    return Err(format!(
+                        "life-cycle state {:?} with the model marked uninitialised",
+                        s.state
+                    ));
+                }
+                true
+            }
+            other => {
+                return Err(format!(
+                    "life-cycle state {other:?}, which a saved state of this FMU never has"
+                ))
+            }
+        };
+        if s.terminate_requested && !matches!(s.state, FmiState::StepFailed | FmiState::Terminated)
+        {
+            return Err(format!(
+                "a requested termination in life-cycle state {:?}",
+                s.state
+            ));
+        }
+        check_clock(&s.clock, s.state)?;
+        let table = self.table.shared();
+        for v in table.iter() {
+            check_restored_value(v, &s.model, initialised)?;
+        }
+        let time = initialised.then_some(s.clock.time);
+        s.model
+            .check_restored(time)
+            .map_err(|e| format!("the model refuses it: {e}"))
+    }
+
+    /// Replaces the instance's state by `s` after [`Instance::check_snapshot`]; a refused
+    /// snapshot leaves the instance as it was.
+    pub fn restore(&mut self, s: &Snapshot<M>) -> Result<(), String> {
+        self.check_snapshot(s)?;
         self.model = s.model.clone();
         self.clock = s.clock;
         self.state = s.state;
         self.init_dirty = s.init_dirty;
         self.terminate_requested = s.terminate_requested;
+        Ok(())
     }
 
     /// Marks the instance unusable after a panic escaped the model.
@@ -849,6 +922,112 @@ impl<M: FmuModel> Instance<M> {
         let msg = format!("{func}: internal error (panic: {what}); the instance can only be freed");
         self.log(Status::Fatal, "logStatusFatal", &msg);
     }
+}
+
+/// What fmi2SetReal accepts for `v`: finite and inside the declared [min, max].
+fn check_real<M>(v: &Variable<M>, x: f64) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err(format!("'{}' = {x} is not finite", v.name));
+    }
+    if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+        return Err(format!(
+            "'{}' = {x} is outside [{}, {}]",
+            v.name,
+            v.min.unwrap_or(f64::NEG_INFINITY),
+            v.max.unwrap_or(f64::INFINITY)
+        ));
+    }
+    Ok(())
+}
+
+/// What fmi2SetInteger accepts for `v`: inside the declared [min, max].
+fn check_integer<M>(v: &Variable<M>, x: i32) -> Result<(), String> {
+    let xf = x as f64;
+    if v.min.is_some_and(|lo| xf < lo) || v.max.is_some_and(|hi| xf > hi) {
+        return Err(format!(
+            "'{}' = {x} is outside [{}, {}]",
+            v.name,
+            v.min.unwrap_or(i32::MIN as f64),
+            v.max.unwrap_or(i32::MAX as f64)
+        ));
+    }
+    Ok(())
+}
+
+/// What fmi2SetString accepts for `v`: at most [`MAX_STRING_BYTES`].
+fn check_string<M>(v: &Variable<M>, x: &str) -> Result<(), String> {
+    if x.len() > MAX_STRING_BYTES {
+        return Err(format!(
+            "'{}': a String of {} bytes is longer than the {MAX_STRING_BYTES} bytes accepted",
+            v.name,
+            x.len()
+        ));
+    }
+    Ok(())
+}
+
+/// The value of `v` in a restored model, checked as a set would check it (inputs and
+/// parameters) or for finiteness (other Reals, once initialised).
+fn check_restored_value<M>(v: &Variable<M>, m: &M, initialised: bool) -> Result<(), String> {
+    let settable = matches!(v.causality, Causality::Input | Causality::Parameter);
+    match &v.access {
+        Access::Real(g, _) => {
+            let x = g(m);
+            if settable {
+                check_real(v, x)
+            } else if initialised && !x.is_finite() {
+                Err(format!("'{}' = {x} is not finite", v.name))
+            } else {
+                Ok(())
+            }
+        }
+        Access::Integer(g, _) if settable => check_integer(v, g(m)),
+        Access::String(g, _) => check_string(v, &g(m)),
+        _ => Ok(()),
+    }
+}
+
+/// A restored clock: times finite and ordered, the compensation term a rounding error,
+/// and no time passed before initialisation.
+fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
+    let bad = |what: String| Err(format!("the clock is inconsistent: {what}"));
+    if !c.start.is_finite() {
+        return bad(format!("start time {} is not finite", c.start));
+    }
+    if let Some(stop) = c.stop {
+        if stop.is_nan() || stop < c.start {
+            return bad(format!("stop time {stop} is before start time {}", c.start));
+        }
+    }
+    if !(c.time.is_finite() && c.time >= c.start) {
+        return bad(format!("time {} is before start time {}", c.time, c.start));
+    }
+    if let Some(stop) = c.stop {
+        let slack = STEP_TOL * (stop - c.start) + 8.0 * f64::EPSILON * stop.abs().max(1.0);
+        if c.time > stop + slack {
+            return bad(format!("time {} is after stop time {stop}", c.time));
+        }
+    }
+    if c.last_successful.to_bits() != c.time.to_bits() {
+        return bad(format!(
+            "last successful time {} differs from time {}",
+            c.last_successful, c.time
+        ));
+    }
+    let rounding = 4.0 * f64::EPSILON * c.time.abs().max(1.0);
+    if !c.compensation.is_finite() || c.compensation.abs() > rounding {
+        return bad(format!(
+            "summation compensation {} is not a rounding error of {}",
+            c.compensation, c.time
+        ));
+    }
+    if st == FmiState::Instantiated && (c.time != c.start || c.compensation != 0.0) {
+        return bad(format!(
+            "time {} differs from start time {} before initialisation",
+            c.time, c.start
+        ));
+    }
+    Ok(())
 }
 
 fn article(causality: &str) -> String {

@@ -7,7 +7,8 @@
 //!   logging, time keeping, rollback of failed steps);
 //! * [`describe`]: `modelDescription.xml`, the GUID (a hash of the description) and the
 //!   HTML documentation, all from the one table;
-//! * [`state`]: FMU state snapshots and their versioned, checksummed serialisation;
+//! * [`state`]: FMU state snapshots and their versioned, SHA-256-checked serialisation;
+//!   every restored state is validated like a set before it replaces anything;
 //! * [`ffi`]: the C ABI, exported with [`export_fmu!`] from a `cdylib`; the only place
 //!   with `unsafe`, with `catch_unwind` at every entry point.
 //!
@@ -65,12 +66,14 @@
 
 pub mod describe;
 pub mod ffi;
+pub mod finite;
 pub mod instance;
 pub mod model;
 pub mod state;
 pub mod variables;
 
-pub use instance::{FmiState, Instance};
+pub use finite::{first_non_finite, first_non_finite_skipping};
+pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
 pub use model::{DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, Status, StepEnd};
 pub use model_description;
 pub use variables::{Access, BaseType, Deps, TableCache, TableHandle, Variable, VariableTable};

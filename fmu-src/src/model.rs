@@ -172,8 +172,24 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// glue has checked the values; a model with error control uses the tolerance.
     fn setup_experiment(&mut self, _tolerance: Option<f64>, _start: f64, _stop: Option<f64>) {}
 
-    /// Called after a tunable parameter changed between steps.
+    /// Called after a tunable parameter changed between steps, on a copy of the model: an
+    /// `Err` refuses the set and the instance keeps its model as it was. The default
+    /// [`FmuModel::check_restored`] also runs it on a copy of a restored state.
     fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Checks a model restored from an FMU state (fmi2SetFMUstate, and fmi2DeSerializeFMUstate,
+    /// whose bytes anyone can forge) before it replaces the instance's model. The glue has
+    /// already checked every variable as a set would; this checks what the table does not
+    /// show: internal states finite, derived data (gains, caches) consistent with the
+    /// parameters, the model's own clock agreeing with `time` (the instance's time once
+    /// initialised, `None` before). The default runs [`FmuModel::parameters_changed`] on a
+    /// copy once initialised; a model that overrides this makes its own consistency check.
+    fn check_restored(&self, time: Option<f64>) -> Result<(), ModelError> {
+        if time.is_some() {
+            self.clone().parameters_changed(&mut Log::default())?;
+        }
         Ok(())
     }
 

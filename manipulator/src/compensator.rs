@@ -44,8 +44,13 @@ pub struct CompensatorBelief {
     pub stiffness: Vec5,
 }
 
+/// The admissible range of each belief scale (stiffness, mass, length): the FMU's
+/// variable table declares it and [`CompensatorBelief::new`] enforces it, from here.
+pub const BELIEF_SCALE_RANGE: (f64, f64) = (0.1, 10.0);
+
 impl CompensatorBelief {
-    /// The truth scaled: `stiffness_scale`, `mass_scale`, `length_scale` (1 = exact).
+    /// The truth scaled: `stiffness_scale`, `mass_scale`, `length_scale` (1 = exact),
+    /// each inside [`BELIEF_SCALE_RANGE`].
     pub fn new(
         truth: &Robot,
         stiffness_scale: f64,
@@ -57,11 +62,12 @@ impl CompensatorBelief {
             ("comp.mass_scale", mass_scale),
             ("comp.length_scale", length_scale),
         ] {
-            if !(v.is_finite() && v > 0.0) {
+            let (lo, hi) = BELIEF_SCALE_RANGE;
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
                 return Err(RobotError::Invalid {
                     name: name.into(),
                     value: v,
-                    why: "must be positive and finite",
+                    why: "must lie in the belief-scale range [0.1, 10]",
                 });
             }
         }

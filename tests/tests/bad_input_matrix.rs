@@ -34,8 +34,85 @@ fn rows() -> Vec<Row> {
         .collect()
 }
 
+/// `blob` with every 8-byte copy of `old` in its payload replaced by `new`, the SHA-256
+/// recomputed: a forged state only validation can refuse.
+fn forge(blob: &[u8], old: f64, new: f64) -> Vec<u8> {
+    use sha2::{Digest, Sha256};
+    let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
+    let (start, end) = (14 + glen + 8, blob.len() - 32);
+    let mut b = blob.to_vec();
+    let (o, n) = (old.to_le_bytes(), new.to_le_bytes());
+    let mut copies = 0;
+    let mut i = start;
+    while i + 8 <= end {
+        if b[i..i + 8] == o {
+            b[i..i + 8].copy_from_slice(&n);
+            copies += 1;
+            i += 8;
+        } else {
+            i += 1;
+        }
+    }
+    assert!(copies > 0, "{old} is not in the payload");
+    let d = Sha256::digest(&b[..end]);
+    b[end..].copy_from_slice(&d);
+    b
+}
+
+/// The ClogContact rows: (status, messages), with "no effect" checked.
+fn run_clog(case: &str) -> (Option<Status>, Vec<String>) {
+    let u = Unpacked::new("ClogContact");
+    let api = Api::load(&u.library());
+    let i = Inst::new(&api, "c", &u.guid(), "", false).unwrap();
+    let twin = Inst::new(&api, "twin", &u.guid(), "", false).unwrap();
+    let label = u.vr("label");
+    let x_tip = u.vr("x_tip");
+    for inst in [&i, &twin] {
+        inst.init(0.0, None);
+        assert_eq!(inst.set_real(x_tip, 2.7565), OK);
+        assert_eq!(inst.step(0.0, 0.01), OK);
+    }
+    let get_label = |inst: &Inst| {
+        let mut p: *const c_char = null();
+        // SAFETY: arrays of length 1; the string is read before the next call.
+        unsafe {
+            assert_eq!((api.get_string)(inst.c, &label, 1, &mut p), OK);
+            std::ffi::CStr::from_ptr(p).to_string_lossy().into_owned()
+        }
+    };
+    let friction = u.vr("friction_force");
+    let s = match case {
+        "refused-tunable-clog" => i.set_real(friction, 300.0),
+        "oversized-string" => {
+            let big = CString::new(vec![b'x'; 100_000]).unwrap();
+            let p = [big.as_ptr()];
+            // SAFETY: arrays of length 1, a NUL-terminated string.
+            unsafe { (api.set_string)(i.c, &label, 1, p.as_ptr()) }
+        }
+        other => panic!("no ClogContact case '{other}'"),
+    };
+    let msgs = i.log.messages.all().into_iter().map(|l| l.3).collect();
+    // then: nothing changed, and the instance steps exactly like its twin
+    assert_eq!(i.get_real(friction), 20.0, "{case}");
+    assert_eq!(get_label(&i), "clog", "{case}");
+    for k in 1..50 {
+        assert_eq!(i.step(k as f64 * 0.01, 0.01), OK, "{case}");
+        assert_eq!(twin.step(k as f64 * 0.01, 0.01), OK);
+    }
+    let probe = [
+        u.vr("F_contact.x"),
+        u.vr("peak_force"),
+        u.vr("breakthrough_time"),
+    ];
+    assert_eq!(i.get_reals(&probe), twin.get_reals(&probe), "{case}");
+    (Some(s), msgs)
+}
+
 /// Runs `case`; returns (status, all messages) and checks "no effect" where it applies.
 fn run(case: &str) -> (Option<Status>, Vec<String>) {
+    if matches!(case, "refused-tunable-clog" | "oversized-string") {
+        return run_clog(case);
+    }
     let u = Unpacked::new("LeachateRobot");
     let api = Api::load(&u.library());
     let guid = u.guid();
@@ -57,6 +134,12 @@ fn run(case: &str) -> (Option<Status>, Vec<String>) {
         )
         .err()
         .expect("refused");
+        return (None, e.into_iter().map(|l| l.3).collect());
+    }
+    if case == "oversized-name" {
+        let e = Inst::new(&api, &"r".repeat(5000), &guid, "", false)
+            .err()
+            .expect("refused");
         return (None, e.into_iter().map(|l| l.3).collect());
     }
     let i = Inst::new(&api, "r", &guid, "", false).unwrap();
@@ -178,6 +261,41 @@ fn run(case: &str) -> (Option<Status>, Vec<String>) {
                     b
                 };
                 i.deserialize(&blob).0
+            }
+            "refused-tunable" => {
+                let tol = vr("solver.tolerance");
+                let old = i.get_real(tol);
+                let s = i.set_real(tol, 1e-13);
+                assert_eq!(i.get_real(tol), old, "refused-tunable: the value changed");
+                s
+            }
+            "forged-state-range"
+            | "forged-state-nan"
+            | "forged-state-internal"
+            | "forged-state-clock"
+            | "oversized-state" => {
+                let s = i.get_state();
+                let blob = i.serialize(s);
+                i.free_state(s);
+                let forged = match case {
+                    "forged-state-range" => forge(&blob, i.get_real(vr("actuator[5].beta")), -1.0),
+                    "forged-state-nan" => forge(&blob, i.get_real(vr("robot.L3")), f64::NAN),
+                    "forged-state-internal" => forge(&blob, 21e6, 20e6),
+                    "forged-state-clock" => {
+                        // the clock closes the payload: time, compensation, last
+                        // successful time, then the life-cycle state and two flags
+                        let mut b = blob.clone();
+                        let end = b.len() - 32;
+                        let at = end - 3 - 24;
+                        assert_eq!(f64::from_le_bytes(b[at..at + 8].try_into().unwrap()), t);
+                        b[at..at + 8].copy_from_slice(&(-5.0f64).to_le_bytes());
+                        forge(&b, t, t) // re-seal only
+                    }
+                    _ => vec![0u8; 17 * 1024 * 1024],
+                };
+                let (st, state) = i.deserialize(&forged);
+                assert!(state.is_null(), "{case}: a state was created");
+                st
             }
             "unknown-log-category" => {
                 let c = CString::new("logNonsense").unwrap();

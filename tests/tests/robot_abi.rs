@@ -45,7 +45,8 @@ fn state_restore_mid_run_continues_bit_identically() {
     let s = i.get_state();
     let blob = i.serialize(s);
     let a = run(&i, 1000, 1500, &vrs);
-    assert_eq!(i.set_state(s), OK);
+    let st = i.set_state(s);
+    assert_eq!(st, OK, "{}", i.log.messages.last());
     assert_eq!(run(&i, 1000, 1500, &vrs), a, "in-memory state");
     i.free_state(s);
     let j = Inst::new(&api, "fresh", &u.guid(), "", false).unwrap();

@@ -267,6 +267,43 @@ impl FmuModel for ClogContact {
         self.check()
     }
 
+    fn check_restored(&self, time: Option<f64>) -> Result<(), ModelError> {
+        if let Some((name, value)) = fmu_src::first_non_finite(self) {
+            return Err(ModelError::NonFinite { name, value });
+        }
+        if time.is_some() {
+            self.check()?;
+        }
+        let latch_ok = match (self.broken, self.breakthroughs) {
+            (false, 0) => self.breakthrough_time == -1.0,
+            (true, 1) => time.is_none_or(|t| self.breakthrough_time <= t),
+            _ => false,
+        };
+        if !latch_ok {
+            return Err(ModelError::Invalid(format!(
+                "broken = {}, breakthroughs = {}, breakthrough_time = {} do not describe one breakthrough",
+                self.broken, self.breakthroughs, self.breakthrough_time
+            )));
+        }
+        if self.peak_force < 0.0 {
+            return Err(ModelError::OutOfRange {
+                name: "peak_force".into(),
+                value: self.peak_force,
+                min: 0.0,
+                max: f64::INFINITY,
+            });
+        }
+        if let Some(t) = time {
+            if (self.time - t).abs() > 1e-9 * t.abs().max(1.0) {
+                return Err(ModelError::Invalid(format!(
+                    "the model's time {} differs from the instance's {t}",
+                    self.time
+                )));
+            }
+        }
+        Ok(())
+    }
+
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = true;
 
     fn directional_derivative(&self, unknown: u32, known: u32) -> Option<f64> {

@@ -28,6 +28,13 @@ impl TrajectoryMode {
     }
 }
 
+/// The admissible supply pressure (Pa): the `p_supply` input's declared range, and
+/// what a restored state's tuned supply is checked against.
+pub const SUPPLY_RANGE: (f64, f64) = (0.0, 1e8);
+/// The largest teach-in offset a restored state may hold (rad): the teach-in corrects
+/// residual TCP errors of millimetres, i.e. joint offsets of milliradians.
+pub const MAX_TEACH_IN_OFFSET: f64 = 0.1;
+
 /// The relative tolerance when neither `solver.tolerance` nor the host sets one (also
 /// the DefaultExperiment's tolerance).
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;

@@ -6,6 +6,7 @@ use fmu_src::{
     DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
     VariableTable,
 };
+use manipulator::compensator::BELIEF_SCALE_RANGE;
 use manipulator::kinematics::inverse;
 use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
@@ -118,17 +119,17 @@ fn table() -> VariableTable<LeachateRobot> {
         V::real(5, "comp.stiffness_scale", |m| m.config.comp_stiffness_scale)
             .set_real(|m, x| m.config.comp_stiffness_scale = x)
             .tunable()
-            .range(0.1, 10.0)
+            .range(BELIEF_SCALE_RANGE.0, BELIEF_SCALE_RANGE.1)
             .describe("Compensator's belief of the joint stiffnesses relative to the truth"),
         V::real(6, "comp.mass_scale", |m| m.config.comp_mass_scale)
             .set_real(|m, x| m.config.comp_mass_scale = x)
             .tunable()
-            .range(0.0, 10.0)
+            .range(BELIEF_SCALE_RANGE.0, BELIEF_SCALE_RANGE.1)
             .describe("Compensator's belief of the masses relative to the truth"),
         V::real(7, "comp.length_scale", |m| m.config.comp_length_scale)
             .set_real(|m, x| m.config.comp_length_scale = x)
             .tunable()
-            .range(0.1, 10.0)
+            .range(BELIEF_SCALE_RANGE.0, BELIEF_SCALE_RANGE.1)
             .describe("Compensator's belief of the lengths (lever arms) relative to the truth"),
         V::real(8, "traj.ripple_amplitude", |m| m.config.line.ripple_amplitude)
             .set_real(|m, x| m.config.line.ripple_amplitude = x)
@@ -168,7 +169,7 @@ fn table() -> VariableTable<LeachateRobot> {
         V::real(25, "solver.tolerance", |m| m.config.tolerance)
             .set_real(|m, x| m.config.tolerance = x)
             .tunable()
-            .range(0.0, 0.1)
+            .range(0.0, crate::sim::MAX_TOLERANCE)
             .describe("Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none"),
         V::boolean(36, "solver.interpolate", |m| m.config.interpolate)
             .set_boolean(|m, x| m.config.interpolate = x)
@@ -611,7 +612,7 @@ fn table() -> VariableTable<LeachateRobot> {
             .set_real(|m, x| m.inputs.p_supply = x)
             .input()
             .units("Pa", "MPa")
-            .range(0.0, 1e8)
+            .range(crate::config::SUPPLY_RANGE.0, crate::config::SUPPLY_RANGE.1)
             .describe("Supply pressure of the power unit"),
     );
     v.push(
@@ -858,6 +859,36 @@ impl FmuModel for LeachateRobot {
 
     fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
         self.rebuild()
+    }
+
+    fn check_restored(&self, time: Option<f64>) -> Result<(), ModelError> {
+        // the settings may hold an infinite step limit; they and the plant are compared
+        // with what the parameters rebuild instead
+        if let Some((path, x)) =
+            fmu_src::first_non_finite_skipping(self, &["sim.settings", "sim.plant"])
+        {
+            return Err(ModelError::NonFinite {
+                name: path,
+                value: x,
+            });
+        }
+        if let Some(tol) = self.experiment_tolerance {
+            if tol <= 0.0 {
+                return Err(ModelError::Invalid(format!(
+                    "the experiment tolerance {tol} is not positive"
+                )));
+            }
+        }
+        match (&self.sim, time) {
+            (Some(sim), Some(t)) => sim
+                .check_restored(&self.config, self.experiment_tolerance, t)
+                .map_err(ModelError::Invalid),
+            (None, Some(_)) => Err(ModelError::Invalid(
+                "an initialised state without its simulator".into(),
+            )),
+            // before initialisation the simulator is rebuilt before it is used
+            (_, None) => Ok(()),
+        }
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {

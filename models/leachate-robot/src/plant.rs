@@ -68,6 +68,8 @@ pub struct Plant {
     pub line: PaperLine,
     /// Teach-in offsets (rad), zero without calibration.
     pub offsets: Vec5,
+    /// The supply pressure the servo gains were computed for (Pa).
+    pub tuned_supply: f64,
 }
 
 /// State-only terms of the arm dynamics at one y.
@@ -148,6 +150,7 @@ impl Plant {
             mode,
             line: c.line.clone(),
             offsets: Vec5::zeros(),
+            tuned_supply: p_supply,
         })
     }
 

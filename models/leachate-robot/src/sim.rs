@@ -62,6 +62,9 @@ pub const MAX_STEPS: u64 = 100_000;
 /// The smallest relative tolerance accepted (about 4500 ulps of 1).
 pub const MIN_TOLERANCE: f64 = 1e-12;
 
+/// The largest relative tolerance accepted (also the top of `solver.tolerance`'s range).
+pub const MAX_TOLERANCE: f64 = 0.1;
+
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 1.0;
 
@@ -151,11 +154,22 @@ impl Default for LuCache {
 /// drifts have eigenvalues at or near zero).
 pub const UNSTABLE_RATE: f64 = 0.05;
 
+/// QR iterations the eigenvalue computation may take (about 30 per eigenvalue of
+/// the 35-state Jacobian).
+pub const SCHUR_ITERATIONS: usize = 1000;
+
 /// The step limit for a Jacobian: 0.5/|λ| for its fastest eigenvalue λ with
 /// Re λ > [`UNSTABLE_RATE`] (an unstable servo loop), none if the linearisation is
 /// stable. Resolving the growing mode keeps the L-stable method from damping it.
+///
+/// The eigenvalues come from a Schur decomposition capped at [`SCHUR_ITERATIONS`]: a
+/// Jacobian the QR iteration cannot reduce (nalgebra's uncapped one would loop for
+/// ever) gives no limit, and the step stays under error control alone.
 pub fn unstable_step_limit(jac: &Jmat) -> f64 {
-    let ev = jac.complex_eigenvalues();
+    let Some(schur) = nalgebra::Schur::try_new(*jac, f64::EPSILON, SCHUR_ITERATIONS) else {
+        return f64::INFINITY;
+    };
+    let ev = schur.complex_eigenvalues();
     ev.iter()
         .filter(|l| l.re > UNSTABLE_RATE && l.norm().is_finite())
         .map(|l| 0.5 / l.norm())
@@ -191,9 +205,9 @@ pub fn relative_tolerance(config: &Config, experiment: Option<f64>) -> f64 {
 /// The integrator settings of a configuration (errors name the parameter).
 pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<NY>, String> {
     let rtol = relative_tolerance(config, experiment);
-    if !(rtol.is_finite() && (MIN_TOLERANCE..0.1).contains(&rtol)) {
+    if !(rtol.is_finite() && (MIN_TOLERANCE..=MAX_TOLERANCE).contains(&rtol)) {
         return Err(format!(
-            "the relative tolerance {rtol:e} (solver.tolerance or the host's) must be in [{MIN_TOLERANCE:e}, 0.1): \
+            "the relative tolerance {rtol:e} (solver.tolerance or the host's) must be in [{MIN_TOLERANCE:e}, {MAX_TOLERANCE}]: \
              below it double precision cannot deliver what is asked"
         ));
     }
@@ -301,6 +315,14 @@ impl Problem<NY> for Stepper<'_> {
             let a = self.anchor.as_ref().expect("anchor set above");
             let k = self.plant.stiffness(a.inputs.temperature);
             let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+            if let Some(i) = jac.iter().position(|x| !x.is_finite()) {
+                return Err(format!(
+                    "the Jacobian is not finite at t = {t} s (entry ({}, {}) = {}): the state is far outside the physical range",
+                    i % jac.nrows(),
+                    i / jac.nrows(),
+                    jac[i]
+                ));
+            }
             self.lu.limit = unstable_step_limit(&jac);
             self.lu.jac = Some(Arc::new(jac));
             self.lu.lu = None;
@@ -405,6 +427,72 @@ impl Simulator {
     pub fn set_plant(&mut self, plant: Plant) {
         self.plant = Arc::new(plant);
         self.restart();
+    }
+
+    /// Checks a restored simulator (from an FMU state anyone can forge) against the
+    /// parameters it must follow from, before it replaces a live one: the plant is the
+    /// one `config` builds for its tuned supply, the settings and interpolation flag
+    /// those `config` asks for, the step-size control, clock and interpolation window
+    /// consistent with `time` (the instance's). Finiteness of every number is checked
+    /// by the caller.
+    pub fn check_restored(
+        &self,
+        config: &Config,
+        experiment_tolerance: Option<f64>,
+        time: f64,
+    ) -> Result<(), String> {
+        let p = &self.plant;
+        let (lo, hi) = crate::config::SUPPLY_RANGE;
+        if !(lo..=hi).contains(&p.tuned_supply) {
+            return Err(format!(
+                "the servo gains are tuned for a supply of {} Pa, outside [{lo}, {hi}]",
+                p.tuned_supply
+            ));
+        }
+        let max = crate::config::MAX_TEACH_IN_OFFSET;
+        if !config.calibration && p.offsets != Vec5::zeros() {
+            return Err("teach-in offsets without calibration".into());
+        }
+        if let Some(o) = p.offsets.iter().find(|o| o.abs() > max) {
+            return Err(format!("a teach-in offset of {o} rad (at most {max} rad)"));
+        }
+        let mut rebuilt = Plant::new(config, p.tuned_supply)?;
+        rebuilt.offsets = p.offsets;
+        if rebuilt != **p {
+            return Err(
+                "the plant's derived data (gains, beliefs, geometry) do not follow from its parameters"
+                    .into(),
+            );
+        }
+        if self.settings != settings_of(config, experiment_tolerance)? {
+            return Err("the integrator settings do not follow from the solver parameters".into());
+        }
+        if self.interpolate != config.interpolate {
+            return Err("the interpolation flag differs from solver.interpolate".into());
+        }
+        if (self.time - time).abs() > 1e-9 * time.abs().max(1.0) {
+            return Err(format!(
+                "the simulator's time {} differs from the instance's {time}",
+                self.time
+            ));
+        }
+        if let Some(h) = self.integrator.h_next {
+            if h <= 0.0 {
+                return Err(format!("a proposed integration step of {h} s"));
+            }
+        }
+        if let Some(a) = &self.ahead {
+            if !(a.t0 < a.t1 && a.t0 <= self.time && self.time <= a.t1) {
+                return Err(format!(
+                    "an interpolation window [{}, {}] that does not hold the time {}",
+                    a.t0, a.t1, self.time
+                ));
+            }
+        }
+        if self.max_error.iter().any(|e| *e < 0.0) {
+            return Err("a negative running maximum of the TCP error".into());
+        }
+        Ok(())
     }
 
     /// Replaces the integrator settings (tolerances, method, step limit).
