@@ -9,7 +9,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full
 
 all: fmu
 
@@ -57,6 +57,10 @@ rust-test: fmu
 ## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)
 memcheck: fmu
 	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
+
+## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
+conformance-full: fmu
+	CONFORMANCE_SEQUENCES=100000 $(CARGO) test --release -p integration-tests --test conformance random_call -- --nocapture
 
 ## forged-states: 20 000 forged FMU states per FMU (payload damaged, SHA-256 recomputed), ~20 s
 forged-states: fmu

@@ -253,17 +253,20 @@ fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVar
     }
 }
 
-/// The GUID: a SHA-256 of the complete unsigned description, shaped as a UUID. Any
+/// The GUID: the SHA-256 of the bytes of `modelDescription.xml` as the packager writes it,
+/// with the guid attribute's value empty (`guid=""`), shaped as a UUID. It depends on the
+/// description's text alone (not on the toolchain that built the exporter), and any
 /// interface change (a variable, a unit, a start value, a flag) changes it, so a stale
-/// modelDescription.xml fails fmi2Instantiate.
+/// modelDescription.xml fails fmi2Instantiate. Anyone can recompute it from the file.
 pub fn guid<M: FmuModel>() -> String {
     guid_with::<M>(&M::build_table())
 }
 
 /// [`guid`] from an already built table.
 pub fn guid_with<M: FmuModel>(table: &VariableTable<M>) -> String {
-    let text = match describe_unsigned::<M>(table) {
-        Ok(md) => format!("{md:?}"),
+    let text = match describe_unsigned::<M>(table).map(|md| md.to_xml()) {
+        Ok(Ok(xml)) => xml,
+        Ok(Err(e)) => format!("unwritable description: {e:?}"),
         Err(e) => format!("invalid description: {e}"),
     };
     let h = Sha256::digest(text.as_bytes());

@@ -5,7 +5,7 @@
 //!
 //! * [`instance`]: the FMI state machine (allowed states per function, argument checks,
 //!   logging, time keeping, rollback of failed steps);
-//! * [`describe`]: `modelDescription.xml`, the GUID (a hash of the description) and the
+//! * [`describe`]: `modelDescription.xml`, the GUID (the SHA-256 of its XML bytes) and the
 //!   HTML documentation, all from the one table;
 //! * [`state`]: FMU state snapshots and their versioned, SHA-256-checked serialisation;
 //!   every restored state is validated like a set before it replaces anything;

@@ -278,10 +278,15 @@ impl<M> VariableTable<M> {
         for v in &vars {
             let needs_setter = matches!(v.causality, Causality::Parameter | Causality::Input);
             if needs_setter != v.access.is_settable() {
+                let c = v.causality.as_str();
+                let article = if c.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                };
                 return Err(format!(
-                    "'{}': a {} must {}have a setter",
+                    "'{}': {article} {c} must {}have a setter",
                     v.name,
-                    v.causality.as_str(),
                     if needs_setter { "" } else { "not " }
                 ));
             }

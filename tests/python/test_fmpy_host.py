@@ -1,6 +1,9 @@
 """Both FMUs through fmpy: validation, simulate_fmu, the low-level FMU2Slave API,
 state serialisation, reset, several instances and threads."""
+import hashlib
+import re
 import threading
+import zipfile
 
 import numpy as np
 import pytest
@@ -32,6 +35,19 @@ def test_model_description_is_complete(any_fmu):
             assert v.unit in units, v.name
     outputs = [v for v in md.modelVariables if v.causality == "output"]
     assert [o.variable for o in md.outputs] == outputs
+
+
+def test_guid_is_the_sha256_of_the_description_bytes(any_fmu):
+    """Recomputed here with hashlib from the file in the archive, sharing no code with
+    the exporter: the GUID is the SHA-256 of modelDescription.xml with guid="" ."""
+    with zipfile.ZipFile(any_fmu) as z:
+        text = z.read("modelDescription.xml")
+    m = re.search(rb'guid="(\{[0-9a-f-]+\})"', text)
+    assert m, "no guid attribute"
+    blank = text[:m.start(1)] + text[m.end(1):]
+    h = hashlib.sha256(blank).hexdigest()[:32]
+    expected = "{%s-%s-%s-%s-%s}" % (h[:8], h[8:12], h[12:16], h[16:20], h[20:32])
+    assert m.group(1).decode() == expected
 
 
 def _slave(path, name="instance"):

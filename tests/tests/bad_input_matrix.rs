@@ -8,6 +8,8 @@ struct Row {
     case: String,
     status: Option<Status>,
     message: String,
+    /// What must hold afterwards (the table's last column), checked by [`run`].
+    then: String,
 }
 
 fn rows() -> Vec<Row> {
@@ -29,6 +31,7 @@ fn rows() -> Vec<Row> {
                 case: cells[1].clone(),
                 status,
                 message: cells[4].clone(),
+                then: cells[5].clone(),
             }
         })
         .collect()
@@ -108,9 +111,10 @@ fn run_clog(case: &str) -> (Option<Status>, Vec<String>) {
     (Some(s), msgs)
 }
 
-/// Runs `case`; returns (status, all messages) and checks "no effect" where it applies.
-fn run(case: &str) -> (Option<Status>, Vec<String>) {
+/// Runs `case`; returns (status, all messages) and checks what the "then" column says.
+fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
     if matches!(case, "refused-tunable-clog" | "oversized-string") {
+        assert!(then.starts_with("no effect"), "{case}");
         return run_clog(case);
     }
     let u = Unpacked::new("LeachateRobot");
@@ -165,7 +169,23 @@ fn run(case: &str) -> (Option<Status>, Vec<String>) {
         _ => None,
     };
     if let Some(s) = pre {
-        return (Some(s), msgs(&i));
+        let m = msgs(&i);
+        match then {
+            "stays in initialisation mode" => {
+                // still in initialisation mode: a supply that holds the load is taken
+                // and initialisation then completes
+                assert_eq!(i.set_real(vr("p_supply"), 21e6), OK, "{case}");
+                assert_eq!(i.exit_init(), OK, "{case}: {}", i.log.messages.last());
+                assert_eq!(i.step(0.0, 0.01), OK, "{case}");
+            }
+            "no effect" => {
+                // refused before initialisation: initialisation then runs normally
+                i.init(0.0, None);
+                assert_eq!(i.step(0.0, 0.01), OK, "{case}: {}", i.log.messages.last());
+            }
+            other => panic!("{case}: no check for then = '{other}'"),
+        }
+        return (Some(s), m);
     }
     i.init(
         0.0,
@@ -183,6 +203,8 @@ fn run(case: &str) -> (Option<Status>, Vec<String>) {
         vr("p_supply"),
     ];
     let before = i.get_reals(&probe).1;
+    let theta_d: Vec<u32> = (1..=5).map(|k| vr(&format!("theta_d[{k}]"))).collect();
+    let command_before = i.get_reals(&theta_d).1;
     let t = 0.01;
     // SAFETY: pointers are NULL or valid for the counts passed, as each row says.
     let s = unsafe {
@@ -306,15 +328,72 @@ fn run(case: &str) -> (Option<Status>, Vec<String>) {
         }
     };
     let after_msgs = msgs(&i);
-    if s == ERROR {
-        // no effect: values unchanged and the instance steps on
-        assert_eq!(i.get_reals(&probe).1, before, "{case}: values changed");
-        assert_eq!(
-            i.step(t, 0.01),
-            OK,
-            "{case}: not usable after the refused call: {}",
-            i.log.messages.last()
-        );
+    let last_time = || {
+        let mut x = f64::NAN;
+        // SAFETY: live component, writable f64 (kind 2 = fmi2LastSuccessfulTime).
+        assert_eq!(unsafe { (api.get_real_status)(i.c, 2, &mut x) }, OK);
+        x
+    };
+    let command_valid = || {
+        let v = vr("command_valid");
+        let mut b = 1;
+        // SAFETY: arrays of length 1.
+        assert_eq!(unsafe { (api.get_boolean)(i.c, &v, 1, &mut b) }, OK);
+        b != 0
+    };
+    match then {
+        t_ if t_.starts_with("no effect") => {
+            assert_eq!(s, ERROR, "{case}: 'no effect' is for refusals");
+            // values unchanged and the instance steps on
+            assert_eq!(i.get_reals(&probe).1, before, "{case}: values changed");
+            assert_eq!(
+                i.step(t, 0.01),
+                OK,
+                "{case}: not usable after the refused call: {}",
+                i.log.messages.last()
+            );
+        }
+        "accepted (finite, in range)" => assert_eq!(i.get_real(vr("F_tool.x")), 1e-310),
+        "a step of 1e-310 s" => {
+            // 0.01 + 1e-310 rounds to 0.01: the next step starts where the host expects
+            assert_eq!(last_time(), t + 1e-310);
+            assert_eq!(i.step(t, 0.01), OK, "{case}");
+        }
+        t_ if t_.starts_with("served") => assert_eq!(last_time(), t + 1e9, "{case}"),
+        "nothing read" | "no pointer read" => {
+            // the call touched no pointer (NULL, or a count beyond the buffers) and the
+            // instance steps on
+            assert_eq!(i.step(t, 0.01), OK, "{case}");
+        }
+        "last valid command held" | "last valid command held, `command_valid = false`" => {
+            assert_eq!(
+                i.get_reals(&theta_d).1,
+                command_before,
+                "{case}: the command moved"
+            );
+            assert_eq!(i.step(t + 0.01, 0.01), OK, "{case}");
+            assert_eq!(i.get_reals(&theta_d).1, command_before, "{case}: not held");
+            if then.contains("command_valid = false") {
+                assert!(!command_valid(), "{case}: command_valid is true");
+            }
+        }
+        "the arm sags (physics), warned once per joint" => {
+            let warned: Vec<&String> = after_msgs
+                .iter()
+                .filter(|m| m.contains("cannot hold its load"))
+                .collect();
+            assert!(!warned.is_empty(), "{case}: no warning");
+            for j in 1..=5 {
+                let n = warned
+                    .iter()
+                    .filter(|m| m.starts_with(&format!("J{j}:")))
+                    .count();
+                assert!(n <= 1, "{case}: J{j} warned {n} times: {warned:?}");
+            }
+            let sag = i.get_real(vr("tcp_error.z"));
+            assert!(sag < -1e-3, "{case}: the arm did not sag ({sag} m)");
+        }
+        other => panic!("{case}: no check for then = '{other}'"),
     }
     (Some(s), after_msgs)
 }
@@ -324,7 +403,13 @@ fn every_row_of_the_bad_input_matrix_holds() {
     let rows = rows();
     assert!(rows.len() >= 30, "only {} rows", rows.len());
     for r in rows {
-        let (status, messages) = run(&r.case);
+        let (status, messages) = if r.status.is_none() {
+            // no component was created: nothing can follow
+            assert_eq!(r.then, "nothing created", "{}", r.case);
+            run(&r.case, "")
+        } else {
+            run(&r.case, &r.then)
+        };
         assert_eq!(status, r.status, "{}: status", r.case);
         if !r.message.is_empty() {
             assert!(

@@ -2,9 +2,15 @@
 //! calls of every FMI 2.0 CS function, 8 instances on 2 threads, state round trips at
 //! random points, and the valgrind leak check.
 //!
-//! `CONFORMANCE_SEQUENCES=n` changes the number of sequences (default 10 000);
-//! `CONFORMANCE_SEED=s` replays one failing sequence.
+//! Every call's status is checked against an independent reference model of the FMI 2.0
+//! CS life-cycle (`oracle/mod.rs`); a failing sequence is shrunk to a minimal reproducer.
+//!
+//! `CONFORMANCE_SEQUENCES=n` changes the number of sequences (default 10 000;
+//! `make conformance-full` runs 100 000); `CONFORMANCE_SEED=s` replays one sequence.
+mod oracle;
+
 use integration_tests::*;
+use oracle::{Call, Cfg, Oracle};
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::{null, null_mut};
 
@@ -88,13 +94,22 @@ fn load(id: &str, test: bool) -> Fmu {
     }
 }
 
-/// One random sequence; returns the calls made, or panics naming the seed.
-fn sequence(f: &Fmu, seed: u64, calls: usize) {
-    let mut r = Rng(seed);
+/// Where a sequence left the standard: the call, what went wrong, and the calls made.
+struct Failure {
+    step: usize,
+    message: String,
+    trace: Vec<String>,
+}
+
+/// One random sequence of `calls` calls, leaving out those marked in `skip` (each call
+/// draws from its own generator, so leaving one out changes no other: that is what
+/// shrinking needs). Checked against the oracle call by call.
+fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), Failure> {
     let guid = f.u.guid();
-    let mut inst = Inst::new(&f.api, "fuzz %s", &guid, "", r.below(2) == 0).unwrap();
-    let mut t = 0.0f64;
-    let mut states: Vec<FmuState> = vec![];
+    let mut inst = Inst::new(&f.api, "fuzz %s", &guid, "", seed.is_multiple_of(2)).unwrap();
+    let mut trace: Vec<String> = Vec::new();
+    let mut oracle = Oracle::new();
+    let mut states: Vec<(FmuState, Vec<Cfg>)> = vec![];
     let api = &f.api;
     let vr_of = |r: &mut Rng, own: &[u32], all: &[&[u32]]| -> u32 {
         match r.below(10) {
@@ -117,14 +132,17 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
         }
     };
     let all: [&[u32]; 4] = [&f.reals, &f.ints, &f.bools, &f.strings];
-    for step in 0..calls {
+    for (step, _) in skip.iter().enumerate().take(calls).filter(|(_, s)| !**s) {
+        let mut r = Rng(seed ^ (step as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03));
         let before = inst.log.messages.all().len();
         let what = r.below(24);
         let n = r.pick(&[0usize, 1, 2, 3]);
         let null_arrays = r.below(8) == 0;
         // SAFETY: every pointer passed is NULL or valid for the count passed (or the
         // count is above the FMU's plausibility limit, which it refuses before reading).
-        let status: c_int = unsafe {
+        let t = oracle.time();
+        let valid_vrs = |vrs: &[u32], own: &[u32]| vrs.iter().all(|v| own.contains(v));
+        let (status, call): (c_int, Call) = unsafe {
             match what {
                 0 => {
                     let cats =
@@ -134,7 +152,8 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                         ];
                     let ptrs: Vec<*const c_char> = cats.iter().map(|c| c.as_ptr()).collect();
                     let k = r.below(2) as usize;
-                    (api.set_debug_logging)(
+                    let valid = k == 0 || (!null_arrays && cats[0].to_bytes() != b"bogus");
+                    let s = (api.set_debug_logging)(
                         inst.c,
                         r.below(2) as c_int,
                         k,
@@ -143,38 +162,37 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                         } else {
                             ptrs.as_ptr()
                         },
-                    )
+                    );
+                    (s, Call::SetDebugLogging { valid })
                 }
                 1 => {
                     let start = r.pick(&[0.0, 0.0, 1.0, f64::NAN, -5.0]);
                     let stop = r.pick(&[10.0, 100.0, 0.5, f64::NAN, -1.0]);
+                    let (tol_defined, tol) = (r.below(2) == 1, r.real());
+                    let stop_defined = r.below(2) == 1;
                     let s = (api.setup_experiment)(
                         inst.c,
-                        r.below(2) as c_int,
-                        r.real(),
+                        tol_defined as c_int,
+                        tol,
                         start,
-                        r.below(2) as c_int,
+                        stop_defined as c_int,
                         stop,
                     );
-                    if s == OK {
-                        t = start;
-                    }
-                    s
+                    let call = Call::Setup {
+                        tolerance: tol_defined.then_some(tol),
+                        start,
+                        stop: stop_defined.then_some(stop),
+                    };
+                    (s, call)
                 }
-                2 => (api.enter_initialization_mode)(inst.c),
-                3 => (api.exit_initialization_mode)(inst.c),
-                4 => (api.terminate)(inst.c),
-                5 => {
-                    let s = (api.reset)(inst.c);
-                    if s == OK {
-                        t = 0.0;
-                    }
-                    s
-                }
+                2 => ((api.enter_initialization_mode)(inst.c), Call::EnterInit),
+                3 => ((api.exit_initialization_mode)(inst.c), Call::ExitInit),
+                4 => ((api.terminate)(inst.c), Call::Terminate),
+                5 => ((api.reset)(inst.c), Call::Reset),
                 6 | 7 => {
                     let vrs: Vec<u32> = (0..n).map(|_| vr_of(&mut r, &f.reals, &all)).collect();
                     let mut out = vec![0.0; n];
-                    (api.get_real)(
+                    let s = (api.get_real)(
                         inst.c,
                         if null_arrays { null() } else { vrs.as_ptr() },
                         n,
@@ -183,38 +201,48 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                         } else {
                             out.as_mut_ptr()
                         },
-                    )
+                    );
+                    let args_ok = !null_arrays && valid_vrs(&vrs, &f.reals);
+                    (s, Call::Get { n, args_ok })
                 }
                 8 | 9 => {
                     let vrs: Vec<u32> = (0..n).map(|_| vr_of(&mut r, &f.reals, &all)).collect();
                     let vals: Vec<f64> = (0..n).map(|_| r.real()).collect();
-                    (api.set_real)(
+                    let s = (api.set_real)(
                         inst.c,
                         vrs.as_ptr(),
                         n,
                         if null_arrays { null() } else { vals.as_ptr() },
-                    )
+                    );
+                    let args_ok = !null_arrays && valid_vrs(&vrs, &f.reals);
+                    (s, Call::Set { n, args_ok })
                 }
                 10 => {
                     let vrs: Vec<u32> = (0..n).map(|_| vr_of(&mut r, &f.ints, &all)).collect();
                     let vals: Vec<c_int> = (0..n)
                         .map(|_| r.pick(&[0, 1, 2, 3, -1, i32::MAX, i32::MIN]))
                         .collect();
+                    let args_ok = valid_vrs(&vrs, &f.ints);
                     if r.below(2) == 0 {
-                        (api.set_integer)(inst.c, vrs.as_ptr(), n, vals.as_ptr())
+                        let s = (api.set_integer)(inst.c, vrs.as_ptr(), n, vals.as_ptr());
+                        (s, Call::Set { n, args_ok })
                     } else {
                         let mut out = vec![0; n];
-                        (api.get_integer)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr())
+                        let s = (api.get_integer)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr());
+                        (s, Call::Get { n, args_ok })
                     }
                 }
                 11 => {
                     let vrs: Vec<u32> = (0..n).map(|_| vr_of(&mut r, &f.bools, &all)).collect();
                     let vals: Vec<c_int> = (0..n).map(|_| r.pick(&[0, 1, 7])).collect();
+                    let args_ok = valid_vrs(&vrs, &f.bools);
                     if r.below(2) == 0 {
-                        (api.set_boolean)(inst.c, vrs.as_ptr(), n, vals.as_ptr())
+                        let s = (api.set_boolean)(inst.c, vrs.as_ptr(), n, vals.as_ptr());
+                        (s, Call::Set { n, args_ok })
                     } else {
                         let mut out = vec![0; n];
-                        (api.get_boolean)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr())
+                        let s = (api.get_boolean)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr());
+                        (s, Call::Get { n, args_ok })
                     }
                 }
                 12 => {
@@ -223,14 +251,24 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                         .map(|_| CString::new(r.pick(&["", "a %s %n", "ok"])).unwrap())
                         .collect();
                     let mut ptrs: Vec<*const c_char> = texts.iter().map(|c| c.as_ptr()).collect();
-                    if n > 0 && r.below(4) == 0 {
+                    let null_text = n > 0 && r.below(4) == 0;
+                    if null_text {
                         ptrs[0] = null();
                     }
+                    let args_ok = valid_vrs(&vrs, &f.strings);
                     if r.below(2) == 0 {
-                        (api.set_string)(inst.c, vrs.as_ptr(), n, ptrs.as_ptr())
+                        let s = (api.set_string)(inst.c, vrs.as_ptr(), n, ptrs.as_ptr());
+                        (
+                            s,
+                            Call::Set {
+                                n,
+                                args_ok: args_ok && !null_text,
+                            },
+                        )
                     } else {
                         let mut out = vec![null(); n];
-                        (api.get_string)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr())
+                        let s = (api.get_string)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr());
+                        (s, Call::Get { n, args_ok })
                     }
                 }
                 13..=15 => {
@@ -251,61 +289,63 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                     } else {
                         t
                     };
-                    let s = (api.do_step)(inst.c, cp, h, 1);
-                    if s == OK {
-                        t += h;
-                    }
-                    s
+                    ((api.do_step)(inst.c, cp, h, 1), Call::DoStep { cp, h })
                 }
-                16 => (api.cancel_step)(inst.c),
+                16 => ((api.cancel_step)(inst.c), Call::CancelStep),
                 17 => {
                     let mut s: FmuState = null_mut();
                     let st =
                         (api.get_fmu_state)(inst.c, if null_arrays { null_mut() } else { &mut s });
                     if st == OK {
-                        states.push(s);
+                        states.push((s, oracle.now.clone()));
                     }
-                    st
+                    (st, Call::GetState { null: null_arrays })
                 }
                 18 => {
-                    let s = if states.is_empty() || r.below(5) == 0 {
-                        null_mut()
+                    let (s, from) = if states.is_empty() || r.below(5) == 0 {
+                        (null_mut(), None)
                     } else {
-                        states[r.below(states.len() as u64) as usize]
+                        let (s, cfgs) = &states[r.below(states.len() as u64) as usize];
+                        (*s, Some(cfgs.clone()))
                     };
-                    (api.set_fmu_state)(inst.c, s)
+                    ((api.set_fmu_state)(inst.c, s), Call::SetState { from })
                 }
                 19 => {
-                    if states.is_empty() {
+                    let st = if states.is_empty() {
                         let mut none: FmuState = null_mut();
                         (api.free_fmu_state)(inst.c, &mut none)
                     } else {
                         let i = r.below(states.len() as u64) as usize;
-                        let mut s = states.swap_remove(i);
+                        let mut s = states.swap_remove(i).0;
                         (api.free_fmu_state)(inst.c, &mut s)
-                    }
+                    };
+                    (st, Call::FreeState)
                 }
                 20 => {
                     if states.is_empty() {
                         let mut size = 0usize;
-                        (api.serialized_fmu_state_size)(inst.c, null_mut(), &mut size)
+                        let st = (api.serialized_fmu_state_size)(inst.c, null_mut(), &mut size);
+                        (st, Call::SerialRoundTrip { intact: false })
                     } else {
-                        let s = states[r.below(states.len() as u64) as usize];
+                        let (s, cfgs) = states[r.below(states.len() as u64) as usize].clone();
                         let mut size = 0usize;
                         let st = (api.serialized_fmu_state_size)(inst.c, s, &mut size);
                         if st != OK {
-                            st
+                            (st, Call::SerialRoundTrip { intact: false })
                         } else {
                             let mut buf = vec![0u8; size];
+                            let full = r.below(5) != 0;
                             let st = (api.serialize_fmu_state)(
                                 inst.c,
                                 s,
                                 buf.as_mut_ptr() as *mut c_char,
-                                if r.below(5) == 0 { size / 2 } else { size },
+                                if full { size } else { size / 2 },
                             );
+                            let mut flipped = false;
                             if st == OK && !buf.is_empty() && r.below(2) == 0 {
                                 let k = r.below(buf.len() as u64) as usize;
                                 buf[k] ^= 1 << r.below(8);
+                                flipped = true;
                             }
                             let mut s2: FmuState = null_mut();
                             let st2 = (api.deserialize_fmu_state)(
@@ -315,9 +355,14 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                                 &mut s2,
                             );
                             if st2 == OK {
-                                states.push(s2);
+                                states.push((s2, cfgs));
                             }
-                            st.max(st2)
+                            (
+                                st.max(st2),
+                                Call::SerialRoundTrip {
+                                    intact: full && !flipped,
+                                },
+                            )
                         }
                     }
                 }
@@ -326,29 +371,39 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                     let mut out = [0.0];
                     let order = [1];
                     match r.below(3) {
-                        0 => (api.get_directional_derivative)(
-                            inst.c,
-                            vrs.as_ptr(),
-                            1,
-                            vrs.as_ptr(),
-                            1,
-                            out.as_ptr(),
-                            out.as_mut_ptr(),
-                        ),
-                        1 => (api.set_real_input_derivatives)(
-                            inst.c,
-                            vrs.as_ptr(),
-                            1,
-                            order.as_ptr(),
-                            out.as_ptr(),
-                        ),
-                        _ => (api.get_real_output_derivatives)(
-                            inst.c,
-                            vrs.as_ptr(),
-                            1,
-                            order.as_ptr(),
-                            out.as_mut_ptr(),
-                        ),
+                        0 => {
+                            let s = (api.get_directional_derivative)(
+                                inst.c,
+                                vrs.as_ptr(),
+                                1,
+                                vrs.as_ptr(),
+                                1,
+                                out.as_ptr(),
+                                out.as_mut_ptr(),
+                            );
+                            let args_ok = valid_vrs(&vrs, &f.reals);
+                            (s, Call::DirectionalDerivative { args_ok })
+                        }
+                        1 => {
+                            let s = (api.set_real_input_derivatives)(
+                                inst.c,
+                                vrs.as_ptr(),
+                                1,
+                                order.as_ptr(),
+                                out.as_ptr(),
+                            );
+                            (s, Call::SetInputDerivatives)
+                        }
+                        _ => {
+                            let s = (api.get_real_output_derivatives)(
+                                inst.c,
+                                vrs.as_ptr(),
+                                1,
+                                order.as_ptr(),
+                                out.as_mut_ptr(),
+                            );
+                            (s, Call::GetOutputDerivatives)
+                        }
                     }
                 }
                 22 => {
@@ -356,7 +411,8 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                     let mut rv = 0.0;
                     let mut iv = 0;
                     let mut sv: *const c_char = null();
-                    match r.below(5) {
+                    let which = r.below(5) as u8;
+                    let s = match which {
                         0 => (api.get_status)(
                             inst.c,
                             kind,
@@ -374,32 +430,40 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
                             if null_arrays { null_mut() } else { &mut iv },
                         ),
                         _ => (api.get_string_status)(inst.c, kind, &mut sv),
-                    }
+                    };
+                    let null = null_arrays && matches!(which, 0 | 1 | 3);
+                    (s, Call::Status { which, kind, null })
                 }
                 _ => {
                     // huge count: must be refused before any pointer is read
                     let vr = [0u32];
                     let mut out = [0.0];
-                    (api.get_real)(inst.c, vr.as_ptr(), 1 << 30, out.as_mut_ptr())
+                    let s = (api.get_real)(inst.c, vr.as_ptr(), 1 << 30, out.as_mut_ptr());
+                    (s, Call::HugeCount)
                 }
             }
         };
-        assert!(
-            (0..=5).contains(&status),
-            "seed {seed}, call {step} (kind {what}): status {status}"
-        );
-        if status >= WARNING {
-            let after = inst.log.messages.all().len();
-            assert!(
-                after > before,
-                "seed {seed}, call {step} (kind {what}): status {status} without a log line"
-            );
+        trace.push(format!("call {step}: {call:?} -> {status}"));
+        let fail = |message: String, trace: Vec<String>| Failure {
+            step,
+            message,
+            trace,
+        };
+        if !(0..=5).contains(&status) {
+            return Err(fail(format!("status {status}"), trace));
+        }
+        if let Err(m) = oracle.observe(&call, status) {
+            let m = format!("{m}; last message: {}", inst.log.messages.last());
+            return Err(fail(m, trace));
+        }
+        if status >= WARNING && inst.log.messages.all().len() <= before {
+            return Err(fail(format!("status {status} without a log line"), trace));
         }
     }
     // The instance stays usable after Reset (or, after a panic or fatal error, a new one is).
     // SAFETY: live component; states made by it.
     unsafe {
-        for mut s in states.drain(..) {
+        for (mut s, _) in states.drain(..) {
             (api.free_fmu_state)(inst.c, &mut s);
         }
         if (api.reset)(inst.c) != OK {
@@ -407,12 +471,36 @@ fn sequence(f: &Fmu, seed: u64, calls: usize) {
         }
     }
     inst.init(0.0, None);
-    assert_eq!(
-        inst.step(0.0, 0.01),
-        OK,
-        "seed {seed}: not usable after Reset: {}",
-        inst.log.messages.last()
-    );
+    if inst.step(0.0, 0.01) != OK {
+        return Err(Failure {
+            step: calls,
+            message: format!("not usable after Reset: {}", inst.log.messages.last()),
+            trace,
+        });
+    }
+    Ok(())
+}
+
+/// The smallest subsequence of a failing sequence that still fails: the calls after
+/// the failing one dropped, then each earlier call left out when the rest still fails.
+fn shrink(f: &Fmu, seed: u64, calls: usize, first: &Failure) -> Failure {
+    let mut skip = vec![false; calls];
+    for s in skip.iter_mut().skip(first.step + 1) {
+        *s = true;
+    }
+    for k in (0..first.step.min(calls)).rev() {
+        skip[k] = true;
+        if sequence(f, seed, calls, &skip).is_ok() {
+            skip[k] = false;
+        }
+    }
+    sequence(f, seed, calls, &skip)
+        .err()
+        .unwrap_or_else(|| Failure {
+            step: first.step,
+            message: first.message.clone(),
+            trace: first.trace.clone(),
+        })
 }
 
 #[test]
@@ -433,11 +521,25 @@ fn random_call_sequences_never_crash_and_always_explain() {
         Some(s) => vec![s],
         None => (0..n).collect(),
     };
+    const CALLS: usize = 40;
     for &seed in &seeds {
         let f = &fmus[(seed % 3) as usize];
-        sequence(f, seed, 40);
+        if let Err(e) = sequence(f, seed, CALLS, &[false; CALLS]) {
+            let min = shrink(f, seed, CALLS, &e);
+            panic!(
+                "{} seed {seed}, call {}: {}\nminimal reproducer ({} calls; CONFORMANCE_SEED={seed}):\n  {}",
+                f.u.description().model_name,
+                min.step,
+                min.message,
+                min.trace.len(),
+                min.trace.join("\n  ")
+            );
+        }
     }
-    eprintln!("{} random sequences of 40 calls passed", seeds.len());
+    eprintln!(
+        "{} random sequences of {CALLS} calls, every status as the oracle predicted",
+        seeds.len()
+    );
 }
 
 fn paper_run(u: &Unpacked, api: &Api, name: &str, steps: u32) -> Vec<u64> {

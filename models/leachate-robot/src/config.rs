@@ -88,7 +88,8 @@ impl Default for Config {
     fn default() -> Self {
         Config {
             robot: Robot::reference(),
-            // ≈ 5 % of critical damping of each joint's spring with its link inertia at A
+            // 2.5 % (J1), 5.2 %, 3.6 %, 5.7 %, 6.2 % (J5) of the critical damping of each
+            // joint's spring with its link inertia at A (test below)
             joint_damping: [1000.0, 2000.0, 700.0, 30.0, 15.0],
             actuators: std::array::from_fn(|j| defaults::joint(j + 1)),
             servos: std::array::from_fn(|_| ServoParams::default()),
@@ -109,6 +110,30 @@ impl Default for Config {
             method: 0,
             interpolate: true,
             calibration_residual: [0.0; 3],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Config;
+
+    #[test]
+    fn joint_damping_is_a_few_percent_of_critical_at_pose_a() {
+        let c = Config::default();
+        let m = manipulator::Model::new(c.robot.clone()).unwrap();
+        let q = manipulator::inverse(&m, &manipulator::trajectory::pose_a()).unwrap();
+        let mass = manipulator::mass_matrix(&m, &q);
+        let k = m.robot.stiffness_nominal();
+        let zeta: Vec<f64> = (0..5)
+            .map(|i| c.joint_damping[i] / (2.0 * (k[i] * mass[(i, i)]).sqrt()))
+            .collect();
+        let stated = [0.025, 0.052, 0.036, 0.057, 0.062];
+        for (z, s) in zeta.iter().zip(stated) {
+            assert!(
+                (z - s).abs() < 0.001,
+                "damping ratios {zeta:?}, the comment says {stated:?}"
+            );
         }
     }
 }

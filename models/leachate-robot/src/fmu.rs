@@ -559,7 +559,7 @@ fn table() -> VariableTable<LeachateRobot> {
             )
             .set_boolean(move |m, x| m.config.servos[i].deadband_compensation = x)
             .tunable()
-            .describe("Add the valve deadband to the command (smooth sign)"),
+            .describe("Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command"),
         );
         v.push(
             V::real(

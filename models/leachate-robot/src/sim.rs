@@ -531,8 +531,15 @@ impl Simulator {
         }
         for j in 0..5 {
             let a = &self.plant.actuators[j].params;
-            let limit = 0.95 * (inp.p_supply - a.tank_pressure);
-            let now = self.out.p_load[j].abs() >= limit;
+            // an episode starts at 95 % of the available pressure and ends below 85 %:
+            // a load pressure hovering at the limit is reported once, not at every step
+            let span = inp.p_supply - a.tank_pressure;
+            let p = self.out.p_load[j].abs();
+            let now = if self.at_supply_limit[j] {
+                p >= 0.85 * span
+            } else {
+                p >= 0.95 * span
+            };
             if now && !self.at_supply_limit[j] {
                 out.push(format!(
                     "J{}: load pressure {:.2} MPa is at the limit of the supply ({:.2} MPa): the actuator cannot hold its load",

@@ -1,0 +1,325 @@
+//! A reference model of the FMI 2.0 Co-Simulation life-cycle, written from the standard
+//! (FMI 2.0.4 §4.2.4, the state machine and its table of allowed calls) and from
+//! docs/bad-input.md, sharing no code with the glue. It predicts the status of every call
+//! the fuzzer makes from the call's argument class; where the outcome depends on the
+//! model (a value out of its range, a step the model discards) it allows each outcome
+//! and follows the one observed. Its state is a set of possible life-cycle
+//! configurations, narrowed by every observed status.
+use integration_tests::{Status, DISCARD, ERROR, FATAL, OK};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Ls {
+    Instantiated,
+    Init,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The FMI functions, grouped by their row of the standard's table.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Func {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInit,
+    ExitInit,
+    Terminate,
+    Reset,
+    Get,
+    Set,
+    DoStep,
+    CancelStep,
+    State,
+    DirectionalDerivative,
+    SetInputDerivatives,
+    GetOutputDerivatives,
+    Status,
+}
+
+/// The standard's table: where a function may be called (Co-Simulation columns;
+/// StepInProgress and StepCanceled never occur: this FMU's steps are synchronous).
+pub fn allowed(f: Func, s: Ls) -> bool {
+    use Ls::*;
+    let any_but_fatal = s != Fatal;
+    match f {
+        Func::SetDebugLogging | Func::Reset => any_but_fatal,
+        Func::SetupExperiment | Func::EnterInit => s == Instantiated,
+        Func::ExitInit => s == Init,
+        Func::Terminate => matches!(s, StepComplete | StepFailed | Error),
+        Func::Get | Func::DirectionalDerivative => {
+            matches!(s, Init | StepComplete | StepFailed | Terminated | Error)
+        }
+        Func::Set | Func::SetInputDerivatives => matches!(s, Instantiated | Init | StepComplete),
+        Func::DoStep => s == StepComplete,
+        Func::CancelStep => false,
+        Func::State => any_but_fatal,
+        Func::GetOutputDerivatives => matches!(s, StepComplete | StepFailed | Terminated | Error),
+        Func::Status => matches!(s, StepComplete | StepFailed | Terminated),
+    }
+}
+
+/// One life-cycle configuration: state, time, stop time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cfg {
+    pub ls: Ls,
+    pub t: f64,
+    pub stop: Option<f64>,
+}
+
+/// A call as the oracle sees it: the function and the class of its arguments.
+#[derive(Debug, Clone)]
+pub enum Call {
+    /// `valid`: no category, or a known one through a non-NULL array.
+    SetDebugLogging {
+        valid: bool,
+    },
+    Setup {
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    },
+    EnterInit,
+    ExitInit,
+    Terminate,
+    Reset,
+    /// `n`: the count; `args_ok`: arrays non-NULL and every reference of the right type.
+    Get {
+        n: usize,
+        args_ok: bool,
+    },
+    Set {
+        n: usize,
+        args_ok: bool,
+    },
+    DoStep {
+        cp: f64,
+        h: f64,
+    },
+    CancelStep,
+    GetState {
+        null: bool,
+    },
+    /// `from`: the configurations recorded with the state, `None` for a NULL state.
+    SetState {
+        from: Option<Vec<Cfg>>,
+    },
+    FreeState,
+    /// SerializedFMUstateSize + SerializeFMUstate + DeSerializeFMUstate of one state;
+    /// `intact`: a state exists, the buffer has its full size and no byte was flipped.
+    SerialRoundTrip {
+        intact: bool,
+    },
+    DirectionalDerivative {
+        args_ok: bool,
+    },
+    SetInputDerivatives,
+    GetOutputDerivatives,
+    /// `which`: 0 GetStatus, 1 Real, 2 Integer, 3 Boolean, 4 String.
+    Status {
+        which: u8,
+        kind: i32,
+        null: bool,
+    },
+    HugeCount,
+}
+
+impl Call {
+    fn func(&self) -> Func {
+        match self {
+            Call::SetDebugLogging { .. } => Func::SetDebugLogging,
+            Call::Setup { .. } => Func::SetupExperiment,
+            Call::EnterInit => Func::EnterInit,
+            Call::ExitInit => Func::ExitInit,
+            Call::Terminate => Func::Terminate,
+            Call::Reset => Func::Reset,
+            Call::Get { .. } | Call::HugeCount => Func::Get,
+            Call::Set { .. } => Func::Set,
+            Call::DoStep { .. } => Func::DoStep,
+            Call::CancelStep => Func::CancelStep,
+            Call::GetState { .. }
+            | Call::SetState { .. }
+            | Call::FreeState
+            | Call::SerialRoundTrip { .. } => Func::State,
+            Call::DirectionalDerivative { .. } => Func::DirectionalDerivative,
+            Call::SetInputDerivatives => Func::SetInputDerivatives,
+            Call::GetOutputDerivatives => Func::GetOutputDerivatives,
+            Call::Status { .. } => Func::Status,
+        }
+    }
+}
+
+/// The communication-point tolerance docs/bad-input.md promises (relative 1e-6 of the
+/// step, plus 8 ulps of the time).
+fn cp_matches(cp: f64, t: f64, h: f64) -> bool {
+    cp.is_finite() && (cp - t).abs() <= 1e-6 * h.abs() + 8.0 * f64::EPSILON * t.abs().max(1.0)
+}
+
+/// Every (status, next configuration) the standard and the documented behaviour allow
+/// for `call` in `c`.
+pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
+    let same = |s: Status| (s, c);
+    let with = |s: Status, ls: Ls| (s, Cfg { ls, ..c });
+    if !allowed(call.func(), c.ls) {
+        return vec![same(ERROR)];
+    }
+    match call {
+        Call::SetDebugLogging { valid } => vec![same(if *valid { OK } else { ERROR })],
+        Call::Setup {
+            tolerance,
+            start,
+            stop,
+        } => {
+            let ok = start.is_finite()
+                && stop.is_none_or(|s| !s.is_nan() && s >= *start)
+                && tolerance.is_none_or(|t| t.is_finite() && t > 0.0);
+            if ok {
+                vec![(
+                    OK,
+                    Cfg {
+                        t: *start,
+                        stop: *stop,
+                        ..c
+                    },
+                )]
+            } else {
+                vec![same(ERROR)]
+            }
+        }
+        Call::EnterInit => vec![with(OK, Ls::Init)],
+        // the model may refuse its parameters (stays in initialisation mode)
+        Call::ExitInit => vec![with(OK, Ls::StepComplete), same(ERROR)],
+        Call::Terminate => vec![with(OK, Ls::Terminated)],
+        Call::Reset => vec![(
+            OK,
+            Cfg {
+                ls: Ls::Instantiated,
+                t: 0.0,
+                stop: None,
+            },
+        )],
+        Call::Get { n, args_ok } => match (n, args_ok) {
+            (0, _) => vec![same(OK)],
+            (_, false) => vec![same(ERROR)],
+            // in initialisation mode a read first initialises, which the model may refuse
+            _ if c.ls == Ls::Init => vec![same(OK), same(ERROR)],
+            _ => vec![same(OK)],
+        },
+        Call::HugeCount => vec![same(ERROR)],
+        Call::Set { n, args_ok } => match (n, args_ok) {
+            (0, _) => vec![same(OK)],
+            (_, false) => vec![same(ERROR)],
+            // causality, variability, range: the model's table decides
+            _ => vec![same(OK), same(ERROR)],
+        },
+        Call::DoStep { cp, h } => {
+            let h = *h;
+            if !(h.is_finite() && h > 0.0 && cp_matches(*cp, c.t, h)) {
+                return vec![same(ERROR)];
+            }
+            let tol = 1e-6 * h + 8.0 * f64::EPSILON * c.t.abs().max(1.0);
+            if c.stop.is_some_and(|s| c.t + h > s + tol) {
+                return vec![same(ERROR)];
+            }
+            let t1 = c.t + h;
+            vec![
+                (
+                    OK,
+                    Cfg {
+                        ls: Ls::StepComplete,
+                        t: t1,
+                        ..c
+                    },
+                ),
+                // a discarded step, or the model ending the run (time advanced)
+                with(DISCARD, Ls::StepFailed),
+                (
+                    DISCARD,
+                    Cfg {
+                        ls: Ls::StepFailed,
+                        t: t1,
+                        ..c
+                    },
+                ),
+                // a refused input (no effect) or a failed step (error state)
+                same(ERROR),
+                with(ERROR, Ls::Error),
+                with(FATAL, Ls::Fatal),
+            ]
+        }
+        Call::CancelStep => vec![same(ERROR)],
+        Call::GetState { null } => vec![same(if *null { ERROR } else { OK })],
+        Call::SetState { from } => match from {
+            None => vec![same(ERROR)],
+            Some(cfgs) => cfgs.iter().map(|k| (OK, *k)).collect(),
+        },
+        Call::FreeState => vec![same(OK)],
+        Call::SerialRoundTrip { intact } => vec![same(if *intact { OK } else { ERROR })],
+        Call::DirectionalDerivative { args_ok } => {
+            if *args_ok {
+                vec![same(OK), same(ERROR)]
+            } else {
+                vec![same(ERROR)]
+            }
+        }
+        Call::SetInputDerivatives | Call::GetOutputDerivatives => vec![same(ERROR)],
+        Call::Status { which, kind, null } => {
+            let supported = matches!((which, kind), (1, 2) | (3, 3));
+            if !supported {
+                vec![same(DISCARD)]
+            } else if *null {
+                vec![same(ERROR)]
+            } else {
+                vec![same(OK)]
+            }
+        }
+    }
+}
+
+/// The oracle: the set of configurations the instance may be in.
+pub struct Oracle {
+    pub now: Vec<Cfg>,
+}
+
+impl Oracle {
+    pub fn new() -> Self {
+        Oracle {
+            now: vec![Cfg {
+                ls: Ls::Instantiated,
+                t: 0.0,
+                stop: None,
+            }],
+        }
+    }
+
+    /// Takes the observed status of `call`; `Err` when no configuration allows it.
+    pub fn observe(&mut self, call: &Call, status: Status) -> Result<(), String> {
+        let mut next: Vec<Cfg> = Vec::new();
+        let mut predicted: Vec<Status> = Vec::new();
+        for c in &self.now {
+            for (s, n) in outcomes(*c, call) {
+                if !predicted.contains(&s) {
+                    predicted.push(s);
+                }
+                if s == status && !next.contains(&n) {
+                    next.push(n);
+                }
+            }
+        }
+        if next.is_empty() {
+            return Err(format!(
+                "{call:?} returned {status}; the standard allows {predicted:?} from {:?}",
+                self.now
+            ));
+        }
+        self.now = next;
+        Ok(())
+    }
+
+    /// The time the host should pass as the communication point (all configurations
+    /// agree on it in these sequences).
+    pub fn time(&self) -> f64 {
+        self.now[0].t
+    }
+}
