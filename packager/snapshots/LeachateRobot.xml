@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{15685862-61b8-47f7-391e-49aa2b224ef2}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{fbb92a9d-2e52-2131-9e8c-cdd1155f1a0e}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -326,7 +326,7 @@
     <ScalarVariable name="servo[1].velocity_damping" valueReference="1133" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
@@ -395,7 +395,7 @@
     <ScalarVariable name="servo[2].velocity_damping" valueReference="1233" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
@@ -464,7 +464,7 @@
     <ScalarVariable name="servo[3].velocity_damping" valueReference="1333" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
@@ -533,7 +533,7 @@
     <ScalarVariable name="servo[4].velocity_damping" valueReference="1433" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
@@ -602,7 +602,7 @@
     <ScalarVariable name="servo[5].velocity_damping" valueReference="1533" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command (smooth sign)" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
