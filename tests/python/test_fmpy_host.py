@@ -1,6 +1,7 @@
 """Both FMUs through fmpy: validation, simulate_fmu, the low-level FMU2Slave API,
 state serialisation, reset, several instances and threads."""
 import hashlib
+import math
 import re
 import threading
 import zipfile
@@ -48,6 +49,50 @@ def test_guid_is_the_sha256_of_the_description_bytes(any_fmu):
     h = hashlib.sha256(blank).hexdigest()[:32]
     expected = "{%s-%s-%s-%s-%s}" % (h[:8], h[8:12], h[12:16], h[16:20], h[20:32])
     assert m.group(1).decode() == expected
+
+
+# Defaults written down independently of the code: the reconstructed robot of
+# docs/paper.md (SI units) and ClogContact's documented defaults.
+DOCUMENTED = {
+    "LeachateRobot": {
+        "robot.L2": 1.50, "robot.L3": 1.65, "robot.L5": 0.70,
+        "robot.mass.link2": 18.0, "robot.mass.J3_actuator": 15.0, "robot.mass.link3": 15.0,
+        "robot.mass.J4_actuator": 8.0, "robot.mass.J5_motor": 5.0, "robot.mass.drill": 13.0,
+        "joint[1].stiffness": 2.00e6, "joint[2].stiffness": 2.00e6, "joint[3].stiffness": 1.20e6,
+        "joint[4].stiffness": 0.60e6, "joint[5].stiffness": 0.111e6,
+        "joint[2].min": math.radians(20.0), "joint[2].max": math.radians(100.0),
+        "joint[3].min": math.radians(60.0), "joint[3].max": math.radians(180.0),
+        "p_supply": 21e6, "actuator[2].p_tank": 0.3e6, "actuator[2].N": 100.0,
+        "actuator[2].eta": 0.85, "actuator[2].D_m": 32e-6 / (2 * math.pi),
+        "actuator[2].Q_N": 10e-3 / 60, "actuator[2].dp_N": 7e6, "actuator[2].V_t": 0.5e-3,
+        "actuator[2].beta": 1.4e9, "actuator[2].C_tm": 5e-13, "actuator[2].tau_v": 0.010,
+        "actuator[2].deadband": 0.015,
+        "traj.start.x": 2.656, "traj.end.x": 2.856, "traj.start.y": 0.150, "traj.start.z": 0.389,
+        "traj.duration": 40.0, "temperature": 293.15,
+    },
+    "ClogContact": {
+        "x_clog": 2.756, "stiffness": 2.0e5, "damping": 500.0, "breakthrough_force": 200.0,
+        "friction_force": 20.0, "friction_velocity": 1e-3, "length": 0.05, "x_tip": 2.656,
+    },
+}
+
+
+def test_start_values_match_the_documented_defaults(any_fmu):
+    """The XML's start values, and what the binary reports in initialisation mode,
+    against the documented figures (not against the code that produced both)."""
+    md, fmu = _slave(any_fmu)
+    expected = DOCUMENTED[md.modelName]
+    by_name = {v.name: v for v in md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    for name, want in expected.items():
+        v = by_name[name]
+        assert float(v.start) == pytest.approx(want, rel=1e-9), f"{name}: XML start {v.start}"
+        got = fmu.getReal([v.valueReference])[0]
+        assert got == pytest.approx(want, rel=1e-9), f"{name}: binary {got}"
+    fmu.exitInitializationMode()
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 def _slave(path, name="instance"):
