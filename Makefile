@@ -7,9 +7,9 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 PYTHON ?= python3
-FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager
+FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager -p fmu-check
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus
 
 all: fmu
 
@@ -57,6 +57,11 @@ rust-test: fmu
 ## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)
 memcheck: fmu
 	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
+
+## check-fmus: fmu-check on both shipped FMUs (text report; JSON with --json)
+check-fmus: fmu
+	target/release/fmu-check target/fmu/LeachateRobot.fmu --sequences 2000
+	target/release/fmu-check target/fmu/ClogContact.fmu --sequences 2000
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
 conformance-full: fmu

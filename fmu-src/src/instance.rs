@@ -867,7 +867,11 @@ impl<M: FmuModel> Instance<M> {
                 )
             }
             FmiState::Instantiated => false,
-            FmiState::InitializationMode => !s.init_dirty,
+            // restored in initialisation mode, the model is initialised again from its
+            // (checked) parameters and inputs before anything is read: what it computed
+            // there (possibly non-finite, which fmi2ExitInitializationMode refuses) is
+            // not trusted
+            FmiState::InitializationMode => false,
             FmiState::StepComplete
             | FmiState::StepFailed
             | FmiState::Terminated
@@ -911,7 +915,7 @@ impl<M: FmuModel> Instance<M> {
         self.model = s.model.clone();
         self.clock = s.clock;
         self.state = s.state;
-        self.init_dirty = s.init_dirty;
+        self.init_dirty = s.init_dirty || s.state == FmiState::InitializationMode;
         self.terminate_requested = s.terminate_requested;
         Ok(())
     }

@@ -6,7 +6,7 @@ use fmi_rs::model_description::fmi2::{Causality, ModelDescription};
 use fmi_rs::sim::fmi2::cs::simulate;
 use fmi_rs::sim::fmi2::recorder::Recorder;
 use fmi_rs::sim::fmi2::{SimulationSettings, Trajectories, VariableValue};
-use integration_tests::{fmu_path, Unpacked};
+use integration_tests::{fmu_path, Unpacked, UnpackedExt};
 use std::sync::Arc;
 
 const SHIPPED: &[&str] = &["LeachateRobot", "ClogContact"];

@@ -864,9 +864,13 @@ impl FmuModel for LeachateRobot {
     fn check_restored(&self, time: Option<f64>) -> Result<(), ModelError> {
         // the settings may hold an infinite step limit; they and the plant are compared
         // with what the parameters rebuild instead
-        if let Some((path, x)) =
-            fmu_src::first_non_finite_skipping(self, &["sim.settings", "sim.plant"])
-        {
+        // before initialisation the simulator is rebuilt before it is used: not looked at
+        let skip: &[&str] = if time.is_some() {
+            &["sim.settings", "sim.plant"]
+        } else {
+            &["sim"]
+        };
+        if let Some((path, x)) = fmu_src::first_non_finite_skipping(self, skip) {
             return Err(ModelError::NonFinite {
                 name: path,
                 value: x,

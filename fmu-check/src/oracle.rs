@@ -5,7 +5,7 @@
 //! model (a value out of its range, a step the model discards) it allows each outcome
 //! and follows the one observed. Its state is a set of possible life-cycle
 //! configurations, narrowed by every observed status.
-use integration_tests::{Status, DISCARD, ERROR, FATAL, OK};
+use crate::host::{Status, DISCARD, ERROR, FATAL, OK};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Ls {
@@ -282,8 +282,9 @@ pub struct Oracle {
     pub now: Vec<Cfg>,
 }
 
-impl Oracle {
-    pub fn new() -> Self {
+impl Default for Oracle {
+    /// A freshly instantiated FMU.
+    fn default() -> Self {
         Oracle {
             now: vec![Cfg {
                 ls: Ls::Instantiated,
@@ -291,6 +292,12 @@ impl Oracle {
                 stop: None,
             }],
         }
+    }
+}
+
+impl Oracle {
+    pub fn new() -> Self {
+        Self::default()
     }
 
     /// Takes the observed status of `call`; `Err` when no configuration allows it.

@@ -1,0 +1,499 @@
+//! A raw FMI 2.0 host: loads an FMU's shared library with libloading and calls its C
+//! functions exactly as a C master would, with a C logger that formats messages the way
+//! fmpy does. fmu-check and the tests use it to send what tidy hosts never send.
+// FMU states are opaque handles owned by the library under test, never dereferenced here.
+#![allow(
+    non_snake_case,
+    clippy::missing_safety_doc,
+    clippy::not_unsafe_ptr_arg_deref
+)]
+
+use libloading::Library;
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+pub type Component = *mut c_void;
+pub type FmuState = *mut c_void;
+pub type Status = c_int;
+pub const OK: Status = 0;
+pub const WARNING: Status = 1;
+pub const DISCARD: Status = 2;
+pub const ERROR: Status = 3;
+pub const FATAL: Status = 4;
+
+/// An FMU unpacked into a temporary directory.
+pub struct Unpacked {
+    pub dir: tempfile::TempDir,
+    pub id: String,
+}
+
+impl Unpacked {
+    /// Unpacks `fmu` and takes its Co-Simulation model identifier from its description.
+    pub fn open(fmu: &Path) -> Result<Self, String> {
+        let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let mut z = zip::ZipArchive::new(f)
+            .map_err(|e| format!("{}: not a zip archive: {e}", fmu.display()))?;
+        let dir = tempfile::Builder::new()
+            .prefix("fmu-check ")
+            .tempdir()
+            .map_err(|e| e.to_string())?;
+        z.extract(dir.path())
+            .map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+            .map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let md = model_description::ModelDescription::from_xml(&xml)
+            .map_err(|e| format!("modelDescription.xml does not parse: {e:?}"))?;
+        Ok(Unpacked {
+            dir,
+            id: md.co_simulation.model_identifier,
+        })
+    }
+    pub fn from_file(fmu: &Path, id: &str) -> Self {
+        let dir = tempfile::Builder::new()
+            .prefix("fmu test %20 ")
+            .tempdir()
+            .expect("tempdir");
+        let f = std::fs::File::open(fmu).expect("open fmu");
+        zip::ZipArchive::new(f)
+            .expect("zip")
+            .extract(dir.path())
+            .expect("extract");
+        Unpacked {
+            dir,
+            id: id.to_string(),
+        }
+    }
+    pub fn xml(&self) -> String {
+        std::fs::read_to_string(self.dir.path().join("modelDescription.xml"))
+            .expect("modelDescription.xml")
+    }
+    pub fn description(&self) -> model_description::ModelDescription {
+        model_description::ModelDescription::from_xml(&self.xml())
+            .expect("parse modelDescription.xml")
+    }
+    pub fn guid(&self) -> String {
+        self.description().guid
+    }
+    pub fn library(&self) -> PathBuf {
+        self.dir
+            .path()
+            .join("binaries/linux64")
+            .join(format!("{}.so", self.id))
+    }
+    pub fn resource_uri(&self) -> String {
+        format!("file://{}/resources", self.dir.path().display())
+    }
+    pub fn vr(&self, name: &str) -> u32 {
+        self.description()
+            .variable(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .1
+            .value_reference
+    }
+}
+
+#[repr(C)]
+pub struct CallbackFunctions {
+    pub logger: *const c_void,
+    pub allocate: *const c_void,
+    pub free: *const c_void,
+    pub step_finished: *const c_void,
+    pub env: *mut c_void,
+}
+
+#[repr(C)]
+struct TestEnv {
+    sink: extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    ctx: *mut c_void,
+}
+
+unsafe extern "C" {
+    fn test_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
+}
+
+/// One logged line: (instance name, status, category, message).
+pub type Line = (String, Status, String, String);
+
+/// Messages received by one logger, in order.
+#[derive(Default, Clone)]
+pub struct Messages(pub Arc<Mutex<Vec<Line>>>);
+
+impl Messages {
+    pub fn all(&self) -> Vec<Line> {
+        self.0.lock().unwrap().clone()
+    }
+    pub fn clear(&self) {
+        self.0.lock().unwrap().clear()
+    }
+    /// The last message text, or "".
+    pub fn last(&self) -> String {
+        self.0
+            .lock()
+            .unwrap()
+            .last()
+            .map(|l| l.3.clone())
+            .unwrap_or_default()
+    }
+    pub fn contains(&self, needle: &str) -> bool {
+        self.0.lock().unwrap().iter().any(|l| l.3.contains(needle))
+    }
+}
+
+extern "C" fn sink(
+    ctx: *mut c_void,
+    inst: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    msg: *const c_char,
+) {
+    // SAFETY: ctx is the Arc<Mutex<..>> pointer installed by `Host::callbacks`; the strings are NUL-terminated.
+    unsafe {
+        let m = &*(ctx as *const Mutex<Vec<Line>>);
+        let s = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+        m.lock().unwrap().push((s(inst), status, s(cat), s(msg)));
+    }
+}
+
+/// Logger plumbing that must outlive the instances using it.
+pub struct LogBox {
+    _env: Box<TestEnv>,
+    pub callbacks: Box<CallbackFunctions>,
+    pub messages: Messages,
+}
+
+impl LogBox {
+    pub fn new() -> Self {
+        let messages = Messages::default();
+        let mut env = Box::new(TestEnv {
+            sink,
+            ctx: Arc::as_ptr(&messages.0) as *mut c_void,
+        });
+        let callbacks = Box::new(CallbackFunctions {
+            logger: test_logger as *const c_void,
+            allocate: std::ptr::null(),
+            free: std::ptr::null(),
+            step_finished: std::ptr::null(),
+            env: &mut *env as *mut TestEnv as *mut c_void,
+        });
+        LogBox {
+            _env: env,
+            callbacks,
+            messages,
+        }
+    }
+}
+
+impl Default for LogBox {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+type F0 = unsafe extern "C" fn(Component) -> Status;
+type FGet<T> = unsafe extern "C" fn(Component, *const c_uint, usize, *mut T) -> Status;
+type FSet<T> = unsafe extern "C" fn(Component, *const c_uint, usize, *const T) -> Status;
+
+/// The 34 FMI 2.0 CS functions of one loaded library.
+pub struct Api {
+    _lib: Library,
+    pub get_types_platform: unsafe extern "C" fn() -> *const c_char,
+    pub get_version: unsafe extern "C" fn() -> *const c_char,
+    pub set_debug_logging:
+        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> Status,
+    pub instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const CallbackFunctions,
+        c_int,
+        c_int,
+    ) -> Component,
+    pub free_instance: unsafe extern "C" fn(Component),
+    pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> Status,
+    pub enter_initialization_mode: F0,
+    pub exit_initialization_mode: F0,
+    pub terminate: F0,
+    pub reset: F0,
+    pub get_real: FGet<f64>,
+    pub get_integer: FGet<c_int>,
+    pub get_boolean: FGet<c_int>,
+    pub get_string: FGet<*const c_char>,
+    pub set_real: FSet<f64>,
+    pub set_integer: FSet<c_int>,
+    pub set_boolean: FSet<c_int>,
+    pub set_string: FSet<*const c_char>,
+    pub get_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
+    pub set_fmu_state: unsafe extern "C" fn(Component, FmuState) -> Status,
+    pub free_fmu_state: unsafe extern "C" fn(Component, *mut FmuState) -> Status,
+    pub serialized_fmu_state_size: unsafe extern "C" fn(Component, FmuState, *mut usize) -> Status,
+    pub serialize_fmu_state:
+        unsafe extern "C" fn(Component, FmuState, *mut c_char, usize) -> Status,
+    pub deserialize_fmu_state:
+        unsafe extern "C" fn(Component, *const c_char, usize, *mut FmuState) -> Status,
+    pub get_directional_derivative: unsafe extern "C" fn(
+        Component,
+        *const c_uint,
+        usize,
+        *const c_uint,
+        usize,
+        *const f64,
+        *mut f64,
+    ) -> Status,
+    pub set_real_input_derivatives:
+        unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *const f64) -> Status,
+    pub get_real_output_derivatives:
+        unsafe extern "C" fn(Component, *const c_uint, usize, *const c_int, *mut f64) -> Status,
+    pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> Status,
+    pub cancel_step: F0,
+    pub get_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
+    pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut f64) -> Status,
+    pub get_integer_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
+    pub get_boolean_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
+    pub get_string_status: unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status,
+}
+
+macro_rules! sym {
+    ($lib:expr, $name:literal) => {
+        // SAFETY: the symbol has the FMI 2.0 signature of the field it fills.
+        unsafe {
+            *$lib
+                .get($name)
+                .unwrap_or_else(|e| panic!("missing {}: {e}", String::from_utf8_lossy($name)))
+        }
+    };
+}
+
+/// Loads `path` with its symbols global (RTLD_GLOBAL), for FMUs whose binary expects a
+/// host library already in the process (PythonFMU's needs libpython). Kept loaded.
+pub fn preload(path: &Path) -> Result<(), String> {
+    use libloading::os::unix::{Library as UnixLibrary, RTLD_GLOBAL, RTLD_NOW};
+    // SAFETY: loading a shared library; its initialisers run as they would in any host.
+    let lib = unsafe { UnixLibrary::open(Some(path), RTLD_NOW | RTLD_GLOBAL) }
+        .map_err(|e| format!("cannot preload {}: {e}", path.display()))?;
+    std::mem::forget(lib);
+    Ok(())
+}
+
+impl Api {
+    /// [`Api::load`], with a failure to load or a missing function as a message.
+    pub fn try_load(path: &Path) -> Result<Api, String> {
+        // SAFETY: as in `load`.
+        if let Err(e) = unsafe { Library::new(path) } {
+            return Err(format!("the binary does not load: {e}"));
+        }
+        std::panic::catch_unwind(|| Api::load(path)).map_err(|p| {
+            p.downcast_ref::<String>()
+                .cloned()
+                .unwrap_or_else(|| "a function is missing".into())
+        })
+    }
+
+    pub fn load(path: &Path) -> Api {
+        // SAFETY: loading an FMU library runs no initialisers of concern (Rust cdylib).
+        let lib = unsafe { Library::new(path) }.expect("load FMU library");
+        Api {
+            get_types_platform: sym!(lib, b"fmi2GetTypesPlatform"),
+            get_version: sym!(lib, b"fmi2GetVersion"),
+            set_debug_logging: sym!(lib, b"fmi2SetDebugLogging"),
+            instantiate: sym!(lib, b"fmi2Instantiate"),
+            free_instance: sym!(lib, b"fmi2FreeInstance"),
+            setup_experiment: sym!(lib, b"fmi2SetupExperiment"),
+            enter_initialization_mode: sym!(lib, b"fmi2EnterInitializationMode"),
+            exit_initialization_mode: sym!(lib, b"fmi2ExitInitializationMode"),
+            terminate: sym!(lib, b"fmi2Terminate"),
+            reset: sym!(lib, b"fmi2Reset"),
+            get_real: sym!(lib, b"fmi2GetReal"),
+            get_integer: sym!(lib, b"fmi2GetInteger"),
+            get_boolean: sym!(lib, b"fmi2GetBoolean"),
+            get_string: sym!(lib, b"fmi2GetString"),
+            set_real: sym!(lib, b"fmi2SetReal"),
+            set_integer: sym!(lib, b"fmi2SetInteger"),
+            set_boolean: sym!(lib, b"fmi2SetBoolean"),
+            set_string: sym!(lib, b"fmi2SetString"),
+            get_fmu_state: sym!(lib, b"fmi2GetFMUstate"),
+            set_fmu_state: sym!(lib, b"fmi2SetFMUstate"),
+            free_fmu_state: sym!(lib, b"fmi2FreeFMUstate"),
+            serialized_fmu_state_size: sym!(lib, b"fmi2SerializedFMUstateSize"),
+            serialize_fmu_state: sym!(lib, b"fmi2SerializeFMUstate"),
+            deserialize_fmu_state: sym!(lib, b"fmi2DeSerializeFMUstate"),
+            get_directional_derivative: sym!(lib, b"fmi2GetDirectionalDerivative"),
+            set_real_input_derivatives: sym!(lib, b"fmi2SetRealInputDerivatives"),
+            get_real_output_derivatives: sym!(lib, b"fmi2GetRealOutputDerivatives"),
+            do_step: sym!(lib, b"fmi2DoStep"),
+            cancel_step: sym!(lib, b"fmi2CancelStep"),
+            get_status: sym!(lib, b"fmi2GetStatus"),
+            get_real_status: sym!(lib, b"fmi2GetRealStatus"),
+            get_integer_status: sym!(lib, b"fmi2GetIntegerStatus"),
+            get_boolean_status: sym!(lib, b"fmi2GetBooleanStatus"),
+            get_string_status: sym!(lib, b"fmi2GetStringStatus"),
+            _lib: lib,
+        }
+    }
+}
+
+/// One live instance with its logger; freed on drop.
+pub struct Inst<'a> {
+    pub api: &'a Api,
+    pub c: Component,
+    pub log: LogBox,
+}
+
+impl<'a> Inst<'a> {
+    /// Instantiates (Co-Simulation) or returns the logger's messages on failure.
+    pub fn new(
+        api: &'a Api,
+        name: &str,
+        guid: &str,
+        resources: &str,
+        logging_on: bool,
+    ) -> Result<Self, Vec<Line>> {
+        let log = LogBox::new();
+        let n = CString::new(name).unwrap();
+        let g = CString::new(guid).unwrap();
+        let r = CString::new(resources).unwrap();
+        // SAFETY: valid strings and callback struct that outlive the call (and the instance).
+        let c = unsafe {
+            (api.instantiate)(
+                n.as_ptr(),
+                1,
+                g.as_ptr(),
+                r.as_ptr(),
+                &*log.callbacks,
+                0,
+                logging_on as c_int,
+            )
+        };
+        if c.is_null() {
+            Err(log.messages.all())
+        } else {
+            Ok(Inst { api, c, log })
+        }
+    }
+
+    pub fn setup(&self, start: f64, stop: Option<f64>) -> Status {
+        // SAFETY: live component.
+        unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+    /// fmi2SetupExperiment with a defined tolerance.
+    pub fn setup_with_tolerance(&self, start: f64, stop: Option<f64>, tolerance: f64) -> Status {
+        // SAFETY: live component.
+        unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                1,
+                tolerance,
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+    pub fn enter_init(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.api.enter_initialization_mode)(self.c) }
+    }
+    pub fn exit_init(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.api.exit_initialization_mode)(self.c) }
+    }
+    /// setup + enter + exit, asserting OK.
+    pub fn init(&self, start: f64, stop: Option<f64>) {
+        assert_eq!(self.setup(start, stop), OK, "{:?}", self.log.messages.all());
+        assert_eq!(self.enter_init(), OK, "{:?}", self.log.messages.all());
+        assert_eq!(self.exit_init(), OK, "{:?}", self.log.messages.all());
+    }
+    pub fn step(&self, t: f64, h: f64) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.api.do_step)(self.c, t, h, 1) }
+    }
+    pub fn get_reals(&self, vrs: &[u32]) -> (Status, Vec<f64>) {
+        let mut v = vec![0.0; vrs.len()];
+        // SAFETY: arrays of matching length.
+        let s = unsafe { (self.api.get_real)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    pub fn get_real(&self, vr: u32) -> f64 {
+        let (s, v) = self.get_reals(&[vr]);
+        assert_eq!(s, OK, "{:?}", self.log.messages.all());
+        v[0]
+    }
+    pub fn set_real(&self, vr: u32, x: f64) -> Status {
+        // SAFETY: arrays of length 1.
+        unsafe { (self.api.set_real)(self.c, &vr, 1, &x) }
+    }
+    pub fn set_integer(&self, vr: u32, x: i32) -> Status {
+        // SAFETY: arrays of length 1.
+        unsafe { (self.api.set_integer)(self.c, &vr, 1, &x) }
+    }
+    pub fn set_boolean(&self, vr: u32, x: bool) -> Status {
+        let v = x as c_int;
+        // SAFETY: arrays of length 1.
+        unsafe { (self.api.set_boolean)(self.c, &vr, 1, &v) }
+    }
+    pub fn get_state(&self) -> FmuState {
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: live component, writable pointer.
+        assert_eq!(unsafe { (self.api.get_fmu_state)(self.c, &mut s) }, OK);
+        s
+    }
+    pub fn set_state(&self, s: FmuState) -> Status {
+        // SAFETY: live component; s from this library.
+        unsafe { (self.api.set_fmu_state)(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: FmuState) {
+        // SAFETY: s from this library.
+        assert_eq!(unsafe { (self.api.free_fmu_state)(self.c, &mut s) }, OK);
+        assert!(s.is_null());
+    }
+    pub fn serialize(&self, s: FmuState) -> Vec<u8> {
+        let mut n = 0usize;
+        // SAFETY: live component, s from this library, buffer of the reported size.
+        unsafe {
+            assert_eq!((self.api.serialized_fmu_state_size)(self.c, s, &mut n), OK);
+            let mut buf = vec![0u8; n];
+            assert_eq!(
+                (self.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n),
+                OK
+            );
+            buf
+        }
+    }
+    pub fn deserialize(&self, blob: &[u8]) -> (Status, FmuState) {
+        let mut s: FmuState = std::ptr::null_mut();
+        // SAFETY: blob readable for its length.
+        let st = unsafe {
+            (self.api.deserialize_fmu_state)(
+                self.c,
+                blob.as_ptr() as *const c_char,
+                blob.len(),
+                &mut s,
+            )
+        };
+        (st, s)
+    }
+}
+
+impl Drop for Inst<'_> {
+    fn drop(&mut self) {
+        // SAFETY: the component is live and freed once.
+        unsafe { (self.api.free_instance)(self.c) }
+    }
+}

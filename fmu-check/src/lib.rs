@@ -1,0 +1,23 @@
+//! # fmu-check
+//!
+//! A dynamic conformance checker for any FMI 2.0 Co-Simulation FMU. Static validators
+//! (fmpy validate, the FMI Compliance Checker) read the description; this one runs the
+//! binary the way hosts do and the way careless hosts do:
+//!
+//! * [`host`]: a raw C-ABI host (libloading, a C logger that formats like fmpy);
+//! * [`oracle`]: a reference model of the FMI 2.0 CS life-cycle that predicts the status
+//!   of every call from the standard's table of allowed calls and the argument class;
+//! * [`fuzz`]: seeded random call sequences checked against the oracle, shrunk to a
+//!   minimal reproducer when they fail;
+//! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
+//!   arguments, state save/restore and serialisation round trips, reset and rerun, two
+//!   interleaved instances, one instance per thread, the fuzzer) and its report, as text
+//!   and JSON.
+//!
+//! `cargo run --release -p fmu-check -- some.fmu [--sequences N] [--json report.json]`
+#![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
+
+pub mod check;
+pub mod fuzz;
+pub mod host;
+pub mod oracle;

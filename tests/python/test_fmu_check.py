@@ -1,0 +1,49 @@
+"""fmu-check on an FMU made by another exporter: PythonFMU (pinned in requirements.txt)
+builds a small integrator FMU here, and the checker runs on it end to end. The FMU's
+binary needs libpython in the process, which fmu-check preloads. The deviations it
+finds are listed in the project's notes; two that PythonFMU 0.7.0 shows are asserted, so
+the test fails if the checker stops seeing them."""
+import json
+import pathlib
+import subprocess
+import sysconfig
+
+from conftest import ROOT
+
+SLAVE = '''
+from pythonfmu import Fmi2Causality, Fmi2Slave, Real
+
+
+class Integrator(Fmi2Slave):
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.u = 1.0
+        self.y = 0.0
+        self.register_variable(Real("u", causality=Fmi2Causality.input))
+        self.register_variable(Real("y", causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        self.y += self.u * step_size
+        return True
+'''
+
+
+def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
+    src = tmp_path / "Integrator.py"
+    src.write_text(SLAVE)
+    venv_bin = pathlib.Path(ROOT) / ".venv" / "bin"
+    subprocess.run([str(venv_bin / "pythonfmu"), "build", "-f", str(src), "-d", str(tmp_path)],
+                   check=True, capture_output=True)
+    fmu = tmp_path / "Integrator.fmu"
+    libpython = pathlib.Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("INSTSONAME")
+    report = tmp_path / "report.json"
+    out = subprocess.run([str(pathlib.Path(ROOT) / "target" / "release" / "fmu-check"), str(fmu),
+                          "--sequences", "200", "--json", str(report), "--preload", str(libpython)],
+                         capture_output=True, text=True, timeout=600)
+    assert out.returncode == 1, out.stdout + out.stderr  # deviations found, checker intact
+    r = json.loads(report.read_text())
+    by = {f["check"]: f for f in r["findings"]}
+    assert by["life-cycle"]["passed"], by["life-cycle"]
+    assert not by["wrong GUID refused"]["passed"]
+    assert not by["illegal call sequence"]["passed"]
+    assert r["deviations"] == sum(not f["passed"] for f in r["findings"])
