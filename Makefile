@@ -9,7 +9,7 @@ CARGO ?= cargo
 PYTHON ?= python3
 FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager -p fmu-check
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus
+.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
@@ -62,6 +62,10 @@ memcheck: fmu
 check-fmus: fmu
 	target/release/fmu-check target/fmu/LeachateRobot.fmu --sequences 2000
 	target/release/fmu-check target/fmu/ClogContact.fmu --sequences 2000
+
+## mutants: cargo-mutants on model-description (needs `cargo install cargo-mutants`), report in target/mutants
+mutants:
+	$(CARGO) mutants -p model-description --output target/mutants --timeout 20
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
 conformance-full: fmu

@@ -165,6 +165,24 @@ const BROKEN: &[(&str, &str, &str, &str)] = &[
         r#"stepSize="0""#,
         "DefaultExperiment: stepSize must be positive",
     ),
+    (
+        "output depending on a parameter",
+        r#"<Unknown index="11" dependencies="9 10"/>"#,
+        r#"<Unknown index="11" dependencies="1 10"/>"#,
+        "Outputs index 11: dependency 'x_clog' is not a known of that phase",
+    ),
+    (
+        "initial unknown depending on a calculated output",
+        r#"<Unknown index="11" dependencies="1 2 3 9 10"/>"#,
+        r#"<Unknown index="11" dependencies="1 2 3 9 12"/>"#,
+        "InitialUnknowns index 11: dependency 'penetration' is not a known of that phase",
+    ),
+    (
+        "Integer min above max",
+        r#"<Integer/>"#,
+        r#"<Integer min="5" max="1"/>"#,
+        "variable 'breakthroughs': min 5 > max 1",
+    ),
 ];
 
 #[test]
@@ -185,6 +203,128 @@ fn every_broken_description_is_rejected_with_its_message() {
         let md = ModelDescription::from_xml(&text)
             .unwrap_or_else(|e| panic!("{case}: the broken fixture does not parse: {e:?}"));
         let problems = rules::check(&md);
+        assert!(
+            problems.iter().any(|p| p.contains(expected)),
+            "{case}: no problem containing '{expected}' in {problems:?}"
+        );
+    }
+}
+
+/// Edits (several replacements each) that leave the description valid: the edges of
+/// each rule, where a rule written with the wrong comparison would complain.
+const STILL_VALID: &[(&str, &[(&str, &str)])] = &[
+    (
+        "stop time equal to the start time",
+        &[(r#"stopTime="10""#, r#"stopTime="0""#)],
+    ),
+    (
+        "Real min = max = start",
+        &[(
+            r#"<Real unit="N" min="0" start="20"/>"#,
+            r#"<Real unit="N" min="20" max="20" start="20"/>"#,
+        )],
+    ),
+    (
+        "Integer min = max",
+        &[(r#"<Integer/>"#, r#"<Integer min="0" max="0"/>"#)],
+    ),
+    (
+        "Integer min < max",
+        &[(r#"<Integer/>"#, r#"<Integer min="0" max="1"/>"#)],
+    ),
+    (
+        "an exact Integer output with start = min, not an initial unknown",
+        &[
+            (
+                EXACT_FROM,
+                r#"variability="discrete" initial="exact">
+      <Integer min="0" max="1" start="0"/>"#,
+            ),
+            (INITIAL_14, INITIAL_WITHOUT_14),
+        ],
+    ),
+    (
+        "an exact Integer output with start = max",
+        &[
+            (
+                EXACT_FROM,
+                r#"variability="discrete" initial="exact">
+      <Integer min="0" max="1" start="1"/>"#,
+            ),
+            (INITIAL_14, INITIAL_WITHOUT_14),
+        ],
+    ),
+];
+
+const EXACT_FROM: &str = r#"variability="discrete">
+      <Integer/>"#;
+const INITIAL_14: &str = r#"      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="1 2 3 9 10"/>"#;
+const INITIAL_WITHOUT_14: &str = r#"      <Unknown index="13" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="1 2 3 9 10"/>"#;
+
+/// Replacements applied in order to the fixture.
+type Edits = &'static [(&'static str, &'static str)];
+
+/// Broken edits with several replacements.
+const BROKEN_MULTI: &[(&str, Edits, &str)] = &[
+    (
+        "Integer start below min",
+        &[
+            (
+                EXACT_FROM,
+                r#"variability="discrete" initial="exact">
+      <Integer min="0" max="1" start="-1"/>"#,
+            ),
+            (INITIAL_14, INITIAL_WITHOUT_14),
+        ],
+        "variable 'breakthroughs': start -1 outside [min, max]",
+    ),
+    (
+        "Integer start above max",
+        &[
+            (
+                EXACT_FROM,
+                r#"variability="discrete" initial="exact">
+      <Integer min="0" max="1" start="5"/>"#,
+            ),
+            (INITIAL_14, INITIAL_WITHOUT_14),
+        ],
+        "variable 'breakthroughs': start 5 outside [min, max]",
+    ),
+];
+
+fn apply(case: &str, edits: &[(&str, &str)]) -> ModelDescription {
+    let mut text = VALID.to_string();
+    for (from, to) in edits {
+        assert_eq!(
+            text.matches(from).count(),
+            1,
+            "{case}: '{from}' is not unique"
+        );
+        text = text.replacen(from, to, 1);
+    }
+    ModelDescription::from_xml(&text).unwrap_or_else(|e| panic!("{case}: does not parse: {e:?}"))
+}
+
+#[test]
+fn edge_cases_of_every_rule_stay_valid() {
+    for (case, edits) in STILL_VALID {
+        assert_eq!(
+            rules::check(&apply(case, edits)),
+            Vec::<String>::new(),
+            "{case}"
+        );
+    }
+}
+
+#[test]
+fn multi_edit_breakages_are_rejected() {
+    for (case, edits, expected) in BROKEN_MULTI {
+        let problems = rules::check(&apply(case, edits));
         assert!(
             problems.iter().any(|p| p.contains(expected)),
             "{case}: no problem containing '{expected}' in {problems:?}"

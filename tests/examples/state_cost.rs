@@ -1,7 +1,8 @@
 //! What restoring an FMU state costs with its validation, through the safe instance API
 //! the C ABI wraps: fmi2GetFMUstate (a snapshot), the validation alone
 //! (`check_snapshot`), fmi2SetFMUstate (validation + restore), serialisation and
-//! deserialisation (decode + validation), and one 0.01 s doStep for scale. Medians of
+//! deserialisation (decode + validation), and a restore followed by one 0.01 s doStep
+//! for scale. Medians of
 //! 2000 runs each, LeachateRobot at t = 0.5 s on the paper line and ClogContact in contact.
 //! `cargo run --release -p integration-tests --example state_cost`
 use clog_contact::ClogContact;
@@ -39,17 +40,17 @@ fn report<M: FmuModel>(name: &str, prepare: impl Fn(&mut Instance<M>) -> f64) {
         let s = state::deserialize::<M>(&blob, i.guid()).expect("decode");
         i.check_snapshot(&s).expect("valid");
     });
-    let step = median_us(|| {
+    let restore_and_step = median_us(|| {
         i.restore(&snap).expect("valid");
         assert_eq!(i.do_step(t, 0.01), Status::Ok);
-    }) - set;
+    });
     println!("{name} (state blob {} bytes)", blob.len());
     println!("  fmi2GetFMUstate              {get:8.2} µs");
     println!("  validation alone             {check:8.2} µs");
     println!("  fmi2SetFMUstate (validated)  {set:8.2} µs");
     println!("  fmi2SerializeFMUstate        {ser:8.2} µs");
     println!("  fmi2DeSerializeFMUstate      {de:8.2} µs  (decode + validation)");
-    println!("  one 0.01 s doStep, for scale {step:8.2} µs");
+    println!("  SetFMUstate + one 0.01 s doStep {restore_and_step:6.2} µs  (for scale)");
 }
 
 fn main() {

@@ -144,9 +144,12 @@ fn variables(u: &Unpacked) -> Vec<Var> {
         .collect()
 }
 
-/// Reads every variable and returns what a set would refuse, or `Ok(false)` when the
-/// instance cannot be read in its state.
-fn forbidden_value(i: &Inst, vars: &[Var]) -> Result<bool, String> {
+/// Reads every variable and returns what a set would refuse (an input or parameter out
+/// of range or not finite; with `outputs`, any Real not finite), or `Ok(false)` when the
+/// instance cannot be read in its state. Outputs are only judged after a completed
+/// initialisation: in initialisation mode they are computed from the accepted values, and
+/// fmi2ExitInitializationMode refuses non-finite ones, as for an instance never restored.
+fn forbidden_value(i: &Inst, vars: &[Var], outputs: bool) -> Result<bool, String> {
     for v in vars {
         match &v.kind {
             VariableKind::Real(r) => {
@@ -155,7 +158,7 @@ fn forbidden_value(i: &Inst, vars: &[Var]) -> Result<bool, String> {
                     return Ok(false);
                 }
                 let x = x[0];
-                if !x.is_finite() {
+                if (v.settable || outputs) && !x.is_finite() {
                     return Err(format!("{} = {x}", v.name));
                 }
                 let lo = r.min.as_ref().map_or(f64::NEG_INFINITY, |m| m.0);
@@ -324,9 +327,10 @@ fn fuzz(id: &'static str, mutants: usize, seed: u64) -> Tally {
             };
             if restored {
                 // a state before initialisation is read in initialisation mode
-                let mut readable = forbidden_value(&victim, &vars);
+                let initialised = last_time(&victim).is_some();
+                let mut readable = forbidden_value(&victim, &vars, initialised);
                 if readable == Ok(false) && victim.enter_init() == OK {
-                    readable = forbidden_value(&victim, &vars);
+                    readable = forbidden_value(&victim, &vars, false);
                 }
                 match readable {
                     Err(what) => panic!(
@@ -341,7 +345,7 @@ fn fuzz(id: &'static str, mutants: usize, seed: u64) -> Tally {
                         assert_ne!(s, FATAL, "{id} {label} mutant {k} ({kind}): {}", victim.log.messages.last());
                         if s == OK {
                             tally.accepted_step_ok += 1;
-                            assert_eq!(forbidden_value(&victim, &vars), Ok(true));
+                            assert_eq!(forbidden_value(&victim, &vars, true), Ok(true));
                         } else {
                             tally.accepted_step_refused += 1;
                         }

@@ -268,7 +268,14 @@ impl FmuModel for ClogContact {
     }
 
     fn check_restored(&self, time: Option<f64>) -> Result<(), ModelError> {
-        if let Some((name, value)) = fmu_src::first_non_finite(self) {
+        // before initialisation (and in initialisation mode) the peak force and the
+        // clock are computed again by `initialize`: not looked at
+        let skip: &[&str] = if time.is_some() {
+            &[]
+        } else {
+            &["peak_force", "time"]
+        };
+        if let Some((name, value)) = fmu_src::first_non_finite_skipping(self, skip) {
             return Err(ModelError::NonFinite { name, value });
         }
         if time.is_some() {
@@ -285,7 +292,7 @@ impl FmuModel for ClogContact {
                 self.broken, self.breakthroughs, self.breakthrough_time
             )));
         }
-        if self.peak_force < 0.0 {
+        if time.is_some() && self.peak_force < 0.0 {
             return Err(ModelError::OutOfRange {
                 name: "peak_force".into(),
                 value: self.peak_force,
