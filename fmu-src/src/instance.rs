@@ -578,10 +578,12 @@ impl<M: FmuModel> Instance<M> {
                     if st == Status::Fatal {
                         self.state = FmiState::Fatal;
                     }
-                    return self.fail(
-                        st,
-                        &format!("{func}: {e}; the call is refused and nothing changed"),
-                    );
+                    let what = if st == Status::Fatal {
+                        "the instance cannot go on"
+                    } else {
+                        "the call is refused and nothing changed"
+                    };
+                    return self.fail(st, &format!("{func}: {e}; {what}"));
                 }
                 self.model = copy;
             }
@@ -1007,7 +1009,9 @@ fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
         return bad(format!("time {} is before start time {}", c.time, c.start));
     }
     if let Some(stop) = c.stop {
-        let slack = STEP_TOL * (stop - c.start) + 8.0 * f64::EPSILON * stop.abs().max(1.0);
+        // fmi2DoStep lets the last step pass the stop time by STEP_TOL of its size (at most
+        // the whole run) plus rounding
+        let slack = STEP_TOL * (c.time - c.start) + 8.0 * f64::EPSILON * c.time.abs().max(1.0);
         if c.time > stop + slack {
             return bad(format!("time {} is after stop time {stop}", c.time));
         }

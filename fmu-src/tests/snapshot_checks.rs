@@ -290,3 +290,17 @@ fn strings_and_names_are_bounded() {
     let fits = "x".repeat(MAX_STRING_BYTES);
     assert_eq!(i.set_string(&[LABEL], &[fits.as_str()]), Status::Ok);
 }
+
+#[test]
+fn a_last_step_that_passes_the_stop_time_within_tolerance_leaves_a_valid_state() {
+    let md = describe::describe::<Tank>().unwrap();
+    let mut i =
+        Instance::<Tank>::new("t", &md.guid, true, None, false, Box::new(|_, _, _| {})).unwrap();
+    assert_eq!(i.setup_experiment(None, 0.0, Some(1.0)), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    // one step a little longer than the whole run: accepted by fmi2DoStep's tolerance
+    assert_eq!(i.do_step(0.0, 1.0 + 1.0000005e-6), Status::Ok);
+    let s = i.snapshot();
+    assert_eq!(i.check_snapshot(&s), Ok(()));
+}

@@ -281,9 +281,12 @@ impl FmuModel for ClogContact {
         if time.is_some() {
             self.check()?;
         }
-        let latch_ok = match (self.broken, self.breakthroughs) {
-            (false, 0) => self.breakthrough_time == -1.0,
-            (true, 1) => time.is_none_or(|t| self.breakthrough_time <= t),
+        // before initialisation no step has been taken: the clog is intact; after it, a
+        // breakthrough happened at a communication point up to now (the model sums t + h
+        // as the host sends it, the instance's clock with compensation: ulps apart)
+        let latch_ok = match (self.broken, self.breakthroughs, time) {
+            (false, 0, _) => self.breakthrough_time == -1.0,
+            (true, 1, Some(t)) => self.breakthrough_time <= t + 1e-9 * t.abs().max(1.0),
             _ => false,
         };
         if !latch_ok {
@@ -376,6 +379,24 @@ mod tests {
         assert!((m.contact_force() + 20.0 * (5.0f64).tanh()).abs() < 1e-9);
         m.x = m.x_clog + 0.06;
         assert_eq!(m.contact_force(), 0.0);
+    }
+
+    #[test]
+    fn a_breakthrough_time_ulps_after_the_clock_is_a_valid_restored_state() {
+        let mut m = ClogContact::new();
+        m.broken = true;
+        m.breakthroughs = 1;
+        // six steps of 0.01 summed plainly (the model) and with compensation (the clock)
+        m.breakthrough_time = 0.060000000000000005;
+        m.time = 0.060000000000000005;
+        assert_eq!(m.check_restored(Some(0.06)), Ok(()));
+        // but before initialisation the clog cannot have broken
+        assert!(m.check_restored(None).is_err());
+        m.breakthrough_time = 0.5;
+        assert!(
+            m.check_restored(Some(0.06)).is_err(),
+            "a breakthrough in the future"
+        );
     }
 
     #[test]

@@ -31,9 +31,11 @@ impl TrajectoryMode {
 /// The admissible supply pressure (Pa): the `p_supply` input's declared range, and
 /// what a restored state's tuned supply is checked against.
 pub const SUPPLY_RANGE: (f64, f64) = (0.0, 1e8);
-/// The largest teach-in offset a restored state may hold (rad): the teach-in corrects
-/// residual TCP errors of millimetres, i.e. joint offsets of milliradians.
-pub const MAX_TEACH_IN_OFFSET: f64 = 0.1;
+/// The largest teach-in offset a restored state may hold (rad): a plausibility bound
+/// only. The teach-in corrects residual TCP errors of millimetres (milliradians), but with
+/// the compensator's belief scales at the ends of their ranges it absorbs compensation
+/// errors of the order of a radian; half a turn is beyond anything it can produce.
+pub const MAX_TEACH_IN_OFFSET: f64 = std::f64::consts::PI;
 
 /// The relative tolerance when neither `solver.tolerance` nor the host sets one (also
 /// the DefaultExperiment's tolerance).
