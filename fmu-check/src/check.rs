@@ -201,32 +201,37 @@ fn steps_from(
 
 /// Runs every check on the FMU at `path`.
 pub fn check(path: &Path, o: &Options) -> Report {
-    let mut findings = Vec::new();
-    let fmu = path.display().to_string();
+    let mut report = Report {
+        fmu: path.display().to_string(),
+        model_name: String::new(),
+        guid: String::new(),
+        findings: Vec::new(),
+    };
+    let fail = |report: &mut Report, check: &str, detail: String| {
+        report.findings.push(Finding {
+            check: check.into(),
+            passed: false,
+            detail,
+        })
+    };
     let u = match Unpacked::open(path) {
         Ok(u) => u,
         Err(e) => {
-            findings.push(Finding {
-                check: "unpack".into(),
-                passed: false,
-                detail: e,
-            });
-            return Report {
-                fmu,
-                model_name: String::new(),
-                guid: String::new(),
-                findings,
-            };
+            fail(&mut report, "unpack", e);
+            return report;
         }
     };
     let md = u.description();
+    report.model_name = md.model_name.clone();
+    report.guid = md.guid.clone();
     let guid = md.guid.clone();
     let res = u.resource_uri();
     let outs = outputs(&md);
     let e = experiment(&md);
     let steps = o.steps;
+    let findings = &mut report.findings;
 
-    run(&mut findings, "description rules", || {
+    run(findings, "description rules", || {
         let problems = model_description::rules::check(&md);
         if problems.is_empty() {
             Ok(format!(
@@ -237,38 +242,17 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Err(problems.join("; "))
         }
     });
-    if !u.library().exists() {
-        findings.push(Finding {
-            check: "binary".into(),
-            passed: false,
-            detail: format!("{} is missing", u.library().display()),
-        });
-        return Report {
-            fmu,
-            model_name: md.model_name.clone(),
-            guid,
-            findings,
-        };
-    }
+    // a missing or unloadable binary, or a missing function, ends the check here
     let api = match Api::try_load(&u.library()) {
         Ok(a) => a,
         Err(e) => {
-            findings.push(Finding {
-                check: "binary".into(),
-                passed: false,
-                detail: e,
-            });
-            return Report {
-                fmu,
-                model_name: md.model_name.clone(),
-                guid,
-                findings,
-            };
+            fail(&mut report, "binary", e);
+            return report;
         }
     };
     let api = &api;
 
-    run(&mut findings, "version and platform", || {
+    run(findings, "version and platform", || {
         // SAFETY: both return static strings per the standard.
         let (v, p) = unsafe {
             (
@@ -286,7 +270,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Err(format!("fmi2GetVersion '{v}', fmi2GetTypesPlatform '{p}'"))
         }
     });
-    run(&mut findings, "life-cycle", || {
+    run(findings, "life-cycle", || {
         let i = Inst::new(api, "life", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         init(&i, &e)?;
         steps_from(&i, &e, 0, steps, &outs)?;
@@ -297,7 +281,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
             e.h
         ))
     });
-    run(&mut findings, "wrong GUID refused", || {
+    run(findings, "wrong GUID refused", || {
         match Inst::new(
             api,
             "wrong",
@@ -310,7 +294,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Err(log) => Ok(format!("NULL component: '{}'", log[0].3)),
         }
     });
-    run(&mut findings, "illegal call sequence", || {
+    run(findings, "illegal call sequence", || {
         let i = Inst::new(api, "early", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         expect(
             "fmi2DoStep before initialisation",
@@ -326,7 +310,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         )?;
         Ok("doStep and exitInitializationMode before initialisation: fmi2Error".into())
     });
-    run(&mut findings, "bad arguments", || {
+    run(findings, "bad arguments", || {
         let i = Inst::new(api, "bad", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         init(&i, &e)?;
         let unknown = md
@@ -369,7 +353,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         trajectory(api, &guid, &res, &e, &outs, 2 * steps)
     }))
     .unwrap_or_else(|_| Err("panic".into()));
-    run(&mut findings, "reset and rerun", || {
+    run(findings, "reset and rerun", || {
         let r = reference.clone()?;
         let i = Inst::new(api, "reset", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         init(&i, &e)?;
@@ -388,7 +372,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     });
     if md.co_simulation.can_get_and_set_fmu_state {
-        run(&mut findings, "state save and restore", || {
+        run(findings, "state save and restore", || {
             let r = reference.clone()?;
             let i = Inst::new(api, "state", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
             init(&i, &e)?;
@@ -407,7 +391,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         });
     }
     if md.co_simulation.can_serialize_fmu_state {
-        run(&mut findings, "state serialisation", || {
+        run(findings, "state serialisation", || {
             let r = reference.clone()?;
             let i = Inst::new(api, "ser", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
             init(&i, &e)?;
@@ -444,7 +428,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
             }
         });
     }
-    run(&mut findings, "two interleaved instances", || {
+    run(findings, "two interleaved instances", || {
         let r = reference.clone()?;
         let a = Inst::new(api, "a", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         let b = Inst::new(api, "b", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
@@ -462,7 +446,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     });
     if !md.co_simulation.can_be_instantiated_only_once_per_process {
-        run(&mut findings, "one instance per thread", || {
+        run(findings, "one instance per thread", || {
             let r = reference.clone()?;
             let results: Vec<Result<Vec<u64>, String>> = std::thread::scope(|sc| {
                 let hs: Vec<_> = (0..2)
@@ -481,27 +465,12 @@ pub fn check(path: &Path, o: &Options) -> Report {
         });
     }
     if o.sequences > 0 {
-        if let Some(exe) = &o.isolate {
-            run(&mut findings, "random call sequences", || {
-                fuzz_in_child(exe, path, o)
-            });
-            return Report {
-                fmu,
-                model_name: md.model_name.clone(),
-                guid,
-                findings,
-            };
-        }
-        run(&mut findings, "random call sequences", || {
-            fuzz_here(path, o)
+        run(findings, "random call sequences", || match &o.isolate {
+            Some(exe) => fuzz_in_child(exe, path, o),
+            None => fuzz_here(path, o),
         });
     }
-    Report {
-        fmu,
-        model_name: md.model_name.clone(),
-        guid,
-        findings,
-    }
+    report
 }
 
 /// The child's side: the sequences of `o`, each announced on stdout before it runs (and

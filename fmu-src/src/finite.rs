@@ -43,7 +43,11 @@ struct Walker<'s> {
     skip_depth: usize,
 }
 
-impl Walker<'_> {
+impl<'s> Walker<'s> {
+    fn compound(&mut self) -> Compound<'_, 's> {
+        Compound { w: self, index: 0 }
+    }
+
     fn path(&self) -> String {
         let mut s = String::new();
         for p in &self.path {
@@ -179,17 +183,17 @@ impl<'a, 's> ser::Serializer for &'a mut Walker<'s> {
         self.nested(Seg::Field(variant), v)
     }
     fn serialize_seq(self, _len: Option<usize>) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_tuple(self, _len: usize) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_tuple_struct(
         self,
         _n: &'static str,
         _len: usize,
     ) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_tuple_variant(
         self,
@@ -198,13 +202,13 @@ impl<'a, 's> ser::Serializer for &'a mut Walker<'s> {
         _v: &'static str,
         _len: usize,
     ) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_map(self, _len: Option<usize>) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_struct(self, _n: &'static str, _len: usize) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
     fn serialize_struct_variant(
         self,
@@ -213,50 +217,52 @@ impl<'a, 's> ser::Serializer for &'a mut Walker<'s> {
         _v: &'static str,
         _len: usize,
     ) -> Result<Compound<'a, 's>, Found> {
-        Ok(Compound { w: self, index: 0 })
+        Ok(self.compound())
     }
 }
 
-impl ser::SerializeSeq for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
-        self.element(v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
+/// The compound serialisers: elements are walked under their index, fields under
+/// their name; `end` has nothing to do.
+macro_rules! by_index {
+    ($($trait:ident::$method:ident),*) => {$(
+        impl ser::$trait for Compound<'_, '_> {
+            type Ok = ();
+            type Error = Found;
+            fn $method<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
+                self.element(v)
+            }
+            fn end(self) -> Result<(), Found> {
+                Ok(())
+            }
+        }
+    )*};
 }
-impl ser::SerializeTuple for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
-        self.element(v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
+macro_rules! by_name {
+    ($($trait:ident),*) => {$(
+        impl ser::$trait for Compound<'_, '_> {
+            type Ok = ();
+            type Error = Found;
+            fn serialize_field<T: Serialize + ?Sized>(
+                &mut self,
+                key: &'static str,
+                v: &T,
+            ) -> Result<(), Found> {
+                self.w.nested(Seg::Field(key), v)
+            }
+            fn end(self) -> Result<(), Found> {
+                Ok(())
+            }
+        }
+    )*};
 }
-impl ser::SerializeTupleStruct for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
-        self.element(v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
-}
-impl ser::SerializeTupleVariant for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
-        self.element(v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
-}
+by_index!(
+    SerializeSeq::serialize_element,
+    SerializeTuple::serialize_element,
+    SerializeTupleStruct::serialize_field,
+    SerializeTupleVariant::serialize_field
+);
+by_name!(SerializeStruct, SerializeStructVariant);
+
 impl ser::SerializeMap for Compound<'_, '_> {
     type Ok = ();
     type Error = Found;
@@ -265,34 +271,6 @@ impl ser::SerializeMap for Compound<'_, '_> {
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), Found> {
         self.element(v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
-}
-impl ser::SerializeStruct for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_field<T: Serialize + ?Sized>(
-        &mut self,
-        key: &'static str,
-        v: &T,
-    ) -> Result<(), Found> {
-        self.w.nested(Seg::Field(key), v)
-    }
-    fn end(self) -> Result<(), Found> {
-        Ok(())
-    }
-}
-impl ser::SerializeStructVariant for Compound<'_, '_> {
-    type Ok = ();
-    type Error = Found;
-    fn serialize_field<T: Serialize + ?Sized>(
-        &mut self,
-        key: &'static str,
-        v: &T,
-    ) -> Result<(), Found> {
-        self.w.nested(Seg::Field(key), v)
     }
     fn end(self) -> Result<(), Found> {
         Ok(())

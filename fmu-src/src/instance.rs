@@ -112,7 +112,6 @@ pub struct Clock {
     pub stop: Option<f64>,
     pub time: f64,
     pub compensation: f64,
-    pub last_successful: f64,
 }
 
 impl Clock {
@@ -122,7 +121,6 @@ impl Clock {
             stop: None,
             time: 0.0,
             compensation: 0.0,
-            last_successful: 0.0,
         }
     }
     fn advance(&mut self, h: f64) {
@@ -373,7 +371,6 @@ impl<M: FmuModel> Instance<M> {
             stop,
             time: start,
             compensation: 0.0,
-            last_successful: start,
         };
         self.model.setup_experiment(tolerance, start, stop);
         Status::Ok
@@ -704,7 +701,6 @@ impl<M: FmuModel> Instance<M> {
         match r {
             Ok(end) => {
                 self.clock.advance(h);
-                self.clock.last_successful = self.clock.time;
                 if let StepEnd::Terminate(why) = end {
                     self.terminate_requested = true;
                     self.state = FmiState::StepFailed;
@@ -804,7 +800,8 @@ impl<M: FmuModel> Instance<M> {
     pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Res> {
         self.allowed("fmi2GetRealStatus", mask::STATUS)?;
         if kind == 2 {
-            Ok(self.clock.last_successful)
+            // a failed step leaves the time where it was: the time is the last success
+            Ok(self.clock.time)
         } else {
             Err(self.fail(Status::Discard, &format!("fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)")))
         }
@@ -1015,12 +1012,6 @@ fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
         if c.time > stop + slack {
             return bad(format!("time {} is after stop time {stop}", c.time));
         }
-    }
-    if c.last_successful.to_bits() != c.time.to_bits() {
-        return bad(format!(
-            "last successful time {} differs from time {}",
-            c.last_successful, c.time
-        ));
     }
     let rounding = 4.0 * f64::EPSILON * c.time.abs().max(1.0);
     if !c.compensation.is_finite() || c.compensation.abs() > rounding {

@@ -179,7 +179,6 @@ fn every_forged_field_is_refused_with_its_message_and_changes_nothing() {
             "time before start",
             |s| {
                 s.clock.time = -1.0;
-                s.clock.last_successful = -1.0;
             },
             "is before start time",
         ),
@@ -187,14 +186,8 @@ fn every_forged_field_is_refused_with_its_message_and_changes_nothing() {
             "time after stop",
             |s| {
                 s.clock.time = 11.0;
-                s.clock.last_successful = 11.0;
             },
             "is after stop time",
-        ),
-        (
-            "last successful",
-            |s| s.clock.last_successful = 0.5,
-            "last successful time",
         ),
         (
             "compensation",

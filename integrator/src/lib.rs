@@ -299,11 +299,18 @@ impl Integrator {
         past: bool,
         last: &mut (f64, Vector<N>),
     ) -> Result<(f64, Stats), (Failure, Stats)> {
+        // the transformed coefficients are computed once per process, not per call
+        static T34: std::sync::OnceLock<Transformed<4>> = std::sync::OnceLock::new();
+        static T2: std::sync::OnceLock<Transformed<2>> = std::sync::OnceLock::new();
         match s.method {
             Method::Ros34pw2 => {
-                self.advance_with(&ROS34PW2.transformed(), p, s, t0, t1, y, past, last)
+                let tab = T34.get_or_init(|| ROS34PW2.transformed());
+                self.advance_with(tab, p, s, t0, t1, y, past, last)
             }
-            Method::Ros2 => self.advance_with(&ROS2.transformed(), p, s, t0, t1, y, past, last),
+            Method::Ros2 => {
+                let tab = T2.get_or_init(|| ROS2.transformed());
+                self.advance_with(tab, p, s, t0, t1, y, past, last)
+            }
         }
     }
 

@@ -89,3 +89,28 @@ pub fn c_master() -> PathBuf {
         })
         .clone()
 }
+
+/// The layout of a serialised FMU state of this exporter (fmu-src/src/state.rs): magic,
+/// format, GUID, payload length, payload, SHA-256. Tests forge blobs with these.
+pub mod state_blob {
+    use sha2::{Digest, Sha256};
+
+    /// Where the payload sits in a blob: (start, end).
+    pub fn payload_span(blob: &[u8]) -> (usize, usize) {
+        let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
+        (14 + glen + 8, blob.len() - 32)
+    }
+
+    /// Re-seals a blob after its payload changed (in content or length): the length
+    /// field and the SHA-256 recomputed, so only the FMU's validation can refuse it.
+    pub fn reseal(mut blob: Vec<u8>) -> Vec<u8> {
+        let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
+        let len_at = 14 + glen;
+        let body = blob.len() - 32;
+        let plen = (body - len_at - 8) as u64;
+        blob[len_at..len_at + 8].copy_from_slice(&plen.to_le_bytes());
+        let d = Sha256::digest(&blob[..body]);
+        blob[body..].copy_from_slice(&d);
+        blob
+    }
+}

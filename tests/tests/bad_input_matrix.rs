@@ -40,9 +40,7 @@ fn rows() -> Vec<Row> {
 /// `blob` with every 8-byte copy of `old` in its payload replaced by `new`, the SHA-256
 /// recomputed: a forged state only validation can refuse.
 fn forge(blob: &[u8], old: f64, new: f64) -> Vec<u8> {
-    use sha2::{Digest, Sha256};
-    let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
-    let (start, end) = (14 + glen + 8, blob.len() - 32);
+    let (start, end) = state_blob::payload_span(blob);
     let mut b = blob.to_vec();
     let (o, n) = (old.to_le_bytes(), new.to_le_bytes());
     let mut copies = 0;
@@ -57,9 +55,7 @@ fn forge(blob: &[u8], old: f64, new: f64) -> Vec<u8> {
         }
     }
     assert!(copies > 0, "{old} is not in the payload");
-    let d = Sha256::digest(&b[..end]);
-    b[end..].copy_from_slice(&d);
-    b
+    state_blob::reseal(b)
 }
 
 /// The ClogContact rows: (status, messages), with "no effect" checked.
@@ -304,14 +300,14 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
                     "forged-state-nan" => forge(&blob, i.get_real(vr("robot.L3")), f64::NAN),
                     "forged-state-internal" => forge(&blob, 21e6, 20e6),
                     "forged-state-clock" => {
-                        // the clock closes the payload: time, compensation, last
-                        // successful time, then the life-cycle state and two flags
+                        // the clock closes the payload: time and compensation, then
+                        // the life-cycle state and two flags
                         let mut b = blob.clone();
                         let end = b.len() - 32;
-                        let at = end - 3 - 24;
+                        let at = end - 3 - 16;
                         assert_eq!(f64::from_le_bytes(b[at..at + 8].try_into().unwrap()), t);
                         b[at..at + 8].copy_from_slice(&(-5.0f64).to_le_bytes());
-                        forge(&b, t, t) // re-seal only
+                        state_blob::reseal(b)
                     }
                     _ => vec![0u8; 17 * 1024 * 1024],
                 };

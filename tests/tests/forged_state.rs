@@ -11,27 +11,12 @@
 //!
 //! `FORGED_MUTANTS=n` mutants per model (default 3000; `make forged-states` runs 20 000);
 //! `FORGED_SEED=s` changes the seed.
+use fmu_src::MAX_STRING_BYTES;
+use integration_tests::fuzz::Rng;
+use integration_tests::state_blob::{payload_span, reseal};
 use integration_tests::*;
 use model_description::{Causality, VariableKind};
-use sha2::{Digest, Sha256};
 use std::ffi::{c_char, c_int, CStr};
-
-/// The limits fmu-src documents (fmu_src::MAX_STRING_BYTES).
-const MAX_STRING_BYTES: usize = 64 * 1024;
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n as u64) as usize
-    }
-}
 
 const SPECIALS: [f64; 9] = [
     f64::NAN,
@@ -45,25 +30,6 @@ const SPECIALS: [f64; 9] = [
     -1e-300,
 ];
 
-/// Where the payload sits in a blob: (start, end).
-fn payload_span(blob: &[u8]) -> (usize, usize) {
-    let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
-    let start = 14 + glen + 8;
-    (start, blob.len() - 32)
-}
-
-/// Re-seals a blob after its payload changed: length field and SHA-256.
-fn reseal(mut blob: Vec<u8>) -> Vec<u8> {
-    let glen = u16::from_le_bytes([blob[12], blob[13]]) as usize;
-    let len_at = 14 + glen;
-    let body = blob.len() - 32;
-    let plen = (body - len_at - 8) as u64;
-    blob[len_at..len_at + 8].copy_from_slice(&plen.to_le_bytes());
-    let d = Sha256::digest(&blob[..body]);
-    blob[body..].copy_from_slice(&d);
-    blob
-}
-
 /// One mutant of `blob`: which kind of damage, and the damaged, re-sealed blob.
 fn mutate(blob: &[u8], rng: &mut Rng) -> (&'static str, Vec<u8>) {
     let (a, b) = payload_span(blob);
@@ -71,7 +37,7 @@ fn mutate(blob: &[u8], rng: &mut Rng) -> (&'static str, Vec<u8>) {
     let mut m = blob.to_vec();
     let kind = match rng.below(6) {
         0 => {
-            let i = a + rng.below(n);
+            let i = a + rng.below(n as u64) as usize;
             m[i] ^= 1 << rng.below(8);
             "bit flip"
         }
@@ -84,32 +50,32 @@ fn mutate(blob: &[u8], rng: &mut Rng) -> (&'static str, Vec<u8>) {
                 })
                 .collect();
             let i = if plausible.is_empty() || rng.below(4) == 0 {
-                a + rng.below(n.saturating_sub(8).max(1))
+                a + rng.below(n.saturating_sub(8).max(1) as u64) as usize
             } else {
-                plausible[rng.below(plausible.len())]
+                plausible[rng.below(plausible.len() as u64) as usize]
             };
-            let x = SPECIALS[rng.below(SPECIALS.len())];
+            let x = SPECIALS[rng.below(SPECIALS.len() as u64) as usize];
             let end = (i + 8).min(b);
             m[i..end].copy_from_slice(&x.to_le_bytes()[..end - i]);
             "float overwritten"
         }
         3 => {
-            let i = a + rng.below(n);
-            m[i] = [0u8, 1, 2, 0x7f, 0x80, 0xff][rng.below(6)];
+            let i = a + rng.below(n as u64) as usize;
+            m[i] = [0u8, 1, 2, 0x7f, 0x80, 0xff][rng.below(6) as usize];
             "byte overwritten"
         }
         4 => {
-            let i = a + rng.below(n);
-            m[i] = rng.next() as u8;
+            let i = a + rng.below(n as u64) as usize;
+            m[i] = rng.next_u64() as u8;
             "random byte"
         }
         _ => {
             // a few random bytes inserted or removed
-            let i = a + rng.below(n);
+            let i = a + rng.below(n as u64) as usize;
             if rng.below(2) == 0 {
                 m.remove(i);
             } else {
-                m.insert(i, rng.next() as u8);
+                m.insert(i, rng.next_u64() as u8);
             }
             "length changed"
         }
