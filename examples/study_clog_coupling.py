@@ -21,8 +21,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from studies import CLOG_FMU, OUT, ROBOT_FMU, Runner  # noqa: E402
 
 
-# The one statement of the coupled set-up: the master loop, the SSD's parameter bindings and
-# the parameter set handed to fmpy's SSP simulator are all made from these.
+# The one statement of the coupled set-up: the master loop and the SSD's parameter bindings
+# are made from these (fmpy's SSP run reads the bindings back from the archive).
 PARAMETERS = {
     "robot": {"compensation": 3},  # full compensation + tool-force feed-forward of the contact force
     "clog": {"x_clog": 2.70},      # clog face 44 mm past B: reached at about 9 s
@@ -118,24 +118,32 @@ def write_ssp(path: pathlib.Path, stop=40.0):
     return path
 
 
-class _Param:
-    def __init__(self, name, value):
-        self.name, self.value = name, value
+class _BoundParameters:
+    """fmpy's SSP reader parses each component's ParameterBindings, but its simulator does
+    not apply them: it takes one parameter set argument. This is that argument, made from
+    the bindings read back out of the SSP archive (so what fmpy runs is what the SSD says,
+    not a second copy of PARAMETERS); names are prefixed with their component."""
 
-
-class _ParameterSet:
-    """fmpy's SSP simulator takes parameters as an object, not from the SSD's bindings."""
-
-    parameters = [_Param(f"{c}.{p}", v) for c, ps in PARAMETERS.items() for p, v in ps.items()]
+    def __init__(self, ssp):
+        from fmpy.ssp.ssd import read_ssd
+        self.parameters = []
+        for c in read_ssd(str(ssp)).system.elements:
+            for binding in c.parameterBindings:
+                for values in binding.parameterValues:
+                    for p in values.parameters:
+                        p.name = f"{c.name}.{p.name}"
+                        self.parameters.append(p)
 
 
 def ssp_runs(ssp, stop):
     """Runs the SSP in the hosts here that read SSP: fmpy's SSP simulator and libcosim."""
     from fmpy.ssp.simulation import simulate_ssp
-    r = simulate_ssp(str(ssp), stop_time=stop, step_size=0.01, parameter_set=_ParameterSet())
+    bound = _BoundParameters(ssp)
+    r = simulate_ssp(str(ssp), stop_time=stop, step_size=0.01, parameter_set=bound)
     f = r["clog.F_contact.x"]
     print(f"SSP through fmpy (Jacobi, 0.01 s): peak contact force at communication points {-np.min(f):.1f} N")
-    out = {"fmpy_peak": float(-np.min(f))}
+    out = {"fmpy_peak": float(-np.min(f)), "fmpy_parameters": {p.name: p.value for p in bound.parameters},
+           "fmpy_force": np.asarray(f), "fmpy_time": np.asarray(r["time"]), "fmpy_x": np.asarray(r["robot.tcp.x"])}
     try:
         from libcosimpy.CosimEnums import CosimVariableType
         from libcosimpy.CosimExecution import CosimExecution

@@ -353,6 +353,59 @@ pub fn check(path: &Path, o: &Options) -> Report {
         trajectory(api, &guid, &res, &e, &outs, 2 * steps)
     }))
     .unwrap_or_else(|_| Err("panic".into()));
+    let real_inputs: Vec<(u32, String)> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality() == Causality::Input && matches!(v.kind, VariableKind::Real(_)))
+        .map(|v| (v.value_reference, v.name.clone()))
+        .collect();
+    if !real_inputs.is_empty() {
+        run(findings, "non-finite inputs", || {
+            let r = reference.clone()?;
+            let i = Inst::new(api, "nan", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+            init(&i, &e)?;
+            let mut refused = 0;
+            for (vr, name) in real_inputs.iter().take(50) {
+                for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                    i.log.messages.clear();
+                    let s = i.set_real(*vr, x);
+                    if s == OK {
+                        // accepted: the FMU must then not step on silently with NaN outputs
+                        let st = i.step(e.start, e.h);
+                        let (_, y) = i.get_reals(&outs);
+                        return if st == OK && y.iter().any(|y| !y.is_finite()) {
+                            Err(format!(
+                                "fmi2SetReal({name} = {x}) returned fmi2OK, and so did the next fmi2DoStep, with a non-finite output"
+                            ))
+                        } else {
+                            Ok(format!(
+                                "fmi2SetReal({name} = {x}) is accepted; the next fmi2DoStep returned {st} and no non-finite output"
+                            ))
+                        };
+                    }
+                    if i.log.messages.all().is_empty() {
+                        return Err(format!(
+                            "fmi2SetReal({name} = {x}) returned {s} without a log message"
+                        ));
+                    }
+                    refused += 1;
+                }
+            }
+            // every refusal must have changed nothing: the run equals a fresh one
+            let after = steps_from(&i, &e, 0, 2 * steps, &outs)?;
+            if after == r {
+                Ok(format!(
+                    "{refused} non-finite input values refused with a message; the run after them equals a fresh one bit for bit"
+                ))
+            } else {
+                Err(
+                    "refused non-finite inputs changed the run: it differs from a fresh instance's"
+                        .into(),
+                )
+            }
+        });
+    }
     run(findings, "reset and rerun", || {
         let r = reference.clone()?;
         let i = Inst::new(api, "reset", &guid, &res, false).map_err(|m| format!("{m:?}"))?;

@@ -448,6 +448,42 @@ impl<'a> Inst<'a> {
         // SAFETY: arrays of length 1.
         unsafe { (self.api.set_boolean)(self.c, &vr, 1, &v) }
     }
+    pub fn get_integer(&self, vr: u32) -> (Status, i32) {
+        let mut v: c_int = 0;
+        // SAFETY: arrays of length 1.
+        let s = unsafe { (self.api.get_integer)(self.c, &vr, 1, &mut v) };
+        (s, v)
+    }
+    /// fmi2GetBoolean, with the C value as it came (the standard allows only 0 and 1).
+    pub fn get_boolean(&self, vr: u32) -> (Status, c_int) {
+        let mut v: c_int = -1;
+        // SAFETY: arrays of length 1.
+        let s = unsafe { (self.api.get_boolean)(self.c, &vr, 1, &mut v) };
+        (s, v)
+    }
+    pub fn get_string(&self, vr: u32) -> (Status, Option<String>) {
+        let mut p: *const c_char = std::ptr::null();
+        // SAFETY: arrays of length 1; a returned pointer is a NUL-terminated string owned by the FMU.
+        let s = unsafe { (self.api.get_string)(self.c, &vr, 1, &mut p) };
+        let v = (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned());
+        (s, v)
+    }
+    pub fn set_string(&self, vr: u32, x: &str) -> Status {
+        let v = CString::new(x).unwrap();
+        let p = v.as_ptr();
+        // SAFETY: arrays of length 1; the string outlives the call.
+        unsafe { (self.api.set_string)(self.c, &vr, 1, &p) }
+    }
+    /// fmi2SetDebugLogging with the named categories (none: all of them).
+    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Status {
+        let owned: Vec<CString> = categories
+            .iter()
+            .map(|c| CString::new(*c).unwrap())
+            .collect();
+        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        // SAFETY: an array of valid C strings of the given length.
+        unsafe { (self.api.set_debug_logging)(self.c, on as c_int, ptrs.len(), ptrs.as_ptr()) }
+    }
     pub fn get_state(&self) -> FmuState {
         let mut s: FmuState = std::ptr::null_mut();
         // SAFETY: live component, writable pointer.

@@ -46,6 +46,8 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         ("reset", "reset and rerun"),
         ("global", "two interleaved instances"),
         ("terminate", "random call sequences"),
+        ("nan-input", "non-finite inputs"),
+        ("dirty-refusal", "non-finite inputs"),
     ];
     for (bug, caught_by) in cases {
         // SAFETY: this test is the only one in its binary; no other thread reads the

@@ -147,21 +147,79 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table6_matches_the_reference_check_within_five_percent() {
+    fn table6_reproduces_the_quoted_and_the_papers_figures() {
         let m = Model::reference();
         let rows = table6(&m, 200).unwrap();
         let unc = rows[0].curve.max_abs();
         let paper = rows[2].curve.max_abs();
         let full = rows[3].curve.max_abs();
-        let near = |got: f64, want: f64| (got - want).abs() <= 0.05 * want;
-        assert!(near(unc[0] * 1e3, 0.631), "X {}", unc[0] * 1e3);
-        assert!(near(unc[2] * 1e3, 1.641), "Z {}", unc[2] * 1e3);
-        assert!(near(paper[2] * 1e3, 0.080), "paper Z {}", paper[2] * 1e3);
+        // the figures docs/paper.md and the README quote, to their printed digits
+        let printed = |got: f64, want: f64| (got * 1e3 - want).abs() <= 0.0005;
+        assert!(printed(unc[0], 0.631), "X {}", unc[0] * 1e3);
+        assert!(printed(unc[2], 1.641), "Z {}", unc[2] * 1e3);
+        assert!(printed(paper[2], 0.080), "paper Z {}", paper[2] * 1e3);
+        // the paper's own figures (X ≈ 0.598, Z ≈ 1.557, compensated Z 0.0803 mm) within 6 %
+        let near = |got: f64, want: f64| (got * 1e3 - want).abs() <= 0.06 * want;
+        assert!(near(unc[0], 0.598) && near(unc[2], 1.557) && near(paper[2], 0.0803));
         assert!(full.iter().all(|e| e * 1e3 < 1e-6), "{full:?}");
         // teach-in at A: zero at A (mid-line), grows toward the ends, well below the sag
         let cal = &rows[1].curve;
         assert!(cal.error[100].norm() < 1e-12);
         assert!(cal.max_abs()[2] < 0.2 * unc[2]);
+    }
+
+    /// The equilibrium as the minimum of the total potential energy
+    /// W(q) = ½ Σ k_i (θ_i − q_i)² + V(q), by Newton's method on central differences of
+    /// `potential_energy` alone: no analytic gravity, no fixed-point iteration.
+    fn energy_minimum(m: &Model, theta: &Vec5, k: &Vec5) -> Vec5 {
+        use crate::dynamics::potential_energy;
+        use crate::Mat5;
+        let v = |q: &Vec5| potential_energy(m, q);
+        let e = |i: usize| Vec5::from_fn(|r, _| if r == i { 1.0 } else { 0.0 });
+        let (hg, hh) = (1e-5, 1e-4);
+        let mut q = *theta;
+        for _ in 0..30 {
+            let grad = Vec5::from_fn(|i, _| {
+                k[i] * (q[i] - theta[i]) + (v(&(q + e(i) * hg)) - v(&(q - e(i) * hg))) / (2.0 * hg)
+            });
+            let hess = Mat5::from_fn(|i, j| {
+                let (a, b) = (e(i) * hh, e(j) * hh);
+                let d2 = (v(&(q + a + b)) - v(&(q + a - b)) - v(&(q - a + b)) + v(&(q - a - b)))
+                    / (4.0 * hh * hh);
+                d2 + if i == j { k[i] } else { 0.0 }
+            });
+            let step = hess.lu().solve(&grad).unwrap();
+            q -= step;
+            if step.amax() < 1e-14 {
+                break;
+            }
+        }
+        q
+    }
+
+    #[test]
+    fn uncompensated_sag_along_the_line_is_the_potential_energy_minimum() {
+        let m = Model::reference();
+        let k = m.robot.stiffness_nominal();
+        let line = PaperLine::default();
+        let samples = 40;
+        let rows = table6(&m, samples).unwrap();
+        let unc = &rows[0].curve;
+        let dir = (line.end - line.start) / line.length();
+        let mut worst_z = 0.0f64;
+        for i in 0..=samples {
+            let p = line.start + dir * (line.length() * i as f64 / samples as f64);
+            let theta = inverse(&m, &p).unwrap();
+            let e = forward(&m, &energy_minimum(&m, &theta, &k)).tcp - p;
+            assert!(
+                (e - unc.error[i]).amax() < 1e-9,
+                "sample {i}: {e} vs {}",
+                unc.error[i]
+            );
+            worst_z = worst_z.max(e.z.abs());
+        }
+        // the sag is millimetres, not a rounding error, and the line's worst Z is the quoted one
+        assert!((worst_z * 1e3 - 1.641).abs() < 0.002, "{}", worst_z * 1e3);
     }
 
     #[test]

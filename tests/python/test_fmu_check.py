@@ -1,7 +1,7 @@
 """fmu-check on an FMU made by another exporter: PythonFMU (pinned in requirements.txt)
 builds a small integrator FMU here, and the checker runs on it end to end. The FMU's
 binary needs libpython in the process, which fmu-check preloads. The deviations it
-finds are listed in the project's notes; two that PythonFMU 0.7.0 shows are asserted, so
+finds are listed in the project's notes; three that PythonFMU 0.7.0 shows are asserted, so
 the test fails if the checker stops seeing them."""
 import json
 import pathlib
@@ -46,4 +46,7 @@ def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
     assert by["life-cycle"]["passed"], by["life-cycle"]
     assert not by["wrong GUID refused"]["passed"]
     assert not by["illegal call sequence"]["passed"]
+    # u = NaN is accepted and the next step returns fmi2OK with y = NaN
+    assert not by["non-finite inputs"]["passed"], by["non-finite inputs"]
+    assert "non-finite output" in by["non-finite inputs"]["detail"]
     assert r["deviations"] == sum(not f["passed"] for f in r["findings"])

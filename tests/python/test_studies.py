@@ -57,13 +57,43 @@ def test_tool_force_feedforward_beats_full_compensation_under_the_200N_step(clus
     assert comp3.max() < 0.01 * comp2.max(), (comp2, comp3)
 
 
-def test_coupled_run_breaks_through_near_200_newtons(tmp_path):
+def _clog_law():
+    """The clog's force law, written here from its documented equations, with the start
+    values read from the ClogContact FMU's modelDescription.xml (x_clog as the study sets it)."""
+    from fmpy import read_model_description
+    from studies import CLOG_FMU
+    md = read_model_description(str(CLOG_FMU))
+    p = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
+    p.update(study_clog_coupling.PARAMETERS["clog"])
+
+    def intact(x, v):
+        d = x - p["x_clog"]
+        return np.where(d > 0, np.maximum(0.0, p["stiffness"] * d + p["damping"] * v), 0.0)
+
+    def sliding(x, v):
+        d = x - p["x_clog"]
+        inside = (d > 0) & (d < p["length"])
+        return np.where(inside, p["friction_force"] * np.tanh(v / p["friction_velocity"]), 0.0)
+    return p, intact, sliding
+
+
+def test_coupled_run_breaks_through_where_the_contact_law_says(tmp_path):
     rows, peak, broke_at = study_clog_coupling.coupled_run(stop=12.0)
-    assert broke_at is not None and 8.0 < broke_at < 11.0
-    assert 200.0 <= peak < 210.0
-    force = rows[:, 3]
-    after = force[rows[:, 0] > broke_at + 0.1]
-    assert np.all(np.abs(after) <= 20.0 + 1e-9)  # sliding friction only
+    p, intact, sliding = _clog_law()
+    t, x, v, force = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3]
+    h = t[1] - t[0]
+    # the clog steps from the robot's outputs at row k and returns the force of row k + 1
+    law = intact(x[:-1], v[:-1])
+    k = int(np.argmax(law >= p["breakthrough_force"]))
+    assert law[k] >= p["breakthrough_force"] > law[:k].max()
+    assert broke_at == pytest.approx(t[k] + h, abs=1e-9)
+    assert peak == pytest.approx(law[k], rel=1e-12)
+    np.testing.assert_allclose(-force[1:k + 1], law[:k], rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(-force[k + 1:], sliding(x[k:-1], v[k:-1]), rtol=1e-12, atol=1e-9)
+    # contact starts when the tool reaches the face; with 1 mm to go at ~1 cm/s to 200 N,
+    # the clog breaks well inside half a second of the first touch
+    touch = t[int(np.argmax(x > p["x_clog"]))]
+    assert 9.0 < touch < broke_at < touch + 0.5
 
 
 def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluster):
@@ -83,7 +113,21 @@ def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluste
 def test_the_coupled_system_as_an_ssp_runs_in_fmpy_and_libcosim(tmp_path):
     ssp = study_clog_coupling.write_ssp(tmp_path / "robot_clog.ssp", stop=12.0)
     out = study_clog_coupling.ssp_runs(ssp, 12.0)
-    # both read the system and its bindings (x_clog 2.70 m: contact before 12 s); their
-    # Jacobi exchange lets the stiff contact chatter, so the peaks differ from our master's
-    assert out["fmpy_peak"] > 100.0
-    assert out["libcosim_peak"] >= 200.0
+    # fmpy ran with the parameters bound in the archive's SSD
+    bound = {k: float(v) for k, v in out["fmpy_parameters"].items()}
+    assert bound == {f"{c}.{n}": float(v) for c, ps in study_clog_coupling.PARAMETERS.items()
+                     for n, v in ps.items()}
+    # before contact nothing is exchanged but zeros, so fmpy's robot moves exactly as under
+    # our master (fmpy records the outputs after a step at the step's start time)
+    rows, _, broke_at = study_clog_coupling.coupled_run(stop=12.0)
+    t, x, f = out["fmpy_time"], out["fmpy_x"], out["fmpy_force"]
+    before = int(np.argmax(rows[:, 3] < 0)) - 2
+    np.testing.assert_array_equal(x[:before], rows[1:before + 1, 1])
+    # fmpy and libcosim exchange Jacobi-style (the force arrives a step late), so the stiff
+    # contact chatters and their peaks differ from our master's; both still break through:
+    # the force falls to the sliding friction, within a second of the master's breakthrough
+    k = int(np.argmax(-f))
+    assert 150.0 < out["fmpy_peak"] < 300.0 and abs(t[k] - broke_at) < 1.0
+    p, _, _ = _clog_law()
+    assert np.all(np.abs(f[t > t[k] + 0.1]) <= p["friction_force"] + 1e-9)
+    assert out["libcosim_peak"] >= p["breakthrough_force"]

@@ -1,0 +1,663 @@
+//! The glue through its C ABI, as a host sees it: `examples/probe_fmu.rs` is the `Probe`
+//! model built as a cdylib from the glue as it is (cargo builds examples before it runs
+//! tests). These tests package it as an FMU, run the whole `fmu-check` battery on it, and
+//! check each behaviour of the glue the battery cannot know about: ranges, causality and
+//! variability rules, validate-then-commit, logging categories, discarded and terminated
+//! steps, derivatives, strings, states. They are what `make mutants` runs on `fmu-src`.
+#[path = "common/probe.rs"]
+mod probe;
+
+use fmu_check::host::{Api, Inst, DISCARD, ERROR, OK};
+use fmu_src::FmuModel;
+use probe::*;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// The example cdylib next to this test binary (target/<profile>/examples).
+fn library() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let profile = exe.parent().unwrap().parent().unwrap();
+    let lib = profile.join("examples").join("libprobe_fmu.so");
+    assert!(
+        lib.exists(),
+        "{} is not built: run `cargo test -p fmu-src`, which builds the examples first",
+        lib.display()
+    );
+    lib
+}
+
+/// Probe.fmu in a temporary directory: the description from `describe`, the binary.
+fn package() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("Probe.fmu");
+    let md = fmu_src::describe::describe::<Probe>().expect("the Probe description");
+    let xml = md.to_xml().expect("XML");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    // stored, not deflated: the debug build of the compressor is slow
+    let o =
+        zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    z.start_file("modelDescription.xml", o).unwrap();
+    z.write_all(xml.as_bytes()).unwrap();
+    z.start_file("binaries/linux64/Probe.so", o).unwrap();
+    z.write_all(&std::fs::read(library()).unwrap()).unwrap();
+    z.finish().unwrap();
+    (dir, path)
+}
+
+/// The library loaded as a host loads it, with the GUID of the description.
+struct Fixture {
+    api: Api,
+    guid: String,
+}
+
+fn fixture() -> Fixture {
+    let guid = fmu_src::describe::describe::<Probe>().unwrap().guid;
+    Fixture {
+        api: Api::load(&library()),
+        guid,
+    }
+}
+
+impl Fixture {
+    fn inst(&self, logging: bool) -> Inst<'_> {
+        Inst::new(&self.api, "probe", &self.guid, "file:///nowhere", logging)
+            .unwrap_or_else(|m| panic!("{m:?}"))
+    }
+    /// An instance initialised at t = 0 with a stop time of `stop`.
+    fn running(&self, stop: f64) -> Inst<'_> {
+        let i = self.inst(false);
+        i.init(0.0, Some(stop));
+        i
+    }
+}
+
+fn last(i: &Inst) -> String {
+    i.log.messages.last()
+}
+
+#[test]
+fn fmu_check_finds_no_deviation() {
+    let (_dir, path) = package();
+    let o = fmu_check::check::Options {
+        sequences: 300,
+        seed: 7,
+        steps: 10,
+        ..Default::default()
+    };
+    let r = fmu_check::check::check(&path, &o);
+    assert_eq!(r.deviations(), 0, "{}", r.text());
+    let names: Vec<&str> = r.findings.iter().map(|f| f.check.as_str()).collect();
+    for want in [
+        "life-cycle",
+        "wrong GUID refused",
+        "state save and restore",
+        "state serialisation",
+        "random call sequences",
+    ] {
+        assert!(names.contains(&want), "{want} did not run: {names:?}");
+    }
+}
+
+#[test]
+fn values_start_as_declared_and_the_description_says_what_the_table_says() {
+    let md = fmu_src::describe::describe::<Probe>().unwrap();
+    let start = |n: &str| md.variable(n).unwrap().1.start_text();
+    assert_eq!(start("gain").as_deref(), Some("2"));
+    assert_eq!(start("volume").as_deref(), Some("0.5"));
+    assert_eq!(start("label").as_deref(), Some("probe"));
+    let f = fixture();
+    let i = f.running(2.0);
+    assert_eq!(
+        i.get_reals(&[GAIN, VOLUME, U, LEVEL, Y]).1,
+        [2.0, 0.5, 0.25, 0.0, 0.5]
+    );
+    assert_eq!(i.get_integer(MODE), (OK, 0));
+    assert_eq!(i.get_integer(STEPS), (OK, 0));
+    assert_eq!(i.get_boolean(ENABLED), (OK, 1));
+    assert_eq!(i.get_boolean(OVER), (OK, 0));
+    assert_eq!(i.get_string(LABEL), (OK, Some("probe".into())));
+}
+
+#[test]
+fn steps_integrate_and_feedthrough_is_immediate() {
+    let f = fixture();
+    let i = f.running(2.0);
+    for k in 0..10 {
+        assert_eq!(i.step(k as f64 * 0.1, 0.1), OK, "{}", last(&i));
+    }
+    // level = u/volume · t = 0.25/0.5 · 1.0
+    assert!((i.get_real(LEVEL) - 0.5).abs() < 1e-12);
+    assert_eq!(i.get_integer(STEPS), (OK, 10));
+    assert_eq!(i.set_real(U, 1.5), OK);
+    assert_eq!(i.get_real(Y), 3.0, "y = gain·u without a step");
+    assert_eq!(i.set_real(GAIN, 4.0), OK, "gain is tunable");
+    assert_eq!(i.get_real(Y), 6.0);
+    for k in 10..12 {
+        assert_eq!(i.step(k as f64 * 0.1, 0.1), OK);
+    }
+    assert!((i.get_real(LEVEL) - 1.1).abs() < 1e-12);
+    assert_eq!(i.get_boolean(OVER), (OK, 1));
+    assert_eq!(i.set_boolean(ENABLED, false), OK);
+    assert_eq!(i.step(1.2, 0.1), OK);
+    assert!(
+        (i.get_real(LEVEL) - 1.1).abs() < 1e-12,
+        "disabled: no inflow"
+    );
+    let mut t = 0.0;
+    // SAFETY: live component, writable pointer.
+    assert_eq!(unsafe { (f.api.get_real_status)(i.c, 2, &mut t) }, OK);
+    assert!((t - 1.3).abs() < 1e-12, "last successful time {t}");
+}
+
+#[test]
+fn sets_outside_the_rules_are_refused_with_a_message_and_change_nothing() {
+    let f = fixture();
+    let i = f.running(2.0);
+    let before = i.get_reals(&[GAIN, VOLUME, U]).1;
+    type Call<'a> = Box<dyn Fn() -> i32 + 'a>;
+    let cases: [(&str, Call, &str); 9] = [
+        (
+            "gain above max",
+            Box::new(|| i.set_real(GAIN, 10.5)),
+            "'gain' = 10.5 is outside",
+        ),
+        (
+            "gain below min",
+            Box::new(|| i.set_real(GAIN, -0.1)),
+            "'gain' = -0.1 is outside",
+        ),
+        (
+            "NaN input",
+            Box::new(|| i.set_real(U, f64::NAN)),
+            "'u' = NaN is not finite",
+        ),
+        (
+            "infinite input",
+            Box::new(|| i.set_real(U, f64::INFINITY)),
+            "is not finite",
+        ),
+        (
+            "input above max",
+            Box::new(|| i.set_real(U, 100.5)),
+            "'u' = 100.5 is outside",
+        ),
+        (
+            "fixed after init",
+            Box::new(|| i.set_real(VOLUME, 1.0)),
+            "'volume' is a fixed parameter",
+        ),
+        (
+            "an output",
+            Box::new(|| i.set_real(LEVEL, 1.0)),
+            "'level' is an output and cannot be set",
+        ),
+        (
+            "fixed integer after init",
+            Box::new(|| i.set_integer(MODE, 1)),
+            "'mode' is a fixed parameter",
+        ),
+        (
+            "a Real as Integer",
+            Box::new(|| i.set_integer(GAIN, 1)),
+            "gain",
+        ),
+    ];
+    for (what, call, msg) in &cases {
+        assert_eq!(call(), ERROR, "{what}");
+        assert!(
+            last(&i).contains(msg),
+            "{what}: '{}' lacks '{msg}'",
+            last(&i)
+        );
+        assert_eq!(
+            i.get_reals(&[GAIN, VOLUME, U]).1,
+            before,
+            "{what} changed a value"
+        );
+    }
+    // one bad pair refuses the whole call: the good pair before it is not written
+    let vrs = [GAIN, U];
+    let vals = [3.0, f64::NAN];
+    // SAFETY: arrays of length 2.
+    let s = unsafe { (f.api.set_real)(i.c, vrs.as_ptr(), 2, vals.as_ptr()) };
+    assert_eq!(s, ERROR);
+    assert_eq!(i.get_real(GAIN), 2.0, "the valid first pair was written");
+    assert_eq!(i.set_string(LABEL, "late"), ERROR);
+    assert_eq!(i.get_string(LABEL).1.as_deref(), Some("probe"));
+    assert_eq!(i.set_integer(MODE + 100, 1), ERROR);
+    assert!(last(&i).contains("107"), "{}", last(&i));
+    assert_eq!(i.step(0.0, 0.1), OK, "the instance steps on: {}", last(&i));
+}
+
+#[test]
+fn parameters_set_before_initialisation_take_effect() {
+    let f = fixture();
+    let i = f.inst(false);
+    assert_eq!(i.set_real(VOLUME, 0.25), OK);
+    assert_eq!(i.set_integer(MODE, 1), OK);
+    assert_eq!(i.set_string(LABEL, "renamed"), OK);
+    assert_eq!(i.set_integer(MODE, 6), ERROR, "mode above its max");
+    assert_eq!(i.set_real(VOLUME, 1e-4), ERROR, "volume below its min");
+    i.init(0.0, None);
+    assert_eq!(i.get_integer(MODE), (OK, 1));
+    assert_eq!(i.get_string(LABEL).1.as_deref(), Some("renamed"));
+    assert_eq!(i.step(0.0, 1.0), OK);
+    assert!(
+        (i.get_real(LEVEL) - 1.0).abs() < 1e-12,
+        "u/volume·h = 0.25/0.25"
+    );
+}
+
+#[test]
+fn a_discarded_step_keeps_the_state_and_the_time() {
+    let f = fixture();
+    let i = f.inst(false);
+    assert_eq!(i.set_integer(MODE, 1), OK);
+    i.init(0.0, Some(2.0));
+    assert_eq!(i.step(0.0, 0.1), OK);
+    let level = i.get_real(LEVEL);
+    assert_eq!(i.set_real(U, DISCARD_ABOVE + 1.0), OK);
+    assert_eq!(i.step(0.1, 0.1), DISCARD);
+    assert!(last(&i).contains("is above 50"), "{}", last(&i));
+    assert_eq!(i.get_real(LEVEL), level);
+    assert_eq!(i.get_integer(STEPS), (OK, 1));
+    let (mut t, mut term) = (0.0, 7);
+    // SAFETY: live component, writable pointers.
+    unsafe {
+        assert_eq!((f.api.get_real_status)(i.c, 2, &mut t), OK);
+        assert_eq!((f.api.get_boolean_status)(i.c, 3, &mut term), OK);
+    }
+    assert!((t - 0.1).abs() < 1e-15, "{t}");
+    assert_eq!(term, 0, "a discarded step does not ask to terminate");
+    assert_eq!(i.step(0.1, 0.1), ERROR, "no step after a discard");
+    // SAFETY: live component.
+    assert_eq!(unsafe { (f.api.terminate)(i.c) }, OK);
+}
+
+#[test]
+fn a_model_that_ends_the_run_says_so_through_the_terminated_status() {
+    let f = fixture();
+    let i = f.inst(false);
+    assert_eq!(i.set_integer(MODE, 2), OK);
+    i.init(0.0, Some(5.0));
+    let mut k = 0;
+    let status = loop {
+        let s = i.step(k as f64 * 0.25, 0.25);
+        k += 1;
+        if s != OK || k > 10 {
+            break s;
+        }
+    };
+    assert_eq!(status, DISCARD);
+    assert_eq!(k, 4, "ends at t = {TERMINATE_AFTER}");
+    assert!(
+        last(&i).contains("ended the simulation: done after 1 s"),
+        "{}",
+        last(&i)
+    );
+    let (mut t, mut term) = (0.0, 0);
+    // SAFETY: live component, writable pointers.
+    unsafe {
+        assert_eq!((f.api.get_boolean_status)(i.c, 3, &mut term), OK);
+        assert_eq!((f.api.get_real_status)(i.c, 2, &mut t), OK);
+    }
+    assert_eq!(term, 1);
+    assert!((t - 1.0).abs() < 1e-15, "the last step completed: {t}");
+    assert_eq!(i.get_integer(STEPS), (OK, 4));
+}
+
+#[test]
+fn steps_that_miss_the_clock_or_the_stop_time_are_refused() {
+    let f = fixture();
+    let i = f.running(1.0);
+    assert_eq!(i.step(0.05, 0.1), ERROR, "current point off the FMU's time");
+    assert!(
+        last(&i).contains("does not match the FMU's time 0"),
+        "{}",
+        last(&i)
+    );
+    assert_eq!(i.step(0.0, 1.5), ERROR, "past the stop time");
+    assert!(last(&i).contains("passes the stop time 1"), "{}", last(&i));
+    assert_eq!(i.step(0.0, 0.0), ERROR, "a zero step");
+    assert_eq!(i.step(0.0, 1.0), OK, "exactly to the stop time");
+    assert_eq!(i.get_integer(STEPS), (OK, 1));
+}
+
+#[test]
+fn debug_logging_follows_its_categories() {
+    let f = fixture();
+    let i = f.inst(true);
+    i.init(0.0, None);
+    assert_eq!(i.step(0.0, 0.5), OK);
+    assert!(
+        i.log.messages.contains("t = 0.5: level"),
+        "logging on, all categories"
+    );
+    assert_eq!(i.set_debug_logging(false, &[]), OK);
+    i.log.messages.clear();
+    assert_eq!(i.step(0.5, 0.5), OK);
+    assert!(
+        i.log.messages.all().is_empty(),
+        "{:?}",
+        i.log.messages.all()
+    );
+    assert_eq!(i.set_debug_logging(true, &["logProbe"]), OK);
+    assert_eq!(i.step(1.0, 0.5), OK);
+    let lines = i.log.messages.all();
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    assert_eq!((lines[0].1, lines[0].2.as_str()), (OK, "logProbe"));
+    assert!(lines[0].3.contains("t = 1.5"));
+    i.log.messages.clear();
+    assert_eq!(i.set_debug_logging(true, &["logCalls"]), OK);
+    assert_eq!(i.step(1.5, 0.5), OK);
+    assert!(i
+        .log
+        .messages
+        .contains("fmi2DoStep(currentCommunicationPoint = 1.5"));
+    assert_eq!(i.set_debug_logging(true, &["logNoSuch"]), ERROR);
+    // (with logCalls on, the call's own trace line comes last)
+    let refusal = i.log.messages.all().into_iter().rev().nth(1).unwrap();
+    assert_eq!((refusal.1, refusal.2.as_str()), (ERROR, "logStatusError"));
+    assert!(
+        refusal.3.contains("unknown log category 'logNoSuch'"),
+        "{}",
+        refusal.3
+    );
+    assert!(
+        refusal.3.contains("logProbe"),
+        "lists the valid ones: {}",
+        refusal.3
+    );
+    assert!(last(&i).contains("fmi2SetDebugLogging"), "{}", last(&i));
+    // errors reach the host with logging off
+    let j = f.inst(false);
+    j.init(0.0, None);
+    assert_eq!(j.set_real(U, f64::NAN), ERROR);
+    let e = j.log.messages.all();
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert_eq!((e[0].1, e[0].2.as_str()), (ERROR, "logStatusError"));
+    assert_eq!(e[0].0, "probe", "the instance name");
+}
+
+#[test]
+fn directional_derivatives_follow_the_declared_dependencies() {
+    let f = fixture();
+    let i = f.running(2.0);
+    let call = |unknowns: &[u32], knowns: &[u32], seed: &[f64]| {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        // SAFETY: arrays of the given lengths.
+        let s = unsafe {
+            (f.api.get_directional_derivative)(
+                i.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    };
+    // y = gain·u depends directly on u only (a parameter is no known of a step)
+    assert_eq!(call(&[Y, LEVEL], &[U], &[1.0]), (OK, vec![2.0, 0.0]));
+    assert_eq!(call(&[Y], &[U], &[3.0]), (OK, vec![6.0]));
+    assert_eq!(
+        call(&[LEVEL], &[U], &[1.0]),
+        (OK, vec![0.0]),
+        "no direct dependency"
+    );
+    assert_eq!(call(&[Y], &[U], &[f64::NAN]).0, ERROR);
+    assert_eq!(
+        call(&[U], &[GAIN], &[1.0]).0,
+        ERROR,
+        "an input is no unknown"
+    );
+    assert_eq!(
+        call(&[Y], &[LEVEL], &[1.0]).0,
+        ERROR,
+        "an output is no known"
+    );
+    assert!(
+        last(&i).contains("known 'level' is not an input or parameter"),
+        "{}",
+        last(&i)
+    );
+}
+
+#[test]
+fn a_restored_state_continues_exactly_and_a_reset_starts_over() {
+    let f = fixture();
+    let i = f.running(10.0);
+    for k in 0..5 {
+        assert_eq!(i.step(k as f64 * 0.1, 0.1), OK);
+    }
+    let s = i.get_state();
+    let at_save = i.get_reals(&[LEVEL, U]).1;
+    assert_eq!(i.set_real(U, 7.0), OK);
+    for k in 5..9 {
+        assert_eq!(i.step(k as f64 * 0.1, 0.1), OK);
+    }
+    assert_eq!(i.set_state(s), OK);
+    assert_eq!(i.get_reals(&[LEVEL, U]).1, at_save);
+    assert_eq!(i.get_integer(STEPS), (OK, 5));
+    assert_eq!(
+        i.step(0.5, 0.1),
+        OK,
+        "the clock is restored too: {}",
+        last(&i)
+    );
+    let blob = i.serialize(s);
+    i.free_state(s);
+    let j = f.running(10.0);
+    let (st, s2) = j.deserialize(&blob);
+    assert_eq!(st, OK, "{}", last(&j));
+    assert_eq!(j.set_state(s2), OK);
+    assert_eq!(j.get_reals(&[LEVEL, U]).1, at_save);
+    j.free_state(s2);
+    let mut bad = blob.clone();
+    let n = bad.len();
+    bad[n / 2] ^= 1;
+    assert_eq!(j.deserialize(&bad).0, ERROR);
+    assert_eq!(j.deserialize(&blob[..n - 1]).0, ERROR, "a truncated blob");
+    // SAFETY: live component.
+    assert_eq!(unsafe { (f.api.reset)(j.c) }, OK);
+    assert_eq!(
+        j.step(0.0, 0.1),
+        ERROR,
+        "after a reset the instance is uninitialised"
+    );
+    j.init(0.0, None);
+    assert_eq!(j.get_reals(&[LEVEL, U]).1, [0.0, 0.25]);
+    assert_eq!(j.get_integer(STEPS), (OK, 0));
+}
+
+#[test]
+fn instantiation_refuses_with_a_reason() {
+    let f = fixture();
+    let refused = |name: &str, guid: &str| match Inst::new(&f.api, name, guid, "", false) {
+        Ok(_) => panic!("{name}/{guid} instantiated"),
+        Err(m) => m.last().map(|l| l.3.clone()).unwrap_or_default(),
+    };
+    assert!(refused("x", "{not-the-guid}").contains("does not match this binary's"));
+    assert!(refused("", &f.guid).contains("instanceName is NULL or empty"));
+    let long = "n".repeat(fmu_src::MAX_NAME_BYTES + 1);
+    assert!(refused(&long, &f.guid).contains("longer than the 4096 bytes"));
+    assert_eq!(Probe::info().model_identifier, "Probe");
+}
+
+/// An instance in `mode`, initialised, one good step done, then u set above the limit.
+fn about_to_fail(f: &Fixture, mode: i32) -> Inst<'_> {
+    let i = f.inst(false);
+    assert_eq!(i.set_integer(MODE, mode), OK);
+    i.init(0.0, Some(2.0));
+    assert_eq!(i.step(0.0, 0.1), OK);
+    assert_eq!(i.set_real(U, DISCARD_ABOVE + 1.0), OK);
+    i
+}
+
+#[test]
+fn a_failed_step_is_rolled_back_and_leaves_the_error_state() {
+    let f = fixture();
+    let i = about_to_fail(&f, 3);
+    let level = i.get_real(LEVEL);
+    assert_eq!(i.step(0.1, 0.1), ERROR);
+    assert!(
+        last(&i).contains("fmi2DoStep: |u| = 51 is above 50"),
+        "{}",
+        last(&i)
+    );
+    assert_eq!(
+        i.get_real(LEVEL),
+        level,
+        "the step's partial update is rolled back"
+    );
+    assert_eq!(i.get_integer(STEPS), (OK, 1));
+    assert_eq!(i.step(0.1, 0.1), ERROR, "no step in the error state");
+    assert!(
+        last(&i).contains("not allowed in state Error"),
+        "{}",
+        last(&i)
+    );
+    // SAFETY: live component.
+    assert_eq!(
+        unsafe { (f.api.reset)(i.c) },
+        OK,
+        "the error state can be reset"
+    );
+    i.init(0.0, None);
+    assert_eq!(
+        i.get_integer(MODE),
+        (OK, 0),
+        "a reset restores the start values"
+    );
+    assert_eq!(i.step(0.0, 0.1), OK);
+}
+
+#[test]
+fn a_fatal_step_and_a_panic_leave_only_free_instance() {
+    let f = fixture();
+    for (mode, says) in [(4, "fmi2DoStep: |u| = 51 is above 50"), (5, "panic")] {
+        let i = about_to_fail(&f, mode);
+        assert_eq!(i.step(0.1, 0.1), fmu_check::host::FATAL, "mode {mode}");
+        let fatal = i.log.messages.all();
+        let line = fatal.last().unwrap();
+        assert_eq!(
+            (line.1, line.2.as_str()),
+            (fmu_check::host::FATAL, "logStatusFatal")
+        );
+        assert!(line.3.contains(says), "mode {mode}: {}", line.3);
+        if mode == 5 {
+            assert!(line.3.contains("the probe panics"), "{}", line.3);
+        }
+        assert_ne!(i.step(0.1, 0.1), OK);
+        assert_ne!(i.get_reals(&[LEVEL]).0, OK);
+        // SAFETY: live component.
+        assert_ne!(
+            unsafe { (f.api.reset)(i.c) },
+            OK,
+            "mode {mode}: no reset after fmi2Fatal"
+        );
+        assert_ne!(i.set_debug_logging(true, &[]), OK);
+    }
+}
+
+#[test]
+fn a_warning_reaches_the_host_once_with_logging_off() {
+    let f = fixture();
+    let i = f.running(10.0);
+    for k in 0..30 {
+        assert_eq!(i.step(k as f64 * 0.1, 0.1), OK);
+    }
+    let warnings: Vec<_> = i
+        .log
+        .messages
+        .all()
+        .into_iter()
+        .filter(|l| l.1 == fmu_check::host::WARNING)
+        .collect();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(warnings[0].2, "logStatusWarning");
+    assert!(warnings[0].3.contains("is above 1 m"), "{}", warnings[0].3);
+}
+
+#[test]
+fn the_models_own_rule_refuses_a_set_and_an_initialisation_and_changes_nothing() {
+    let f = fixture();
+    let i = f.inst(false);
+    assert_eq!(i.set_real(VOLUME, 0.1), OK);
+    i.init(0.0, None);
+    assert_eq!(i.set_real(GAIN, 2.5), ERROR, "2.5 > 20·0.1");
+    assert!(
+        last(&i).contains("gain 2.5 is above 20·volume = 2"),
+        "{}",
+        last(&i)
+    );
+    assert!(last(&i).contains("nothing changed"), "{}", last(&i));
+    assert_eq!(i.get_real(GAIN), 2.0);
+    assert_eq!(i.set_real(GAIN, 1.0), OK);
+    assert_eq!(i.get_real(GAIN), 1.0);
+    // refused at initialisation: the instance stays in initialisation mode, fixable
+    let j = f.inst(false);
+    assert_eq!(j.set_real(VOLUME, 0.05), OK);
+    assert_eq!(j.setup(0.0, None), OK);
+    assert_eq!(j.enter_init(), OK);
+    assert_eq!(j.exit_init(), ERROR);
+    assert!(
+        last(&j).contains("gain 2 is above 20·volume = 1"),
+        "{}",
+        last(&j)
+    );
+    assert_eq!(j.set_real(VOLUME, 0.5), OK);
+    assert_eq!(j.exit_init(), OK, "{}", last(&j));
+    assert_eq!(j.step(0.0, 0.1), OK);
+}
+
+#[test]
+fn states_are_bounded_in_size_and_refused_by_their_first_fault() {
+    let f = fixture();
+    let i = f.running(10.0);
+    let s = i.get_state();
+    let blob = i.serialize(s);
+    i.free_state(s);
+    let refusal = |b: &[u8]| {
+        i.log.messages.clear();
+        let (st, _) = i.deserialize(b);
+        assert_eq!(st, ERROR);
+        last(&i)
+    };
+    let huge = vec![0u8; fmu_src::state::MAX_STATE_BYTES + 1];
+    assert!(
+        refusal(&huge).contains("larger than the 16777216 bytes"),
+        "{}",
+        last(&i)
+    );
+    let big = vec![0u8; fmu_src::state::MAX_STATE_BYTES];
+    assert!(refusal(&big).contains("bad magic"), "{}", last(&i));
+    let mut v = blob.clone();
+    v[8] ^= 1;
+    assert!(refusal(&v).contains("state format version"), "{}", last(&i));
+    let mut g = blob.clone();
+    g[14] ^= 1;
+    assert!(
+        refusal(&g).contains("another model or interface version"),
+        "{}",
+        last(&i)
+    );
+    assert!(refusal(&blob[..20]).contains("truncated"), "{}", last(&i));
+    let mut tail = blob.clone();
+    tail.push(0);
+    assert!(refusal(&tail).contains("SHA-256") || refusal(&tail).contains("trailing"));
+    let mut sum = blob.clone();
+    let n = sum.len();
+    sum[n - 1] ^= 1;
+    assert!(
+        refusal(&sum).contains("SHA-256 checksum mismatch"),
+        "{}",
+        last(&i)
+    );
+    assert!(refusal(&[]).contains("NULL or empty"), "{}", last(&i));
+    let (st, s) = i.deserialize(&blob);
+    assert_eq!(st, OK, "the unmodified blob: {}", last(&i));
+    i.free_state(s);
+}
