@@ -63,9 +63,12 @@ check-fmus: fmu
 	target/release/fmu-check target/fmu/LeachateRobot.fmu --sequences 2000
 	target/release/fmu-check target/fmu/ClogContact.fmu --sequences 2000
 
-## mutants: cargo-mutants on model-description (needs `cargo install cargo-mutants`), report in target/mutants
+## mutants: cargo-mutants on model-description and fmu-src (installs cargo-mutants 27.1.0 if missing), reports in target/mutants/<crate>
 mutants:
-	$(CARGO) mutants -p model-description --output target/mutants --timeout 20
+	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
+	$(CARGO) mutants -p model-description --output target/mutants/model-description --timeout 20; \
+	a=$$?; $(CARGO) mutants -p fmu-src --output target/mutants/fmu-src --timeout 60; \
+	b=$$?; test $$a -le 2 -a $$b -le 2
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
 conformance-full: fmu

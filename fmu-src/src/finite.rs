@@ -335,5 +335,66 @@ mod tests {
             first_non_finite(&f64::INFINITY),
             Some(("(value)".to_string(), f64::INFINITY))
         );
+        let mut o = outer();
+        o.inner.as_mut().unwrap().a = f64::NAN;
+        assert_eq!(
+            super::first_non_finite_skipping(&o, &["pair"]).map(|f| f.0),
+            Some("inner.a".to_string()),
+            "only the skipped field is skipped"
+        );
+    }
+
+    #[derive(Serialize)]
+    struct Metres(f64);
+    #[derive(Serialize)]
+    enum Reading {
+        Missing,
+        Value(f64),
+        Range { lo: f64, hi: f64 },
+    }
+    /// A map whose keys and values are floats.
+    struct Table(Vec<(f64, f64)>);
+    impl Serialize for Table {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            s.collect_map(self.0.iter().copied())
+        }
+    }
+
+    #[test]
+    fn newtypes_enum_variants_and_maps_are_looked_into() {
+        let find = |v: &dyn erased::Ser| v.first();
+        assert_eq!(find(&Metres(1.0)), None);
+        assert_eq!(find(&Metres(f64::NAN)).map(|f| f.0), Some("(value)".into()));
+        assert_eq!(find(&Reading::Missing), None);
+        assert_eq!(
+            find(&Reading::Value(f64::INFINITY)).map(|f| f.0),
+            Some("Value".into())
+        );
+        let r = Reading::Range {
+            lo: 0.0,
+            hi: f64::NAN,
+        };
+        assert_eq!(find(&r).map(|f| f.0), Some("hi".into()));
+        assert_eq!(find(&Table(vec![(1.0, 2.0), (3.0, 4.0)])), None);
+        assert!(
+            find(&Table(vec![(1.0, 2.0), (3.0, f64::NAN)])).is_some(),
+            "a value"
+        );
+        assert!(
+            find(&Table(vec![(1.0, 2.0), (f64::NAN, 4.0)])).is_some(),
+            "a key"
+        );
+    }
+
+    /// `first_non_finite` behind a trait object, so one closure takes every test type.
+    mod erased {
+        pub trait Ser {
+            fn first(&self) -> Option<(String, f64)>;
+        }
+        impl<T: serde::Serialize> Ser for T {
+            fn first(&self) -> Option<(String, f64)> {
+                super::first_non_finite(self)
+            }
+        }
     }
 }

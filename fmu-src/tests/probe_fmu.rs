@@ -483,6 +483,15 @@ fn instantiation_refuses_with_a_reason() {
     assert!(refused("", &f.guid).contains("instanceName is NULL or empty"));
     let long = "n".repeat(fmu_src::MAX_NAME_BYTES + 1);
     assert!(refused(&long, &f.guid).contains("longer than the 4096 bytes"));
+    let res = |len: usize| Inst::new(&f.api, "r", &f.guid, &"r".repeat(len), false).map(|_| ());
+    assert!(res(4000).is_ok(), "a long resource location");
+    let too_long = res(64 * 1024 + 1).unwrap_err();
+    assert!(
+        too_long[0]
+            .3
+            .contains("fmuResourceLocation is longer than the 65536 bytes"),
+        "{too_long:?}"
+    );
     assert_eq!(Probe::info().model_identifier, "Probe");
 }
 
@@ -660,4 +669,207 @@ fn states_are_bounded_in_size_and_refused_by_their_first_fault() {
     let (st, s) = i.deserialize(&blob);
     assert_eq!(st, OK, "the unmodified blob: {}", last(&i));
     i.free_state(s);
+}
+
+fn last_successful_time(f: &Fixture, i: &Inst) -> f64 {
+    let mut t = f64::NAN;
+    // SAFETY: live component, writable pointer.
+    assert_eq!(unsafe { (f.api.get_real_status)(i.c, 2, &mut t) }, OK);
+    t
+}
+
+#[test]
+fn the_clock_sums_steps_without_drift() {
+    let f = fixture();
+    let i = f.running(2000.0);
+    let mut t = 0.0;
+    for _ in 0..100_000 {
+        assert_eq!(i.step(t, 0.01), OK);
+        t += 0.01; // the host's plain sum drifts; the FMU accepts it within tolerance
+    }
+    assert_eq!(
+        last_successful_time(&f, &i),
+        1000.0,
+        "compensated: exactly 1000"
+    );
+    assert!((t - 1000.0).abs() > 1e-10, "the plain sum drifted ({t})");
+}
+
+#[test]
+fn the_step_tolerance_scales_with_the_step_and_with_the_time() {
+    let f = fixture();
+    // at t = 0 with a tiny step the rounding allowance (8 ε) dominates
+    let i = f.running(10.0);
+    assert_eq!(i.step(1e-15, 1e-12), OK, "{}", last(&i));
+    assert_eq!(i.step(1e-9, 1e-12), ERROR, "off by far more than the step");
+    // at t = 0 with a 0.1 s step: 1e-6 of the step
+    let j = f.running(10.0);
+    assert_eq!(j.step(5e-8, 0.1), OK, "{}", last(&j));
+    assert_eq!(j.step(0.1 + 2e-7, 0.1), ERROR);
+    // at t = 1000 the rounding allowance grows with the time: 8 ε · 1000 ≈ 1.8e-12
+    let k = f.inst(false);
+    assert_eq!(k.setup(1000.0, None), OK);
+    assert_eq!(k.enter_init(), OK);
+    assert_eq!(k.exit_init(), OK);
+    assert_eq!(k.step(1000.0 + 1e-12, 1e-9), OK, "{}", last(&k));
+    assert_eq!(k.step(1000.0 + 1e-9 + 1e-11, 1e-9), ERROR);
+}
+
+#[test]
+fn long_messages_are_cut_at_a_character_boundary_and_exact_ones_are_not() {
+    let f = fixture();
+    let i = f.inst(false);
+    let refusal = |name: &str| {
+        assert_eq!(i.set_debug_logging(true, &[name]), ERROR);
+        last(&i)
+    };
+    // a message of exactly 1000 bytes passes whole
+    let base = refusal("x").len() - 1;
+    let exact = refusal(&"x".repeat(1000 - base));
+    assert_eq!(exact.len(), 1000);
+    assert!(
+        !exact.ends_with('…') && exact.ends_with("logProbe"),
+        "{exact}"
+    );
+    // a longer one is cut to at most 1000 bytes (not inside a character) and marked
+    for pad in ["é", "xé", "€"] {
+        let long = refusal(&pad.repeat(600));
+        assert!(long.ends_with('…'), "{long}");
+        let body = long.strip_suffix('…').unwrap();
+        assert!(body.len() <= 1000 && body.len() > 996, "{}", body.len());
+        assert!(body.starts_with("fmi2SetDebugLogging: unknown log category"));
+    }
+}
+
+#[test]
+fn counts_up_to_the_plausible_limit_are_served_and_larger_ones_refused_unread() {
+    let f = fixture();
+    let i = f.running(2.0);
+    const LIMIT: usize = 1 << 24;
+    let mut out = [0.0f64; 1];
+    // SAFETY: NULL arrays with a huge count: refused by the count before any is read.
+    let s = unsafe { (f.api.get_real)(i.c, std::ptr::null(), LIMIT + 1, out.as_mut_ptr()) };
+    assert_eq!(s, ERROR);
+    assert!(
+        last(&i).contains("count 16777217 is implausibly large"),
+        "{}",
+        last(&i)
+    );
+    let vrs = vec![GAIN; LIMIT];
+    let mut values = vec![0.0f64; LIMIT];
+    // SAFETY: both arrays hold LIMIT elements.
+    let s = unsafe { (f.api.get_real)(i.c, vrs.as_ptr(), LIMIT, values.as_mut_ptr()) };
+    assert_eq!(s, OK, "{}", last(&i));
+    assert!(values.iter().all(|&x| x == 2.0));
+}
+
+/// Set by the parent test for the child process it runs.
+const PANIC_CHILD: &str = "PROBE_PANIC_CHILD";
+
+#[test]
+fn a_panic_in_the_model_prints_nothing_on_the_hosts_stderr() {
+    if std::env::var_os(PANIC_CHILD).is_some() {
+        // the child: make the model panic once through the C ABI
+        let f = fixture();
+        let i = about_to_fail(&f, 5);
+        assert_eq!(i.step(0.1, 0.1), fmu_check::host::FATAL);
+        eprintln!("child done");
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "a_panic_in_the_model_prints_nothing_on_the_hosts_stderr",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env(PANIC_CHILD, "1")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("child done"), "the child ran: {err}");
+    assert!(
+        !err.contains("the probe panics"),
+        "the panic reached stderr: {err}"
+    );
+}
+
+#[test]
+fn a_failed_or_discarded_initialisation_can_be_mended_in_initialisation_mode() {
+    let f = fixture();
+    for (label, status) in [("fail", ERROR), ("discard", DISCARD)] {
+        let i = f.inst(false);
+        assert_eq!(i.set_string(LABEL, label), OK);
+        assert_eq!(i.setup(0.0, None), OK);
+        assert_eq!(i.enter_init(), OK);
+        assert_eq!(i.exit_init(), status, "{label}");
+        assert!(
+            last(&i).contains(&format!("label '{label}'")),
+            "{}",
+            last(&i)
+        );
+        // still in initialisation mode: a set is allowed, a step is not
+        assert_eq!(i.step(0.0, 0.1), ERROR);
+        assert_eq!(i.set_string(LABEL, "mended"), OK, "{}", last(&i));
+        assert_eq!(i.exit_init(), OK, "{}", last(&i));
+        assert_eq!(i.step(0.0, 0.1), OK);
+    }
+}
+
+#[test]
+fn an_experiment_may_stop_where_it_starts_but_not_before() {
+    let f = fixture();
+    let i = f.inst(false);
+    assert_eq!(i.setup(1.0, Some(0.5)), ERROR);
+    assert!(
+        last(&i).contains("stopTime 0.5 is before startTime 1"),
+        "{}",
+        last(&i)
+    );
+    assert_eq!(i.setup(1.0, Some(1.0)), OK, "{}", last(&i));
+    assert_eq!(i.enter_init(), OK);
+    assert_eq!(i.exit_init(), OK);
+    assert_eq!(
+        i.step(1.0, 0.1),
+        ERROR,
+        "no step past a stop time equal to the start"
+    );
+}
+
+#[test]
+fn only_a_parameter_change_runs_the_models_consistency_check() {
+    let f = fixture();
+    let i = f.inst(false);
+    i.init(0.0, None);
+    assert_eq!(i.set_debug_logging(true, &["logProbe"]), OK);
+    i.log.messages.clear();
+    assert_eq!(i.set_real(U, 1.0), OK);
+    assert!(
+        !i.log.messages.contains("parameters accepted"),
+        "an input set"
+    );
+    assert_eq!(i.set_real(GAIN, 1.0), OK);
+    assert!(
+        i.log.messages.contains("parameters accepted"),
+        "a tunable parameter set"
+    );
+}
+
+#[test]
+fn log_all_switches_on_every_category_including_the_call_trace() {
+    let f = fixture();
+    let i = f.inst(false);
+    i.init(0.0, None);
+    assert_eq!(i.set_debug_logging(true, &["logAll"]), OK);
+    i.log.messages.clear();
+    assert_eq!(i.step(0.0, 0.1), OK);
+    let cats: Vec<String> = i.log.messages.all().into_iter().map(|l| l.2).collect();
+    assert!(cats.iter().any(|c| c == "logCalls"), "{cats:?}");
+    assert!(cats.iter().any(|c| c == "logProbe"), "{cats:?}");
+    assert_eq!(i.set_debug_logging(false, &["logAll"]), OK);
+    i.log.messages.clear();
+    assert_eq!(i.step(0.1, 0.1), OK);
+    let cats: Vec<String> = i.log.messages.all().into_iter().map(|l| l.2).collect();
+    assert!(!cats.iter().any(|c| c == "logCalls"), "{cats:?}");
 }

@@ -115,14 +115,25 @@ impl FmuModel for Tank {
 
 fn instance() -> Instance<Tank> {
     let md = describe::describe::<Tank>().expect("description");
-    let mut i = Instance::<Tank>::new("tank", &md.guid, true, None, false, Box::new(|_, _, _| {}))
-        .expect("instance");
+    let mut i = Instance::<Tank>::new(
+        "tank",
+        &md.guid,
+        true,
+        Some("file:///res".into()),
+        false,
+        Box::new(|_, _, _| {}),
+    )
+    .expect("instance");
+    assert_eq!(i.name(), "tank");
+    assert_eq!(i.resource_location(), Some("file:///res"));
+    assert_eq!(i.guid(), md.guid);
     assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);
     for k in 0..10 {
         assert_eq!(i.do_step(k as f64 * 0.1, 0.1), Status::Ok);
     }
+    assert!((i.time() - 1.0).abs() < 1e-15, "{}", i.time());
     i
 }
 
@@ -276,6 +287,20 @@ fn strings_and_names_are_bounded() {
         .err()
         .expect("refused");
     assert!(e.contains("longer than the 4096 bytes"), "{e}");
+    let with_location = |len: usize| {
+        Instance::<Tank>::new(
+            "t",
+            &md.guid,
+            true,
+            Some("r".repeat(len)),
+            false,
+            Box::new(|_, _, _| {}),
+        )
+        .map(|_| ())
+    };
+    assert!(with_location(64 * 1024).is_ok());
+    let e = with_location(64 * 1024 + 1).unwrap_err();
+    assert!(e.contains("fmuResourceLocation of 65537 bytes"), "{e}");
     let mut i =
         Instance::<Tank>::new("t", &md.guid, true, None, false, Box::new(|_, _, _| {})).unwrap();
     let big = "x".repeat(MAX_STRING_BYTES + 1);

@@ -3,6 +3,7 @@
 //! output with a directional derivative, a log category, a warning, a cross-parameter
 //! rule, and steps that are discarded, fail, fail fatally, panic or end the run. Built as a real FMU by `examples/probe_fmu.rs` and checked
 //! through the C ABI by `tests/probe_fmu.rs`.
+use fmu_src::model_description::Initial;
 use fmu_src::{
     DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
     VariableTable,
@@ -20,6 +21,7 @@ pub struct Probe {
     pub enabled: bool,
     pub label: String,
     pub warned: bool,
+    pub t_oil: f64,
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -48,6 +50,9 @@ pub const MODE: u32 = 7;
 pub const ENABLED: u32 = 8;
 pub const OVER: u32 = 9;
 pub const LABEL: u32 = 10;
+pub const RATE: u32 = 11;
+pub const VERSION: u32 = 12;
+pub const T_OIL: u32 = 13;
 /// Level above which `over` is true (m).
 pub const OVER_LEVEL: f64 = 1.0;
 /// `gain` may be at most this times `volume` (1/m³).
@@ -69,7 +74,7 @@ impl FmuModel for Probe {
                 .set_real(|m, x| m.gain = x)
                 .tunable()
                 .range(0.0, 10.0)
-                .describe("output gain"),
+                .describe("output gain: y = gain·u (<1 damps & >1 amplifies)"),
             V::real(VOLUME, "volume", |m| m.volume)
                 .set_real(|m, x| m.volume = x)
                 .fixed()
@@ -80,7 +85,10 @@ impl FmuModel for Probe {
                 .input()
                 .unit("m3/s")
                 .range(-100.0, 100.0),
-            V::real(LEVEL, "level", |m| m.level).output().unit("m"),
+            V::real(LEVEL, "level", |m| m.level)
+                .output()
+                .units("m", "mm")
+                .quantity("Length"),
             V::real(Y, "y", |m| m.gain * m.u).output().feedthrough(&[U]),
             V::integer(STEPS, "steps", |m| m.steps).output(),
             V::integer(MODE, "mode", |m| m.mode)
@@ -92,6 +100,15 @@ impl FmuModel for Probe {
                 .set_boolean(|m, x| m.enabled = x)
                 .input(),
             V::boolean(OVER, "over", |m| m.level > OVER_LEVEL).output(),
+            V::real(RATE, "rate", |m| m.u / m.volume).local(),
+            V::real(VERSION, "version", |_| 1.0)
+                .output()
+                .initial(Initial::Exact),
+            V::real(T_OIL, "t_oil", |m| m.t_oil)
+                .set_real(|m, x| m.t_oil = x)
+                .fixed()
+                .units("K", "degC")
+                .range(250.0, 400.0),
             V::string(LABEL, "label", |m| m.label.clone())
                 .set_string(|m, s| m.label = s)
                 .fixed(),
@@ -113,15 +130,22 @@ impl FmuModel for Probe {
             enabled: true,
             label: "probe".into(),
             warned: false,
+            t_oil: 313.15,
         }
     }
+    /// The label can make initialisation fail ("fail") or be discarded ("discard").
     fn initialize(&mut self, _t0: f64, log: &mut Log) -> Result<(), ModelError> {
         self.level = 0.0;
         self.steps = 0;
+        match self.label.as_str() {
+            "fail" => return Err(ModelError::Failed("label 'fail'".into())),
+            "discard" => return Err(ModelError::Discard("label 'discard'".into())),
+            _ => {}
+        }
         self.parameters_changed(log)
     }
     /// A rule between two parameters that no range can say.
-    fn parameters_changed(&mut self, _log: &mut Log) -> Result<(), ModelError> {
+    fn parameters_changed(&mut self, log: &mut Log) -> Result<(), ModelError> {
         if self.gain > MAX_GAIN_PER_VOLUME * self.volume {
             return Err(ModelError::Invalid(format!(
                 "gain {} is above {MAX_GAIN_PER_VOLUME}·volume = {}",
@@ -129,6 +153,7 @@ impl FmuModel for Probe {
                 MAX_GAIN_PER_VOLUME * self.volume
             )));
         }
+        log.info("logProbe", "parameters accepted");
         Ok(())
     }
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
