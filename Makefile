@@ -68,7 +68,7 @@ mutants:
 	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
 	$(CARGO) mutants -p model-description --output target/mutants/model-description --timeout 20; \
 	a=$$?; $(CARGO) mutants -p fmu-src --output target/mutants/fmu-src --timeout 60; \
-	b=$$?; test $$a -le 2 -a $$b -le 2
+	b=$$?; test $$a -le 3 -a $$b -le 3  # 2: missed, 3: timeouts (both reported); 4: the tests fail unmutated
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
 conformance-full: fmu

@@ -246,14 +246,27 @@ mod tests {
     }
 
     #[test]
-    fn tool_force_torque_is_jacobian_transpose() {
+    fn tool_force_torque_is_the_virtual_work_of_the_force() {
+        // τ_i = f · ∂p_tcp/∂q_i, the derivative by central differences of the forward
+        // kinematics alone (no axis or Jacobian formula)
         let m = Model::reference();
-        let q = inverse(&m, &Vec3::new(2.756, 0.15, 0.389)).unwrap();
-        let k = forward(&m, &q);
         let f = Vec3::new(-200.0, 10.0, 30.0);
-        let j = jacobian_tcp(&k);
-        let want = j.fixed_rows::<3>(0).transpose() * f;
-        assert!((tool_force_torque(&k, &f) - want).norm() < 1e-9);
+        let h = 1e-6;
+        for q in random_configs(&m, 10) {
+            let k = forward(&m, &q);
+            let tau = tool_force_torque(&k, &f);
+            for i in 0..5 {
+                let e = Vec5::from_fn(|r, _| if r == i { h } else { 0.0 });
+                let dp = (forward(&m, &(q + e)).tcp - forward(&m, &(q - e)).tcp) / (2.0 * h);
+                assert!(
+                    (tau[i] - f.dot(&dp)).abs() < 1e-6 * f.norm(),
+                    "joint {i} at {q}"
+                );
+            }
+            // and the Jacobian the solver uses says the same
+            let j = jacobian_tcp(&k);
+            assert!((j.fixed_rows::<3>(0).transpose() * f - tau).norm() < 1e-9);
+        }
     }
 
     #[test]

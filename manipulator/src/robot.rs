@@ -312,12 +312,38 @@ impl Robot {
 mod tests {
     use super::*;
 
+    /// The numbers that stand just before `unit` in the `row` of the robot table of
+    /// docs/paper.md, in order ("18 kg" → 18 for " kg").
+    fn documented(row: &str, unit: &str) -> Vec<f64> {
+        let doc = include_str!("../../docs/paper.md");
+        let line = doc
+            .lines()
+            .find(|l| l.starts_with(&format!("| {row} |")))
+            .unwrap_or_else(|| panic!("docs/paper.md has no '{row}' row"));
+        line.split(unit)
+            .filter_map(|part| part.rsplit(' ').next()?.parse().ok())
+            .collect()
+    }
+
     #[test]
-    fn reference_robot_is_valid_and_weighs_74_kg() {
+    fn the_reference_robot_is_the_one_docs_paper_md_describes() {
         let r = Robot::reference();
         r.validate().unwrap();
-        assert!((r.total_mass() - 74.0).abs() < 1e-12);
-        assert_eq!(r.joints[1].stiffness, 2.0e6);
+        let kg = documented("masses", " kg");
+        let ours: Vec<f64> = r.masses.iter().map(|m| m.mass).collect();
+        assert_eq!(kg, ours);
+        assert!((r.total_mass() - kg.iter().sum::<f64>()).abs() < 1e-12);
+        assert_eq!(documented("links", " m"), vec![r.l2, r.l3, r.l5]);
+        assert_eq!(documented("J2 axis", " m"), vec![r.a1, r.h1]);
+        let k: Vec<f64> = documented("stiffnesses", "·10⁶")
+            .iter()
+            .map(|x| x * 1e6)
+            .collect();
+        let ours: Vec<f64> = r.joints.iter().map(|j| j.stiffness).collect();
+        assert_eq!(k.len(), 5);
+        for (d, o) in k.iter().zip(&ours) {
+            assert!((d - o).abs() <= 1e-9 * o, "{k:?} vs {ours:?}");
+        }
     }
 
     #[test]
