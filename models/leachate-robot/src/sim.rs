@@ -122,13 +122,26 @@ impl Ahead {
     }
 }
 
-/// The point where the Jacobian was evaluated.
+/// The point where the Jacobian was evaluated, and the step limit of the last
+/// eigen-analysis (part of the state, so a restored run takes the same steps).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Anchor {
     pub y: Y,
     pub cmd: Command,
     pub inputs: Inputs,
+    /// The step limit unstable eigenvalues set (s); `None`: no unstable mode.
+    pub step_limit: Option<f64>,
+    /// Jacobians evaluated since the eigen-analysis (0: this anchor's own).
+    pub since_analysis: u32,
 }
+
+/// The eigen-analysis of the Jacobian (a 35×35 Schur decomposition, about ten times
+/// the cost of the Jacobian and its factorisation together) runs on the first Jacobian
+/// after a restart or an input change and on every `ANALYSIS_EVERY`-th after it; in
+/// between, the last step limit holds. A servo loop that turns unstable under fixed
+/// inputs and parameters (only the arm's configuration and pressures move) is found
+/// within that many Jacobians; until then the error control alone limits the step.
+pub const ANALYSIS_EVERY: u32 = 8;
 
 /// The Jacobian and its factorisation, shared between clones (a cache: not part of the
 /// serialised state, rebuilt from the anchor when missing).
@@ -301,18 +314,29 @@ impl Problem<NY> for Stepper<'_> {
     }
 
     fn prepare(&mut self, t: f64, y: &Y, hg: f64, refresh: bool) -> Result<bool, String> {
+        let mut analyse = false;
         if refresh || self.anchor.is_none() {
+            // the last analysis carries over while the inputs stay and it is recent
+            let carried = self
+                .anchor
+                .as_ref()
+                .filter(|a| a.inputs == *self.inp && a.since_analysis + 1 < ANALYSIS_EVERY)
+                .map(|a| (a.step_limit, a.since_analysis + 1));
+            analyse = carried.is_none();
+            let (step_limit, since_analysis) = carried.unwrap_or((None, 0));
             *self.anchor = Some(Anchor {
                 y: *y,
                 cmd: self.command(t)?,
                 inputs: *self.inp,
+                step_limit,
+                since_analysis,
             });
             self.lu.jac = None;
         }
         if self.lu.jac.is_none() {
             // deterministic: from the anchor alone, so a restored state continues
             // bit-identically
-            let a = self.anchor.as_ref().expect("anchor set above");
+            let a = self.anchor.as_mut().expect("anchor set above");
             let k = self.plant.stiffness(a.inputs.temperature);
             let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
             if let Some(i) = jac.iter().position(|x| !x.is_finite()) {
@@ -323,7 +347,11 @@ impl Problem<NY> for Stepper<'_> {
                     jac[i]
                 ));
             }
-            self.lu.limit = unstable_step_limit(&jac);
+            if analyse {
+                let limit = unstable_step_limit(&jac);
+                a.step_limit = limit.is_finite().then_some(limit);
+            }
+            self.lu.limit = a.step_limit.unwrap_or(f64::INFINITY);
             self.lu.jac = Some(Arc::new(jac));
             self.lu.lu = None;
         }
@@ -491,6 +519,20 @@ impl Simulator {
         }
         if self.max_error.iter().any(|e| *e < 0.0) {
             return Err("a negative running maximum of the TCP error".into());
+        }
+        if let Some(a) = &self.anchor {
+            if a.since_analysis >= ANALYSIS_EVERY {
+                return Err(format!(
+                    "{} Jacobians since the last eigen-analysis (at most {})",
+                    a.since_analysis,
+                    ANALYSIS_EVERY - 1
+                ));
+            }
+            if let Some(l) = a.step_limit {
+                if l <= 0.0 {
+                    return Err(format!("an unstable-mode step limit of {l} s"));
+                }
+            }
         }
         Ok(())
     }
