@@ -686,7 +686,7 @@ impl<M: FmuModel> Instance<M> {
                 );
             }
         }
-        let before = self.model.clone();
+        let before = self.model.step_checkpoint();
         let mut log = self.new_log();
         let r = self.model.do_step(t, h, &mut log);
         self.flush(log);
@@ -712,7 +712,7 @@ impl<M: FmuModel> Instance<M> {
                 Status::Ok
             }
             Err(e) => {
-                self.model = before;
+                self.model.undo_step(before);
                 self.model_failed("fmi2DoStep", &e, true)
             }
         }

@@ -195,6 +195,21 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
 
     /// Whether [`FmuModel::directional_derivative`] is implemented (the
     /// `providesDirectionalDerivative` flag follows it).
+    /// What the glue keeps before each step so that a failed step leaves the model as
+    /// it was ([`FmuModel::undo_step`] gets it back). By default, a clone of the whole
+    /// model. A model whose clone is costly (heap data in its parameters) and whose
+    /// `do_step` changes only part of it can keep just that part.
+    fn step_checkpoint(&self) -> Box<dyn std::any::Any> {
+        Box::new(self.clone())
+    }
+
+    /// Puts back what [`FmuModel::step_checkpoint`] kept, after a failed step.
+    fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
+        if let Ok(before) = checkpoint.downcast::<Self>() {
+            *self = *before;
+        }
+    }
+
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
 
     /// ∂unknown/∂known at the current state, for an output `unknown` and an input or

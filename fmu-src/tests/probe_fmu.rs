@@ -528,11 +528,19 @@ fn a_failed_step_is_rolled_back_and_leaves_the_error_state() {
         "{}",
         last(&i)
     );
-    assert_eq!(i.get_reals(&[LEVEL]).0, OK, "values can be read in the error state");
+    assert_eq!(
+        i.get_reals(&[LEVEL]).0,
+        OK,
+        "values can be read in the error state"
+    );
     let s = i.get_state();
     i.free_state(s);
     // SAFETY: live component.
-    assert_eq!(unsafe { (f.api.terminate)(i.c) }, OK, "the error state can be terminated");
+    assert_eq!(
+        unsafe { (f.api.terminate)(i.c) },
+        OK,
+        "the error state can be terminated"
+    );
     // SAFETY: live component.
     assert_eq!(
         unsafe { (f.api.reset)(i.c) },

@@ -127,6 +127,10 @@ fn instance() -> Instance<Tank> {
     assert_eq!(i.name(), "tank");
     assert_eq!(i.resource_location(), Some("file:///res"));
     assert_eq!(i.guid(), md.guid);
+    assert_eq!(i.setup_experiment(None, 0.25, Some(10.0)), Status::Ok);
+    assert_eq!(i.time(), 0.25);
+    assert_eq!(i.reset(), Status::Ok);
+    assert_eq!(i.time(), 0.0);
     assert_eq!(i.setup_experiment(None, 0.0, Some(10.0)), Status::Ok);
     assert_eq!(i.enter_initialization_mode(), Status::Ok);
     assert_eq!(i.exit_initialization_mode(), Status::Ok);

@@ -955,6 +955,18 @@ impl FmuModel for LeachateRobot {
         Ok(StepEnd::Continue)
     }
 
+    /// A step changes the simulator only (the parameters' copy holds the robot's mass
+    /// list and names on the heap): that is all a failed step needs put back.
+    fn step_checkpoint(&self) -> Box<dyn std::any::Any> {
+        Box::new(self.sim.clone())
+    }
+
+    fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
+        if let Ok(sim) = checkpoint.downcast::<Option<Simulator>>() {
+            self.sim = *sim;
+        }
+    }
+
     fn documentation() -> String {
         include_str!("../README.md")
             .replace('<', "&lt;")

@@ -50,7 +50,8 @@ pub struct Command {
     pub comp: Vec5,
     /// Motor-side set-point θ_d + comp + offsets (rad).
     pub theta_cmd: Vec5,
-    /// Its rate (rad/s).
+    /// Its rate (rad/s); zero in a command for reporting only
+    /// ([`Plant::reported_command`]), which no integration starts from.
     pub omega_cmd: Vec5,
 }
 
@@ -169,6 +170,24 @@ impl Plant {
     fn set_point(&self, theta_d: &Vec5, force: &Vec3) -> (Vec5, Vec5) {
         let comp = compensation_angles(self.compensation, &self.belief, theta_d, force);
         (comp, theta_d + comp + self.offsets)
+    }
+
+    /// The command at time t without its rate: what outputs report at a communication
+    /// point inside an integration step already taken (the next step starts from that
+    /// step's end, never from here). It skips the IK rate and the compensation's
+    /// directional derivative, half of the command's cost.
+    pub fn reported_command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
+        let theta_d = match self.mode {
+            TrajectoryMode::PaperLine => self.line_target(t)?,
+            _ => *held,
+        };
+        let (comp, theta_cmd) = self.set_point(&theta_d, &inp.force);
+        Ok(Command {
+            theta_d,
+            comp,
+            theta_cmd,
+            omega_cmd: Vec5::zeros(),
+        })
     }
 
     /// The command at time t. `held` is the desired configuration for external

@@ -634,8 +634,10 @@ impl Simulator {
                 if t1 <= a.t1 {
                     // inside the step already taken
                     let y = a.at(t1);
+                    // for the outputs only: the next step starts from the end of the
+                    // one taken (`ahead`), or after a restart from a fresh command
                     let cmd = plant
-                        .command(t1, &self.held, inp)
+                        .reported_command(t1, &self.held, inp)
                         .map_err(StepError::Failed)?;
                     self.last_inputs = Some((*inp, self.held));
                     return self.finish(y, cmd, t1, Stats::default(), inp);
@@ -651,7 +653,9 @@ impl Simulator {
             }
             _ => {
                 // the previous step ended with the command at this time (the host's t
-                // may differ from it in the last bits): reuse it
+                // may differ from it in the last bits): reuse it. It is a full command:
+                // reported ones are made only inside `ahead`, which this branch follows
+                // only after a restart, and a restart ends `continuing`
                 if continuing && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0) {
                     cmds[0] = (t.to_bits(), self.cmd);
                 }
