@@ -715,6 +715,10 @@ fn the_step_tolerance_scales_with_the_step_and_with_the_time() {
     let i = f.running(10.0);
     assert_eq!(i.step(1e-15, 1e-12), OK, "{}", last(&i));
     assert_eq!(i.step(1e-9, 1e-12), ERROR, "off by far more than the step");
+    // the documented bound itself is inside: |current − time| ≤ 1e-6·h + 8 ε·max(|t|, 1)
+    let edge = f.running(10.0);
+    let bound = 1e-6 * 0.1 + 8.0 * f64::EPSILON * 1.0;
+    assert_eq!(edge.step(bound, 0.1), OK, "{}", last(&edge));
     // at t = 0 with a 0.1 s step: 1e-6 of the step
     let j = f.running(10.0);
     assert_eq!(j.step(5e-8, 0.1), OK, "{}", last(&j));
