@@ -101,14 +101,14 @@ fn the_model_structure_lists_outputs_and_the_calculated_ones_as_initial_unknowns
         v.sort();
         v
     };
-    let mut outputs: Vec<u32> = ["level", "y", "steps", "over", "version"]
+    let mut outputs: Vec<u32> = ["level", "y", "steps", "over", "version", "depth"]
         .iter()
         .map(|n| index(n))
         .collect();
     outputs.sort();
     assert_eq!(listed(&md.model_structure.outputs), outputs);
     // `version` is exact (its start is its value), `rate` is a local: neither is unknown
-    let mut initial: Vec<u32> = ["level", "y", "steps", "over"]
+    let mut initial: Vec<u32> = ["level", "y", "steps", "over", "depth"]
         .iter()
         .map(|n| index(n))
         .collect();
@@ -171,4 +171,52 @@ fn descriptions_starts_and_the_documentation_page_follow_the_table() {
     assert!(!html.contains("(<1 damps"), "not raw");
     assert!(html.contains("<td><code>t_oil</code></td><td>Real</td><td>parameter</td><td>fixed</td><td>K</td><td>degC</td><td>313.15</td><td>[250, 400] </td>"), "{html}");
     assert!(html.contains("Default experiment: 0 s to 2 s, communication step 0.1 s."));
+    // the model adds no text of its own (FmuModel::documentation's default is empty)
+    assert!(html.contains("communication step 0.1 s.</p>\n\n<h2>Use from fmpy</h2>"));
+}
+
+#[test]
+fn the_table_answers_by_name_and_reference() {
+    use fmu_src::FmuModel;
+    let t = Probe::build_table();
+    assert_eq!(t.len(), 14);
+    assert!(!t.is_empty());
+    assert_eq!(t.by_name("t_oil").map(|v| v.vr), Some(T_OIL));
+    assert_eq!(t.vr("depth"), DEPTH);
+    assert_eq!(t.vr("gain"), GAIN);
+    assert!(t.by_name("nothing").is_none());
+    assert_eq!(t.get(LABEL).map(|v| v.name.as_str()), Some("label"));
+    assert!(t.get(99).is_none());
+}
+
+#[test]
+fn the_shared_table_lives_exactly_as_long_as_its_instances() {
+    use fmu_src::{FmuModel, TableCache, TableHandle};
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static CACHE: TableCache<Probe> = TableCache::new();
+    static BUILDS: AtomicUsize = AtomicUsize::new(0);
+    let build = || {
+        BUILDS.fetch_add(1, Ordering::SeqCst);
+        Probe::build_table()
+    };
+    let a = TableHandle::acquire(&CACHE, build);
+    let b = TableHandle::acquire(&CACHE, build);
+    assert_eq!(
+        BUILDS.load(Ordering::SeqCst),
+        1,
+        "the second instance shares the table"
+    );
+    drop(a);
+    let c = TableHandle::acquire(&CACHE, build);
+    assert_eq!(BUILDS.load(Ordering::SeqCst), 1, "still held by b");
+    assert_eq!(c.len(), b.len());
+    drop(b);
+    drop(c);
+    let d = TableHandle::acquire(&CACHE, build);
+    assert_eq!(
+        BUILDS.load(Ordering::SeqCst),
+        2,
+        "released with the last, built anew"
+    );
+    drop(d);
 }

@@ -669,7 +669,11 @@ fn states_are_bounded_in_size_and_refused_by_their_first_fault() {
     assert!(refusal(&blob[..20]).contains("truncated"), "{}", last(&i));
     let mut tail = blob.clone();
     tail.push(0);
-    assert!(refusal(&tail).contains("SHA-256") || refusal(&tail).contains("trailing"));
+    assert!(
+        refusal(&tail).contains("has 1 trailing bytes"),
+        "{}",
+        last(&i)
+    );
     let mut sum = blob.clone();
     let n = sum.len();
     sum[n - 1] ^= 1;
@@ -889,4 +893,64 @@ fn log_all_switches_on_every_category_including_the_call_trace() {
     assert_eq!(i.step(0.1, 0.1), OK);
     let cats: Vec<String> = i.log.messages.all().into_iter().map(|l| l.2).collect();
     assert!(!cats.iter().any(|c| c == "logCalls"), "{cats:?}");
+}
+
+#[test]
+fn a_step_that_makes_an_output_non_finite_is_refused_and_rolled_back() {
+    let f = fixture();
+    let i = f.running(10.0);
+    assert_eq!(i.set_real(U, -1.0), OK);
+    assert_eq!(
+        i.step(0.0, 0.1),
+        ERROR,
+        "the level would go negative: depth = NaN"
+    );
+    assert!(
+        last(&i).contains("the step produced 'depth' = NaN; the state before the step is kept"),
+        "{}",
+        last(&i)
+    );
+    assert_eq!(i.get_real(LEVEL), 0.0);
+    assert_eq!(i.get_integer(STEPS), (OK, 0));
+}
+
+#[test]
+fn range_limits_themselves_are_accepted() {
+    let f = fixture();
+    let i = f.inst(false);
+    for (vr, x) in [
+        (GAIN, 0.0),
+        (GAIN, 10.0),
+        (U, -100.0),
+        (U, 100.0),
+        (T_OIL, 250.0),
+    ] {
+        assert_eq!(i.set_real(vr, x), OK, "{vr} = {x}: {}", last(&i));
+    }
+    for x in [0, 5] {
+        assert_eq!(i.set_integer(MODE, x), OK, "mode = {x}");
+    }
+    assert_eq!(i.set_integer(MODE, -1), ERROR);
+    assert_eq!(i.set_real(T_OIL, 249.999), ERROR);
+}
+
+#[test]
+fn a_blob_cut_before_its_digest_or_inside_its_payload_is_named() {
+    let f = fixture();
+    let i = f.running(10.0);
+    let s = i.get_state();
+    let blob = i.serialize(s);
+    i.free_state(s);
+    let refusal = |b: &[u8]| {
+        assert_eq!(i.deserialize(b).0, ERROR);
+        last(&i)
+    };
+    let n = blob.len();
+    let no_digest = refusal(&blob[..n - 32]);
+    assert!(
+        no_digest.contains("truncated (32 bytes missing)"),
+        "{no_digest}"
+    );
+    let cut = refusal(&blob[..n - 40]);
+    assert!(cut.contains("bytes announced"), "{cut}");
 }

@@ -53,6 +53,7 @@ pub const LABEL: u32 = 10;
 pub const RATE: u32 = 11;
 pub const VERSION: u32 = 12;
 pub const T_OIL: u32 = 13;
+pub const DEPTH: u32 = 14;
 /// Level above which `over` is true (m).
 pub const OVER_LEVEL: f64 = 1.0;
 /// `gain` may be at most this times `volume` (1/m³).
@@ -101,6 +102,9 @@ impl FmuModel for Probe {
                 .input(),
             V::boolean(OVER, "over", |m| m.level > OVER_LEVEL).output(),
             V::real(RATE, "rate", |m| m.u / m.volume).local(),
+            // NaN while the level is negative: a step that drains the tank below zero
+            // must be refused by the glue's check of outputs
+            V::real(DEPTH, "depth", |m| m.level.sqrt()).output(),
             V::real(VERSION, "version", |_| 1.0)
                 .output()
                 .initial(Initial::Exact),
