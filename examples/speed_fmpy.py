@@ -1,13 +1,14 @@
 """Compute time of the 40 s paper run (hydraulics on, full compensator) through fmpy's
 FMU2Slave at 0.01 s steps: doStep only, and doStep + getReal of three outputs per step.
-Median of 7 runs each; also fmpy's ctypes cost of an empty call for reference."""
+Median of 7 runs each; also what fmpy itself costs: 4000 getReal calls, and 4000 doStep calls of
+ClogContact, whose step is a few arithmetic operations (fmpy's floor per doStep)."""
 import pathlib
 import statistics
 import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from studies import Runner  # noqa: E402
+from studies import CLOG_FMU, Runner  # noqa: E402
 
 r = Runner()
 vrs = [r.vr(n) for n in ("tcp_error.x", "tcp_error.y", "tcp_error.z")]
@@ -35,3 +36,12 @@ t0 = time.perf_counter()
 for _ in range(4000):
     r.fmu.getReal(vrs)
 print(f"fmpy's own cost of 4000 getReal calls: {(time.perf_counter() - t0) * 1e3:.1f} ms")
+clog = Runner(CLOG_FMU, "clog")
+times = []
+for _ in range(7):
+    clog.start({}, 40.0)
+    t0 = time.perf_counter()
+    for k in range(4000):
+        clog.fmu.doStep(currentCommunicationPoint=k * 0.01, communicationStepSize=0.01)
+    times.append(time.perf_counter() - t0)
+print(f"fmpy's floor: 4000 doStep of ClogContact (a trivial step), median {statistics.median(times) * 1e3:.1f} ms of 7")
