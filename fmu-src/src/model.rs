@@ -193,23 +193,27 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         Ok(())
     }
 
-    /// Whether [`FmuModel::directional_derivative`] is implemented (the
-    /// `providesDirectionalDerivative` flag follows it).
     /// What the glue keeps before each step so that a failed step leaves the model as
     /// it was ([`FmuModel::undo_step`] gets it back). By default, a clone of the whole
     /// model. A model whose clone is costly (heap data in its parameters) and whose
-    /// `do_step` changes only part of it can keep just that part.
+    /// `do_step` changes only part of it can keep just that part; it then overrides both
+    /// methods together.
     fn step_checkpoint(&self) -> Box<dyn std::any::Any> {
         Box::new(self.clone())
     }
 
-    /// Puts back what [`FmuModel::step_checkpoint`] kept, after a failed step.
+    /// Puts back what [`FmuModel::step_checkpoint`] kept, after a failed step. A
+    /// checkpoint of another type (one method overridden without the other) panics, which
+    /// the glue reports as fmi2Fatal rather than stepping on from a half-failed step.
     fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
-        if let Ok(before) = checkpoint.downcast::<Self>() {
-            *self = *before;
-        }
+        let before = checkpoint
+            .downcast::<Self>()
+            .expect("step_checkpoint and undo_step must be overridden together");
+        *self = *before;
     }
 
+    /// Whether [`FmuModel::directional_derivative`] is implemented (the
+    /// `providesDirectionalDerivative` flag follows it).
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;
 
     /// ∂unknown/∂known at the current state, for an output `unknown` and an input or

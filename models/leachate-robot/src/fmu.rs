@@ -962,9 +962,10 @@ impl FmuModel for LeachateRobot {
     }
 
     fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
-        if let Ok(sim) = checkpoint.downcast::<Option<Simulator>>() {
-            self.sim = *sim;
-        }
+        let sim = checkpoint
+            .downcast::<Option<Simulator>>()
+            .expect("the checkpoint of step_checkpoint");
+        self.sim = *sim;
     }
 
     fn documentation() -> String {

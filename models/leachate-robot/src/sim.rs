@@ -29,6 +29,9 @@ pub struct Simulator {
     pub held: Vec5,
     /// Whether the last external target was valid.
     pub target_valid: bool,
+    /// The command at `time`. Inside an integration step already taken it is the
+    /// reported one ([`Plant::reported_command`]: no rate); start an integration from
+    /// `plant.command` instead.
     pub cmd: Command,
     pub out: Outputs,
     pub time: f64,
@@ -340,6 +343,8 @@ impl Problem<NY> for Stepper<'_> {
             let k = self.plant.stiffness(a.inputs.temperature);
             let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
             if let Some(i) = jac.iter().position(|x| !x.is_finite()) {
+                // no anchor without its analysis: the next attempt starts afresh
+                *self.anchor = None;
                 return Err(format!(
                     "the Jacobian is not finite at t = {t} s (entry ({}, {}) = {}): the state is far outside the physical range",
                     i % jac.nrows(),
