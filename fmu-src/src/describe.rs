@@ -294,6 +294,78 @@ pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
     }
 }
 
+/// Checks, before an FMU is packaged, what its description promises about
+/// initialisation (the packager runs it; a failure is a packaging error naming the
+/// variable): the model initialises from its own start values over its default
+/// experiment, and every value the description states as `exact` (parameters, exact
+/// outputs and locals) and every input keeps its start value through
+/// fmi2ExitInitializationMode. A value that initialisation computes must be declared
+/// `calculated` (or `approx`), or a host that trusts the start value is misled.
+pub fn check_initialisation<M: FmuModel>() -> Result<(), String> {
+    use crate::instance::Instance;
+    use crate::model::Status;
+    use std::sync::{Arc, Mutex};
+    let id = M::info().model_identifier;
+    let md = describe::<M>()?;
+    let said = Arc::new(Mutex::new(String::new()));
+    let sink_said = said.clone();
+    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
+        if st >= Status::Warning {
+            *sink_said.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
+        }
+    });
+    let mut i = Instance::<M>::new("packaging check", &md.guid, true, None, false, sink)?;
+    let (start, stop) = M::info()
+        .default_experiment
+        .map_or((0.0, None), |d| (d.start_time, Some(d.stop_time)));
+    let ok = i.setup_experiment(None, start, stop) == Status::Ok
+        && i.enter_initialization_mode() == Status::Ok
+        && i.exit_initialization_mode() == Status::Ok;
+    if !ok {
+        let why = said.lock().unwrap_or_else(|p| p.into_inner()).clone();
+        return Err(format!(
+            "{id} does not initialise from its own start values: {why}"
+        ));
+    }
+    let fresh = M::new();
+    let table = M::build_table();
+    for v in table.iter() {
+        let Some((default_initial, _)) = initial_rules(v.causality, v.variability) else {
+            continue;
+        };
+        let initial = v.initial.or(default_initial);
+        let kept = initial == Some(Initial::Exact) || v.causality == Causality::Input;
+        if !(kept && needs_start(v.causality, initial)) {
+            continue;
+        }
+        let m = i.model();
+        let (before, after) = match &v.access {
+            Access::Real(g, _) => {
+                let (a, b) = (g(&fresh), g(m));
+                if a.to_bits() == b.to_bits() {
+                    continue;
+                }
+                (a.to_string(), b.to_string())
+            }
+            Access::Integer(g, _) if g(&fresh) != g(m) => (g(&fresh).to_string(), g(m).to_string()),
+            Access::Boolean(g, _) if g(&fresh) != g(m) => (g(&fresh).to_string(), g(m).to_string()),
+            Access::String(g, _) if g(&fresh) != g(m) => (g(&fresh), g(m)),
+            _ => continue,
+        };
+        let what = if v.causality == Causality::Input {
+            "an input"
+        } else {
+            "declared initial=\"exact\""
+        };
+        return Err(format!(
+            "{id}: '{}' is {what} with start {before}, but initialisation makes it {after}; \
+             declare it calculated (or approx), or leave it unchanged",
+            v.name
+        ));
+    }
+    Ok(())
+}
+
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")

@@ -320,7 +320,36 @@ pub unsafe fn instantiate<M: FmuModel>(
             }
         }
     }));
-    r.unwrap_or(std::ptr::null_mut())
+    r.unwrap_or_else(|p| {
+        // a panic while building the variable table or the model's start state: say so
+        // (a table that panics was shipped with a description it no longer matches)
+        let what = panic_text(&*p);
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            if functions.is_null() {
+                return;
+            }
+            // SAFETY: non-NULL pointer to the host's callback struct (checked above).
+            let cb = unsafe { &*functions };
+            if let Some(logger) = cb.logger {
+                let msg = format!(
+                    "fmi2Instantiate: {} could not be instantiated: the model panicked while building its variable table or start state ({what})",
+                    M::info().model_identifier
+                );
+                // SAFETY: logger and env come from the host's callback struct.
+                unsafe {
+                    call_logger(
+                        logger,
+                        cb.componentEnvironment,
+                        c"",
+                        Status::Fatal,
+                        "logStatusFatal",
+                        &msg,
+                    )
+                };
+            }
+        }));
+        std::ptr::null_mut()
+    })
 }
 
 /// # Safety

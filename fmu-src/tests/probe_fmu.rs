@@ -954,3 +954,54 @@ fn a_blob_cut_before_its_digest_or_inside_its_payload_is_named() {
     let cut = refusal(&blob[..n - 40]);
     assert!(cut.contains("bytes announced"), "{cut}");
 }
+
+const TABLE_CHILD: &str = "PROBE_TABLE_CHILD";
+
+#[test]
+fn an_instantiate_that_panics_logs_why() {
+    if std::env::var_os(TABLE_CHILD).is_some() {
+        // the child: the table panics while fmi2Instantiate builds it
+        let f = Fixture {
+            api: Api::load(&library()),
+            guid: "{any}".into(),
+        };
+        // SAFETY: this child runs this one test on one thread; nothing else reads the
+        // environment while it is set
+        unsafe { std::env::set_var("PROBE_PANIC_TABLE", "1") };
+        match Inst::new(&f.api, "broken", &f.guid, "", false) {
+            Ok(_) => panic!("instantiated with a panicking table"),
+            Err(log) => {
+                let line = log.last().expect("a log line");
+                assert_eq!(
+                    (line.1, line.2.as_str()),
+                    (fmu_check::host::FATAL, "logStatusFatal")
+                );
+                assert!(
+                    line.3.contains("Probe could not be instantiated"),
+                    "{}",
+                    line.3
+                );
+                assert!(
+                    line.3.contains("the Probe table is broken on purpose"),
+                    "{}",
+                    line.3
+                );
+            }
+        }
+        eprintln!("child done");
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "an_instantiate_that_panics_logs_why",
+            "--nocapture",
+            "--test-threads=1",
+        ])
+        .env(TABLE_CHILD, "1")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("child done"), "the child ran: {err}");
+}

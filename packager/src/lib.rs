@@ -5,7 +5,7 @@
 //! timestamp (1980-01-01) and fixed permissions, so the zip depends only on content.
 #![forbid(unsafe_code)]
 
-use fmu_src::describe::{describe, documentation_html};
+use fmu_src::describe::{check_initialisation, describe, documentation_html};
 use fmu_src::FmuModel;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -18,7 +18,9 @@ pub struct Entry {
 }
 
 fn xml_of<M: FmuModel>() -> Result<String, String> {
-    describe::<M>()?.to_xml().map_err(|e| e.to_string())
+    let md = describe::<M>()?;
+    check_initialisation::<M>()?;
+    md.to_xml().map_err(|e| e.to_string())
 }
 
 fn entry<M: FmuModel>() -> Entry {

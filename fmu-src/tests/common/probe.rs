@@ -69,6 +69,10 @@ impl FmuModel for Probe {
         &INFO
     }
     fn build_table() -> VariableTable<Self> {
+        // a table that panics while building, as one shipped with a stale description can
+        if std::env::var_os("PROBE_PANIC_TABLE").is_some() {
+            panic!("the Probe table is broken on purpose");
+        }
         type V = Variable<Probe>;
         VariableTable::new(vec![
             V::real(GAIN, "gain", |m| m.gain)

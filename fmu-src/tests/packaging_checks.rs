@@ -1,0 +1,91 @@
+//! `describe::check_initialisation`, which the packager runs before it writes an FMU:
+//! a value declared `exact` that initialisation changes, or a model that does not
+//! initialise from its own start values, is a packaging error naming the variable.
+#[path = "common/probe.rs"]
+mod probe;
+
+use fmu_src::describe::check_initialisation;
+use fmu_src::model_description::Initial;
+use fmu_src::{
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
+    VariableTable,
+};
+use serde::{Deserialize, Serialize};
+
+/// A heater whose initialisation computes its pressure output; `exact` says which
+/// declaration it carries, `fail` makes initialisation fail.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Heater<const EXACT: bool, const FAIL: bool> {
+    p: f64,
+}
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "Heater",
+    model_identifier: "Heater",
+    description: "a heater",
+    author: "tests",
+    version: "1",
+    license: "MIT",
+    default_experiment: Some(DefaultExperiment {
+        start_time: 0.0,
+        stop_time: 1.0,
+        tolerance: None,
+        step_size: 0.1,
+    }),
+    log_categories: &[],
+};
+
+impl<const EXACT: bool, const FAIL: bool> FmuModel for Heater<EXACT, FAIL> {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+    fn build_table() -> VariableTable<Self> {
+        let p = Variable::<Self>::real(1, "p", |m| m.p).output();
+        let p = if EXACT { p.initial(Initial::Exact) } else { p };
+        VariableTable::new(vec![p]).expect("table")
+    }
+    fn table_cache() -> &'static TableCache<Self> {
+        // a static cannot be generic: each call leaks a small fresh cache (tests only;
+        // the table is then never shared, which these checks do not need)
+        Box::leak(Box::new(TableCache::new()))
+    }
+    fn new() -> Self {
+        Heater { p: 1e5 }
+    }
+    fn initialize(&mut self, _t0: f64, _log: &mut Log) -> Result<(), ModelError> {
+        if FAIL {
+            return Err(ModelError::Invalid("no heat source".into()));
+        }
+        self.p = 3e5;
+        Ok(())
+    }
+    fn do_step(&mut self, _t: f64, _h: f64, _log: &mut Log) -> Result<StepEnd, ModelError> {
+        Ok(StepEnd::Continue)
+    }
+}
+
+#[test]
+fn an_exact_output_that_initialisation_changes_is_refused() {
+    let e = check_initialisation::<Heater<true, false>>().unwrap_err();
+    assert!(
+        e.contains("Heater: 'p' is declared initial=\"exact\" with start 100000, but initialisation makes it 300000"),
+        "{e}"
+    );
+    // declared calculated (the default for an output), the same model is fine
+    assert_eq!(check_initialisation::<Heater<false, false>>(), Ok(()));
+}
+
+#[test]
+fn a_model_that_does_not_initialise_from_its_start_values_is_refused() {
+    let e = check_initialisation::<Heater<false, true>>().unwrap_err();
+    assert!(
+        e.contains("Heater does not initialise from its own start values"),
+        "{e}"
+    );
+    assert!(e.contains("no heat source"), "{e}");
+}
+
+#[test]
+fn the_probe_keeps_every_exact_value_through_initialisation() {
+    assert_eq!(check_initialisation::<probe::Probe>(), Ok(()));
+}
