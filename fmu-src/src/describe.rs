@@ -56,12 +56,30 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
         }
     };
 
-    // Units: every unit used, in catalogue order, with all its display units.
-    let mut used_units: Vec<&'static units::UnitDef> = Vec::new();
+    // Units: every unit used, the catalogue's in catalogue order, then the model's own
+    // in their order, each with all its display units.
+    let own = M::units();
+    check_own_units(own)?;
+    let lookup = |u: &str| {
+        own.iter()
+            .position(|d| d.name == u)
+            .map(|i| (units::CATALOGUE.len() + i, &own[i]))
+            .or_else(|| {
+                units::CATALOGUE
+                    .iter()
+                    .position(|d| d.name == u)
+                    .map(|i| (i, &units::CATALOGUE[i]))
+            })
+    };
+    let mut used_units: Vec<(usize, &'static units::UnitDef)> = Vec::new();
     for v in table.iter() {
         if let Some(u) = v.unit {
-            let def = units::lookup(u)
-                .ok_or_else(|| format!("'{}': unit '{u}' is not in the unit catalogue", v.name))?;
+            let (rank, def) = lookup(u).ok_or_else(|| {
+                format!(
+                    "'{}': unit '{u}' is neither the model's own (FmuModel::units) nor in the unit catalogue",
+                    v.name
+                )
+            })?;
             if let Some(du) = v.display_unit {
                 if !def.display.iter().any(|d| d.name == du) {
                     return Err(format!(
@@ -70,18 +88,18 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
                     ));
                 }
             }
-            if !used_units.iter().any(|d| d.name == u) {
-                used_units.push(def);
+            if !used_units.iter().any(|d| d.1.name == u) {
+                used_units.push((rank, def));
             }
         } else if v.display_unit.is_some() {
             return Err(format!("'{}': a display unit needs a unit", v.name));
         }
     }
-    used_units.sort_by_key(|u| units::CATALOGUE.iter().position(|c| c.name == u.name));
+    used_units.sort_by_key(|u| u.0);
     let unit_definitions = (!used_units.is_empty()).then(|| UnitDefinitions {
         units: used_units
             .iter()
-            .map(|u| Unit {
+            .map(|(_, u)| Unit {
                 name: u.name.to_string(),
                 base_unit: Some(BaseUnitXml {
                     kg: u.base.kg,
@@ -92,8 +110,8 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
                     mol: u.base.mol,
                     cd: u.base.cd,
                     rad: u.base.rad,
-                    factor: None,
-                    offset: None,
+                    factor: (u.base.factor != 1.0).then_some(XsDouble(u.base.factor)),
+                    offset: (u.base.offset != 0.0).then_some(XsDouble(u.base.offset)),
                 }),
                 display_units: u
                     .display
@@ -251,6 +269,42 @@ fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVar
         initial: v.initial,
         kind,
     }
+}
+
+/// A model's own units must be well formed: names unique and non-empty, factors finite
+/// and non-zero, offsets finite.
+fn check_own_units(own: &[units::UnitDef]) -> Result<(), String> {
+    for (i, u) in own.iter().enumerate() {
+        let bad = |why: String| Err(format!("model unit '{}': {why}", u.name));
+        if u.name.is_empty() {
+            return Err(format!("model unit {i}: an empty name"));
+        }
+        if own[..i].iter().any(|o| o.name == u.name) {
+            return bad("declared twice".into());
+        }
+        let fine = |f: f64| f.is_finite() && f != 0.0;
+        if !fine(u.base.factor) || !u.base.offset.is_finite() {
+            return bad(format!(
+                "factor {} and offset {} must be finite, the factor non-zero",
+                u.base.factor, u.base.offset
+            ));
+        }
+        for (j, d) in u.display.iter().enumerate() {
+            if d.name.is_empty() || u.display[..j].iter().any(|o| o.name == d.name) {
+                return bad(format!(
+                    "display unit '{}' is empty or declared twice",
+                    d.name
+                ));
+            }
+            if !fine(d.factor) || !d.offset.is_finite() {
+                return bad(format!(
+                    "display unit '{}': factor {} and offset {} must be finite, the factor non-zero",
+                    d.name, d.factor, d.offset
+                ));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The GUID: the SHA-256 of the bytes of `modelDescription.xml` as the packager writes it,

@@ -212,6 +212,14 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         *self = *before;
     }
 
+    /// The model's own units, beside the catalogue of `model_description::units` (which
+    /// stays the default): name, SI base-unit exponents with factor and offset, display
+    /// units. A name the catalogue also has is taken from here. A variable naming a unit
+    /// in neither is a packaging error.
+    fn units() -> &'static [model_description::units::UnitDef] {
+        &[]
+    }
+
     /// Whether [`FmuModel::directional_derivative`] is implemented (the
     /// `providesDirectionalDerivative` flag follows it).
     const PROVIDES_DIRECTIONAL_DERIVATIVE: bool = false;

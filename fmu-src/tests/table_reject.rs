@@ -44,7 +44,7 @@ fn describe_cases() -> Vec<(&'static str, Vec<V>, &'static str)> {
         (
             "unknown unit",
             vec![a().unit("furlong"), b(), y()],
-            "'a': unit 'furlong' is not in the unit catalogue",
+            "'a': unit 'furlong' is neither the model's own (FmuModel::units) nor in the unit catalogue",
         ),
         (
             "unknown display unit",
