@@ -484,6 +484,51 @@ impl<'a> Inst<'a> {
         // SAFETY: an array of valid C strings of the given length.
         unsafe { (self.api.set_debug_logging)(self.c, on as c_int, ptrs.len(), ptrs.as_ptr()) }
     }
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&self) -> (Status, f64) {
+        let mut t = f64::NAN;
+        // SAFETY: live component, writable pointer.
+        let s = unsafe { (self.api.get_real_status)(self.c, 2, &mut t) };
+        (s, t)
+    }
+    /// fmi2GetBooleanStatus(fmi2Terminated), with the C value as it came.
+    pub fn terminated(&self) -> (Status, c_int) {
+        let mut b: c_int = -1;
+        // SAFETY: live component, writable pointer.
+        let s = unsafe { (self.api.get_boolean_status)(self.c, 3, &mut b) };
+        (s, b)
+    }
+    pub fn terminate(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.api.terminate)(self.c) }
+    }
+    pub fn reset(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.api.reset)(self.c) }
+    }
+    /// fmi2GetDirectionalDerivative of `unknowns` for the seed `seed` on `knowns`.
+    pub fn directional_derivative(
+        &self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> (Status, Vec<f64>) {
+        assert_eq!(knowns.len(), seed.len(), "one seed value per known");
+        let mut out = vec![f64::NAN; unknowns.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            (self.api.get_directional_derivative)(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
     pub fn get_state(&self) -> FmuState {
         let mut s: FmuState = std::ptr::null_mut();
         // SAFETY: live component, writable pointer.

@@ -355,12 +355,11 @@ pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
 /// outputs and locals) and every input keeps its start value through
 /// fmi2ExitInitializationMode. A value that initialisation computes must be declared
 /// `calculated` (or `approx`), or a host that trusts the start value is misled.
-pub fn check_initialisation<M: FmuModel>() -> Result<(), String> {
+pub fn check_initialisation<M: FmuModel>(md: &ModelDescription) -> Result<(), String> {
     use crate::instance::Instance;
     use crate::model::Status;
     use std::sync::{Arc, Mutex};
     let id = M::info().model_identifier;
-    let md = describe::<M>()?;
     let said = Arc::new(Mutex::new(String::new()));
     let sink_said = said.clone();
     let sink = Box::new(move |st: Status, _: &str, msg: &str| {
@@ -392,20 +391,10 @@ pub fn check_initialisation<M: FmuModel>() -> Result<(), String> {
         if !(kept && needs_start(v.causality, initial)) {
             continue;
         }
-        let m = i.model();
-        let (before, after) = match &v.access {
-            Access::Real(g, _) => {
-                let (a, b) = (g(&fresh), g(m));
-                if a.to_bits() == b.to_bits() {
-                    continue;
-                }
-                (a.to_string(), b.to_string())
-            }
-            Access::Integer(g, _) if g(&fresh) != g(m) => (g(&fresh).to_string(), g(m).to_string()),
-            Access::Boolean(g, _) if g(&fresh) != g(m) => (g(&fresh).to_string(), g(m).to_string()),
-            Access::String(g, _) if g(&fresh) != g(m) => (g(&fresh), g(m)),
-            _ => continue,
-        };
+        let (before, after) = (v.access.text(&fresh), v.access.text(i.model()));
+        if before == after {
+            continue;
+        }
         let what = if v.causality == Causality::Input {
             "an input"
         } else {
@@ -433,12 +422,7 @@ pub fn documentation_html<M: FmuModel>() -> String {
     let fresh = M::new();
     let mut rows = String::new();
     for v in M::build_table().iter() {
-        let start = match &v.access {
-            Access::Real(g, _) => format!("{}", g(&fresh)),
-            Access::Integer(g, _) => g(&fresh).to_string(),
-            Access::Boolean(g, _) => g(&fresh).to_string(),
-            Access::String(g, _) => g(&fresh),
-        };
+        let start = v.access.text(&fresh);
         let range = match (v.min, v.max) {
             (None, None) => String::new(),
             (a, b) => format!(

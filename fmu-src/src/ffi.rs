@@ -40,16 +40,16 @@ const FMI2_COSIMULATION: fmi2Type = 1;
 /// Counts above this are refused as implausible (no model has 16 M variables).
 const MAX_COUNT: usize = 1 << 24;
 
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
->;
+/// The host's logger function (the standard's fmi2CallbackLogger, when given).
+pub type fmi2LoggerFn = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+pub type fmi2CallbackLogger = Option<fmi2LoggerFn>;
 
 #[repr(C)]
 pub struct fmi2CallbackFunctions {
@@ -84,14 +84,7 @@ fn c_text(s: &str) -> CString {
 /// # Safety
 /// `logger` must be the host's fmi2CallbackLogger and `env` its componentEnvironment.
 unsafe fn call_logger(
-    logger: unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
+    logger: fmi2LoggerFn,
     env: fmi2ComponentEnvironment,
     name: &CStr,
     status: Status,
@@ -229,6 +222,21 @@ fn quiet_panics() {
     ONCE.call_once(|| std::panic::set_hook(Box::new(|_| {})));
 }
 
+/// The host's logger and its environment from the callback struct, if it gave one.
+///
+/// # Safety
+/// `functions` is NULL or points to a valid `fmi2CallbackFunctions`.
+unsafe fn host_logger(
+    functions: *const fmi2CallbackFunctions,
+) -> Option<(fmi2LoggerFn, fmi2ComponentEnvironment)> {
+    if functions.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL and valid per the contract.
+    let cb = unsafe { &*functions };
+    cb.logger.map(|l| (l, cb.componentEnvironment))
+}
+
 /// # Safety
 /// FMI 2.0 fmi2Instantiate contract.
 pub unsafe fn instantiate<M: FmuModel>(
@@ -241,16 +249,12 @@ pub unsafe fn instantiate<M: FmuModel>(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     quiet_panics();
+    // SAFETY: NULL or the host's callback struct, valid for the instance's life.
+    let host = unsafe { host_logger(functions) };
     let r = catch_unwind(AssertUnwindSafe(|| {
-        if functions.is_null() {
-            return std::ptr::null_mut();
-        }
-        // SAFETY: non-NULL pointer to the host's callback struct, valid for the instance's life.
-        let cb = unsafe { &*functions };
-        let Some(logger) = cb.logger else {
+        let Some((logger, env)) = host else {
             return std::ptr::null_mut();
         };
-        let env = cb.componentEnvironment;
         if instanceName.is_null() {
             // SAFETY: logger and env come from the host's callback struct.
             unsafe {
@@ -325,26 +329,14 @@ pub unsafe fn instantiate<M: FmuModel>(
         // (a table that panics was shipped with a description it no longer matches)
         let what = panic_text(&*p);
         let _ = catch_unwind(AssertUnwindSafe(|| {
-            if functions.is_null() {
-                return;
-            }
-            // SAFETY: non-NULL pointer to the host's callback struct (checked above).
-            let cb = unsafe { &*functions };
-            if let Some(logger) = cb.logger {
+            if let Some((logger, env)) = host {
                 let msg = format!(
                     "fmi2Instantiate: {} could not be instantiated: the model panicked while building its variable table or start state ({what})",
                     M::info().model_identifier
                 );
                 // SAFETY: logger and env come from the host's callback struct.
                 unsafe {
-                    call_logger(
-                        logger,
-                        cb.componentEnvironment,
-                        c"",
-                        Status::Fatal,
-                        "logStatusFatal",
-                        &msg,
-                    )
+                    call_logger(logger, env, c"", Status::Fatal, "logStatusFatal", &msg)
                 };
             }
         }));

@@ -362,39 +362,29 @@ mod tests {
 
     #[test]
     fn newtypes_enum_variants_and_maps_are_looked_into() {
-        let find = |v: &dyn erased::Ser| v.first();
-        assert_eq!(find(&Metres(1.0)), None);
-        assert_eq!(find(&Metres(f64::NAN)).map(|f| f.0), Some("(value)".into()));
-        assert_eq!(find(&Reading::Missing), None);
+        assert_eq!(first_non_finite(&Metres(1.0)), None);
         assert_eq!(
-            find(&Reading::Value(f64::INFINITY)).map(|f| f.0),
+            first_non_finite(&Metres(f64::NAN)).map(|f| f.0),
+            Some("(value)".into())
+        );
+        assert_eq!(first_non_finite(&Reading::Missing), None);
+        assert_eq!(
+            first_non_finite(&Reading::Value(f64::INFINITY)).map(|f| f.0),
             Some("Value".into())
         );
         let r = Reading::Range {
             lo: 0.0,
             hi: f64::NAN,
         };
-        assert_eq!(find(&r).map(|f| f.0), Some("hi".into()));
-        assert_eq!(find(&Table(vec![(1.0, 2.0), (3.0, 4.0)])), None);
+        assert_eq!(first_non_finite(&r).map(|f| f.0), Some("hi".into()));
+        assert_eq!(first_non_finite(&Table(vec![(1.0, 2.0), (3.0, 4.0)])), None);
         assert!(
-            find(&Table(vec![(1.0, 2.0), (3.0, f64::NAN)])).is_some(),
+            first_non_finite(&Table(vec![(1.0, 2.0), (3.0, f64::NAN)])).is_some(),
             "a value"
         );
         assert!(
-            find(&Table(vec![(1.0, 2.0), (f64::NAN, 4.0)])).is_some(),
+            first_non_finite(&Table(vec![(1.0, 2.0), (f64::NAN, 4.0)])).is_some(),
             "a key"
         );
-    }
-
-    /// `first_non_finite` behind a trait object, so one closure takes every test type.
-    mod erased {
-        pub trait Ser {
-            fn first(&self) -> Option<(String, f64)>;
-        }
-        impl<T: serde::Serialize> Ser for T {
-            fn first(&self) -> Option<(String, f64)> {
-                super::first_non_finite(self)
-            }
-        }
     }
 }

@@ -1008,7 +1008,7 @@ fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
     if let Some(stop) = c.stop {
         // fmi2DoStep lets the last step pass the stop time by STEP_TOL of its size (at most
         // the whole run) plus rounding
-        let slack = STEP_TOL * (c.time - c.start) + 8.0 * f64::EPSILON * c.time.abs().max(1.0);
+        let slack = c.tolerance(c.time - c.start);
         if c.time > stop + slack {
             return bad(format!("time {} is after stop time {stop}", c.time));
         }

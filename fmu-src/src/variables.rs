@@ -18,6 +18,19 @@ pub enum Access<M> {
     String(Get<M, String>, Option<Set<M, String>>),
 }
 
+impl<M> Access<M> {
+    /// The value in `m` as text (a Real in its shortest exact form: two Reals give the
+    /// same text only if they are the same number).
+    pub fn text(&self, m: &M) -> String {
+        match self {
+            Access::Real(g, _) => g(m).to_string(),
+            Access::Integer(g, _) => g(m).to_string(),
+            Access::Boolean(g, _) => g(m).to_string(),
+            Access::String(g, _) => g(m),
+        }
+    }
+}
+
 /// The FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BaseType {

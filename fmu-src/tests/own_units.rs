@@ -2,13 +2,12 @@
 //! for a small DC motor, and a non-SI unit with a factor. They reach the description
 //! with their exponents, factors and display units, in a stable order after the
 //! catalogue's; malformed ones and unknown names are packaging errors.
+#[path = "common/test_model.rs"]
+mod test_model;
 use fmu_src::describe::describe;
 use fmu_src::model_description::units::{BaseUnit, DisplayUnitDef, UnitDef};
 use fmu_src::model_description::{rules, ModelDescription};
-use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
-    VariableTable,
-};
+use fmu_src::{FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable, VariableTable};
 use serde::{Deserialize, Serialize};
 
 const fn base(kg: i32, m: i32, s: i32, a: i32) -> BaseUnit {
@@ -69,21 +68,7 @@ struct Motor<const UNITS: usize> {
     x: f64,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Motor",
-    model_identifier: "Motor",
-    description: "a DC motor",
-    author: "tests",
-    version: "1",
-    license: "MIT",
-    default_experiment: Some(DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        tolerance: None,
-        step_size: 0.1,
-    }),
-    log_categories: &[],
-};
+static INFO: ModelInfo = test_model::info("Motor", "a DC motor");
 
 /// The unit sets the tests try: 0 the motor's, 1 none, 2 a duplicate, 3 a zero factor.
 fn unit_set(k: usize) -> &'static [UnitDef] {
@@ -142,8 +127,7 @@ impl<const UNITS: usize> FmuModel for Motor<UNITS> {
         .expect("table")
     }
     fn table_cache() -> &'static TableCache<Self> {
-        // a static cannot be generic: a small fresh cache per call (tests only)
-        Box::leak(Box::new(TableCache::new()))
+        test_model::leaked_cache()
     }
     fn new() -> Self {
         Motor {

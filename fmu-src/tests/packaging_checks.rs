@@ -3,13 +3,12 @@
 //! initialise from its own start values, is a packaging error naming the variable.
 #[path = "common/probe.rs"]
 mod probe;
+#[path = "common/test_model.rs"]
+mod test_model;
 
-use fmu_src::describe::check_initialisation;
+use fmu_src::describe::{check_initialisation, describe};
 use fmu_src::model_description::Initial;
-use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
-    VariableTable,
-};
+use fmu_src::{FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable, VariableTable};
 use serde::{Deserialize, Serialize};
 
 /// A heater whose initialisation computes its pressure output; `exact` says which
@@ -19,21 +18,7 @@ struct Heater<const EXACT: bool, const FAIL: bool> {
     p: f64,
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Heater",
-    model_identifier: "Heater",
-    description: "a heater",
-    author: "tests",
-    version: "1",
-    license: "MIT",
-    default_experiment: Some(DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        tolerance: None,
-        step_size: 0.1,
-    }),
-    log_categories: &[],
-};
+static INFO: ModelInfo = test_model::info("Heater", "a heater");
 
 impl<const EXACT: bool, const FAIL: bool> FmuModel for Heater<EXACT, FAIL> {
     fn info() -> &'static ModelInfo {
@@ -45,9 +30,7 @@ impl<const EXACT: bool, const FAIL: bool> FmuModel for Heater<EXACT, FAIL> {
         VariableTable::new(vec![p]).expect("table")
     }
     fn table_cache() -> &'static TableCache<Self> {
-        // a static cannot be generic: each call leaks a small fresh cache (tests only;
-        // the table is then never shared, which these checks do not need)
-        Box::leak(Box::new(TableCache::new()))
+        test_model::leaked_cache()
     }
     fn new() -> Self {
         Heater { p: 1e5 }
@@ -64,20 +47,25 @@ impl<const EXACT: bool, const FAIL: bool> FmuModel for Heater<EXACT, FAIL> {
     }
 }
 
+/// What the packager runs: the description, then the initialisation check.
+fn checked<M: FmuModel>() -> Result<(), String> {
+    check_initialisation::<M>(&describe::<M>()?)
+}
+
 #[test]
 fn an_exact_output_that_initialisation_changes_is_refused() {
-    let e = check_initialisation::<Heater<true, false>>().unwrap_err();
+    let e = checked::<Heater<true, false>>().unwrap_err();
     assert!(
         e.contains("Heater: 'p' is declared initial=\"exact\" with start 100000, but initialisation makes it 300000"),
         "{e}"
     );
     // declared calculated (the default for an output), the same model is fine
-    assert_eq!(check_initialisation::<Heater<false, false>>(), Ok(()));
+    assert_eq!(checked::<Heater<false, false>>(), Ok(()));
 }
 
 #[test]
 fn a_model_that_does_not_initialise_from_its_start_values_is_refused() {
-    let e = check_initialisation::<Heater<false, true>>().unwrap_err();
+    let e = checked::<Heater<false, true>>().unwrap_err();
     assert!(
         e.contains("Heater does not initialise from its own start values"),
         "{e}"
@@ -87,5 +75,5 @@ fn a_model_that_does_not_initialise_from_its_start_values_is_refused() {
 
 #[test]
 fn the_probe_keeps_every_exact_value_through_initialisation() {
-    assert_eq!(check_initialisation::<probe::Probe>(), Ok(()));
+    assert_eq!(checked::<probe::Probe>(), Ok(()));
 }

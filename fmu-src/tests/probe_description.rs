@@ -114,25 +114,18 @@ fn the_model_structure_lists_outputs_and_the_calculated_ones_as_initial_unknowns
         .collect();
     initial.sort();
     assert_eq!(listed(&md.model_structure.initial_unknowns), initial);
-    let y = md
-        .model_structure
-        .outputs
-        .as_ref()
-        .unwrap()
-        .unknowns
-        .iter()
-        .find(|u| u.index == index("y"))
-        .unwrap();
-    assert_eq!(y.dependencies, Some(index("u").to_string()));
-    let level = md
-        .model_structure
-        .outputs
-        .as_ref()
-        .unwrap()
-        .unknowns
-        .iter()
-        .find(|u| u.index == index("level"))
-        .unwrap();
+    let output = |n: &str| {
+        md.model_structure
+            .outputs
+            .as_ref()
+            .unwrap()
+            .unknowns
+            .iter()
+            .find(|u| u.index == index(n))
+            .unwrap()
+    };
+    assert_eq!(output("y").dependencies, Some(index("u").to_string()));
+    let level = output("level");
     assert_eq!(
         level.dependencies.as_deref(),
         Some(""),

@@ -143,9 +143,8 @@ fn steps_integrate_and_feedthrough_is_immediate() {
         (i.get_real(LEVEL) - 1.1).abs() < 1e-12,
         "disabled: no inflow"
     );
-    let mut t = 0.0;
-    // SAFETY: live component, writable pointer.
-    assert_eq!(unsafe { (f.api.get_real_status)(i.c, 2, &mut t) }, OK);
+    let (st, t) = i.last_successful_time();
+    assert_eq!(st, OK);
     assert!((t - 1.3).abs() < 1e-12, "last successful time {t}");
 }
 
@@ -261,17 +260,16 @@ fn a_discarded_step_keeps_the_state_and_the_time() {
     assert!(last(&i).contains("is above 50"), "{}", last(&i));
     assert_eq!(i.get_real(LEVEL), level);
     assert_eq!(i.get_integer(STEPS), (OK, 1));
-    let (mut t, mut term) = (0.0, 7);
-    // SAFETY: live component, writable pointers.
-    unsafe {
-        assert_eq!((f.api.get_real_status)(i.c, 2, &mut t), OK);
-        assert_eq!((f.api.get_boolean_status)(i.c, 3, &mut term), OK);
-    }
+    let (st, t) = i.last_successful_time();
+    assert_eq!(st, OK);
     assert!((t - 0.1).abs() < 1e-15, "{t}");
-    assert_eq!(term, 0, "a discarded step does not ask to terminate");
+    assert_eq!(
+        i.terminated(),
+        (OK, 0),
+        "a discarded step does not ask to terminate"
+    );
     assert_eq!(i.step(0.1, 0.1), ERROR, "no step after a discard");
-    // SAFETY: live component.
-    assert_eq!(unsafe { (f.api.terminate)(i.c) }, OK);
+    assert_eq!(i.terminate(), OK);
 }
 
 #[test]
@@ -295,13 +293,9 @@ fn a_model_that_ends_the_run_says_so_through_the_terminated_status() {
         "{}",
         last(&i)
     );
-    let (mut t, mut term) = (0.0, 0);
-    // SAFETY: live component, writable pointers.
-    unsafe {
-        assert_eq!((f.api.get_boolean_status)(i.c, 3, &mut term), OK);
-        assert_eq!((f.api.get_real_status)(i.c, 2, &mut t), OK);
-    }
-    assert_eq!(term, 1);
+    assert_eq!(i.terminated(), (OK, 1));
+    let (st, t) = i.last_successful_time();
+    assert_eq!(st, OK);
     assert!((t - 1.0).abs() < 1e-15, "the last step completed: {t}");
     assert_eq!(i.get_integer(STEPS), (OK, 4));
 }
@@ -384,20 +378,7 @@ fn directional_derivatives_follow_the_declared_dependencies() {
     let f = fixture();
     let i = f.running(2.0);
     let call = |unknowns: &[u32], knowns: &[u32], seed: &[f64]| {
-        let mut out = vec![f64::NAN; unknowns.len()];
-        // SAFETY: arrays of the given lengths.
-        let s = unsafe {
-            (f.api.get_directional_derivative)(
-                i.c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        (s, out)
+        i.directional_derivative(unknowns, knowns, seed)
     };
     // y = gain·u depends directly on u only (a parameter is no known of a step)
     assert_eq!(call(&[Y, LEVEL], &[U], &[1.0]), (OK, vec![2.0, 0.0]));
@@ -460,8 +441,7 @@ fn a_restored_state_continues_exactly_and_a_reset_starts_over() {
     bad[n / 2] ^= 1;
     assert_eq!(j.deserialize(&bad).0, ERROR);
     assert_eq!(j.deserialize(&blob[..n - 1]).0, ERROR, "a truncated blob");
-    // SAFETY: live component.
-    assert_eq!(unsafe { (f.api.reset)(j.c) }, OK);
+    assert_eq!(j.reset(), OK);
     assert_eq!(
         j.step(0.0, 0.1),
         ERROR,
@@ -535,18 +515,8 @@ fn a_failed_step_is_rolled_back_and_leaves_the_error_state() {
     );
     let s = i.get_state();
     i.free_state(s);
-    // SAFETY: live component.
-    assert_eq!(
-        unsafe { (f.api.terminate)(i.c) },
-        OK,
-        "the error state can be terminated"
-    );
-    // SAFETY: live component.
-    assert_eq!(
-        unsafe { (f.api.reset)(i.c) },
-        OK,
-        "the error state can be reset"
-    );
+    assert_eq!(i.terminate(), OK, "the error state can be terminated");
+    assert_eq!(i.reset(), OK, "the terminated instance can be reset");
     i.init(0.0, None);
     assert_eq!(
         i.get_integer(MODE),
@@ -574,12 +544,7 @@ fn a_fatal_step_and_a_panic_leave_only_free_instance() {
         }
         assert_ne!(i.step(0.1, 0.1), OK);
         assert_ne!(i.get_reals(&[LEVEL]).0, OK);
-        // SAFETY: live component.
-        assert_ne!(
-            unsafe { (f.api.reset)(i.c) },
-            OK,
-            "mode {mode}: no reset after fmi2Fatal"
-        );
+        assert_ne!(i.reset(), OK, "mode {mode}: no reset after fmi2Fatal");
         assert_ne!(i.set_debug_logging(true, &[]), OK);
     }
 }
@@ -688,13 +653,6 @@ fn states_are_bounded_in_size_and_refused_by_their_first_fault() {
     i.free_state(s);
 }
 
-fn last_successful_time(f: &Fixture, i: &Inst) -> f64 {
-    let mut t = f64::NAN;
-    // SAFETY: live component, writable pointer.
-    assert_eq!(unsafe { (f.api.get_real_status)(i.c, 2, &mut t) }, OK);
-    t
-}
-
 #[test]
 fn the_clock_sums_steps_without_drift() {
     let f = fixture();
@@ -705,8 +663,8 @@ fn the_clock_sums_steps_without_drift() {
         t += 0.01; // the host's plain sum drifts; the FMU accepts it within tolerance
     }
     assert_eq!(
-        last_successful_time(&f, &i),
-        1000.0,
+        i.last_successful_time(),
+        (OK, 1000.0),
         "compensated: exactly 1000"
     );
     assert!((t - 1000.0).abs() > 1e-10, "the plain sum drifted ({t})");
@@ -787,6 +745,20 @@ fn counts_up_to_the_plausible_limit_are_served_and_larger_ones_refused_unread() 
 /// Set by the parent test for the child process it runs.
 const PANIC_CHILD: &str = "PROBE_PANIC_CHILD";
 
+/// Runs `test` of this binary alone in a child process with `flag` set in its
+/// environment; asserts it passed and ran to its end ("child done"); returns its stderr.
+fn in_child(test: &str, flag: &str) -> String {
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", test, "--nocapture", "--test-threads=1"])
+        .env(flag, "1")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(out.status.success(), "{err}");
+    assert!(err.contains("child done"), "the child ran: {err}");
+    err
+}
+
 #[test]
 fn a_panic_in_the_model_prints_nothing_on_the_hosts_stderr() {
     if std::env::var_os(PANIC_CHILD).is_some() {
@@ -797,19 +769,10 @@ fn a_panic_in_the_model_prints_nothing_on_the_hosts_stderr() {
         eprintln!("child done");
         return;
     }
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "a_panic_in_the_model_prints_nothing_on_the_hosts_stderr",
-            "--nocapture",
-            "--test-threads=1",
-        ])
-        .env(PANIC_CHILD, "1")
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{err}");
-    assert!(err.contains("child done"), "the child ran: {err}");
+    let err = in_child(
+        "a_panic_in_the_model_prints_nothing_on_the_hosts_stderr",
+        PANIC_CHILD,
+    );
     assert!(
         !err.contains("the probe panics"),
         "the panic reached stderr: {err}"
@@ -991,17 +954,5 @@ fn an_instantiate_that_panics_logs_why() {
         eprintln!("child done");
         return;
     }
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "an_instantiate_that_panics_logs_why",
-            "--nocapture",
-            "--test-threads=1",
-        ])
-        .env(TABLE_CHILD, "1")
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{err}");
-    assert!(err.contains("child done"), "the child ran: {err}");
+    in_child("an_instantiate_that_panics_logs_why", TABLE_CHILD);
 }

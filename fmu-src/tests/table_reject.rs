@@ -2,10 +2,11 @@
 //! [`VariableTable::new`] must refuse, and tables it accepts but [`describe::describe`]
 //! must refuse (unknown units, ranges that exclude the start value, illegal
 //! combinations, dependencies on nothing), each with the message a model author sees.
+#[path = "common/test_model.rs"]
+mod test_model;
 use fmu_src::model_description::{Initial, Variability};
 use fmu_src::{
-    describe, DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache,
-    Variable, VariableTable,
+    describe, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable, VariableTable,
 };
 use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -144,21 +145,7 @@ static CASE: AtomicUsize = AtomicUsize::new(VALID);
 const VALID: usize = usize::MAX;
 static SERIAL: Mutex<()> = Mutex::new(());
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Probe",
-    model_identifier: "Probe",
-    description: "validator probe",
-    author: "tests",
-    version: "0",
-    license: "MIT",
-    default_experiment: Some(DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 1.0,
-        tolerance: None,
-        step_size: 0.1,
-    }),
-    log_categories: &[],
-};
+static INFO: ModelInfo = test_model::info("Probe", "validator probe");
 
 impl FmuModel for Probe {
     fn info() -> &'static ModelInfo {

@@ -19,7 +19,7 @@ pub struct Entry {
 
 fn xml_of<M: FmuModel>() -> Result<String, String> {
     let md = describe::<M>()?;
-    check_initialisation::<M>()?;
+    check_initialisation::<M>(&md)?;
     md.to_xml().map_err(|e| e.to_string())
 }
 

@@ -573,21 +573,8 @@ fn clog_directional_derivatives_match_finite_differences() {
         u.vr("penetration"),
     );
     i.init(0.0, None);
-    let dd = |unknowns: &[u32], knowns: &[u32], seed: &[f64]| -> (Status, Vec<f64>) {
-        let mut out = vec![0.0; unknowns.len()];
-        // SAFETY: arrays of the lengths passed.
-        let s = unsafe {
-            (api.get_directional_derivative)(
-                i.c,
-                unknowns.as_ptr(),
-                unknowns.len(),
-                knowns.as_ptr(),
-                knowns.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        (s, out)
+    let dd = |unknowns: &[u32], knowns: &[u32], seed: &[f64]| {
+        i.directional_derivative(unknowns, knowns, seed)
     };
     let fd = |vr: u32, at: f64, h: f64| -> f64 {
         assert_eq!(i.set_real(vr, at + h), OK);

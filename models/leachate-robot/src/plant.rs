@@ -172,10 +172,10 @@ impl Plant {
         (comp, theta_d + comp + self.offsets)
     }
 
-    /// The command at time t without its rate: what outputs report at a communication
-    /// point inside an integration step already taken (the next step starts from that
-    /// step's end, never from here). It skips the IK rate and the compensation's
-    /// directional derivative, half of the command's cost.
+    /// The command at time t without its rate ([`Plant::command`] adds it): what outputs
+    /// report at a communication point inside an integration step already taken (the
+    /// next step starts from that step's end, never from here). It skips the IK rate and
+    /// the compensation's directional derivative, half of the command's cost.
     pub fn reported_command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
         let theta_d = match self.mode {
             TrajectoryMode::PaperLine => self.line_target(t)?,
@@ -193,39 +193,22 @@ impl Plant {
     /// The command at time t. `held` is the desired configuration for external
     /// trajectories (decided at the start of the communication step).
     pub fn command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
-        match self.mode {
-            TrajectoryMode::PaperLine => {
-                let theta_d = self.line_target(t)?;
-                let (comp, theta_cmd) = self.set_point(&theta_d, &inp.force);
-                // rate: the IK rate of the line velocity (drill direction held), the
-                // ripple's rate, and the compensation's directional derivative
-                let j = self.line.ripple_joint.clamp(1, 5) - 1;
-                let mut theta_d_rate =
-                    inverse_rate(&forward(&self.model, &theta_d), &self.line.velocity(t))
-                        .ok_or_else(|| {
-                            format!("the line passes a singular configuration at t = {t} s")
-                        })?;
-                theta_d_rate[j] += self.line.ripple_rate(t);
-                const EPS: f64 = 1e-3;
-                let (comp_ahead, _) = self.set_point(&(theta_d + theta_d_rate * EPS), &inp.force);
-                let omega_cmd = theta_d_rate + (comp_ahead - comp) / EPS;
-                Ok(Command {
-                    theta_d,
-                    comp,
-                    theta_cmd,
-                    omega_cmd,
-                })
-            }
-            _ => {
-                let (comp, theta_cmd) = self.set_point(held, &inp.force);
-                Ok(Command {
-                    theta_d: *held,
-                    comp,
-                    theta_cmd,
-                    omega_cmd: Vec5::zeros(),
-                })
-            }
+        let mut c = self.reported_command(t, held, inp)?;
+        if self.mode == TrajectoryMode::PaperLine {
+            // rate: the IK rate of the line velocity (drill direction held), the ripple's
+            // rate, and the compensation's directional derivative (held targets: zero)
+            let j = self.line.ripple_joint.clamp(1, 5) - 1;
+            let mut theta_d_rate =
+                inverse_rate(&forward(&self.model, &c.theta_d), &self.line.velocity(t))
+                    .ok_or_else(|| {
+                        format!("the line passes a singular configuration at t = {t} s")
+                    })?;
+            theta_d_rate[j] += self.line.ripple_rate(t);
+            const EPS: f64 = 1e-3;
+            let (comp_ahead, _) = self.set_point(&(c.theta_d + theta_d_rate * EPS), &inp.force);
+            c.omega_cmd = theta_d_rate + (comp_ahead - c.comp) / EPS;
         }
+        Ok(c)
     }
 
     fn motor_side(&self, y: &Y, cmd: &Command) -> (Vec5, Vec5) {

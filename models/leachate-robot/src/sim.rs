@@ -148,22 +148,10 @@ pub const ANALYSIS_EVERY: u32 = 8;
 
 /// The Jacobian and its factorisation, shared between clones (a cache: not part of the
 /// serialised state, rebuilt from the anchor when missing).
-#[derive(Clone)]
+#[derive(Clone, Default)]
 struct LuCache {
     jac: Option<Arc<Jmat>>,
     lu: Option<(f64, Arc<Factored>)>,
-    /// The step limit the Jacobian's unstable eigenvalues set (s).
-    limit: f64,
-}
-
-impl Default for LuCache {
-    fn default() -> Self {
-        LuCache {
-            jac: None,
-            lu: None,
-            limit: f64::INFINITY,
-        }
-    }
 }
 
 /// Growth rates below this (1/s) are not treated as unstable (integrators and slow
@@ -356,7 +344,6 @@ impl Problem<NY> for Stepper<'_> {
                 let limit = unstable_step_limit(&jac);
                 a.step_limit = limit.is_finite().then_some(limit);
             }
-            self.lu.limit = a.step_limit.unwrap_or(f64::INFINITY);
             self.lu.jac = Some(Arc::new(jac));
             self.lu.lu = None;
         }
@@ -376,7 +363,11 @@ impl Problem<NY> for Stepper<'_> {
     }
 
     fn step_limit(&self) -> f64 {
-        self.lu.limit
+        // the anchor's: the last eigen-analysis, part of the state
+        self.anchor
+            .as_ref()
+            .and_then(|a| a.step_limit)
+            .unwrap_or(f64::INFINITY)
     }
 
     fn solve(&self, b: &Y) -> Y {
