@@ -1038,13 +1038,8 @@ fn article(causality: &str) -> String {
 
 /// The first Real output or local that is not finite, described.
 fn first_non_finite_output<M: FmuModel>(table: &VariableTable<M>, m: &M) -> Option<String> {
-    table.iter().find_map(|v| match &v.access {
-        Access::Real(g, _)
-            if matches!(
-                v.causality,
-                Causality::Output | Causality::Local | Causality::CalculatedParameter
-            ) =>
-        {
+    table.computed_reals().find_map(|v| match &v.access {
+        Access::Real(g, _) => {
             let x = g(m);
             (!x.is_finite()).then(|| format!("'{}' = {x}", v.name))
         }

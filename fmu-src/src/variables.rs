@@ -264,6 +264,9 @@ pub struct VariableTable<M> {
     vars: Vec<Variable<M>>,
     /// (value reference, index into `vars`), sorted by value reference.
     by_vr: Vec<(u32, usize)>,
+    /// Indices of the Reals a step must leave finite (outputs, locals, calculated
+    /// parameters), in table order: checked after every step without walking the table.
+    computed_reals: Vec<usize>,
 }
 
 impl<M> VariableTable<M> {
@@ -304,7 +307,23 @@ impl<M> VariableTable<M> {
                 ));
             }
         }
-        Ok(VariableTable { vars, by_vr })
+        let computed_reals = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                matches!(v.access, Access::Real(..))
+                    && matches!(
+                        v.causality,
+                        Causality::Output | Causality::Local | Causality::CalculatedParameter
+                    )
+            })
+            .map(|(i, _)| i)
+            .collect();
+        Ok(VariableTable {
+            vars,
+            by_vr,
+            computed_reals,
+        })
     }
 
     pub fn get(&self, vr: u32) -> Option<&Variable<M>> {
@@ -323,6 +342,11 @@ impl<M> VariableTable<M> {
         self.by_name(name)
             .map(|v| v.vr)
             .unwrap_or_else(|| panic!("no variable '{name}'"))
+    }
+
+    /// The Real outputs, locals and calculated parameters, in table order.
+    pub fn computed_reals(&self) -> impl Iterator<Item = &Variable<M>> + '_ {
+        self.computed_reals.iter().map(|&i| &self.vars[i])
     }
 
     pub fn iter(&self) -> std::slice::Iter<'_, Variable<M>> {
