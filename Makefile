@@ -19,12 +19,13 @@ fmu:
 	target/release/packager fmu target/release target/fmu
 	target/release/packager test-fmu target/release target/fmu-test
 
-$(VENV)/.ready: requirements.txt
+$(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	$(PY) -m pip install -q --disable-pip-version-check --no-build-isolation --no-deps -e studies
 	touch $@
 
-## venv: the Python virtual environment with pinned fmpy
+## venv: the Python virtual environment with pinned fmpy and the study package (editable)
 venv: $(VENV)/.ready
 
 ## demo: the paper's scenario through fmpy
@@ -33,17 +34,17 @@ demo: fmu venv
 
 ## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv
 studies-quick: fmu venv
-	$(PY) examples/study_table7.py --workers 2 --no-progress
+	$(VENV)/bin/leachate-studies table7 --workers 2 --no-progress
 
 ## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8, clog coupling + SSP)
 studies: fmu venv
-	$(PY) examples/study_table7.py --workers 2
-	$(PY) examples/study_montecarlo.py --workers 2 --samples 1000
-	$(PY) examples/study_montecarlo.py --workers 2 --samples 1000 --hydraulics
-	$(PY) examples/study_calibration_temperature.py --workers 2
-	$(PY) examples/study_calibration_temperature.py --workers 2 --hydraulics
-	$(PY) examples/study_table8.py --workers 2
-	$(PY) examples/study_clog_coupling.py --ssp
+	$(VENV)/bin/leachate-studies table7 --workers 2
+	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000
+	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000 --hydraulics --out target/studies/hydraulic
+	$(VENV)/bin/leachate-studies calibration --workers 2
+	$(VENV)/bin/leachate-studies calibration --workers 2 --hydraulics --out target/studies/hydraulic
+	$(VENV)/bin/leachate-studies table8 --workers 2
+	$(VENV)/bin/leachate-studies clog --ssp
 
 lint:
 	$(CARGO) fmt --all -- --check

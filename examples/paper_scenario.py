@@ -5,8 +5,6 @@ Prints Table 6 (max |e| per axis and reduction η) for compensation off / paper 
 with ideal actuators (the paper's assumption) and with hydraulic actuators, then writes
 the Fig 13 plot (e_x, e_y, e_z along the line) to target/demo/fig13_errors.png.
 """
-import pathlib
-import sys
 import time
 
 import matplotlib
@@ -15,8 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from studies import ROOT, reduction, simulate_curve  # noqa: E402
+from leachate_studies import reduction, simulate_curve  # noqa: E402
+from leachate_studies.fmus import ROOT  # noqa: E402
 
 OUT = ROOT / "target" / "demo"
 COMPS = [(0, "off"), (1, "paper (J2+J3)"), (2, "full (all joints)")]

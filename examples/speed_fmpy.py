@@ -2,13 +2,10 @@
 FMU2Slave at 0.01 s steps: doStep only, and doStep + getReal of three outputs per step.
 Median of 7 runs each; also what fmpy itself costs: 4000 getReal calls, and 4000 doStep calls of
 ClogContact, whose step is a few arithmetic operations (fmpy's floor per doStep)."""
-import pathlib
 import statistics
-import sys
 import time
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from studies import CLOG_FMU, Runner  # noqa: E402
+from leachate_studies import CLOG_FMU, Runner  # noqa: E402
 
 r = Runner()
 vrs = [r.vr(n) for n in ("tcp_error.x", "tcp_error.y", "tcp_error.z")]

@@ -1,17 +1,9 @@
 """Each study at small size on a real 2-worker Dask LocalCluster (loopback), checked for
-physical sense."""
-import pathlib
-import sys
-
+physical sense (Table 7 runs on a hand-started cluster in test_cluster.py)."""
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "examples"))
-
-import study_clog_coupling  # noqa: E402
-import study_table7  # noqa: E402
-import study_table8  # noqa: E402
-from studies import run_cases  # noqa: E402
+from leachate_studies import calibration, clog_coupling, montecarlo, run_cases, table8
 
 
 @pytest.fixture(scope="module")
@@ -22,25 +14,9 @@ def cluster():
     c.close()
 
 
-def test_sensitivity_error_grows_with_the_model_error(cluster, tmp_path):
-    rows, _ = study_table7.main(["--scheduler", cluster, "--no-progress", "--out", str(tmp_path),
-                                 "--actuators", "ideal"])
-    assert (tmp_path / "sensitivity.csv").exists()
-    assert len(rows) == 19
-    z = {(r[0], r[1]): r[5] for r in rows}
-    assert z[("nominal", 0)] < 0.001
-    for cat in ("stiffness", "mass", "geometry"):
-        for sign in (-1, 1):
-            a, b, c = (z[(cat, sign * lvl)] for lvl in (5, 10, 20))
-            assert z[("nominal", 0)] < a < b < c, (cat, sign, a, b, c)
-    # ±10 % stiffness: the paper's 0.16–0.17 mm in Z
-    assert 0.14 < z[("stiffness", 10)] < 0.2 and 0.14 < z[("stiffness", -10)] < 0.2
-
-
 def test_montecarlo_is_reproducible_from_its_seed(cluster):
-    import study_montecarlo
-    cases = study_montecarlo.cases(n=6, seed=7, spread=0.1)
-    again = study_montecarlo.cases(n=6, seed=7, spread=0.1)
+    cases = montecarlo.cases(n=6, seed=7, spread=0.1)
+    again = montecarlo.cases(n=6, seed=7, spread=0.1)
     assert cases == again
     a = run_cases(cases, scheduler=cluster, progress=False)
     b = run_cases(cases, scheduler=cluster, progress=False)
@@ -49,9 +25,9 @@ def test_montecarlo_is_reproducible_from_its_seed(cluster):
 
 
 def test_tool_force_feedforward_beats_full_compensation_under_the_200N_step(cluster):
-    cases = [c for c in study_table8.cases(stop=20.0) if c["id"].startswith("B step/ideal")]
+    cases = [c for c in table8.cases(stop=20.0) if c["id"].startswith("B step/ideal")]
     res = run_cases(cases, scheduler=cluster, progress=False)
-    settled = {c["id"]: study_table8.summarise(c, r)[2] for c, r in zip(cases, res)}
+    settled = {r["id"]: table8.summarise(r)[2] for r in res}
     comp2, comp3 = settled["B step/ideal/2"], settled["B step/ideal/3"]
     assert comp2[0] > 0.3 and comp2[2] > 0.3, comp2  # 200 N pushes the tool back by ~0.5 mm
     assert comp3.max() < 0.01 * comp2.max(), (comp2, comp3)
@@ -61,10 +37,10 @@ def _clog_law():
     """The clog's force law, written here from its documented equations, with the start
     values read from the ClogContact FMU's modelDescription.xml (x_clog as the study sets it)."""
     from fmpy import read_model_description
-    from studies import CLOG_FMU
+    from leachate_studies import CLOG_FMU
     md = read_model_description(str(CLOG_FMU))
     p = {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type == "Real"}
-    p.update(study_clog_coupling.PARAMETERS["clog"])
+    p.update(clog_coupling.PARAMETERS["clog"])
 
     def intact(x, v):
         d = x - p["x_clog"]
@@ -78,7 +54,7 @@ def _clog_law():
 
 
 def test_coupled_run_breaks_through_where_the_contact_law_says(tmp_path):
-    rows, peak, broke_at = study_clog_coupling.coupled_run(stop=12.0)
+    rows, peak, broke_at = clog_coupling.coupled_run(stop=12.0)
     p, intact, sliding = _clog_law()
     t, x, v, force = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3]
     h = t[1] - t[0]
@@ -97,8 +73,7 @@ def test_coupled_run_breaks_through_where_the_contact_law_says(tmp_path):
 
 
 def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluster):
-    import study_calibration_temperature as ct
-    cases = [c for c in ct.cases() if c["id"].split("/")[1] == "2"
+    cases = [c for c in calibration.cases() if c["id"].split("/")[1] == "2"
              and c["id"].split("/")[2] in ("0.0", "0.05", "-0.1", "20.0", "40.0", "60.0")]
     res = run_cases(cases, scheduler=cluster, progress=False)
     z = {c["id"]: r["max_mm"][2] for c, r in zip(cases, res)}
@@ -111,15 +86,15 @@ def test_calibration_residual_and_temperature_drift_cost_what_they_should(cluste
 
 
 def test_the_coupled_system_as_an_ssp_runs_in_fmpy_and_libcosim(tmp_path):
-    ssp = study_clog_coupling.write_ssp(tmp_path / "robot_clog.ssp", stop=12.0)
-    out = study_clog_coupling.ssp_runs(ssp, 12.0)
+    ssp = clog_coupling.write_ssp(tmp_path / "robot_clog.ssp", stop=12.0)
+    out = clog_coupling.ssp_runs(ssp, 12.0)
     # fmpy ran with the parameters bound in the archive's SSD
     bound = {k: float(v) for k, v in out["fmpy_parameters"].items()}
-    assert bound == {f"{c}.{n}": float(v) for c, ps in study_clog_coupling.PARAMETERS.items()
+    assert bound == {f"{c}.{n}": float(v) for c, ps in clog_coupling.PARAMETERS.items()
                      for n, v in ps.items()}
     # before contact nothing is exchanged but zeros, so fmpy's robot moves exactly as under
     # our master (fmpy records the outputs after a step at the step's start time)
-    rows, _, broke_at = study_clog_coupling.coupled_run(stop=12.0)
+    rows, _, broke_at = clog_coupling.coupled_run(stop=12.0)
     t, x, f = out["fmpy_time"], out["fmpy_x"], out["fmpy_force"]
     before = int(np.argmax(rows[:, 3] < 0)) - 2
     np.testing.assert_array_equal(x[:before], rows[1:before + 1, 1])
@@ -131,3 +106,19 @@ def test_the_coupled_system_as_an_ssp_runs_in_fmpy_and_libcosim(tmp_path):
     p, _, _ = _clog_law()
     assert np.all(np.abs(f[t > t[k] + 0.1]) <= p["friction_force"] + 1e-9)
     assert out["libcosim_peak"] >= p["breakthrough_force"]
+
+
+def test_statistics_computed_on_the_worker_are_those_of_the_full_trace():
+    case = [c for c in table8.cases(stop=20.0) if c["id"] == "B pulse/hydraulic/3"][0]
+    full = {k: v for k, v in case.items() if k not in ("stats", "windows", "trace")}
+    reduced, traced = run_cases([case, {**full, "id": "full"}], workers=0, progress=False)
+    t = traced["trace"]["time"]
+    assert len(t) == 2001 and len(reduced["trace"]["time"]) == 401  # every 5th sample of 0.01 s
+    np.testing.assert_array_equal(reduced["trace"]["tcp_error.z"], traced["trace"]["tcp_error.z"][::5])
+    for label, (t0, t1) in case["windows"].items():
+        sel = (t >= t0) & (t < t1)
+        for s in table8.SIGNALS:
+            assert reduced["stats"][label][s]["max_abs"] == np.abs(traced["trace"][s][sel]).max()
+    # and the FMU's own running maximum is the maximum over every communication point
+    e = np.abs(np.column_stack([traced["trace"][s] for s in table8.SIGNALS])).max(axis=0) * 1e3
+    np.testing.assert_allclose(traced["max_mm"], e, rtol=1e-12)

@@ -1,0 +1,264 @@
+"""One FMU instance, re-run case after case (``fmi2Reset`` between cases).
+
+A case is a plain dict, so a study is a list of dicts and every result is reproducible from
+its case alone::
+
+    {"id": "stiffness+10", "params": {"comp.stiffness_scale": 1.1, "hydraulics": False},
+     "events": [(10.0, {"F_tool.x": -200.0})],      # inputs set before the step at t
+     "stop": 40.0, "step": 0.01,                     # defaults
+     "record": ["tcp_error.x", "tcp_error.z"],       # sampled at every communication point
+     "windows": {"after": [10.0, 38.0]},             # from ≤ t < to (default: the whole run)
+     "stats": ["max_abs", "q95_abs"],                # per window and recorded signal
+     "trace": 10}                                    # keep every 10th sample (0: no trace)
+
+Statistics: ``max``, ``min``, ``mean``, ``rms``, ``max_abs``, ``qNN`` (the NN-th percentile)
+and ``qNN_abs`` (of |x|). They are computed where the case runs, so a worker returns a few
+numbers instead of 4000 rows. With ``record`` and no ``stats`` the whole trace comes back.
+
+Every result carries ``max_mm`` (the FMU's running maximum of |tcp_error| per axis at the
+communication points, mm), ``wall_s`` and ``status``; a case whose FMU call fails returns
+``status: "error"`` and ``error`` (the call, its status and the FMU's own log messages)
+instead of raising, and the next case gets a fresh instance.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import time as _time
+
+import numpy as np
+import fmpy.fmi2 as fmi2  # by module: its ctypes types cannot be pickled by value with the runner
+from fmpy import extract, read_model_description
+
+from .fmus import ROBOT_FMU
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+MAX_LOG = 20  # FMU messages kept per case (the last ones)
+
+
+class CaseError(Exception):
+    """An FMU call of a case failed; the message says which and what the FMU logged."""
+
+
+def _stat(name: str, x: np.ndarray) -> float:
+    if x.size == 0:
+        return float("nan")
+    if name == "max":
+        return float(x.max())
+    if name == "min":
+        return float(x.min())
+    if name == "mean":
+        return float(x.mean())
+    if name == "rms":
+        return float(np.sqrt(np.mean(x * x)))
+    if name == "max_abs":
+        return float(np.abs(x).max())
+    if name.startswith("q"):
+        body, absolute = (name[1:-4], True) if name.endswith("_abs") else (name[1:], False)
+        try:
+            q = float(body)
+        except ValueError:
+            q = -1.0
+        if 0.0 <= q <= 100.0:
+            return float(np.percentile(np.abs(x) if absolute else x, q))
+    raise ValueError(f"unknown statistic '{name}' (max, min, mean, rms, max_abs, qNN, qNN_abs)")
+
+
+def reduce_trace(time: np.ndarray, rec: np.ndarray, names: list[str], case: dict) -> dict:
+    """What a case asked for from its recorded signals: statistics per window, a trace."""
+    out = {}
+    stats = list(case.get("stats", []))
+    if stats:
+        stop = float(time[-1]) if len(time) else 0.0
+        windows = case.get("windows") or {"all": [0.0, stop + 1.0]}
+        out["stats"] = {}
+        for label, (t0, t1) in windows.items():
+            sel = (time >= t0) & (time < t1)
+            out["stats"][label] = {n: {s: _stat(s, rec[sel, i]) for s in stats} for i, n in enumerate(names)}
+    every = int(case.get("trace", 0 if stats else 1))
+    if every > 0:
+        out["trace"] = {"time": time[::every].copy(), **{n: rec[::every, i].copy() for i, n in enumerate(names)}}
+    return out
+
+
+class Runner:
+    """One extracted FMU and one instance, reset and re-initialised for every case.
+
+    ``unzipdir`` reuses an FMU already extracted there (what a Dask worker does with its
+    cached copy); otherwise ``fmu_path`` is extracted to a temporary folder.
+    """
+
+    def __init__(self, fmu_path=ROBOT_FMU, name="study", unzipdir=None):
+        self.path = str(fmu_path) if unzipdir is None else os.path.join(unzipdir, "modelDescription.xml")
+        self.md = read_model_description(self.path)
+        self.unzipdir = unzipdir or extract(str(fmu_path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.name = f"{name}-{os.getpid()}"
+        self.log: list[str] = []
+        self._grid = (0, 0.0, [])
+        self._instantiate()
+
+    # -- instance life cycle -------------------------------------------------------------
+
+    def _logger(self, _env, _instance, status, category, message):
+        text = message.decode("utf-8", "replace") if message else ""
+        cat = category.decode("utf-8", "replace") if category else ""
+        self.log.append(f"[{STATUS[status] if 0 <= status < len(STATUS) else status}] {cat}: {text}")
+        del self.log[:-MAX_LOG]
+
+    def _instantiate(self):
+        from fmpy import calloc, free
+        cb = fmi2.fmi2CallbackFunctions()
+        cb.logger = fmi2.fmi2CallbackLoggerTYPE(self._logger)
+        cb.allocateMemory = fmi2.fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2.fmi2CallbackFreeMemoryTYPE(free)
+        try:  # fmpy's C proxy formats the FMU's printf-style messages before they reach Python
+            from fmpy.logging import addLoggerProxy
+            addLoggerProxy(ctypes.byref(cb))
+        except Exception:  # pragma: no cover - the proxy ships with fmpy's binary wheels
+            pass
+        self._callbacks = cb  # kept alive as long as the instance
+        self.fmu = fmi2.FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=self.name)
+        self.fmu.instantiate(callbacks=cb)
+        dll = self.fmu.dll
+        # Raw entry points for the stepping loop: fmpy's wrappers cost a few µs a call, which
+        # is as much as the robot's own step; ctypes values built once cost least.
+        self._do_step = dll.fmi2DoStep
+        self._do_step.restype = ctypes.c_int
+        self._get_real = dll.fmi2GetReal
+        self._get_real.restype = ctypes.c_int
+        self._component = ctypes.c_void_p(self.fmu.component)
+        self.fresh = True
+
+    def renew(self):
+        """A fresh instance (after a failed case: whatever state the old one was left in)."""
+        try:
+            self.fmu.freeInstance()
+        except Exception:
+            pass
+        self._instantiate()
+
+    def close(self):
+        self.fmu.freeInstance()
+
+    # -- variables -----------------------------------------------------------------------
+
+    def vr(self, name):
+        try:
+            return self.vars[name].valueReference
+        except KeyError:
+            raise CaseError(f"the FMU has no variable '{name}'") from None
+
+    def set(self, values: dict):
+        for name, value in values.items():
+            if name not in self.vars:
+                raise CaseError(f"the FMU has no variable '{name}'")
+            v = self.vars[name]
+            if v.type == "Real":
+                self.fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Integer":
+                self.fmu.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                self.fmu.setString([v.valueReference], [str(value)])
+
+    def get(self, names):
+        return self.fmu.getReal([self.vr(n) for n in names])
+
+    def start(self, params: dict, stop: float):
+        if not self.fresh:
+            self.fmu.reset()
+        self.fresh = False
+        self.log.clear()
+        self.set(params)
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    # -- one case ------------------------------------------------------------------------
+
+    def _times(self, n: int, h: float):
+        if self._grid[:2] != (n, h):
+            self._grid = (n, h, [ctypes.c_double(k * h) for k in range(n)])
+        return self._grid[2]
+
+    def _failed(self, what: str, status: int) -> CaseError:
+        log = "; ".join(self.log) or "nothing logged"
+        return CaseError(f"{what} returned fmi2{STATUS[status] if 0 <= status < len(STATUS) else status} "
+                         f"(FMU log: {log})")
+
+    def run(self, case: dict) -> dict:
+        """Runs one case; raises CaseError (or fmpy's exception) when an FMU call fails."""
+        stop = float(case.get("stop", 40.0))
+        h = float(case.get("step", 0.01))
+        if not (h > 0.0 and stop > 0.0 and np.isfinite(stop / h)):
+            raise CaseError(f"stop {stop} s and step {h} s must be positive")
+        events = sorted(case.get("events", []), key=lambda e: e[0])
+        record = list(case.get("record", []))
+        t0 = _time.perf_counter()
+        self.start(case.get("params", {}), stop)
+        n = int(round(stop / h))
+        times = self._times(n, h)
+        hc = ctypes.c_double(h)
+        one = ctypes.c_int(1)
+        comp = self._component
+        step = self._do_step
+        # the steps before which each event's inputs are set: those at or after its time
+        at = [(int(np.ceil(t / h - 1e-9)), values) for t, values in events]
+        rec = None
+        if record:
+            m = len(record)
+            vrs = (ctypes.c_uint * m)(*[self.vr(r) for r in record])
+            buf = (ctypes.c_double * m)()
+            view = np.ctypeslib.as_array(buf)
+            rec = np.empty((n + 1, m))
+            get, mc = self._get_real, ctypes.c_size_t(m)
+            if get(comp, vrs, mc, buf) > 1:
+                raise self._failed("fmi2GetReal", get(comp, vrs, mc, buf))
+            rec[0] = view
+        k, e = 0, 0
+        while k < n:
+            while e < len(at) and at[e][0] <= k:
+                self.set(at[e][1])
+                e += 1
+            end = at[e][0] if e < len(at) else n
+            end = min(end, n)
+            if rec is None:
+                for j in range(k, end):
+                    s = step(comp, times[j], hc, one)
+                    if s > 1:
+                        raise self._failed(f"fmi2DoStep at t = {j * h:g} s", s)
+            else:
+                for j in range(k, end):
+                    s = step(comp, times[j], hc, one)
+                    if s > 1:
+                        raise self._failed(f"fmi2DoStep at t = {j * h:g} s", s)
+                    s = get(comp, vrs, mc, buf)
+                    if s > 1:
+                        raise self._failed(f"fmi2GetReal at t = {(j + 1) * h:g} s", s)
+                    rec[j + 1] = view
+            k = end  # > k: the events at k are set
+        emax = np.array(self.get(["tcp_error_max.x", "tcp_error_max.y", "tcp_error_max.z"])) * 1e3 \
+            if "tcp_error_max.x" in self.vars else np.full(3, np.nan)
+        out = {"id": case.get("id", ""), "status": "ok", "max_mm": emax.tolist()}
+        if "solver.total_steps" in self.vars:
+            out["solver_steps"] = int(self.fmu.getInteger([self.vr("solver.total_steps")])[0])
+        if record:
+            out.update(reduce_trace(np.arange(n + 1) * h, rec, record, case))
+        out["wall_s"] = _time.perf_counter() - t0
+        return out
+
+    def run_safe(self, case: dict) -> dict:
+        """``run``, with a failure recorded in the result instead of raised."""
+        t0 = _time.perf_counter()
+        try:
+            return self.run(case)
+        except Exception as exc:  # one bad case must not stop a study
+            message = str(exc)
+            if not isinstance(exc, CaseError) and self.log:
+                message += f" (FMU log: {'; '.join(self.log)})"
+            self.renew()
+            return {"id": case.get("id", ""), "status": "error", "error": f"{type(exc).__name__}: {message}",
+                    "max_mm": None, "wall_s": _time.perf_counter() - t0}

@@ -1,0 +1,213 @@
+"""The studies on a Dask cluster started by hand, as on a real cluster: a `dask scheduler` and
+two `dask worker` processes in a Python environment of their own that has fmpy and dask (the
+versions requirements.txt pins) and nothing of this repository: no study package, no
+PYTHONPATH, run from a folder outside the checkout with their own temporary folder, so the
+code and the FMU can reach them only through the study's tasks."""
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from leachate_studies import montecarlo, run_cases, table7
+from leachate_studies.cluster import FmuPackage
+from leachate_studies.fmus import ROOT, ROBOT_FMU
+
+PY = sys.executable
+STUDIES = os.path.join(os.path.dirname(PY), "leachate-studies")
+WORKER_PACKAGES = ("fmpy", "numpy", "dask", "distributed", "cloudpickle")
+
+
+def worker_python(tmp):
+    """A fresh virtual environment outside the checkout with only what a worker needs."""
+    pins = {}
+    for line in (ROOT / "requirements.txt").read_text().splitlines():
+        name, _, version = line.partition("==")
+        if name.strip().lower() in WORKER_PACKAGES:
+            pins[name.strip().lower()] = f"{name.strip()}=={version.strip()}"
+    assert set(pins) == set(WORKER_PACKAGES), pins
+    venv = tmp / "worker-venv"
+    base = getattr(sys, "_base_executable", PY)  # the same interpreter version as this process
+    subprocess.run([base, "-m", "venv", str(venv)], check=True, cwd=tmp)
+    py = venv / "bin" / "python"
+    subprocess.run([str(py), "-m", "pip", "install", "-q", "--disable-pip-version-check", *pins.values()],
+                   check=True, cwd=tmp, timeout=600)
+    return str(py)
+
+
+def bare_env(tmp):
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("PYTHON", "DASK_", "VIRTUAL_ENV"))}
+    env["TMPDIR"] = str(tmp / "worker-tmp")
+    env["OPENBLAS_NUM_THREADS"] = "1"
+    (tmp / "worker-tmp").mkdir(exist_ok=True)
+    return env
+
+
+class BareCluster:
+    def __init__(self, tmp):
+        self.tmp = tmp
+        self.python = worker_python(tmp)
+        self.env = bare_env(tmp)
+        self.scheduler_file = str(tmp / "scheduler.json")
+        self.procs = {}
+        self.logs = {}
+        self._start("scheduler", ["-m", "distributed.cli.dask_scheduler", "--host", "127.0.0.1", "--port", "0",
+                                  "--no-dashboard", "--scheduler-file", self.scheduler_file])
+        deadline = time.time() + 60
+        while not os.path.exists(self.scheduler_file) and time.time() < deadline:
+            time.sleep(0.1)
+        for name in ("w1", "w2"):
+            self._start(name, ["-m", "distributed.cli.dask_worker", "--scheduler-file", self.scheduler_file,
+                               "--nworkers", "1", "--nthreads", "1", "--no-dashboard", "--name", name,
+                               "--local-directory", str(tmp / name)])
+        from dask.distributed import Client
+        with Client(scheduler_file=self.scheduler_file, timeout=60) as c:
+            c.wait_for_workers(2, timeout=120)
+
+    def _start(self, name, args):
+        self.logs[name] = open(self.tmp / f"{name}.log", "w")
+        self.procs[name] = subprocess.Popen([self.python, *args], cwd=self.tmp, env=self.env, stdout=self.logs[name],
+                                            stderr=subprocess.STDOUT, start_new_session=True)
+
+    def worker_pid(self, name):
+        from dask.distributed import Client
+        with Client(scheduler_file=self.scheduler_file, timeout=60) as c:
+            addr = next(a for a, w in c.scheduler_info(n_workers=-1)["workers"].items() if w.get("name") == name)
+            return c.run(os.getpid, workers=[addr])[addr]
+
+    def kill(self, name):
+        os.killpg(self.procs[name].pid, signal.SIGKILL)
+        self.procs[name].wait(timeout=30)
+
+    def close(self):
+        for p in self.procs.values():
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait(timeout=30)
+        for f in self.logs.values():
+            f.close()
+
+
+@pytest.fixture(scope="module")
+def bare(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("bare-cluster")
+    assert not str(tmp).startswith(str(ROOT))
+    c = BareCluster(tmp)
+    yield c
+    c.close()
+
+
+def studies_cli(args, cwd, **kw):
+    return subprocess.run([STUDIES, *args, "--no-progress"], cwd=cwd, capture_output=True, text=True,
+                          timeout=600, **kw)
+
+
+def test_the_workers_cannot_import_the_study_code(bare):
+    probe = "import fmpy, dask, distributed, numpy\ntry:\n import leachate_studies\nexcept ImportError:\n print('bare')"
+    out = subprocess.run([bare.python, "-c", probe], cwd=bare.tmp, env=bare.env, capture_output=True, text=True)
+    assert out.stdout.strip() == "bare", out.stderr
+    assert "PYTHONPATH" not in bare.env and not bare.python.startswith(str(ROOT))
+
+
+def test_table7_grid_on_bare_workers(bare):
+    out = studies_cli(["table7", "--scheduler", bare.scheduler_file, "--actuators", "ideal",
+                       "--out", str(bare.tmp / "t7")], cwd=bare.tmp)
+    assert out.returncode == 0, out.stdout + out.stderr
+    lines = (bare.tmp / "t7" / "sensitivity.csv").read_text().splitlines()[1:]
+    assert len(lines) == 19
+    z = {(c, int(lvl)): float(e) for c, lvl, _, _, _, e in (ln.split(",") for ln in lines)}
+    assert z[("nominal", 0)] < 0.001
+    for cat in ("stiffness", "mass", "geometry"):
+        for sign in (-1, 1):
+            a, b, c = (z[(cat, sign * lvl)] for lvl in (5, 10, 20))
+            assert z[("nominal", 0)] < a < b < c, (cat, sign, a, b, c)
+    # ±10 % stiffness: the paper's 0.16–0.17 mm in Z
+    assert 0.14 < z[("stiffness", 10)] < 0.2 and 0.14 < z[("stiffness", -10)] < 0.2
+    # the FMU reached the workers as bytes, unpacked under their own temporary folder
+    key = FmuPackage(ROBOT_FMU).key
+    assert (bare.tmp / "worker-tmp" / "leachate-studies" / key / "modelDescription.xml").exists()
+    records = [json.loads(ln) for ln in (bare.tmp / "t7" / "table7.jsonl").read_text().splitlines()]
+    assert sorted(r["id"] for r in records) == sorted(c["id"] for c in table7.cases(("ideal",)))
+    assert all(r["fmu"] == key and r["status"] == "ok" for r in records)
+
+
+def test_a_failing_case_is_recorded_and_the_study_goes_on(bare, tmp_path):
+    good = montecarlo.cases(n=3, seed=5)
+    bad = [
+        {"id": "out-of-range", "params": {"comp.stiffness_scale": -1.0}},
+        {"id": "no-supply", "params": {"hydraulics": True}, "stop": 2.0, "events": [(1.0, {"p_supply": 0.0})]},
+        {"id": "typo", "params": {"comp.stifness_scale": 1.0}},
+    ]
+    cases = [good[0], bad[0], good[1], bad[1], bad[2], good[2]]
+    res = run_cases(cases, scheduler=bare.scheduler_file, progress=False, results=tmp_path / "r.jsonl",
+                    batch_size=len(cases))  # one batch: the good cases after a failure still run
+    status = {r["id"]: r["status"] for r in res}
+    assert status == {"mc0": "ok", "mc1": "ok", "mc2": "ok", "out-of-range": "error", "no-supply": "error",
+                      "typo": "error"}
+    err = {r["id"]: r["error"] for r in res if r["status"] == "error"}
+    # the FMU's own explanation is in the record
+    assert "comp.stiffness_scale" in err["out-of-range"] and "-1" in err["out-of-range"], err
+    assert "fmi2DoStep at t = 1 s" in err["no-supply"] and "tank pressure" in err["no-supply"], err
+    assert "comp.stifness_scale" in err["typo"], err
+    # the good cases are what they are alone, in this process
+    alone = run_cases(good, workers=0, progress=False)
+    assert [r["max_mm"] for r in res if r["status"] == "ok"] == [r["max_mm"] for r in alone]
+    stored = [json.loads(ln) for ln in (tmp_path / "r.jsonl").read_text().splitlines()]
+    assert {r["id"]: r["status"] for r in stored} == status
+    assert res.stats["failed"] == 3
+
+
+def test_resume_computes_only_the_missing_cases(bare, tmp_path):
+    cases = montecarlo.cases(n=30, seed=11)
+    path = tmp_path / "mc.jsonl"
+    first = run_cases(cases, scheduler=bare.scheduler_file, progress=False, results=path, batch_size=4)
+    assert first.stats["computed"] == 30 and first.stats["failed"] == 0
+    # a study stopped after 12 results, in the middle of writing the 13th
+    lines = path.read_text().splitlines(keepends=True)
+    path.write_text("".join(lines[:12]) + lines[12][:40])
+    again = run_cases(cases, scheduler=bare.scheduler_file, progress=False, results=path, resume=True)
+    assert (again.stats["resumed"], again.stats["computed"]) == (12, 18)
+    assert [r["max_mm"] for r in again] == [r["max_mm"] for r in first]
+    stored = [json.loads(ln) for ln in path.read_text().splitlines()]
+    assert sorted(r["id"] for r in stored) == sorted(c["id"] for c in cases)
+    # nothing left to do: nothing computed
+    done = run_cases(cases, scheduler=bare.scheduler_file, progress=False, results=path, resume=True)
+    assert done.stats["computed"] == 0 and [r["max_mm"] for r in done] == [r["max_mm"] for r in first]
+    # another study's file is refused, not mixed in
+    with pytest.raises(ValueError, match="other settings"):
+        run_cases(montecarlo.cases(n=30, seed=12), scheduler=bare.scheduler_file, progress=False,
+                  results=path, resume=True)
+
+
+def test_montecarlo_survives_a_lost_worker(bare):
+    out = bare.tmp / "mc"
+    results = out / "montecarlo.jsonl"
+    victim = bare.worker_pid("w1")
+    study = subprocess.Popen([STUDIES, "montecarlo", "--samples", "100", "--seed", "3", "--batch", "4",
+                              "--scheduler", bare.scheduler_file, "--out", str(out), "--no-progress"],
+                             cwd=bare.tmp, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.time() + 300
+    n = 0
+    while time.time() < deadline and study.poll() is None:
+        n = len(results.read_text().splitlines()) if results.exists() else 0
+        if n >= 16:
+            break
+        time.sleep(0.01)
+    assert study.poll() is None, "the study ended before a worker could be lost"
+    bare.kill("w1")  # busy all along: it dies in the middle of a batch
+    log, _ = study.communicate(timeout=600)
+    assert study.returncode == 0, log
+    records = [json.loads(ln) for ln in results.read_text().splitlines()]
+    assert n < 100 and len(records) == 100 and len({r["id"] for r in records}) == 100, (n, log)
+    assert all(r["status"] == "ok" for r in records), log
+    workers = {r["worker"].split(":")[1] for r in records}
+    assert str(victim) in workers and len(workers) == 2, workers  # both worked; w2 finished
+    # the same samples on a LocalCluster: the same numbers
+    ref = run_cases(montecarlo.cases(n=100, seed=3), workers=2, progress=False)
+    by_id = {r["id"]: r["max_mm"] for r in records}
+    assert [by_id[r["id"]] for r in ref] == [r["max_mm"] for r in ref]
+    assert np.isfinite(np.array([r["max_mm"] for r in ref])).all()
