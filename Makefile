@@ -86,6 +86,7 @@ bench: fmu venv
 	$(CARGO) bench -p leachate-robot --bench scenario
 	$(CARGO) run --release -p leachate-robot --example footprint
 	$(CARGO) run --release -p integration-tests --example state_cost
+	$(CARGO) run --release -p integration-tests --example step_cost
 	$(PY) examples/speed_fmpy.py
 
 py-test: fmu venv

@@ -193,8 +193,10 @@ def test_montecarlo_survives_a_lost_worker(bare):
     deadline = time.time() + 300
     n = 0
     while time.time() < deadline and study.poll() is None:
-        n = len(results.read_text().splitlines()) if results.exists() else 0
-        if n >= 16:
+        lines = results.read_text().splitlines() if results.exists() else []
+        n = len(lines)
+        # kill once both have delivered (the victim among them), well before the end
+        if n >= 16 and any(f":{victim}\"" in ln for ln in lines[:-1]):
             break
         time.sleep(0.01)
     assert study.poll() is None, "the study ended before a worker could be lost"
