@@ -7,17 +7,26 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 PYTHON ?= python3
-FMU_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe -p packager -p fmu-check
+# The shipped FMUs' binaries are linked with zig against glibc 2.17 (cargo-zigbuild and ziglang
+# come from PyPI into .venv), so they load on RHEL/CentOS 7 and later, Ubuntu 14.04 and later.
+# GlueProbe (the panic/NaN test fixture) is linked the same way, so the C-ABI tests check the
+# panic firewall of the zig-linked binary; its native build is the glibc test's control.
+PORTABLE_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe
+HOST_CRATES := -p glue-probe -p packager -p fmu-check
+PORTABLE_TARGET := x86_64-unknown-linux-gnu.2.17
+PORTABLE_DIR := target/x86_64-unknown-linux-gnu/release
 
 .PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
-## fmu: build every FMU into target/fmu/<modelIdentifier>.fmu (test fixtures into target/fmu-test)
-fmu:
-	$(CARGO) build --release $(FMU_CRATES)
-	target/release/packager fmu target/release target/fmu
-	target/release/packager test-fmu target/release target/fmu-test
+## fmu: build every FMU into target/fmu/<modelIdentifier>.fmu (linux64, glibc >= 2.17; test fixtures into target/fmu-test)
+fmu: venv
+	$(CARGO) build --release $(HOST_CRATES)
+	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(CARGO) zigbuild --release --target $(PORTABLE_TARGET) $(PORTABLE_CRATES)
+	target/release/packager fmu $(PORTABLE_DIR) target/fmu
+	target/release/packager cross-check target/fmu target/cross-check
+	target/release/packager test-fmu $(PORTABLE_DIR) target/fmu-test
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)

@@ -462,3 +462,199 @@ pub fn documentation_html<M: FmuModel>() -> String {
         extra = M::documentation(),
     )
 }
+
+/// A model's reference results ([`FmuModel::reference_experiment`]): the files the packager
+/// puts into `extra/org.fmi-standard.fmi-ls-ref/` and into an FMI cross-check folder.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceResults {
+    /// `<id>_ref.csv`: `"time"` and the outputs at every communication point.
+    pub ref_csv: String,
+    /// `<id>_in.csv`: the inputs at every communication point, if the experiment sets any.
+    pub in_csv: Option<String>,
+    /// `<id>_ref.opt`: start, stop, step and relative tolerance (FMI cross-check rules).
+    pub ref_opt: String,
+    /// `fmi-ls-manifest.xml` of FMI-LS-REF, listing the CSV files.
+    pub manifest: String,
+}
+
+/// The FMI-LS-REF folder inside an FMU.
+pub const LS_REF_DIR: &str = "extra/org.fmi-standard.fmi-ls-ref";
+
+/// A time for the CSV files: 12 significant digits, so 0.03 is not 0.030000000000000002.
+fn csv_time(t: f64) -> String {
+    format!("{}", format!("{t:.12e}").parse::<f64>().unwrap_or(t))
+}
+
+fn push_row(csv: &mut String, t: f64, values: &[f64]) {
+    csv.push_str(&csv_time(t));
+    for x in values {
+        csv.push_str(&format!(",{x}"));
+    }
+    csv.push('\n');
+}
+
+fn csv_header(names: &[&str]) -> String {
+    std::iter::once("time")
+        .chain(names.iter().copied())
+        .map(|n| format!("\"{n}\""))
+        .collect::<Vec<_>>()
+        .join(",")
+        + "\n"
+}
+
+/// Runs the model's reference experiment through the glue ([`crate::Instance`], the code
+/// the C ABI calls) and writes its reference results; `Ok(None)` for a model without one.
+/// Errors: no default experiment, outputs or inputs that are not Real outputs or inputs
+/// (or more than 10 outputs), and a run that fails (with the model's message).
+pub fn reference_results<M: FmuModel>(
+    md: &ModelDescription,
+) -> Result<Option<ReferenceResults>, String> {
+    use crate::instance::Instance;
+    use crate::model::Status;
+    use std::sync::{Arc, Mutex};
+    let Some(spec) = M::reference_experiment() else {
+        return Ok(None);
+    };
+    let id = M::info().model_identifier;
+    let de = M::info()
+        .default_experiment
+        .ok_or_else(|| format!("{id}: a reference experiment needs a DefaultExperiment"))?;
+    if spec.outputs.is_empty() || spec.outputs.len() > 10 {
+        return Err(format!(
+            "{id}: a reference experiment records 1 to 10 outputs, not {}",
+            spec.outputs.len()
+        ));
+    }
+    if !(de.step_size > 0.0 && de.stop_time > de.start_time) {
+        return Err(format!(
+            "{id}: the DefaultExperiment needs stopTime > startTime and a stepSize"
+        ));
+    }
+    let table = M::build_table();
+    let find = |name: &str, want: Causality| -> Result<u32, String> {
+        match table.by_name(name) {
+            Some(v) if v.causality == want && matches!(v.access, Access::Real(..)) => Ok(v.vr),
+            Some(_) => Err(format!(
+                "{id}: reference variable '{name}' is not a Real {}",
+                want.as_str()
+            )),
+            None => Err(format!("{id}: reference variable '{name}' does not exist")),
+        }
+    };
+    let outs = spec
+        .outputs
+        .iter()
+        .map(|n| find(n, Causality::Output))
+        .collect::<Result<Vec<_>, _>>()?;
+    let ins = spec
+        .inputs
+        .iter()
+        .map(|n| find(n, Causality::Input))
+        .collect::<Result<Vec<_>, _>>()?;
+    let said = Arc::new(Mutex::new(String::new()));
+    let sink_said = said.clone();
+    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
+        if st >= Status::Warning {
+            *sink_said.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
+        }
+    });
+    let why = |what: &str| {
+        let m = said.lock().unwrap_or_else(|p| p.into_inner()).clone();
+        format!("{id}: the reference experiment failed at {what}: {m}")
+    };
+    let mut inst = Instance::<M>::new("reference results", &md.guid, true, None, false, sink)?;
+    let ok = |s: Status| s <= Status::Warning;
+    if !(ok(inst.setup_experiment(de.tolerance, de.start_time, Some(de.stop_time)))
+        && ok(inst.enter_initialization_mode()))
+    {
+        return Err(why("initialisation"));
+    }
+    let n = ((de.stop_time - de.start_time) / de.step_size).round() as usize;
+    let mut ref_csv = csv_header(spec.outputs);
+    let mut in_csv = (!ins.is_empty()).then(|| csv_header(spec.inputs));
+    let mut y = vec![0.0; outs.len()];
+    // The order of fmpy's co-simulation loop: inputs at t_k, outputs at t_k, step to t_k+1;
+    // so an output fed through from an input is recorded at t_k+1 with the input of t_k.
+    for k in 0..=n {
+        let t = de.start_time + k as f64 * de.step_size;
+        if k > 0 {
+            if !ok(inst.get_real(&outs, &mut y)) {
+                return Err(why(&format!("reading the outputs at t = {t}")));
+            }
+            push_row(&mut ref_csv, t, &y);
+        }
+        if k == n {
+            break;
+        }
+        if let Some(csv) = in_csv.as_mut() {
+            let u = (spec.input_values)(t);
+            if u.len() != ins.len() {
+                return Err(format!(
+                    "{id}: input_values gives {} values for {} inputs",
+                    u.len(),
+                    ins.len()
+                ));
+            }
+            if !ok(inst.set_real(&ins, &u)) {
+                return Err(why(&format!("setting the inputs at t = {t}")));
+            }
+            push_row(csv, t, &u);
+        }
+        if k == 0 {
+            if !ok(inst.exit_initialization_mode()) {
+                return Err(why("initialisation"));
+            }
+            if !ok(inst.get_real(&outs, &mut y)) {
+                return Err(why(&format!("reading the outputs at t = {t}")));
+            }
+            push_row(&mut ref_csv, t, &y);
+        }
+        if !ok(inst.do_step(t, de.step_size)) {
+            return Err(why(&format!("the step from t = {t}")));
+        }
+    }
+    if let Some(csv) = in_csv.as_mut() {
+        // the inputs at the stop time too, so a host interpolates over the whole run
+        let t = de.start_time + n as f64 * de.step_size;
+        push_row(csv, t, &(spec.input_values)(t));
+    }
+    let ref_opt = format!(
+        "StartTime,{}\nStopTime,{}\nStepSize,{}\nRelTol,{}\n",
+        de.start_time,
+        de.stop_time,
+        de.step_size,
+        de.tolerance.unwrap_or(1e-4)
+    );
+    let mut related = format!(
+        "  <Related type=\"text/csv\" source=\"{id}_ref.csv\" role=\"result\" \
+         description=\"Outputs of the default experiment ({} s to {} s, communication step {} s{}) \
+         at every communication point, read after each step (before the next inputs are set)\"/>\n",
+        de.start_time,
+        de.stop_time,
+        de.step_size,
+        if ins.is_empty() {
+            ""
+        } else {
+            ", inputs from the _in.csv"
+        }
+    );
+    if !ins.is_empty() {
+        related.push_str(&format!(
+            "  <Related type=\"text/csv\" source=\"{id}_in.csv\" role=\"input\" \
+             description=\"Inputs of the default experiment, set at every communication point\"/>\n"
+        ));
+    }
+    let manifest = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+         <fmiReferences xmlns:fmi-ls=\"http://fmi-standard.org/fmi-ls-manifest\" \
+         fmi-ls:fmi-ls-name=\"org.fmi-standard.fmi-ls-ref\" fmi-ls:fmi-ls-version=\"1.0.0-alpha.1\" \
+         fmi-ls:fmi-ls-description=\"Reference results of {id}, written by the packager from a run of the model\">\n\
+         {related}</fmiReferences>\n"
+    );
+    Ok(Some(ReferenceResults {
+        ref_csv,
+        in_csv,
+        ref_opt,
+        manifest,
+    }))
+}

@@ -74,6 +74,8 @@ pub mod variables;
 
 pub use finite::{first_non_finite, first_non_finite_skipping};
 pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
-pub use model::{DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, Status, StepEnd};
+pub use model::{
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, Status, StepEnd,
+};
 pub use model_description;
 pub use variables::{Access, BaseType, Deps, TableCache, TableHandle, Variable, VariableTable};

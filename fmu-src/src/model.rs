@@ -235,4 +235,39 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn documentation() -> String {
         String::new()
     }
+
+    /// The experiment whose results the packager records inside the FMU
+    /// (`extra/org.fmi-standard.fmi-ls-ref/`, FMI-LS-REF) and as the FMI cross-check's
+    /// `_ref.csv`: the default experiment from the start values, with these outputs recorded
+    /// at every communication point and these inputs set before each step. None: no
+    /// reference results.
+    fn reference_experiment() -> Option<ReferenceExperiment> {
+        None
+    }
+}
+
+/// See [`FmuModel::reference_experiment`].
+#[derive(Debug, Clone, Copy)]
+pub struct ReferenceExperiment {
+    /// Real outputs to record, 1 to 10 of them, by name.
+    pub outputs: &'static [&'static str],
+    /// Real inputs set at every communication point, by name (none: the start values hold).
+    pub inputs: &'static [&'static str],
+    /// The values of `inputs` at time t (communication points only; hosts replaying the
+    /// `_in.csv` interpolate linearly between them).
+    pub input_values: fn(f64) -> Vec<f64>,
+}
+
+impl ReferenceExperiment {
+    /// Outputs only: the start values of the inputs hold.
+    pub const fn outputs(outputs: &'static [&'static str]) -> Self {
+        fn none(_: f64) -> Vec<f64> {
+            Vec::new()
+        }
+        ReferenceExperiment {
+            outputs,
+            inputs: &[],
+            input_values: none,
+        }
+    }
 }

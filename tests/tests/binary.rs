@@ -1,5 +1,7 @@
-//! What the shared libraries inside the FMUs export and need.
+//! What the shared libraries inside the FMUs export and need: the FMI functions only, glibc's
+//! libraries only, and no glibc symbol newer than 2.17 (docs/platforms.md).
 use integration_tests::*;
+use std::path::Path;
 
 const FMI2_CS: [&str; 34] = [
     "fmi2GetTypesPlatform",
@@ -72,10 +74,13 @@ fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
                 .and_then(|s| s.split(']').next())
                 .unwrap_or("");
             assert!(
+                // libpthread and libdl: where glibc < 2.34 keeps what the 2.17 link needs
+                // (stubs in newer ones); the unwinder is linked in by zig (no libgcc_s)
                 [
                     "libc.so.6",
                     "libm.so.6",
-                    "libgcc_s.so.1",
+                    "libpthread.so.0",
+                    "libdl.so.2",
                     "ld-linux-x86-64.so.2"
                 ]
                 .contains(&lib),
@@ -110,4 +115,61 @@ fn the_fmu_archives_hold_what_fmi_requires() {
         let md = u.description();
         assert_eq!(md.co_simulation.model_identifier, id);
     }
+}
+
+/// The newest `GLIBC_x.y` symbol version `lib` needs, from `objdump -T`.
+fn newest_glibc(lib: &Path) -> (u32, u32) {
+    tool("objdump", &["-T"], lib)
+        .split("GLIBC_")
+        .skip(1)
+        .filter_map(|rest| {
+            let v: String = rest
+                .chars()
+                .take_while(|c| c.is_ascii_digit() || *c == '.')
+                .collect();
+            let mut it = v.split('.').map(|x| x.parse::<u32>().ok());
+            Some((it.next()??, it.next().flatten().unwrap_or(0)))
+        })
+        .max()
+        .expect("a glibc-linked library")
+}
+
+#[test]
+fn the_binaries_need_nothing_newer_than_glibc_2_17() {
+    for id in ["LeachateRobot", "ClogContact"] {
+        let v = newest_glibc(&Unpacked::new(id).library());
+        assert!(v <= (2, 17), "{id} needs GLIBC_{}.{}", v.0, v.1);
+    }
+    // GlueProbe drives the panic-firewall tests: they test the zig-linked unwinder only if the
+    // fixture is linked like the shipped binaries
+    let probe = Unpacked::from_file(&test_fmu_path("GlueProbe"), "GlueProbe");
+    assert!(newest_glibc(&probe.library()) <= (2, 17));
+    // the control: the same reading sees this machine's newer glibc in the native build
+    let native = root().join("target/release/libGlueProbe.so");
+    assert!(
+        native.exists(),
+        "{} is missing: run `make fmu`",
+        native.display()
+    );
+    let ldd = std::process::Command::new("ldd")
+        .arg("--version")
+        .output()
+        .unwrap();
+    let first = String::from_utf8_lossy(&ldd.stdout)
+        .lines()
+        .next()
+        .unwrap_or("")
+        .to_string();
+    let host: Vec<u32> = first
+        .rsplit(' ')
+        .next()
+        .unwrap_or("")
+        .split('.')
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    let v = newest_glibc(&native);
+    assert!(
+        v > (2, 17) && v <= (host[0], host[1]),
+        "native {v:?}, host {host:?}"
+    );
 }

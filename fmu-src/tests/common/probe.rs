@@ -40,6 +40,10 @@ static INFO: ModelInfo = ModelInfo {
     log_categories: &[("logProbe", "one line per step")],
 };
 
+/// The inflow of the reference experiment: u(t) = REFERENCE_U0 + REFERENCE_U_RATE·t.
+pub const REFERENCE_U0: f64 = 0.5;
+pub const REFERENCE_U_RATE: f64 = 0.25;
+
 pub const GAIN: u32 = 1;
 pub const VOLUME: u32 = 2;
 pub const U: u32 = 3;
@@ -164,6 +168,14 @@ impl FmuModel for Probe {
         log.info("logProbe", "parameters accepted");
         Ok(())
     }
+    fn reference_experiment() -> Option<fmu_src::ReferenceExperiment> {
+        Some(fmu_src::ReferenceExperiment {
+            outputs: &["level", "y"],
+            inputs: &["u"],
+            input_values: |t| vec![REFERENCE_U0 + REFERENCE_U_RATE * t],
+        })
+    }
+
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
         if self.enabled {
             self.level += self.u / self.volume * h;

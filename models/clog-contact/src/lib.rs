@@ -17,8 +17,8 @@
 #![forbid(unsafe_code)]
 
 use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
-    VariableTable,
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, StepEnd,
+    TableCache, Variable, VariableTable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -353,7 +353,23 @@ impl FmuModel for ClogContact {
          Couple <code>F_contact.x</code> to the robot's <code>F_tool.x</code> and the robot's <code>tcp.x</code> (and velocity) to <code>x_tip</code>/<code>v_tip</code>.</p>"
             .into()
     }
+
+    /// The drill tip driven into the clog at 0.5 mm/s from 1 mm before its face: contact at
+    /// 2 s, breakthrough at 200 N about 1 mm later, then sliding friction.
+    fn reference_experiment() -> Option<ReferenceExperiment> {
+        Some(ReferenceExperiment {
+            outputs: &["F_contact.x", "penetration", "peak_force"],
+            inputs: &["x_tip", "v_tip"],
+            input_values: |t| {
+                let face = ClogContact::new().x_clog;
+                vec![face - 1e-3 + REFERENCE_SPEED * t, REFERENCE_SPEED]
+            },
+        })
+    }
 }
+
+/// The drill speed of the reference experiment (m/s).
+pub const REFERENCE_SPEED: f64 = 5e-4;
 
 #[cfg(test)]
 mod tests {

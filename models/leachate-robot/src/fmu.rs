@@ -3,8 +3,8 @@ use crate::config::Config;
 use crate::plant::{Inputs, Outputs};
 use crate::sim::Simulator;
 use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable,
-    VariableTable,
+    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, StepEnd,
+    TableCache, Variable, VariableTable,
 };
 use manipulator::compensator::BELIEF_SCALE_RANGE;
 use manipulator::kinematics::inverse;
@@ -966,6 +966,23 @@ impl FmuModel for LeachateRobot {
             .downcast::<Option<Simulator>>()
             .expect("the checkpoint of step_checkpoint");
         self.sim = *sim;
+    }
+
+    /// The paper's run (the default experiment from the start values): where the tool is,
+    /// how far from where it should be, and the two joints and pressures that carry it.
+    fn reference_experiment() -> Option<ReferenceExperiment> {
+        Some(ReferenceExperiment::outputs(&[
+            "tcp.x",
+            "tcp.y",
+            "tcp.z",
+            "tcp_error.x",
+            "tcp_error.y",
+            "tcp_error.z",
+            "q[2]",
+            "q[3]",
+            "p_load[2]",
+            "p_load[3]",
+        ]))
     }
 
     fn documentation() -> String {
