@@ -12,7 +12,9 @@ PYTHON ?= python3
 # GlueProbe (the panic/NaN test fixture) is linked the same way, so the C-ABI tests check the
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 PORTABLE_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe
-HOST_CRATES := -p glue-probe -p packager -p fmu-check
+HOST_CRATES := -p glue-probe -p packager -p fmu-check -p cargo-fmu
+# A model crate outside the workspace, exported with `cargo fmu build` as a user would
+CYLINDER := tests/cargo-fmu/cylinder/Cargo.toml
 PORTABLE_TARGET := x86_64-unknown-linux-gnu.2.17
 PORTABLE_DIR := target/x86_64-unknown-linux-gnu/release
 
@@ -27,6 +29,7 @@ fmu: venv
 	target/release/packager fmu $(PORTABLE_DIR) target/fmu
 	target/release/packager cross-check target/fmu target/cross-check
 	target/release/packager test-fmu $(PORTABLE_DIR) target/fmu-test
+	PATH="$(CURDIR)/target/release:$$PATH" $(CARGO) fmu build --manifest-path $(CYLINDER) --release
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)

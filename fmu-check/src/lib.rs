@@ -18,6 +18,7 @@
 #![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod check;
+pub mod cli;
 pub mod fuzz;
 pub mod host;
 pub mod oracle;

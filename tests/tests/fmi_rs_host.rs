@@ -71,7 +71,17 @@ pub fn fmi_rs_simulate(
     step: f64,
     start_values: Vec<(String, String)>,
 ) -> Trajectories {
-    let b = FMU2Builder::new(&fmu_path(id)).expect("open");
+    fmi_rs_simulate_file(&fmu_path(id), stop, step, start_values)
+}
+
+/// [`fmi_rs_simulate`] of the FMU at `path`.
+pub fn fmi_rs_simulate_file(
+    path: &std::path::Path,
+    stop: f64,
+    step: f64,
+    start_values: Vec<(String, String)>,
+) -> Trajectories {
+    let b = FMU2Builder::new(&path.to_path_buf()).expect("open");
     let unzipdir = b.unzipdir;
     let md = Arc::new(b.model_description);
     let settings = SimulationSettings {
@@ -128,4 +138,37 @@ fn fmi_rs_simulation_loop_runs_the_default_experiment() {
         .unwrap();
     assert_eq!(last[idx], VariableValue::Boolean(1));
     assert!((traj.time.last().unwrap() - 10.0).abs() < 1e-9);
+}
+
+/// The crate outside the workspace that `make fmu` exports with `cargo fmu build`
+/// (tests/cargo-fmu/cylinder): fmi-rs validates its description and runs it.
+#[test]
+fn fmi_rs_validates_and_runs_the_cylinder_cargo_fmu_exported() {
+    let fmu =
+        integration_tests::root().join("tests/cargo-fmu/cylinder/target/fmu/HydraulicCylinder.fmu");
+    assert!(fmu.exists(), "{} is missing: run `make fmu`", fmu.display());
+    let u = Unpacked::from_file(&fmu, "HydraulicCylinder");
+    let md = ModelDescription::from_path(&u.dir.path().join("modelDescription.xml"))
+        .expect("fmi-rs reads it");
+    let problems: Vec<String> = md.validate().into_iter().map(|p| p.message).collect();
+    assert!(problems.is_empty(), "{problems:?}");
+    // valve at +20 %: the piston extends at Q/A, the load pressure carries the damping
+    let traj = fmi_rs_simulate_file(&fmu, 1.0, 0.01, vec![("u".into(), "0.2".into())]);
+    let md = &traj.model_description;
+    let col = |name: &str| {
+        traj.variable_indices
+            .iter()
+            .position(|&i| md.modelVariables[i].name == name)
+            .unwrap()
+    };
+    let real = |v: &VariableValue| match v {
+        VariableValue::Real(x) => *x,
+        other => panic!("{other:?}"),
+    };
+    let last = traj.rows.last().unwrap();
+    let (v, p) = (real(&last[col("v")]), real(&last[col("p_L")]));
+    // steady state with the defaults: A·v = Q_n·u·√((p_s − p_L)/Δp_n) − C_l·p_L, p_L = b·v/A
+    let want_v = (1e-4 * 0.2 * ((2.1e7 - p) / 3.5e6_f64).sqrt() - 1e-12 * p) / 2e-3;
+    assert!((v - want_v).abs() < 1e-6 * want_v, "{v} vs {want_v}");
+    assert!((p - 2000.0 * v / 2e-3).abs() < 1e-3 * p, "{p}");
 }

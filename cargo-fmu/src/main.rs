@@ -1,0 +1,450 @@
+//! `cargo fmu`: export any Rust crate's `fmu-src` model as an FMI 2.0 Co-Simulation FMU.
+//!
+//! ```text
+//! cargo fmu new NAME                       a crate that builds, packages and passes the checks
+//! cargo fmu build [--manifest-path P] [--release]
+//! cargo fmu inspect X.fmu                  the interface, with units
+//! cargo fmu check X.fmu [fmu-check options]
+//! ```
+//!
+//! How the description gets out of the model crate: `build` compiles the crate (a `cdylib` for
+//! the FMU, an `rlib` for the description), then generates and runs a helper program in the
+//! crate's target folder that links the rlib and calls `fmu_package::helper_main` for the model
+//! type named in `[package.metadata.fmu] model`. The description is made by Rust code compiled
+//! with the same compiler in the same build as the model; nothing is loaded across compiler
+//! versions, and the FMU's binary exports the FMI functions only.
+#![forbid(unsafe_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// Where this repository's crates are (cargo-fmu is installed from it with `cargo install
+/// --path cargo-fmu`; the helper and new crates depend on them by path).
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("cargo-fmu lives in the repository")
+        .to_path_buf()
+}
+
+const USAGE: &str = "usage: cargo fmu new NAME
+       cargo fmu build [--manifest-path Cargo.toml] [--release]
+       cargo fmu inspect X.fmu
+       cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]";
+
+fn main() -> ExitCode {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    // `cargo fmu …` runs `cargo-fmu fmu …`; fmu-check's isolated fuzzing re-runs this program
+    // as `cargo-fmu --fuzz-child FMU …`
+    if args.first().map(String::as_str) == Some("fmu") {
+        args.remove(0);
+    }
+    if args.first().map(String::as_str) == Some("--fuzz-child") {
+        return code(fmu_check::cli::run(args));
+    }
+    let (cmd, rest) = match args.split_first() {
+        Some((c, r)) => (c.as_str(), r.to_vec()),
+        None => {
+            eprintln!("{USAGE}");
+            return ExitCode::from(2);
+        }
+    };
+    let result = match cmd {
+        "new" => new(&rest),
+        "build" => build(&rest),
+        "inspect" => inspect(&rest),
+        "check" => return code(fmu_check::cli::run(rest)),
+        "-h" | "--help" | "help" => {
+            println!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        other => Err(format!("unknown command '{other}'\n{USAGE}")),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(m) => {
+            eprintln!("cargo fmu: {m}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn code(c: i32) -> ExitCode {
+    ExitCode::from(u8::try_from(c).unwrap_or(1))
+}
+
+fn run(cmd: &mut Command) -> Result<(), String> {
+    let what = format!("{cmd:?}");
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot run {what}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{what} failed ({status})"))
+    }
+}
+
+fn cargo() -> Command {
+    Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
+}
+
+// -- new ------------------------------------------------------------------------------------
+
+/// The model type's name for a crate name: `my-lag` → `MyLag`.
+fn ident_of(name: &str) -> String {
+    name.split(['-', '_'])
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            let mut c = p.chars();
+            c.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn new(args: &[String]) -> Result<(), String> {
+    let [name] = args else {
+        return Err(format!("new takes one NAME\n{USAGE}"));
+    };
+    let base = Path::new(name)
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or("");
+    let valid = base.chars().next().is_some_and(|c| c.is_ascii_alphabetic())
+        && base
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+    if !valid {
+        return Err(format!(
+            "'{name}' is not a crate name (letters, digits, - and _, starting with a letter)"
+        ));
+    }
+    let dir = Path::new(name);
+    if dir.exists() {
+        return Err(format!("{} exists already", dir.display()));
+    }
+    let ident = ident_of(base);
+    let id = base.replace('-', "_"); // the model identifier: the FMU's and its binary's name
+    let fill = |t: &str| {
+        t.replace("{name}", base)
+            .replace("{ident}", &ident)
+            .replace("{id}", &id)
+            .replace("{fmu_src}", &repo().join("fmu-src").display().to_string())
+    };
+    std::fs::create_dir_all(dir.join("src")).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let files = [
+        (
+            "Cargo.toml",
+            fill(include_str!("../template/Cargo.toml.in")),
+        ),
+        ("src/lib.rs", fill(include_str!("../template/lib.rs.in"))),
+        (".gitignore", "/target\n".to_string()),
+    ];
+    for (f, text) in files {
+        std::fs::write(dir.join(f), text).map_err(|e| format!("{f}: {e}"))?;
+    }
+    println!(
+        "created {} (model type {ident}, model identifier {id}); next: cd {} && cargo fmu build && cargo fmu check target/fmu/{id}.fmu",
+        dir.display(),
+        dir.display()
+    );
+    Ok(())
+}
+
+// -- build ----------------------------------------------------------------------------------
+
+struct Crate {
+    package: String,
+    manifest_dir: PathBuf,
+    lib_name: String,
+    model: String,
+    target_dir: PathBuf,
+}
+
+fn metadata(manifest: &Path) -> Result<Crate, String> {
+    let out = cargo()
+        .args([
+            "metadata",
+            "--no-deps",
+            "--format-version",
+            "1",
+            "--manifest-path",
+        ])
+        .arg(manifest)
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let m: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    let manifest =
+        std::fs::canonicalize(manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
+    let pkg = m["packages"]
+        .as_array()
+        .and_then(|ps| {
+            ps.iter().find(|p| {
+                p["manifest_path"]
+                    .as_str()
+                    .and_then(|s| std::fs::canonicalize(s).ok())
+                    .is_some_and(|s| s == manifest)
+            })
+        })
+        .ok_or_else(|| format!("{} names no package", manifest.display()))?;
+    let package = pkg["name"].as_str().unwrap_or_default().to_string();
+    let lib = pkg["targets"]
+        .as_array()
+        .and_then(|ts| {
+            ts.iter().find(|t| {
+                t["kind"]
+                    .as_array()
+                    .is_some_and(|k| k.iter().any(|k| k == "cdylib"))
+            })
+        })
+        .ok_or_else(|| {
+            format!("{package}: no cdylib target (the FMU's binary): add crate-type = [\"cdylib\", \"rlib\"] to [lib]")
+        })?;
+    let kinds = lib["kind"].as_array().cloned().unwrap_or_default();
+    if !kinds.iter().any(|k| k == "rlib" || k == "lib") {
+        return Err(format!(
+            "{package}: the lib must also be an rlib (crate-type = [\"cdylib\", \"rlib\"]): cargo fmu builds the description from it"
+        ));
+    }
+    let model = pkg["metadata"]["fmu"]["model"]
+        .as_str()
+        .ok_or_else(|| {
+            format!("{package}: no [package.metadata.fmu] model = \"Type\" naming the model type")
+        })?
+        .to_string();
+    Ok(Crate {
+        package,
+        manifest_dir: manifest.parent().expect("a file").to_path_buf(),
+        lib_name: lib["name"].as_str().unwrap_or_default().to_string(),
+        model,
+        target_dir: PathBuf::from(m["target_directory"].as_str().unwrap_or("target")),
+    })
+}
+
+fn build(args: &[String]) -> Result<(), String> {
+    let mut manifest = PathBuf::from("Cargo.toml");
+    let mut release = false;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--manifest-path" => {
+                manifest = it
+                    .next()
+                    .map(PathBuf::from)
+                    .ok_or("--manifest-path needs a path")?
+            }
+            "--release" => release = true,
+            other => return Err(format!("build: unknown option '{other}'\n{USAGE}")),
+        }
+    }
+    let c = metadata(&manifest)?;
+    let profile = if release { "release" } else { "debug" };
+    // 1. the model crate: its cdylib is the FMU's binary
+    let mut b = cargo();
+    b.args(["build", "--lib", "--manifest-path"]).arg(&manifest);
+    if release {
+        b.arg("--release");
+    }
+    run(&mut b)?;
+    let lib = c
+        .target_dir
+        .join(profile)
+        .join(format!("lib{}.so", c.lib_name));
+    if !lib.exists() {
+        return Err(format!("the build wrote no {}", lib.display()));
+    }
+    // 2. the helper that describes and packages it, in the crate's target folder
+    let helper = c.target_dir.join("cargo-fmu").join(&c.package);
+    std::fs::create_dir_all(&helper).map_err(|e| format!("{}: {e}", helper.display()))?;
+    let toml = format!(
+        "[package]\nname = \"cargo-fmu-helper\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n\
+         [[bin]]\nname = \"cargo-fmu-helper\"\npath = \"main.rs\"\n\n\
+         [dependencies]\nmodel = {{ package = \"{}\", path = {:?} }}\nfmu-package = {{ path = {:?} }}\n\n\
+         [workspace]\n",
+        c.package,
+        c.manifest_dir.display().to_string(),
+        repo().join("fmu-package").display().to_string()
+    );
+    let main = format!(
+        "// generated by cargo fmu build: describes and packages {model}\n\
+         fn main() {{\n    let args: Vec<String> = std::env::args().skip(1).collect();\n    \
+         std::process::exit(fmu_package::helper_main(fmu_package::entry::<model::{model}>(), &args));\n}}\n",
+        model = c.model
+    );
+    write_if_changed(&helper.join("Cargo.toml"), &toml)?;
+    write_if_changed(&helper.join("main.rs"), &main)?;
+    let out = c.target_dir.join("fmu");
+    let mut h = cargo();
+    h.args(["run", "--quiet", "--manifest-path"])
+        .arg(helper.join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", &c.target_dir);
+    if release {
+        h.arg("--release");
+    }
+    h.arg("--").arg("package").arg(&lib).arg(&out);
+    run(&mut h)
+}
+
+/// Writes `text` unless the file already holds it (so cargo does not rebuild the helper).
+fn write_if_changed(path: &Path, text: &str) -> Result<(), String> {
+    if std::fs::read_to_string(path).ok().as_deref() == Some(text) {
+        return Ok(());
+    }
+    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+// -- inspect --------------------------------------------------------------------------------
+
+fn inspect(args: &[String]) -> Result<(), String> {
+    let [fmu] = args else {
+        return Err(format!("inspect takes one FMU\n{USAGE}"));
+    };
+    print!("{}", inspect_text(Path::new(fmu))?);
+    Ok(())
+}
+
+/// The interface of an FMU as text: header, platforms, extras, one line per variable.
+fn inspect_text(fmu: &Path) -> Result<String, String> {
+    use model_description::VariableKind;
+    use std::fmt::Write;
+    let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut z =
+        zip::ZipArchive::new(f).map_err(|e| format!("{}: not a zip: {e}", fmu.display()))?;
+    let xml = {
+        let mut e = z
+            .by_name("modelDescription.xml")
+            .map_err(|_| format!("{}: no modelDescription.xml", fmu.display()))?;
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut e, &mut s).map_err(|e| e.to_string())?;
+        s
+    };
+    let names: Vec<String> = (0..z.len())
+        .filter_map(|i| {
+            z.name_for_index(i)
+                .and_then(|r| r.ok())
+                .map(|n| n.to_string())
+        })
+        .collect();
+    let md = model_description::ModelDescription::from_xml(&xml)
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "{} — {}",
+        md.model_name,
+        md.description.clone().unwrap_or_default()
+    );
+    let _ = writeln!(
+        o,
+        "FMI {} Co-Simulation, model identifier {}, GUID {}",
+        md.fmi_version, md.co_simulation.model_identifier, md.guid
+    );
+    if let Some(t) = &md.generation_tool {
+        let _ = writeln!(o, "generated by {t}");
+    }
+    if let Some(d) = &md.default_experiment {
+        let show = |x: Option<model_description::XsDouble>| x.map_or("-".into(), |v| v.to_string());
+        let _ = writeln!(
+            o,
+            "default experiment: {} s to {} s, step {} s, tolerance {}",
+            show(d.start_time),
+            show(d.stop_time),
+            show(d.step_size),
+            show(d.tolerance)
+        );
+    }
+    let mut platforms: Vec<&str> = names
+        .iter()
+        .filter_map(|n| n.strip_prefix("binaries/"))
+        .filter_map(|n| n.split_once('/'))
+        .filter(|(_, f)| !f.is_empty())
+        .map(|(p, _)| p)
+        .collect();
+    platforms.dedup();
+    let _ = writeln!(o, "binaries: {}", platforms.join(", "));
+    let refs: Vec<&str> = names
+        .iter()
+        .filter_map(|n| n.strip_prefix("extra/org.fmi-standard.fmi-ls-ref/"))
+        .filter(|n| !n.is_empty())
+        .collect();
+    if !refs.is_empty() {
+        let _ = writeln!(o, "reference results (FMI-LS-REF): {}", refs.join(", "));
+    }
+    let _ = writeln!(
+        o,
+        "\n{:>5}  {:<28} {:<11} {:<10} {:<7} {:<14} {:>14}  {:<22} description",
+        "vr", "name", "causality", "variab.", "type", "unit [display]", "start", "range"
+    );
+    for v in &md.model_variables.variables {
+        let (ty, unit, range) = match &v.kind {
+            VariableKind::Real(r) => {
+                let unit = match (&r.unit, &r.display_unit) {
+                    (Some(u), Some(d)) if d != u => format!("{u} [{d}]"),
+                    (Some(u), _) => u.clone(),
+                    _ => String::new(),
+                };
+                let range = match (r.min, r.max) {
+                    (None, None) => String::new(),
+                    (a, b) => format!(
+                        "{} … {}",
+                        a.map_or("-inf".into(), |x| x.to_string()),
+                        b.map_or("inf".into(), |x| x.to_string())
+                    ),
+                };
+                ("Real", unit, range)
+            }
+            VariableKind::Integer(i) => {
+                let range = match (i.min, i.max) {
+                    (None, None) => String::new(),
+                    (a, b) => format!(
+                        "{} … {}",
+                        a.map_or("".into(), |x| x.to_string()),
+                        b.map_or("".into(), |x| x.to_string())
+                    ),
+                };
+                ("Integer", String::new(), range)
+            }
+            VariableKind::Boolean(_) => ("Boolean", String::new(), String::new()),
+            VariableKind::String(_) => ("String", String::new(), String::new()),
+        };
+        let mut desc = v.description.clone().unwrap_or_default();
+        if desc.chars().count() > 60 {
+            desc = desc.chars().take(59).collect::<String>() + "…";
+        }
+        let _ = writeln!(
+            o,
+            "{:>5}  {:<28} {:<11} {:<10} {:<7} {:<14} {:>14}  {:<22} {}",
+            v.value_reference,
+            v.name,
+            v.causality().as_str(),
+            v.variability().as_str(),
+            ty,
+            unit,
+            v.start_text().unwrap_or_default(),
+            range,
+            desc
+        );
+    }
+    Ok(o)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_names_come_from_crate_names() {
+        assert_eq!(ident_of("demo"), "Demo");
+        assert_eq!(ident_of("hydraulic-cylinder"), "HydraulicCylinder");
+        assert_eq!(ident_of("my_lag_2"), "MyLag2");
+    }
+}

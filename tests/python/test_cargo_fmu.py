@@ -1,0 +1,106 @@
+"""`cargo fmu`, as a user outside this repository runs it: the hydraulic-cylinder crate under
+tests/cargo-fmu (its own Cargo.toml and lockfile, fmu-src by path), exported by `make fmu`
+with `cargo fmu build`, validated by fmpy, checked by `cargo fmu check`, inspected, and
+simulated in fmpy against its own reference results and its steady state; and `cargo fmu new`
+→ `cargo fmu build` → `cargo fmu check` in a fresh folder."""
+import os
+import subprocess
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.cross_check import validate_result
+from fmpy.util import read_csv
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT
+
+CYLINDER = ROOT / "tests" / "cargo-fmu" / "cylinder"
+FMU = CYLINDER / "target" / "fmu" / "HydraulicCylinder.fmu"
+REFS = CYLINDER / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "fmu-src"
+
+
+def cargo_fmu(args, cwd, timeout=900):
+    """`cargo fmu …` through cargo's subcommand lookup, cargo-fmu found on PATH."""
+    env = dict(os.environ, PATH=f"{ROOT / 'target' / 'release'}{os.pathsep}{os.environ['PATH']}")
+    env.pop("CARGO_TARGET_DIR", None)
+    return subprocess.run(["cargo", "fmu", *args], cwd=cwd, env=env, capture_output=True, text=True,
+                          timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def cylinder():
+    if not FMU.exists():
+        pytest.fail(f"{FMU} is missing: run `make fmu` first")
+    return str(FMU)
+
+
+def test_fmpy_validates_the_exported_cylinder(cylinder):
+    assert validate_fmu(cylinder) == []
+
+
+def test_cargo_fmu_check_and_inspect_the_cylinder(cylinder):
+    out = cargo_fmu(["check", cylinder, "--sequences", "300"], cwd=CYLINDER)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "0 deviations from the standard" in out.stdout
+    out = cargo_fmu(["inspect", cylinder], cwd=CYLINDER)
+    assert out.returncode == 0, out.stderr
+    lines = {ln.split()[1]: ln for ln in out.stdout.splitlines() if ln[:5].strip().isdigit()}
+    assert len(lines) == 25  # 14 Real + 3 other parameters, 2 inputs, 6 outputs
+    assert "Pa/s" in lines["dp_L"]  # the model's own unit
+    assert "m [mm]" in lines["stroke"] and "Integer" in lines["substeps"] and "String" in lines["label"]
+    assert "reference results (FMI-LS-REF)" in out.stdout
+
+
+def test_fmpy_simulates_the_cylinder_as_its_reference_and_its_physics_say(cylinder):
+    d = next(REFS.glob("*/HydraulicCylinder"))
+    ref = read_csv(str(d / "HydraulicCylinder_ref.csv"))
+    inputs = read_csv(str(d / "HydraulicCylinder_in.csv"))
+    res = simulate_fmu(cylinder, stop_time=4.0, output_interval=0.01, input=inputs,
+                       output=["x", "v", "p_L", "at_stop", "stop_hits"])
+    assert validate_result(res, ref, 0.0, 4.0) is None
+    for n in ("x", "v", "p_L"):
+        assert np.abs(res[n] - ref[n]).max() <= 1e-12 * np.abs(ref[n]).max() + 1e-13, n
+    # extending at u = 0.3 against 500 N: A·v = Q − C_l·p_L and A·p_L = F_ext + b·v
+    t, v, p = res["time"], res["v"], res["p_L"]
+    k = np.searchsorted(t, 0.9)
+    q = 1e-4 * 0.3 * np.sqrt((2.1e7 - p[k]) / 3.5e6)
+    assert abs(2e-3 * v[k] - (q - 1e-12 * p[k])) < 1e-6 * q
+    assert abs(2e-3 * p[k] - (500.0 + 2000.0 * v[k])) < 1e-3 * 2e-3 * p[k]
+    # retracting at u = -0.5 it meets the lower stop once and stays there
+    assert res["stop_hits"][-1] == 1 and res["at_stop"][-1]
+    assert -2e-3 < res["x"][-1] < 0.0
+
+
+def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
+    out = cargo_fmu(["new", "demo"], cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    demo = tmp_path / "demo"
+    out = cargo_fmu(["build"], cwd=demo)
+    assert out.returncode == 0, out.stdout + out.stderr
+    fmu = demo / "target" / "fmu" / "demo.fmu"
+    assert fmu.exists(), out.stdout
+    out = cargo_fmu(["check", "target/fmu/demo.fmu", "--sequences", "200"], cwd=demo)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert validate_fmu(str(fmu)) == []
+    # the template's lag: y follows K·u with time constant T after the step of u at 1 s
+    r = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01,
+                     input=read_csv(str(demo / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" /
+                                        "linux64" / "fmu-src" / "0.1.0" / "demo" / "demo_in.csv")))
+    t, y = r["time"], r["y"]
+    k = np.searchsorted(t, 3.0 - 1e-9)
+    # the step from t_k sees u(t_k) (fmpy's order): u = 1 from the step that starts at 1 s, so
+    # y(3 s) = K(1 − e^{−(3 − 1)/T}), exactly (the template integrates the lag exactly)
+    assert abs(y[k] - 2.0 * (1 - np.exp(-(3.0 - 1.0) / 0.5))) < 1e-12
+
+
+def test_cargo_fmu_refuses_what_it_cannot_build(tmp_path):
+    out = cargo_fmu(["new", "9lives"], cwd=tmp_path)
+    assert out.returncode != 0 and "not a crate name" in out.stderr
+    (tmp_path / "plain").mkdir()
+    (tmp_path / "plain" / "Cargo.toml").write_text('[package]\nname = "plain"\nversion = "0.1.0"\nedition = "2021"\n[lib]\npath = "lib.rs"\n[workspace]\n')
+    (tmp_path / "plain" / "lib.rs").write_text("")
+    out = cargo_fmu(["build"], cwd=tmp_path / "plain")
+    assert out.returncode != 0 and "no cdylib target" in out.stderr, out.stderr
+    out = cargo_fmu(["inspect", str(tmp_path / "plain" / "lib.rs")], cwd=tmp_path)
+    assert out.returncode != 0 and "not a zip" in out.stderr, out.stderr
