@@ -2,7 +2,7 @@
 # universal darwin64 library, then one FMU per model with all three, checked on Linux.
 # Not run by this project's CI (.ci/run on one Linux machine); see docs/platforms.md.
 name: platforms
-on: [workflow_dispatch, push]
+on: [workflow_dispatch]  # by hand: it has never run (see docs/platforms.md)
 jobs:
   linux64:
     runs-on: ubuntu-22.04

@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! cargo fmu new NAME                       a crate that builds, packages and passes the checks
-//! cargo fmu build [--manifest-path P] [--release]
+//! cargo fmu build [--manifest-path P] [--release] [--portable] [--out DIR]
+//!                                          → DIR (default target/fmu)/<id>.fmu and DIR/cross-check/…
 //! cargo fmu inspect X.fmu                  the interface, with units
 //! cargo fmu check X.fmu [fmu-check options]
 //! ```
@@ -11,8 +12,10 @@
 //! the FMU, an `rlib` for the description), then generates and runs a helper program in the
 //! crate's target folder that links the rlib and calls `fmu_package::helper_main` for the model
 //! type named in `[package.metadata.fmu] model`. The description is made by Rust code compiled
-//! with the same compiler in the same build as the model; nothing is loaded across compiler
-//! versions, and the FMU's binary exports the FMI functions only.
+//! by the same compiler into the same target folder, the helper starting from the model's
+//! lockfile (so the same dependency versions); nothing is loaded across compiler versions, and
+//! the FMU's binary exports the FMI functions only. The helper is a workspace of its own: the
+//! model workspace's `[patch]` and `[profile]` sections do not reach it.
 #![forbid(unsafe_code)]
 
 use std::path::{Path, PathBuf};
@@ -27,8 +30,12 @@ fn repo() -> PathBuf {
         .to_path_buf()
 }
 
+/// `--portable`: linux64 binaries for glibc 2.17 and later.
+const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
+const PORTABLE_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+
 const USAGE: &str = "usage: cargo fmu new NAME
-       cargo fmu build [--manifest-path Cargo.toml] [--release]
+       cargo fmu build [--manifest-path Cargo.toml] [--release] [--portable] [--out DIR]
        cargo fmu inspect X.fmu
        cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]";
 
@@ -121,11 +128,35 @@ fn new(args: &[String]) -> Result<(), String> {
             "'{name}' is not a crate name (letters, digits, - and _, starting with a letter)"
         ));
     }
+    let ident = ident_of(base);
+    // names the template uses itself: a model type or crate of that name would not compile
+    const TAKEN: [&str; 16] = [
+        "DefaultExperiment",
+        "FmuModel",
+        "Log",
+        "ModelError",
+        "ModelInfo",
+        "ReferenceExperiment",
+        "StepEnd",
+        "TableCache",
+        "Variable",
+        "VariableTable",
+        "V",
+        "Serialize",
+        "Deserialize",
+        "FmuSrc",
+        "Serde",
+        "Std",
+    ];
+    if TAKEN.contains(&ident.as_str()) {
+        return Err(format!(
+            "'{name}' would make a model type {ident}, a name the template uses itself: choose another"
+        ));
+    }
     let dir = Path::new(name);
     if dir.exists() {
         return Err(format!("{} exists already", dir.display()));
     }
-    let ident = ident_of(base);
     let id = base.replace('-', "_"); // the model identifier: the FMU's and its binary's name
     let fill = |t: &str| {
         t.replace("{name}", base)
@@ -157,6 +188,7 @@ fn new(args: &[String]) -> Result<(), String> {
 
 struct Crate {
     package: String,
+    lockfile: Option<PathBuf>,
     manifest_dir: PathBuf,
     lib_name: String,
     model: String,
@@ -223,6 +255,9 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
         .to_string();
     Ok(Crate {
         package,
+        lockfile: m["workspace_root"]
+            .as_str()
+            .map(|r| Path::new(r).join("Cargo.lock")),
         manifest_dir: manifest.parent().expect("a file").to_path_buf(),
         lib_name: lib["name"].as_str().unwrap_or_default().to_string(),
         model,
@@ -233,6 +268,8 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
 fn build(args: &[String]) -> Result<(), String> {
     let mut manifest = PathBuf::from("Cargo.toml");
     let mut release = false;
+    let mut portable = false;
+    let mut out: Option<PathBuf> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -242,23 +279,33 @@ fn build(args: &[String]) -> Result<(), String> {
                     .map(PathBuf::from)
                     .ok_or("--manifest-path needs a path")?
             }
+            "--out" => out = Some(it.next().map(PathBuf::from).ok_or("--out needs a folder")?),
             "--release" => release = true,
+            "--portable" => portable = true,
             other => return Err(format!("build: unknown option '{other}'\n{USAGE}")),
         }
     }
     let c = metadata(&manifest)?;
     let profile = if release { "release" } else { "debug" };
-    // 1. the model crate: its cdylib is the FMU's binary
+    // 1. the model crate: its cdylib is the FMU's binary (--portable: linked with zig against
+    //    glibc 2.17, see docs/platforms.md; needs cargo-zigbuild and zig on PATH)
     let mut b = cargo();
-    b.args(["build", "--lib", "--manifest-path"]).arg(&manifest);
+    if portable {
+        b.args(["zigbuild", "--target", PORTABLE_TARGET]);
+    } else {
+        b.arg("build");
+    }
+    b.args(["--lib", "--manifest-path"]).arg(&manifest);
     if release {
         b.arg("--release");
     }
     run(&mut b)?;
-    let lib = c
-        .target_dir
-        .join(profile)
-        .join(format!("lib{}.so", c.lib_name));
+    let lib_dir = if portable {
+        c.target_dir.join(PORTABLE_TRIPLE).join(profile)
+    } else {
+        c.target_dir.join(profile)
+    };
+    let lib = lib_dir.join(format!("lib{}.so", c.lib_name));
     if !lib.exists() {
         return Err(format!("the build wrote no {}", lib.display()));
     }
@@ -280,9 +327,17 @@ fn build(args: &[String]) -> Result<(), String> {
          std::process::exit(fmu_package::helper_main(fmu_package::entry::<model::{model}>(), &args));\n}}\n",
         model = c.model
     );
+    // the helper starts from the model's lockfile, so the description is made with the same
+    // dependency versions as the binary (cargo adds only what the helper itself needs)
+    if !helper.join("Cargo.lock").exists() {
+        if let Some(lock) = c.lockfile.as_ref().filter(|l| l.exists()) {
+            std::fs::copy(lock, helper.join("Cargo.lock"))
+                .map_err(|e| format!("{}: {e}", lock.display()))?;
+        }
+    }
     write_if_changed(&helper.join("Cargo.toml"), &toml)?;
     write_if_changed(&helper.join("main.rs"), &main)?;
-    let out = c.target_dir.join("fmu");
+    let out = out.unwrap_or_else(|| c.target_dir.join("fmu"));
     let mut h = cargo();
     h.args(["run", "--quiet", "--manifest-path"])
         .arg(helper.join("Cargo.toml"))
@@ -369,6 +424,7 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
         .filter(|(_, f)| !f.is_empty())
         .map(|(p, _)| p)
         .collect();
+    platforms.sort_unstable();
     platforms.dedup();
     let _ = writeln!(o, "binaries: {}", platforms.join(", "));
     let refs: Vec<&str> = names

@@ -106,7 +106,9 @@ pub fn package_platforms(
     let html = (entry.html)();
     let refs = (entry.references)()?;
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let path = out.join(format!("{}.fmu", entry.identifier));
+    let final_path = out.join(format!("{}.fmu", entry.identifier));
+    // written beside it and renamed at the end: a failed write leaves no truncated FMU
+    let path = out.join(format!(".{}.fmu.partial", entry.identifier));
     let file = std::fs::File::create(&path)
         .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
@@ -149,7 +151,9 @@ pub fn package_platforms(
         }
     }
     zip.finish().map_err(err)?;
-    Ok(path)
+    std::fs::rename(&path, &final_path)
+        .map_err(|e| format!("cannot write {}: {e}", final_path.display()))?;
+    Ok(final_path)
 }
 
 /// The reference files by name: manifest, `_ref.csv`, `_in.csv` (if any), `_ref.opt`.
@@ -192,16 +196,20 @@ pub fn write_cross_check(
     files.push((
         "ReadMe.md".into(),
         format!(
-            "# {id}
-
-Exported by fmu-src {v} (Rust FMI 2.0 Co-Simulation exporter).
-
-             `{id}_ref.csv` holds the outputs of the default experiment at every communication point,              recorded by the packager from a run of the model through the same code the FMU's              C functions call{inputs}. The run options are in `{id}_ref.opt`; the same files are              inside the FMU under `{LS_REF_DIR}/` (FMI-LS-REF).
-",
+            "# {id}\n\n\
+             Exported by fmu-src {v} (Rust FMI 2.0 Co-Simulation exporter).\n\n\
+             `{id}_ref.csv` holds the outputs of the default experiment at every communication \
+             point, recorded by the packager from a run of the model through the same code the \
+             FMU's C functions call{inputs}; outputs are read after each step, before the next \
+             inputs are set (fmpy's order). The run options are in `{id}_ref.opt`; the same \
+             files are inside the FMU under `{LS_REF_DIR}/` (FMI-LS-REF).\n",
             id = entry.identifier,
             v = env!("CARGO_PKG_VERSION"),
             inputs = if r.in_csv.is_some() {
-                format!(", with the inputs of `{}_in.csv` set before each step", entry.identifier)
+                format!(
+                    ", with the inputs of `{}_in.csv` set before each step",
+                    entry.identifier
+                )
             } else {
                 String::new()
             }

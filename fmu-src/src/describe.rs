@@ -480,7 +480,7 @@ pub struct ReferenceResults {
 /// The FMI-LS-REF folder inside an FMU.
 pub const LS_REF_DIR: &str = "extra/org.fmi-standard.fmi-ls-ref";
 
-/// A time for the CSV files: 12 significant digits, so 0.03 is not 0.030000000000000002.
+/// A time for the CSV files: 13 significant digits, so 0.03 is not 0.030000000000000002.
 fn csv_time(t: f64) -> String {
     format!("{}", format!("{t:.12e}").parse::<f64>().unwrap_or(t))
 }
@@ -488,7 +488,7 @@ fn csv_time(t: f64) -> String {
 fn push_row(csv: &mut String, t: f64, values: &[f64]) {
     csv.push_str(&csv_time(t));
     for x in values {
-        csv.push_str(&format!(",{x}"));
+        csv.push_str(&format!(",{x:?}")); // shortest round-trip form, with an exponent when shorter
     }
     csv.push('\n');
 }
@@ -579,7 +579,7 @@ pub fn reference_results<M: FmuModel>(
         let t = de.start_time + k as f64 * de.step_size;
         if k > 0 {
             if !ok(inst.get_real(&outs, &mut y)) {
-                return Err(why(&format!("reading the outputs at t = {t}")));
+                return Err(why(&format!("reading the outputs at t = {}", csv_time(t))));
             }
             push_row(&mut ref_csv, t, &y);
         }
@@ -596,7 +596,7 @@ pub fn reference_results<M: FmuModel>(
                 ));
             }
             if !ok(inst.set_real(&ins, &u)) {
-                return Err(why(&format!("setting the inputs at t = {t}")));
+                return Err(why(&format!("setting the inputs at t = {}", csv_time(t))));
             }
             push_row(csv, t, &u);
         }
@@ -605,12 +605,12 @@ pub fn reference_results<M: FmuModel>(
                 return Err(why("initialisation"));
             }
             if !ok(inst.get_real(&outs, &mut y)) {
-                return Err(why(&format!("reading the outputs at t = {t}")));
+                return Err(why(&format!("reading the outputs at t = {}", csv_time(t))));
             }
             push_row(&mut ref_csv, t, &y);
         }
         if !ok(inst.do_step(t, de.step_size)) {
-            return Err(why(&format!("the step from t = {t}")));
+            return Err(why(&format!("the step from t = {}", csv_time(t))));
         }
     }
     if let Some(csv) = in_csv.as_mut() {

@@ -181,6 +181,37 @@ def test_resume_computes_only_the_missing_cases(bare, tmp_path):
     with pytest.raises(ValueError, match="other settings"):
         run_cases(montecarlo.cases(n=30, seed=12), scheduler=bare.scheduler_file, progress=False,
                   results=path, resume=True)
+    # and so is one written with another FMU
+    other = tmp_path / "other.jsonl"
+    other.write_text(path.read_text().replace(first[0]["fmu"], "another-fmu"))
+    with pytest.raises(ValueError, match="another FMU"):
+        run_cases(cases, workers=0, progress=False, results=other, resume=True)
+    # cases lost with a whole batch (a worker gone for good) are run again by a resume
+    lines = path.read_text().splitlines()
+    lost = json.loads(lines[3])
+    lost.update(status="error", max_mm=None, batch_failed=True, error="the batch failed: KilledWorker")
+    lines[3] = json.dumps(lost)
+    path.write_text("\n".join(lines) + "\n")
+    again = run_cases(cases, workers=0, progress=False, results=path, resume=True)
+    assert (again.stats["resumed"], again.stats["computed"]) == (29, 1)
+    assert [r["max_mm"] for r in again] == [r["max_mm"] for r in first]
+    # without --resume the old file is kept aside, not emptied
+    run_cases(cases[:2], workers=0, progress=False, results=path)
+    assert len(path.read_text().splitlines()) == 2
+    assert len((tmp_path / "mc.jsonl.previous").read_text().splitlines()) == 30
+
+
+def test_a_worker_with_two_threads_gives_each_its_own_instance():
+    """Two threads of one worker run two batches at once: each needs its own FMU instance (one
+    instance shared by both would interleave their FMI calls)."""
+    from dask.distributed import LocalCluster
+    cases = montecarlo.cases(n=12, seed=21)
+    with LocalCluster(n_workers=1, threads_per_worker=2, processes=True, dashboard_address=None,
+                      host="127.0.0.1") as c:
+        res = run_cases(cases, scheduler=c.scheduler_address, progress=False, batch_size=2)
+    alone = run_cases(cases, workers=0, progress=False)
+    assert res.stats["workers"] == 2 and res.stats["failed"] == 0
+    assert [r["max_mm"] for r in res] == [r["max_mm"] for r in alone]
 
 
 def test_montecarlo_survives_a_lost_worker(bare):

@@ -58,6 +58,9 @@ def test_the_fmu_carries_its_reference_results(name):
         assert root.attrib[f"{LS}fmi-ls-version"] and root.attrib[f"{LS}fmi-ls-description"]
         related = {r.attrib["source"]: r.attrib for r in root.findall("Related")}
         assert related[f"{name}_ref.csv"]["role"] == "result"
+        # the manifest lists every CSV of the reference folder, in the FMU and beside it
+        folder = {n.rsplit("/", 1)[1] for n in z.namelist() if n.startswith(LS_REF + "/") and n.endswith(".csv")}
+        assert set(related) == folder == {p.name for p in d.glob("*.csv")}
         for source, attrib in related.items():
             assert attrib["type"] == "text/csv"
             # the files in the FMU are those of the cross-check folder

@@ -27,6 +27,11 @@ def main(argv=None):
         print(f"leachate-studies: unknown study '{name}'\n\n{usage()}", file=sys.stderr)
         return 2
     importlib.import_module(f"leachate_studies.{STUDIES[name][0]}").main(rest)
+    from . import common
+    if common.FAILED:
+        print(f"leachate-studies {name}: {common.FAILED} case(s) failed; their errors are in the results file",
+              file=sys.stderr)
+        return 1
     return 0
 
 

@@ -16,7 +16,8 @@ Cases go in batches (one task each, one FMU instance per worker process reused w
 case itself (parameters, seed), so a study that is interrupted loses nothing it had received
 and ``resume=True`` computes only the missing cases. A lost worker's batches are recomputed by
 Dask; a batch that fails as a whole (not one case: those are recorded by the runner) is
-recorded as failed for each of its cases and the study goes on.
+recorded as failed for each of its cases, the study goes on, and a resume runs those cases
+again. Without ``resume`` an existing results file is kept as ``<name>.previous``.
 """
 from __future__ import annotations
 
@@ -31,6 +32,7 @@ import shutil
 import socket
 import sys
 import tempfile
+import threading
 import time as _time
 import types
 import zipfile
@@ -62,6 +64,8 @@ def install_fmu(key: str, data: bytes) -> pathlib.Path:
     target = root / key
     if (target / "modelDescription.xml").exists():
         return target
+    if target.exists():  # a leftover (a cleaner emptied it): unpack afresh
+        shutil.rmtree(target, ignore_errors=True)
     root.mkdir(parents=True, exist_ok=True)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix=f".{key}-", dir=root))
     try:
@@ -82,12 +86,23 @@ def install_fmu(key: str, data: bytes) -> pathlib.Path:
 
 
 def run_batch(key: str, data: bytes, name: str, cases: list[dict]) -> list[dict]:
-    """Runs `cases` in this process's runner of FMU `key` (created on first use)."""
+    """Runs `cases` in this thread's runner of FMU `key` (created on first use).
+
+    One runner per worker *thread*: a worker with several threads runs several batches at
+    once, and FMI allows one call at a time per instance. A runner made by an older version of
+    this code (a long-lived worker serving a new study) is replaced."""
     runners = _process_state().runners
-    runner = runners.get(key)
+    slot = (key, threading.get_ident())
+    runner = runners.get(slot)
+    if runner is not None and type(runner) is not Runner:
+        try:
+            runner.close()
+        except Exception:
+            pass
+        runner = None
     if runner is None:
         runner = Runner(unzipdir=str(install_fmu(key, data)), name=name)
-        runners[key] = runner
+        runners[slot] = runner
     who = f"{socket.gethostname()}:{os.getpid()}"
     out = []
     for case in cases:
@@ -158,7 +173,10 @@ class ResultStore:
         self.path = pathlib.Path(path)
 
     def clear(self):
+        """Starts an empty file; a previous one with results is kept as `<name>.previous`."""
         self.path.parent.mkdir(parents=True, exist_ok=True)
+        if self.path.exists() and self.path.stat().st_size > 0:
+            os.replace(self.path, self.path.with_name(self.path.name + ".previous"))
         self.path.write_text("")
 
     def load(self, cases: list[dict], fmu_key: str) -> dict:
@@ -184,9 +202,13 @@ class ResultStore:
             if rec.get("fmu") != fmu_key:
                 raise ValueError(f"{self.path}: case '{cid}' was run with another FMU ({rec.get('fmu')}, "
                                  f"now {fmu_key}): rerun without --resume")
+            if rec.get("batch_failed"):
+                continue  # lost with its batch (not a failure of the case itself): run it again
             done[cid] = _decode(rec)
-        # rewrite without a cut line, so appended lines start on a line of their own
-        self.path.write_text("".join(json.dumps(_plain(done[c["id"]])) + "\n" for c in cases if c["id"] in done))
+        # rewrite without a cut line or retried cases, atomically
+        tmp = self.path.with_name(self.path.name + ".tmp")
+        tmp.write_text("".join(json.dumps(_plain(done[c["id"]])) + "\n" for c in cases if c["id"] in done))
+        os.replace(tmp, self.path)
         return done
 
     def append(self, records: list[dict]):
@@ -286,6 +308,7 @@ def run_cases(cases: list[dict], workers: int = 2, scheduler: str | None = None,
                     records = f.result()
                 except Exception as exc:  # the batch as a whole failed (after Dask's retries)
                     records = [{"id": c["id"], "status": "error", "max_mm": None, "wall_s": 0.0,
+                                "batch_failed": True,
                                 "error": f"the batch failed: {type(exc).__name__}: {exc}"} for c in batch]
                 take(batch, records)
                 f.release()

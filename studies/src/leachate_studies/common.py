@@ -65,8 +65,13 @@ def run_study(name: str, cases: list[dict], a) -> list[dict]:
     from .cluster import describe_run, run_cases
     res = run_cases(cases, workers=a.workers, scheduler=a.scheduler, progress=not a.no_progress, fmu=a.fmu,
                     results=pathlib.Path(a.out) / f"{name}.jsonl", resume=a.resume, batch_size=a.batch)
+    global FAILED
     print(f"{name}: {describe_run(res)}")
     for r in res:
         if r["status"] != "ok":
             print(f"  case {r['id']} failed: {r['error']}")
+    FAILED += res.stats["failed"]
     return res
+
+
+FAILED = 0  # failed cases of the studies run in this process (leachate-studies exits 1 if any)

@@ -57,7 +57,9 @@ def main(argv=None):
         if len(e):
             print(f"  max |e_{ax}|: median {np.median(e[:, i]):.4f} mm, 95 % {np.percentile(e[:, i], 95):.4f} mm, "
                   f"max {e[:, i].max():.4f} mm")
-    print(f"  P(max |e| > {REQUIREMENT_MM} mm) = {p_exceed:.4f}")
+    print(f"  P(max |e| > {REQUIREMENT_MM} mm) = {p_exceed:.4f}"
+          + (f"  (of the {len(ok)} samples that ran: {len(cs) - len(ok)} FAILED and are not counted)"
+             if len(ok) < len(cs) else ""))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

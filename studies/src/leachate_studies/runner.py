@@ -215,8 +215,9 @@ class Runner:
             view = np.ctypeslib.as_array(buf)
             rec = np.empty((n + 1, m))
             get, mc = self._get_real, ctypes.c_size_t(m)
-            if get(comp, vrs, mc, buf) > 1:
-                raise self._failed("fmi2GetReal", get(comp, vrs, mc, buf))
+            s = get(comp, vrs, mc, buf)
+            if s > 1:
+                raise self._failed("fmi2GetReal", s)
             rec[0] = view
         k, e = 0, 0
         while k < n:
