@@ -1036,8 +1036,12 @@ fn article(causality: &str) -> String {
     }
 }
 
-/// The first Real output or local that is not finite, described.
+/// The first Real output or local that is not finite, described. A model that vouches for
+/// all of them ([`FmuModel::computed_reals_finite`]) spares the walk over every getter.
 fn first_non_finite_output<M: FmuModel>(table: &VariableTable<M>, m: &M) -> Option<String> {
+    if m.computed_reals_finite() == Some(true) {
+        return None;
+    }
     table.computed_reals().find_map(|v| match &v.access {
         Access::Real(g, _) => {
             let x = g(m);

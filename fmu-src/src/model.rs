@@ -231,6 +231,16 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         None
     }
 
+    /// A cheaper equivalent of the check the glue makes after initialisation and after every
+    /// step, that each Real output, local and calculated parameter is finite (it calls every
+    /// getter). `Some(true)` promises they all are, and the glue skips its walk; `Some(false)`
+    /// or `None` (the default) makes the glue look at each one and name the first that is not.
+    /// Only for models whose outputs are read from a few fields: a promise that misses one
+    /// lets a NaN reach the host, so test it against the walk (LeachateRobot does).
+    fn computed_reals_finite(&self) -> Option<bool> {
+        None
+    }
+
     /// Extra HTML for `documentation/index.html` (equations, usage).
     fn documentation() -> String {
         String::new()

@@ -968,6 +968,34 @@ impl FmuModel for LeachateRobot {
         self.sim = *sim;
     }
 
+    /// Every computed Real of the table is read from these fields (or is a difference of two of
+    /// them); `tests/finite_outputs.rs` poisons each and checks the promise against the walk,
+    /// and counts the table's computed Reals so that a new output cannot be forgotten here.
+    fn computed_reals_finite(&self) -> Option<bool> {
+        let s = self.sim.as_ref()?;
+        let o = &s.out;
+        let fin = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        Some(
+            fin(o.tcp.as_slice())
+                && fin(o.tcp_velocity.as_slice())
+                && fin(o.tcp_ref.as_slice())
+                && fin((o.tcp - o.tcp_ref).as_slice())
+                && fin(o.q.as_slice())
+                && fin(o.theta.as_slice())
+                && fin((o.theta - o.q).as_slice())
+                && fin(o.tau_gravity.as_slice())
+                && fin(o.spool.as_slice())
+                && fin(o.p_load.as_slice())
+                && o.q_supply.is_finite()
+                && fin(s.max_error.as_slice())
+                && fin(s.cmd.comp.as_slice())
+                && fin(s.cmd.theta_cmd.as_slice())
+                && fin(s.cmd.theta_d.as_slice())
+                && s.last.h_min.is_finite()
+                && s.integrator.h_next.is_none_or(f64::is_finite),
+        )
+    }
+
     /// The paper's run (the default experiment from the start values): where the tool is,
     /// how far from where it should be, and the two joints and pressures that carry it.
     fn reference_experiment() -> Option<ReferenceExperiment> {

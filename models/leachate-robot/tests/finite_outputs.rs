@@ -1,0 +1,96 @@
+//! `LeachateRobot::computed_reals_finite`, the promise that spares the glue its walk over every
+//! output getter after each step, is checked against that walk: every field it reads, poisoned
+//! with NaN in turn, breaks the promise and some getter; and every computed Real of the table
+//! goes non-finite under at least one of those poisonings, so no output reads a field the
+//! promise does not look at.
+use fmu_src::{Access, FmuModel, Log};
+use leachate_robot::{LeachateRobot, Simulator};
+
+fn stepped() -> LeachateRobot {
+    let mut m = LeachateRobot::new();
+    let mut log = Log::default();
+    m.initialize(0.0, &mut log).unwrap();
+    for k in 0..50 {
+        m.do_step(k as f64 * 0.01, 0.01, &mut log).unwrap();
+    }
+    m
+}
+
+/// The names of the computed Reals whose getter is not finite in `m`.
+fn walk(m: &LeachateRobot) -> Vec<String> {
+    LeachateRobot::build_table()
+        .computed_reals()
+        .filter_map(|v| match &v.access {
+            Access::Real(g, _) if !g(m).is_finite() => Some(v.name.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+type Poison = (&'static str, fn(&mut Simulator, usize), usize);
+
+/// One entry per field the promise reads: its name, how to poison element i, how many.
+const POISONS: &[Poison] = &[
+    ("out.tcp", |s, i| s.out.tcp[i] = f64::NAN, 3),
+    (
+        "out.tcp_velocity",
+        |s, i| s.out.tcp_velocity[i] = f64::NAN,
+        3,
+    ),
+    ("out.tcp_ref", |s, i| s.out.tcp_ref[i] = f64::NAN, 3),
+    ("out.q", |s, i| s.out.q[i] = f64::NAN, 5),
+    ("out.theta", |s, i| s.out.theta[i] = f64::NAN, 5),
+    ("out.tau_gravity", |s, i| s.out.tau_gravity[i] = f64::NAN, 5),
+    ("out.spool", |s, i| s.out.spool[i] = f64::NAN, 5),
+    ("out.p_load", |s, i| s.out.p_load[i] = f64::NAN, 5),
+    ("out.q_supply", |s, _| s.out.q_supply = f64::NAN, 1),
+    ("max_error", |s, i| s.max_error[i] = f64::NAN, 3),
+    ("cmd.comp", |s, i| s.cmd.comp[i] = f64::NAN, 5),
+    ("cmd.theta_cmd", |s, i| s.cmd.theta_cmd[i] = f64::NAN, 5),
+    ("cmd.theta_d", |s, i| s.cmd.theta_d[i] = f64::NAN, 5),
+    ("last.h_min", |s, _| s.last.h_min = f64::NAN, 1),
+    (
+        "integrator.h_next",
+        |s, _| s.integrator.h_next = Some(f64::NAN),
+        1,
+    ),
+];
+
+#[test]
+fn the_promise_holds_on_a_run_and_agrees_with_the_walk() {
+    let m = stepped();
+    assert_eq!(m.computed_reals_finite(), Some(true));
+    assert!(walk(&m).is_empty());
+    // before initialisation there is nothing to promise: the glue walks
+    assert_eq!(LeachateRobot::new().computed_reals_finite(), None);
+}
+
+#[test]
+fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
+    let base = stepped();
+    let mut covered = std::collections::BTreeSet::new();
+    for (field, poison, n) in POISONS {
+        for i in 0..*n {
+            let mut m = base.clone();
+            poison(m.sim.as_mut().unwrap(), i);
+            assert_eq!(m.computed_reals_finite(), Some(false), "{field}[{i}]");
+            let bad = walk(&m);
+            assert!(!bad.is_empty(), "{field}[{i}] reaches no output");
+            covered.extend(bad);
+        }
+    }
+    let all: Vec<String> = LeachateRobot::build_table()
+        .computed_reals()
+        .map(|v| v.name.clone())
+        .collect();
+    let missed: Vec<&String> = all.iter().filter(|n| !covered.contains(*n)).collect();
+    assert!(
+        missed.is_empty(),
+        "outputs the promise does not look at (add their fields to computed_reals_finite): {missed:?}"
+    );
+    assert_eq!(
+        all.len(),
+        63,
+        "the table's computed Reals changed: review computed_reals_finite"
+    );
+}
