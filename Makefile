@@ -29,7 +29,7 @@ fmu: venv
 	target/release/packager fmu $(PORTABLE_DIR) target/fmu
 	target/release/packager cross-check target/fmu target/cross-check
 	target/release/packager test-fmu $(PORTABLE_DIR) target/fmu-test
-	PATH="$(CURDIR)/target/release:$$PATH" $(CARGO) fmu build --manifest-path $(CYLINDER) --release
+	PATH="$(CURDIR)/target/release:$(CURDIR)/$(VENV)/bin:$$PATH" $(CARGO) fmu build --manifest-path $(CYLINDER) --release --portable
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)

@@ -140,6 +140,15 @@ fn the_binaries_need_nothing_newer_than_glibc_2_17() {
         let v = newest_glibc(&Unpacked::new(id).library());
         assert!(v <= (2, 17), "{id} needs GLIBC_{}.{}", v.0, v.1);
     }
+    // a crate outside the workspace, built with `cargo fmu build --portable` by make fmu
+    let cylinder = root().join("tests/cargo-fmu/cylinder/target/fmu/HydraulicCylinder.fmu");
+    let v = newest_glibc(&Unpacked::from_file(&cylinder, "HydraulicCylinder").library());
+    assert!(
+        v <= (2, 17),
+        "HydraulicCylinder needs GLIBC_{}.{}",
+        v.0,
+        v.1
+    );
     // GlueProbe drives the panic-firewall tests: they test the zig-linked unwinder only if the
     // fixture is linked like the shipped binaries
     let probe = Unpacked::from_file(&test_fmu_path("GlueProbe"), "GlueProbe");
