@@ -231,6 +231,7 @@ def test_montecarlo_survives_a_lost_worker(bare):
             break
         time.sleep(0.01)
     assert study.poll() is None, "the study ended before a worker could be lost"
+    killed_at = time.time()
     bare.kill("w1")  # busy all along: it dies in the middle of a batch
     log, _ = study.communicate(timeout=600)
     assert study.returncode == 0, log
@@ -239,6 +240,19 @@ def test_montecarlo_survives_a_lost_worker(bare):
     assert all(r["status"] == "ok" for r in records), log
     workers = {r["worker"].split(":")[1] for r in records}
     assert str(victim) in workers and len(workers) == 2, workers  # both worked; w2 finished
+    # the scheduler's own log: batches were on the victim when it died (released by its clean-up),
+    # and all 100 results are there, so they were run again
+    from dask.distributed import Client
+
+    def interrupted(dask_scheduler, since):
+        return [(str(t.key), t.finish, t.stimulus_id) for t in dask_scheduler.transition_log
+                if t.timestamp >= since and t.start == "processing" and t.finish not in ("memory", "erred")]
+
+    with Client(scheduler_file=bare.scheduler_file, timeout=60) as c:
+        lost = c.run_on_scheduler(interrupted, since=killed_at)
+    # (batch tasks are operator.call's: keys "call-…"; released by the dead worker's clean-up)
+    batches = [k for k, _, why in lost if k.startswith("call-") and "worker" in why]
+    assert batches, lost
     # the same samples on a LocalCluster: the same numbers
     ref = run_cases(montecarlo.cases(n=100, seed=3), workers=2, progress=False)
     by_id = {r["id"]: r["max_mm"] for r in records}
