@@ -371,26 +371,19 @@ fn inspect(args: &[String]) -> Result<(), String> {
 fn inspect_text(fmu: &Path) -> Result<String, String> {
     use model_description::VariableKind;
     use std::fmt::Write;
-    let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-    let mut z =
-        zip::ZipArchive::new(f).map_err(|e| format!("{}: not a zip: {e}", fmu.display()))?;
-    let xml = {
-        let mut e = z
-            .by_name("modelDescription.xml")
-            .map_err(|_| format!("{}: no modelDescription.xml", fmu.display()))?;
-        let mut s = String::new();
-        std::io::Read::read_to_string(&mut e, &mut s).map_err(|e| e.to_string())?;
-        s
+    // fmu-check's unpacking: it refuses what is not a zip or has no readable description
+    let u = fmu_check::host::Unpacked::open(fmu)?;
+    let md = u.description();
+    let entries = |sub: &str| -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(u.dir.path().join(sub))
+            .into_iter()
+            .flatten()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort_unstable();
+        v
     };
-    let names: Vec<String> = (0..z.len())
-        .filter_map(|i| {
-            z.name_for_index(i)
-                .and_then(|r| r.ok())
-                .map(|n| n.to_string())
-        })
-        .collect();
-    let md = model_description::ModelDescription::from_xml(&xml)
-        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
     let mut o = String::new();
     let _ = writeln!(
         o,
@@ -417,21 +410,13 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
             show(d.tolerance)
         );
     }
-    let mut platforms: Vec<&str> = names
-        .iter()
-        .filter_map(|n| n.strip_prefix("binaries/"))
-        .filter_map(|n| n.split_once('/'))
-        .filter(|(_, f)| !f.is_empty())
-        .map(|(p, _)| p)
+    // a platform folder counts when it holds a file
+    let platforms: Vec<String> = entries("binaries")
+        .into_iter()
+        .filter(|p| !entries(&format!("binaries/{p}")).is_empty())
         .collect();
-    platforms.sort_unstable();
-    platforms.dedup();
     let _ = writeln!(o, "binaries: {}", platforms.join(", "));
-    let refs: Vec<&str> = names
-        .iter()
-        .filter_map(|n| n.strip_prefix("extra/org.fmi-standard.fmi-ls-ref/"))
-        .filter(|n| !n.is_empty())
-        .collect();
+    let refs = entries("extra/org.fmi-standard.fmi-ls-ref");
     if !refs.is_empty() {
         let _ = writeln!(o, "reference results (FMI-LS-REF): {}", refs.join(", "));
     }
@@ -448,27 +433,10 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
                     (Some(u), _) => u.clone(),
                     _ => String::new(),
                 };
-                let range = match (r.min, r.max) {
-                    (None, None) => String::new(),
-                    (a, b) => format!(
-                        "{} … {}",
-                        a.map_or("-inf".into(), |x| x.to_string()),
-                        b.map_or("inf".into(), |x| x.to_string())
-                    ),
-                };
+                let range = range_text(r.min, r.max);
                 ("Real", unit, range)
             }
-            VariableKind::Integer(i) => {
-                let range = match (i.min, i.max) {
-                    (None, None) => String::new(),
-                    (a, b) => format!(
-                        "{} … {}",
-                        a.map_or("".into(), |x| x.to_string()),
-                        b.map_or("".into(), |x| x.to_string())
-                    ),
-                };
-                ("Integer", String::new(), range)
-            }
+            VariableKind::Integer(i) => ("Integer", String::new(), range_text(i.min, i.max)),
             VariableKind::Boolean(_) => ("Boolean", String::new(), String::new()),
             VariableKind::String(_) => ("String", String::new(), String::new()),
         };
@@ -491,6 +459,18 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
         );
     }
     Ok(o)
+}
+
+/// `min … max` of a variable, empty when it has neither.
+fn range_text<T: std::fmt::Display>(min: Option<T>, max: Option<T>) -> String {
+    match (min, max) {
+        (None, None) => String::new(),
+        (a, b) => format!(
+            "{} … {}",
+            a.map_or("-inf".into(), |x| x.to_string()),
+            b.map_or("inf".into(), |x| x.to_string())
+        ),
+    }
 }
 
 #[cfg(test)]

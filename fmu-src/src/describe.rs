@@ -348,6 +348,34 @@ pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
     }
 }
 
+/// The last warning or error message an instance logged (what a packaging failure quotes).
+#[derive(Clone, Default)]
+struct LastMessage(std::sync::Arc<std::sync::Mutex<String>>);
+
+impl LastMessage {
+    fn last(&self) -> String {
+        self.0.lock().unwrap_or_else(|p| p.into_inner()).clone()
+    }
+}
+
+/// An instance the packaging runs the model in (the glue the C functions call), with the
+/// last message it logged.
+fn packaging_instance<M: FmuModel>(
+    md: &ModelDescription,
+    name: &str,
+) -> Result<(crate::instance::Instance<M>, LastMessage), String> {
+    use crate::model::Status;
+    let said = LastMessage::default();
+    let sink_said = said.clone();
+    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
+        if st >= Status::Warning {
+            *sink_said.0.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
+        }
+    });
+    let i = crate::instance::Instance::<M>::new(name, &md.guid, true, None, false, sink)?;
+    Ok((i, said))
+}
+
 /// Checks, before an FMU is packaged, what its description promises about
 /// initialisation (the packager runs it; a failure is a packaging error naming the
 /// variable): the model initialises from its own start values over its default
@@ -356,18 +384,9 @@ pub fn describe<M: FmuModel>() -> Result<ModelDescription, String> {
 /// fmi2ExitInitializationMode. A value that initialisation computes must be declared
 /// `calculated` (or `approx`), or a host that trusts the start value is misled.
 pub fn check_initialisation<M: FmuModel>(md: &ModelDescription) -> Result<(), String> {
-    use crate::instance::Instance;
     use crate::model::Status;
-    use std::sync::{Arc, Mutex};
     let id = M::info().model_identifier;
-    let said = Arc::new(Mutex::new(String::new()));
-    let sink_said = said.clone();
-    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
-        if st >= Status::Warning {
-            *sink_said.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
-        }
-    });
-    let mut i = Instance::<M>::new("packaging check", &md.guid, true, None, false, sink)?;
+    let (mut i, said) = packaging_instance::<M>(md, "packaging check")?;
     let (start, stop) = M::info()
         .default_experiment
         .map_or((0.0, None), |d| (d.start_time, Some(d.stop_time)));
@@ -375,9 +394,9 @@ pub fn check_initialisation<M: FmuModel>(md: &ModelDescription) -> Result<(), St
         && i.enter_initialization_mode() == Status::Ok
         && i.exit_initialization_mode() == Status::Ok;
     if !ok {
-        let why = said.lock().unwrap_or_else(|p| p.into_inner()).clone();
         return Err(format!(
-            "{id} does not initialise from its own start values: {why}"
+            "{id} does not initialise from its own start values: {}",
+            said.last()
         ));
     }
     let fresh = M::new();
@@ -509,9 +528,7 @@ fn csv_header(names: &[&str]) -> String {
 pub fn reference_results<M: FmuModel>(
     md: &ModelDescription,
 ) -> Result<Option<ReferenceResults>, String> {
-    use crate::instance::Instance;
     use crate::model::Status;
-    use std::sync::{Arc, Mutex};
     let Some(spec) = M::reference_experiment() else {
         return Ok(None);
     };
@@ -551,18 +568,13 @@ pub fn reference_results<M: FmuModel>(
         .iter()
         .map(|n| find(n, Causality::Input))
         .collect::<Result<Vec<_>, _>>()?;
-    let said = Arc::new(Mutex::new(String::new()));
-    let sink_said = said.clone();
-    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
-        if st >= Status::Warning {
-            *sink_said.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
-        }
-    });
+    let (mut inst, said) = packaging_instance::<M>(md, "reference results")?;
     let why = |what: &str| {
-        let m = said.lock().unwrap_or_else(|p| p.into_inner()).clone();
-        format!("{id}: the reference experiment failed at {what}: {m}")
+        format!(
+            "{id}: the reference experiment failed at {what}: {}",
+            said.last()
+        )
     };
-    let mut inst = Instance::<M>::new("reference results", &md.guid, true, None, false, sink)?;
     let ok = |s: Status| s <= Status::Warning;
     if !(ok(inst.setup_experiment(de.tolerance, de.start_time, Some(de.stop_time)))
         && ok(inst.enter_initialization_mode()))

@@ -11,18 +11,7 @@ use fmu_src::{FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variabl
 use serde::{Deserialize, Serialize};
 
 const fn base(kg: i32, m: i32, s: i32, a: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad: 0,
-        factor: 1.0,
-        offset: 0.0,
-    }
+    BaseUnit::si(kg, m, s, a, 0, 0)
 }
 
 static MOTOR_UNITS: &[UnitDef] = &[

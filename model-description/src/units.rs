@@ -33,19 +33,28 @@ pub struct UnitDef {
     pub display: &'static [DisplayUnitDef],
 }
 
-const fn b(kg: i32, m: i32, s: i32, k: i32, rad: i32) -> BaseUnit {
-    BaseUnit {
-        kg,
-        m,
-        s,
-        a: 0,
-        k,
-        mol: 0,
-        cd: 0,
-        rad,
-        factor: 1.0,
-        offset: 0.0,
+impl BaseUnit {
+    /// The coherent SI unit kg^kg·m^m·s^s·A^a·K^k·rad^rad (factor 1, offset 0; mol and cd
+    /// 0). A model's own units start from it: `BaseUnit { factor: 1e5, ..BaseUnit::si(1, -1,
+    /// -2, 0, 0, 0) }` is bar.
+    pub const fn si(kg: i32, m: i32, s: i32, a: i32, k: i32, rad: i32) -> Self {
+        BaseUnit {
+            kg,
+            m,
+            s,
+            a,
+            k,
+            mol: 0,
+            cd: 0,
+            rad,
+            factor: 1.0,
+            offset: 0.0,
+        }
     }
+}
+
+const fn b(kg: i32, m: i32, s: i32, k: i32, rad: i32) -> BaseUnit {
+    BaseUnit::si(kg, m, s, 0, k, rad)
 }
 
 const fn d(name: &'static str, factor: f64, offset: f64) -> DisplayUnitDef {

@@ -31,40 +31,10 @@ fn main() -> ExitCode {
                     }
                 }
             }
-            for e in &entries {
-                let mut binaries = Vec::new();
-                for (plat, dir) in &dirs {
-                    match packager::built_library(Path::new(dir), plat, e.identifier) {
-                        Ok(lib) => binaries.push((*plat, lib)),
-                        Err(m) => {
-                            eprintln!("packager: {m}");
-                            return ExitCode::from(2);
-                        }
-                    }
-                }
-                match packager::package_platforms(e, &binaries, Path::new(out)) {
-                    Ok(p) => println!("wrote {}", p.display()),
-                    Err(m) => {
-                        eprintln!("packager: {}: {m}", e.identifier);
-                        return ExitCode::FAILURE;
-                    }
-                }
-            }
-            ExitCode::SUCCESS
+            package_all(&entries, &dirs, out)
         }
-        ["fmu" | "test-fmu", lib_dir, out] => {
-            for e in &entries {
-                let lib = Path::new(lib_dir).join(format!("lib{}.so", e.identifier));
-                match packager::package(e, &lib, Path::new(out)) {
-                    Ok(p) => println!("wrote {}", p.display()),
-                    Err(m) => {
-                        eprintln!("packager: {}: {m}", e.identifier);
-                        return ExitCode::FAILURE;
-                    }
-                }
-            }
-            ExitCode::SUCCESS
-        }
+        // packager fmu <lib-dir> <out>: the same with linux64 only
+        ["fmu" | "test-fmu", lib_dir, out] => package_all(&entries, &[("linux64", lib_dir)], out),
         ["cross-check", fmu_dir, out] => {
             // the FMI cross-check folders of the packaged FMUs in <fmu_dir>
             for e in &entries {
@@ -110,4 +80,28 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// One FMU per entry into `out`, with the library of each `(platform, build folder)`.
+fn package_all(entries: &[packager::Entry], dirs: &[(&str, &str)], out: &str) -> ExitCode {
+    for e in entries {
+        let mut binaries = Vec::new();
+        for (plat, dir) in dirs {
+            match packager::built_library(Path::new(dir), plat, e.identifier) {
+                Ok(lib) => binaries.push((*plat, lib)),
+                Err(m) => {
+                    eprintln!("packager: {m}");
+                    return ExitCode::from(2);
+                }
+            }
+        }
+        match packager::package_platforms(e, &binaries, Path::new(out)) {
+            Ok(p) => println!("wrote {}", p.display()),
+            Err(m) => {
+                eprintln!("packager: {}: {m}", e.identifier);
+                return ExitCode::FAILURE;
+            }
+        }
+    }
+    ExitCode::SUCCESS
 }

@@ -1,7 +1,8 @@
 //! One FMU carrying the binaries of several platforms (what a build matrix packages, see
 //! docs/platforms.md): the FMI 2.0 folder and file name per platform, a deterministic archive
 //! whatever order the platforms are given in, and clean errors for what cannot be packaged.
-use packager::{built_library, entries, package_platforms};
+use clog_contact::ClogContact;
+use packager::{built_library, entry, package_platforms};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
@@ -40,10 +41,7 @@ fn each_platform_gets_its_folder_and_library_name() {
     assert!(libs[0].1.ends_with("linux/libClogContact.so"));
     assert!(libs[1].1.ends_with("windows/ClogContact.dll"));
     assert!(libs[2].1.ends_with("mac/libClogContact.dylib"));
-    let clog = entries()
-        .into_iter()
-        .find(|e| e.identifier == "ClogContact")
-        .unwrap();
+    let clog = entry::<ClogContact>();
     let fmu = package_platforms(&clog, &libs, &tmp.path().join("out")).unwrap();
     let files: Vec<_> = listing(&fmu)
         .into_iter()
@@ -71,10 +69,7 @@ fn each_platform_gets_its_folder_and_library_name() {
 fn the_archive_does_not_depend_on_the_order_of_the_platforms() {
     let tmp = tempfile::tempdir().unwrap();
     let libs = fake_libraries(tmp.path());
-    let clog = entries()
-        .into_iter()
-        .find(|e| e.identifier == "ClogContact")
-        .unwrap();
+    let clog = entry::<ClogContact>();
     let a = package_platforms(&clog, &libs, &tmp.path().join("a")).unwrap();
     let reversed: Vec<_> = libs.iter().rev().cloned().collect();
     let b = package_platforms(&clog, &reversed, &tmp.path().join("b")).unwrap();
@@ -85,10 +80,7 @@ fn the_archive_does_not_depend_on_the_order_of_the_platforms() {
 fn unknown_and_repeated_platforms_and_missing_libraries_are_refused() {
     let tmp = tempfile::tempdir().unwrap();
     let libs = fake_libraries(tmp.path());
-    let clog = entries()
-        .into_iter()
-        .find(|e| e.identifier == "ClogContact")
-        .unwrap();
+    let clog = entry::<ClogContact>();
     let out = tmp.path().join("out");
     let e = package_platforms(&clog, &[("aarch64-linux", libs[0].1.clone())], &out).unwrap_err();
     assert!(

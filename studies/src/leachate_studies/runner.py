@@ -226,6 +226,8 @@ class Runner:
                 e += 1
             end = at[e][0] if e < len(at) else n
             end = min(end, n)
+            # two copies of the loop, so that the common case (nothing recorded) tests nothing
+            # but the step's status: this loop is most of a study's Python time
             if rec is None:
                 for j in range(k, end):
                     s = step(comp, times[j], hc, one)

@@ -68,18 +68,7 @@ static INFO: ModelInfo = ModelInfo {
 /// The model's own unit: a pressure rate (the catalogue has none).
 static UNITS: &[UnitDef] = &[UnitDef {
     name: "Pa/s",
-    base: BaseUnit {
-        kg: 1,
-        m: -1,
-        s: -3,
-        a: 0,
-        k: 0,
-        mol: 0,
-        cd: 0,
-        rad: 0,
-        factor: 1.0,
-        offset: 0.0,
-    },
+    base: BaseUnit::si(1, -1, -3, 0, 0, 0),
     display: &[],
 }];
 
