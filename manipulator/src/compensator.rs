@@ -5,7 +5,7 @@
 //! in the paper's Table 7. Because the springs are linear, the full model with a
 //! correct belief is exact: the link then sits at q = θ_d.
 use crate::dynamics::{gravity_from, tool_force_torque};
-use crate::kinematics::forward;
+use crate::kinematics::{forward, Kinematics};
 use crate::robot::{Model, Robot, RobotError};
 use crate::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
@@ -129,17 +129,35 @@ pub fn compensation_angles(
     theta_d: &Vec5,
     force: &Vec3,
 ) -> Vec5 {
+    compensation_angles_from(c, belief, theta_d, None, force)
+}
+
+/// [`compensation_angles`] reusing `kin`, a forward pass of `theta_d` made with a model
+/// of the belief's geometry ([`same_geometry`](crate::kinematics::same_geometry)); `None` computes it when needed.
+pub fn compensation_angles_from(
+    c: Compensation,
+    belief: &CompensatorBelief,
+    theta_d: &Vec5,
+    kin: Option<&Kinematics>,
+    force: &Vec3,
+) -> Vec5 {
     let m = &belief.model;
+    let pass = || kin.copied().unwrap_or_else(|| forward(m, theta_d));
     let tau = match c {
         Compensation::Off => return Vec5::zeros(),
         Compensation::PaperLumped => lumped_gravity(m, theta_d),
-        Compensation::Full => gravity_from(m, &forward(m, theta_d)),
+        Compensation::Full => gravity_from(m, &pass()),
         Compensation::FullToolForce => {
-            let k = forward(m, theta_d);
+            let k = pass();
             gravity_from(m, &k) - tool_force_torque(&k, force)
         }
     };
     tau.component_div(&belief.stiffness)
+}
+
+/// Whether [`compensation_angles`] makes a forward pass of θ_d.
+pub fn needs_forward_pass(c: Compensation) -> bool {
+    matches!(c, Compensation::Full | Compensation::FullToolForce)
 }
 
 #[cfg(test)]

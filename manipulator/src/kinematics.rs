@@ -44,6 +44,14 @@ fn rot_z(a: f64) -> Mat3 {
     Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
+/// Whether [`forward`] gives the same result for both models: it reads only these
+/// lengths, so a pass made with one serves the other (a compensator whose belief scales
+/// masses or stiffnesses but not lengths shares the plant's pass).
+pub fn same_geometry(a: &Model, b: &Model) -> bool {
+    let (a, b) = (&a.robot, &b.robot);
+    (a.a1, a.h1, a.l2, a.l3, a.l5) == (b.a1, b.h1, b.l2, b.l3, b.l5)
+}
+
 /// Forward kinematics of configuration `q` (rad).
 pub fn forward(m: &Model, q: &Vec5) -> Kinematics {
     let r = &m.robot;
@@ -148,9 +156,11 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     }
     let w = tcp - Vec3::x() * r.l5;
     let th1 = w.y.atan2(w.x);
-    let rad = w.x.hypot(w.y) - r.a1;
+    // lengths in metres: no overflow for sqrt to guard against (hypot costs three times more)
+    let rxy = (w.x * w.x + w.y * w.y).sqrt();
+    let rad = rxy - r.a1;
     let z = w.z - r.h1;
-    let d = rad.hypot(z);
+    let d = (rad * rad + z * z).sqrt();
     let (dmin, dmax) = ((r.l2 - r.l3).abs(), r.l2 + r.l3);
     if d > dmax || d < dmin || d == 0.0 {
         return Err(IkError::Unreachable {
@@ -165,17 +175,28 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     let th3 = c3.acos();
     let cb = ((l2 * l2 + d * d - l3 * l3) / (2.0 * l2 * d)).clamp(-1.0, 1.0);
     let th2 = z.atan2(rad) + cb.acos();
-    let phi3 = th2 + th3 - std::f64::consts::PI;
+    // The sines and cosines below come from the triangle's sides, not from sin_cos of
+    // the angles just found (three calls saved): acos lies in [0, π], so its sine is the
+    // positive root; θ2 = α + β with α = atan2(z, rad), β = acos(cb); φ3 = θ2 + θ3 − π.
+    let (s3, sb) = ((1.0 - c3 * c3).sqrt(), (1.0 - cb * cb).sqrt());
+    let (sa, ca) = (z / d, rad / d);
+    let (s2, c2) = (sa * cb + ca * sb, ca * cb - sa * sb);
+    let (sp, cp) = (-(s2 * c3 + c2 * s3), -(c2 * c3 - s2 * s3));
     // Drill along +X: solve Rx(θ4)·Ry(θ5)·e_x = Ry(φ3)·Rz(−θ1)·e_x =: v.
-    let (s1, c1) = th1.sin_cos();
-    let (sp, cp) = phi3.sin_cos();
+    let (s1, c1) = if rxy > 0.0 {
+        (w.y / rxy, w.x / rxy)
+    } else {
+        th1.sin_cos()
+    };
     let v = Vec3::new(c1 * cp, -s1, -c1 * sp);
-    let th5 = -v.x.clamp(-1.0, 1.0).acos();
-    let s5 = th5.sin();
+    let vx = v.x.clamp(-1.0, 1.0);
+    let th5 = -vx.acos();
+    // sin θ5 = −sqrt(1 − vx²) ≤ 0: dividing (v.y, −v.z) by it only flips both signs
+    let s5 = -(1.0 - vx * vx).sqrt();
     let th4 = if s5.abs() < 1e-12 {
         0.0
     } else {
-        (v.y / s5).atan2(-v.z / s5)
+        (-v.y).atan2(v.z)
     };
     let q = Vec5::new(th1, th2, th3, th4, th5);
     for i in 0..5 {

@@ -10,11 +10,14 @@
 //! State layout (35): q (0–4), q̇ (5–9), then per joint j: x_v, p_L, ω, θ, z at 10 + 5j.
 use crate::config::{Config, TrajectoryMode};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
-use manipulator::compensator::{compensation_angles, Compensation, CompensatorBelief};
+use manipulator::compensator::{
+    compensation_angles, compensation_angles_from, needs_forward_pass, Compensation,
+    CompensatorBelief,
+};
 use manipulator::dynamics::{
     gravity_from, mass_matrix_from, mass_matrix_with, rnea_with, tool_force_torque, BodyFrames,
 };
-use manipulator::kinematics::{forward, inverse, inverse_rate};
+use manipulator::kinematics::{forward, inverse, inverse_rate, same_geometry, Kinematics};
 use manipulator::statics::compliant_equilibrium;
 use manipulator::trajectory::{pose_a, PaperLine};
 use manipulator::{Model, Vec3, Vec5};
@@ -177,32 +180,67 @@ impl Plant {
     /// next step starts from that step's end, never from here). It skips the IK rate and
     /// the compensation's directional derivative, half of the command's cost.
     pub fn reported_command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
+        Ok(self.reported_parts(t, held, inp)?.0)
+    }
+
+    /// [`Plant::reported_command`] and the reference TCP, forward(θ_d), which the outputs
+    /// report: one forward pass serves both when the compensator makes one too.
+    pub fn reported_command_and_reference(
+        &self,
+        t: f64,
+        held: &Vec5,
+        inp: &Inputs,
+    ) -> Result<(Command, Vec3), String> {
+        let (c, kin) = self.reported_parts(t, held, inp)?;
+        let tcp_ref = kin.map_or_else(|| forward(&self.model, &c.theta_d).tcp, |k| k.tcp);
+        Ok((c, tcp_ref))
+    }
+
+    /// The reported command, with the plant's forward pass of θ_d if it was made (for
+    /// the compensator, when the belief has the plant's geometry).
+    fn reported_parts(
+        &self,
+        t: f64,
+        held: &Vec5,
+        inp: &Inputs,
+    ) -> Result<(Command, Option<Kinematics>), String> {
         let theta_d = match self.mode {
             TrajectoryMode::PaperLine => self.line_target(t)?,
             _ => *held,
         };
-        let (comp, theta_cmd) = self.set_point(&theta_d, &inp.force);
-        Ok(Command {
-            theta_d,
-            comp,
-            theta_cmd,
-            omega_cmd: Vec5::zeros(),
-        })
+        let kin = (needs_forward_pass(self.compensation)
+            && same_geometry(&self.model, &self.belief.model))
+        .then(|| forward(&self.model, &theta_d));
+        let comp = compensation_angles_from(
+            self.compensation,
+            &self.belief,
+            &theta_d,
+            kin.as_ref(),
+            &inp.force,
+        );
+        let theta_cmd = theta_d + comp + self.offsets;
+        Ok((
+            Command {
+                theta_d,
+                comp,
+                theta_cmd,
+                omega_cmd: Vec5::zeros(),
+            },
+            kin,
+        ))
     }
 
     /// The command at time t. `held` is the desired configuration for external
     /// trajectories (decided at the start of the communication step).
     pub fn command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
-        let mut c = self.reported_command(t, held, inp)?;
+        let (mut c, kin) = self.reported_parts(t, held, inp)?;
         if self.mode == TrajectoryMode::PaperLine {
             // rate: the IK rate of the line velocity (drill direction held), the ripple's
             // rate, and the compensation's directional derivative (held targets: zero)
             let j = self.line.ripple_joint.clamp(1, 5) - 1;
-            let mut theta_d_rate =
-                inverse_rate(&forward(&self.model, &c.theta_d), &self.line.velocity(t))
-                    .ok_or_else(|| {
-                        format!("the line passes a singular configuration at t = {t} s")
-                    })?;
+            let kin = kin.unwrap_or_else(|| forward(&self.model, &c.theta_d));
+            let mut theta_d_rate = inverse_rate(&kin, &self.line.velocity(t))
+                .ok_or_else(|| format!("the line passes a singular configuration at t = {t} s"))?;
             theta_d_rate[j] += self.line.ripple_rate(t);
             const EPS: f64 = 1e-3;
             let (comp_ahead, _) = self.set_point(&(c.theta_d + theta_d_rate * EPS), &inp.force);
@@ -456,6 +494,18 @@ impl Plant {
     }
 
     pub fn outputs(&self, y: &Y, cmd: &Command, inp: &Inputs) -> Outputs {
+        self.outputs_with_reference(y, cmd, inp, forward(&self.model, &cmd.theta_d).tcp)
+    }
+
+    /// [`Plant::outputs`] with the reference TCP forward(θ_d) already computed
+    /// ([`Plant::reported_command_and_reference`]).
+    pub fn outputs_with_reference(
+        &self,
+        y: &Y,
+        cmd: &Command,
+        inp: &Inputs,
+        tcp_ref: Vec3,
+    ) -> Outputs {
         let q = Vec5::from_fn(|i, _| y[i]);
         let (theta, _) = self.motor_side(y, cmd);
         let kin = forward(&self.model, &q);
@@ -467,7 +517,7 @@ impl Plant {
                     .map(|i| kin.axis[i].cross(&(kin.tcp - kin.pos[i]))[r] * qd[i])
                     .sum()
             }),
-            tcp_ref: forward(&self.model, &cmd.theta_d).tcp,
+            tcp_ref,
             q,
             theta,
             tau_gravity: gravity_from(&self.model, &kin),

@@ -632,11 +632,11 @@ impl Simulator {
                     let y = a.at(t1);
                     // for the outputs only: the next step starts from the end of the
                     // one taken (`ahead`), or after a restart from a fresh command
-                    let cmd = plant
-                        .reported_command(t1, &self.held, inp)
+                    let (cmd, tcp_ref) = plant
+                        .reported_command_and_reference(t1, &self.held, inp)
                         .map_err(StepError::Failed)?;
                     self.last_inputs = Some((*inp, self.held));
-                    return self.finish(y, cmd, t1, Stats::default(), inp);
+                    return self.finish(y, cmd, Some(tcp_ref), t1, Stats::default(), inp);
                 }
             }
         }
@@ -708,7 +708,7 @@ impl Simulator {
             };
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
-            return self.finish(y_now, cmd, t1, stats, inp);
+            return self.finish(y_now, cmd, None, t1, stats, inp);
         }
         let r = self
             .integrator
@@ -719,13 +719,14 @@ impl Simulator {
         };
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
         self.last_inputs = Some((*inp, self.held));
-        self.finish(y, cmd, t1, stats, inp)
+        self.finish(y, cmd, None, t1, stats, inp)
     }
 
     fn finish(
         &mut self,
         y: Y,
         cmd: Command,
+        tcp_ref: Option<Vec3>,
         t: f64,
         stats: Stats,
         inp: &Inputs,
@@ -742,7 +743,12 @@ impl Simulator {
         self.y = y;
         self.cmd = cmd;
         self.time = t;
-        self.out = self.plant.outputs(&self.y, &self.cmd, inp);
+        self.out = match tcp_ref {
+            Some(r) => self
+                .plant
+                .outputs_with_reference(&self.y, &self.cmd, inp, r),
+            None => self.plant.outputs(&self.y, &self.cmd, inp),
+        };
         self.track_error();
         Ok(())
     }

@@ -1,0 +1,41 @@
+//! The command and the reference TCP made with one shared forward pass of θ_d equal
+//! those made with separate passes (the compensator's on its belief, the reference on
+//! the plant), whether the belief has the plant's geometry or not.
+use fmu_src::FmuModel;
+use leachate_robot::{LeachateRobot, Simulator};
+use manipulator::compensator::{compensation_angles, Compensation};
+use manipulator::kinematics::forward;
+use manipulator::Vec3;
+
+#[test]
+fn one_forward_pass_serves_the_compensator_and_the_reference() {
+    for length_scale in [1.0, 1.07] {
+        for comp in 0..4 {
+            let mut m = LeachateRobot::new();
+            m.config.compensation = comp;
+            m.config.comp_length_scale = length_scale;
+            m.config.comp_mass_scale = 1.2;
+            m.inputs.force = Vec3::new(-150.0, 20.0, 40.0);
+            let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
+            let p = &sim.plant;
+            for t in [0.0, 3.3, 17.25, 39.9] {
+                let (c, tcp_ref) = p
+                    .reported_command_and_reference(t, &sim.held, &m.inputs)
+                    .unwrap();
+                let c_alone = p.reported_command(t, &sim.held, &m.inputs).unwrap();
+                assert_eq!(c, c_alone);
+                assert_eq!(tcp_ref, forward(&p.model, &c.theta_d).tcp);
+                let comp_alone =
+                    compensation_angles(p.compensation, &p.belief, &c.theta_d, &m.inputs.force);
+                assert_eq!(
+                    c.comp, comp_alone,
+                    "comp {comp}, length scale {length_scale}"
+                );
+                if p.compensation != Compensation::Off {
+                    assert!(c.comp.norm() > 1e-5, "the compensator did something");
+                }
+                assert_eq!(c.theta_cmd, c.theta_d + c.comp + p.offsets);
+            }
+        }
+    }
+}
