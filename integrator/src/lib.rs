@@ -68,6 +68,19 @@ pub trait Problem<const N: usize> {
     fn step_limit(&self) -> f64 {
         f64::INFINITY
     }
+
+    /// Told of every accepted step, from (t0, y0) to (t1, y1), before the next is tried
+    /// (for dense output: a problem samples what it needs inside the step). An `Err`
+    /// stops the integration like one from [`Problem::rhs`]. Default: nothing.
+    fn accepted(
+        &mut self,
+        _t0: f64,
+        _y0: &Vector<N>,
+        _t1: f64,
+        _y1: &Vector<N>,
+    ) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// The methods on offer.
@@ -401,9 +414,12 @@ impl Integrator {
             let (y1, err) = attempt(tab, p, s, t, hs, y, &mut st)
                 .map_err(|m| (Failure::Problem { t, message: m }, st))?;
             if err <= 1.0 {
+                let t_new = if last { t1 } else { t + hs };
+                p.accepted(t, y, t_new, &y1)
+                    .map_err(|m| (Failure::Problem { t, message: m }, st))?;
                 *last_start = (t, *y);
                 *y = y1;
-                t = if last { t1 } else { t + hs };
+                t = t_new;
                 st.record_accept(hs);
                 let mut fac = SAFETY
                     * err

@@ -261,3 +261,76 @@ fn the_problems_step_limit_is_obeyed() {
     let r = it.advance_past(&mut p, &s, 1.0, 2.0, &mut y).unwrap();
     assert!(r.stats.h_max <= 0.003 * (1.0 + 1e-9));
 }
+
+/// A problem that records the accepted steps it is told of, and can refuse one.
+struct Watched<P> {
+    inner: P,
+    steps: Vec<(f64, f64, f64, f64)>,
+    refuse_after: Option<f64>,
+}
+
+impl<P: Problem<1>> Problem<1> for Watched<P> {
+    fn rhs(&mut self, t: f64, y: &V1) -> Result<V1, String> {
+        self.inner.rhs(t, y)
+    }
+    fn prepare(&mut self, t: f64, y: &V1, hg: f64, refresh: bool) -> Result<bool, String> {
+        self.inner.prepare(t, y, hg, refresh)
+    }
+    fn solve(&self, b: &V1) -> V1 {
+        self.inner.solve(b)
+    }
+    fn accepted(&mut self, t0: f64, y0: &V1, t1: f64, y1: &V1) -> Result<(), String> {
+        if self.refuse_after.is_some_and(|t| t1 > t) {
+            return Err(format!("refused the step ending at {t1}"));
+        }
+        self.steps.push((t0, y0[0], t1, y1[0]));
+        Ok(())
+    }
+}
+
+#[test]
+fn every_accepted_step_is_reported_once_in_order_and_a_refusal_stops() {
+    for past in [false, true] {
+        let mut p = Watched {
+            inner: DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0)),
+            steps: vec![],
+            refuse_after: None,
+        };
+        let s = Settings::new(1e-6, V1::new(1e-9));
+        let mut it = Integrator::new();
+        let mut y = V1::new(1.0);
+        let (t_end, st) = if past {
+            let r = it.advance_past(&mut p, &s, 0.0, 2.0, &mut y).unwrap();
+            (r.t_end, r.stats)
+        } else {
+            (2.0, it.advance(&mut p, &s, 0.0, 2.0, &mut y).unwrap())
+        };
+        assert_eq!(p.steps.len() as u64, st.accepted);
+        assert!(st.rejected > 0 || st.accepted > 10, "{st:?}");
+        // contiguous from the start to the end, each starting from the last one's value
+        assert_eq!((p.steps[0].0, p.steps[0].1), (0.0, 1.0));
+        for w in p.steps.windows(2) {
+            assert_eq!((w[0].2, w[0].3), (w[1].0, w[1].1));
+        }
+        let last = p.steps.last().unwrap();
+        assert_eq!((last.2, last.3), (t_end, y[0]));
+        assert!(past || t_end == 2.0);
+
+        // a refusal is a failure of the problem at the start of the refused step
+        let mut q = Watched {
+            inner: DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0)),
+            steps: vec![],
+            refuse_after: Some(1.0),
+        };
+        let mut it = Integrator::new();
+        let mut y = V1::new(1.0);
+        let e = it.advance(&mut q, &s, 0.0, 2.0, &mut y).unwrap_err();
+        match e.0 {
+            Failure::Problem { t, message } => {
+                assert!(t <= 1.0 && message.contains("refused"), "{t} {message}");
+                assert_eq!(q.steps.last().unwrap().2, t);
+            }
+            f => panic!("{f:?}"),
+        }
+    }
+}

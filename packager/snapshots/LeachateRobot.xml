@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{fbb92a9d-2e52-2131-9e8c-cdd1155f1a0e}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{f4a8a70d-3042-200e-48cd-329a0be9d5cd}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -178,6 +178,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.method" valueReference="35" description="Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)" causality="parameter" variability="tunable">
       <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_error.sample_period" valueReference="425" description="tcp_error_max also takes |tcp_error| at the instants k·sample_period inside every doStep, from the integrator's dense output, so that it does not depend on the host's communication step; 0 = at communication points only" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="robot.gravity" valueReference="20" description="Gravitational acceleration along −Z" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" max="30" start="9.81"/>
@@ -630,16 +633,16 @@
       <Real unit="rad" displayUnit="deg" start="0.07653731468482425"/>
     </ScalarVariable>
     <ScalarVariable name="q_target[2]" valueReference="211" description="Joint target for trajectory = 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.6151234736580987"/>
+      <Real unit="rad" displayUnit="deg" start="0.6151234736580986"/>
     </ScalarVariable>
     <ScalarVariable name="q_target[3]" valueReference="212" description="Joint target for trajectory = 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="1.2550901880134695"/>
+      <Real unit="rad" displayUnit="deg" start="1.2550901880134697"/>
     </ScalarVariable>
     <ScalarVariable name="q_target[4]" valueReference="213" description="Joint target for trajectory = 0" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0800862503897926"/>
     </ScalarVariable>
     <ScalarVariable name="q_target[5]" valueReference="214" description="Joint target for trajectory = 0" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="-1.2722825949086976"/>
+      <Real unit="rad" displayUnit="deg" start="-1.2722825949086978"/>
     </ScalarVariable>
     <ScalarVariable name="p_supply" valueReference="230" description="Supply pressure of the power unit" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
@@ -683,13 +686,13 @@
     <ScalarVariable name="tcp_error.z" valueReference="308" description="tcp − tcp_ref" causality="output" variability="continuous">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tcp_error_max.x" valueReference="309" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+    <ScalarVariable name="tcp_error_max.x" valueReference="309" description="Running maximum of |tcp_error| per axis since the start: at the communication points and at the instants k·tcp_error.sample_period between them" causality="output" variability="continuous">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tcp_error_max.y" valueReference="310" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+    <ScalarVariable name="tcp_error_max.y" valueReference="310" description="Running maximum of |tcp_error| per axis since the start: at the communication points and at the instants k·tcp_error.sample_period between them" causality="output" variability="continuous">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <ScalarVariable name="tcp_error_max.z" valueReference="311" description="Running maximum of |tcp_error| per axis since the start" causality="output" variability="continuous">
+    <ScalarVariable name="tcp_error_max.z" valueReference="311" description="Running maximum of |tcp_error| per axis since the start: at the communication points and at the instants k·tcp_error.sample_period between them" causality="output" variability="continuous">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <ScalarVariable name="q[1]" valueReference="321" description="Link angle" causality="output" variability="continuous">
@@ -851,7 +854,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="177" dependencies=""/>
       <Unknown index="178" dependencies=""/>
       <Unknown index="179" dependencies=""/>
       <Unknown index="180" dependencies=""/>
@@ -918,9 +920,9 @@
       <Unknown index="241" dependencies=""/>
       <Unknown index="242" dependencies=""/>
       <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="177"/>
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
@@ -987,6 +989,7 @@
       <Unknown index="241"/>
       <Unknown index="242"/>
       <Unknown index="243"/>
+      <Unknown index="244"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

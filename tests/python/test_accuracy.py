@@ -26,8 +26,9 @@ def reference(name):
     return rows[:, 1:] * 1e-6
 
 
-def run(name, step=0.01, tolerance=None):
+def run(name, step=0.01, tolerance=None, maximum=False, start_values=()):
     duration, start, events = SCENARIOS[name]
+    start = {**start, **dict(start_values)}
     path = fmu_path("LeachateRobot")
     md = read_model_description(path)
     vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -52,6 +53,8 @@ def run(name, step=0.01, tolerance=None):
             fmu.setReal([vr[name_in]], [x])
         fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
         out.append(fmu.getReal([vr["tcp_error.x"], vr["tcp_error.y"], vr["tcp_error.z"]]))
+    if maximum:
+        out = fmu.getReal([vr["tcp_error_max.x"], vr["tcp_error_max.y"], vr["tcp_error_max.z"]])
     fmu.terminate()
     fmu.freeInstance()
     return np.array(out)
@@ -73,3 +76,17 @@ def test_a_loose_host_tolerance_is_used_and_costs_accuracy():
     loose = np.abs(run("force_pulse", tolerance=1e-3) - ref).max()
     default = np.abs(run("force_pulse") - ref).max()
     assert loose > 5 * default, (loose, default)
+
+
+@pytest.mark.parametrize("step", [0.01, 0.5, 2.0])
+def test_the_running_maximum_does_not_depend_on_the_communication_step(step):
+    # tcp_error_max samples every tcp_error.sample_period (10 ms) between communication
+    # points: the RK4 reference's maximum (10 ms grid) at any step; without the samples,
+    # 2 s steps miss the overshoot by millimetres
+    ref = np.abs(reference("force_step")).max(axis=0)
+    got = run("force_step", step=step, maximum=True)
+    assert np.abs(got - ref).max() <= 0.5e-6, (got, ref)
+    if step == 2.0:
+        coarse = run("force_step", step=step, maximum=True,
+                     start_values={"tcp_error.sample_period": 0.0})
+        assert ref[0] - coarse[0] > 1e-3, (coarse, ref)

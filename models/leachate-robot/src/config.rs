@@ -84,7 +84,14 @@ pub struct Config {
     /// TCP error the teach-in leaves at pose A (m): the calibration puts the loaded TCP
     /// at A + residual instead of A (the paper's ±0.02/0.05/0.10 mm study).
     pub calibration_residual: [f64; 3],
+    /// `tcp_error_max` also takes |tcp − tcp_ref| at the instants k·period inside each
+    /// doStep, from the integrator's dense output, so that it does not depend on the
+    /// host's communication step (s; 0: at communication points only).
+    pub error_sample_period: f64,
 }
+
+/// Default of [`Config::error_sample_period`]: the paper's 100 Hz (s).
+pub const DEFAULT_ERROR_SAMPLE_PERIOD: f64 = 0.01;
 
 impl Default for Config {
     fn default() -> Self {
@@ -112,6 +119,7 @@ impl Default for Config {
             method: 0,
             interpolate: true,
             calibration_residual: [0.0; 3],
+            error_sample_period: DEFAULT_ERROR_SAMPLE_PERIOD,
         }
     }
 }

@@ -180,6 +180,12 @@ fn table() -> VariableTable<LeachateRobot> {
             .tunable()
             .range(0.0, 1.0)
             .describe("Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)"),
+        V::real(425, "tcp_error.sample_period", |m| m.config.error_sample_period)
+            .set_real(|m, x| m.config.error_sample_period = x)
+            .fixed()
+            .units("s", "ms")
+            .range(0.0, 1.0)
+            .describe("tcp_error_max also takes |tcp_error| at the instants k·sample_period inside every doStep, from the integrator's dense output, so that it does not depend on the host's communication step; 0 = at communication points only"),
         V::real(20, "robot.gravity", |m| m.config.robot.gravity)
             .set_real(|m, x| m.config.robot.gravity = x)
             .fixed()
@@ -642,7 +648,7 @@ fn table() -> VariableTable<LeachateRobot> {
             "tcp_error_max",
             309,
             |m| m.max_error(),
-            "Running maximum of |tcp_error| per axis since the start",
+            "Running maximum of |tcp_error| per axis since the start: at the communication points and at the instants k·tcp_error.sample_period between them",
         ),
     ];
     for (k, xyz) in XYZ.iter().enumerate() {

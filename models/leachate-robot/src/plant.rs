@@ -170,6 +170,22 @@ impl Plant {
         Ok(q)
     }
 
+    /// The desired link angles θ_d at time t: on the line, or the held external target.
+    pub fn desired(&self, t: f64, held: &Vec5) -> Result<Vec5, String> {
+        match self.mode {
+            TrajectoryMode::PaperLine => self.line_target(t),
+            _ => Ok(*held),
+        }
+    }
+
+    /// |tcp − tcp_ref| per axis in the state `y` at time t (what `tcp_error_max` tracks).
+    pub fn tcp_error(&self, t: f64, y: &Y, held: &Vec5) -> Result<Vec3, String> {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let tcp = forward(&self.model, &q).tcp;
+        let tcp_ref = forward(&self.model, &self.desired(t, held)?).tcp;
+        Ok((tcp - tcp_ref).abs())
+    }
+
     fn set_point(&self, theta_d: &Vec5, force: &Vec3) -> (Vec5, Vec5) {
         let comp = compensation_angles(self.compensation, &self.belief, theta_d, force);
         (comp, theta_d + comp + self.offsets)
@@ -204,10 +220,7 @@ impl Plant {
         held: &Vec5,
         inp: &Inputs,
     ) -> Result<(Command, Option<Kinematics>), String> {
-        let theta_d = match self.mode {
-            TrajectoryMode::PaperLine => self.line_target(t)?,
-            _ => *held,
-        };
+        let theta_d = self.desired(t, held)?;
         let kin = (needs_forward_pass(self.compensation)
             && same_geometry(&self.model, &self.belief.model))
         .then(|| forward(&self.model, &theta_d));

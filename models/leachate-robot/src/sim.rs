@@ -54,6 +54,9 @@ pub struct Simulator {
     pub interpolate: bool,
     /// The last internal step, when it ends after the current time.
     pub ahead: Option<Ahead>,
+    /// Period of the error samples inside doSteps (s; 0: none), from
+    /// [`Config::error_sample_period`].
+    pub sample_period: f64,
     #[serde(skip)]
     lu: LuCache,
 }
@@ -112,16 +115,91 @@ pub struct Ahead {
 impl Ahead {
     /// The state at t in [t0, t1].
     pub fn at(&self, t: f64) -> Y {
-        if t >= self.t1 {
-            return self.y1;
+        hermite(
+            (self.t0, &self.y0, &self.f0),
+            (self.t1, &self.y1, &self.f1),
+            t,
+        )
+    }
+}
+
+/// The cubic Hermite interpolant of a step from (t0, y0, f0) to (t1, y1, f1) at t
+/// (clamped to the step).
+fn hermite(a: (f64, &Y, &Y), b: (f64, &Y, &Y), t: f64) -> Y {
+    let ((t0, y0, f0), (t1, y1, f1)) = (a, b);
+    if t >= t1 {
+        return *y1;
+    }
+    let h = t1 - t0;
+    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + f0 * (h * (s3 - 2.0 * s2 + s))
+        + y1 * (3.0 * s2 - 2.0 * s3)
+        + f1 * (h * (s3 - s2))
+}
+
+/// Error samples one doStep may take ([`Config::error_sample_period`]); a longer
+/// doStep is refused before anything changes (about 4 s of compute).
+///
+/// [`Config::error_sample_period`]: crate::config::Config::error_sample_period
+pub const MAX_ERROR_SAMPLES: f64 = 1e7;
+
+/// The error samples of one doStep from t to t1: the instants k·period strictly inside
+/// (t, t1) (the communication points at either end are tracked when they are reached;
+/// a margin of 1e-9 relative keeps an instant that is the host's next time in its last
+/// bits from being taken twice), and the running maximum of |tcp − tcp_ref| over them.
+#[derive(Debug, Clone, Copy)]
+struct Sampler {
+    period: f64,
+    lo: f64,
+    hi: f64,
+    max: Vec3,
+}
+
+impl Sampler {
+    fn new(period: f64, t: f64, t1: f64) -> Option<Sampler> {
+        (period > 0.0).then(|| {
+            let eps = 1e-9 * t1.abs().max(1.0);
+            Sampler {
+                period,
+                lo: t + eps,
+                hi: t1 - eps,
+                max: Vec3::zeros(),
+            }
+        })
+    }
+
+    /// The sample instants in (a, b] inside the window.
+    fn instants(&self, a: f64, b: f64) -> impl Iterator<Item = f64> {
+        let (from, to, hi, period) = (a.max(self.lo), b, self.hi, self.period);
+        let k0 = (from / period).floor();
+        (0u64..)
+            .map(move |i| (k0 + i as f64) * period)
+            .skip_while(move |ts| *ts <= from)
+            .take_while(move |ts| *ts <= to && *ts < hi)
+    }
+
+    /// Samples a step from (t0, y0, f0) to (t1, y1, f1); `f` gives f0 and f1 when the
+    /// step holds a sample (they cost two right-hand sides).
+    fn sample(
+        &mut self,
+        plant: &Plant,
+        held: &Vec5,
+        (t0, y0): (f64, &Y),
+        (t1, y1): (f64, &Y),
+        f: impl FnOnce() -> Result<(Y, Y), String>,
+    ) -> Result<(), String> {
+        let mut it = self.instants(t0, t1).peekable();
+        if it.peek().is_none() {
+            return Ok(());
         }
-        let h = self.t1 - self.t0;
-        let s = ((t - self.t0) / h).clamp(0.0, 1.0);
-        let (s2, s3) = (s * s, s * s * s);
-        self.y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
-            + self.f0 * (h * (s3 - 2.0 * s2 + s))
-            + self.y1 * (3.0 * s2 - 2.0 * s3)
-            + self.f1 * (h * (s3 - s2))
+        let (f0, f1) = f()?;
+        for ts in it {
+            let y = hermite((t0, y0, &f0), (t1, y1, &f1), ts);
+            self.max = self.max.sup(&plant.tcp_error(ts, &y, held)?);
+        }
+        Ok(())
     }
 }
 
@@ -271,6 +349,8 @@ struct Stepper<'a> {
     next: usize,
     anchor: &'a mut Option<Anchor>,
     lu: &'a mut LuCache,
+    /// This doStep's error samples inside the steps taken.
+    sampler: Option<Sampler>,
 }
 
 impl Stepper<'_> {
@@ -376,6 +456,18 @@ impl Problem<NY> for Stepper<'_> {
             None => Y::repeat(f64::NAN),
         }
     }
+
+    fn accepted(&mut self, t0: f64, y0: &Y, t1: f64, y1: &Y) -> Result<(), String> {
+        let Some(mut s) = self.sampler else {
+            return Ok(());
+        };
+        let (plant, held) = (self.plant, self.held);
+        s.sample(plant, held, (t0, y0), (t1, y1), || {
+            Ok((self.rhs(t0, y0)?, self.rhs(t1, y1)?))
+        })?;
+        self.sampler = Some(s);
+        Ok(())
+    }
 }
 
 impl Simulator {
@@ -393,6 +485,12 @@ impl Simulator {
         experiment_tolerance: Option<f64>,
     ) -> Result<Simulator, String> {
         let settings = settings_of(config, experiment_tolerance)?;
+        let period = config.error_sample_period;
+        if !(period.is_finite() && (0.0..=1.0).contains(&period)) {
+            return Err(format!(
+                "tcp_error.sample_period = {period} s must be in [0, 1] (0: at communication points only)"
+            ));
+        }
         for (j, a) in config.actuators.iter().enumerate() {
             if config.hydraulics && inputs.p_supply <= a.tank_pressure {
                 return Err(format!(
@@ -433,6 +531,7 @@ impl Simulator {
             anchor: None,
             interpolate: config.interpolate,
             ahead: None,
+            sample_period: config.error_sample_period,
             lu: LuCache::default(),
         };
         s.track_error();
@@ -490,6 +589,9 @@ impl Simulator {
         }
         if self.settings != settings_of(config, experiment_tolerance)? {
             return Err("the integrator settings do not follow from the solver parameters".into());
+        }
+        if self.sample_period != config.error_sample_period {
+            return Err("the error sample period differs from tcp_error.sample_period".into());
         }
         if self.interpolate != config.interpolate {
             return Err("the interpolation flag differs from solver.interpolate".into());
@@ -617,6 +719,13 @@ impl Simulator {
                 "a step of {h} s cannot be taken"
             )));
         }
+        if self.sample_period > 0.0 && h / self.sample_period > MAX_ERROR_SAMPLES {
+            return Err(StepError::TooLong(format!(
+                "a doStep of {h} s would take {:.3e} error samples at tcp_error.sample_period = {} s (at most {MAX_ERROR_SAMPLES:e}): take shorter communication steps or a longer sample period",
+                h / self.sample_period,
+                self.sample_period
+            )));
+        }
         let continuing = self.last_inputs == Some((*inp, self.held));
         if !continuing {
             // inputs set between steps are steps in time: restart from the current state
@@ -625,6 +734,14 @@ impl Simulator {
         }
         let t1 = t + h;
         let plant = self.plant.clone();
+        let mut sampler = Sampler::new(self.sample_period, t, t1);
+        if let (Some(s), Some(a), true) = (&mut sampler, &self.ahead, self.interpolate) {
+            // the part of the doStep inside the step already taken
+            s.sample(&plant, &self.held, (a.t0, &a.y0), (a.t1, &a.y1), || {
+                Ok((a.f0, a.f1))
+            })
+            .map_err(StepError::Failed)?;
+        }
         if self.interpolate {
             if let Some(a) = &self.ahead {
                 if t1 <= a.t1 {
@@ -636,7 +753,15 @@ impl Simulator {
                         .reported_command_and_reference(t1, &self.held, inp)
                         .map_err(StepError::Failed)?;
                     self.last_inputs = Some((*inp, self.held));
-                    return self.finish(y, cmd, Some(tcp_ref), t1, Stats::default(), inp);
+                    let sampled = sampler.map(|s| s.max);
+                    return self.finish(
+                        y,
+                        cmd,
+                        (Some(tcp_ref), sampled),
+                        t1,
+                        Stats::default(),
+                        inp,
+                    );
                 }
             }
         }
@@ -668,6 +793,7 @@ impl Simulator {
             next: 1,
             anchor: &mut self.anchor,
             lu: &mut self.lu,
+            sampler,
         };
         let fail = |s: &mut Self, f: Failure, st: Stats| {
             s.last = st;
@@ -706,9 +832,10 @@ impl Simulator {
             } else {
                 (y, stepper.command(t1).map_err(StepError::Failed)?, None)
             };
+            let sampled = stepper.sampler.map(|s| s.max);
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
-            return self.finish(y_now, cmd, None, t1, stats, inp);
+            return self.finish(y_now, cmd, (None, sampled), t1, stats, inp);
         }
         let r = self
             .integrator
@@ -718,15 +845,16 @@ impl Simulator {
             Err((f, st)) => return Err(fail(self, f, st)),
         };
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
+        let sampled = stepper.sampler.map(|s| s.max);
         self.last_inputs = Some((*inp, self.held));
-        self.finish(y, cmd, None, t1, stats, inp)
+        self.finish(y, cmd, (None, sampled), t1, stats, inp)
     }
 
     fn finish(
         &mut self,
         y: Y,
         cmd: Command,
-        tcp_ref: Option<Vec3>,
+        (tcp_ref, sampled): (Option<Vec3>, Option<Vec3>),
         t: f64,
         stats: Stats,
         inp: &Inputs,
@@ -750,6 +878,9 @@ impl Simulator {
             None => self.plant.outputs(&self.y, &self.cmd, inp),
         };
         self.track_error();
+        if let Some(m) = sampled {
+            self.max_error = self.max_error.sup(&m);
+        }
         Ok(())
     }
 }
