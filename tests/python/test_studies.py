@@ -122,3 +122,16 @@ def test_statistics_computed_on_the_worker_are_those_of_the_full_trace():
     # and the FMU's own running maximum is the maximum over every communication point
     e = np.abs(np.column_stack([traced["trace"][s] for s in table8.SIGNALS])).max(axis=0) * 1e3
     np.testing.assert_allclose(traced["max_mm"], e, rtol=1e-12)
+
+
+def test_a_case_that_records_nothing_takes_long_steps_and_the_same_maximum():
+    # the FMU samples |tcp_error| every 10 ms between communication points, so a few 1 s
+    # steps (cut at the events, one of them off the 1 s grid) give the 10 ms run's maximum
+    base = {"params": {"hydraulics": True, "compensation": 2}, "stop": 20.0,
+            "events": [(10.0, {"F_tool.x": 200.0}), (12.25, {"F_tool.x": 0.0})]}
+    long, short = run_cases([{**base, "id": "long"}, {**base, "id": "short", "step": 0.01}],
+                            workers=0, progress=False)
+    assert long["status"] == short["status"] == "ok", (long, short)
+    assert long["comm_steps"] == 21 and short["comm_steps"] == 2000, (long, short)
+    np.testing.assert_allclose(long["max_mm"], short["max_mm"], rtol=0, atol=1e-4)
+    assert max(long["max_mm"]) > 0.3  # the 200 N step's overshoot is in it

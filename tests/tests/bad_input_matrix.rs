@@ -162,6 +162,10 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
             assert_eq!(i.set_integer(vr("trajectory"), 0), OK);
             None
         }
+        "huge-step-unsampled" => {
+            assert_eq!(i.set_real(vr("tcp_error.sample_period"), 0.0), OK);
+            None
+        }
         _ => None,
     };
     if let Some(s) = pre {
@@ -213,7 +217,7 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
             "zero-step" => i.step(t, 0.0),
             "nan-step" => i.step(t, f64::NAN),
             "denormal-step" => i.step(t, 1e-310),
-            "huge-step" => i.step(t, 1e9),
+            "huge-step" | "huge-step-unsampled" => i.step(t, 1e9),
             "wrong-communication-point" => i.step(5.0, 0.01),
             "past-stop-time" => i.step(t, 2.0),
             "unknown-vr" => i.set_real(999_999, 1.0),

@@ -5,7 +5,7 @@ its case alone::
 
     {"id": "stiffness+10", "params": {"comp.stiffness_scale": 1.1, "hydraulics": False},
      "events": [(10.0, {"F_tool.x": -200.0})],      # inputs set before the step at t
-     "stop": 40.0, "step": 0.01,                     # defaults
+     "stop": 40.0, "step": 0.01,                     # defaults (see below for "step")
      "record": ["tcp_error.x", "tcp_error.z"],       # sampled at every communication point
      "windows": {"after": [10.0, 38.0]},             # from ≤ t < to (default: the whole run)
      "stats": ["max_abs", "q95_abs"],                # per window and recorded signal
@@ -15,8 +15,13 @@ Statistics: ``max``, ``min``, ``mean``, ``rms``, ``max_abs``, ``qNN`` (the NN-th
 and ``qNN_abs`` (of |x|). They are computed where the case runs, so a worker returns a few
 numbers instead of 4000 rows. With ``record`` and no ``stats`` the whole trace comes back.
 
-Every result carries ``max_mm`` (the FMU's running maximum of |tcp_error| per axis at the
-communication points, mm), ``wall_s`` and ``status``; a case whose FMU call fails returns
+Every result carries ``max_mm`` (the FMU's running maximum of |tcp_error| per axis, mm),
+``comm_steps`` (doSteps taken), ``wall_s`` and ``status``. The FMU takes that maximum every ``tcp_error.sample_period`` (10 ms)
+from its own dense output whatever the communication step, so a case that records nothing and
+names no ``step`` is run in communication steps of up to ``LONG_STEP`` seconds, cut at its event
+times: a few doSteps instead of 4000, the same maximum (within 0.1 µm of the 10 ms run). With
+``record``, or an FMU without ``tcp_error.sample_period``, the step is 0.01 s unless the case names
+one. A case whose FMU call fails returns
 ``status: "error"`` and ``error`` (the call, its status and the FMU's own log messages)
 instead of raising, and the next case gets a fresh instance.
 """
@@ -34,6 +39,7 @@ from .fmus import ROBOT_FMU
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 MAX_LOG = 20  # FMU messages kept per case (the last ones)
+LONG_STEP = 1.0  # s: the communication step of a case that records nothing (see above)
 
 
 class CaseError(Exception):
@@ -192,13 +198,17 @@ class Runner:
     def run(self, case: dict) -> dict:
         """Runs one case; raises CaseError (or fmpy's exception) when an FMU call fails."""
         stop = float(case.get("stop", 40.0))
-        h = float(case.get("step", 0.01))
+        record = list(case.get("record", []))
+        long = "step" not in case and not record and "tcp_error.sample_period" in self.vars
+        h = LONG_STEP if long else float(case.get("step", 0.01))
         if not (h > 0.0 and stop > 0.0 and np.isfinite(stop / h)):
             raise CaseError(f"stop {stop} s and step {h} s must be positive")
         events = sorted(case.get("events", []), key=lambda e: e[0])
-        record = list(case.get("record", []))
         t0 = _time.perf_counter()
         self.start(case.get("params", {}), stop)
+        if long:
+            steps = self._run_long(events, stop)
+            return self._result(case, record, None, steps, 0.0, t0)
         n = int(round(stop / h))
         times = self._times(n, h)
         hc = ctypes.c_double(h)
@@ -243,9 +253,33 @@ class Runner:
                         raise self._failed(f"fmi2GetReal at t = {(j + 1) * h:g} s", s)
                     rec[j + 1] = view
             k = end  # > k: the events at k are set
+        return self._result(case, record, rec, n, h, t0)
+
+    def _run_long(self, events, stop):
+        """Steps of at most LONG_STEP, cut at the event times (each event's inputs set before
+        the step that starts at its time)."""
+        cuts = sorted({0.0, stop, *(float(t) for t, _ in events if 0.0 < t < stop)})
+        comp, step, one = self._component, self._do_step, ctypes.c_int(1)
+        e, taken = 0, 0
+        for a, b in zip(cuts[:-1], cuts[1:]):
+            while e < len(events) and events[e][0] <= a + 1e-9:
+                self.set(events[e][1])
+                e += 1
+            n = max(1, int(np.ceil((b - a) / LONG_STEP - 1e-9)))
+            h = (b - a) / n
+            for j in range(n):
+                t = a + j * h
+                s = step(comp, ctypes.c_double(t), ctypes.c_double(h), one)
+                if s > 1:
+                    raise self._failed(f"fmi2DoStep at t = {t:g} s (step {h:g} s)", s)
+                taken += 1
+        return taken
+
+    def _result(self, case, record, rec, n, h, t0):
+        """The case's result after n communication steps (of h, when recorded)."""
         emax = np.array(self.get(["tcp_error_max.x", "tcp_error_max.y", "tcp_error_max.z"])) * 1e3 \
             if "tcp_error_max.x" in self.vars else np.full(3, np.nan)
-        out = {"id": case.get("id", ""), "status": "ok", "max_mm": emax.tolist()}
+        out = {"id": case.get("id", ""), "status": "ok", "max_mm": emax.tolist(), "comm_steps": n}
         if "solver.total_steps" in self.vars:
             out["solver_steps"] = int(self.fmu.getInteger([self.vr("solver.total_steps")])[0])
         if record:
