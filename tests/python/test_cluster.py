@@ -218,7 +218,9 @@ def test_montecarlo_survives_a_lost_worker(bare):
     out = bare.tmp / "mc"
     results = out / "montecarlo.jsonl"
     victim = bare.worker_pid("w1")
-    study = subprocess.Popen([STUDIES, "montecarlo", "--samples", "100", "--seed", "3", "--batch", "4",
+    # 0.01 s steps (about 12 ms a case rather than 4): the study lasts long enough to lose a
+    # worker in the middle of a batch
+    study = subprocess.Popen([STUDIES, "montecarlo", "--samples", "100", "--seed", "3", "--batch", "4", "--step", "0.01",
                               "--scheduler", bare.scheduler_file, "--out", str(out), "--no-progress"],
                              cwd=bare.tmp, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     deadline = time.time() + 300
@@ -254,7 +256,7 @@ def test_montecarlo_survives_a_lost_worker(bare):
     batches = [k for k, _, why in lost if k.startswith("call-") and "worker" in why]
     assert batches, lost
     # the same samples on a LocalCluster: the same numbers
-    ref = run_cases(montecarlo.cases(n=100, seed=3), workers=2, progress=False)
+    ref = run_cases([{**c, "step": 0.01} for c in montecarlo.cases(n=100, seed=3)], workers=2, progress=False)
     by_id = {r["id"]: r["max_mm"] for r in records}
     assert [by_id[r["id"]] for r in ref] == [r["max_mm"] for r in ref]
     assert np.isfinite(np.array([r["max_mm"] for r in ref])).all()

@@ -53,6 +53,9 @@ def common_args(parser):
                         help="an existing Dask scheduler: tcp://host:8786 or a scheduler file")
     parser.add_argument("--fmu", default=str(ROBOT_FMU), help=f"the robot FMU (default {ROBOT_FMU})")
     parser.add_argument("--batch", type=int, default=None, help="cases per Dask task (default: about 4 tasks a worker, at most 25 cases)")
+    parser.add_argument("--step", type=float, default=None,
+                        help="communication step of every case that names none (s; default: 0.01 s for cases that "
+                             "record signals, steps of up to 1 s for those that need only the FMU's running maximum)")
     parser.add_argument("--resume", action="store_true",
                         help="keep the cases already in the results file and compute only the missing ones")
     parser.add_argument("--no-progress", action="store_true")
@@ -63,6 +66,8 @@ def common_args(parser):
 def run_study(name: str, cases: list[dict], a) -> list[dict]:
     """run_cases with a study's command-line options; results in <out>/<name>.jsonl."""
     from .cluster import describe_run, run_cases
+    if a.step is not None:
+        cases = [c if "step" in c else {**c, "step": a.step} for c in cases]
     res = run_cases(cases, workers=a.workers, scheduler=a.scheduler, progress=not a.no_progress, fmu=a.fmu,
                     results=pathlib.Path(a.out) / f"{name}.jsonl", resume=a.resume, batch_size=a.batch)
     global FAILED
