@@ -7,29 +7,25 @@ VENV := .venv
 PY := $(VENV)/bin/python
 CARGO ?= cargo
 PYTHON ?= python3
-# The shipped FMUs' binaries are linked with zig against glibc 2.17 (cargo-zigbuild and ziglang
-# come from PyPI into .venv), so they load on RHEL/CentOS 7 and later, Ubuntu 14.04 and later.
+# Every FMU of the registry ([[workspace.metadata.fmus]] in Cargo.toml) is exported with
+# `cargo fmu build --portable`: linked with zig against glibc 2.17 (cargo-zigbuild and ziglang
+# come from PyPI into .venv), so it loads on RHEL/CentOS 7 and later, Ubuntu 14.04 and later.
 # GlueProbe (the panic/NaN test fixture) is linked the same way, so the C-ABI tests check the
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
-PORTABLE_CRATES := -p leachate-robot-fmu -p clog-contact-fmu -p glue-probe
-HOST_CRATES := -p glue-probe -p packager -p fmu-check -p cargo-fmu
-# A model crate outside the workspace, exported with `cargo fmu build` as a user would
-CYLINDER := tests/cargo-fmu/cylinder/Cargo.toml
-PORTABLE_TARGET := x86_64-unknown-linux-gnu.2.17
-PORTABLE_DIR := target/x86_64-unknown-linux-gnu/release
+HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
 .PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
-## fmu: build every FMU into target/fmu/<modelIdentifier>.fmu (linux64, glibc >= 2.17; test fixtures into target/fmu-test)
+## fmu: every FMU of the registry: shipped ones into target/fmu/<modelIdentifier>.fmu (linux64, glibc >= 2.17, with cross-check folders), test fixtures into target/fmu-test, example crates into their own target/fmu
 fmu: venv
 	$(CARGO) build --release $(HOST_CRATES)
-	PATH="$(CURDIR)/$(VENV)/bin:$$PATH" $(CARGO) zigbuild --release --target $(PORTABLE_TARGET) $(PORTABLE_CRATES)
-	target/release/packager fmu $(PORTABLE_DIR) target/fmu
-	target/release/packager cross-check target/fmu target/cross-check
-	target/release/packager test-fmu $(PORTABLE_DIR) target/fmu-test
-	PATH="$(CURDIR)/target/release:$(CURDIR)/$(VENV)/bin:$$PATH" $(CARGO) fmu build --manifest-path $(CYLINDER) --release --portable
+	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
+	  case "$$role" in shipped) out=(--out target/fmu);; fixture) out=(--out target/fmu-test);; *) out=();; esac; \
+	  PATH="$(CURDIR)/target/release:$(CURDIR)/$(VENV)/bin:$$PATH" \
+	    $(CARGO) fmu build --manifest-path "$$manifest" --release --portable "$${out[@]}" < /dev/null; \
+	done
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)

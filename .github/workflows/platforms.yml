@@ -1,17 +1,9 @@
-# Build matrix for GitHub's hosted runners: linux64 (glibc 2.17, zig), win64 (MSVC) and a
-# universal darwin64 library, then one FMU per model with all three, checked on Linux.
+# Build matrix for GitHub's hosted runners: win64 (MSVC) and a universal darwin64 library,
+# then one FMU per shipped model with those and linux64 (glibc 2.17, zig), checked on Linux.
 # Not run by this project's CI (.ci/run on one Linux machine); see docs/platforms.md.
 name: platforms
 on: [workflow_dispatch]  # by hand: it has never run (see docs/platforms.md)
 jobs:
-  linux64:
-    runs-on: ubuntu-22.04
-    steps:
-      - uses: actions/checkout@v4
-      - run: python3 -m venv .venv && .venv/bin/pip install ziglang==0.15.2 cargo-zigbuild==0.24.1
-      - run: PATH="$PWD/.venv/bin:$PATH" cargo zigbuild --release --target x86_64-unknown-linux-gnu.2.17 -p leachate-robot-fmu -p clog-contact-fmu
-      - uses: actions/upload-artifact@v4
-        with: { name: linux64, path: "target/x86_64-unknown-linux-gnu/release/lib*.so" }
   win64:
     runs-on: windows-2022
     steps:
@@ -36,14 +28,23 @@ jobs:
       - uses: actions/upload-artifact@v4
         with: { name: darwin64, path: "target/universal/*.dylib" }
   package:
-    needs: [linux64, win64, darwin64]
+    # linux64 is built here (glibc 2.17, zig) by cargo fmu build --portable, which packages
+    # each registered shipped FMU with the other platforms' libraries given by --bin
+    needs: [win64, darwin64]
     runs-on: ubuntu-22.04
     steps:
       - uses: actions/checkout@v4
       - uses: actions/download-artifact@v4
         with: { path: bins }
-      - run: cargo build --release -p packager -p fmu-check
-      - run: target/release/packager fmu target/fmu --bin linux64=bins/linux64 --bin win64=bins/win64 --bin darwin64=bins/darwin64
+      - run: python3 -m venv .venv && .venv/bin/pip install ziglang==0.15.2 cargo-zigbuild==0.24.1
+      - run: cargo build --release -p cargo-fmu -p fmu-check
+      - run: |
+          export PATH="$PWD/target/release:$PWD/.venv/bin:$PATH"
+          cargo fmu list | while IFS=$'\t' read -r id role manifest; do
+            [ "$role" = shipped ] || continue
+            cargo fmu build --manifest-path "$manifest" --release --portable --out target/fmu \
+              --bin win64=bins/win64/$id.dll --bin darwin64=bins/darwin64/lib$id.dylib < /dev/null
+          done
       - run: |
           for f in target/fmu/*.fmu; do target/release/fmu-check "$f" --sequences 2000; done
       - uses: actions/upload-artifact@v4

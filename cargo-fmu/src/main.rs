@@ -4,8 +4,10 @@
 //! cargo fmu new NAME                       a crate that builds, packages and passes the checks
 //! cargo fmu build [--manifest-path P] [--release] [--portable] [--out DIR]
 //!                                          → DIR (default target/fmu)/<id>.fmu and DIR/cross-check/…
+//!                [--bin PLATFORM=LIBRARY]...  (other platforms' binaries, built elsewhere)
 //! cargo fmu inspect X.fmu                  the interface, with units
 //! cargo fmu check X.fmu [fmu-check options]
+//! cargo fmu list [--manifest-path P]       the workspace's FMU registry: id, role, manifest
 //! ```
 //!
 //! How the description gets out of the model crate: `build` compiles the crate (a `cdylib` for
@@ -14,8 +16,13 @@
 //! type named in `[package.metadata.fmu] model`. The description is made by Rust code compiled
 //! by the same compiler into the same target folder, the helper starting from the model's
 //! lockfile (so the same dependency versions); nothing is loaded across compiler versions, and
-//! the FMU's binary exports the FMI functions only. The helper is a workspace of its own: the
-//! model workspace's `[patch]` and `[profile]` sections do not reach it.
+//! the FMU's binary exports the FMI functions only. The helper is a workspace of its own; it
+//! takes the model workspace's `[profile]` sections (so it reuses the compiled dependencies),
+//! but not its `[patch]` ones.
+//!
+//! A workspace lists its FMUs in `[[workspace.metadata.fmus]]` (`id`, `crate`: the folder of
+//! the crate with `[package.metadata.fmu]`, `role`: free text, e.g. shipped or fixture);
+//! `cargo fmu list` prints them, one per line, for a Makefile or a test to iterate.
 #![forbid(unsafe_code)]
 
 use std::path::{Path, PathBuf};
@@ -36,8 +43,10 @@ const PORTABLE_TRIPLE: &str = "x86_64-unknown-linux-gnu";
 
 const USAGE: &str = "usage: cargo fmu new NAME
        cargo fmu build [--manifest-path Cargo.toml] [--release] [--portable] [--out DIR]
+                       [--bin PLATFORM=LIBRARY]...
        cargo fmu inspect X.fmu
-       cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]";
+       cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]
+       cargo fmu list [--manifest-path Cargo.toml]";
 
 fn main() -> ExitCode {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
@@ -60,6 +69,7 @@ fn main() -> ExitCode {
         "new" => new(&rest),
         "build" => build(&rest),
         "inspect" => inspect(&rest),
+        "list" => list(&rest),
         "check" => return code(fmu_check::cli::run(rest)),
         "-h" | "--help" | "help" => {
             println!("{USAGE}");
@@ -187,6 +197,8 @@ fn new(args: &[String]) -> Result<(), String> {
 // -- build ----------------------------------------------------------------------------------
 
 struct Crate {
+    /// The workspace's `[profile.*]` sections, for the helper's manifest.
+    profiles: String,
     package: String,
     lockfile: Option<PathBuf>,
     manifest_dir: PathBuf,
@@ -195,7 +207,7 @@ struct Crate {
     target_dir: PathBuf,
 }
 
-fn metadata(manifest: &Path) -> Result<Crate, String> {
+fn cargo_metadata(manifest: &Path) -> Result<serde_json::Value, String> {
     let out = cargo()
         .args([
             "metadata",
@@ -213,8 +225,28 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
             String::from_utf8_lossy(&out.stderr)
         ));
     }
-    let m: serde_json::Value =
-        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))
+}
+
+/// The `[profile.*]` sections of a workspace's root manifest, as TOML text.
+fn profiles(workspace_root: &Path) -> Result<String, String> {
+    let path = workspace_root.join("Cargo.toml");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let doc: toml::Table = text
+        .parse()
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(match doc.get("profile") {
+        Some(p) => {
+            let mut t = toml::Table::new();
+            t.insert("profile".into(), p.clone());
+            format!("\n{}", toml::to_string(&t).map_err(|e| e.to_string())?)
+        }
+        None => String::new(),
+    })
+}
+
+fn metadata(manifest: &Path) -> Result<Crate, String> {
+    let m = cargo_metadata(manifest)?;
     let manifest =
         std::fs::canonicalize(manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
     let pkg = m["packages"]
@@ -253,7 +285,9 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
             format!("{package}: no [package.metadata.fmu] model = \"Type\" naming the model type")
         })?
         .to_string();
+    let root = PathBuf::from(m["workspace_root"].as_str().unwrap_or("."));
     Ok(Crate {
+        profiles: profiles(&root)?,
         package,
         lockfile: m["workspace_root"]
             .as_str()
@@ -270,6 +304,7 @@ fn build(args: &[String]) -> Result<(), String> {
     let mut release = false;
     let mut portable = false;
     let mut out: Option<PathBuf> = None;
+    let mut extra: Vec<String> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -280,6 +315,19 @@ fn build(args: &[String]) -> Result<(), String> {
                     .ok_or("--manifest-path needs a path")?
             }
             "--out" => out = Some(it.next().map(PathBuf::from).ok_or("--out needs a folder")?),
+            "--bin" => {
+                let b = it.next().ok_or("--bin needs PLATFORM=LIBRARY")?;
+                let (plat, lib) = b
+                    .split_once('=')
+                    .ok_or_else(|| format!("--bin {b}: expected PLATFORM=LIBRARY"))?;
+                if plat == "linux64" {
+                    return Err(
+                        "--bin linux64=…: the linux64 binary is the one this build makes".into(),
+                    );
+                }
+                let lib = std::fs::canonicalize(lib).map_err(|e| format!("--bin {b}: {e}"))?;
+                extra.push(format!("{plat}={}", lib.display()));
+            }
             "--release" => release = true,
             "--portable" => portable = true,
             other => return Err(format!("build: unknown option '{other}'\n{USAGE}")),
@@ -316,10 +364,11 @@ fn build(args: &[String]) -> Result<(), String> {
         "[package]\nname = \"cargo-fmu-helper\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n\
          [[bin]]\nname = \"cargo-fmu-helper\"\npath = \"main.rs\"\n\n\
          [dependencies]\nmodel = {{ package = \"{}\", path = {:?} }}\nfmu-package = {{ path = {:?} }}\n\n\
-         [workspace]\n",
+         [workspace]\n{}",
         c.package,
         c.manifest_dir.display().to_string(),
-        repo().join("fmu-package").display().to_string()
+        repo().join("fmu-package").display().to_string(),
+        c.profiles
     );
     let main = format!(
         "// generated by cargo fmu build: describes and packages {model}\n\
@@ -345,8 +394,63 @@ fn build(args: &[String]) -> Result<(), String> {
     if release {
         h.arg("--release");
     }
-    h.arg("--").arg("package").arg(&lib).arg(&out);
+    h.arg("--").arg("package").arg(&lib).arg(&out).args(&extra);
     run(&mut h)
+}
+
+// -- list -----------------------------------------------------------------------------------
+
+/// One entry of a workspace's `[[workspace.metadata.fmus]]`.
+#[derive(Debug, PartialEq)]
+struct Registered {
+    id: String,
+    role: String,
+    manifest: PathBuf,
+}
+
+fn registry(manifest: &Path) -> Result<Vec<Registered>, String> {
+    let m = cargo_metadata(manifest)?;
+    let root = PathBuf::from(m["workspace_root"].as_str().unwrap_or("."));
+    let Some(list) = m["metadata"]["fmus"].as_array() else {
+        return Err(format!(
+            "{}: the workspace has no [[workspace.metadata.fmus]] entries",
+            root.display()
+        ));
+    };
+    list.iter()
+        .enumerate()
+        .map(|(n, e)| {
+            let field = |k: &str| {
+                e[k].as_str().map(str::to_string).ok_or_else(|| {
+                    format!("workspace.metadata.fmus[{n}]: no string '{k}' (id, crate and role are needed)")
+                })
+            };
+            let manifest = root.join(field("crate")?).join("Cargo.toml");
+            if !manifest.exists() {
+                return Err(format!(
+                    "workspace.metadata.fmus[{n}]: {} does not exist",
+                    manifest.display()
+                ));
+            }
+            Ok(Registered {
+                id: field("id")?,
+                role: field("role")?,
+                manifest,
+            })
+        })
+        .collect()
+}
+
+fn list(args: &[String]) -> Result<(), String> {
+    let manifest = match args {
+        [] => PathBuf::from("Cargo.toml"),
+        [flag, p] if flag == "--manifest-path" => PathBuf::from(p),
+        _ => return Err(format!("list: unexpected arguments {args:?}\n{USAGE}")),
+    };
+    for r in registry(&manifest)? {
+        println!("{}\t{}\t{}", r.id, r.role, r.manifest.display());
+    }
+    Ok(())
 }
 
 /// Writes `text` unless the file already holds it (so cargo does not rebuild the helper).

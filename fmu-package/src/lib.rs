@@ -230,9 +230,20 @@ pub fn write_cross_check(
 pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
-        ["package", lib, out] => {
+        ["package", lib, out, others @ ..] => {
+            // the linux64 library, then PLATFORM=LIBRARY for the other platforms' binaries
+            let mut binaries = vec![("linux64", PathBuf::from(lib))];
+            for o in others {
+                match o.split_once('=') {
+                    Some((plat, file)) => binaries.push((plat, PathBuf::from(file))),
+                    None => {
+                        eprintln!("{}: expected PLATFORM=LIBRARY, got '{o}'", entry.identifier);
+                        return 2;
+                    }
+                }
+            }
             let out = Path::new(out);
-            match package(&entry, Path::new(lib), out) {
+            match package_platforms(&entry, &binaries, out) {
                 Ok(fmu) => {
                     println!("wrote {}", fmu.display());
                     match write_cross_check(&entry, &fmu, "linux64", &out.join("cross-check")) {
@@ -264,7 +275,9 @@ pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
             }
         },
         _ => {
-            eprintln!("usage: <helper> package <library> <out-dir> | <helper> xml");
+            eprintln!(
+                "usage: <helper> package <linux64 library> <out-dir> [PLATFORM=LIBRARY]... | <helper> xml"
+            );
             2
         }
     }

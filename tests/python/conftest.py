@@ -1,10 +1,14 @@
 import pathlib
+import tomllib
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = ROOT / "target" / "fmu"
-SHIPPED = ["LeachateRobot", "ClogContact"]
+# the shipped FMUs of the registry ([[workspace.metadata.fmus]] in the root Cargo.toml)
+with open(ROOT / "Cargo.toml", "rb") as _f:
+    REGISTRY = tomllib.load(_f)["workspace"]["metadata"]["fmus"]
+SHIPPED = [e["id"] for e in REGISTRY if e["role"] == "shipped"]
 
 
 def fmu_path(name: str) -> str:

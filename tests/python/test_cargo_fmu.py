@@ -104,3 +104,42 @@ def test_cargo_fmu_refuses_what_it_cannot_build(tmp_path):
     assert out.returncode != 0 and "no cdylib target" in out.stderr, out.stderr
     out = cargo_fmu(["inspect", str(tmp_path / "plain" / "lib.rs")], cwd=tmp_path)
     assert out.returncode != 0 and "not a zip" in out.stderr, out.stderr
+
+
+def test_the_registry_lists_every_fmu_and_make_fmu_exported_each(tmp_path):
+    from conftest import REGISTRY
+    out = cargo_fmu(["list"], cwd=ROOT)
+    assert out.returncode == 0, out.stderr
+    rows = [ln.split("\t") for ln in out.stdout.splitlines()]
+    assert [(r[0], r[1]) for r in rows] == [(e["id"], e["role"]) for e in REGISTRY]
+    where = {"shipped": ROOT / "target" / "fmu", "fixture": ROOT / "target" / "fmu-test"}
+    for (fmu_id, role, manifest), e in zip(rows, REGISTRY):
+        assert manifest == str(ROOT / e["crate"] / "Cargo.toml")
+        folder = where.get(role, ROOT / e["crate"] / "target" / "fmu")
+        assert (folder / f"{fmu_id}.fmu").exists(), (fmu_id, folder)
+    # a workspace without a registry says so
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    (bare / "Cargo.toml").write_text('[workspace]\nmembers = []\n')
+    out = cargo_fmu(["list", "--manifest-path", str(bare / "Cargo.toml")], cwd=bare)
+    assert out.returncode != 0 and "no [[workspace.metadata.fmus]]" in out.stderr, out.stderr
+
+
+def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
+    import zipfile
+    dll = tmp_path / "HydraulicCylinder.dll"
+    dll.write_bytes(b"a win64 library")
+    out = cargo_fmu(["build", "--manifest-path", str(CYLINDER / "Cargo.toml"), "--release", "--out",
+                     str(tmp_path / "out"), "--bin", f"win64={dll}"], cwd=CYLINDER)
+    assert out.returncode == 0, out.stdout + out.stderr
+    with zipfile.ZipFile(tmp_path / "out" / "HydraulicCylinder.fmu") as z:
+        assert z.read("binaries/win64/HydraulicCylinder.dll") == b"a win64 library"
+        assert "binaries/linux64/HydraulicCylinder.so" in z.namelist()
+    for bad, says in [(f"linux64={dll}", "the linux64 binary is the one this build makes"),
+                      (f"win64={tmp_path / 'nowhere.dll'}", "nowhere.dll"),
+                      (f"win65={dll}", "unknown FMI 2.0 platform 'win65'"),
+                      ("win64", "expected PLATFORM=LIBRARY")]:
+        out = cargo_fmu(["build", "--manifest-path", str(CYLINDER / "Cargo.toml"), "--release", "--out",
+                         str(tmp_path / "bad"), "--bin", bad], cwd=CYLINDER)
+        assert out.returncode != 0 and says in out.stderr, (bad, out.stderr)
+    assert not (tmp_path / "bad" / "HydraulicCylinder.fmu").exists()

@@ -16,7 +16,7 @@ from fmpy.util import read_csv, read_ref_opt_file
 
 from conftest import FMU_DIR, ROOT, SHIPPED
 
-CROSS_CHECK = ROOT / "target" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "fmu-src"
+CROSS_CHECK = ROOT / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "fmu-src"
 LS_REF = "extra/org.fmi-standard.fmi-ls-ref"
 LS = "{http://fmi-standard.org/fmi-ls-manifest}"
 

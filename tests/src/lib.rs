@@ -12,6 +12,66 @@ pub fn root() -> PathBuf {
         .to_path_buf()
 }
 
+/// One FMU of the repository's registry (`[[workspace.metadata.fmus]]` in the root
+/// Cargo.toml, which `make fmu` exports).
+#[derive(Debug, Clone)]
+pub struct Registered {
+    pub id: String,
+    pub role: String,
+    /// The folder of its crate, relative to the workspace root.
+    pub crate_dir: String,
+}
+
+impl Registered {
+    /// Where `make fmu` writes it: target/fmu (shipped), target/fmu-test (fixture), or the
+    /// example crate's own target/fmu.
+    pub fn packaged(&self) -> PathBuf {
+        let dir = match self.role.as_str() {
+            "shipped" => root().join("target/fmu"),
+            "fixture" => root().join("target/fmu-test"),
+            _ => root().join(&self.crate_dir).join("target/fmu"),
+        };
+        let p = dir.join(format!("{}.fmu", self.id));
+        assert!(
+            p.exists(),
+            "{} is missing: run `make fmu` first",
+            p.display()
+        );
+        p
+    }
+}
+
+/// The registry, in its order.
+pub fn registry() -> Vec<Registered> {
+    let path = root().join("Cargo.toml");
+    let doc: toml::Table = std::fs::read_to_string(&path)
+        .expect("the root manifest")
+        .parse()
+        .expect("the root manifest is TOML");
+    let list = doc["workspace"]["metadata"]["fmus"]
+        .as_array()
+        .expect("[[workspace.metadata.fmus]] in the root Cargo.toml");
+    list.iter()
+        .map(|e| {
+            let f = |k: &str| e[k].as_str().expect("id, crate and role").to_string();
+            Registered {
+                id: f("id"),
+                role: f("role"),
+                crate_dir: f("crate"),
+            }
+        })
+        .collect()
+}
+
+/// The identifiers of the shipped FMUs (role `shipped` in the registry).
+pub fn shipped() -> Vec<String> {
+    registry()
+        .into_iter()
+        .filter(|r| r.role == "shipped")
+        .map(|r| r.id)
+        .collect()
+}
+
 /// `target/fmu/<id>.fmu`, or a panic telling how to build it.
 pub fn fmu_path(id: &str) -> PathBuf {
     let p = root().join("target/fmu").join(format!("{id}.fmu"));

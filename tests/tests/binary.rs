@@ -52,7 +52,7 @@ fn tool(cmd: &str, args: &[&str], file: &std::path::Path) -> String {
 
 #[test]
 fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
-    for id in ["LeachateRobot", "ClogContact"] {
+    for id in &integration_tests::shipped() {
         let u = Unpacked::new(id);
         let nm = tool("nm", &["-D", "--defined-only"], &u.library());
         let mut exported: Vec<&str> = nm
@@ -92,7 +92,7 @@ fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
 
 #[test]
 fn the_fmu_archives_hold_what_fmi_requires() {
-    for id in ["LeachateRobot", "ClogContact"] {
+    for id in &integration_tests::shipped() {
         let f = std::fs::File::open(fmu_path(id)).unwrap();
         let z = zip::ZipArchive::new(f).unwrap();
         let names: Vec<String> = (0..z.len())
@@ -113,7 +113,7 @@ fn the_fmu_archives_hold_what_fmi_requires() {
         let html = std::fs::read_to_string(u.dir.path().join("documentation/index.html")).unwrap();
         assert!(html.contains("<table") && html.contains(id));
         let md = u.description();
-        assert_eq!(md.co_simulation.model_identifier, id);
+        assert_eq!(&md.co_simulation.model_identifier, id);
     }
 }
 
@@ -136,7 +136,7 @@ fn newest_glibc(lib: &Path) -> (u32, u32) {
 
 #[test]
 fn the_binaries_need_nothing_newer_than_glibc_2_17() {
-    for id in ["LeachateRobot", "ClogContact"] {
+    for id in &integration_tests::shipped() {
         let v = newest_glibc(&Unpacked::new(id).library());
         assert!(v <= (2, 17), "{id} needs GLIBC_{}.{}", v.0, v.1);
     }

@@ -182,7 +182,7 @@ fn valgrind_finds_no_errors_and_no_leaks_over_instantiate_step_free_cycles() {
         panic!("valgrind is not installed (it is on every machine of this project's kind)");
     }
     let cycles = std::env::var("MEMCHECK_CYCLES").unwrap_or_else(|_| "100".into());
-    for id in ["LeachateRobot", "ClogContact"] {
+    for id in &integration_tests::shipped() {
         let u = Unpacked::new(id);
         let out = std::process::Command::new("valgrind")
             .args([

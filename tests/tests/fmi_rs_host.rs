@@ -9,11 +9,9 @@ use fmi_rs::sim::fmi2::{SimulationSettings, Trajectories, VariableValue};
 use integration_tests::{fmu_path, Unpacked, UnpackedExt};
 use std::sync::Arc;
 
-const SHIPPED: &[&str] = &["LeachateRobot", "ClogContact"];
-
 #[test]
 fn fmi_rs_validation_reports_nothing() {
-    for id in SHIPPED {
+    for id in &integration_tests::shipped() {
         let u = Unpacked::new(id);
         let md = ModelDescription::from_path(&u.dir.path().join("modelDescription.xml"))
             .expect("fmi-rs reads it");

@@ -1,29 +1,54 @@
-//! The generated interface under review: snapshots of every modelDescription.xml, value
-//! references append-only, XML that validates against our rules and reads back, and
-//! deterministic .fmu archives.
+//! The generated interface under review, for every FMU of the registry as `make fmu`
+//! packaged it: snapshots of each modelDescription.xml, value references append-only, XML
+//! that validates against our rules and reads back, and deterministic .fmu archives.
 //!
-//! After an intended interface change: `UPDATE_SNAPSHOTS=1 cargo test -p packager`, and
-//! review the diff of `packager/snapshots/`.
+//! After an intended interface change: `make fmu`, then
+//! `UPDATE_SNAPSHOTS=1 cargo test --release -p integration-tests --test interface`, and review
+//! the diff of `tests/snapshots/`.
+use integration_tests::{registry, Registered};
 use model_description::ModelDescription;
+use std::io::Read;
 use std::path::PathBuf;
 
 fn snapshots() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("snapshots")
 }
 
-fn all() -> Vec<packager::Entry> {
-    packager::entries()
+/// Each registered FMU with its packaged modelDescription.xml.
+fn all() -> Vec<(Registered, String)> {
+    registry()
         .into_iter()
-        .chain(packager::test_entries())
+        .map(|r| {
+            let mut z = zip::ZipArchive::new(std::fs::File::open(r.packaged()).unwrap()).unwrap();
+            let mut xml = String::new();
+            z.by_name("modelDescription.xml")
+                .unwrap()
+                .read_to_string(&mut xml)
+                .unwrap();
+            (r, xml)
+        })
         .collect()
+}
+
+#[test]
+fn every_registered_fmu_is_snapshotted() {
+    let ids: Vec<String> = registry().into_iter().map(|r| r.id).collect();
+    for f in std::fs::read_dir(snapshots()).unwrap() {
+        let name = f.unwrap().file_name().into_string().unwrap();
+        let id = name.split('.').next().unwrap().to_string();
+        assert!(
+            ids.contains(&id),
+            "snapshot {name} of an FMU the registry no longer has"
+        );
+    }
+    assert!(ids.len() >= 4, "{ids:?}");
 }
 
 #[test]
 fn model_descriptions_match_their_snapshots() {
     let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();
-    for e in all() {
-        let xml = (e.xml)().unwrap();
-        let path = snapshots().join(format!("{}.xml", e.identifier));
+    for (e, xml) in all() {
+        let path = snapshots().join(format!("{}.xml", e.id));
         if update {
             std::fs::write(&path, &xml).unwrap();
             continue;
@@ -37,8 +62,8 @@ fn model_descriptions_match_their_snapshots() {
                 .position(|(a, b)| a != b)
                 .unwrap_or(0);
             panic!(
-                "{}: the interface changed (first difference at line {}):\n- {}\n+ {}\nreview it and run UPDATE_SNAPSHOTS=1 cargo test -p packager",
-                e.identifier,
+                "{}: the interface changed (first difference at line {}):\n- {}\n+ {}\nreview it and run UPDATE_SNAPSHOTS=1 cargo test --release -p integration-tests --test interface",
+                e.id,
                 first + 1,
                 old.lines().nth(first).unwrap_or(""),
                 xml.lines().nth(first).unwrap_or("")
@@ -52,21 +77,21 @@ fn value_references_are_append_only() {
     // Every (vr, name, type) ever released must stay: a host's saved configuration,
     // parameter sets and SSP connections address variables by these.
     let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();
-    for e in all() {
-        let md = ModelDescription::from_xml(&(e.xml)().unwrap()).unwrap();
+    for (e, xml) in all() {
+        let md = ModelDescription::from_xml(&xml).unwrap();
         let now: Vec<String> = md
             .model_variables
             .variables
             .iter()
             .map(|v| format!("{} {} {}", v.value_reference, v.name, kind(&v.kind)))
             .collect();
-        let path = snapshots().join(format!("{}.vrs", e.identifier));
+        let path = snapshots().join(format!("{}.vrs", e.id));
         let released = std::fs::read_to_string(&path).unwrap_or_default();
         for line in released.lines().filter(|l| !l.is_empty()) {
             assert!(
                 now.iter().any(|n| n == line),
                 "{}: released variable '{line}' was removed or renumbered",
-                e.identifier
+                e.id
             );
         }
         if update {
@@ -86,7 +111,7 @@ fn value_references_are_append_only() {
                 assert!(
                     released.lines().any(|l| l == n),
                     "{}: new variable '{n}' not yet recorded: UPDATE_SNAPSHOTS=1",
-                    e.identifier
+                    e.id
                 );
             }
         }
@@ -104,17 +129,16 @@ fn kind(k: &model_description::VariableKind) -> &'static str {
 
 #[test]
 fn descriptions_read_back_equal_and_pass_the_rules() {
-    for e in all() {
-        let xml = (e.xml)().unwrap();
+    for (e, xml) in all() {
         let md = ModelDescription::from_xml(&xml).unwrap();
         assert_eq!(
             md.to_xml().unwrap(),
             xml,
             "{}: write → read → write is not stable",
-            e.identifier
+            e.id
         );
         let problems = model_description::rules::check(&md);
-        assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
+        assert!(problems.is_empty(), "{}: {problems:?}", e.id);
         assert!(
             !xml.contains("inf\"") && !xml.contains("NaN\""),
             "floats as xs:double"
@@ -128,10 +152,10 @@ fn packaging_is_deterministic() {
     let lib = dir.join("fake.so");
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(&lib, b"\x7fELF not really a library").unwrap();
-    let e = &packager::entries()[0];
-    let a = std::fs::read(packager::package(e, &lib, &dir.join("a")).unwrap()).unwrap();
+    let e = fmu_package::entry::<clog_contact::ClogContact>();
+    let a = std::fs::read(fmu_package::package(&e, &lib, &dir.join("a")).unwrap()).unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1100));
-    let b = std::fs::read(packager::package(e, &lib, &dir.join("b")).unwrap()).unwrap();
+    let b = std::fs::read(fmu_package::package(&e, &lib, &dir.join("b")).unwrap()).unwrap();
     assert_eq!(a, b, "same input, different bytes");
     std::fs::remove_dir_all(&dir).ok();
 }

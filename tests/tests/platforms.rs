@@ -2,7 +2,7 @@
 //! docs/platforms.md): the FMI 2.0 folder and file name per platform, a deterministic archive
 //! whatever order the platforms are given in, and clean errors for what cannot be packaged.
 use clog_contact::ClogContact;
-use packager::{built_library, entry, package_platforms};
+use fmu_package::{built_library, entry, package_platforms};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
