@@ -63,19 +63,25 @@
 //! assert_eq!(i.set_real(&[1], &[3.0]), Status::Error);                // fixed after initialisation
 //! ```
 #![deny(unsafe_op_in_unsafe_fn)]
+// the derive's expansions name `::fmu_src`, which this crate's own tests and docs use too
+extern crate self as fmu_src;
 
 pub mod describe;
 pub mod ffi;
 pub mod finite;
 pub mod instance;
 pub mod model;
+pub mod params;
 pub mod state;
 pub mod variables;
 
 pub use finite::{first_non_finite, first_non_finite_skipping};
+/// `#[derive(Parameters)]`: see [`params`].
+pub use fmu_derive::Parameters;
 pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
 pub use model::{
     DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, Status, StepEnd,
 };
 pub use model_description;
+pub use params::{element_name, Block, Parameters};
 pub use variables::{Access, BaseType, Deps, TableCache, TableHandle, Variable, VariableTable};

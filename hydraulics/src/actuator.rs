@@ -25,22 +25,57 @@ use crate::valve::{deadband, deadband_slope, orifice_flow, orifice_flow_partials
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// One joint's valve, motor and reducer. As an FMU parameter block (value references are
+/// offsets from the block's base; all fixed parameters):
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct ActuatorParams {
+    /// Spool time constant
+    #[fmu(vr = 0, name = "tau_v", unit = "s", display = "ms", min = 1e-6)]
     pub spool_time_constant: f64,
+    /// Valve deadband, half width as a fraction of full command
+    #[fmu(vr = 1, unit = "1", display = "%", min = 0.0)]
     pub deadband: f64,
+    /// Rated valve flow at the rated pressure drop
+    #[fmu(vr = 2, name = "Q_N", unit = "m3/s", display = "L/min", min = 1e-9)]
     pub rated_flow: f64,
+    /// Rated valve pressure drop
+    #[fmu(vr = 3, name = "dp_N", unit = "Pa", display = "MPa", min = 1.0)]
     pub rated_pressure_drop: f64,
+    /// Tank pressure
+    #[fmu(vr = 12, name = "p_tank", unit = "Pa", display = "MPa", min = 0.0)]
     pub tank_pressure: f64,
+    /// Trapped oil volume
+    #[fmu(vr = 4, name = "V_t", unit = "m3", display = "L", min = 1e-9)]
     pub volume: f64,
+    /// Oil bulk modulus
+    #[fmu(vr = 5, name = "beta", unit = "Pa", display = "MPa", min = 1.0)]
     pub bulk_modulus: f64,
+    /// Motor leakage coefficient
+    #[fmu(vr = 6, name = "C_tm", unit = "m3/(s.Pa)", min = 0.0)]
     pub leakage: f64,
+    /// Motor displacement
+    #[fmu(
+        vr = 7,
+        name = "D_m",
+        unit = "m3/rad",
+        display = "cm3/rev",
+        min = 1e-12
+    )]
     pub displacement: f64,
+    /// Motor inertia
+    #[fmu(vr = 8, name = "J_m", unit = "kg.m2", min = 1e-9)]
     pub motor_inertia: f64,
+    /// Motor viscous friction
+    #[fmu(vr = 9, name = "b_m", unit = "N.m.s/rad", min = 0.0)]
     pub motor_viscous: f64,
+    /// Reducer ratio
+    #[fmu(vr = 10, name = "N", min = 1e-3)]
     pub ratio: f64,
+    /// Reducer efficiency
+    #[fmu(vr = 11, name = "eta", unit = "1", display = "%", min = 1e-3)]
     pub efficiency: f64,
     /// Pressure scale δ of the regularised square root (Pa).
+    #[fmu(skip)]
     pub regularization: f64,
 }
 

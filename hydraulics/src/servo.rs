@@ -15,19 +15,30 @@
 use crate::actuator::{Actuator, ActuatorState};
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// One joint's position servo. As an FMU parameter block (value references are offsets
+/// from the block's base):
+// K_v: loop velocity gain (1/s); T_i: integral time (s), 0 = proportional only;
+// feedforward: fraction of the nominal flow gain (1 = nominal); velocity_damping: fraction
+// of kp per (rad/s) × 1 s; encoder_resolution: rad, link-referred, 0 = ideal.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct ServoParams {
-    /// Loop velocity gain K_v (1/s).
+    /// Position-loop velocity gain
+    #[fmu(vr = 0, name = "K_v", tunable, unit = "1/s", min = 0.0, max = 1000.0)]
     pub velocity_gain: f64,
-    /// Integral time T_i (s); 0 = proportional only.
+    /// Integral time (0: proportional only)
+    #[fmu(vr = 1, name = "T_i", tunable, unit = "s", min = 0.0)]
     pub integral_time: f64,
-    /// Velocity feedforward as a fraction of the nominal flow gain (1 = nominal).
+    /// Velocity feed-forward relative to the nominal flow gain
+    #[fmu(vr = 2, tunable, unit = "1", min = 0.0, max = 10.0)]
     pub feedforward: f64,
-    /// Motor-velocity damping, as a fraction of kp per (rad/s) × 1 s.
+    /// Motor-velocity damping gain relative to the proportional gain
+    #[fmu(vr = 3, tunable, unit = "s", min = 0.0, max = 100.0)]
     pub velocity_damping: f64,
-    /// Compensate the valve deadband in the command.
+    /// Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command
+    #[fmu(vr = 4, tunable)]
     pub deadband_compensation: bool,
-    /// Encoder step (rad, link-referred); 0 = ideal.
+    /// Encoder step, link-referred (0: ideal)
+    #[fmu(vr = 5, unit = "rad", display = "deg", min = 0.0, max = 0.01)]
     pub encoder_resolution: f64,
 }
 

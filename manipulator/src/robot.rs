@@ -4,13 +4,18 @@ use crate::{Mat3, Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// One joint's stiffness and admissible range.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// One joint's stiffness (N·m/rad) and admissible range (rad). As an FMU parameter block
+/// (value references are offsets from the block's base):
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct Joint {
-    /// Torsional stiffness at 20 °C (N·m/rad).
+    /// Torsional stiffness at 20 °C
+    #[fmu(vr = 0, unit = "N.m/rad", display = "N.m/deg", min = 1.0)]
     pub stiffness: f64,
-    /// Admissible range (rad).
+    /// Lower joint limit
+    #[fmu(vr = 2, unit = "rad", display = "deg")]
     pub min: f64,
+    /// Upper joint limit
+    #[fmu(vr = 3, unit = "rad", display = "deg")]
     pub max: f64,
 }
 
@@ -30,25 +35,36 @@ pub struct MassElement {
     pub rod_length: f64,
 }
 
-/// The robot: everything the mechanics need, SI units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The robot: everything the mechanics need, SI units (lengths m). As an FMU parameter
+/// block: `robot.*` and `joint[i].*` at the value references given (absolute when the
+/// block's base is 0); the masses are a list, which a model's table adds by hand.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct Robot {
-    /// J2 axis forward of the J1 axis (m).
-    pub a1: f64,
-    /// J2 axis above the J1 foot (m).
-    pub h1: f64,
-    /// J2 → J3 (m).
-    pub l2: f64,
-    /// J3 → wrist centre W (m).
-    pub l3: f64,
-    /// W → TCP along the drill (m).
-    pub l5: f64,
-    pub joints: [Joint; 5],
-    pub masses: Vec<MassElement>,
-    /// Relative stiffness change per kelvin from 20 °C (1/K).
-    pub stiffness_temp_coeff: f64,
-    /// Gravitational acceleration (m/s², along −Z).
+    /// Gravitational acceleration along −Z
+    #[fmu(vr = 20, name = "robot.gravity", unit = "m/s2", min = 0.0, max = 30.0)]
     pub gravity: f64,
+    /// Relative joint-stiffness change per kelvin from 20 °C
+    #[fmu(vr = 21, name = "robot.stiffness_temp_coeff", unit = "1/K", min = -0.01, max = 0.01)]
+    pub stiffness_temp_coeff: f64,
+    /// J2 axis forward of the J1 axis
+    #[fmu(vr = 30, name = "robot.a1", unit = "m", display = "mm")]
+    pub a1: f64,
+    /// J2 axis above the J1 foot
+    #[fmu(vr = 31, name = "robot.h1", unit = "m", display = "mm")]
+    pub h1: f64,
+    /// Link 2, J2 → J3
+    #[fmu(vr = 32, name = "robot.L2", unit = "m", display = "mm", min = 1e-3)]
+    pub l2: f64,
+    /// Link 3, J3 → wrist centre
+    #[fmu(vr = 33, name = "robot.L3", unit = "m", display = "mm", min = 1e-3)]
+    pub l3: f64,
+    /// Wrist centre → TCP along the drill
+    #[fmu(vr = 34, name = "robot.L5", unit = "m", display = "mm", min = 1e-3)]
+    pub l5: f64,
+    #[fmu(group, vr = 1100, stride = 100, prefix = "joint[{}].")]
+    pub joints: [Joint; 5],
+    #[fmu(skip)]
+    pub masses: Vec<MassElement>,
 }
 
 /// A body's lumped inertial properties in its own frame.

@@ -8,22 +8,39 @@ use crate::Vec3;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// The paper's straight line B → C with raised-cosine velocity ramps, and Scenario A's
+/// velocity ripple. As an FMU parameter block (value references absolute when the block's
+/// base is 0):
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct PaperLine {
-    /// B (m).
-    pub start: Vec3,
-    /// C (m).
-    pub end: Vec3,
-    /// Time to cover the line (s).
-    pub duration: f64,
-    /// Length of each velocity ramp (s).
-    pub ramp: f64,
-    /// Scenario A: joint-velocity ripple amplitude A (rad/s), 0 = off.
+    /// Scenario A: velocity ripple amplitude A added to the ripple joint, ω + A·sin(2πft)
+    #[fmu(
+        vr = 8,
+        tunable,
+        unit = "rad/s",
+        display = "deg/s",
+        min = 0.0,
+        max = 1.0
+    )]
     pub ripple_amplitude: f64,
-    /// Scenario A: ripple frequency f (Hz).
+    /// Scenario A: ripple frequency f
+    #[fmu(vr = 9, tunable, unit = "Hz", min = 0.0, max = 100.0)]
     pub ripple_frequency: f64,
-    /// The joint (1…5) that carries the ripple.
+    /// The joint that carries the ripple
+    #[fmu(vr = 10, min = 1, max = 5)]
     pub ripple_joint: usize,
+    /// Raised-cosine velocity ramp at each end of the line (the line still takes traj.duration)
+    #[fmu(vr = 11, name = "ramp_time", unit = "s", min = 0.0, max = 20.0)]
+    pub ramp: f64,
+    /// Time to travel B→C
+    #[fmu(vr = 12, unit = "s", min = 0.1)]
+    pub duration: f64,
+    /// Start B of the line
+    #[fmu(vr = 13, name = "start.{xyz}", unit = "m", display = "mm")]
+    pub start: Vec3,
+    /// End C of the line
+    #[fmu(vr = 16, name = "end.{xyz}", unit = "m", display = "mm")]
+    pub end: Vec3,
 }
 
 impl Default for PaperLine {

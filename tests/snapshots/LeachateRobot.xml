@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{f4a8a70d-3042-200e-48cd-329a0be9d5cd}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{1e0946cc-38cb-4157-dba3-768a3387595a}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -155,6 +155,33 @@
     <ScalarVariable name="traj.duration" valueReference="12" description="Time to travel B→C" causality="parameter" variability="fixed">
       <Real unit="s" min="0.1" start="40"/>
     </ScalarVariable>
+    <ScalarVariable name="traj.start.x" valueReference="13" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="2.656"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.start.y" valueReference="14" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.start.z" valueReference="15" description="Start B of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.x" valueReference="16" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="2.856"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.y" valueReference="17" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="traj.end.z" valueReference="18" description="End C of the line" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.x" valueReference="22" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.y" valueReference="23" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="calibration.residual.z" valueReference="24" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = no limit (the error control alone decides)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0" max="1" start="0"/>
     </ScalarVariable>
@@ -203,32 +230,350 @@
     <ScalarVariable name="robot.L5" valueReference="34" description="Wrist centre → TCP along the drill" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" min="0.001" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="calibration.residual.x" valueReference="22" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    <ScalarVariable name="joint[1].stiffness" valueReference="1100" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.start.x" valueReference="13" description="Start B of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="2.656"/>
+    <ScalarVariable name="joint[1].min" valueReference="1102" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-2.9670597283903604"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.end.x" valueReference="16" description="End C of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="2.856"/>
+    <ScalarVariable name="joint[1].max" valueReference="1103" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.9670597283903604"/>
     </ScalarVariable>
-    <ScalarVariable name="calibration.residual.y" valueReference="23" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    <ScalarVariable name="joint[2].stiffness" valueReference="1200" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.start.y" valueReference="14" description="Start B of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.15"/>
+    <ScalarVariable name="joint[2].min" valueReference="1202" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.end.y" valueReference="17" description="End C of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.15"/>
+    <ScalarVariable name="joint[2].max" valueReference="1203" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
     </ScalarVariable>
-    <ScalarVariable name="calibration.residual.z" valueReference="24" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
+    <ScalarVariable name="joint[3].stiffness" valueReference="1300" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="1200000"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.start.z" valueReference="15" description="Start B of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.389"/>
+    <ScalarVariable name="joint[3].min" valueReference="1302" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
     </ScalarVariable>
-    <ScalarVariable name="traj.end.z" valueReference="18" description="End C of the line" causality="parameter" variability="fixed">
-      <Real unit="m" displayUnit="mm" start="0.389"/>
+    <ScalarVariable name="joint[3].max" valueReference="1303" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].stiffness" valueReference="1400" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="600000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].min" valueReference="1402" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].max" valueReference="1403" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].stiffness" valueReference="1500" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="111000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].min" valueReference="1502" description="Lower joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="-2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].max" valueReference="1503" description="Upper joint limit" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].damping" valueReference="1101" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="1000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].damping" valueReference="1201" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].damping" valueReference="1301" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="700"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].damping" valueReference="1401" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="30"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].damping" valueReference="1501" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="15"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].tau_v" valueReference="1110" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].deadband" valueReference="1111" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].Q_N" valueReference="1112" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].dp_N" valueReference="1113" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].p_tank" valueReference="1122" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].D_m" valueReference="1117" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].J_m" valueReference="1118" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].b_m" valueReference="1119" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].N" valueReference="1120" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].eta" valueReference="1121" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].deadband" valueReference="1211" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].Q_N" valueReference="1212" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].dp_N" valueReference="1213" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].p_tank" valueReference="1222" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].D_m" valueReference="1217" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].J_m" valueReference="1218" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].b_m" valueReference="1219" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].N" valueReference="1220" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].eta" valueReference="1221" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].deadband" valueReference="1311" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].Q_N" valueReference="1312" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="8.333333333333334e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].dp_N" valueReference="1313" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].p_tank" valueReference="1322" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0003"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].D_m" valueReference="1317" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="1.9894367886486917e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].J_m" valueReference="1318" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].b_m" valueReference="1319" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].N" valueReference="1320" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].eta" valueReference="1321" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].deadband" valueReference="1411" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].Q_N" valueReference="1412" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].dp_N" valueReference="1413" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].p_tank" valueReference="1422" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].D_m" valueReference="1417" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].J_m" valueReference="1418" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].b_m" valueReference="1419" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].N" valueReference="1420" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="60"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].eta" valueReference="1421" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].deadband" valueReference="1511" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].Q_N" valueReference="1512" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].dp_N" valueReference="1513" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].p_tank" valueReference="1522" description="Tank pressure" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume" causality="parameter" variability="fixed">
+      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+      <Real unit="m3/(s.Pa)" min="0" start="1e-12"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].D_m" valueReference="1517" description="Motor displacement" causality="parameter" variability="fixed">
+      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].J_m" valueReference="1518" description="Motor inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="1e-9" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].b_m" valueReference="1519" description="Motor viscous friction" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].N" valueReference="1520" description="Reducer ratio" causality="parameter" variability="fixed">
+      <Real min="0.001" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].eta" valueReference="1521" description="Reducer efficiency" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].T_i" valueReference="1131" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].feedforward" valueReference="1132" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].velocity_damping" valueReference="1133" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].K_v" valueReference="1230" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].T_i" valueReference="1231" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].feedforward" valueReference="1232" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].velocity_damping" valueReference="1233" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].K_v" valueReference="1330" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].T_i" valueReference="1331" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].feedforward" valueReference="1332" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].velocity_damping" valueReference="1333" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].K_v" valueReference="1430" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].T_i" valueReference="1431" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].feedforward" valueReference="1432" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].velocity_damping" valueReference="1433" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].K_v" valueReference="1530" description="Position-loop velocity gain" causality="parameter" variability="tunable">
+      <Real unit="1/s" min="0" max="1000" start="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].T_i" valueReference="1531" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].feedforward" valueReference="1532" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
+      <Real unit="1" min="0" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].velocity_damping" valueReference="1533" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
+      <Real unit="s" min="0" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="robot.mass.link2" valueReference="40" description="Mass of the element" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="18"/>
@@ -266,368 +611,14 @@
     <ScalarVariable name="robot.mass_position.drill" valueReference="55" description="Centre of mass along its body's x axis" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="joint[1].stiffness" valueReference="1100" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[1].damping" valueReference="1101" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="1000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[1].min" valueReference="1102" description="Lower joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-2.9670597283903604"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[1].max" valueReference="1103" description="Upper joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="2.9670597283903604"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].tau_v" valueReference="1110" description="Spool time constant" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].deadband" valueReference="1111" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].Q_N" valueReference="1112" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
-      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].dp_N" valueReference="1113" description="Rated valve pressure drop" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume" causality="parameter" variability="fixed">
-      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].D_m" valueReference="1117" description="Motor displacement" causality="parameter" variability="fixed">
-      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].J_m" valueReference="1118" description="Motor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].b_m" valueReference="1119" description="Motor viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].N" valueReference="1120" description="Reducer ratio" causality="parameter" variability="fixed">
-      <Real min="0.001" start="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].eta" valueReference="1121" description="Reducer efficiency" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[1].p_tank" valueReference="1122" description="Tank pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable">
-      <Real unit="1/s" min="0" max="1000" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].T_i" valueReference="1131" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].feedforward" valueReference="1132" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
-      <Real unit="1" min="0" max="10" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].velocity_damping" valueReference="1133" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[2].stiffness" valueReference="1200" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[2].damping" valueReference="1201" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="2000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[2].min" valueReference="1202" description="Lower joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.3490658503988659"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[2].max" valueReference="1203" description="Upper joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].deadband" valueReference="1211" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].Q_N" valueReference="1212" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
-      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].dp_N" valueReference="1213" description="Rated valve pressure drop" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume" causality="parameter" variability="fixed">
-      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].D_m" valueReference="1217" description="Motor displacement" causality="parameter" variability="fixed">
-      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="5.09295817894065e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].J_m" valueReference="1218" description="Motor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1e-9" start="0.0005"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].b_m" valueReference="1219" description="Motor viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].N" valueReference="1220" description="Reducer ratio" causality="parameter" variability="fixed">
-      <Real min="0.001" start="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].eta" valueReference="1221" description="Reducer efficiency" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[2].p_tank" valueReference="1222" description="Tank pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].K_v" valueReference="1230" description="Position-loop velocity gain" causality="parameter" variability="tunable">
-      <Real unit="1/s" min="0" max="1000" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].T_i" valueReference="1231" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].feedforward" valueReference="1232" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
-      <Real unit="1" min="0" max="10" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].velocity_damping" valueReference="1233" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[3].stiffness" valueReference="1300" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="1200000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[3].damping" valueReference="1301" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="700"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[3].min" valueReference="1302" description="Lower joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[3].max" valueReference="1303" description="Upper joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].deadband" valueReference="1311" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].Q_N" valueReference="1312" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
-      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="8.333333333333334e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].dp_N" valueReference="1313" description="Rated valve pressure drop" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume" causality="parameter" variability="fixed">
-      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0003"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].D_m" valueReference="1317" description="Motor displacement" causality="parameter" variability="fixed">
-      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="1.9894367886486917e-6"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].J_m" valueReference="1318" description="Motor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1e-9" start="0.0002"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].b_m" valueReference="1319" description="Motor viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="0.005"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].N" valueReference="1320" description="Reducer ratio" causality="parameter" variability="fixed">
-      <Real min="0.001" start="80"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].eta" valueReference="1321" description="Reducer efficiency" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[3].p_tank" valueReference="1322" description="Tank pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].K_v" valueReference="1330" description="Position-loop velocity gain" causality="parameter" variability="tunable">
-      <Real unit="1/s" min="0" max="1000" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].T_i" valueReference="1331" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].feedforward" valueReference="1332" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
-      <Real unit="1" min="0" max="10" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].velocity_damping" valueReference="1333" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[4].stiffness" valueReference="1400" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="600000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[4].damping" valueReference="1401" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="30"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[4].min" valueReference="1402" description="Lower joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-3.141592653589793"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[4].max" valueReference="1403" description="Upper joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].deadband" valueReference="1411" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].Q_N" valueReference="1412" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
-      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].dp_N" valueReference="1413" description="Rated valve pressure drop" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume" causality="parameter" variability="fixed">
-      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].D_m" valueReference="1417" description="Motor displacement" causality="parameter" variability="fixed">
-      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-7"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].J_m" valueReference="1418" description="Motor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1e-9" start="0.0001"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].b_m" valueReference="1419" description="Motor viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="0.002"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].N" valueReference="1420" description="Reducer ratio" causality="parameter" variability="fixed">
-      <Real min="0.001" start="60"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].eta" valueReference="1421" description="Reducer efficiency" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[4].p_tank" valueReference="1422" description="Tank pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].K_v" valueReference="1430" description="Position-loop velocity gain" causality="parameter" variability="tunable">
-      <Real unit="1/s" min="0" max="1000" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].T_i" valueReference="1431" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].feedforward" valueReference="1432" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
-      <Real unit="1" min="0" max="10" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].velocity_damping" valueReference="1433" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[5].stiffness" valueReference="1500" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="111000"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[5].damping" valueReference="1501" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="15"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[5].min" valueReference="1502" description="Lower joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-2.356194490192345"/>
-    </ScalarVariable>
-    <ScalarVariable name="joint[5].max" valueReference="1503" description="Upper joint limit" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed">
-      <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].deadband" valueReference="1511" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0" start="0.015"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].Q_N" valueReference="1512" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
-      <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].dp_N" valueReference="1513" description="Rated valve pressure drop" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume" causality="parameter" variability="fixed">
-      <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor leakage coefficient" causality="parameter" variability="fixed">
-      <Real unit="m3/(s.Pa)" min="0" start="1e-12"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].D_m" valueReference="1517" description="Motor displacement" causality="parameter" variability="fixed">
-      <Real unit="m3/rad" displayUnit="cm3/rev" min="1e-12" start="6.366197723675813e-5"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].J_m" valueReference="1518" description="Motor inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="1e-9" start="0.02"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].b_m" valueReference="1519" description="Motor viscous friction" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0" start="0.5"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].N" valueReference="1520" description="Reducer ratio" causality="parameter" variability="fixed">
-      <Real min="0.001" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].eta" valueReference="1521" description="Reducer efficiency" causality="parameter" variability="fixed">
-      <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
-    </ScalarVariable>
-    <ScalarVariable name="actuator[5].p_tank" valueReference="1522" description="Tank pressure" causality="parameter" variability="fixed">
-      <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].K_v" valueReference="1530" description="Position-loop velocity gain" causality="parameter" variability="tunable">
-      <Real unit="1/s" min="0" max="1000" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].T_i" valueReference="1531" description="Integral time (0: proportional only)" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" start="0.25"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].feedforward" valueReference="1532" description="Velocity feed-forward relative to the nominal flow gain" causality="parameter" variability="tunable">
-      <Real unit="1" min="0" max="10" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].velocity_damping" valueReference="1533" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
-      <Real unit="s" min="0" max="100" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
-    </ScalarVariable>
     <ScalarVariable name="F_tool.x" valueReference="200" description="Force on the tool (world frame)" causality="input" variability="continuous">
       <Real unit="N" min="-100000" max="100000" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tcp_target.x" valueReference="220" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="2.656"/>
     </ScalarVariable>
     <ScalarVariable name="F_tool.y" valueReference="201" description="Force on the tool (world frame)" causality="input" variability="continuous">
       <Real unit="N" min="-100000" max="100000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="tcp_target.y" valueReference="221" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.15"/>
-    </ScalarVariable>
     <ScalarVariable name="F_tool.z" valueReference="202" description="Force on the tool (world frame)" causality="input" variability="continuous">
       <Real unit="N" min="-100000" max="100000" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tcp_target.z" valueReference="222" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" start="0.389"/>
     </ScalarVariable>
     <ScalarVariable name="q_target[1]" valueReference="210" description="Joint target for trajectory = 0" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.07653731468482425"/>
@@ -643,6 +634,15 @@
     </ScalarVariable>
     <ScalarVariable name="q_target[5]" valueReference="214" description="Joint target for trajectory = 0" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="-1.2722825949086978"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.x" valueReference="220" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="2.656"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.y" valueReference="221" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="tcp_target.z" valueReference="222" description="TCP target for trajectory = 1 (drill along +X)" causality="input" variability="continuous">
+      <Real unit="m" displayUnit="mm" start="0.389"/>
     </ScalarVariable>
     <ScalarVariable name="p_supply" valueReference="230" description="Supply pressure of the power unit" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>

@@ -2,6 +2,7 @@
 //! trajectory, compensator belief, solver. Defaults reproduce the paper's run with the
 //! reference robot (`docs/paper.md`).
 use hydraulics::{defaults, ActuatorParams, ServoParams};
+use manipulator::compensator::BELIEF_SCALE_RANGE;
 use manipulator::trajectory::PaperLine;
 use manipulator::Robot;
 use serde::{Deserialize, Serialize};
@@ -46,48 +47,119 @@ pub const DEFAULT_ATOL_RATE: f64 = 1e-7;
 pub const DEFAULT_ATOL_PRESSURE: f64 = 10.0;
 pub const DEFAULT_ATOL_SPOOL: f64 = 1e-7;
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// Every parameter, with its FMU variable declared on the field (`#[derive(Parameters)]`:
+/// the doc comment is the description, the value references absolute); the robot, the line,
+/// the actuators and the servos declare theirs where they are defined.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct Config {
-    pub robot: Robot,
-    /// Joint damping D (N·m·s/rad), acting on θ̇ − q̇.
-    pub joint_damping: [f64; 5],
-    pub actuators: [ActuatorParams; 5],
-    pub servos: [ServoParams; 5],
-    pub line: PaperLine,
-    /// 0 off, 1 paper (J2+J3 lumped), 2 full, 3 full + tool force.
+    /// Gravity compensator: 0 off, 1 paper (J2+J3, lumped model), 2 full (all joints), 3 full + tool-force feedforward
+    #[fmu(vr = 1, tunable, min = 0, max = 3)]
     pub compensation: i32,
-    /// Hydraulic actuators (false: the motor side follows the command exactly).
+    /// Hydraulic actuators; false: the motor side follows the command exactly (the paper's ideal actuators)
+    #[fmu(vr = 2)]
     pub hydraulics: bool,
+    /// Command source: 0 external joint targets q_target, 1 external TCP target tcp_target, 2 the paper's line B→C
+    #[fmu(vr = 3, min = 0, max = 2)]
     pub trajectory: i32,
-    /// Teach-in calibration at pose A before the run.
+    /// Teach-in calibration at pose A (2756, 150, 389) mm before the run
+    #[fmu(vr = 4)]
     pub calibration: bool,
+    /// Compensator's belief of the joint stiffnesses relative to the truth
+    #[fmu(vr = 5, name = "comp.stiffness_scale", tunable, min = BELIEF_SCALE_RANGE.0, max = BELIEF_SCALE_RANGE.1)]
     pub comp_stiffness_scale: f64,
+    /// Compensator's belief of the masses relative to the truth
+    #[fmu(vr = 6, name = "comp.mass_scale", tunable, min = BELIEF_SCALE_RANGE.0, max = BELIEF_SCALE_RANGE.1)]
     pub comp_mass_scale: f64,
+    /// Compensator's belief of the lengths (lever arms) relative to the truth
+    #[fmu(vr = 7, name = "comp.length_scale", tunable, min = BELIEF_SCALE_RANGE.0, max = BELIEF_SCALE_RANGE.1)]
     pub comp_length_scale: f64,
-    /// Largest internal integration step (s); 0 = no limit (the error control decides).
-    pub max_step: f64,
-    /// Relative tolerance of the integrator; 0 = the host's fmi2SetupExperiment
-    /// tolerance, or [`DEFAULT_TOLERANCE`] when the host defines none.
-    pub tolerance: f64,
-    /// Absolute tolerances per state group: link and motor angles (rad; the servo
-    /// integrators in rad·s), rates (rad/s), load pressures (Pa), spool positions (1).
-    pub atol_angle: f64,
-    pub atol_rate: f64,
-    pub atol_pressure: f64,
-    pub atol_spool: f64,
-    /// Integration method: 0 ROS34PW2 (order 3(2)), 1 ROS2 (order 2(1)).
-    pub method: i32,
-    /// Let internal steps run past communication points while the inputs stay the same,
-    /// and interpolate the values at the points (false: every doStep ends an internal
-    /// step exactly at its end).
-    pub interpolate: bool,
-    /// TCP error the teach-in leaves at pose A (m): the calibration puts the loaded TCP
-    /// at A + residual instead of A (the paper's ±0.02/0.05/0.10 mm study).
+    #[fmu(group, vr = 0, prefix = "traj.")]
+    pub line: PaperLine,
+    /// TCP error the teach-in at A leaves (0: perfect calibration)
+    // the calibration puts the loaded TCP at A + residual instead of A (the paper's
+    // ±0.02/0.05/0.10 mm study)
+    #[fmu(vr = 22, name = "calibration.residual.{xyz}", unit = "m", display = "mm", min = -0.01, max = 0.01)]
     pub calibration_residual: [f64; 3],
-    /// `tcp_error_max` also takes |tcp − tcp_ref| at the instants k·period inside each
-    /// doStep, from the integrator's dense output, so that it does not depend on the
-    /// host's communication step (s; 0: at communication points only).
+    /// Largest internal step of the integrator; 0 = no limit (the error control alone decides)
+    #[fmu(
+        vr = 19,
+        name = "solver.max_step",
+        tunable,
+        unit = "s",
+        display = "ms",
+        min = 0.0,
+        max = 1.0
+    )]
+    pub max_step: f64,
+    /// Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none
+    // (DEFAULT_TOLERANCE)
+    #[fmu(vr = 25, name = "solver.tolerance", tunable, min = 0.0, max = crate::sim::MAX_TOLERANCE)]
+    pub tolerance: f64,
+    /// Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)
+    #[fmu(
+        vr = 26,
+        name = "solver.atol_angle",
+        tunable,
+        unit = "rad",
+        min = 1e-15,
+        max = 1.0
+    )]
+    pub atol_angle: f64,
+    /// Absolute tolerance of the link and motor angular rates
+    #[fmu(
+        vr = 27,
+        name = "solver.atol_rate",
+        tunable,
+        unit = "rad/s",
+        min = 1e-15,
+        max = 1.0
+    )]
+    pub atol_rate: f64,
+    /// Absolute tolerance of the load pressures
+    #[fmu(
+        vr = 28,
+        name = "solver.atol_pressure",
+        tunable,
+        unit = "Pa",
+        display = "MPa",
+        min = 1e-6,
+        max = 1e6
+    )]
+    pub atol_pressure: f64,
+    /// Absolute tolerance of the spool positions (fraction of full opening)
+    #[fmu(vr = 29, name = "solver.atol_spool", tunable, min = 1e-15, max = 1.0)]
+    pub atol_spool: f64,
+    /// Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step
+    #[fmu(vr = 36, name = "solver.interpolate", tunable)]
+    pub interpolate: bool,
+    /// Integration method: 0 ROS34PW2 (L-stable Rosenbrock-W, order 3 with embedded order 2), 1 ROS2 (order 2 with embedded order 1)
+    #[fmu(vr = 35, name = "solver.method", tunable, min = 0, max = 1)]
+    pub method: i32,
+    /// tcp_error_max also takes |tcp_error| at the instants k·sample_period inside every doStep, from the integrator's dense output, so that it does not depend on the host's communication step; 0 = at communication points only
+    #[fmu(
+        vr = 425,
+        name = "tcp_error.sample_period",
+        unit = "s",
+        display = "ms",
+        min = 0.0,
+        max = 1.0
+    )]
     pub error_sample_period: f64,
+    #[fmu(group, vr = 0, prefix = "")]
+    pub robot: Robot,
+    /// Joint damping on θ̇ − q̇
+    #[fmu(
+        vr = 1101,
+        stride = 100,
+        name = "joint[{}].damping",
+        unit = "N.m.s/rad",
+        min = 0.0
+    )]
+    pub joint_damping: [f64; 5],
+    #[fmu(group, vr = 1110, stride = 100, prefix = "actuator[{}].")]
+    pub actuators: [ActuatorParams; 5],
+    #[fmu(group, vr = 1130, stride = 100, prefix = "servo[{}].")]
+    pub servos: [ServoParams; 5],
 }
 
 /// Default of [`Config::error_sample_period`]: the paper's 100 Hz (s).

@@ -32,16 +32,39 @@ pub const fn act(j: usize) -> usize {
     10 + 5 * j
 }
 
-/// Inputs held over a communication step.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// Inputs held over a communication step (SI: N, Pa, K, rad, m), each an FMU input
+/// declared on its field.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
 pub struct Inputs {
-    /// Force on the tool (N, world).
+    /// Force on the tool (world frame)
+    #[fmu(vr = 200, name = "F_tool.{xyz}", input, unit = "N", min = -1e5, max = 1e5)]
     pub force: Vec3,
-    pub p_supply: f64,
-    /// Structure temperature (K).
-    pub temperature: f64,
+    /// Joint target for trajectory = 0
+    #[fmu(
+        vr = 210,
+        name = "q_target[{}]",
+        len = 5,
+        input,
+        unit = "rad",
+        display = "deg"
+    )]
     pub q_target: Vec5,
+    /// TCP target for trajectory = 1 (drill along +X)
+    #[fmu(vr = 220, name = "tcp_target.{xyz}", input, unit = "m", display = "mm")]
     pub tcp_target: Vec3,
+    /// Supply pressure of the power unit
+    #[fmu(vr = 230, input, unit = "Pa", display = "MPa", min = crate::config::SUPPLY_RANGE.0, max = crate::config::SUPPLY_RANGE.1)]
+    pub p_supply: f64,
+    /// Structure temperature (joint stiffness drift)
+    #[fmu(
+        vr = 231,
+        input,
+        unit = "K",
+        display = "degC",
+        min = 200.0,
+        max = 400.0
+    )]
+    pub temperature: f64,
 }
 
 /// The controller's command at one time.

@@ -10,42 +10,92 @@
 
 use fmu_src::model_description::units::{BaseUnit, UnitDef};
 use fmu_src::{
-    DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, StepEnd,
-    TableCache, Variable, VariableTable,
+    Block, DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, Parameters,
+    ReferenceExperiment, StepEnd, TableCache, VariableTable,
 };
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize, Parameters)]
 pub struct Cylinder {
     // parameters (14 Real)
+    /// Piston area
+    #[fmu(vr = 1, unit = "m2", min = 1e-6)]
     pub area: f64,
+    /// Moving mass
+    #[fmu(vr = 2, unit = "kg", min = 1e-3)]
     pub mass: f64,
+    /// Viscous friction
+    #[fmu(vr = 3, unit = "N.s/m", min = 0.0)]
     pub damping: f64,
+    /// Stroke
+    #[fmu(vr = 4, unit = "m", display = "mm", min = 1e-3)]
     pub stroke: f64,
+    /// Oil bulk modulus
+    #[fmu(vr = 5, unit = "Pa", display = "MPa", min = 1e6)]
     pub bulk_modulus: f64,
+    /// Total oil volume of both chambers and lines
+    #[fmu(vr = 6, unit = "m3", min = 1e-7)]
     pub volume: f64,
+    /// Internal leakage coefficient
+    #[fmu(vr = 7, unit = "m3/(s.Pa)", min = 0.0)]
     pub leakage: f64,
+    /// Valve flow at full opening and the rated drop
+    #[fmu(vr = 8, unit = "m3/s", min = 0.0)]
     pub rated_flow: f64,
+    /// Rated pressure drop of the valve
+    #[fmu(vr = 9, unit = "Pa", display = "MPa", min = 1.0)]
     pub rated_drop: f64,
+    /// Supply pressure
+    #[fmu(vr = 10, unit = "Pa", display = "MPa", min = 0.0)]
     pub supply: f64,
+    /// End-stop stiffness
+    #[fmu(vr = 11, unit = "N/m", min = 0.0)]
     pub stop_stiffness: f64,
+    /// End-stop damping
+    #[fmu(vr = 12, unit = "N.s/m", min = 0.0)]
     pub stop_damping: f64,
+    /// Initial piston position
+    #[fmu(vr = 13, unit = "m", display = "mm")]
     pub x0: f64,
+    /// Largest net force (structural limit)
+    #[fmu(vr = 14, unit = "N", min = 1.0)]
     pub force_limit: f64,
     // an Integer, a Boolean and a String parameter
+    /// RK4 steps per communication step
+    #[fmu(vr = 15, min = 1, max = 10_000)]
     pub substeps: i32,
+    /// Model the end stops
+    #[fmu(vr = 16)]
     pub end_stops: bool,
+    /// A name for the cylinder
+    #[fmu(vr = 17)]
     pub label: String,
     // inputs
+    /// Valve opening
+    #[fmu(vr = 20, input, min = -1.0, max = 1.0)]
     pub u: f64,
+    /// External load force against extension
+    #[fmu(vr = 21, name = "F_ext", input, unit = "N")]
     pub f_ext: f64,
     // states
+    /// Piston position
+    #[fmu(vr = 30, output, unit = "m", display = "mm")]
     pub x: f64,
+    /// Piston velocity
+    #[fmu(vr = 31, output, unit = "m/s")]
     pub v: f64,
+    /// Load pressure p_A − p_B
+    #[fmu(vr = 32, name = "p_L", output, unit = "Pa", display = "MPa")]
     pub p: f64,
     // outputs kept by the step
+    /// Rate of the load pressure
+    #[fmu(vr = 33, name = "dp_L", output, unit = "Pa/s")]
     pub dp: f64,
+    /// The piston is against an end stop
+    #[fmu(vr = 34, output)]
     pub at_stop: bool,
+    /// End-stop contacts since the start
+    #[fmu(vr = 35, output)]
     pub stop_hits: i32,
 }
 
@@ -117,133 +167,8 @@ impl FmuModel for Cylinder {
     }
 
     fn build_table() -> VariableTable<Self> {
-        type V = Variable<Cylinder>;
-        let par = |vr: u32, name: &str, g: fn(&Cylinder) -> f64, s: fn(&mut Cylinder, f64)| {
-            V::real(vr, name, g).set_real(s).fixed()
-        };
-        VariableTable::new(vec![
-            par(1, "area", |m| m.area, |m, x| m.area = x)
-                .unit("m2")
-                .min(1e-6)
-                .describe("Piston area"),
-            par(2, "mass", |m| m.mass, |m, x| m.mass = x)
-                .unit("kg")
-                .min(1e-3)
-                .describe("Moving mass"),
-            par(3, "damping", |m| m.damping, |m, x| m.damping = x)
-                .unit("N.s/m")
-                .min(0.0)
-                .describe("Viscous friction"),
-            par(4, "stroke", |m| m.stroke, |m, x| m.stroke = x)
-                .units("m", "mm")
-                .min(1e-3)
-                .describe("Stroke"),
-            par(
-                5,
-                "bulk_modulus",
-                |m| m.bulk_modulus,
-                |m, x| m.bulk_modulus = x,
-            )
-            .units("Pa", "MPa")
-            .min(1e6)
-            .describe("Oil bulk modulus"),
-            par(6, "volume", |m| m.volume, |m, x| m.volume = x)
-                .unit("m3")
-                .min(1e-7)
-                .describe("Total oil volume of both chambers and lines"),
-            par(7, "leakage", |m| m.leakage, |m, x| m.leakage = x)
-                .unit("m3/(s.Pa)")
-                .min(0.0)
-                .describe("Internal leakage coefficient"),
-            par(8, "rated_flow", |m| m.rated_flow, |m, x| m.rated_flow = x)
-                .unit("m3/s")
-                .min(0.0)
-                .describe("Valve flow at full opening and the rated drop"),
-            par(9, "rated_drop", |m| m.rated_drop, |m, x| m.rated_drop = x)
-                .units("Pa", "MPa")
-                .min(1.0)
-                .describe("Rated pressure drop of the valve"),
-            par(10, "supply", |m| m.supply, |m, x| m.supply = x)
-                .units("Pa", "MPa")
-                .min(0.0)
-                .describe("Supply pressure"),
-            par(
-                11,
-                "stop_stiffness",
-                |m| m.stop_stiffness,
-                |m, x| m.stop_stiffness = x,
-            )
-            .unit("N/m")
-            .min(0.0)
-            .describe("End-stop stiffness"),
-            par(
-                12,
-                "stop_damping",
-                |m| m.stop_damping,
-                |m, x| m.stop_damping = x,
-            )
-            .unit("N.s/m")
-            .min(0.0)
-            .describe("End-stop damping"),
-            par(13, "x0", |m| m.x0, |m, x| m.x0 = x)
-                .units("m", "mm")
-                .describe("Initial piston position"),
-            par(
-                14,
-                "force_limit",
-                |m| m.force_limit,
-                |m, x| m.force_limit = x,
-            )
-            .unit("N")
-            .min(1.0)
-            .describe("Largest net force (structural limit)"),
-            V::integer(15, "substeps", |m| m.substeps)
-                .set_integer(|m, n| m.substeps = n)
-                .fixed()
-                .range(1.0, 10_000.0)
-                .describe("RK4 steps per communication step"),
-            V::boolean(16, "end_stops", |m| m.end_stops)
-                .set_boolean(|m, b| m.end_stops = b)
-                .fixed()
-                .describe("Model the end stops"),
-            V::string(17, "label", |m| m.label.clone())
-                .set_string(|m, s| m.label = s)
-                .fixed()
-                .describe("A name for the cylinder"),
-            V::real(20, "u", |m| m.u)
-                .set_real(|m, x| m.u = x)
-                .input()
-                .range(-1.0, 1.0)
-                .describe("Valve opening"),
-            V::real(21, "F_ext", |m| m.f_ext)
-                .set_real(|m, x| m.f_ext = x)
-                .input()
-                .unit("N")
-                .describe("External load force against extension"),
-            V::real(30, "x", |m| m.x)
-                .output()
-                .units("m", "mm")
-                .describe("Piston position"),
-            V::real(31, "v", |m| m.v)
-                .output()
-                .unit("m/s")
-                .describe("Piston velocity"),
-            V::real(32, "p_L", |m| m.p)
-                .output()
-                .units("Pa", "MPa")
-                .describe("Load pressure p_A − p_B"),
-            V::real(33, "dp_L", |m| m.dp)
-                .output()
-                .unit("Pa/s")
-                .describe("Rate of the load pressure"),
-            V::boolean(34, "at_stop", |m| m.at_stop)
-                .output()
-                .describe("The piston is against an end stop"),
-            V::integer(35, "stop_hits", |m| m.stop_hits)
-                .output()
-                .describe("End-stop contacts since the start"),
-        ])
-        .expect("a consistent table")
+        VariableTable::new(Cylinder::variables(&Block::new("", 0, |m| m, |m| m)))
+            .expect("a consistent table")
     }
 
     fn table_cache() -> &'static TableCache<Self> {

@@ -1,0 +1,435 @@
+//! `#[derive(Parameters)]`: the fields of a struct as FMI variables of `fmu-src`. The
+//! attributes are documented on `fmu_src::params`; what can be checked at compile time is
+//! checked here (every field annotated or skipped, a value reference and a description for
+//! each, value references distinct within the struct, known attribute names, a unit before a
+//! display unit, units only on Reals, literal ranges with min ≤ max, `usize` fields with a
+//! minimum ≥ 0).
+use proc_macro::TokenStream;
+use proc_macro2::{Span, TokenStream as Tokens};
+use quote::{quote, quote_spanned};
+use syn::spanned::Spanned;
+use syn::{
+    parse_macro_input, Attribute, Data, DeriveInput, Error, Expr, ExprLit, ExprUnary, Fields, Lit,
+    LitStr, Type, UnOp,
+};
+
+#[proc_macro_derive(Parameters, attributes(fmu))]
+pub fn derive_parameters(input: TokenStream) -> TokenStream {
+    let input = parse_macro_input!(input as DeriveInput);
+    match expand(&input) {
+        Ok(t) => t.into(),
+        Err(e) => e.to_compile_error().into(),
+    }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Kind {
+    Real,
+    Integer,
+    /// An Integer held as `usize`.
+    Index,
+    Boolean,
+    Text,
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Role {
+    Fixed,
+    Tunable,
+    Input,
+    Output,
+}
+
+#[derive(Default)]
+struct Attrs {
+    skip: bool,
+    group: bool,
+    vr: Option<(u32, Span)>,
+    name: Option<LitStr>,
+    prefix: Option<LitStr>,
+    role: Option<(Role, Span)>,
+    unit: Option<LitStr>,
+    display: Option<LitStr>,
+    quantity: Option<LitStr>,
+    min: Option<Expr>,
+    max: Option<Expr>,
+    stride: Option<u32>,
+    len: Option<usize>,
+}
+
+fn parse_attrs(attrs: &[Attribute]) -> syn::Result<Option<Attrs>> {
+    let mut found = false;
+    let mut a = Attrs::default();
+    for attr in attrs.iter().filter(|a| a.path().is_ident("fmu")) {
+        found = true;
+        attr.parse_nested_meta(|meta| {
+            let key = meta
+                .path
+                .get_ident()
+                .map(|i| i.to_string())
+                .unwrap_or_default();
+            let role = |a: &mut Attrs, r: Role| {
+                if a.role.is_some() {
+                    return Err(meta.error("give one of fixed, tunable, input and output"));
+                }
+                a.role = Some((r, meta.path.span()));
+                Ok(())
+            };
+            match key.as_str() {
+                "skip" => a.skip = true,
+                "group" => a.group = true,
+                "fixed" => role(&mut a, Role::Fixed)?,
+                "tunable" => role(&mut a, Role::Tunable)?,
+                "input" => role(&mut a, Role::Input)?,
+                "output" => role(&mut a, Role::Output)?,
+                "vr" => {
+                    let v: syn::LitInt = meta.value()?.parse()?;
+                    a.vr = Some((v.base10_parse()?, v.span()));
+                }
+                "stride" => a.stride = Some(meta.value()?.parse::<syn::LitInt>()?.base10_parse()?),
+                "len" => a.len = Some(meta.value()?.parse::<syn::LitInt>()?.base10_parse()?),
+                "name" => a.name = Some(meta.value()?.parse()?),
+                "prefix" => a.prefix = Some(meta.value()?.parse()?),
+                "unit" => a.unit = Some(meta.value()?.parse()?),
+                "display" => a.display = Some(meta.value()?.parse()?),
+                "quantity" => a.quantity = Some(meta.value()?.parse()?),
+                "min" => a.min = Some(meta.value()?.parse()?),
+                "max" => a.max = Some(meta.value()?.parse()?),
+                _ => {
+                    return Err(meta.error(format!(
+                        "unknown fmu attribute '{key}' (known: vr, name, fixed, tunable, input, output, unit, display, \
+                         quantity, min, max, stride, len, group, prefix, skip)"
+                    )))
+                }
+            }
+            Ok(())
+        })?;
+    }
+    Ok(found.then_some(a))
+}
+
+/// The field's documentation: its `///` lines, joined.
+fn doc_of(attrs: &[Attribute]) -> String {
+    let mut lines = Vec::new();
+    for a in attrs.iter().filter(|a| a.path().is_ident("doc")) {
+        if let syn::Meta::NameValue(nv) = &a.meta {
+            if let Expr::Lit(ExprLit {
+                lit: Lit::Str(s), ..
+            }) = &nv.value
+            {
+                lines.push(s.value().trim().to_string());
+            }
+        }
+    }
+    lines
+        .into_iter()
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+fn kind_of(ty: &Type) -> Option<Kind> {
+    let Type::Path(p) = ty else { return None };
+    let last = p.path.segments.last()?.ident.to_string();
+    Some(match last.as_str() {
+        "f64" => Kind::Real,
+        "i32" => Kind::Integer,
+        "usize" => Kind::Index,
+        "bool" => Kind::Boolean,
+        "String" => Kind::Text,
+        _ => return None,
+    })
+}
+
+/// A literal number (with an optional minus sign), to check ranges at compile time.
+fn literal(e: &Expr) -> Option<f64> {
+    match e {
+        Expr::Lit(ExprLit {
+            lit: Lit::Float(f), ..
+        }) => f.base10_parse().ok(),
+        Expr::Lit(ExprLit {
+            lit: Lit::Int(i), ..
+        }) => i.base10_parse().ok(),
+        Expr::Unary(ExprUnary {
+            op: UnOp::Neg(_),
+            expr,
+            ..
+        }) => literal(expr).map(|x| -x),
+        _ => None,
+    }
+}
+
+/// The element type and length of `[T; N]`.
+fn array_of(ty: &Type) -> Option<(&Type, usize)> {
+    let Type::Array(a) = ty else { return None };
+    let Expr::Lit(ExprLit {
+        lit: Lit::Int(n), ..
+    }) = &a.len
+    else {
+        return None;
+    };
+    Some((&a.elem, n.base10_parse().ok()?))
+}
+
+fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
+    let ident = &input.ident;
+    let Data::Struct(data) = &input.data else {
+        return Err(Error::new_spanned(
+            ident,
+            "Parameters is derived for structs",
+        ));
+    };
+    let Fields::Named(fields) = &data.fields else {
+        return Err(Error::new_spanned(
+            ident,
+            "Parameters needs a struct with named fields",
+        ));
+    };
+    let mut body = Vec::new();
+    // (first vr, count, stride, span, field) of the scalar variables, for the overlap check
+    let mut used: Vec<(u32, u32, u32, Span, String)> = Vec::new();
+    for f in &fields.named {
+        let fname = f.ident.as_ref().expect("named");
+        let fstr = fname.to_string();
+        let Some(a) = parse_attrs(&f.attrs)? else {
+            return Err(Error::new_spanned(
+                f,
+                format!("field '{fstr}' needs #[fmu(...)] or #[fmu(skip)]"),
+            ));
+        };
+        if a.skip {
+            continue;
+        }
+        let Some((vr, vr_span)) = a.vr else {
+            return Err(Error::new_spanned(
+                f,
+                format!("field '{fstr}' needs a value reference: #[fmu(vr = N, ...)]"),
+            ));
+        };
+        let stride = a.stride.unwrap_or(1);
+        if stride == 0 {
+            return Err(Error::new(vr_span, "stride must be at least 1"));
+        }
+        let array = array_of(&f.ty);
+        let (elem_ty, len) = match (array, a.len) {
+            (Some((t, n)), None) => (t, Some(n)),
+            (Some(_), Some(_)) => {
+                return Err(Error::new_spanned(
+                    &f.ty,
+                    "len is for indexable types that are not arrays: an array gives its own",
+                ))
+            }
+            (None, Some(n)) => (&f.ty, Some(n)),
+            (None, None) => {
+                let xyz = a.name.as_ref().is_some_and(|n| n.value().contains("{xyz}"));
+                (&f.ty, xyz.then_some(3))
+            }
+        };
+        if let (Some(n), Some(name)) = (len, &a.name) {
+            let v = name.value();
+            if !v.contains("{}") && !v.contains("{xyz}") {
+                return Err(Error::new_spanned(
+                    name,
+                    format!(
+                        "'{fstr}' has {n} elements: its name needs {{}} (1-based index) or {{xyz}}"
+                    ),
+                ));
+            }
+            if v.contains("{xyz}") && n != 3 {
+                return Err(Error::new_spanned(name, "{xyz} names 3 elements"));
+            }
+        }
+        if a.group {
+            for (bad, what) in [
+                (a.unit.is_some(), "unit"),
+                (a.display.is_some(), "display"),
+                (a.min.is_some(), "min"),
+                (a.max.is_some(), "max"),
+                (a.role.is_some(), "fixed/tunable/input/output"),
+                (a.name.is_some(), "name (a group takes prefix)"),
+            ] {
+                if bad {
+                    return Err(Error::new_spanned(
+                        f,
+                        format!("'{fstr}' is a group: {what} belongs on the group's own fields"),
+                    ));
+                }
+            }
+            let prefix = a
+                .prefix
+                .as_ref()
+                .map(|p| p.value())
+                .unwrap_or_else(|| format!("{fstr}."));
+            let ty = elem_ty;
+            body.push(match len {
+                None => quote_spanned! {f.span()=>
+                    v.extend(<#ty as ::fmu_src::Parameters>::variables(&block.nest(
+                        #prefix, #vr, |s: &Self| &s.#fname, |s: &mut Self| &mut s.#fname)));
+                },
+                Some(n) => quote_spanned! {f.span()=>
+                    for i in 0..#n {
+                        let b = block.nest(
+                            &::fmu_src::element_name(#prefix, i),
+                            #vr + #stride * i as u32,
+                            move |s: &Self| &s.#fname[i],
+                            move |s: &mut Self| &mut s.#fname[i],
+                        );
+                        v.extend(<#ty as ::fmu_src::Parameters>::variables(&b));
+                    }
+                },
+            });
+            continue;
+        }
+        if a.prefix.is_some() {
+            return Err(Error::new_spanned(
+                f,
+                "prefix is for groups (#[fmu(group, ...)])",
+            ));
+        }
+        // an indexable non-array (nalgebra's vectors) holds Reals
+        let indexable = array.is_none() && len.is_some();
+        let Some(kind) = (if indexable {
+            Some(Kind::Real)
+        } else {
+            kind_of(elem_ty)
+        }) else {
+            return Err(Error::new_spanned(
+                elem_ty,
+                "a variable field is f64, i32, usize, bool or String (or an array of them, or \
+                 indexable with len); a struct of variables takes #[fmu(group, ...)]",
+            ));
+        };
+        let doc = doc_of(&f.attrs);
+        if doc.is_empty() {
+            return Err(Error::new_spanned(
+                f,
+                format!("document '{fstr}' (/// …): the comment is its description"),
+            ));
+        }
+        if let (Some(d), None) = (&a.display, &a.unit) {
+            return Err(Error::new_spanned(d, "a display unit needs a unit"));
+        }
+        if kind != Kind::Real {
+            for (bad, what) in [
+                (a.unit.is_some(), "unit"),
+                (a.quantity.is_some(), "quantity"),
+            ] {
+                if bad {
+                    return Err(Error::new_spanned(
+                        f,
+                        format!("'{fstr}' is not a Real: it takes no {what}"),
+                    ));
+                }
+            }
+        }
+        if matches!(kind, Kind::Boolean | Kind::Text) && (a.min.is_some() || a.max.is_some()) {
+            return Err(Error::new_spanned(
+                f,
+                format!("'{fstr}' is a Boolean or String: it takes no min or max"),
+            ));
+        }
+        if let (Some(lo), Some(max)) = (a.min.as_ref().and_then(literal), &a.max) {
+            if let Some(hi) = literal(max).filter(|hi| lo > *hi) {
+                return Err(Error::new_spanned(
+                    max,
+                    format!("max {hi} is below min {lo}"),
+                ));
+            }
+        }
+        if kind == Kind::Index && !a.min.as_ref().and_then(literal).is_some_and(|m| m >= 0.0) {
+            return Err(Error::new_spanned(
+                f,
+                format!("'{fstr}' is a usize: give it a literal min ≥ 0 so no negative value reaches it"),
+            ));
+        }
+        let count = len.unwrap_or(1) as u32;
+        for (v0, n0, s0, _, other) in &used {
+            let mine: Vec<u32> = (0..count).map(|i| vr + stride * i).collect();
+            if let Some(clash) = (0..*n0).map(|i| v0 + s0 * i).find(|x| mine.contains(x)) {
+                return Err(Error::new(
+                    vr_span,
+                    format!("value reference {clash} of '{fstr}' is taken by '{other}'"),
+                ));
+            }
+        }
+        used.push((vr, count, stride, vr_span, fstr.clone()));
+        let name = a
+            .name
+            .as_ref()
+            .map(|n| n.value())
+            .unwrap_or_else(|| fstr.clone());
+        let role = a.role.map(|r| r.0).unwrap_or(Role::Fixed);
+        let mut chain = Vec::new();
+        chain.push(match role {
+            Role::Fixed => quote!(.fixed()),
+            Role::Tunable => quote!(.tunable()),
+            Role::Input => quote!(.input()),
+            Role::Output => quote!(.output()),
+        });
+        match (&a.unit, &a.display) {
+            (Some(u), Some(d)) => chain.push(quote!(.units(#u, #d))),
+            (Some(u), None) => chain.push(quote!(.unit(#u))),
+            _ => {}
+        }
+        if let Some(q) = &a.quantity {
+            chain.push(quote!(.quantity(#q)));
+        }
+        if let Some(m) = &a.min {
+            chain.push(quote!(.min(::fmu_src::params::to_f64(#m))));
+        }
+        if let Some(m) = &a.max {
+            chain.push(quote!(.max(::fmu_src::params::to_f64(#m))));
+        }
+        chain.push(quote!(.describe(#doc)));
+        let ctor = match (kind, role == Role::Output) {
+            (Kind::Real, false) => quote!(real),
+            (Kind::Integer | Kind::Index, false) => quote!(integer),
+            (Kind::Boolean, false) => quote!(boolean),
+            (Kind::Text, false) => quote!(string),
+            (Kind::Real, true) => quote!(read_real),
+            (Kind::Integer | Kind::Index, true) => quote!(read_integer),
+            (Kind::Boolean, true) => quote!(read_boolean),
+            (Kind::Text, true) => quote!(read_string),
+        };
+        let read = |place: Tokens| match kind {
+            Kind::Index => quote!(#place as i32),
+            Kind::Text => quote!(#place.clone()),
+            _ => place,
+        };
+        let write = match kind {
+            Kind::Index => quote!(x as usize),
+            _ => quote!(x),
+        };
+        let output = role == Role::Output;
+        body.push(match len {
+            None => {
+                let get = read(quote!(s.#fname));
+                let set = (!output).then(|| quote!(, |s: &mut Self, x| s.#fname = #write));
+                quote_spanned! {f.span()=>
+                    v.push(block.#ctor(#vr, #name, |s: &Self| #get #set) #(#chain)*);
+                }
+            }
+            Some(n) => {
+                let get = read(quote!(s.#fname[i]));
+                let set = (!output).then(|| quote!(, move |s: &mut Self, x| s.#fname[i] = #write));
+                quote_spanned! {f.span()=>
+                    for i in 0..#n {
+                        v.push(block.#ctor(#vr + #stride * i as u32, &::fmu_src::element_name(#name, i),
+                            move |s: &Self| #get #set) #(#chain)*);
+                    }
+                }
+            }
+        });
+    }
+    let (imp, ty, wh) = input.generics.split_for_impl();
+    Ok(quote! {
+        #[automatically_derived]
+        impl #imp ::fmu_src::Parameters for #ident #ty #wh {
+            fn variables<M: 'static>(block: &::fmu_src::Block<M, Self>) -> ::std::vec::Vec<::fmu_src::Variable<M>> {
+                let mut v = ::std::vec::Vec::new();
+                #(#body)*
+                v
+            }
+        }
+    })
+}
