@@ -14,11 +14,12 @@
 //! the FMU, an `rlib` for the description), then generates and runs a helper program in the
 //! crate's target folder that links the rlib and calls `fmu_package::helper_main` for the model
 //! type named in `[package.metadata.fmu] model`. The description is made by Rust code compiled
-//! by the same compiler into the same target folder, the helper starting from the model's
-//! lockfile (so the same dependency versions); nothing is loaded across compiler versions, and
-//! the FMU's binary exports the FMI functions only. The helper is a workspace of its own; it
-//! takes the model workspace's `[profile]` sections (so it reuses the compiled dependencies),
-//! but not its `[patch]` ones.
+//! by the same compiler (into `target/cargo-fmu/target`, shared by the helpers of a workspace:
+//! the rlib of a cdylib + rlib crate has no hash in its file name, so sharing the workspace's
+//! own folder would mix two builds of it), the helper starting from the model's lockfile (so
+//! the same dependency versions); nothing is loaded across compiler versions, and the FMU's
+//! binary exports the FMI functions only. The helper is a workspace of its own; it takes the
+//! model workspace's `[profile]` sections, but not its `[patch]` ones.
 //!
 //! A workspace lists its FMUs in `[[workspace.metadata.fmus]]` (`id`, `crate`: the folder of
 //! the crate with `[package.metadata.fmu]`, `role`: free text, e.g. shipped or fixture);
@@ -377,20 +378,33 @@ fn build(args: &[String]) -> Result<(), String> {
         model = c.model
     );
     // the helper starts from the model's lockfile, so the description is made with the same
-    // dependency versions as the binary (cargo adds only what the helper itself needs)
-    if !helper.join("Cargo.lock").exists() {
-        if let Some(lock) = c.lockfile.as_ref().filter(|l| l.exists()) {
-            std::fs::copy(lock, helper.join("Cargo.lock"))
-                .map_err(|e| format!("{}: {e}", lock.display()))?;
+    // dependency versions as the binary (cargo adds only what the helper itself needs); it
+    // starts again from it whenever the model's lockfile changed
+    if let Some(lock) = c.lockfile.as_ref().filter(|l| l.exists()) {
+        let text = std::fs::read(lock).map_err(|e| format!("{}: {e}", lock.display()))?;
+        let seen = helper.join("Cargo.lock.model");
+        if std::fs::read(&seen).ok().as_deref() != Some(&text[..])
+            || !helper.join("Cargo.lock").exists()
+        {
+            std::fs::write(helper.join("Cargo.lock"), &text)
+                .and_then(|()| std::fs::write(&seen, &text))
+                .map_err(|e| format!("{}: {e}", helper.display()))?;
         }
     }
     write_if_changed(&helper.join("Cargo.toml"), &toml)?;
     write_if_changed(&helper.join("main.rs"), &main)?;
     let out = out.unwrap_or_else(|| c.target_dir.join("fmu"));
+    // The helpers have a target folder of their own: the model crate is a cdylib + rlib, whose
+    // files cargo names without a hash, so a helper building it into the model's own target
+    // folder would overwrite (and later link) the model workspace's copy, made against that
+    // workspace's dependency graph. The helpers of one workspace share theirs.
     let mut h = cargo();
     h.args(["run", "--quiet", "--manifest-path"])
         .arg(helper.join("Cargo.toml"))
-        .env("CARGO_TARGET_DIR", &c.target_dir);
+        .env(
+            "CARGO_TARGET_DIR",
+            c.target_dir.join("cargo-fmu").join("target"),
+        );
     if release {
         h.arg("--release");
     }
