@@ -135,3 +135,26 @@ def test_a_case_that_records_nothing_takes_long_steps_and_the_same_maximum():
     assert long["comm_steps"] == 21 and short["comm_steps"] == 2000, (long, short)
     np.testing.assert_allclose(long["max_mm"], short["max_mm"], rtol=0, atol=1e-4)
     assert max(long["max_mm"]) > 0.3  # the 200 N step's overshoot is in it
+
+
+def test_the_coupled_run_converges_to_the_monolithic_reference():
+    # models/clog-contact/tests/reference/robot_clog_monolithic.json: robot + clog as one
+    # system (RK4, the breakthrough located to machine precision; `monolithic` example). The
+    # project's Gauss-Seidel loop of the two FMUs approaches it as the step shrinks: at 2 ms
+    # within 3 N and 10 µm before the break (measured 1.5 N, 4.7 µm; 0.5 ms: 0.33 N, 1.0 µm),
+    # while at the 10 ms default the force is up to 19 N off and the tip 62 µm.
+    import json
+    from conftest import ROOT
+    ref = json.loads((ROOT / "models" / "clog-contact" / "tests" / "reference" /
+                      "robot_clog_monolithic.json").read_text())
+    hist = np.array(ref["history"])
+    before = hist[:, 0] < ref["breakthrough_time"] - 0.01
+    for h, df, dx in [(0.002, 3.0, 10e-6), (0.01, 25.0, 100e-6)]:
+        rows, peak, broke_at = clog_coupling.coupled_run(stop=9.6, h=h)
+        f = np.interp(hist[before, 0], rows[:, 0], rows[:, 3])
+        x = np.interp(hist[before, 0], rows[:, 0], rows[:, 1])
+        # the clog latches at the end of its step, from the robot output of the step before
+        assert abs(broke_at - ref["breakthrough_time"]) <= 2 * h, (h, broke_at)
+        assert np.abs(f - hist[before, 3]).max() < df, h
+        assert np.abs(x - hist[before, 1]).max() < dx, h
+    assert ref["peak_force"] == pytest.approx(200.0, abs=1e-6)

@@ -4,6 +4,8 @@ pub use fmu_check::host::*;
 pub use fmu_check::{fuzz, oracle};
 use std::path::{Path, PathBuf};
 
+pub mod monolithic;
+
 /// The workspace root (tests run with the crate directory as cwd).
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
