@@ -1,4 +1,5 @@
 //! The FMI 2.0 C ABI. The only module with `unsafe`.
+#![deny(clippy::undocumented_unsafe_blocks)]
 //!
 //! [`export_fmu!`](crate::export_fmu) expands, in a `cdylib` crate, to the 34 FMI 2.0
 //! Co-Simulation symbols; each is a thin shell around one of the generic functions here.
@@ -14,7 +15,7 @@
 )]
 
 use crate::instance::{
-    mask, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
+    Fmi2Fn, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
 };
 use crate::model::{FmuModel, Status};
 use crate::state::{self, Snapshot};
@@ -180,12 +181,12 @@ unsafe fn guard<M: FmuModel>(
 /// Checks state, count and pointers of an array call; `Ok(None)` for a zero count.
 fn array_args<M: FmuModel>(
     inst: &mut Instance<M>,
-    func: &str,
-    allowed: u16,
+    f: Fmi2Fn,
     n: usize,
     ptrs: &[(&str, bool)],
 ) -> Result<bool, Status> {
-    inst.allowed(func, allowed)?;
+    inst.allowed(f)?;
+    let func = f.name();
     if n == 0 {
         return Ok(false);
     }
@@ -368,8 +369,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
         guard::<M>(c, "fmi2SetDebugLogging", |inst| {
             match array_args(
                 inst,
-                "fmi2SetDebugLogging",
-                mask::NOT_FATAL,
+                Fmi2Fn::SetDebugLogging,
                 n,
                 &[("categories", categories.is_null())],
             ) {
@@ -430,7 +430,7 @@ pub unsafe fn simple<M: FmuModel>(
 }
 
 macro_rules! getter {
-    ($fn:ident, $func:literal, $cty:ty, $rty:ty, $zero:expr, $method:ident, $conv:expr) => {
+    ($fn:ident, $f:ident, $cty:ty, $rty:ty, $zero:expr, $method:ident, $conv:expr) => {
         /// # Safety
         /// FMI 2.0 contract: `vr` and `value` hold `nvr` elements when `nvr > 0`.
         pub unsafe fn $fn<M: FmuModel>(
@@ -441,11 +441,10 @@ macro_rules! getter {
         ) -> fmi2Status {
             // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
             unsafe {
-                guard::<M>(c, $func, |inst| {
+                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
                     match array_args(
                         inst,
-                        $func,
-                        mask::GET,
+                        Fmi2Fn::$f,
                         nvr,
                         &[("vr", vr.is_null()), ("value", value.is_null())],
                     ) {
@@ -469,10 +468,10 @@ macro_rules! getter {
     };
 }
 
-getter!(get_real, "fmi2GetReal", fmi2Real, f64, 0.0, get_real, |x| x);
+getter!(get_real, GetReal, fmi2Real, f64, 0.0, get_real, |x| x);
 getter!(
     get_integer,
-    "fmi2GetInteger",
+    GetInteger,
     fmi2Integer,
     i32,
     0,
@@ -481,7 +480,7 @@ getter!(
 );
 getter!(
     get_boolean,
-    "fmi2GetBoolean",
+    GetBoolean,
     fmi2Boolean,
     bool,
     false,
@@ -502,8 +501,7 @@ pub unsafe fn get_string<M: FmuModel>(
         guard::<M>(c, "fmi2GetString", |inst| {
             match array_args(
                 inst,
-                "fmi2GetString",
-                mask::GET,
+                Fmi2Fn::GetString,
                 nvr,
                 &[("vr", vr.is_null()), ("value", value.is_null())],
             ) {
@@ -527,7 +525,7 @@ pub unsafe fn get_string<M: FmuModel>(
 }
 
 macro_rules! setter {
-    ($fn:ident, $func:literal, $cty:ty, $method:ident, $conv:expr) => {
+    ($fn:ident, $f:ident, $cty:ty, $method:ident, $conv:expr) => {
         /// # Safety
         /// FMI 2.0 contract: `vr` and `value` hold `nvr` elements when `nvr > 0`.
         pub unsafe fn $fn<M: FmuModel>(
@@ -538,11 +536,10 @@ macro_rules! setter {
         ) -> fmi2Status {
             // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
             unsafe {
-                guard::<M>(c, $func, |inst| {
+                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
                     match array_args(
                         inst,
-                        $func,
-                        mask::SET,
+                        Fmi2Fn::$f,
                         nvr,
                         &[("vr", vr.is_null()), ("value", value.is_null())],
                     ) {
@@ -562,17 +559,17 @@ macro_rules! setter {
     };
 }
 
-setter!(set_real, "fmi2SetReal", fmi2Real, set_real, |x: &f64| *x);
+setter!(set_real, SetReal, fmi2Real, set_real, |x: &f64| *x);
 setter!(
     set_integer,
-    "fmi2SetInteger",
+    SetInteger,
     fmi2Integer,
     set_integer,
     |x: &i32| *x
 );
 setter!(
     set_boolean,
-    "fmi2SetBoolean",
+    SetBoolean,
     fmi2Boolean,
     set_boolean,
     |x: &i32| *x != fmi2False
@@ -591,8 +588,7 @@ pub unsafe fn set_string<M: FmuModel>(
         guard::<M>(c, "fmi2SetString", |inst| {
             match array_args(
                 inst,
-                "fmi2SetString",
-                mask::SET,
+                Fmi2Fn::SetString,
                 nvr,
                 &[("vr", vr.is_null()), ("value", value.is_null())],
             ) {
@@ -645,7 +641,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2GetFMUstate", |inst| {
-            if let Err(s) = inst.allowed("fmi2GetFMUstate", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::GetFmuState) {
                 return s;
             }
             if state.is_null() {
@@ -700,7 +696,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SetFMUstate", |inst| {
-            if let Err(s) = inst.allowed("fmi2SetFMUstate", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::SetFmuState) {
                 return s;
             }
             match borrow_state::<M>(inst, "fmi2SetFMUstate", state) {
@@ -729,7 +725,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2FreeFMUstate", |inst| {
-            if let Err(s) = inst.allowed("fmi2FreeFMUstate", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::FreeFmuState) {
                 return s;
             }
             if state.is_null() || (*state).is_null() {
@@ -755,7 +751,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
-            if let Err(s) = inst.allowed("fmi2SerializedFMUstateSize", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::SerializedFmuStateSize) {
                 return s;
             }
             if size.is_null() {
@@ -787,7 +783,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SerializeFMUstate", |inst| {
-            if let Err(s) = inst.allowed("fmi2SerializeFMUstate", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::SerializeFmuState) {
                 return s;
             }
             let snap = match borrow_state::<M>(inst, "fmi2SerializeFMUstate", state) {
@@ -831,7 +827,7 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
-            if let Err(s) = inst.allowed("fmi2DeSerializeFMUstate", mask::STATE) {
+            if let Err(s) = inst.allowed(Fmi2Fn::DeSerializeFmuState) {
                 return s;
             }
             if state.is_null() {
@@ -873,12 +869,11 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
 /// `c` as in [`guard`].
 pub unsafe fn unsupported<M: FmuModel>(
     c: fmi2Component,
-    func: &'static str,
-    allowed: u16,
+    f: Fmi2Fn,
     why: &'static str,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { guard::<M>(c, func, |inst| inst.unsupported(func, allowed, why)) }
+    unsafe { guard::<M>(c, f.name(), |inst| inst.unsupported(f, why)) }
 }
 
 /// # Safety
@@ -898,8 +893,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
         return unsafe {
             unsupported::<M>(
                 c,
-                F,
-                mask::GET,
+                Fmi2Fn::GetDirectionalDerivative,
                 "providesDirectionalDerivative=\"false\" for this model",
             )
         };
@@ -909,8 +903,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
         guard::<M>(c, F, |inst| {
             let unk = match array_args(
                 inst,
-                F,
-                mask::GET,
+                Fmi2Fn::GetDirectionalDerivative,
                 nu,
                 &[
                     ("vUnknown_ref", unknowns.is_null()),
@@ -923,8 +916,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
             };
             let (kn, dk): (&[u32], &[f64]) = match array_args(
                 inst,
-                F,
-                mask::GET,
+                Fmi2Fn::GetDirectionalDerivative,
                 nk,
                 &[
                     ("vKnown_ref", knowns.is_null()),
@@ -996,11 +988,11 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
 /// `c` as in [`guard`].
 pub unsafe fn get_status_unsupported<M: FmuModel>(
     c: fmi2Component,
-    func: &'static str,
+    f: Fmi2Fn,
     kind: fmi2StatusKind,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { guard::<M>(c, func, |inst| inst.get_status_unsupported(func, kind)) }
+    unsafe { guard::<M>(c, f.name(), |inst| inst.get_status_unsupported(f, kind)) }
 }
 
 /// Exports the FMI 2.0 Co-Simulation C API for model type `$M`. Use once, in a `cdylib`.
@@ -1010,7 +1002,6 @@ macro_rules! export_fmu {
         const _: () = {
             use std::ffi::c_char;
             use $crate::ffi::*;
-            use $crate::instance::mask;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -1027,6 +1018,8 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_debug_logging::<$M>(c, on, n, cats) }
             }
             #[no_mangle]
@@ -1039,10 +1032,14 @@ macro_rules! export_fmu {
                 visible: fmi2Boolean,
                 logging: fmi2Boolean,
             ) -> fmi2Component {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { instantiate::<$M>(name, ty, guid, res, f, visible, logging) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { free_instance::<$M>(c) }
             }
             #[no_mangle]
@@ -1054,10 +1051,14 @@ macro_rules! export_fmu {
                 sd: fmi2Boolean,
                 t1: fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { setup_experiment::<$M>(c, td, tol, t0, sd, t1) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe {
                     simple::<$M>(c, "fmi2EnterInitializationMode", |i| {
                         i.enter_initialization_mode()
@@ -1066,6 +1067,8 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe {
                     simple::<$M>(c, "fmi2ExitInitializationMode", |i| {
                         i.exit_initialization_mode()
@@ -1074,10 +1077,14 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { simple::<$M>(c, "fmi2Terminate", |i| i.terminate()) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { simple::<$M>(c, "fmi2Reset", |i| i.reset()) }
             }
             #[no_mangle]
@@ -1087,6 +1094,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_real::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1096,6 +1105,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_integer::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1105,6 +1116,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_boolean::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1114,6 +1127,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *mut fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_string::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1123,6 +1138,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_real::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1132,6 +1149,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Integer,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_integer::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1141,6 +1160,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_boolean::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1150,6 +1171,8 @@ macro_rules! export_fmu {
                 n: usize,
                 v: *const fmi2String,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_string::<$M>(c, vr, n, v) }
             }
             #[no_mangle]
@@ -1157,6 +1180,8 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
@@ -1164,6 +1189,8 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { set_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
@@ -1171,6 +1198,8 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { free_fmu_state::<$M>(c, s) }
             }
             #[no_mangle]
@@ -1179,6 +1208,8 @@ macro_rules! export_fmu {
                 s: fmi2FMUstate,
                 size: *mut usize,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { serialized_fmu_state_size::<$M>(c, s, size) }
             }
             #[no_mangle]
@@ -1188,6 +1219,8 @@ macro_rules! export_fmu {
                 b: *mut fmi2Byte,
                 size: usize,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { serialize_fmu_state::<$M>(c, s, b, size) }
             }
             #[no_mangle]
@@ -1197,6 +1230,8 @@ macro_rules! export_fmu {
                 size: usize,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { deserialize_fmu_state::<$M>(c, b, size, s) }
             }
             #[no_mangle]
@@ -1209,6 +1244,8 @@ macro_rules! export_fmu {
                 dk: *const fmi2Real,
                 du: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_directional_derivative::<$M>(c, u, nu, k, nk, dk, du) }
             }
             #[no_mangle]
@@ -1219,11 +1256,12 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _v: *const fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe {
                     unsupported::<$M>(
                         c,
-                        "fmi2SetRealInputDerivatives",
-                        mask::SET,
+                        $crate::instance::Fmi2Fn::SetRealInputDerivatives,
                         "canInterpolateInputs=\"false\": inputs are held constant over a step",
                     )
                 }
@@ -1236,11 +1274,12 @@ macro_rules! export_fmu {
                 _order: *const fmi2Integer,
                 _v: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe {
                     unsupported::<$M>(
                         c,
-                        "fmi2GetRealOutputDerivatives",
-                        mask::OUTPUT_DERIVATIVES,
+                        $crate::instance::Fmi2Fn::GetRealOutputDerivatives,
                         "maxOutputDerivativeOrder=\"0\"",
                     )
                 }
@@ -1252,10 +1291,14 @@ macro_rules! export_fmu {
                 h: fmi2Real,
                 nsp: fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { do_step::<$M>(c, t, h, nsp) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { simple::<$M>(c, "fmi2CancelStep", |i| i.cancel_step()) }
             }
             #[no_mangle]
@@ -1264,7 +1307,9 @@ macro_rules! export_fmu {
                 k: fmi2StatusKind,
                 _v: *mut fmi2Status,
             ) -> fmi2Status {
-                unsafe { get_status_unsupported::<$M>(c, "fmi2GetStatus", k) }
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetStatus, k) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -1272,6 +1317,8 @@ macro_rules! export_fmu {
                 k: fmi2StatusKind,
                 v: *mut fmi2Real,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_real_status::<$M>(c, k, v) }
             }
             #[no_mangle]
@@ -1280,7 +1327,11 @@ macro_rules! export_fmu {
                 k: fmi2StatusKind,
                 _v: *mut fmi2Integer,
             ) -> fmi2Status {
-                unsafe { get_status_unsupported::<$M>(c, "fmi2GetIntegerStatus", k) }
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe {
+                    get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetIntegerStatus, k)
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -1288,6 +1339,8 @@ macro_rules! export_fmu {
                 k: fmi2StatusKind,
                 v: *mut fmi2Boolean,
             ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
                 unsafe { get_boolean_status::<$M>(c, k, v) }
             }
             #[no_mangle]
@@ -1296,7 +1349,11 @@ macro_rules! export_fmu {
                 k: fmi2StatusKind,
                 _v: *mut fmi2String,
             ) -> fmi2Status {
-                unsafe { get_status_unsupported::<$M>(c, "fmi2GetStringStatus", k) }
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe {
+                    get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetStringStatus, k)
+                }
             }
         };
     };

@@ -50,6 +50,70 @@ pub mod mask {
     pub const OUTPUT_DERIVATIVES: u16 = AFTER_STEP;
 }
 
+/// The FMI 2.0 CS functions the state machine restricts, and the one table of the states
+/// each is allowed in (FMI 2.0 §4.2.4, the Co-Simulation state diagram): the glue's checks
+/// (`Instance::allowed`) and the C ABI read it from here.
+macro_rules! fmi2_functions {
+    ($($variant:ident $name:literal $states:ident,)*) => {
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum Fmi2Fn {
+            $($variant,)*
+        }
+
+        impl Fmi2Fn {
+            /// Every restricted function, in the table's order.
+            pub const ALL: &'static [Fmi2Fn] = &[$(Fmi2Fn::$variant,)*];
+
+            /// Its C name.
+            pub const fn name(self) -> &'static str {
+                match self {
+                    $(Fmi2Fn::$variant => $name,)*
+                }
+            }
+
+            /// The states it is allowed in, as a mask of [`FmiState`] bits.
+            pub const fn states(self) -> u16 {
+                match self {
+                    $(Fmi2Fn::$variant => mask::$states,)*
+                }
+            }
+        }
+    };
+}
+
+fmi2_functions! {
+    SetDebugLogging "fmi2SetDebugLogging" NOT_FATAL,
+    SetupExperiment "fmi2SetupExperiment" INSTANTIATED,
+    EnterInitializationMode "fmi2EnterInitializationMode" INSTANTIATED,
+    ExitInitializationMode "fmi2ExitInitializationMode" INIT,
+    Terminate "fmi2Terminate" TERMINATE,
+    Reset "fmi2Reset" NOT_FATAL,
+    GetReal "fmi2GetReal" GET,
+    GetInteger "fmi2GetInteger" GET,
+    GetBoolean "fmi2GetBoolean" GET,
+    GetString "fmi2GetString" GET,
+    SetReal "fmi2SetReal" SET,
+    SetInteger "fmi2SetInteger" SET,
+    SetBoolean "fmi2SetBoolean" SET,
+    SetString "fmi2SetString" SET,
+    GetFmuState "fmi2GetFMUstate" STATE,
+    SetFmuState "fmi2SetFMUstate" STATE,
+    FreeFmuState "fmi2FreeFMUstate" STATE,
+    SerializedFmuStateSize "fmi2SerializedFMUstateSize" STATE,
+    SerializeFmuState "fmi2SerializeFMUstate" STATE,
+    DeSerializeFmuState "fmi2DeSerializeFMUstate" STATE,
+    GetDirectionalDerivative "fmi2GetDirectionalDerivative" GET,
+    SetRealInputDerivatives "fmi2SetRealInputDerivatives" SET,
+    GetRealOutputDerivatives "fmi2GetRealOutputDerivatives" OUTPUT_DERIVATIVES,
+    DoStep "fmi2DoStep" STEP_COMPLETE,
+    CancelStep "fmi2CancelStep" STEP_IN_PROGRESS,
+    GetStatus "fmi2GetStatus" STATUS,
+    GetRealStatus "fmi2GetRealStatus" STATUS,
+    GetIntegerStatus "fmi2GetIntegerStatus" STATUS,
+    GetBooleanStatus "fmi2GetBooleanStatus" STATUS,
+    GetStringStatus "fmi2GetStringStatus" STATUS,
+}
+
 /// Where log lines go: the host's logger behind the FFI, or a closure in tests.
 pub type LogSink = Box<dyn FnMut(Status, &str, &str)>;
 
@@ -273,15 +337,18 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// `Err(status)` when `func` is not allowed now.
-    pub fn allowed(&mut self, func: &str, mask: u16) -> Result<(), Res> {
-        if self.state as u16 & mask != 0 {
+    /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states`]).
+    pub fn allowed(&mut self, func: Fmi2Fn) -> Result<(), Res> {
+        if self.state as u16 & func.states() != 0 {
             Ok(())
         } else {
             let st = self.state;
             Err(self.fail(
                 Status::Error,
-                &format!("{func}: Illegal call sequence (not allowed in state {st:?})."),
+                &format!(
+                    "{}: Illegal call sequence (not allowed in state {st:?}).",
+                    func.name()
+                ),
             ))
         }
     }
@@ -307,7 +374,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_debug_logging(&mut self, on: bool, cats: &[&str]) -> Res {
-        if let Err(s) = self.allowed("fmi2SetDebugLogging", mask::NOT_FATAL) {
+        if let Err(s) = self.allowed(Fmi2Fn::SetDebugLogging) {
             return s;
         }
         let mut idx = Vec::with_capacity(cats.len());
@@ -341,7 +408,7 @@ impl<M: FmuModel> Instance<M> {
         start: f64,
         stop: Option<f64>,
     ) -> Res {
-        if let Err(s) = self.allowed("fmi2SetupExperiment", mask::INSTANTIATED) {
+        if let Err(s) = self.allowed(Fmi2Fn::SetupExperiment) {
             return s;
         }
         if !start.is_finite() {
@@ -377,7 +444,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn enter_initialization_mode(&mut self) -> Res {
-        if let Err(s) = self.allowed("fmi2EnterInitializationMode", mask::INSTANTIATED) {
+        if let Err(s) = self.allowed(Fmi2Fn::EnterInitializationMode) {
             return s;
         }
         self.state = FmiState::InitializationMode;
@@ -399,7 +466,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Res {
-        if let Err(s) = self.allowed("fmi2ExitInitializationMode", mask::INIT) {
+        if let Err(s) = self.allowed(Fmi2Fn::ExitInitializationMode) {
             return s;
         }
         if let Err(s) = self.ensure_initialized("fmi2ExitInitializationMode") {
@@ -413,7 +480,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn terminate(&mut self) -> Res {
-        if let Err(s) = self.allowed("fmi2Terminate", mask::TERMINATE) {
+        if let Err(s) = self.allowed(Fmi2Fn::Terminate) {
             return s;
         }
         self.state = FmiState::Terminated;
@@ -421,7 +488,7 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn reset(&mut self) -> Res {
-        if let Err(s) = self.allowed("fmi2Reset", mask::NOT_FATAL) {
+        if let Err(s) = self.allowed(Fmi2Fn::Reset) {
             return s;
         }
         self.model = M::new();
@@ -436,15 +503,16 @@ impl<M: FmuModel> Instance<M> {
     /// Reads `vrs` of type `ty` with `read`, after the state check and lazy initialisation.
     fn get_with<T>(
         &mut self,
-        func: &str,
+        f: Fmi2Fn,
         ty: BaseType,
         vrs: &[u32],
         out: &mut [T],
         read: impl Fn(&Access<M>, &M) -> T,
     ) -> Res {
-        if let Err(s) = self.allowed(func, mask::GET) {
+        if let Err(s) = self.allowed(f) {
             return s;
         }
+        let func = f.name();
         if let Err(s) = self.ensure_initialized(func) {
             return s;
         }
@@ -463,14 +531,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Res {
-        self.get_with("fmi2GetReal", BaseType::Real, vrs, out, |a, m| match a {
+        self.get_with(Fmi2Fn::GetReal, BaseType::Real, vrs, out, |a, m| match a {
             Access::Real(g, _) => g(m),
             _ => f64::NAN,
         })
     }
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Res {
         self.get_with(
-            "fmi2GetInteger",
+            Fmi2Fn::GetInteger,
             BaseType::Integer,
             vrs,
             out,
@@ -482,7 +550,7 @@ impl<M: FmuModel> Instance<M> {
     }
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Res {
         self.get_with(
-            "fmi2GetBoolean",
+            Fmi2Fn::GetBoolean,
             BaseType::Boolean,
             vrs,
             out,
@@ -494,7 +562,7 @@ impl<M: FmuModel> Instance<M> {
     }
     pub fn get_string(&mut self, vrs: &[u32], out: &mut [String]) -> Res {
         self.get_with(
-            "fmi2GetString",
+            Fmi2Fn::GetString,
             BaseType::String,
             vrs,
             out,
@@ -538,16 +606,17 @@ impl<M: FmuModel> Instance<M> {
     /// copy replaces the instance's model.
     fn set_with<T: Copy>(
         &mut self,
-        func: &str,
+        f: Fmi2Fn,
         ty: BaseType,
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Variable<M>, T) -> Result<(), String>,
         write: impl Fn(&Access<M>, &mut M, T),
     ) -> Res {
-        if let Err(s) = self.allowed(func, mask::SET) {
+        if let Err(s) = self.allowed(f) {
             return s;
         }
+        let func = f.name();
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &val) in vrs.iter().zip(values) {
@@ -598,7 +667,7 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Res {
         self.set_with(
-            "fmi2SetReal",
+            Fmi2Fn::SetReal,
             BaseType::Real,
             vrs,
             values,
@@ -612,7 +681,7 @@ impl<M: FmuModel> Instance<M> {
     }
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Res {
         self.set_with(
-            "fmi2SetInteger",
+            Fmi2Fn::SetInteger,
             BaseType::Integer,
             vrs,
             values,
@@ -626,7 +695,7 @@ impl<M: FmuModel> Instance<M> {
     }
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[bool]) -> Res {
         self.set_with(
-            "fmi2SetBoolean",
+            Fmi2Fn::SetBoolean,
             BaseType::Boolean,
             vrs,
             values,
@@ -640,7 +709,7 @@ impl<M: FmuModel> Instance<M> {
     }
     pub fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> Res {
         self.set_with(
-            "fmi2SetString",
+            Fmi2Fn::SetString,
             BaseType::String,
             vrs,
             values,
@@ -659,7 +728,7 @@ impl<M: FmuModel> Instance<M> {
                 "fmi2DoStep(currentCommunicationPoint = {current}, communicationStepSize = {h})"
             )
         });
-        if let Err(s) = self.allowed("fmi2DoStep", mask::STEP_COMPLETE) {
+        if let Err(s) = self.allowed(Fmi2Fn::DoStep) {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
@@ -728,7 +797,7 @@ impl<M: FmuModel> Instance<M> {
         out: &mut [f64],
     ) -> Res {
         const F: &str = "fmi2GetDirectionalDerivative";
-        if let Err(s) = self.allowed(F, mask::GET) {
+        if let Err(s) = self.allowed(Fmi2Fn::GetDirectionalDerivative) {
             return s;
         }
         if let Err(s) = self.ensure_initialized(F) {
@@ -790,7 +859,7 @@ impl<M: FmuModel> Instance<M> {
 
     pub fn cancel_step(&mut self) -> Res {
         // Steps are synchronous: there is never one to cancel.
-        match self.allowed("fmi2CancelStep", mask::STEP_IN_PROGRESS) {
+        match self.allowed(Fmi2Fn::CancelStep) {
             Err(s) => s,
             Ok(()) => Status::Ok,
         }
@@ -798,7 +867,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2LastSuccessfulTime (kind 2) is the only Real status.
     pub fn get_real_status(&mut self, kind: i32) -> Result<f64, Res> {
-        self.allowed("fmi2GetRealStatus", mask::STATUS)?;
+        self.allowed(Fmi2Fn::GetRealStatus)?;
         if kind == 2 {
             // a failed step leaves the time where it was: the time is the last success
             Ok(self.clock.time)
@@ -808,25 +877,27 @@ impl<M: FmuModel> Instance<M> {
     }
     /// fmi2Terminated (kind 3) is the only Boolean status.
     pub fn get_boolean_status(&mut self, kind: i32) -> Result<bool, Res> {
-        self.allowed("fmi2GetBooleanStatus", mask::STATUS)?;
+        self.allowed(Fmi2Fn::GetBooleanStatus)?;
         if kind == 3 {
             Ok(self.terminate_requested)
         } else {
             Err(self.fail(Status::Discard, &format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)")))
         }
     }
-    pub fn get_status_unsupported(&mut self, func: &str, kind: i32) -> Res {
-        if let Err(s) = self.allowed(func, mask::STATUS) {
+    pub fn get_status_unsupported(&mut self, func: Fmi2Fn, kind: i32) -> Res {
+        if let Err(s) = self.allowed(func) {
             return s;
         }
+        let func = func.name();
         self.fail(Status::Discard, &format!("{func}: status kind {kind} is not available: this FMU never runs a step asynchronously"))
     }
 
     /// Answers a function this FMU does not provide, after the state check.
-    pub fn unsupported(&mut self, func: &str, allowed: u16, why: &str) -> Res {
-        if let Err(s) = self.allowed(func, allowed) {
+    pub fn unsupported(&mut self, func: Fmi2Fn, why: &str) -> Res {
+        if let Err(s) = self.allowed(func) {
             return s;
         }
+        let func = func.name();
         self.fail(Status::Error, &format!("{func} is not supported: {why}"))
     }
 

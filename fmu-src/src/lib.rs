@@ -63,10 +63,13 @@
 //! assert_eq!(i.set_real(&[1], &[3.0]), Status::Error);                // fixed after initialisation
 //! ```
 #![deny(unsafe_op_in_unsafe_fn)]
+// `unsafe` lives in `ffi` only (the C ABI); everything else is safe Rust
+#![deny(unsafe_code)]
 // the derive's expansions name `::fmu_src`, which this crate's own tests and docs use too
 extern crate self as fmu_src;
 
 pub mod describe;
+#[allow(unsafe_code)]
 pub mod ffi;
 pub mod finite;
 pub mod instance;
