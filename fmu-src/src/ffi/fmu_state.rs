@@ -1,0 +1,232 @@
+//! FMU state: get, set, free, serialise and deserialise (every restored state validated).
+use super::*;
+
+/// # Safety
+/// `state` is NULL, or points to NULL or to a state this library made.
+pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2GetFMUstate", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::GetFmuState) {
+                return s;
+            }
+            if state.is_null() {
+                return inst.fail(Status::Error, "fmi2GetFMUstate: FMUstate is NULL");
+            }
+            let snap = inst.snapshot();
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            } else {
+                let existing = &mut *(*state as *mut Snapshot<M>);
+                if existing.tag != inst.tag() {
+                    return inst.fail(
+                        Status::Error,
+                        "fmi2GetFMUstate: *FMUstate is a state of another FMU",
+                    );
+                }
+                *existing = snap;
+            }
+            Status::Ok
+        })
+    }
+}
+
+/// Borrows a state made by this library, checking its tag.
+///
+/// # Safety
+/// `state` is NULL or a state from fmi2GetFMUstate / fmi2DeSerializeFMUstate of an FMU
+/// made by this exporter (all share the `repr(C)` layout with the tag first).
+unsafe fn borrow_state<'a, M: FmuModel>(
+    inst: &mut Instance<M>,
+    func: &str,
+    state: fmi2FMUstate,
+) -> Result<&'a Snapshot<M>, Status> {
+    if state.is_null() {
+        return Err(inst.fail(Status::Error, &format!("{func}: FMUstate is NULL")));
+    }
+    // SAFETY: the tag is the first field of every exporter's repr(C) Snapshot.
+    let tag = unsafe { *(state as *const [u8; 16]) };
+    if tag != inst.tag() {
+        return Err(inst.fail(
+            Status::Error,
+            &format!("{func}: the FMUstate belongs to another FMU or interface version"),
+        ));
+    }
+    // SAFETY: same tag, hence same model type and layout.
+    Ok(unsafe { &*(state as *const Snapshot<M>) })
+}
+
+/// # Safety
+/// See [`borrow_state`].
+pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2SetFMUstate", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::SetFmuState) {
+                return s;
+            }
+            match borrow_state::<M>(inst, "fmi2SetFMUstate", state) {
+                Err(s) => s,
+                Ok(snap) => {
+                    let snap = snap.clone();
+                    match inst.restore(&snap) {
+                        Ok(()) => Status::Ok,
+                        Err(m) => inst.fail(
+                            Status::Error,
+                            &format!("fmi2SetFMUstate: the state is refused and the instance is unchanged: {m}"),
+                        ),
+                    }
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `state` is NULL, or points to NULL or to a state made by this library.
+pub unsafe fn free_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2FreeFMUstate", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::FreeFmuState) {
+                return s;
+            }
+            if state.is_null() || (*state).is_null() {
+                return Status::Ok;
+            }
+            if borrow_state::<M>(inst, "fmi2FreeFMUstate", *state).is_err() {
+                return Status::Error;
+            }
+            drop(Box::from_raw(*state as *mut Snapshot<M>));
+            *state = std::ptr::null_mut();
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// See [`borrow_state`]; `size` is NULL or writable.
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::SerializedFmuStateSize) {
+                return s;
+            }
+            if size.is_null() {
+                return inst.fail(Status::Error, "fmi2SerializedFMUstateSize: size is NULL");
+            }
+            let snap = match borrow_state::<M>(inst, "fmi2SerializedFMUstateSize", state) {
+                Ok(s) => s,
+                Err(s) => return s,
+            };
+            match state::serialize(snap, inst.guid()) {
+                Ok(b) => {
+                    *size = b.len();
+                    Status::Ok
+                }
+                Err(m) => inst.fail(Status::Error, &format!("fmi2SerializedFMUstateSize: {m}")),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// See [`borrow_state`]; `bytes` holds `size` writable bytes.
+pub unsafe fn serialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2SerializeFMUstate", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::SerializeFmuState) {
+                return s;
+            }
+            let snap = match borrow_state::<M>(inst, "fmi2SerializeFMUstate", state) {
+                Ok(s) => s,
+                Err(s) => return s,
+            };
+            let blob = match state::serialize(snap, inst.guid()) {
+                Ok(b) => b,
+                Err(m) => return inst.fail(Status::Error, &format!("fmi2SerializeFMUstate: {m}")),
+            };
+            if bytes.is_null() {
+                return inst.fail(
+                    Status::Error,
+                    "fmi2SerializeFMUstate: serializedState is NULL",
+                );
+            }
+            if size < blob.len() {
+                return inst.fail(
+                    Status::Error,
+                    &format!(
+                        "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
+                        blob.len()
+                    ),
+                );
+            }
+            std::ptr::copy_nonoverlapping(blob.as_ptr(), bytes as *mut u8, blob.len());
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// `bytes` holds `size` readable bytes; `state` is NULL, or points to NULL or to a state
+/// made by this library.
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
+            if let Err(s) = inst.allowed(Fmi2Fn::DeSerializeFmuState) {
+                return s;
+            }
+            if state.is_null() {
+                return inst.fail(Status::Error, "fmi2DeSerializeFMUstate: FMUstate is NULL");
+            }
+            if bytes.is_null() || size == 0 {
+                return inst.fail(
+                    Status::Error,
+                    "fmi2DeSerializeFMUstate: serializedState is NULL or empty",
+                );
+            }
+            let blob = std::slice::from_raw_parts(bytes as *const u8, size);
+            let snap = match state::deserialize::<M>(blob, inst.guid()) {
+                Ok(s) => s,
+                Err(m) => {
+                    return inst.fail(Status::Error, &format!("fmi2DeSerializeFMUstate: {m}"))
+                }
+            };
+            if let Err(m) = inst.check_snapshot(&snap) {
+                return inst.fail(
+                    Status::Error,
+                    &format!("fmi2DeSerializeFMUstate: the state is refused: {m}"),
+                );
+            }
+            if (*state).is_null() {
+                *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            } else {
+                match borrow_state::<M>(inst, "fmi2DeSerializeFMUstate", *state) {
+                    Err(s) => return s,
+                    Ok(_) => *(*state as *mut Snapshot<M>) = snap,
+                }
+            }
+            Status::Ok
+        })
+    }
+}

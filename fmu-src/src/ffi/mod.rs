@@ -1,0 +1,250 @@
+//! The FMI 2.0 C ABI. The only module with `unsafe`.
+#![deny(clippy::undocumented_unsafe_blocks)]
+//!
+//! [`export_fmu!`](crate::export_fmu) expands, in a `cdylib` crate, to the 34 FMI 2.0
+//! Co-Simulation symbols; each is a thin shell around one of the generic functions here.
+//! Each of those: checks the component pointer, runs the call inside `catch_unwind`
+//! (a panic poisons the instance and returns fmi2Fatal, never unwinds into the host),
+//! checks the call is allowed in the current state, handles `n == 0` before touching a
+//! pointer, refuses NULL arrays with a message, and only then builds slices.
+#![allow(
+    non_camel_case_types,
+    non_snake_case,
+    non_upper_case_globals,
+    clippy::missing_safety_doc
+)]
+
+use crate::instance::{
+    Fmi2Fn, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
+};
+use crate::model::{FmuModel, Status};
+use crate::state::{self, Snapshot};
+use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+pub type fmi2Component = *mut c_void;
+pub type fmi2ComponentEnvironment = *mut c_void;
+pub type fmi2FMUstate = *mut c_void;
+pub type fmi2ValueReference = c_uint;
+pub type fmi2Real = f64;
+pub type fmi2Integer = c_int;
+pub type fmi2Boolean = c_int;
+pub type fmi2String = *const c_char;
+pub type fmi2Byte = c_char;
+pub type fmi2Status = c_int;
+pub type fmi2Type = c_int;
+pub type fmi2StatusKind = c_int;
+
+pub const fmi2True: fmi2Boolean = 1;
+pub const fmi2False: fmi2Boolean = 0;
+const FMI2_COSIMULATION: fmi2Type = 1;
+/// Counts above this are refused as implausible (no model has 16 M variables).
+const MAX_COUNT: usize = 1 << 24;
+
+/// The host's logger function (the standard's fmi2CallbackLogger, when given).
+pub type fmi2LoggerFn = unsafe extern "C" fn(
+    fmi2ComponentEnvironment,
+    fmi2String,
+    fmi2Status,
+    fmi2String,
+    fmi2String,
+    ...
+);
+pub type fmi2CallbackLogger = Option<fmi2LoggerFn>;
+
+#[repr(C)]
+pub struct fmi2CallbackFunctions {
+    pub logger: fmi2CallbackLogger,
+    pub allocateMemory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    pub freeMemory: Option<unsafe extern "C" fn(*mut c_void)>,
+    pub stepFinished: Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status)>,
+    pub componentEnvironment: fmi2ComponentEnvironment,
+}
+
+const FMI_ERROR: fmi2Status = Status::Error as fmi2Status;
+const FMI_FATAL: fmi2Status = Status::Fatal as fmi2Status;
+
+/// Text safe for a C string and for hosts that run it through printf again: no NUL,
+/// at most 1000 bytes (fmpy formats into a 2048-byte buffer).
+fn c_text(s: &str) -> CString {
+    let mut t: String = s.chars().map(|c| if c == '\0' { ' ' } else { c }).collect();
+    if t.len() > 1000 {
+        let mut cut = 1000;
+        while !t.is_char_boundary(cut) {
+            cut -= 1;
+        }
+        t.truncate(cut);
+        t.push('…');
+    }
+    CString::new(t).unwrap_or_default()
+}
+
+/// Calls the host's variadic logger with `"%s"` as the format and the message as its
+/// argument, so a `%` in a message or name cannot be read as a conversion.
+///
+/// # Safety
+/// `logger` must be the host's fmi2CallbackLogger and `env` its componentEnvironment.
+unsafe fn call_logger(
+    logger: fmi2LoggerFn,
+    env: fmi2ComponentEnvironment,
+    name: &CStr,
+    status: Status,
+    category: &str,
+    msg: &str,
+) {
+    let cat = c_text(category);
+    let text = c_text(msg);
+    // SAFETY: every pointer is a live NUL-terminated string for the duration of the call;
+    // the format "%s" consumes exactly the one variadic argument passed.
+    unsafe {
+        logger(
+            env,
+            name.as_ptr(),
+            status as fmi2Status,
+            cat.as_ptr(),
+            c"%s".as_ptr(),
+            text.as_ptr(),
+        );
+    }
+}
+
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+unsafe fn opt_str<'a>(p: *const c_char) -> Option<&'a CStr> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: non-NULL and NUL-terminated per the caller's contract (FMI strings).
+        Some(unsafe { CStr::from_ptr(p) })
+    }
+}
+
+/// The NUL-terminated string at `p`, read no further than `max` bytes: `Err(())` when
+/// no NUL comes within them, so an overlong string is refused without being scanned
+/// to its end.
+///
+/// # Safety
+/// `p` is non-NULL and points to a NUL-terminated string (FMI strings).
+unsafe fn bounded_str<'a>(p: *const c_char, max: usize) -> Result<&'a CStr, ()> {
+    let mut n = 0;
+    // SAFETY: reading byte by byte up to and including the terminating NUL, which the
+    // caller's contract guarantees exists; the loop stops at the NUL or after `max`.
+    unsafe {
+        while *p.add(n) != 0 {
+            if n == max {
+                return Err(());
+            }
+            n += 1;
+        }
+        Ok(CStr::from_bytes_with_nul_unchecked(
+            std::slice::from_raw_parts(p as *const u8, n + 1),
+        ))
+    }
+}
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
+}
+
+/// Runs `f` on the instance behind `c` inside the panic firewall.
+///
+/// # Safety
+/// `c` is NULL or a component returned by this library's fmi2Instantiate and not freed.
+unsafe fn guard<M: FmuModel>(
+    c: fmi2Component,
+    func: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return FMI_ERROR;
+    }
+    // SAFETY: per the contract, a live Box<Instance<M>> leaked by instantiate; the host
+    // calls one instance from one thread at a time (FMI 2.0 §2.1.3).
+    let inst = unsafe { &mut *(c as *mut Instance<M>) };
+    match catch_unwind(AssertUnwindSafe(|| {
+        let s = f(&mut *inst);
+        inst.trace(|| format!("{func} -> {s:?}"));
+        s
+    })) {
+        Ok(s) => s as fmi2Status,
+        Err(p) => {
+            let what = panic_text(&*p);
+            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(func, &what)));
+            FMI_FATAL
+        }
+    }
+}
+
+/// Checks state, count and pointers of an array call; `Ok(None)` for a zero count.
+fn array_args<M: FmuModel>(
+    inst: &mut Instance<M>,
+    f: Fmi2Fn,
+    n: usize,
+    ptrs: &[(&str, bool)],
+) -> Result<bool, Status> {
+    inst.allowed(f)?;
+    let func = f.name();
+    if n == 0 {
+        return Ok(false);
+    }
+    if n > MAX_COUNT {
+        return Err(inst.fail(
+            Status::Error,
+            &format!("{func}: count {n} is implausibly large"),
+        ));
+    }
+    for (name, is_null) in ptrs {
+        if *is_null {
+            return Err(inst.fail(
+                Status::Error,
+                &format!("{func}: '{name}' is NULL while the count is {n}"),
+            ));
+        }
+    }
+    Ok(true)
+}
+
+pub extern "C" fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub extern "C" fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Panics inside this library are reported through the host's logger (by the guard),
+/// not printed on the host's stderr: the library's own panic hook is silenced once.
+/// The hook belongs to this library's copy of std, so the host's panics are untouched.
+fn quiet_panics() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| std::panic::set_hook(Box::new(|_| {})));
+}
+
+/// The host's logger and its environment from the callback struct, if it gave one.
+///
+/// # Safety
+/// `functions` is NULL or points to a valid `fmi2CallbackFunctions`.
+unsafe fn host_logger(
+    functions: *const fmi2CallbackFunctions,
+) -> Option<(fmi2LoggerFn, fmi2ComponentEnvironment)> {
+    if functions.is_null() {
+        return None;
+    }
+    // SAFETY: non-NULL and valid per the contract.
+    let cb = unsafe { &*functions };
+    cb.logger.map(|l| (l, cb.componentEnvironment))
+}
+
+mod export;
+mod fmu_state;
+mod lifecycle;
+mod status;
+mod values;
+
+pub use fmu_state::*;
+pub use lifecycle::*;
+pub use status::*;
+pub use values::*;

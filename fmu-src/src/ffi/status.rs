@@ -1,0 +1,61 @@
+//! The status queries of a (never asynchronous) Co-Simulation step.
+use super::*;
+
+/// # Safety
+/// `c` as in [`guard`]; `value` NULL or writable.
+pub unsafe fn get_real_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2GetRealStatus", |inst| {
+            match inst.get_real_status(kind) {
+                Err(s) => s,
+                Ok(_) if value.is_null() => {
+                    inst.fail(Status::Error, "fmi2GetRealStatus: value is NULL")
+                }
+                Ok(v) => {
+                    *value = v;
+                    Status::Ok
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`guard`]; `value` NULL or writable.
+pub unsafe fn get_boolean_status<M: FmuModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2GetBooleanStatus", |inst| {
+            match inst.get_boolean_status(kind) {
+                Err(s) => s,
+                Ok(_) if value.is_null() => {
+                    inst.fail(Status::Error, "fmi2GetBooleanStatus: value is NULL")
+                }
+                Ok(v) => {
+                    *value = v as fmi2Boolean;
+                    Status::Ok
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`guard`].
+pub unsafe fn get_status_unsupported<M: FmuModel>(
+    c: fmi2Component,
+    f: Fmi2Fn,
+    kind: fmi2StatusKind,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { guard::<M>(c, f.name(), |inst| inst.get_status_unsupported(f, kind)) }
+}

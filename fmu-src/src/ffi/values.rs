@@ -1,0 +1,268 @@
+//! Variable access: get and set per type, directional derivatives, the derivative
+//! functions this FMU declines.
+use super::*;
+
+macro_rules! getter {
+    ($fn:ident, $f:ident, $cty:ty, $rty:ty, $zero:expr, $method:ident, $conv:expr) => {
+        /// # Safety
+        /// FMI 2.0 contract: `vr` and `value` hold `nvr` elements when `nvr > 0`.
+        pub unsafe fn $fn<M: FmuModel>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *mut $cty,
+        ) -> fmi2Status {
+            // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
+            unsafe {
+                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
+                    match array_args(
+                        inst,
+                        Fmi2Fn::$f,
+                        nvr,
+                        &[("vr", vr.is_null()), ("value", value.is_null())],
+                    ) {
+                        Err(s) => return s,
+                        Ok(false) => return Status::Ok,
+                        Ok(true) => {}
+                    }
+                    let vrs = std::slice::from_raw_parts(vr, nvr);
+                    let mut tmp: Vec<$rty> = vec![$zero; nvr];
+                    let s = inst.$method(vrs, &mut tmp);
+                    if s == Status::Ok {
+                        let out = std::slice::from_raw_parts_mut(value, nvr);
+                        for (o, t) in out.iter_mut().zip(tmp) {
+                            *o = $conv(t);
+                        }
+                    }
+                    s
+                })
+            }
+        }
+    };
+}
+
+getter!(get_real, GetReal, fmi2Real, f64, 0.0, get_real, |x| x);
+getter!(
+    get_integer,
+    GetInteger,
+    fmi2Integer,
+    i32,
+    0,
+    get_integer,
+    |x| x
+);
+getter!(
+    get_boolean,
+    GetBoolean,
+    fmi2Boolean,
+    bool,
+    false,
+    get_boolean,
+    |x: bool| x as fmi2Boolean
+);
+
+/// # Safety
+/// FMI 2.0 contract; the returned strings stay valid until the next fmi2GetString.
+pub unsafe fn get_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2GetString", |inst| {
+            match array_args(
+                inst,
+                Fmi2Fn::GetString,
+                nvr,
+                &[("vr", vr.is_null()), ("value", value.is_null())],
+            ) {
+                Err(s) => return s,
+                Ok(false) => return Status::Ok,
+                Ok(true) => {}
+            }
+            let vrs = std::slice::from_raw_parts(vr, nvr);
+            let mut tmp = vec![String::new(); nvr];
+            let s = inst.get_string(vrs, &mut tmp);
+            if s == Status::Ok {
+                inst.string_buffer = tmp.iter().map(|t| c_text(t)).collect();
+                let out = std::slice::from_raw_parts_mut(value, nvr);
+                for (o, t) in out.iter_mut().zip(&inst.string_buffer) {
+                    *o = t.as_ptr();
+                }
+            }
+            s
+        })
+    }
+}
+
+macro_rules! setter {
+    ($fn:ident, $f:ident, $cty:ty, $method:ident, $conv:expr) => {
+        /// # Safety
+        /// FMI 2.0 contract: `vr` and `value` hold `nvr` elements when `nvr > 0`.
+        pub unsafe fn $fn<M: FmuModel>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: *const $cty,
+        ) -> fmi2Status {
+            // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
+            unsafe {
+                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
+                    match array_args(
+                        inst,
+                        Fmi2Fn::$f,
+                        nvr,
+                        &[("vr", vr.is_null()), ("value", value.is_null())],
+                    ) {
+                        Err(s) => return s,
+                        Ok(false) => return Status::Ok,
+                        Ok(true) => {}
+                    }
+                    let vrs = std::slice::from_raw_parts(vr, nvr);
+                    let vals: Vec<_> = std::slice::from_raw_parts(value, nvr)
+                        .iter()
+                        .map($conv)
+                        .collect();
+                    inst.$method(vrs, &vals)
+                })
+            }
+        }
+    };
+}
+
+setter!(set_real, SetReal, fmi2Real, set_real, |x: &f64| *x);
+setter!(
+    set_integer,
+    SetInteger,
+    fmi2Integer,
+    set_integer,
+    |x: &i32| *x
+);
+setter!(
+    set_boolean,
+    SetBoolean,
+    fmi2Boolean,
+    set_boolean,
+    |x: &i32| *x != fmi2False
+);
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements when `nvr > 0`.
+pub unsafe fn set_string<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi2SetString", |inst| {
+            match array_args(
+                inst,
+                Fmi2Fn::SetString,
+                nvr,
+                &[("vr", vr.is_null()), ("value", value.is_null())],
+            ) {
+                Err(s) => return s,
+                Ok(false) => return Status::Ok,
+                Ok(true) => {}
+            }
+            let vrs = std::slice::from_raw_parts(vr, nvr);
+            let mut vals = Vec::with_capacity(nvr);
+            for (i, &p) in std::slice::from_raw_parts(value, nvr).iter().enumerate() {
+                if p.is_null() {
+                    return inst.fail(Status::Error, &format!("fmi2SetString: value {i} is NULL"));
+                }
+                let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("fmi2SetString: value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"),
+                    );
+                };
+                match text.to_str() {
+                    Err(_) => {
+                        return inst.fail(
+                            Status::Error,
+                            &format!("fmi2SetString: value {i} is not UTF-8"),
+                        )
+                    }
+                    Ok(s) => vals.push(s),
+                }
+            }
+            inst.set_string(vrs, &vals)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`guard`].
+pub unsafe fn unsupported<M: FmuModel>(
+    c: fmi2Component,
+    f: Fmi2Fn,
+    why: &'static str,
+) -> fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { guard::<M>(c, f.name(), |inst| inst.unsupported(f, why)) }
+}
+
+/// # Safety
+/// FMI 2.0 contract: the arrays hold `nu` / `nk` elements when those are > 0.
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    nu: usize,
+    knowns: *const fmi2ValueReference,
+    nk: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    if !M::PROVIDES_DIRECTIONAL_DERIVATIVE {
+        // SAFETY: forwarded contract.
+        return unsafe {
+            unsupported::<M>(
+                c,
+                Fmi2Fn::GetDirectionalDerivative,
+                "providesDirectionalDerivative=\"false\" for this model",
+            )
+        };
+    }
+    // SAFETY: forwarded contract; slices are built only for non-zero counts and non-NULL pointers.
+    unsafe {
+        guard::<M>(c, F, |inst| {
+            let unk = match array_args(
+                inst,
+                Fmi2Fn::GetDirectionalDerivative,
+                nu,
+                &[
+                    ("vUnknown_ref", unknowns.is_null()),
+                    ("dvUnknown", dv_unknown.is_null()),
+                ],
+            ) {
+                Err(s) => return s,
+                Ok(false) => return Status::Ok,
+                Ok(true) => std::slice::from_raw_parts(unknowns, nu),
+            };
+            let (kn, dk): (&[u32], &[f64]) = match array_args(
+                inst,
+                Fmi2Fn::GetDirectionalDerivative,
+                nk,
+                &[
+                    ("vKnown_ref", knowns.is_null()),
+                    ("dvKnown", dv_known.is_null()),
+                ],
+            ) {
+                Err(s) => return s,
+                Ok(false) => (&[], &[]),
+                Ok(true) => (
+                    std::slice::from_raw_parts(knowns, nk),
+                    std::slice::from_raw_parts(dv_known, nk),
+                ),
+            };
+            let out = std::slice::from_raw_parts_mut(dv_unknown, nu);
+            inst.directional_derivative(unk, kn, dk, out)
+        })
+    }
+}
