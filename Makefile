@@ -67,10 +67,11 @@ rust-test: fmu
 memcheck: fmu
 	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
 
-## check-fmus: fmu-check on both shipped FMUs (text report; JSON with --json)
+## check-fmus: fmu-check on every shipped FMU of the registry (text report; JSON with --json)
 check-fmus: fmu
-	target/release/fmu-check target/fmu/LeachateRobot.fmu --sequences 2000
-	target/release/fmu-check target/fmu/ClogContact.fmu --sequences 2000
+	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
+	  [ "$$role" = shipped ] || continue; target/release/fmu-check target/fmu/$$id.fmu --sequences 2000 < /dev/null; \
+	done
 
 ## mutants: cargo-mutants on model-description and fmu-src (installs cargo-mutants 27.1.0 if missing), reports in target/mutants/<crate>
 mutants:
