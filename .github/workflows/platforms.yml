@@ -39,6 +39,7 @@ jobs:
       - run: python3 -m venv .venv && .venv/bin/pip install ziglang==0.15.2 cargo-zigbuild==0.24.1
       - run: cargo build --release -p cargo-fmu -p fmu-check
       - run: |
+          set -eo pipefail
           export PATH="$PWD/target/release:$PWD/.venv/bin:$PATH"
           cargo fmu list | while IFS=$'\t' read -r id role manifest; do
             [ "$role" = shipped ] || continue

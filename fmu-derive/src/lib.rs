@@ -225,6 +225,12 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 (&f.ty, xyz.then_some(3))
             }
         };
+        if len.is_none() && a.stride.is_some() {
+            return Err(Error::new_spanned(
+                f,
+                format!("'{fstr}' is a single variable: stride is for arrays"),
+            ));
+        }
         if let (Some(n), Some(name)) = (len, &a.name) {
             let v = name.value();
             if !v.contains("{}") && !v.contains("{xyz}") {
@@ -255,11 +261,24 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                     ));
                 }
             }
-            let prefix = a
-                .prefix
-                .as_ref()
-                .map(|p| p.value())
-                .unwrap_or_else(|| format!("{fstr}."));
+            // default: `field.`, or `field[{}].` for an array of blocks
+            let prefix = a.prefix.as_ref().map(|p| p.value()).unwrap_or_else(|| {
+                if len.is_some() {
+                    format!("{fstr}[{{}}].")
+                } else {
+                    format!("{fstr}.")
+                }
+            });
+            if let (Some(p), Some(_)) = (&a.prefix, len) {
+                if !prefix.contains("{}") {
+                    return Err(Error::new_spanned(
+                        p,
+                        format!(
+                            "'{fstr}' is an array of blocks: its prefix needs {{}} (1-based index)"
+                        ),
+                    ));
+                }
+            }
             let ty = elem_ty;
             body.push(match len {
                 None => quote_spanned! {f.span()=>
@@ -353,11 +372,14 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             }
         }
         used.push((vr, count, stride, vr_span, fstr.clone()));
-        let name = a
-            .name
-            .as_ref()
-            .map(|n| n.value())
-            .unwrap_or_else(|| fstr.clone());
+        // default: the field's name, `field[{}]` for an array
+        let name = a.name.as_ref().map(|n| n.value()).unwrap_or_else(|| {
+            if len.is_some() {
+                format!("{fstr}[{{}}]")
+            } else {
+                fstr.clone()
+            }
+        });
         let role = a.role.map(|r| r.0).unwrap_or(Role::Fixed);
         let mut chain = Vec::new();
         chain.push(match role {

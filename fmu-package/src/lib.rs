@@ -1,5 +1,5 @@
 //! Packaging any `FmuModel` into a `.fmu`, deterministic (same inputs, same bytes): what the
-//! repository's `packager` and `cargo fmu build` (through its generated helper) run.
+//! `cargo fmu build` runs through its generated helper, for this repository's FMUs too.
 //!
 //! Archive layout: `modelDescription.xml`, `binaries/<platform>/<id>.<so|dll|dylib>` (linux64 by
 //! default; any FMI 2.0 platform folders with [`package_platforms`]),

@@ -35,8 +35,8 @@
 //! compile error, so a new field cannot be forgotten):
 //!
 //! * `vr = N` — value reference, an offset from the block's base (required);
-//! * `name = "…"` — default: the field's name; `{}` stands for the 1-based element of an
-//!   array field and `{xyz}` for x, y, z;
+//! * `name = "…"` — default: the field's name (`field[{}]` for an array); `{}` stands for the
+//!   1-based element of an array field and `{xyz}` for x, y, z;
 //! * `fixed` (default), `tunable`, `input` or `output` (read only, no direct feedthrough) —
 //!   causality and variability;
 //! * `unit = "…"`, `display = "…"` (a display unit needs a unit), `quantity = "…"`;
@@ -44,7 +44,8 @@
 //! * `stride = N` — value references between array elements (default 1), `len = N` — the
 //!   element count of an indexable field that is not an array (`{xyz}` implies 3);
 //! * `group` — the field is itself a `Parameters` block (or an array of them): `vr` is its
-//!   base, `prefix = "…"` its name prefix (default: the field's name and a dot).
+//!   base, `prefix = "…"` its name prefix (default: `field.`, or `field[{}].` for an
+//!   array).
 //!
 //! The doc comment of a field is its description (required). Field types: `f64` (Real),
 //! `i32` and `usize` (Integer; a `usize` needs `min` ≥ 0), `bool` (Boolean), `String`

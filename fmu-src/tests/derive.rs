@@ -29,6 +29,9 @@ pub struct Tank {
     /// Operator's note
     #[fmu(vr = 9)]
     pub note: String,
+    /// Alarm levels (named by default alarm[1], alarm[2])
+    #[fmu(vr = 12, unit = "m")]
+    pub alarm: [f64; 2],
     #[fmu(skip)]
     pub steps: u64,
 }
@@ -95,6 +98,7 @@ impl FmuModel for Tank {
             outlet: 1,
             gauge: [0.1, 0.2, 0.3],
             note: "none".into(),
+            alarm: [0.8, 0.9],
             steps: 0,
         }
     }
@@ -133,6 +137,8 @@ fn the_derived_table_is_what_the_attributes_say() {
             (7, "gauge.y"),
             (8, "gauge.z"),
             (9, "note"),
+            (12, "alarm[1]"),
+            (13, "alarm[2]"),
             (4, "volume"),
         ]
     );

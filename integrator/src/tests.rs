@@ -324,7 +324,11 @@ fn every_accepted_step_is_reported_once_in_order_and_a_refusal_stops() {
         };
         let mut it = Integrator::new();
         let mut y = V1::new(1.0);
-        let e = it.advance(&mut q, &s, 0.0, 2.0, &mut y).unwrap_err();
+        let e = if past {
+            it.advance_past(&mut q, &s, 0.0, 2.0, &mut y).unwrap_err()
+        } else {
+            it.advance(&mut q, &s, 0.0, 2.0, &mut y).unwrap_err()
+        };
         match e.0 {
             Failure::Problem { t, message } => {
                 assert!(t <= 1.0 && message.contains("refused"), "{t} {message}");

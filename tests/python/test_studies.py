@@ -135,6 +135,11 @@ def test_a_case_that_records_nothing_takes_long_steps_and_the_same_maximum():
     assert long["comm_steps"] == 21 and short["comm_steps"] == 2000, (long, short)
     np.testing.assert_allclose(long["max_mm"], short["max_mm"], rtol=0, atol=1e-4)
     assert max(long["max_mm"]) > 0.3  # the 200 N step's overshoot is in it
+    # a case that switches the FMU's samples off keeps 0.01 s steps (its maximum is then only
+    # the communication points', which long steps would coarsen)
+    unsampled = {**base, "id": "unsampled", "params": {**base["params"], "tcp_error.sample_period": 0.0}}
+    (r,) = run_cases([unsampled], workers=0, progress=False)
+    assert r["comm_steps"] == 2000, r
 
 
 def test_the_coupled_run_converges_to_the_monolithic_reference():

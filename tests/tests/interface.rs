@@ -31,7 +31,7 @@ fn all() -> Vec<(Registered, String)> {
 }
 
 #[test]
-fn every_registered_fmu_is_snapshotted() {
+fn every_snapshot_belongs_to_a_registered_fmu() {
     let ids: Vec<String> = registry().into_iter().map(|r| r.id).collect();
     for f in std::fs::read_dir(snapshots()).unwrap() {
         let name = f.unwrap().file_name().into_string().unwrap();

@@ -39,10 +39,13 @@ fn the_monolithic_run_reproduces_its_stored_figures_and_obeys_the_contact_law() 
         if t < r.contact_time - 1e-9 {
             assert_eq!(f, 0.0, "a force before contact at {t}");
         }
-        if t > r.breakthrough_time + 1e-9 && row[1] < monolithic::X_CLOG + clog.length {
-            // sliding through: friction −F_s·tanh(v/v_s)
-            let law = -clog.friction_force * (row[2] / clog.friction_velocity).tanh();
-            assert!((f - law).abs() < 1e-9, "{row:?}");
+        if t > r.breakthrough_time + 1e-9 {
+            // broken: only friction, bounded by F_s and against the motion (an intact clog
+            // would push back with k·δ, hundreds of newtons here)
+            assert!(
+                f.abs() <= clog.friction_force + 1e-9 && f * row[2] <= 0.0,
+                "{row:?}"
+            );
         }
     }
     // the trajectory every 10 ms

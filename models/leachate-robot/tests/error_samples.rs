@@ -58,8 +58,9 @@ fn without_samples_long_steps_miss_the_transient_and_short_ones_are_unchanged() 
         coarse.max_error[0] * 1e6,
         r[0] * 1e6
     );
-    // at 10 ms steps the sample instants are the communication points: nothing is
-    // sampled twice and the result is the same to the bit
+    // at 10 ms steps the sample instants are the communication points, which the margin
+    // leaves to the communication-point tracking: with or without samples the result is the
+    // same to the bit
     let with = sc.simulate(0.01, |_| {}, |_, _| {}).unwrap();
     let without = sc
         .simulate(0.01, |m| m.config.error_sample_period = 0.0, |_, _| {})

@@ -22,9 +22,25 @@ fn one_forward_pass_serves_the_compensator_and_the_reference() {
                 let (c, tcp_ref) = p
                     .reported_command_and_reference(t, &sim.held, &m.inputs)
                     .unwrap();
-                let c_alone = p.reported_command(t, &sim.held, &m.inputs).unwrap();
-                assert_eq!(c, c_alone);
+                assert_eq!(c.theta_d, p.desired(t, &sim.held).unwrap());
                 assert_eq!(tcp_ref, forward(&p.model, &c.theta_d).tcp);
+                // the command's rate (which reuses the pass too) is the set-point's time
+                // derivative: central differences of the reported command
+                let full = p.command(t, &sim.held, &m.inputs).unwrap();
+                assert_eq!((full.theta_d, full.comp), (c.theta_d, c.comp));
+                if t > 0.0 {
+                    let dt = 1e-4;
+                    let at = |t: f64| {
+                        p.reported_command(t, &sim.held, &m.inputs)
+                            .unwrap()
+                            .theta_cmd
+                    };
+                    let fd = (at(t + dt) - at(t - dt)) / (2.0 * dt);
+                    let err = (fd - full.omega_cmd).abs().max();
+                    // (the compensation's own rate is a forward difference: 1e-4 relative)
+                    let scale = full.omega_cmd.abs().max();
+                    assert!(err < 1e-4 * scale + 1e-10, "{err:e} of {scale:e} at {t}");
+                }
                 let comp_alone =
                     compensation_angles(p.compensation, &p.belief, &c.theta_d, &m.inputs.force);
                 assert_eq!(

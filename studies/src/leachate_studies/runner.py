@@ -19,9 +19,11 @@ Every result carries ``max_mm`` (the FMU's running maximum of |tcp_error| per ax
 ``comm_steps`` (doSteps taken), ``wall_s`` and ``status``. The FMU takes that maximum every ``tcp_error.sample_period`` (10 ms)
 from its own dense output whatever the communication step, so a case that records nothing and
 names no ``step`` is run in communication steps of up to ``LONG_STEP`` seconds, cut at its event
-times: a few doSteps instead of 4000, the same maximum (within 0.1 µm of the 10 ms run). With
-``record``, or an FMU without ``tcp_error.sample_period``, the step is 0.01 s unless the case names
-one. A case whose FMU call fails returns
+times: a few doSteps instead of 4000, the same maximum (within 0.1 µm of the 10 ms run, for events
+on the 10 ms grid: long steps set an event's inputs at its exact time, 0.01 s steps at the first
+communication point at or after it). With ``record``, or an FMU that samples less often than every
+10 ms (``tcp_error.sample_period`` absent, 0, or set longer by the case), the step is 0.01 s unless
+the case names one. A case whose FMU call fails returns
 ``status: "error"`` and ``error`` (the call, its status and the FMU's own log messages)
 instead of raising, and the next case gets a fresh instance.
 """
@@ -195,11 +197,19 @@ class Runner:
         return CaseError(f"{what} returned fmi2{STATUS[status] if 0 <= status < len(STATUS) else status} "
                          f"(FMU log: {log})")
 
+    def _sample_period(self, case: dict) -> float:
+        """The FMU's error sample period for this case (0 when it has none): long steps keep
+        the 10 ms maximum only when the FMU samples at least that often."""
+        v = self.vars.get("tcp_error.sample_period")
+        if v is None:
+            return 0.0
+        return float(case.get("params", {}).get("tcp_error.sample_period", v.start))
+
     def run(self, case: dict) -> dict:
         """Runs one case; raises CaseError (or fmpy's exception) when an FMU call fails."""
         stop = float(case.get("stop", 40.0))
         record = list(case.get("record", []))
-        long = "step" not in case and not record and "tcp_error.sample_period" in self.vars
+        long = "step" not in case and not record and 0.0 < self._sample_period(case) <= 0.01 + 1e-12
         h = LONG_STEP if long else float(case.get("step", 0.01))
         if not (h > 0.0 and stop > 0.0 and np.isfinite(stop / h)):
             raise CaseError(f"stop {stop} s and step {h} s must be positive")
