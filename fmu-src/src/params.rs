@@ -127,66 +127,16 @@ impl<M: 'static, S: ?Sized + 'static> Block<M, S> {
     fn name(&self, name: &str) -> String {
         format!("{}{name}", self.prefix)
     }
-
-    /// A Real read and written through `S`.
-    pub fn real(
-        &self,
-        vr: u32,
-        name: &str,
-        get: impl Fn(&S) -> f64 + Send + Sync + 'static,
-        set: impl Fn(&mut S, f64) + Send + Sync + 'static,
-    ) -> Variable<M> {
-        let (g, gm) = (self.get.clone(), self.get_mut.clone());
-        Variable::real(self.vr + vr, &self.name(name), move |m| get(g(m)))
-            .set_real(move |m, x| set(gm(m), x))
-    }
-
-    /// An Integer read and written through `S`.
-    pub fn integer(
-        &self,
-        vr: u32,
-        name: &str,
-        get: impl Fn(&S) -> i32 + Send + Sync + 'static,
-        set: impl Fn(&mut S, i32) + Send + Sync + 'static,
-    ) -> Variable<M> {
-        let (g, gm) = (self.get.clone(), self.get_mut.clone());
-        Variable::integer(self.vr + vr, &self.name(name), move |m| get(g(m)))
-            .set_integer(move |m, x| set(gm(m), x))
-    }
-
-    /// A Boolean read and written through `S`.
-    pub fn boolean(
-        &self,
-        vr: u32,
-        name: &str,
-        get: impl Fn(&S) -> bool + Send + Sync + 'static,
-        set: impl Fn(&mut S, bool) + Send + Sync + 'static,
-    ) -> Variable<M> {
-        let (g, gm) = (self.get.clone(), self.get_mut.clone());
-        Variable::boolean(self.vr + vr, &self.name(name), move |m| get(g(m)))
-            .set_boolean(move |m, x| set(gm(m), x))
-    }
-
-    /// A String read and written through `S`.
-    pub fn string(
-        &self,
-        vr: u32,
-        name: &str,
-        get: impl Fn(&S) -> String + Send + Sync + 'static,
-        set: impl Fn(&mut S, String) + Send + Sync + 'static,
-    ) -> Variable<M> {
-        let (g, gm) = (self.get.clone(), self.get_mut.clone());
-        Variable::string(self.vr + vr, &self.name(name), move |m| get(g(m)))
-            .set_string(move |m, x| set(gm(m), x))
-    }
 }
 
-macro_rules! read_only {
-    ($($(#[$doc:meta])* $fn:ident: $ty:ty => $ctor:ident;)*) => {
+// For each base type: `read_<type>` (an output: nothing sets it) and `<type>` (read and
+// written), both through `S`.
+macro_rules! accessors {
+    ($($ty:ty => $rw:ident, $ro:ident, $ctor:ident, $set:ident;)*) => {
         impl<M: 'static, S: ?Sized + 'static> Block<M, S> {
             $(
-                $(#[$doc])*
-                pub fn $fn(
+                #[doc = concat!("A variable of `", stringify!($ty), "` read through `S` (nothing sets it).")]
+                pub fn $ro(
                     &self,
                     vr: u32,
                     name: &str,
@@ -195,20 +145,28 @@ macro_rules! read_only {
                     let g = self.get.clone();
                     Variable::$ctor(self.vr + vr, &self.name(name), move |m| get(g(m)))
                 }
+
+                #[doc = concat!("A variable of `", stringify!($ty), "` read and written through `S`.")]
+                pub fn $rw(
+                    &self,
+                    vr: u32,
+                    name: &str,
+                    get: impl Fn(&S) -> $ty + Send + Sync + 'static,
+                    set: impl Fn(&mut S, $ty) + Send + Sync + 'static,
+                ) -> Variable<M> {
+                    let gm = self.get_mut.clone();
+                    self.$ro(vr, name, get).$set(move |m, x| set(gm(m), x))
+                }
             )*
         }
     };
 }
 
-read_only! {
-    /// A Real read through `S` (an output: nothing sets it).
-    read_real: f64 => real;
-    /// An Integer read through `S`.
-    read_integer: i32 => integer;
-    /// A Boolean read through `S`.
-    read_boolean: bool => boolean;
-    /// A String read through `S`.
-    read_string: String => string;
+accessors! {
+    f64 => real, read_real, real, set_real;
+    i32 => integer, read_integer, integer, set_integer;
+    bool => boolean, read_boolean, boolean, set_boolean;
+    String => string, read_string, string, set_string;
 }
 
 /// The name of element `i` (0-based) of an array variable: `{}` → i + 1, `{xyz}` → x, y, z.

@@ -214,17 +214,12 @@ impl Plant {
         (comp, theta_d + comp + self.offsets)
     }
 
-    /// The command at time t without its rate ([`Plant::command`] adds it): what outputs
-    /// report at a communication point inside an integration step already taken (the
-    /// next step starts from that step's end, never from here). It skips the IK rate and
-    /// the compensation's directional derivative, half of the command's cost.
-    pub fn reported_command(&self, t: f64, held: &Vec5, inp: &Inputs) -> Result<Command, String> {
-        Ok(self.reported_parts(t, held, inp)?.0)
-    }
-
-    /// [`Plant::reported_command`] and the reference TCP, forward(θ_d), which the outputs
-    /// report: one forward pass serves both when the compensator makes one too.
-    pub fn reported_command_and_reference(
+    /// The command at time t without its rate ([`Plant::command`] adds it), and the reference
+    /// TCP forward(θ_d): what outputs report at a communication point inside an integration
+    /// step already taken (the next step starts from that step's end, never from here). It
+    /// skips the IK rate and the compensation's directional derivative, half of the command's
+    /// cost, and one forward pass serves the compensator and the reference when it makes one.
+    pub fn reported_command(
         &self,
         t: f64,
         held: &Vec5,
@@ -534,7 +529,7 @@ impl Plant {
     }
 
     /// [`Plant::outputs`] with the reference TCP forward(θ_d) already computed
-    /// ([`Plant::reported_command_and_reference`]).
+    /// ([`Plant::reported_command`]).
     pub fn outputs_with_reference(
         &self,
         y: &Y,

@@ -750,7 +750,7 @@ impl Simulator {
                     // for the outputs only: the next step starts from the end of the
                     // one taken (`ahead`), or after a restart from a fresh command
                     let (cmd, tcp_ref) = plant
-                        .reported_command_and_reference(t1, &self.held, inp)
+                        .reported_command(t1, &self.held, inp)
                         .map_err(StepError::Failed)?;
                     self.last_inputs = Some((*inp, self.held));
                     let sampled = sampler.map(|s| s.max);
@@ -815,7 +815,7 @@ impl Simulator {
                 Ok(v) => (v.t_end, v.last_start, v.stats),
                 Err((f, st)) => return Err(fail(self, f, st)),
             };
-            let (y_now, cmd, ahead) = if t_end > t1 {
+            let (y_now, (cmd, tcp_ref), ahead) = if t_end > t1 {
                 let f0 = stepper.rhs(t_last, &y_last).map_err(StepError::Failed)?;
                 let f1 = stepper.rhs(t_end, &y).map_err(StepError::Failed)?;
                 let a = Ahead {
@@ -827,15 +827,20 @@ impl Simulator {
                     f1,
                     cmd1: stepper.command(t_end).map_err(StepError::Failed)?,
                 };
-                let cmd = stepper.command(t1).map_err(StepError::Failed)?;
-                (a.at(t1), cmd, Some(a))
+                // t1 lies inside the step just taken: the next step starts from its end
+                // (`ahead`), so the outputs need only the reported command
+                let reported = plant
+                    .reported_command(t1, &self.held, inp)
+                    .map_err(StepError::Failed)?;
+                (a.at(t1), (reported.0, Some(reported.1)), Some(a))
             } else {
-                (y, stepper.command(t1).map_err(StepError::Failed)?, None)
+                let cmd = stepper.command(t1).map_err(StepError::Failed)?;
+                (y, (cmd, None), None)
             };
             let sampled = stepper.sampler.map(|s| s.max);
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
-            return self.finish(y_now, cmd, (None, sampled), t1, stats, inp);
+            return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp);
         }
         let r = self
             .integrator

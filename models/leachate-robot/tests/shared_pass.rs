@@ -19,9 +19,7 @@ fn one_forward_pass_serves_the_compensator_and_the_reference() {
             let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
             let p = &sim.plant;
             for t in [0.0, 3.3, 17.25, 39.9] {
-                let (c, tcp_ref) = p
-                    .reported_command_and_reference(t, &sim.held, &m.inputs)
-                    .unwrap();
+                let (c, tcp_ref) = p.reported_command(t, &sim.held, &m.inputs).unwrap();
                 assert_eq!(c.theta_d, p.desired(t, &sim.held).unwrap());
                 assert_eq!(tcp_ref, forward(&p.model, &c.theta_d).tcp);
                 // the command's rate (which reuses the pass too) is the set-point's time
@@ -33,6 +31,7 @@ fn one_forward_pass_serves_the_compensator_and_the_reference() {
                     let at = |t: f64| {
                         p.reported_command(t, &sim.held, &m.inputs)
                             .unwrap()
+                            .0
                             .theta_cmd
                     };
                     let fd = (at(t + dt) - at(t - dt)) / (2.0 * dt);
