@@ -214,6 +214,50 @@ def test_a_worker_with_two_threads_gives_each_its_own_instance():
     assert [r["max_mm"] for r in res] == [r["max_mm"] for r in alone]
 
 
+def test_threads_of_one_worker_read_model_descriptions_one_at_a_time():
+    """Threads of one worker that build runners at once must not read model descriptions at
+    once: fmpy's reader builds an lxml XMLSchema, which is not thread-safe (in CI two threads
+    failed with "Document is not valid XML Schema", and lxml kept failing for the rest of the
+    process). Runs in a fresh process, as a worker would; the reader is wrapped to widen the
+    window and to count how many threads are inside it."""
+    code = r"""
+import sys, threading, time
+import leachate_studies.runner as runner
+from leachate_studies.cluster import FmuPackage, run_batch
+inside, most, guard = [0], [0], threading.Lock()
+real = runner.read_model_description
+def counting(*args, **kw):
+    with guard:
+        inside[0] += 1
+        most[0] = max(most[0], inside[0])
+    try:
+        time.sleep(0.05)
+        return real(*args, **kw)
+    finally:
+        with guard:
+            inside[0] -= 1
+runner.read_model_description = counting
+pkg = FmuPackage(sys.argv[1])
+gate = threading.Barrier(3)
+errors = []
+def build():
+    gate.wait()
+    try:
+        run_batch(pkg.key, pkg.data, "race", [])
+    except Exception as e:
+        errors.append(repr(e))
+threads = [threading.Thread(target=build) for _ in range(3)]
+for t in threads: t.start()
+for t in threads: t.join()
+print(most[0], len(errors), errors[:1])
+"""
+    out = subprocess.run([sys.executable, "-c", code, str(ROBOT_FMU)], capture_output=True,
+                         text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    most, errors = out.stdout.split()[:2]
+    assert (most, errors) == ("1", "0"), out.stdout
+
+
 def test_montecarlo_survives_a_lost_worker(bare):
     out = bare.tmp / "mc"
     results = out / "montecarlo.jsonl"

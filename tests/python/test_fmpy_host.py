@@ -95,8 +95,14 @@ def test_start_values_match_the_documented_defaults(any_fmu):
     fmu.freeInstance()
 
 
+# fmpy's read_model_description builds an lxml XMLSchema, which is not thread-safe: two threads
+# reading at once can fail, and leave lxml failing for the rest of the process.
+_READ_LOCK = threading.Lock()
+
+
 def _slave(path, name="instance"):
-    md = read_model_description(path)
+    with _READ_LOCK:
+        md = read_model_description(path)
     unzipdir = extract(path)
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)

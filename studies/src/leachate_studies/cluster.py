@@ -50,11 +50,17 @@ CACHE = "leachate-studies"
 def _process_state():
     """Per-process store of runners, kept in sys.modules: a function unpickled by value has
     no importable module of its own whose globals would survive between tasks."""
-    state = sys.modules.get("_leachate_studies_worker")
+    name = "_leachate_studies_worker"
+    state = sys.modules.get(name)
     if state is None:
-        state = types.ModuleType("_leachate_studies_worker")
-        state.runners = {}
-        sys.modules[state.__name__] = state
+        fresh = types.ModuleType(name)
+        fresh.runners = {}
+        # fmpy validates a model description with lxml's XMLSchema, whose schema parser is not
+        # thread-safe: two threads of one worker building runners at once made it fail
+        # ("Document is not valid XML Schema"). Runners are built one at a time.
+        fresh.build_lock = threading.Lock()
+        # setdefault is atomic: two threads arriving at once share the one that got there first
+        state = sys.modules.setdefault(name, fresh)
     return state
 
 
@@ -91,7 +97,8 @@ def run_batch(key: str, data: bytes, name: str, cases: list[dict]) -> list[dict]
     One runner per worker *thread*: a worker with several threads runs several batches at
     once, and FMI allows one call at a time per instance. A runner made by an older version of
     this code (a long-lived worker serving a new study) is replaced."""
-    runners = _process_state().runners
+    state = _process_state()
+    runners = state.runners
     slot = (key, threading.get_ident())
     runner = runners.get(slot)
     if runner is not None and type(runner) is not Runner:
@@ -101,7 +108,8 @@ def run_batch(key: str, data: bytes, name: str, cases: list[dict]) -> list[dict]
             pass
         runner = None
     if runner is None:
-        runner = Runner(unzipdir=str(install_fmu(key, data)), name=name)
+        with state.build_lock:
+            runner = Runner(unzipdir=str(install_fmu(key, data)), name=name)
         runners[slot] = runner
     who = f"{socket.gethostname()}:{os.getpid()}"
     out = []
