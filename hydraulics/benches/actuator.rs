@@ -7,7 +7,8 @@ fn bench(c: &mut Criterion) {
     let a = Actuator::new(defaults::joint(2)).unwrap();
     let s = ActuatorState {
         spool: 0.2,
-        p_load: 5e6,
+        p_a: 13e6,
+        p_b: 8e6,
         omega: 0.05,
         theta: 0.6,
     };

@@ -13,7 +13,7 @@ fn settle(r: &Rig, theta: f64) -> f64 {
         r.at_rest(theta - 1e-3),
         0.0,
         8.0,
-        1e-4,
+        2e-5,
         &Drive::Position(&target),
         |_, _, _| {},
     );
@@ -26,13 +26,13 @@ fn main() {
         r.at_rest(0.6 - 1e-3),
         0.0,
         6.0,
-        1e-4,
+        2e-5,
         &Drive::Position(&|_| (0.6, 0.0)),
         |_, _, _| {},
     );
     println!(
         "J2 holding 4000 N·m: p_L = {:.3} MPa (supply 21 MPa)",
-        s.act.p_load / 1e6
+        s.act.p_load() / 1e6
     );
     let r = rig(ServoParams::default(), 1000.0);
     let mut top: f64 = 0.0;
@@ -40,7 +40,7 @@ fn main() {
         r.at_rest(0.6),
         0.0,
         1.0,
-        1e-4,
+        2e-5,
         &Drive::OpenLoop(1.0),
         |_, s, _| top = top.max(s.act.omega),
     );

@@ -1,27 +1,50 @@
-//! One valve-controlled hydraulic rotary actuator: spool, load pressure, motor + reducer.
+//! One valve-controlled hydraulic rotary actuator: spool, two chamber pressures, motor and
+//! reducer, with the valves that keep the chambers inside their physical range.
 //!
 //! | symbol | field | unit |
 //! |---|---|---|
 //! | τ_v | `spool_time_constant` | s |
 //! | db | `deadband` | 1 (fraction of full command) |
-//! | Q_N, Δp_N | `rated_flow`, `rated_pressure_drop` | m³/s, Pa |
-//! | p_t | `tank_pressure` | Pa |
-//! | V_t, β, C_tm | `volume`, `bulk_modulus`, `leakage` | m³, Pa, m³/(s·Pa) |
+//! | Q_N, Δp_N | `rated_flow`, `rated_pressure_drop` | m³/s, Pa (both lands together) |
+//! | p_t | `tank_pressure` | Pa (absolute) |
+//! | V_t, β, C_tm | `volume`, `bulk_modulus`, `leakage` | m³ (both chambers), Pa, m³/(s·Pa) |
 //! | D_m, J_m, b_m | `displacement`, `motor_inertia`, `motor_viscous` | m³/rad, kg·m², N·m·s/rad |
 //! | N, η | `ratio`, `efficiency` | 1 |
+//! | p_r, Δp_r | `relief_pressure`, `relief_override` | Pa |
+//! | Δp_m | `makeup_drop` | Pa |
+//! | ω_s | `friction_velocity` | rad/s (link-referred) |
 //!
-//! Equations (states x_v, p_L, ω, θ; θ and ω link-referred, θ_m = N·θ):
+//! States x_v, p_A, p_B, ω, θ (θ and ω link-referred, θ_m = N·θ; pressures absolute).
+//! The valve is a critical-centre 4-way valve of four matched lands, each passing
+//! `q(x, Δp) = K·|x|·rsqrt(Δp)` with `K = Q_N·sqrt(2/Δp_N)` (so the pair passes Q_N at a
+//! total drop Δp_N): for x ≥ 0 the lands P→A and B→T are open, for x < 0 P→B and A→T.
+//! `rsqrt` is signed, so a land passes oil backwards when its drop reverses (a chamber
+//! above the supply pushes oil back into it).
 //!
 //! ```text
-//! τ_v·ẋ_v        = db(sat(u)) − x_v
-//! Q_L            = Q_N·x_v·rsqrt((p_s − p_t − sgn(x_v)·p_L)/Δp_N)
-//! (V_t/4β)·ṗ_L   = Q_L − D_m·N·ω − C_tm·p_L
-//! J_m·N·ω̇        = η·D_m·p_L − b_m·N·ω − τ_load/N
-//! θ̇              = ω
+//! τ_v·ẋ_v          = db(sat(u)) − x_v
+//! Q_A              = q_PA − q_AT           (net valve flow into A)
+//! Q_B              = q_BT − q_PB           (net valve flow out of B)
+//! (V_t/2β)·ṗ_A     = Q_A − D_m·N·ω − C_tm·p_L − Q_r + Q_mA
+//! (V_t/2β)·ṗ_B     = −Q_B + D_m·N·ω + C_tm·p_L + Q_r + Q_mB,     p_L = p_A − p_B
+//! Q_r              = G_r·(ramp(p_L − p_r) − ramp(−p_L − p_r)),   G_r = Q_N/Δp_r   (cross-port relief)
+//! Q_mA             = G_m·ramp(p_t − p_A),                        G_m = Q_N/Δp_m   (make-up check valve)
+//! J_m·N·ω̇          = D_m·p_L − τ_f − b_m·N·ω − τ_load/N
+//! τ_f              = (1 − η)·max(|D_m·p_L|, |τ_load/N|)·ω/sqrt(ω² + ω_s²)   (reducer mesh friction)
+//! θ̇                = ω
 //! ```
-//! with τ_load the torque the compliant joint applies at the reducer output. At rest
-//! the actuator holds τ_load = N·η·D_m·p_L.
-use crate::valve::{deadband, deadband_slope, orifice_flow, orifice_flow_partials};
+//! `ramp` is the C¹ ramp (0 below 0, x²/2ε up to ε = δ, x − ε/2 above). The mesh friction is
+//! four-quadrant: when the motor drives the load (motoring) the larger torque is the
+//! motor's and the load receives η·D_m·p_L; when the load drives the motor (lowering, or
+//! pushed by a tool force) the larger torque is the load's and the motor receives
+//! η·τ_load/N. The loss τ_f·N·ω is never negative whichever side drives. At rest the
+//! friction vanishes (it is regularised over ω_s), so the actuator holds
+//! τ_load = N·D_m·p_L. [`Actuator::power`] returns every power flow; their balance is exact.
+//!
+//! With p_A + p_B = p_s + p_t (the symmetric state a matched valve keeps) the load pressure
+//! obeys the single-pressure model `(V_t/4β)·ṗ_L = Q_L − D_m·N·ω − C_tm·p_L` with
+//! `Q_L = Q_N·x·rsqrt((p_s − p_t − sgn(x)·p_L)/Δp_N)`; the tests check this equivalence.
+use crate::valve::{deadband, deadband_slope, regularized_sqrt, regularized_sqrt_slope};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -35,22 +58,22 @@ pub struct ActuatorParams {
     /// Valve deadband, half width as a fraction of full command
     #[fmu(vr = 1, unit = "1", display = "%", min = 0.0)]
     pub deadband: f64,
-    /// Rated valve flow at the rated pressure drop
+    /// Rated valve flow at the rated pressure drop (both lands)
     #[fmu(vr = 2, name = "Q_N", unit = "m3/s", display = "L/min", min = 1e-9)]
     pub rated_flow: f64,
-    /// Rated valve pressure drop
+    /// Rated valve pressure drop (both lands)
     #[fmu(vr = 3, name = "dp_N", unit = "Pa", display = "MPa", min = 1.0)]
     pub rated_pressure_drop: f64,
-    /// Tank pressure
+    /// Tank pressure (absolute)
     #[fmu(vr = 12, name = "p_tank", unit = "Pa", display = "MPa", min = 0.0)]
     pub tank_pressure: f64,
-    /// Trapped oil volume
+    /// Trapped oil volume of both chambers and their lines
     #[fmu(vr = 4, name = "V_t", unit = "m3", display = "L", min = 1e-9)]
     pub volume: f64,
     /// Oil bulk modulus
     #[fmu(vr = 5, name = "beta", unit = "Pa", display = "MPa", min = 1.0)]
     pub bulk_modulus: f64,
-    /// Motor leakage coefficient
+    /// Motor cross-port leakage coefficient
     #[fmu(vr = 6, name = "C_tm", unit = "m3/(s.Pa)", min = 0.0)]
     pub leakage: f64,
     /// Motor displacement
@@ -71,14 +94,25 @@ pub struct ActuatorParams {
     /// Reducer ratio
     #[fmu(vr = 10, name = "N", min = 1e-3)]
     pub ratio: f64,
-    /// Reducer efficiency
+    /// Reducer efficiency (either direction of power flow)
     #[fmu(vr = 11, name = "eta", unit = "1", display = "%", min = 1e-3)]
     pub efficiency: f64,
-    /// Pressure scale δ of the regularised square root (Pa).
+    /// Cross-port relief valve setting (load pressure at which it cracks)
+    #[fmu(vr = 13, name = "p_relief", unit = "Pa", display = "MPa", min = 1.0)]
+    pub relief_pressure: f64,
+    /// Pressure rise above the relief setting that passes the rated flow
+    #[fmu(vr = 14, name = "dp_relief", unit = "Pa", display = "MPa", min = 1.0)]
+    pub relief_override: f64,
+    /// Chamber pressure below tank at which a make-up check valve passes the rated flow
+    #[fmu(vr = 15, name = "dp_makeup", unit = "Pa", display = "MPa", min = 1.0)]
+    pub makeup_drop: f64,
+    /// Velocity over which the reducer's mesh friction is regularised (link-referred)
+    #[fmu(vr = 16, name = "omega_s", unit = "rad/s", display = "deg/s", min = 1e-9)]
+    pub friction_velocity: f64,
+    /// Pressure scale δ of the regularised square root and of the valves' ramps (Pa).
     #[fmu(skip)]
     pub regularization: f64,
 }
-
 /// A parameter that cannot be right, named.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParamError {
@@ -99,39 +133,158 @@ impl std::error::Error for ParamError {}
 pub struct ActuatorState {
     /// Spool position, normalised to [−1, 1].
     pub spool: f64,
-    /// Load pressure p_A − p_B (Pa).
-    pub p_load: f64,
+    /// Chamber A pressure, absolute (Pa).
+    pub p_a: f64,
+    /// Chamber B pressure, absolute (Pa).
+    pub p_b: f64,
     /// Motor-side angular velocity, link-referred (rad/s).
     pub omega: f64,
     /// Motor-side angle, link-referred (rad).
     pub theta: f64,
 }
 
+impl ActuatorState {
+    /// Chambers at load pressure `p_load` about the mean (p_s + p_t)/2 that a matched valve
+    /// keeps; everything else zero.
+    pub fn with_load(p_load: f64, p_supply: f64, p_tank: f64) -> ActuatorState {
+        let mean = 0.5 * (p_supply + p_tank);
+        ActuatorState {
+            p_a: mean + 0.5 * p_load,
+            p_b: mean - 0.5 * p_load,
+            ..Default::default()
+        }
+    }
+
+    /// Load pressure p_A − p_B (Pa).
+    pub fn p_load(&self) -> f64 {
+        self.p_a - self.p_b
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ActuatorInput {
     /// Valve command, nominally [−1, 1].
     pub command: f64,
-    /// Supply pressure (Pa).
+    /// Supply pressure, absolute (Pa).
     pub p_supply: f64,
     /// Torque of the joint spring on the reducer output (N·m).
     pub tau_load: f64,
 }
 
-/// Time derivatives of the four states, in [`ActuatorState`] order.
-pub type Derivative = [f64; 4];
+/// Number of actuator states.
+pub const NS: usize = 5;
+
+/// Time derivatives of the states, in [`ActuatorState`] order.
+pub type Derivative = [f64; NS];
 
 /// ∂(derivative)/∂(state) plus the columns for the command and the load torque.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Jacobian {
-    pub d_state: [[f64; 4]; 4],
-    pub d_command: [f64; 4],
-    pub d_tau_load: [f64; 4],
+    pub d_state: [[f64; NS]; NS],
+    pub d_command: [f64; NS],
+    pub d_tau_load: [f64; NS],
+}
+
+/// The flows of one actuator (m³/s), each signed in its named direction.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Flows {
+    /// Through the open supply land P→A or P→B (negative: pushed back into the supply).
+    pub supply: f64,
+    /// Into the tank: the open return land A→T or B→T, less what the make-up valves draw.
+    pub tank: f64,
+    /// Net valve flow into chamber A.
+    pub into_a: f64,
+    /// Net valve flow out of chamber B.
+    pub out_of_b: f64,
+    /// Load flow (into_a + out_of_b)/2.
+    pub load: f64,
+    /// Through the cross-port relief valves, A→B (negative: B→A).
+    pub relief: f64,
+    /// Through the make-up check valves from the tank into A and into B.
+    pub makeup: [f64; 2],
+    /// Cross-port leakage A→B.
+    pub leakage: f64,
+    /// Power dissipated in the four lands (W, never negative).
+    pub throttling: f64,
+}
+
+/// Power flows of one actuator (W). `supply` = every other term, exactly:
+/// losses (never negative), the power to the load and the rates of stored energy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Power {
+    /// Hydraulic power drawn, p_s·Q_supply − p_t·Q_tank.
+    pub supply: f64,
+    /// Dissipated across the valve lands.
+    pub throttling: f64,
+    /// Dissipated by cross-port leakage, C_tm·p_L².
+    pub leakage: f64,
+    /// Dissipated in the relief valves.
+    pub relief: f64,
+    /// Dissipated in the make-up check valves.
+    pub makeup: f64,
+    /// Dissipated by the reducer's mesh friction, τ_f·N·ω.
+    pub mesh_friction: f64,
+    /// Dissipated by the motor's viscous friction, b_m·(N·ω)².
+    pub viscous: f64,
+    /// Delivered to the joint spring, τ_load·ω.
+    pub to_load: f64,
+    /// d/dt of the oil's compression energy, (V_t/2)(p_A² + p_B²)/(2β).
+    pub oil_rate: f64,
+    /// d/dt of the motor's kinetic energy, J_m·(N·ω)²/2.
+    pub kinetic_rate: f64,
+}
+
+impl Power {
+    /// Every dissipated term summed.
+    pub fn losses(&self) -> f64 {
+        self.throttling
+            + self.leakage
+            + self.relief
+            + self.makeup
+            + self.mesh_friction
+            + self.viscous
+    }
 }
 
 /// An actuator: validated parameters with derived constants.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Actuator {
     pub params: ActuatorParams,
+}
+
+/// The C¹ ramp: 0 for x ≤ 0, x²/2ε up to ε, x − ε/2 beyond; and its slope.
+fn ramp(x: f64, eps: f64) -> (f64, f64) {
+    if x <= 0.0 {
+        (0.0, 0.0)
+    } else if x < eps {
+        (0.5 * x * x / eps, x / eps)
+    } else {
+        (x - 0.5 * eps, 1.0)
+    }
+}
+
+/// Everything the right-hand side, its Jacobian and the power books share.
+struct Terms {
+    u: f64,
+    /// Land flows (m³/s) and their partials.
+    q_pa: f64,
+    q_bt: f64,
+    q_pb: f64,
+    q_at: f64,
+    into_a: f64,
+    out_of_b: f64,
+    /// ∂into_a/∂(x, p_A), ∂out_of_b/∂(x, p_B)
+    da: (f64, f64),
+    db: (f64, f64),
+    relief: f64,
+    d_relief: f64,
+    makeup: [f64; 2],
+    d_makeup: [f64; 2],
+    /// Mesh friction torque at the motor (N·m) and its partials.
+    tau_f: f64,
+    dtf_dw: f64,
+    dtf_dpl: f64,
+    dtf_dtau: f64,
 }
 
 impl ActuatorParams {
@@ -158,6 +311,18 @@ impl ActuatorParams {
             ("motor_inertia", self.motor_inertia, "must be positive"),
             ("ratio", self.ratio, "the reducer ratio must be positive"),
             ("regularization", self.regularization, "must be positive"),
+            (
+                "relief_pressure",
+                self.relief_pressure,
+                "the relief setting must be positive",
+            ),
+            ("relief_override", self.relief_override, "must be positive"),
+            ("makeup_drop", self.makeup_drop, "must be positive"),
+            (
+                "friction_velocity",
+                self.friction_velocity,
+                "must be positive",
+            ),
         ];
         for (name, value, why) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -206,48 +371,203 @@ impl Actuator {
         Ok(Actuator { params })
     }
 
-    /// The supply must exceed the tank pressure.
+    /// The supply pressure must be a pressure: finite and ≥ 0 (absolute). Any such
+    /// supply can be simulated; below the tank pressure the supply land passes oil
+    /// backwards and the arm sinks onto its end stops.
     pub fn check_supply(&self, p_supply: f64) -> Result<(), ParamError> {
-        if !(p_supply.is_finite() && p_supply > self.params.tank_pressure) {
+        if !(p_supply.is_finite() && p_supply >= 0.0) {
             return Err(ParamError {
                 name: "p_supply".into(),
                 value: p_supply,
-                why: "the supply pressure must exceed the tank pressure",
+                why: "the supply pressure (absolute) must be finite and ≥ 0",
             });
         }
         Ok(())
     }
 
-    /// Valve load flow (m³/s).
-    pub fn load_flow(&self, s: &ActuatorState, p_supply: f64) -> f64 {
+    /// Land coefficient K = Q_N·sqrt(2/Δp_N) (m³/(s·Pa^½)).
+    fn land_gain(&self) -> f64 {
+        self.params.rated_flow * (2.0 / self.params.rated_pressure_drop).sqrt()
+    }
+
+    fn terms(&self, s: &ActuatorState, i: &ActuatorInput) -> Terms {
         let p = &self.params;
-        orifice_flow(
-            s.spool,
-            s.p_load,
-            p_supply,
-            p.tank_pressure,
-            p.rated_flow,
-            p.rated_pressure_drop,
-            p.regularization,
+        let u = deadband(i.command, p.deadband);
+        let k = self.land_gain();
+        let dl = 0.5 * p.regularization;
+        let x = s.spool;
+        let (ps, pt) = (i.p_supply, p.tank_pressure);
+        let land = |dp: f64| (regularized_sqrt(dp, dl), regularized_sqrt_slope(dp, dl));
+        let (mut q_pa, mut q_bt, mut q_pb, mut q_at) = (0.0, 0.0, 0.0, 0.0);
+        let (into_a, out_of_b, da, db);
+        if x >= 0.0 {
+            let (ra, sa) = land(ps - s.p_a);
+            let (rb, sb) = land(s.p_b - pt);
+            q_pa = k * x * ra;
+            q_bt = k * x * rb;
+            into_a = q_pa;
+            out_of_b = q_bt;
+            da = (k * ra, -k * x * sa);
+            db = (k * rb, k * x * sb);
+        } else {
+            let (ra, sa) = land(s.p_a - pt);
+            let (rb, sb) = land(ps - s.p_b);
+            q_at = -k * x * ra;
+            q_pb = -k * x * rb;
+            into_a = -q_at;
+            out_of_b = -q_pb;
+            da = (k * ra, k * x * sa);
+            db = (k * rb, -k * x * sb);
+        }
+        let eps = p.regularization;
+        let pl = s.p_load();
+        let g_r = p.rated_flow / p.relief_override;
+        let (r1, s1) = ramp(pl - p.relief_pressure, eps);
+        let (r2, s2) = ramp(-pl - p.relief_pressure, eps);
+        let g_m = p.rated_flow / p.makeup_drop;
+        let (ma, sma) = ramp(pt - s.p_a, eps);
+        let (mb, smb) = ramp(pt - s.p_b, eps);
+        // mesh friction: (1 − η)·max(|D·p_L|, |τ_load/N|)·sw(ω)
+        let tm = p.displacement * pl;
+        let to = i.tau_load / p.ratio;
+        let ws = p.friction_velocity;
+        let root = (s.omega * s.omega + ws * ws).sqrt();
+        let sw = s.omega / root;
+        let dsw = ws * ws / (root * root * root);
+        let loss = 1.0 - p.efficiency;
+        let (big, dbig_dpl, dbig_dtau) = if tm.abs() >= to.abs() {
+            (tm.abs(), p.displacement * tm.signum(), 0.0)
+        } else {
+            (to.abs(), 0.0, to.signum() / p.ratio)
+        };
+        Terms {
+            u,
+            q_pa,
+            q_bt,
+            q_pb,
+            q_at,
+            into_a,
+            out_of_b,
+            da,
+            db,
+            relief: g_r * (r1 - r2),
+            d_relief: g_r * (s1 + s2),
+            makeup: [g_m * ma, g_m * mb],
+            d_makeup: [-g_m * sma, -g_m * smb],
+            tau_f: loss * big * sw,
+            dtf_dw: loss * big * dsw,
+            dtf_dpl: loss * dbig_dpl * sw,
+            dtf_dtau: loss * dbig_dtau * sw,
+        }
+    }
+
+    fn derivative_from(&self, s: &ActuatorState, i: &ActuatorInput, t: &Terms) -> Derivative {
+        let p = &self.params;
+        let c = 2.0 * p.bulk_modulus / p.volume;
+        let n = p.ratio;
+        let pl = s.p_load();
+        let motor = p.displacement * n * s.omega;
+        let leak = p.leakage * pl;
+        [
+            (t.u - s.spool) / p.spool_time_constant,
+            c * (t.into_a - motor - leak - t.relief + t.makeup[0]),
+            c * (-t.out_of_b + motor + leak + t.relief + t.makeup[1]),
+            (p.displacement * pl - t.tau_f - p.motor_viscous * n * s.omega - i.tau_load / n)
+                / (p.motor_inertia * n),
+            s.omega,
+        ]
+    }
+
+    /// The flows in state `s` with valve command `command` (the command only sets the
+    /// spool's target; the flows depend on the spool itself).
+    pub fn flows(&self, s: &ActuatorState, i: &ActuatorInput) -> Flows {
+        let t = self.terms(s, i);
+        let p = &self.params;
+        let (ps, pt) = (i.p_supply, p.tank_pressure);
+        Flows {
+            supply: t.q_pa + t.q_pb,
+            tank: t.q_at + t.q_bt - t.makeup[0] - t.makeup[1],
+            into_a: t.into_a,
+            out_of_b: t.out_of_b,
+            load: 0.5 * (t.into_a + t.out_of_b),
+            relief: t.relief,
+            makeup: t.makeup,
+            leakage: p.leakage * s.p_load(),
+            throttling: t.q_pa * (ps - s.p_a)
+                + t.q_bt * (s.p_b - pt)
+                + t.q_pb * (ps - s.p_b)
+                + t.q_at * (s.p_a - pt),
+        }
+    }
+
+    /// Load flow (m³/s): the mean of the valve's flow into A and out of B.
+    pub fn load_flow(&self, s: &ActuatorState, p_supply: f64) -> f64 {
+        self.flows(
+            s,
+            &ActuatorInput {
+                command: 0.0,
+                p_supply,
+                tau_load: 0.0,
+            },
         )
+        .load
     }
 
-    /// Flow drawn from the supply (m³/s): the flow through the metering land P→A or
-    /// P→B, equal in magnitude to the load flow of a symmetric critical-centre valve.
-    pub fn supply_flow(&self, s: &ActuatorState, p_supply: f64) -> f64 {
-        self.load_flow(s, p_supply).abs()
+    /// Every power flow of the actuator in state `s` (W).
+    pub fn power(&self, s: &ActuatorState, i: &ActuatorInput) -> Power {
+        let t = self.terms(s, i);
+        let d = self.derivative_from(s, i, &t);
+        let f = self.flows(s, i);
+        let p = &self.params;
+        let n = p.ratio;
+        let pt = p.tank_pressure;
+        let pl = s.p_load();
+        let wm = n * s.omega;
+        Power {
+            supply: i.p_supply * f.supply - pt * f.tank,
+            throttling: f.throttling,
+            leakage: f.leakage * pl,
+            relief: f.relief * pl,
+            makeup: f.makeup[0] * (pt - s.p_a) + f.makeup[1] * (pt - s.p_b),
+            mesh_friction: t.tau_f * wm,
+            viscous: p.motor_viscous * wm * wm,
+            to_load: i.tau_load * s.omega,
+            oil_rate: 0.5 * p.volume / p.bulk_modulus * (s.p_a * d[1] + s.p_b * d[2]),
+            kinetic_rate: p.motor_inertia * wm * n * d[3],
+        }
     }
 
-    /// Torque the actuator delivers at the reducer output at rest (N·m).
+    /// Oil compression energy of both chambers, (V_t/2)(p_A² + p_B²)/(2β) (J).
+    pub fn oil_energy(&self, s: &ActuatorState) -> f64 {
+        let p = &self.params;
+        0.25 * p.volume / p.bulk_modulus * (s.p_a * s.p_a + s.p_b * s.p_b)
+    }
+
+    /// Kinetic energy of the motor, J_m·(N·ω)²/2 (J).
+    pub fn kinetic_energy(&self, s: &ActuatorState) -> f64 {
+        let p = &self.params;
+        0.5 * p.motor_inertia * (p.ratio * s.omega).powi(2)
+    }
+
+    /// Torque the actuator delivers at the reducer output while it drives the load
+    /// (motoring: the mesh loses 1 − η of the motor's torque), N·m.
     pub fn joint_torque(&self, p_load: f64) -> f64 {
         let p = &self.params;
         p.ratio * p.efficiency * p.displacement * p_load
     }
 
-    /// Load pressure that holds `tau` at the joint (Pa).
+    /// Torque the actuator withstands while the load back-drives it (the mesh friction
+    /// helps: N·D_m·p_L/η), N·m.
+    pub fn backdriven_torque(&self, p_load: f64) -> f64 {
+        let p = &self.params;
+        p.ratio * p.displacement * p_load / p.efficiency
+    }
+
+    /// Load pressure that holds `tau` at the joint at rest, where the regularised mesh
+    /// friction vanishes: τ/(N·D_m) (Pa).
     pub fn holding_pressure(&self, tau: f64) -> f64 {
         let p = &self.params;
-        tau / (p.ratio * p.efficiency * p.displacement)
+        tau / (p.ratio * p.displacement)
     }
 
     /// Oil stiffness seen at the joint, 4β(N·D_m)²/V_t (N·m/rad).
@@ -265,20 +585,8 @@ impl Actuator {
 
     /// The right-hand side.
     pub fn derivative(&self, s: &ActuatorState, i: &ActuatorInput) -> Derivative {
-        let p = &self.params;
-        let u = deadband(i.command, p.deadband);
-        let q = self.load_flow(s, i.p_supply);
-        let c = 4.0 * p.bulk_modulus / p.volume;
-        let n = p.ratio;
-        [
-            (u - s.spool) / p.spool_time_constant,
-            c * (q - p.displacement * n * s.omega - p.leakage * s.p_load),
-            (p.efficiency * p.displacement * s.p_load
-                - p.motor_viscous * n * s.omega
-                - i.tau_load / n)
-                / (p.motor_inertia * n),
-            s.omega,
-        ]
+        let t = self.terms(s, i);
+        self.derivative_from(s, i, &t)
     }
 
     /// The right-hand side and its analytic Jacobian.
@@ -288,53 +596,47 @@ impl Actuator {
         i: &ActuatorInput,
     ) -> (Derivative, Jacobian) {
         let p = &self.params;
-        let u = deadband(i.command, p.deadband);
-        let q = self.load_flow(s, i.p_supply);
-        let (dq_dx, dq_dp, _) = orifice_flow_partials(
-            s.spool,
-            s.p_load,
-            i.p_supply,
-            p.tank_pressure,
-            p.rated_flow,
-            p.rated_pressure_drop,
-            p.regularization,
-        );
-        let c = 4.0 * p.bulk_modulus / p.volume;
+        let t = self.terms(s, i);
+        let d = self.derivative_from(s, i, &t);
+        let c = 2.0 * p.bulk_modulus / p.volume;
         let n = p.ratio;
         let jm = p.motor_inertia * n;
-        let d = [
-            (u - s.spool) / p.spool_time_constant,
-            c * (q - p.displacement * n * s.omega - p.leakage * s.p_load),
-            (p.efficiency * p.displacement * s.p_load
-                - p.motor_viscous * n * s.omega
-                - i.tau_load / n)
-                / jm,
-            s.omega,
-        ];
+        let dn = p.displacement * n;
+        let ct = p.leakage;
         let j = Jacobian {
             d_state: [
-                [-1.0 / p.spool_time_constant, 0.0, 0.0, 0.0],
+                [-1.0 / p.spool_time_constant, 0.0, 0.0, 0.0, 0.0],
                 [
-                    c * dq_dx,
-                    c * (dq_dp - p.leakage),
-                    -c * p.displacement * n,
+                    c * t.da.0,
+                    c * (t.da.1 - ct - t.d_relief + t.d_makeup[0]),
+                    c * (ct + t.d_relief),
+                    -c * dn,
+                    0.0,
+                ],
+                [
+                    -c * t.db.0,
+                    c * (ct + t.d_relief),
+                    c * (-t.db.1 - ct - t.d_relief + t.d_makeup[1]),
+                    c * dn,
                     0.0,
                 ],
                 [
                     0.0,
-                    p.efficiency * p.displacement / jm,
-                    -p.motor_viscous * n / jm,
+                    (p.displacement - t.dtf_dpl) / jm,
+                    -(p.displacement - t.dtf_dpl) / jm,
+                    (-t.dtf_dw - p.motor_viscous * n) / jm,
                     0.0,
                 ],
-                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0, 0.0],
             ],
             d_command: [
                 deadband_slope(i.command, p.deadband) / p.spool_time_constant,
                 0.0,
                 0.0,
                 0.0,
+                0.0,
             ],
-            d_tau_load: [0.0, 0.0, -1.0 / (jm * n), 0.0],
+            d_tau_load: [0.0, 0.0, 0.0, (-t.dtf_dtau - 1.0 / n) / jm, 0.0],
         };
         (d, j)
     }
@@ -345,41 +647,66 @@ impl Actuator {
 mod tests {
     use super::*;
     use crate::defaults;
+    use crate::valve::orifice_flow;
+
+    const PS: f64 = 21e6;
 
     fn j2() -> Actuator {
         Actuator::new(defaults::joint(2)).unwrap()
     }
 
+    fn state(spool: f64, p_a: f64, p_b: f64, omega: f64) -> ActuatorState {
+        ActuatorState {
+            spool,
+            p_a,
+            p_b,
+            omega,
+            theta: 0.4,
+        }
+    }
+
+    fn input(command: f64, tau_load: f64) -> ActuatorInput {
+        ActuatorInput {
+            command,
+            p_supply: PS,
+            tau_load,
+        }
+    }
+
+    /// States that visit every branch: either valve direction, a land with its drop
+    /// reversed, relief open either way, make-up open, the friction in its regularised
+    /// band and saturated, motoring and back-driven.
+    fn branch_states() -> Vec<(ActuatorState, ActuatorInput)> {
+        vec![
+            (state(0.2, 13e6, 8e6, 0.05), input(0.3, 900.0)),
+            (state(-0.6, 9e6, 12e6, -0.1), input(-0.5, -500.0)),
+            (state(0.9, 21.3e6, 0.5e6, 2e-4), input(0.95, 2500.0)),
+            (state(0.3, 25.5e6, 0.2e6, -0.02), input(0.2, 4200.0)),
+            (state(-0.1, 0.15e6, 24.9e6, 0.01), input(0.0, -4000.0)),
+            (state(1e-3, 11e6, 10e6, 5e-4), input(0.0, 300.0)),
+            (state(-0.4, 0.1e6, 0.12e6, -3e-4), input(-0.2, 10.0)),
+        ]
+    }
+
     #[test]
     fn command_column_matches_finite_differences_including_zero_command() {
-        // the valve without a deadband (slope 1 at u = 0, where the deadband's own
-        // slope used to read 0) and with one (0 inside the band, 1/(1 − db) outside)
         for db in [0.0, 0.015] {
             let mut p = defaults::joint(2);
             p.deadband = db;
             let a = Actuator::new(p).unwrap();
-            let s = ActuatorState {
-                spool: 0.01,
-                p_load: 4e6,
-                omega: 0.0,
-                theta: 0.5,
-            };
+            let s = state(0.01, 12e6, 8e6, 0.0);
             for u in [0.0, 1e-3, -0.2, 0.5, 0.014, 0.016, -0.99] {
-                let inp = |u: f64| ActuatorInput {
-                    command: u,
-                    p_supply: 21e6,
-                    tau_load: 0.0,
-                };
-                let (_, jac) = a.derivative_and_jacobian(&s, &inp(u));
+                let (_, jac) = a.derivative_and_jacobian(&s, &input(u, 0.0));
                 let h = 1e-7;
-                let fd = (a.derivative(&s, &inp(u + h))[0] - a.derivative(&s, &inp(u - h))[0])
+                let fd = (a.derivative(&s, &input(u + h, 0.0))[0]
+                    - a.derivative(&s, &input(u - h, 0.0))[0])
                     / (2.0 * h);
                 let an = jac.d_command[0];
                 assert!(
                     (fd - an).abs() <= 1e-6 * fd.abs().max(1.0),
                     "db {db}, u {u}: FD {fd} vs {an}"
                 );
-                for r in 1..4 {
+                for r in 1..NS {
                     assert_eq!(jac.d_command[r], 0.0);
                 }
             }
@@ -387,134 +714,255 @@ mod tests {
     }
 
     #[test]
-    fn jacobian_matches_finite_differences() {
+    fn jacobian_matches_finite_differences_on_every_branch() {
         let a = j2();
-        let states = [
-            ActuatorState {
-                spool: 0.2,
-                p_load: 5e6,
-                omega: 0.05,
-                theta: 0.6,
-            },
-            ActuatorState {
-                spool: -0.6,
-                p_load: -3e6,
-                omega: -0.1,
-                theta: 1.0,
-            },
-            ActuatorState {
-                spool: 0.9,
-                p_load: 20.6e6,
-                omega: 0.0,
-                theta: 0.0,
-            },
-        ];
-        let inputs = [0.3, -0.5, 0.95];
-        for (s, u) in states.iter().zip(inputs) {
-            let inp = ActuatorInput {
-                command: u,
-                p_supply: 21e6,
-                tau_load: 900.0,
-            };
-            let (_, jac) = a.derivative_and_jacobian(s, &inp);
-            let scale = [1e-6, 1.0, 1e-6, 1e-6];
-            for k in 0..4 {
-                let mut sp = *s;
-                let mut sm = *s;
+        let scale = [1e-7, 1.0, 1.0, 1e-8, 1e-6];
+        for (s, inp) in branch_states() {
+            let (d0, jac) = a.derivative_and_jacobian(&s, &inp);
+            assert_eq!(d0, a.derivative(&s, &inp));
+            for k in 0..NS {
                 let h = scale[k];
-                match k {
-                    0 => {
-                        sp.spool += h;
-                        sm.spool -= h
+                let bump = |e: f64| {
+                    let mut v = [s.spool, s.p_a, s.p_b, s.omega, s.theta];
+                    v[k] += e;
+                    ActuatorState {
+                        spool: v[0],
+                        p_a: v[1],
+                        p_b: v[2],
+                        omega: v[3],
+                        theta: v[4],
                     }
-                    1 => {
-                        sp.p_load += h;
-                        sm.p_load -= h
-                    }
-                    2 => {
-                        sp.omega += h;
-                        sm.omega -= h
-                    }
-                    _ => {
-                        sp.theta += h;
-                        sm.theta -= h
-                    }
-                }
-                let (dp, dm) = (a.derivative(&sp, &inp), a.derivative(&sm, &inp));
-                for r in 0..4 {
+                };
+                let (dp, dm) = (a.derivative(&bump(h), &inp), a.derivative(&bump(-h), &inp));
+                for r in 0..NS {
                     let fd = (dp[r] - dm[r]) / (2.0 * h);
                     let an = jac.d_state[r][k];
                     assert!(
-                        (fd - an).abs() <= 1e-6 * an.abs().max(1e-6 * fd.abs().max(1.0)),
-                        "∂f{r}/∂s{k}: {fd} vs {an}"
+                        (fd - an).abs() <= 1e-5 * an.abs().max(fd.abs()).max(1e-6),
+                        "{s:?}: ∂f{r}/∂s{k}: FD {fd} vs {an}"
                     );
                 }
             }
             let h = 1e-3;
-            let (tp, tm) = (
-                a.derivative(
-                    s,
-                    &ActuatorInput {
-                        tau_load: inp.tau_load + h,
-                        ..inp
-                    },
-                ),
-                a.derivative(
-                    s,
-                    &ActuatorInput {
-                        tau_load: inp.tau_load - h,
-                        ..inp
-                    },
-                ),
+            let tp = a.derivative(&s, &ActuatorInput {
+                tau_load: inp.tau_load + h,
+                ..inp
+            });
+            let tm = a.derivative(&s, &ActuatorInput {
+                tau_load: inp.tau_load - h,
+                ..inp
+            });
+            let fd = (tp[3] - tm[3]) / (2.0 * h);
+            assert!(
+                (fd - jac.d_tau_load[3]).abs() <= 1e-6 * fd.abs(),
+                "∂ω̇/∂τ: {fd} vs {}",
+                jac.d_tau_load[3]
             );
-            assert!(((tp[2] - tm[2]) / (2.0 * h) - jac.d_tau_load[2]).abs() < 1e-9);
         }
     }
 
     #[test]
-    fn linearised_hydraulic_frequency_matches_the_formula() {
-        // Motor alone (no load spring): the (p_L, ω) pair oscillates at sqrt(4βD²/(V J))
-        // for a lossless reducer. With η < 1 applied to the torque the oil spring acts
-        // through η, and the frequency is sqrt(η) lower: checked below as well.
-        let mut p = defaults::joint(2);
-        p.efficiency = 1.0;
-        let a = Actuator::new(p).unwrap();
-        let want = a.natural_frequency(a.params.motor_inertia);
-        let (wn, imag) = mode_of(&a);
-        assert!((wn / want - 1.0).abs() < 0.02, "ω_n {wn} vs {want}");
-        assert!((imag / want - 1.0).abs() < 0.02, "damped {imag} vs {want}");
+    fn power_books_balance_exactly_and_no_loss_is_negative() {
+        // supply = losses + power to the load + rates of stored energy, on every branch and
+        // on a spread of pseudo-random states (a fixed linear congruential sequence)
         let a = j2();
-        let (wn, _) = mode_of(&a);
-        let want = a.natural_frequency(a.params.motor_inertia) * a.params.efficiency.sqrt();
-        assert!((wn / want - 1.0).abs() < 0.02, "ω_n {wn} vs {want}");
+        let mut cases = branch_states();
+        let mut r: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = || {
+            r = r.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (r >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let s = state(
+                2.0 * next() - 1.0,
+                30e6 * next(),
+                30e6 * next(),
+                0.2 * (next() - 0.5),
+            );
+            let inp = ActuatorInput {
+                command: 2.0 * next() - 1.0,
+                p_supply: 25e6 * next(),
+                tau_load: 8000.0 * (next() - 0.5),
+            };
+            cases.push((s, inp));
+        }
+        for (s, inp) in cases {
+            let w = a.power(&s, &inp);
+            let rest = w.losses() + w.to_load + w.oil_rate + w.kinetic_rate;
+            let size = w.supply.abs() + w.losses() + w.to_load.abs() + w.oil_rate.abs();
+            assert!(
+                (w.supply - rest).abs() <= 1e-9 * size.max(1e-9),
+                "{s:?} {inp:?}: {w:?}"
+            );
+            for (name, v) in [
+                ("throttling", w.throttling),
+                ("leakage", w.leakage),
+                ("relief", w.relief),
+                ("makeup", w.makeup),
+                ("mesh friction", w.mesh_friction),
+                ("viscous", w.viscous),
+            ] {
+                assert!(v >= 0.0, "{name} = {v} W in {s:?} {inp:?}");
+            }
+        }
     }
 
-    fn mode_of(a: &Actuator) -> (f64, f64) {
-        let s = ActuatorState {
-            spool: 0.0,
-            p_load: 0.0,
-            omega: 0.0,
-            theta: 0.0,
+    #[test]
+    fn stored_energy_rates_are_the_derivatives_of_the_stored_energies() {
+        let a = j2();
+        for (s, inp) in branch_states() {
+            let d = a.derivative(&s, &inp);
+            let w = a.power(&s, &inp);
+            let h = 1e-6;
+            let at = |k: f64| ActuatorState {
+                p_a: s.p_a + k * d[1],
+                p_b: s.p_b + k * d[2],
+                omega: s.omega + k * d[3],
+                ..s
+            };
+            let oil = (a.oil_energy(&at(h)) - a.oil_energy(&at(-h))) / (2.0 * h);
+            let kin = (a.kinetic_energy(&at(h)) - a.kinetic_energy(&at(-h))) / (2.0 * h);
+            assert!((oil - w.oil_rate).abs() <= 1e-6 * w.oil_rate.abs().max(1e-3));
+            assert!((kin - w.kinetic_rate).abs() <= 1e-6 * w.kinetic_rate.abs().max(1e-6));
+        }
+    }
+
+    #[test]
+    fn symmetric_chambers_obey_the_single_pressure_model() {
+        // with p_A + p_B = p_s + p_t, ṗ_L = (4β/V_t)(Q_L − D·N·ω − C·p_L) with the textbook
+        // load flow of the whole valve, and the matched lands keep the sum constant
+        let a = j2();
+        let p = &a.params;
+        for (x, pl, w) in [(0.3, 5e6, 0.02), (-0.7, -3e6, -0.05), (0.9, 19e6, 0.0)] {
+            let s = ActuatorState {
+                spool: x,
+                omega: w,
+                ..ActuatorState::with_load(pl, PS, p.tank_pressure)
+            };
+            let d = a.derivative(&s, &input(0.0, 0.0));
+            let q_l = orifice_flow(
+                x,
+                pl,
+                PS,
+                p.tank_pressure,
+                p.rated_flow,
+                p.rated_pressure_drop,
+                p.regularization,
+            );
+            let want = 4.0 * p.bulk_modulus / p.volume
+                * (q_l - p.displacement * p.ratio * w - p.leakage * pl);
+            assert!((d[1] - d[2] - want).abs() <= 1e-9 * want.abs(), "{} vs {want}", d[1] - d[2]);
+            assert!((d[1] + d[2]).abs() <= 1e-9 * want.abs(), "sum drifts: {}", d[1] + d[2]);
+            assert!((a.load_flow(&s, PS) - q_l).abs() <= 1e-12 * q_l.abs());
+        }
+    }
+
+    #[test]
+    fn efficiency_applies_on_the_side_that_receives_the_power() {
+        // at a steady speed well outside the friction band, ω̇ = 0 fixes the torque balance
+        let a = j2();
+        let p = &a.params;
+        let n = p.ratio;
+        let pl = 10e6;
+        let w = 100.0 * p.friction_velocity;
+        let sw = w / (w * w + p.friction_velocity.powi(2)).sqrt();
+        let balance = |tau: f64, omega: f64| {
+            let s = ActuatorState {
+                omega,
+                ..ActuatorState::with_load(pl, PS, p.tank_pressure)
+            };
+            a.derivative(&s, &input(0.0, tau))[3]
         };
-        let (_, j) = a.derivative_and_jacobian(
-            &s,
-            &ActuatorInput {
-                command: 0.0,
-                p_supply: 21e6,
-                tau_load: 0.0,
-            },
-        );
-        // eigenvalues of the 2×2 block [[a, b], [c, d]] (link-referred ω; same frequency)
-        let (aa, b, c, d) = (
-            j.d_state[1][1],
-            j.d_state[1][2],
-            j.d_state[2][1],
-            j.d_state[2][2],
-        );
-        let tr = aa + d;
-        let det = aa * d - b * c;
-        let imag = (det - tr * tr / 4.0).sqrt();
-        (det.sqrt(), imag)
+        let viscous = p.motor_viscous * n * w * n;
+        // motoring (ω > 0 with p_L > 0): the joint receives N·η_eff·D·p_L
+        let motoring = n * p.displacement * pl * (1.0 - (1.0 - p.efficiency) * sw) - viscous;
+        assert!(balance(motoring, w).abs() < 1e-6, "{}", balance(motoring, w));
+        assert!(((motoring + viscous) / a.joint_torque(pl) - 1.0).abs() < 1e-4);
+        // back-driven (ω < 0): the load must exceed N·D·p_L by the mesh loss of its own torque
+        // (the viscous friction resists the motion too)
+        let back = (n * p.displacement * pl + viscous) / (1.0 - (1.0 - p.efficiency) * sw);
+        assert!(balance(back, -w).abs() < 1e-6, "{}", balance(back, -w));
+        assert!((back / a.backdriven_torque(pl + viscous / (n * p.displacement)) - 1.0).abs() < 1e-4);
+        // the mesh loss is positive in both cases
+        for (tau, omega) in [(motoring, w), (back, -w)] {
+            let s = ActuatorState {
+                omega,
+                ..ActuatorState::with_load(pl, PS, p.tank_pressure)
+            };
+            assert!(a.power(&s, &input(0.0, tau)).mesh_friction > 0.0);
+        }
+    }
+
+    #[test]
+    fn relief_and_makeup_valves_bound_the_chambers() {
+        let a = j2();
+        let p = &a.params;
+        // at rated relief flow the load pressure sits at setting + override (+ half the
+        // ramp's rounding)
+        let eps = p.regularization;
+        let s = ActuatorState {
+            p_a: p.tank_pressure + p.relief_pressure + p.relief_override + 0.5 * eps,
+            p_b: p.tank_pressure,
+            ..Default::default()
+        };
+        let f = a.flows(&s, &input(0.0, 0.0));
+        assert!((f.relief / p.rated_flow - 1.0).abs() < 1e-12, "{}", f.relief);
+        // closed below the setting, in both directions
+        let s = ActuatorState::with_load(0.99 * p.relief_pressure, PS, p.tank_pressure);
+        assert_eq!(a.flows(&s, &input(0.0, 0.0)).relief, 0.0);
+        let s = ActuatorState::with_load(-0.99 * p.relief_pressure, PS, p.tank_pressure);
+        assert_eq!(a.flows(&s, &input(0.0, 0.0)).relief, 0.0);
+        // the make-up valve feeds a chamber below tank and nothing above
+        let s = ActuatorState {
+            p_a: p.tank_pressure - p.makeup_drop - 0.5 * eps,
+            p_b: p.tank_pressure + 1e3,
+            ..Default::default()
+        };
+        let f = a.flows(&s, &input(0.0, 0.0));
+        assert!((f.makeup[0] / p.rated_flow - 1.0).abs() < 1e-12);
+        assert_eq!(f.makeup[1], 0.0);
+        assert!(f.tank < 0.0, "make-up flow is drawn from the tank");
+    }
+
+    #[test]
+    fn flows_are_signed() {
+        let a = j2();
+        let p = &a.params;
+        // opening towards a chamber above the supply pushes oil back into it
+        let s = ActuatorState {
+            spool: 0.5,
+            p_a: PS + 2e6,
+            p_b: 5e6,
+            ..Default::default()
+        };
+        let f = a.flows(&s, &input(0.5, 0.0));
+        assert!(f.supply < 0.0 && f.tank > 0.0, "{f:?}");
+        // normal operation: drawn from the supply, returned to the tank, equal when the
+        // chambers are symmetric
+        let s = ActuatorState {
+            spool: -0.5,
+            ..ActuatorState::with_load(-4e6, PS, p.tank_pressure)
+        };
+        let f = a.flows(&s, &input(-0.5, 0.0));
+        assert!(f.supply > 0.0 && (f.tank / f.supply - 1.0).abs() < 1e-12, "{f:?}");
+    }
+
+    #[test]
+    fn linearised_hydraulic_frequency_matches_the_formula() {
+        // motor alone, unloaded, at rest: the mesh friction vanishes with the torques and
+        // the (p_A, p_B, ω) system oscillates at sqrt(4βD²/(V_t·J))
+        let a = j2();
+        let s = ActuatorState::with_load(0.0, PS, a.params.tank_pressure);
+        let (_, j) = a.derivative_and_jacobian(&s, &input(0.0, 0.0));
+        // the load-pressure mode: ṗ_L row = row A − row B acting on (p_L, ω)
+        let dpl_dpl = 0.5 * (j.d_state[1][1] - j.d_state[1][2] - j.d_state[2][1] + j.d_state[2][2]);
+        let dpl_dw = j.d_state[1][3] - j.d_state[2][3];
+        let dw_dpl = j.d_state[3][1];
+        let dw_dw = j.d_state[3][3];
+        let det = dpl_dpl * dw_dw - dpl_dw * dw_dpl;
+        let wn = det.sqrt();
+        let want = a.natural_frequency(a.params.motor_inertia);
+        assert!((wn / want - 1.0).abs() < 0.02, "ω_n {wn} vs {want}");
     }
 
     #[test]
@@ -524,15 +972,10 @@ mod tests {
         let db = a.params.deadband;
         let u = 0.5 * (1.0 - db) + db; // opens to 0.5 after the deadband
         let mut s = ActuatorState::default();
-        let inp = ActuatorInput {
-            command: u,
-            p_supply: 21e6,
-            tau_load: 0.0,
-        };
+        let inp = input(u, 0.0);
         let h = tau / 1000.0;
         let (mut t, mut t63) = (0.0, None);
         while t < 5.0 * tau {
-            // the spool equation alone (RK4 on its linear first-order dynamics)
             let f = |x: f64| a.derivative(&ActuatorState { spool: x, ..s }, &inp)[0];
             let x = s.spool;
             let k1 = f(x);
@@ -564,17 +1007,27 @@ mod tests {
         let mut p = defaults::joint(2);
         p.spool_time_constant = 0.0;
         assert_eq!(Actuator::new(p).unwrap_err().name, "spool_time_constant");
+        let mut p = defaults::joint(2);
+        p.relief_pressure = f64::NAN;
+        assert_eq!(Actuator::new(p).unwrap_err().name, "relief_pressure");
+        let mut p = defaults::joint(2);
+        p.friction_velocity = 0.0;
+        assert_eq!(Actuator::new(p).unwrap_err().name, "friction_velocity");
         let a = j2();
-        let e = a.check_supply(0.2e6).unwrap_err();
-        assert_eq!(e.name, "p_supply");
-        assert!(e.to_string().contains("tank"));
+        assert!(a.check_supply(0.0).is_ok(), "a failed supply is a state, not an error");
+        for bad in [-1.0, f64::NAN, f64::INFINITY] {
+            let e = a.check_supply(bad).unwrap_err();
+            assert_eq!(e.name, "p_supply");
+        }
     }
 
     #[test]
-    fn holding_4000_newton_metres_needs_about_9_2_mpa() {
+    fn holding_4000_newton_metres_needs_about_7_9_mpa() {
         let a = j2();
         let p = a.holding_pressure(4000.0);
-        assert!((p / 1e6 - 9.2).abs() < 0.1, "{}", p / 1e6);
-        assert!(p < 21e6 - 0.3e6);
+        assert!((p / 1e6 - 7.86).abs() < 0.02, "{}", p / 1e6);
+        // at rest the friction is zero: ω̇ = 0 at that pressure
+        let s = ActuatorState::with_load(p, PS, a.params.tank_pressure);
+        assert!(a.derivative(&s, &input(0.0, 4000.0))[3].abs() < 1e-9);
     }
 }

@@ -30,6 +30,9 @@ const LPM: f64 = 1e-3 / 60.0;
 /// The default supply and tank pressures (Pa).
 pub const SUPPLY_PRESSURE: f64 = 21e6;
 pub const TANK_PRESSURE: f64 = 0.3e6;
+/// The cross-port relief valves' setting (load pressure, Pa): above what the supply can
+/// drive (21 − 0.3 MPa), so they act only when the load overpowers a closed valve.
+pub const RELIEF_PRESSURE: f64 = 24e6;
 
 /// Default actuator parameters of joint `j` (1…5).
 pub fn joint(j: usize) -> ActuatorParams {
@@ -53,6 +56,10 @@ pub fn joint(j: usize) -> ActuatorParams {
         motor_viscous: bm,
         ratio: n,
         efficiency: 0.85,
+        relief_pressure: RELIEF_PRESSURE,
+        relief_override: 1e6,
+        makeup_drop: 0.2e6,
+        friction_velocity: 2e-3,
         regularization: 1e4,
     }
 }

@@ -5,9 +5,10 @@
 //! equations with their units (`README.md` beside this crate lists them all).
 //!
 //! Per joint: servo valve (first-order spool with deadband and saturation) → critical-
-//! centre 4-way orifice flow → load-pressure dynamics with oil compressibility and
-//! leakage → hydraulic motor → reducer (ratio N, efficiency η) → the compliant joint of
-//! the arm. A position servo closes the loop on the motor-side angle (the encoder sits
+//! centre 4-way valve of four signed lands → two chamber pressures with oil
+//! compressibility, cross-port leakage, cross-port relief and make-up check valves →
+//! hydraulic motor → reducer (ratio N, four-quadrant mesh friction of efficiency η) → the
+//! compliant joint of the arm. A position servo closes the loop on the motor-side angle (the encoder sits
 //! before the compliant joint, so it never sees the deflection).
 //!
 //! States are link-referred on the motor side: θ = θ_m/N (rad) and ω = θ̇ (rad/s), so the
@@ -21,7 +22,8 @@ pub mod servo;
 pub mod valve;
 
 pub use actuator::{
-    Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Jacobian, ParamError,
+    Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Flows, Jacobian,
+    ParamError, Power,
 };
 pub use servo::{Servo, ServoOutput, ServoParams, ServoState};
 pub use valve::{deadband, orifice_flow, regularized_sqrt};

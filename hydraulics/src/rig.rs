@@ -62,8 +62,10 @@ impl Rig {
             q: theta - tau / self.stiffness,
             ..Default::default()
         };
-        s.act.theta = theta;
-        s.act.p_load = p_l;
+        s.act = ActuatorState {
+            theta,
+            ..ActuatorState::with_load(p_l, self.p_supply, self.actuator.params.tank_pressure)
+        };
         s
     }
 
@@ -87,9 +89,10 @@ impl Rig {
         let ds = RigState {
             act: ActuatorState {
                 spool: d[0],
-                p_load: d[1],
-                omega: d[2],
-                theta: d[3],
+                p_a: d[1],
+                p_b: d[2],
+                omega: d[3],
+                theta: d[4],
             },
             servo: ServoState { integral: dz },
             q: s.qd,
@@ -111,11 +114,11 @@ impl Rig {
     ) -> RigState {
         let n = (duration / h).round() as usize;
         let mut y = s0.to_array();
-        let f = |t: f64, y: &[f64; 7]| {
+        let f = |t: f64, y: &[f64; 8]| {
             let (d, u) = self.deriv(t, &RigState::from_array(y), drive);
             (d.to_array(), u)
         };
-        let axpy = |a: &[f64; 7], b: &[f64; 7], k: f64| -> [f64; 7] {
+        let axpy = |a: &[f64; 8], b: &[f64; 8], k: f64| -> [f64; 8] {
             std::array::from_fn(|i| a[i] + k * b[i])
         };
         for i in 0..n {
@@ -134,10 +137,11 @@ impl Rig {
 }
 
 impl RigState {
-    fn to_array(self) -> [f64; 7] {
+    fn to_array(self) -> [f64; 8] {
         [
             self.act.spool,
-            self.act.p_load,
+            self.act.p_a,
+            self.act.p_b,
             self.act.omega,
             self.act.theta,
             self.servo.integral,
@@ -145,17 +149,18 @@ impl RigState {
             self.qd,
         ]
     }
-    fn from_array(y: &[f64; 7]) -> RigState {
+    fn from_array(y: &[f64; 8]) -> RigState {
         RigState {
             act: ActuatorState {
                 spool: y[0],
-                p_load: y[1],
-                omega: y[2],
-                theta: y[3],
+                p_a: y[1],
+                p_b: y[2],
+                omega: y[3],
+                theta: y[4],
             },
-            servo: ServoState { integral: y[4] },
-            q: y[5],
-            qd: y[6],
+            servo: ServoState { integral: y[5] },
+            q: y[6],
+            qd: y[7],
         }
     }
 }
@@ -165,6 +170,10 @@ mod tests {
     use super::*;
     use crate::defaults::{self, SUPPLY_PRESSURE};
     use crate::servo::ServoParams;
+
+    /// Inside RK4's stability limit for the stiffest term, the reducer's regularised mesh
+    /// friction (≈ 7·10⁴ s⁻¹ at J2 holding 4000 N·m).
+    const RK4_STEP: f64 = 2e-5;
 
     fn j2_rig(servo: ServoParams, gravity_torque: f64) -> Rig {
         Rig::reference_j2(servo, gravity_torque)
@@ -178,7 +187,7 @@ mod tests {
             s0,
             0.0,
             seconds,
-            1e-4,
+            RK4_STEP,
             &Drive::Position(&target),
             |t, s, _| {
                 if t > seconds - 1.0 {
@@ -190,15 +199,15 @@ mod tests {
     }
 
     #[test]
-    fn holding_4000_nm_settles_near_9_2_mpa_inside_supply() {
+    fn holding_4000_nm_settles_near_7_9_mpa_inside_supply() {
         let rig = j2_rig(ServoParams::default(), 4000.0);
         let (s, _) = settle(&rig, 0.6, 6.0);
-        assert!(
-            (s.act.p_load / 1e6 - 9.245).abs() < 0.05,
-            "{} MPa",
-            s.act.p_load / 1e6
-        );
-        assert!(s.act.p_load < SUPPLY_PRESSURE - defaults::TANK_PRESSURE);
+        let p_l = s.act.p_load();
+        assert!((p_l / 1e6 - 7.86).abs() < 0.05, "{} MPa", p_l / 1e6);
+        assert!(p_l < SUPPLY_PRESSURE - defaults::TANK_PRESSURE);
+        // the matched valve keeps the chambers about the mean of supply and tank
+        let mean = 0.5 * (SUPPLY_PRESSURE + defaults::TANK_PRESSURE);
+        assert!((0.5 * (s.act.p_a + s.act.p_b) / mean - 1.0).abs() < 1e-3);
     }
 
     #[test]
@@ -206,7 +215,7 @@ mod tests {
         let rig = j2_rig(ServoParams::default(), 1000.0);
         let s0 = rig.at_rest(0.6);
         let mut top: f64 = 0.0;
-        rig.run(s0, 0.0, 1.0, 1e-4, &Drive::OpenLoop(1.0), |_, s, _| {
+        rig.run(s0, 0.0, 1.0, RK4_STEP, &Drive::OpenLoop(1.0), |_, s, _| {
             top = top.max(s.act.omega)
         });
         assert!(top.to_degrees() >= 10.0, "{} deg/s", top.to_degrees());
@@ -231,8 +240,7 @@ mod tests {
             / a.load_flow(
                 &ActuatorState {
                     spool: 1.0,
-                    p_load: p_l,
-                    ..Default::default()
+                    ..ActuatorState::with_load(p_l, SUPPLY_PRESSURE, a.params.tank_pressure)
                 },
                 SUPPLY_PRESSURE,
             );

@@ -256,7 +256,8 @@ mod tests {
             ] {
                 let s = ActuatorState {
                     spool: 0.0,
-                    p_load: 0.0,
+                    p_a: 0.0,
+                    p_b: 0.0,
                     omega: 0.0,
                     theta,
                 };
@@ -289,7 +290,8 @@ mod tests {
             // exactly zero command: with compensation the loop keeps its full slope
             let s0 = ActuatorState {
                 spool: 0.0,
-                p_load: 0.0,
+                p_a: 0.0,
+                p_b: 0.0,
                 omega: 0.0,
                 theta: 0.3,
             };

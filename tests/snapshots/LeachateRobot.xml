@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{1e0946cc-38cb-4157-dba3-768a3387595a}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{6b757e98-8d77-90be-dc9b-04855501120e}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -296,22 +296,22 @@
     <ScalarVariable name="actuator[1].deadband" valueReference="1111" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].Q_N" valueReference="1112" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].Q_N" valueReference="1112" description="Rated valve flow at the rated pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].dp_N" valueReference="1113" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].dp_N" valueReference="1113" description="Rated valve pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].p_tank" valueReference="1122" description="Tank pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].p_tank" valueReference="1122" description="Tank pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[1].D_m" valueReference="1117" description="Motor displacement" causality="parameter" variability="fixed">
@@ -326,8 +326,20 @@
     <ScalarVariable name="actuator[1].N" valueReference="1120" description="Reducer ratio" causality="parameter" variability="fixed">
       <Real min="0.001" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].eta" valueReference="1121" description="Reducer efficiency" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].eta" valueReference="1121" description="Reducer efficiency (either direction of power flow)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].p_relief" valueReference="1123" description="Cross-port relief valve setting (load pressure at which it cracks)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="24000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].dp_relief" valueReference="1124" description="Pressure rise above the relief setting that passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].dp_makeup" valueReference="1125" description="Chamber pressure below tank at which a make-up check valve passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].omega_s" valueReference="1126" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -335,22 +347,22 @@
     <ScalarVariable name="actuator[2].deadband" valueReference="1211" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].Q_N" valueReference="1212" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].Q_N" valueReference="1212" description="Rated valve flow at the rated pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="0.0001666666666666667"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].dp_N" valueReference="1213" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].dp_N" valueReference="1213" description="Rated valve pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].p_tank" valueReference="1222" description="Tank pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].p_tank" valueReference="1222" description="Tank pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].D_m" valueReference="1217" description="Motor displacement" causality="parameter" variability="fixed">
@@ -365,8 +377,20 @@
     <ScalarVariable name="actuator[2].N" valueReference="1220" description="Reducer ratio" causality="parameter" variability="fixed">
       <Real min="0.001" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].eta" valueReference="1221" description="Reducer efficiency" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].eta" valueReference="1221" description="Reducer efficiency (either direction of power flow)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].p_relief" valueReference="1223" description="Cross-port relief valve setting (load pressure at which it cracks)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="24000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].dp_relief" valueReference="1224" description="Pressure rise above the relief setting that passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].dp_makeup" valueReference="1225" description="Chamber pressure below tank at which a make-up check valve passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].omega_s" valueReference="1226" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -374,22 +398,22 @@
     <ScalarVariable name="actuator[3].deadband" valueReference="1311" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].Q_N" valueReference="1312" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].Q_N" valueReference="1312" description="Rated valve flow at the rated pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="8.333333333333334e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].dp_N" valueReference="1313" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].dp_N" valueReference="1313" description="Rated valve pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].p_tank" valueReference="1322" description="Tank pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].p_tank" valueReference="1322" description="Tank pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0003"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].D_m" valueReference="1317" description="Motor displacement" causality="parameter" variability="fixed">
@@ -404,8 +428,20 @@
     <ScalarVariable name="actuator[3].N" valueReference="1320" description="Reducer ratio" causality="parameter" variability="fixed">
       <Real min="0.001" start="80"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].eta" valueReference="1321" description="Reducer efficiency" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].eta" valueReference="1321" description="Reducer efficiency (either direction of power flow)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].p_relief" valueReference="1323" description="Cross-port relief valve setting (load pressure at which it cracks)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="24000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].dp_relief" valueReference="1324" description="Pressure rise above the relief setting that passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].dp_makeup" valueReference="1325" description="Chamber pressure below tank at which a make-up check valve passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].omega_s" valueReference="1326" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -413,22 +449,22 @@
     <ScalarVariable name="actuator[4].deadband" valueReference="1411" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].Q_N" valueReference="1412" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].Q_N" valueReference="1412" description="Rated valve flow at the rated pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].dp_N" valueReference="1413" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].dp_N" valueReference="1413" description="Rated valve pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].p_tank" valueReference="1422" description="Tank pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].p_tank" valueReference="1422" description="Tank pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].D_m" valueReference="1417" description="Motor displacement" causality="parameter" variability="fixed">
@@ -443,8 +479,20 @@
     <ScalarVariable name="actuator[4].N" valueReference="1420" description="Reducer ratio" causality="parameter" variability="fixed">
       <Real min="0.001" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].eta" valueReference="1421" description="Reducer efficiency" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].eta" valueReference="1421" description="Reducer efficiency (either direction of power flow)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].p_relief" valueReference="1423" description="Cross-port relief valve setting (load pressure at which it cracks)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="24000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].dp_relief" valueReference="1424" description="Pressure rise above the relief setting that passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].dp_makeup" valueReference="1425" description="Chamber pressure below tank at which a make-up check valve passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].omega_s" valueReference="1426" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -452,22 +500,22 @@
     <ScalarVariable name="actuator[5].deadband" valueReference="1511" description="Valve deadband, half width as a fraction of full command" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0" start="0.015"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].Q_N" valueReference="1512" description="Rated valve flow at the rated pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].Q_N" valueReference="1512" description="Rated valve flow at the rated pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="m3/s" displayUnit="L/min" min="1e-9" start="3.3333333333333335e-5"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].dp_N" valueReference="1513" description="Rated valve pressure drop" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].dp_N" valueReference="1513" description="Rated valve pressure drop (both lands)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="7000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].p_tank" valueReference="1522" description="Tank pressure" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].p_tank" valueReference="1522" description="Tank pressure (absolute)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].D_m" valueReference="1517" description="Motor displacement" causality="parameter" variability="fixed">
@@ -482,8 +530,20 @@
     <ScalarVariable name="actuator[5].N" valueReference="1520" description="Reducer ratio" causality="parameter" variability="fixed">
       <Real min="0.001" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].eta" valueReference="1521" description="Reducer efficiency" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].eta" valueReference="1521" description="Reducer efficiency (either direction of power flow)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="0.001" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].p_relief" valueReference="1523" description="Cross-port relief valve setting (load pressure at which it cracks)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="24000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].dp_relief" valueReference="1524" description="Pressure rise above the relief setting that passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].dp_makeup" valueReference="1525" description="Chamber pressure below tank at which a make-up check valve passes the rated flow" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="1" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].omega_s" valueReference="1526" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -785,19 +845,49 @@
     <ScalarVariable name="spool[5]" valueReference="375" description="Valve spool position (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Fraction" unit="1" displayUnit="%"/>
     </ScalarVariable>
-    <ScalarVariable name="p_load[1]" valueReference="381" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+    <ScalarVariable name="p_load[1]" valueReference="381" description="Load pressure p_A − p_B (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_load[2]" valueReference="382" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+    <ScalarVariable name="p_load[2]" valueReference="382" description="Load pressure p_A − p_B (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_load[3]" valueReference="383" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+    <ScalarVariable name="p_load[3]" valueReference="383" description="Load pressure p_A − p_B (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_load[4]" valueReference="384" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+    <ScalarVariable name="p_load[4]" valueReference="384" description="Load pressure p_A − p_B (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
-    <ScalarVariable name="p_load[5]" valueReference="385" description="Load pressure (0 with ideal actuators)" causality="output" variability="continuous">
+    <ScalarVariable name="p_load[5]" valueReference="385" description="Load pressure p_A − p_B (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_A[1]" valueReference="441" description="Chamber A pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_A[2]" valueReference="442" description="Chamber A pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_A[3]" valueReference="443" description="Chamber A pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_A[4]" valueReference="444" description="Chamber A pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_A[5]" valueReference="445" description="Chamber A pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_B[1]" valueReference="451" description="Chamber B pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_B[2]" valueReference="452" description="Chamber B pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_B[3]" valueReference="453" description="Chamber B pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_B[4]" valueReference="454" description="Chamber B pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_B[5]" valueReference="455" description="Chamber B pressure, absolute (0 with ideal actuators)" causality="output" variability="continuous">
       <Real declaredType="Pressure" unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="theta_cmd[1]" valueReference="401" description="Motor-side set-point" causality="output" variability="continuous">
@@ -830,7 +920,10 @@
     <ScalarVariable name="theta_d[5]" valueReference="415" description="Desired link angle" causality="output" variability="continuous">
       <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="Q_supply" valueReference="390" description="Flow drawn from the supply" causality="output" variability="continuous">
+    <ScalarVariable name="Q_supply" valueReference="390" description="Flow drawn from the supply (negative: pushed back into it)" causality="output" variability="continuous">
+      <Real unit="m3/s" displayUnit="L/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_return" valueReference="392" description="Flow returned to the tank (negative: drawn from it by the make-up valves)" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
     <ScalarVariable name="solver.steps" valueReference="420" description="Integration steps accepted in the last doStep" causality="output" variability="discrete">
@@ -854,26 +947,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="178" dependencies=""/>
-      <Unknown index="179" dependencies=""/>
-      <Unknown index="180" dependencies=""/>
-      <Unknown index="181" dependencies=""/>
-      <Unknown index="182" dependencies=""/>
-      <Unknown index="183" dependencies=""/>
-      <Unknown index="184" dependencies=""/>
-      <Unknown index="185" dependencies=""/>
-      <Unknown index="186" dependencies=""/>
-      <Unknown index="187" dependencies=""/>
-      <Unknown index="188" dependencies=""/>
-      <Unknown index="189" dependencies=""/>
-      <Unknown index="190" dependencies=""/>
-      <Unknown index="191" dependencies=""/>
-      <Unknown index="192" dependencies=""/>
-      <Unknown index="193" dependencies=""/>
-      <Unknown index="194" dependencies=""/>
-      <Unknown index="195" dependencies=""/>
-      <Unknown index="196" dependencies=""/>
-      <Unknown index="197" dependencies=""/>
       <Unknown index="198" dependencies=""/>
       <Unknown index="199" dependencies=""/>
       <Unknown index="200" dependencies=""/>
@@ -921,28 +994,39 @@
       <Unknown index="242" dependencies=""/>
       <Unknown index="243" dependencies=""/>
       <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="178"/>
-      <Unknown index="179"/>
-      <Unknown index="180"/>
-      <Unknown index="181"/>
-      <Unknown index="182"/>
-      <Unknown index="183"/>
-      <Unknown index="184"/>
-      <Unknown index="185"/>
-      <Unknown index="186"/>
-      <Unknown index="187"/>
-      <Unknown index="188"/>
-      <Unknown index="189"/>
-      <Unknown index="190"/>
-      <Unknown index="191"/>
-      <Unknown index="192"/>
-      <Unknown index="193"/>
-      <Unknown index="194"/>
-      <Unknown index="195"/>
-      <Unknown index="196"/>
-      <Unknown index="197"/>
       <Unknown index="198"/>
       <Unknown index="199"/>
       <Unknown index="200"/>
@@ -990,6 +1074,37 @@
       <Unknown index="242"/>
       <Unknown index="243"/>
       <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

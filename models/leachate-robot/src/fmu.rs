@@ -193,7 +193,7 @@ fn table() -> VariableTable<LeachateRobot> {
             );
         }
     }
-    let per_joint: [(&str, u32, Vec5Of, &str, &str, &str); 9] = [
+    let per_joint: [(&str, u32, Vec5Of, &str, &str, &str); 11] = [
         ("q", 320, |m| m.out().q, "rad", "deg", "Link angle"),
         (
             "theta",
@@ -241,7 +241,23 @@ fn table() -> VariableTable<LeachateRobot> {
             |m| m.out().p_load,
             "Pa",
             "MPa",
-            "Load pressure (0 with ideal actuators)",
+            "Load pressure p_A − p_B (0 with ideal actuators)",
+        ),
+        (
+            "p_A",
+            440,
+            |m| m.out().p_a,
+            "Pa",
+            "MPa",
+            "Chamber A pressure, absolute (0 with ideal actuators)",
+        ),
+        (
+            "p_B",
+            450,
+            |m| m.out().p_b,
+            "Pa",
+            "MPa",
+            "Chamber B pressure, absolute (0 with ideal actuators)",
         ),
         (
             "theta_cmd",
@@ -279,7 +295,13 @@ fn table() -> VariableTable<LeachateRobot> {
         V::real(390, "Q_supply", |m| m.out().q_supply)
             .output()
             .units("m3/s", "L/min")
-            .describe("Flow drawn from the supply"),
+            .describe("Flow drawn from the supply (negative: pushed back into it)"),
+    );
+    v.push(
+        V::real(392, "Q_return", |m| m.out().q_return)
+            .output()
+            .units("m3/s", "L/min")
+            .describe("Flow returned to the tank (negative: drawn from it by the make-up valves)"),
     );
     let last = |m: &LeachateRobot| m.sim.as_ref().map(|s| s.last).unwrap_or_default();
     v.push(
@@ -427,20 +449,6 @@ impl FmuModel for LeachateRobot {
         let Some(sim) = self.sim.as_mut() else {
             return Err(ModelError::Fatal("doStep before initialisation".into()));
         };
-        if self.config.hydraulics {
-            let tank = self
-                .config
-                .actuators
-                .iter()
-                .map(|a| a.tank_pressure)
-                .fold(0.0, f64::max);
-            if inputs.p_supply <= tank {
-                return Err(ModelError::Invalid(format!(
-                    "p_supply = {} Pa must exceed the tank pressure {tank} Pa",
-                    inputs.p_supply
-                )));
-            }
-        }
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
@@ -513,7 +521,10 @@ impl FmuModel for LeachateRobot {
                 && fin(o.tau_gravity.as_slice())
                 && fin(o.spool.as_slice())
                 && fin(o.p_load.as_slice())
+                && fin(o.p_a.as_slice())
+                && fin(o.p_b.as_slice())
                 && o.q_supply.is_finite()
+                && o.q_return.is_finite()
                 && fin(s.max_error.as_slice())
                 && fin(s.cmd.comp.as_slice())
                 && fin(s.cmd.theta_cmd.as_slice())

@@ -2,12 +2,12 @@
 //!
 //! ```text
 //! M(q)q̈ + C(q,q̇)q̇ + g(q) = τ_s + Jᵀ(q)F,   τ_s = K(T)(θ − q) + D(θ̇ − q̇)
-//! hydraulics on:  per joint, actuator states (x_v, p_L, ω, θ) driven by τ_load = τ_s_j,
+//! hydraulics on:  per joint, actuator states (x_v, p_A, p_B, ω, θ) driven by τ_load = τ_s_j,
 //!                 servo integrator z_j, valve command from the PI servo on θ_j
 //! hydraulics off: θ = θ_cmd(t), θ̇ = θ̇_cmd(t)   (ideal actuators, the paper's assumption)
 //! θ_cmd = θ_d + K̂⁻¹τ̂(θ_d) [+ K̂⁻¹Jᵀ F] + teach-in offsets
 //! ```
-//! State layout (35): q (0–4), q̇ (5–9), then per joint j: x_v, p_L, ω, θ, z at 10 + 5j.
+//! State layout (40): q (0–4), q̇ (5–9), then per joint j: x_v, p_A, p_B, ω, θ, z at 10 + 6j.
 use crate::config::{Config, TrajectoryMode};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
 use manipulator::compensator::{
@@ -23,13 +23,25 @@ use manipulator::trajectory::{pose_a, PaperLine};
 use manipulator::{Model, Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 
-pub const NY: usize = 35;
+/// States of one joint's block: the actuator's and the servo integrator.
+pub const BLOCK: usize = hydraulics::actuator::NS + 1;
+pub const NY: usize = 10 + 5 * BLOCK;
 pub type Y = nalgebra::SVector<f64, NY>;
 pub type Jmat = nalgebra::SMatrix<f64, NY, NY>;
 
 /// Offset of joint j's actuator states.
 pub const fn act(j: usize) -> usize {
-    10 + 5 * j
+    10 + BLOCK * j
+}
+
+/// Offsets inside a joint's block.
+pub mod slot {
+    pub const SPOOL: usize = 0;
+    pub const P_A: usize = 1;
+    pub const P_B: usize = 2;
+    pub const OMEGA: usize = 3;
+    pub const THETA: usize = 4;
+    pub const INTEGRAL: usize = 5;
 }
 
 /// Inputs held over a communication step (SI: N, Pa, K, rad, m), each an FMU input
@@ -121,7 +133,12 @@ pub struct Outputs {
     pub tau_gravity: Vec5,
     pub spool: Vec5,
     pub p_load: Vec5,
+    pub p_a: Vec5,
+    pub p_b: Vec5,
+    /// Oil drawn from the supply (m³/s, negative when pushed back into it).
     pub q_supply: f64,
+    /// Oil returned to the tank (m³/s, negative when the make-up valves draw from it).
+    pub q_return: f64,
 }
 
 impl Outputs {
@@ -135,7 +152,10 @@ impl Outputs {
         tau_gravity: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
         spool: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
         p_load: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        p_a: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
+        p_b: Vec5::new(0.0, 0.0, 0.0, 0.0, 0.0),
         q_supply: 0.0,
+        q_return: 0.0,
     };
 }
 
@@ -283,21 +303,22 @@ impl Plant {
     fn motor_side(&self, y: &Y, cmd: &Command) -> (Vec5, Vec5) {
         if self.hydraulics {
             (
-                Vec5::from_fn(|j, _| y[act(j) + 3]),
-                Vec5::from_fn(|j, _| y[act(j) + 2]),
+                Vec5::from_fn(|j, _| y[act(j) + slot::THETA]),
+                Vec5::from_fn(|j, _| y[act(j) + slot::OMEGA]),
             )
         } else {
             (cmd.theta_cmd, cmd.omega_cmd)
         }
     }
 
-    fn actuator_state(y: &Y, j: usize) -> ActuatorState {
+    pub fn actuator_state(y: &Y, j: usize) -> ActuatorState {
         let o = act(j);
         ActuatorState {
-            spool: y[o],
-            p_load: y[o + 1],
-            omega: y[o + 2],
-            theta: y[o + 3],
+            spool: y[o + slot::SPOOL],
+            p_a: y[o + slot::P_A],
+            p_b: y[o + slot::P_B],
+            omega: y[o + slot::OMEGA],
+            theta: y[o + slot::THETA],
         }
     }
 
@@ -350,7 +371,7 @@ impl Plant {
             for j in 0..5 {
                 let s = Self::actuator_state(y, j);
                 let z = ServoState {
-                    integral: y[act(j) + 4],
+                    integral: y[act(j) + slot::INTEGRAL],
                 };
                 let (u, dz) = self.servos[j].command(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
                 let d = self.actuators[j].derivative(
@@ -362,11 +383,9 @@ impl Plant {
                     },
                 );
                 let o = act(j);
-                dy[o] = d[0];
-                dy[o + 1] = d[1];
-                dy[o + 2] = d[2];
-                dy[o + 3] = d[3];
-                dy[o + 4] = dz;
+                dy.fixed_rows_mut::<{ hydraulics::actuator::NS }>(o)
+                    .copy_from_slice(&d);
+                dy[o + slot::INTEGRAL] = dz;
             }
         }
         dy
@@ -396,12 +415,13 @@ impl Plant {
         let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
         for j in 0..5 {
             let o = act(j);
+            let (th, om, zi) = (o + slot::THETA, o + slot::OMEGA, o + slot::INTEGRAL);
             for i in 0..5 {
-                jm[(5 + i, o + 3)] = minv[(i, j)] * k_spring[j];
-                jm[(5 + i, o + 2)] = minv[(i, j)] * self.damping[j];
+                jm[(5 + i, th)] = minv[(i, j)] * k_spring[j];
+                jm[(5 + i, om)] = minv[(i, j)] * self.damping[j];
             }
             let s = Self::actuator_state(y, j);
-            let z = ServoState { integral: y[o + 4] };
+            let z = ServoState { integral: y[zi] };
             let sv = self.servos[j].command_with_slope(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
             let (_, aj) = self.actuators[j].derivative_and_jacobian(
                 &s,
@@ -411,13 +431,13 @@ impl Plant {
                     tau_load: tau_s[j],
                 },
             );
-            for r in 0..4 {
-                for c in 0..4 {
+            for r in 0..hydraulics::actuator::NS {
+                for c in 0..hydraulics::actuator::NS {
                     jm[(o + r, o + c)] = aj.d_state[r][c];
                 }
                 let dt = aj.d_tau_load[r];
-                jm[(o + r, o + 3)] += dt * k_spring[j];
-                jm[(o + r, o + 2)] += dt * self.damping[j];
+                jm[(o + r, th)] += dt * k_spring[j];
+                jm[(o + r, om)] += dt * self.damping[j];
                 jm[(o + r, j)] -= dt * k_spring[j];
                 jm[(o + r, 5 + j)] -= dt * self.damping[j];
             }
@@ -426,11 +446,11 @@ impl Plant {
             // they match: the loop of an unloaded joint such as J1 stays in A)
             let a = &self.actuators[j].params;
             let dx = self.servos[j].spool_target_slope(&sv, a.deadband) / a.spool_time_constant;
-            jm[(o, o + 3)] += dx * sv.du0_dtheta;
-            jm[(o, o + 2)] += dx * sv.du0_domega;
-            jm[(o, o + 4)] += dx * sv.du0_dz;
+            jm[(o, th)] += dx * sv.du0_dtheta;
+            jm[(o, om)] += dx * sv.du0_domega;
+            jm[(o, zi)] += dx * sv.du0_dz;
             if sv.integrating {
-                jm[(o + 4, o + 3)] = -1.0;
+                jm[(zi, th)] = -1.0;
             }
         }
         jm
@@ -468,12 +488,11 @@ impl Plant {
                     ));
                 }
                 let open = if p_l >= 0.0 { 1.0 } else { -1.0 };
+                let chambers = ActuatorState::with_load(p_l, inp.p_supply, a.params.tank_pressure);
                 let full = a.load_flow(
                     &ActuatorState {
                         spool: open,
-                        p_load: p_l,
-                        omega: 0.0,
-                        theta: 0.0,
+                        ..chambers
                     },
                     inp.p_supply,
                 );
@@ -485,13 +504,14 @@ impl Plant {
                     x.signum() * (x.abs() * (1.0 - db) + db)
                 };
                 let o = act(j);
-                y[o] = x;
-                y[o + 1] = p_l;
-                y[o + 2] = 0.0;
+                y[o + slot::SPOOL] = x;
+                y[o + slot::P_A] = chambers.p_a;
+                y[o + slot::P_B] = chambers.p_b;
+                y[o + slot::OMEGA] = 0.0;
                 let droop = self.servos[j].droop_for(u);
                 next[j] = cmd.theta_cmd[j] - droop;
-                y[o + 3] = next[j];
-                y[o + 4] = self.servos[j].integral_for(u);
+                y[o + slot::THETA] = next[j];
+                y[o + slot::INTEGRAL] = self.servos[j].integral_for(u);
             }
             if (next - theta).amax() < 1e-15 {
                 break;
@@ -558,8 +578,19 @@ impl Plant {
             for j in 0..5 {
                 let s = Self::actuator_state(y, j);
                 o.spool[j] = s.spool;
-                o.p_load[j] = s.p_load;
-                o.q_supply += self.actuators[j].supply_flow(&s, inp.p_supply);
+                o.p_load[j] = s.p_load();
+                o.p_a[j] = s.p_a;
+                o.p_b[j] = s.p_b;
+                let f = self.actuators[j].flows(
+                    &s,
+                    &ActuatorInput {
+                        command: 0.0,
+                        p_supply: inp.p_supply,
+                        tau_load: 0.0,
+                    },
+                );
+                o.q_supply += f.supply;
+                o.q_return += f.tank;
             }
         }
         o

@@ -319,11 +319,13 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         atol[i] = config.atol_angle;
         atol[5 + i] = config.atol_rate;
         let o = crate::plant::act(i);
-        atol[o] = config.atol_spool;
-        atol[o + 1] = config.atol_pressure;
-        atol[o + 2] = config.atol_rate;
-        atol[o + 3] = config.atol_angle;
-        atol[o + 4] = config.atol_angle;
+        use crate::plant::slot;
+        atol[o + slot::SPOOL] = config.atol_spool;
+        atol[o + slot::P_A] = config.atol_pressure;
+        atol[o + slot::P_B] = config.atol_pressure;
+        atol[o + slot::OMEGA] = config.atol_rate;
+        atol[o + slot::THETA] = config.atol_angle;
+        atol[o + slot::INTEGRAL] = config.atol_angle;
     }
     let mut s = Settings::new(rtol, atol);
     s.method = method;

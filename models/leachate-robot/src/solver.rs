@@ -1,23 +1,25 @@
 //! The linear algebra of the integrator inside doStep: W = I − hγ·A for the plant's
 //! approximate Jacobian A, factorised by its block structure. The method and the step
 //! control live in the `integrator` crate (ROS34PW2 by default); see `crate::sim`.
-use crate::plant::{Jmat, Y};
+use crate::plant::{Jmat, BLOCK, Y};
 
-type M5 = nalgebra::SMatrix<f64, 5, 5>;
-type V5 = nalgebra::SVector<f64, 5>;
+/// States of the five joint blocks together.
+const NA: usize = 5 * BLOCK;
+type MB = nalgebra::SMatrix<f64, BLOCK, BLOCK>;
+type VB = nalgebra::SVector<f64, BLOCK>;
 type V10 = nalgebra::SVector<f64, 10>;
 
 /// W = I − hγ·A for one value of hγ, factorised by its structure: the arm block
-/// (q, q̇: 10 states) couples to each joint's actuator block (5 states) only through
-/// that joint, so W = [[W11, W12], [W21, W22]] with W22 block-diagonal. We keep LU
-/// factors of the five 5×5 blocks and of the 10×10 Schur complement
-/// S = W11 − W12·W22⁻¹·W21; a solve then costs about a third of a dense 35×35 one.
+/// (q, q̇: 10 states) couples to each joint's block (actuator and servo, `BLOCK` states)
+/// only through that joint, so W = [[W11, W12], [W21, W22]] with W22 block-diagonal. We
+/// keep LU factors of the five joint blocks and of the 10×10 Schur complement
+/// S = W11 − W12·W22⁻¹·W21; a solve then costs about a third of a dense one.
 pub struct Factored {
-    blocks: [nalgebra::LU<f64, nalgebra::Const<5>, nalgebra::Const<5>>; 5],
-    /// W12 (10×25).
-    w12: nalgebra::SMatrix<f64, 10, 25>,
-    /// W22⁻¹·W21 (25×10).
-    h: nalgebra::SMatrix<f64, 25, 10>,
+    blocks: [nalgebra::LU<f64, nalgebra::Const<BLOCK>, nalgebra::Const<BLOCK>>; 5],
+    /// W12 (10×NA).
+    w12: nalgebra::SMatrix<f64, 10, NA>,
+    /// W22⁻¹·W21 (NA×10).
+    h: nalgebra::SMatrix<f64, NA, 10>,
     schur: nalgebra::LU<f64, nalgebra::Const<10>, nalgebra::Const<10>>,
 }
 
@@ -25,16 +27,17 @@ impl Factored {
     pub fn new(a: &Jmat, h_gamma: f64) -> Option<Factored> {
         let w = Jmat::identity() - a * h_gamma;
         let w11 = w.fixed_view::<10, 10>(0, 0).into_owned();
-        let w12 = w.fixed_view::<10, 25>(0, 10).into_owned();
-        let w21 = w.fixed_view::<25, 10>(10, 0).into_owned();
+        let w12 = w.fixed_view::<10, NA>(0, 10).into_owned();
+        let w21 = w.fixed_view::<NA, 10>(10, 0).into_owned();
         let mut blocks = Vec::with_capacity(5);
-        let mut hm = nalgebra::SMatrix::<f64, 25, 10>::zeros();
+        let mut hm = nalgebra::SMatrix::<f64, NA, 10>::zeros();
         for j in 0..5 {
-            let b: M5 = w.fixed_view::<5, 5>(10 + 5 * j, 10 + 5 * j).into_owned();
+            let o = 10 + BLOCK * j;
+            let b: MB = w.fixed_view::<BLOCK, BLOCK>(o, o).into_owned();
             // any coupling outside the block structure would be silently dropped: refuse it
-            for r in 0..5 {
-                for c in 0..25 {
-                    if c / 5 != j && w[(10 + 5 * j + r, 10 + c)] != 0.0 {
+            for r in 0..BLOCK {
+                for c in 0..NA {
+                    if c / BLOCK != j && w[(o + r, 10 + c)] != 0.0 {
                         return None;
                     }
                 }
@@ -44,9 +47,9 @@ impl Factored {
                 return None;
             }
             for c in 0..10 {
-                let col: V5 = w21.fixed_view::<5, 1>(5 * j, c).into_owned();
+                let col: VB = w21.fixed_view::<BLOCK, 1>(BLOCK * j, c).into_owned();
                 let x = lu.solve(&col)?;
-                hm.fixed_view_mut::<5, 1>(5 * j, c).copy_from(&x);
+                hm.fixed_view_mut::<BLOCK, 1>(BLOCK * j, c).copy_from(&x);
             }
             blocks.push(lu);
         }
@@ -63,11 +66,11 @@ impl Factored {
     }
 
     pub fn solve(&self, b: &Y) -> Y {
-        let mut c = nalgebra::SVector::<f64, 25>::zeros();
+        let mut c = nalgebra::SVector::<f64, NA>::zeros();
         for j in 0..5 {
-            let bj: V5 = b.fixed_rows::<5>(10 + 5 * j).into_owned();
+            let bj: VB = b.fixed_rows::<BLOCK>(10 + BLOCK * j).into_owned();
             match self.blocks[j].solve(&bj) {
-                Some(x) => c.fixed_rows_mut::<5>(5 * j).copy_from(&x),
+                Some(x) => c.fixed_rows_mut::<BLOCK>(BLOCK * j).copy_from(&x),
                 None => return Y::repeat(f64::NAN),
             }
         }
@@ -78,7 +81,7 @@ impl Factored {
         let x2 = c - self.h * x1;
         let mut x = Y::zeros();
         x.fixed_rows_mut::<10>(0).copy_from(&x1);
-        x.fixed_rows_mut::<25>(10).copy_from(&x2);
+        x.fixed_rows_mut::<NA>(10).copy_from(&x2);
         x
     }
 }
@@ -103,17 +106,17 @@ mod tests {
                 a[(r, c)] = 100.0 * rnd();
             }
             for j in 0..5 {
-                a[(r, 10 + 5 * j + 2)] = 50.0 * rnd();
-                a[(r, 10 + 5 * j + 3)] = 50.0 * rnd();
+                a[(r, 10 + BLOCK * j + 3)] = 50.0 * rnd();
+                a[(r, 10 + BLOCK * j + 4)] = 50.0 * rnd();
             }
         }
         for j in 0..5 {
-            for r in 0..5 {
-                for c in 0..5 {
-                    a[(10 + 5 * j + r, 10 + 5 * j + c)] = 300.0 * rnd();
+            for r in 0..BLOCK {
+                for c in 0..BLOCK {
+                    a[(10 + BLOCK * j + r, 10 + BLOCK * j + c)] = 300.0 * rnd();
                 }
-                a[(10 + 5 * j + r, j)] = 20.0 * rnd();
-                a[(10 + 5 * j + r, 5 + j)] = 20.0 * rnd();
+                a[(10 + BLOCK * j + r, j)] = 20.0 * rnd();
+                a[(10 + BLOCK * j + r, 5 + j)] = 20.0 * rnd();
             }
         }
         let h = 5e-3 * 0.435_866_521_508_459;
@@ -127,7 +130,7 @@ mod tests {
             (x - dense).amax()
         );
         // a coupling outside the structure is refused, not dropped
-        a[(12, 20)] = 1.0;
+        a[(12, 10 + 2 * BLOCK + 1)] = 1.0;
         assert!(Factored::new(&a, h).is_none());
     }
 }
