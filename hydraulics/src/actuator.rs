@@ -107,7 +107,13 @@ pub struct ActuatorParams {
     #[fmu(vr = 15, name = "dp_makeup", unit = "Pa", display = "MPa", min = 1.0)]
     pub makeup_drop: f64,
     /// Velocity over which the reducer's mesh friction is regularised (link-referred)
-    #[fmu(vr = 16, name = "omega_s", unit = "rad/s", display = "deg/s", min = 1e-9)]
+    #[fmu(
+        vr = 16,
+        name = "omega_s",
+        unit = "rad/s",
+        display = "deg/s",
+        min = 1e-9
+    )]
     pub friction_velocity: f64,
     /// Pressure scale δ of the regularised square root and of the valves' ramps (Pa).
     #[fmu(skip)]
@@ -744,14 +750,20 @@ mod tests {
                 }
             }
             let h = 1e-3;
-            let tp = a.derivative(&s, &ActuatorInput {
-                tau_load: inp.tau_load + h,
-                ..inp
-            });
-            let tm = a.derivative(&s, &ActuatorInput {
-                tau_load: inp.tau_load - h,
-                ..inp
-            });
+            let tp = a.derivative(
+                &s,
+                &ActuatorInput {
+                    tau_load: inp.tau_load + h,
+                    ..inp
+                },
+            );
+            let tm = a.derivative(
+                &s,
+                &ActuatorInput {
+                    tau_load: inp.tau_load - h,
+                    ..inp
+                },
+            );
             let fd = (tp[3] - tm[3]) / (2.0 * h);
             assert!(
                 (fd - jac.d_tau_load[3]).abs() <= 1e-6 * fd.abs(),
@@ -769,7 +781,9 @@ mod tests {
         let mut cases = branch_states();
         let mut r: u64 = 0x2545_f491_4f6c_dd1d;
         let mut next = || {
-            r = r.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            r = r
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (r >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..2000 {
@@ -851,8 +865,16 @@ mod tests {
             );
             let want = 4.0 * p.bulk_modulus / p.volume
                 * (q_l - p.displacement * p.ratio * w - p.leakage * pl);
-            assert!((d[1] - d[2] - want).abs() <= 1e-9 * want.abs(), "{} vs {want}", d[1] - d[2]);
-            assert!((d[1] + d[2]).abs() <= 1e-9 * want.abs(), "sum drifts: {}", d[1] + d[2]);
+            assert!(
+                (d[1] - d[2] - want).abs() <= 1e-9 * want.abs(),
+                "{} vs {want}",
+                d[1] - d[2]
+            );
+            assert!(
+                (d[1] + d[2]).abs() <= 1e-9 * want.abs(),
+                "sum drifts: {}",
+                d[1] + d[2]
+            );
             assert!((a.load_flow(&s, PS) - q_l).abs() <= 1e-12 * q_l.abs());
         }
     }
@@ -876,13 +898,19 @@ mod tests {
         let viscous = p.motor_viscous * n * w * n;
         // motoring (ω > 0 with p_L > 0): the joint receives N·η_eff·D·p_L
         let motoring = n * p.displacement * pl * (1.0 - (1.0 - p.efficiency) * sw) - viscous;
-        assert!(balance(motoring, w).abs() < 1e-6, "{}", balance(motoring, w));
+        assert!(
+            balance(motoring, w).abs() < 1e-6,
+            "{}",
+            balance(motoring, w)
+        );
         assert!(((motoring + viscous) / a.joint_torque(pl) - 1.0).abs() < 1e-4);
         // back-driven (ω < 0): the load must exceed N·D·p_L by the mesh loss of its own torque
         // (the viscous friction resists the motion too)
         let back = (n * p.displacement * pl + viscous) / (1.0 - (1.0 - p.efficiency) * sw);
         assert!(balance(back, -w).abs() < 1e-6, "{}", balance(back, -w));
-        assert!((back / a.backdriven_torque(pl + viscous / (n * p.displacement)) - 1.0).abs() < 1e-4);
+        assert!(
+            (back / a.backdriven_torque(pl + viscous / (n * p.displacement)) - 1.0).abs() < 1e-4
+        );
         // the mesh loss is positive in both cases
         for (tau, omega) in [(motoring, w), (back, -w)] {
             let s = ActuatorState {
@@ -906,7 +934,11 @@ mod tests {
             ..Default::default()
         };
         let f = a.flows(&s, &input(0.0, 0.0));
-        assert!((f.relief / p.rated_flow - 1.0).abs() < 1e-12, "{}", f.relief);
+        assert!(
+            (f.relief / p.rated_flow - 1.0).abs() < 1e-12,
+            "{}",
+            f.relief
+        );
         // closed below the setting, in both directions
         let s = ActuatorState::with_load(0.99 * p.relief_pressure, PS, p.tank_pressure);
         assert_eq!(a.flows(&s, &input(0.0, 0.0)).relief, 0.0);
@@ -944,7 +976,10 @@ mod tests {
             ..ActuatorState::with_load(-4e6, PS, p.tank_pressure)
         };
         let f = a.flows(&s, &input(-0.5, 0.0));
-        assert!(f.supply > 0.0 && (f.tank / f.supply - 1.0).abs() < 1e-12, "{f:?}");
+        assert!(
+            f.supply > 0.0 && (f.tank / f.supply - 1.0).abs() < 1e-12,
+            "{f:?}"
+        );
     }
 
     #[test]
@@ -1014,7 +1049,10 @@ mod tests {
         p.friction_velocity = 0.0;
         assert_eq!(Actuator::new(p).unwrap_err().name, "friction_velocity");
         let a = j2();
-        assert!(a.check_supply(0.0).is_ok(), "a failed supply is a state, not an error");
+        assert!(
+            a.check_supply(0.0).is_ok(),
+            "a failed supply is a state, not an error"
+        );
         for bad in [-1.0, f64::NAN, f64::INFINITY] {
             let e = a.check_supply(bad).unwrap_err();
             assert_eq!(e.name, "p_supply");

@@ -139,19 +139,20 @@ def test_a_failing_case_is_recorded_and_the_study_goes_on(bare, tmp_path):
     good = montecarlo.cases(n=3, seed=5)
     bad = [
         {"id": "out-of-range", "params": {"comp.stiffness_scale": -1.0}},
-        {"id": "no-supply", "params": {"hydraulics": True}, "stop": 2.0, "events": [(1.0, {"p_supply": 0.0})]},
+        {"id": "nan-supply", "params": {"hydraulics": True}, "stop": 2.0,
+         "events": [(1.0, {"p_supply": float("nan")})]},
         {"id": "typo", "params": {"comp.stifness_scale": 1.0}},
     ]
     cases = [good[0], bad[0], good[1], bad[1], bad[2], good[2]]
     res = run_cases(cases, scheduler=bare.scheduler_file, progress=False, results=tmp_path / "r.jsonl",
                     batch_size=len(cases))  # one batch: the good cases after a failure still run
     status = {r["id"]: r["status"] for r in res}
-    assert status == {"mc0": "ok", "mc1": "ok", "mc2": "ok", "out-of-range": "error", "no-supply": "error",
+    assert status == {"mc0": "ok", "mc1": "ok", "mc2": "ok", "out-of-range": "error", "nan-supply": "error",
                       "typo": "error"}
     err = {r["id"]: r["error"] for r in res if r["status"] == "error"}
     # the FMU's own explanation is in the record
     assert "comp.stiffness_scale" in err["out-of-range"] and "-1" in err["out-of-range"], err
-    assert "fmi2DoStep at t = 1 s" in err["no-supply"] and "tank pressure" in err["no-supply"], err
+    assert "fmi2SetReal" in err["nan-supply"] and "'p_supply' = NaN is not finite" in err["nan-supply"], err
     assert "comp.stifness_scale" in err["typo"], err
     # the good cases are what they are alone, in this process
     alone = run_cases(good, workers=0, progress=False)

@@ -118,11 +118,11 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
         println!("{n:<18} {c:>7} s {:>9.4} µm", d * 1e6);
     }
     for (n, c, d) in &table {
-        // Known gap: with an unstable servo loop (K_v = 20 1/s) the limit cycle has the
+        // Known gap: with an unstable servo loop (kv50_j3, kv30_j1) the limit cycle has the
         // reference's amplitude (next test) but not its phase, which follows errors far
         // below the tolerance (see README "Accuracy"). Every other scenario is held at
         // every step.
-        if n.starts_with("kv20") {
+        if n.starts_with("kv") {
             continue;
         }
         assert!(
@@ -136,7 +136,7 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
 
 #[test]
 fn an_unstable_servo_shows_its_limit_cycle_at_the_default_settings() {
-    // K_v = 20 1/s destabilises J3's (and J1's) loop: the reference oscillates by
+    // K_v = 50 1/s destabilises J3's loop and 30 1/s J1's: the reference oscillates by
     // millimetres; the default run must show the same, not damp it away
     let u = Unpacked::new("LeachateRobot");
     let api = Api::load(&u.library());
@@ -151,7 +151,7 @@ fn an_unstable_servo_shows_its_limit_cycle_at_the_default_settings() {
             })
             .fold(0.0, f64::max)
     };
-    for name in ["kv20_j3", "kv20_j1"] {
+    for name in ["kv50_j3", "kv30_j1"] {
         let sc = scenarios::by_name(name).unwrap();
         let (r, _) = reference(name);
         let sr = swing(&r, 100);

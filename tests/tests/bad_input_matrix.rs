@@ -12,6 +12,11 @@ struct Row {
     then: String,
 }
 
+/// The unsampled huge step (s, ≈ 4 months): at rest the error control takes steps of
+/// about an hour (the reducer friction's regularised band and the chambers' slow common
+/// mode bound them), so 1e9 s would need more than the 100 000 steps a doStep may take.
+const HUGE_UNSAMPLED: f64 = 1e7;
+
 fn rows() -> Vec<Row> {
     let text =
         std::fs::read_to_string(root().join("docs/bad-input.md")).expect("docs/bad-input.md");
@@ -217,7 +222,8 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
             "zero-step" => i.step(t, 0.0),
             "nan-step" => i.step(t, f64::NAN),
             "denormal-step" => i.step(t, 1e-310),
-            "huge-step" | "huge-step-unsampled" => i.step(t, 1e9),
+            "huge-step" => i.step(t, 1e9),
+            "huge-step-unsampled" => i.step(t, HUGE_UNSAMPLED),
             "wrong-communication-point" => i.step(5.0, 0.01),
             "past-stop-time" => i.step(t, 2.0),
             "unknown-vr" => i.set_real(999_999, 1.0),
@@ -247,14 +253,9 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
                 assert_eq!(i.set_real(vr("q_target[2]"), 3.0), OK);
                 i.step(t, 0.01)
             }
-            "supply-below-tank" => {
-                assert_eq!(i.set_real(vr("p_supply"), 0.1e6), OK);
-                let s = i.step(t, 0.01);
-                assert_eq!(i.set_real(vr("p_supply"), 21e6), OK);
-                s
-            }
-            "supply-below-load" => {
-                assert_eq!(i.set_real(vr("p_supply"), 1.5e6), OK);
+            "supply-below-load" | "supply-failure" => {
+                let p = if case == "supply-failure" { 0.0 } else { 1.5e6 };
+                assert_eq!(i.set_real(vr("p_supply"), p), OK);
                 let mut s = OK;
                 for k in 1..50 {
                     s = s.max(i.step(k as f64 * 0.01, 0.01));
@@ -359,7 +360,9 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
             assert_eq!(last_time(), t + 1e-310);
             assert_eq!(i.step(t, 0.01), OK, "{case}");
         }
-        t_ if t_.starts_with("served") => assert_eq!(last_time(), t + 1e9, "{case}"),
+        t_ if t_.starts_with("served") => {
+            assert_eq!(last_time(), t + HUGE_UNSAMPLED, "{case}")
+        }
         "nothing read" | "no pointer read" => {
             // the call touched no pointer (NULL, or a count beyond the buffers) and the
             // instance steps on

@@ -84,16 +84,24 @@ fn bad_inputs_are_refused_and_lose_nothing() {
     assert_eq!(i.set_real(fx, f64::NAN), ERROR);
     assert_eq!(i.set_real(fx, f64::INFINITY), ERROR);
     assert!(i.log.messages.last().contains("not finite"));
-    // supply below tank: the step is refused with a message and the state kept
-    let before = i.get_real(ex);
-    assert_eq!(i.set_real(ps, 0.1e6), OK);
-    assert_eq!(i.step(0.1, 0.01), ERROR);
+    // a failed supply is physics, not an error: the step is served, the joints that can no
+    // longer hold their load say so; a negative pressure is refused and changes nothing
+    assert_eq!(i.set_real(ps, 0.0), OK);
+    assert_eq!(i.step(0.1, 0.01), OK, "{}", i.log.messages.last());
     assert!(
-        i.log.messages.last().contains("tank"),
-        "{}",
-        i.log.messages.last()
+        i.log
+            .messages
+            .all()
+            .iter()
+            .any(|m| m.3.contains("cannot hold its load")),
+        "{:?}",
+        i.log.messages.all()
     );
-    assert_eq!(i.get_real(ex), before);
+    let before = i.get_real(ex);
+    assert_eq!(i.set_real(ps, -1.0), ERROR);
+    assert_eq!(i.get_real(ps), 0.0);
+    assert_eq!(i.step(0.11, 0.01), OK);
+    assert_ne!(i.get_real(ex), before, "the arm moves on under gravity");
     // fixed parameters cannot change after initialisation, tunable ones can
     let comp = u.vr("compensation");
     let hyd = u.vr("hydraulics");

@@ -13,7 +13,7 @@ fn main() {
         "paper_line",
         "force_step",
         "supply_drop",
-        "kv20_j3",
+        "kv50_j3",
         "temperature_step",
     ] {
         let sc = scenarios::by_name(name).unwrap();

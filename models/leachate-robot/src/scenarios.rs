@@ -75,18 +75,18 @@ pub fn all() -> Vec<Scenario> {
             events: vec![],
         },
         Scenario {
-            name: "kv20_j3",
+            name: "kv50_j3",
             description:
-                "servo[3].K_v = 20 1/s: J3's loop is unstable and settles in a limit cycle",
+                "servo[3].K_v = 50 1/s: J3's loop is unstable and settles in a limit cycle",
             duration: 20.0,
-            start: vec![("servo[3].K_v", Real(20.0))],
+            start: vec![("servo[3].K_v", Real(50.0))],
             events: vec![],
         },
         Scenario {
-            name: "kv20_j1",
-            description: "servo[1].K_v = 20 1/s: J1's loop is unstable",
+            name: "kv30_j1",
+            description: "servo[1].K_v = 30 1/s: J1's loop is unstable",
             duration: 20.0,
-            start: vec![("servo[1].K_v", Real(20.0))],
+            start: vec![("servo[1].K_v", Real(30.0))],
             events: vec![],
         },
         Scenario {

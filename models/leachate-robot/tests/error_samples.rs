@@ -20,7 +20,7 @@ fn reference_max(name: &str) -> [f64; 3] {
 
 #[test]
 fn the_running_maximum_matches_the_reference_at_any_communication_step() {
-    // the limit cycles (kv20_*) are left out: their phase drifts by a few µm over 20 s
+    // the limit cycles (kv50_j3, kv30_j1) are left out: their phase drifts by a few µm over 20 s
     // between any two integrators, which this maximum would inherit
     for (name, comms) in [
         ("paper_line", &[0.01, 0.1, 1.0, 40.0][..]),

@@ -43,7 +43,10 @@ const POISONS: &[Poison] = &[
     ("out.tau_gravity", |s, i| s.out.tau_gravity[i] = f64::NAN, 5),
     ("out.spool", |s, i| s.out.spool[i] = f64::NAN, 5),
     ("out.p_load", |s, i| s.out.p_load[i] = f64::NAN, 5),
+    ("out.p_a", |s, i| s.out.p_a[i] = f64::NAN, 5),
+    ("out.p_b", |s, i| s.out.p_b[i] = f64::NAN, 5),
     ("out.q_supply", |s, _| s.out.q_supply = f64::NAN, 1),
+    ("out.q_return", |s, _| s.out.q_return = f64::NAN, 1),
     ("max_error", |s, i| s.max_error[i] = f64::NAN, 3),
     ("cmd.comp", |s, i| s.cmd.comp[i] = f64::NAN, 5),
     ("cmd.theta_cmd", |s, i| s.cmd.theta_cmd[i] = f64::NAN, 5),
@@ -90,7 +93,7 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     );
     assert_eq!(
         all.len(),
-        63,
+        74,
         "the table's computed Reals changed: review computed_reals_finite"
     );
 }

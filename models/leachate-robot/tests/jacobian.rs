@@ -2,7 +2,7 @@
 //! states around the equilibrium and at states where every servo command is exactly
 //! zero (the point where the valve slope used to drop out of the Jacobian).
 use fmu_src::FmuModel;
-use leachate_robot::plant::{act, Y};
+use leachate_robot::plant::{act, slot, BLOCK, NY, Y};
 use leachate_robot::{LeachateRobot, Simulator};
 
 fn lcg(seed: &mut u64) -> f64 {
@@ -19,11 +19,10 @@ fn scale(i: usize) -> f64 {
     } else if i < 10 {
         0.05
     } else {
-        match (i - 10) % 5 {
-            0 => 0.3,
-            1 => 2e6,
-            2 => 0.05,
-            3 => 1e-3,
+        match (i - 10) % BLOCK {
+            slot::SPOOL => 0.3,
+            slot::P_A | slot::P_B => 2e6,
+            slot::OMEGA => 0.05,
             _ => 1e-3,
         }
     }
@@ -34,15 +33,15 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
     let inp = LeachateRobot::new().inputs;
     let k = plant.stiffness(inp.temperature);
     let jac = plant.jacobian(y, &sim.cmd, &inp, &k);
-    for c in 0..35 {
+    for c in 0..NY {
         let h = 1e-6 * scale(c);
         let (mut yp, mut ym) = (*y, *y);
         yp[c] += h;
         ym[c] -= h;
         let fd =
             (plant.rhs(&yp, &sim.cmd, &inp, &k) - plant.rhs(&ym, &sim.cmd, &inp, &k)) / (2.0 * h);
-        for r in 0..35 {
-            let row_scale = (0..35).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
+        for r in 0..NY {
+            let row_scale = (0..NY).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
             let (an, num) = (jac[(r, c)], fd[r]);
             // The arm rows leave out gravity's, Coriolis' and M(q)'s dependence on the
             // configuration (documented): bounded by 2 % of the row's spring terms.
@@ -66,7 +65,7 @@ fn the_jacobian_matches_finite_differences_at_random_states() {
     let mut seed = 2024;
     for n in 0..6 {
         let mut y = sim.y;
-        for i in 0..35 {
+        for i in 0..NY {
             y[i] += 0.2 * scale(i) * lcg(&mut seed);
         }
         check(&sim, &y, &format!("random state {n}"));
@@ -77,7 +76,7 @@ fn the_jacobian_matches_finite_differences_at_random_states() {
 fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
     // joint-target mode, motor side exactly at the set-point, integrators at zero, at
     // rest: every PI law outputs exactly 0, the deadband compensation sits on its jump.
-    // (The spool is left slightly open: at exactly x_v = 0 with p_L ≠ 0 the orifice
+    // (The spool is left slightly open: at exactly x_v = 0 with p_L ≠ 0 the lands
     // itself has a kink, where the Jacobian takes the x_v ≥ 0 side.)
     let mut m = LeachateRobot::new();
     m.config.trajectory = 0;
@@ -85,10 +84,10 @@ fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
     let mut y = sim.y;
     for j in 0..5 {
         let o = act(j);
-        y[o] = 1e-4;
-        y[o + 2] = 0.0;
-        y[o + 3] = sim.cmd.theta_cmd[j];
-        y[o + 4] = 0.0;
+        y[o + slot::SPOOL] = 1e-4;
+        y[o + slot::OMEGA] = 0.0;
+        y[o + slot::THETA] = sim.cmd.theta_cmd[j];
+        y[o + slot::INTEGRAL] = 0.0;
     }
     check(&sim, &y, "zero command");
     // and the valve rows are not empty there: J1's loop is in the matrix
@@ -98,10 +97,10 @@ fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
     for j in 0..5 {
         let o = act(j);
         assert!(
-            jac[(o, o + 3)] < 0.0,
+            jac[(o, o + slot::THETA)] < 0.0,
             "J{}: ∂ẋ_v/∂θ = {}",
             j + 1,
-            jac[(o, o + 3)]
+            jac[(o, o + slot::THETA)]
         );
     }
 }
