@@ -1,7 +1,7 @@
 //! The robot pushing its drill into the clog, integrated as **one system**: the monolithic
 //! reference that co-simulations of LeachateRobot.fmu and ClogContact.fmu are judged by.
 //!
-//! State: the robot plant's 35 states y. The clog force is a function of the state, not an
+//! State: the robot plant's 40 states y. The clog force is a function of the state, not an
 //! input held over a step: at every stage F = clog(tcp.x(y), tcp_velocity.x(y)), and the robot
 //! (compensation 3) feeds the same F forward in its command, as it does with the `F_tool.x` it
 //! is given in a co-simulation. The breakthrough is an event: the step in which |F| reaches

@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
     let m = LeachateRobot::new();
     let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
     let k = sim.plant.stiffness(m.inputs.temperature);
-    c.bench_function("plant rhs (35 states)", |b| {
+    c.bench_function("plant rhs (40 states)", |b| {
         b.iter(|| sim.plant.rhs(black_box(&sim.y), &sim.cmd, &m.inputs, &k))
     });
     c.bench_function("plant jacobian", |b| {
@@ -37,7 +37,7 @@ fn bench(c: &mut Criterion) {
         })
     });
     let a = sim.plant.jacobian(&sim.y, &sim.cmd, &m.inputs, &k);
-    c.bench_function("LU of W (35x35, block)", |b| {
+    c.bench_function("LU of W (40x40, block)", |b| {
         b.iter(|| Factored::new(black_box(&a), 4e-3))
     });
     let w = Factored::new(&a, 4e-3).unwrap();

@@ -216,7 +216,7 @@ pub struct Anchor {
     pub since_analysis: u32,
 }
 
-/// The eigen-analysis of the Jacobian (a 35×35 Schur decomposition, about ten times
+/// The eigen-analysis of the Jacobian (a 40×40 Schur decomposition, about ten times
 /// the cost of the Jacobian and its factorisation together) runs on the first Jacobian
 /// after a restart or an input change and on every `ANALYSIS_EVERY`-th after it; in
 /// between, the last step limit holds. A servo loop that turns unstable under fixed
