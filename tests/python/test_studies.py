@@ -146,15 +146,15 @@ def test_the_coupled_run_converges_to_the_monolithic_reference():
     # models/clog-contact/tests/reference/robot_clog_monolithic.json: robot + clog as one
     # system (RK4, the breakthrough located to machine precision; `monolithic` example). The
     # project's Gauss-Seidel loop of the two FMUs approaches it as the step shrinks: at 2 ms
-    # within 3 N and 10 µm before the break (measured 1.5 N, 4.7 µm; 0.5 ms: 0.33 N, 1.0 µm),
-    # while at the 10 ms default the force is up to 19 N off and the tip 62 µm.
+    # within 3 N and 10 µm before the break (measured 0.93 N, 3.1 µm; 0.5 ms: 0.23 N, 0.59 µm),
+    # while at the 10 ms default the force is up to 10 N off and the tip 20 µm.
     import json
     from conftest import ROOT
     ref = json.loads((ROOT / "models" / "clog-contact" / "tests" / "reference" /
                       "robot_clog_monolithic.json").read_text())
     hist = np.array(ref["history"])
     before = hist[:, 0] < ref["breakthrough_time"] - 0.01
-    for h, df, dx in [(0.002, 3.0, 10e-6), (0.01, 25.0, 100e-6)]:
+    for h, df, dx in [(0.002, 3.0, 10e-6), (0.01, 15.0, 40e-6)]:
         rows, peak, broke_at = clog_coupling.coupled_run(stop=9.6, h=h)
         f = np.interp(hist[before, 0], rows[:, 0], rows[:, 3])
         x = np.interp(hist[before, 0], rows[:, 0], rows[:, 1])

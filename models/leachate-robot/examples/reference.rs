@@ -5,7 +5,8 @@
 //! Each scenario is run at h and h/2; the file keeps the h/2 solution and records the
 //! largest difference between the two as its convergence bound.
 //!
-//! `cargo run --release -p leachate-robot --example reference [h_s] [scenario ...]`
+//! `cargo run --release -p leachate-robot --example reference [h_s] [scenario ...]` (without
+//! h_s, each scenario's [`default_step`])
 use leachate_robot::plant::{Inputs, Y};
 use leachate_robot::scenarios::{self, Scenario};
 use leachate_robot::Simulator;
@@ -57,9 +58,20 @@ fn rk4(sc: &Scenario, h: f64) -> Vec<[f64; 3]> {
     out
 }
 
+/// The coarser of the two RK4 steps for a scenario (s): 20 µs, less where the solution
+/// converges more slowly (the random inputs switch relief, make-up valves and friction bands;
+/// the J3 limit cycle's phase is sensitive), so that every reference converges to 0.003 µm.
+fn default_step(name: &str) -> f64 {
+    match name {
+        "random_inputs" => 5e-6,
+        "kv50_j3" => 1e-5,
+        _ => 2e-5,
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let h: f64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(2e-5);
+    let given: Option<f64> = args.first().and_then(|a| a.parse().ok());
     let names: Vec<&String> = args.iter().filter(|a| a.parse::<f64>().is_err()).collect();
     let chosen: Vec<Scenario> = scenarios::all()
         .into_iter()
@@ -77,6 +89,7 @@ fn main() {
                     break;
                 };
                 let t = Instant::now();
+                let h = given.unwrap_or_else(|| default_step(sc.name));
                 let coarse = rk4(&sc, h);
                 let fine = rk4(&sc, 0.5 * h);
                 let diff = coarse
