@@ -19,7 +19,8 @@
 //! `q(x, Δp) = K·|x|·rsqrt(Δp)` with `K = Q_N·sqrt(2/Δp_N)` (so the pair passes Q_N at a
 //! total drop Δp_N): for x ≥ 0 the lands P→A and B→T are open, for x < 0 P→B and A→T.
 //! `rsqrt` is signed, so a land passes oil backwards when its drop reverses (a chamber
-//! above the supply pushes oil back into it).
+//! above the supply pushes oil back into it). The P port sees max(p_s, p_t): a failed supply
+//! leaves the line at tank pressure ([`Actuator::supply_port`]).
 //!
 //! ```text
 //! τ_v·ẋ_v          = db(sat(u)) − x_v
@@ -391,6 +392,14 @@ impl Actuator {
         Ok(())
     }
 
+    /// The pressure at the valve's P port for a supply of `p_supply`: never below the tank
+    /// pressure. A power unit whose pump has stopped leaves its line at tank pressure (the
+    /// pump's case drain and the unit's check valves connect it to the tank); a port below
+    /// the tank would let the tank's pressure drive the motors.
+    pub fn supply_port(&self, p_supply: f64) -> f64 {
+        p_supply.max(self.params.tank_pressure)
+    }
+
     /// Land coefficient K = Q_N·sqrt(2/Δp_N) (m³/(s·Pa^½)).
     fn land_gain(&self) -> f64 {
         self.params.rated_flow * (2.0 / self.params.rated_pressure_drop).sqrt()
@@ -402,7 +411,7 @@ impl Actuator {
         let k = self.land_gain();
         let dl = 0.5 * p.regularization;
         let x = s.spool;
-        let (ps, pt) = (i.p_supply, p.tank_pressure);
+        let (ps, pt) = (self.supply_port(i.p_supply), p.tank_pressure);
         let land = |dp: f64| (regularized_sqrt(dp, dl), regularized_sqrt_slope(dp, dl));
         let (mut q_pa, mut q_bt, mut q_pb, mut q_at) = (0.0, 0.0, 0.0, 0.0);
         let (into_a, out_of_b, da, db);
@@ -489,7 +498,7 @@ impl Actuator {
     pub fn flows(&self, s: &ActuatorState, i: &ActuatorInput) -> Flows {
         let t = self.terms(s, i);
         let p = &self.params;
-        let (ps, pt) = (i.p_supply, p.tank_pressure);
+        let (ps, pt) = (self.supply_port(i.p_supply), p.tank_pressure);
         Flows {
             supply: t.q_pa + t.q_pb,
             tank: t.q_at + t.q_bt - t.makeup[0] - t.makeup[1],
@@ -530,7 +539,7 @@ impl Actuator {
         let pl = s.p_load();
         let wm = n * s.omega;
         Power {
-            supply: i.p_supply * f.supply - pt * f.tank,
+            supply: self.supply_port(i.p_supply) * f.supply - pt * f.tank,
             throttling: f.throttling,
             leakage: f.leakage * pl,
             relief: f.relief * pl,
@@ -954,6 +963,33 @@ mod tests {
         assert!((f.makeup[0] / p.rated_flow - 1.0).abs() < 1e-12);
         assert_eq!(f.makeup[1], 0.0);
         assert!(f.tank < 0.0, "make-up flow is drawn from the tank");
+    }
+
+    #[test]
+    fn a_failed_supply_leaves_the_ports_at_tank_pressure() {
+        // the valve wide open on a supply of 0: the P port sits at tank pressure, so the
+        // chambers at tank see no drop and the tank's pressure drives nothing
+        let a = j2();
+        let pt = a.params.tank_pressure;
+        assert_eq!(a.supply_port(0.0), pt);
+        assert_eq!(a.supply_port(21e6), 21e6);
+        for x in [-1.0, 1.0] {
+            let s = ActuatorState {
+                spool: x,
+                p_a: pt,
+                p_b: pt,
+                ..Default::default()
+            };
+            let inp = ActuatorInput {
+                command: x,
+                p_supply: 0.0,
+                tau_load: 0.0,
+            };
+            let f = a.flows(&s, &inp);
+            assert_eq!((f.supply, f.tank), (0.0, 0.0), "{f:?}");
+            let d = a.derivative(&s, &inp);
+            assert_eq!((d[1], d[2], d[3]), (0.0, 0.0, 0.0));
+        }
     }
 
     #[test]

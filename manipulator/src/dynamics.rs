@@ -121,7 +121,8 @@ pub fn rnea_with(
         };
         n = n_com[i] + (c[i] - k.pos[i]).cross(&f_com[i]) + n + next.cross(&f);
         f += f_com[i];
-        tau[i] = k.axis[i].dot(&n);
+        // plus the joint's armature (rotor, flange) turning with q̇_i about its own axis
+        tau[i] = k.axis[i].dot(&n) + m.robot.joints[i].armature * qdd[i];
     }
     tau
 }
@@ -155,6 +156,7 @@ pub fn mass_matrix_with(m: &Model, k: &Kinematics, fr: &BodyFrames) -> Mat5 {
         }
     }
     for i in 0..5 {
+        mm[(i, i)] += m.robot.joints[i].armature;
         for j in 0..i {
             mm[(i, j)] = mm[(j, i)];
         }

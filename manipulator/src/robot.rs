@@ -17,6 +17,72 @@ pub struct Joint {
     /// Upper joint limit
     #[fmu(vr = 3, unit = "rad", display = "deg")]
     pub max: f64,
+    /// Stiffness of the end stops beyond the joint limits
+    #[fmu(vr = 4, unit = "N.m/rad", display = "N.m/deg", min = 1.0)]
+    pub stop_stiffness: f64,
+    /// Hunt–Crossley damping of the end stops (per rad/s of penetration rate)
+    #[fmu(vr = 5, unit = "s/rad", min = 0.0)]
+    pub stop_damping: f64,
+    /// Inertia turning with the joint about its own axis (output flange, bearing, the parts
+    /// the link masses leave out)
+    #[fmu(vr = 6, unit = "kg.m2", min = 0.0)]
+    pub armature: f64,
+}
+
+/// What an end stop does to its joint at (q, q̇).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StopForce {
+    /// Torque on the link (N·m).
+    pub torque: f64,
+    /// ∂torque/∂q, ∂torque/∂q̇.
+    pub d_q: f64,
+    pub d_qd: f64,
+    /// Power dissipated (W, never negative).
+    pub loss: f64,
+    /// Elastic energy stored in the stop (J).
+    pub energy: f64,
+    /// Penetration beyond the limit (rad, 0 inside the range); negative torque: the upper stop.
+    pub penetration: f64,
+}
+
+impl Joint {
+    /// The end stops, a Hunt–Crossley contact beyond each limit: with penetration δ and its
+    /// rate δ̇, the stop pushes back with F = max(0, k_s·δ·(1 + α·δ̇)) (k_s `stop_stiffness`,
+    /// α `stop_damping`). The force is continuous at contact (no impact jump) and never pulls;
+    /// its loss k_s·α·δ·δ̇² (or, while it is clamped at 0, the released spring energy) is never
+    /// negative.
+    pub fn end_stop(&self, q: f64, qd: f64) -> StopForce {
+        let (k, a) = (self.stop_stiffness, self.stop_damping);
+        // δ and δ̇ = s·q̇ with s = +1 beyond the upper limit, −1 below the lower
+        let (delta, s) = if q > self.max {
+            (q - self.max, 1.0)
+        } else if q < self.min {
+            (self.min - q, -1.0)
+        } else {
+            return StopForce::default();
+        };
+        let rate = s * qd;
+        let raw = k * delta * (1.0 + a * rate);
+        let energy = 0.5 * k * delta * delta;
+        if raw <= 0.0 {
+            // leaving faster than 1/α: the stop lets go; its spring energy is released
+            return StopForce {
+                loss: -k * delta * rate,
+                energy,
+                penetration: delta,
+                ..StopForce::default()
+            };
+        }
+        StopForce {
+            torque: -s * raw,
+            // ∂δ/∂q = s, ∂δ̇/∂q̇ = s
+            d_q: -k * (1.0 + a * rate),
+            d_qd: -k * delta * a,
+            loss: k * a * delta * rate * rate,
+            energy,
+            penetration: delta,
+        }
+    }
 }
 
 /// A mass fixed to one body: a point, or a slender rod along the body's x axis
@@ -124,10 +190,15 @@ impl Default for Robot {
 impl Robot {
     /// The reconstructed reference robot of `docs/paper.md`.
     pub fn reference() -> Robot {
-        let j = |k: f64, lo: f64, hi: f64| Joint {
+        // end stops as stiff as the joint, damped to a coefficient of restitution of about
+        // 0.5 at 0.4 rad/s (Hunt–Crossley: e ≈ 1 − ⅔·α·v)
+        let j = |k: f64, lo: f64, hi: f64, armature: f64| Joint {
             stiffness: k,
             min: lo * DEG,
             max: hi * DEG,
+            stop_stiffness: k,
+            stop_damping: 2.0,
+            armature,
         };
         let (l2, l3) = (1.50, 1.65);
         let m = |name: &str, body: usize, x: f64, mass: f64, rod: f64| MassElement {
@@ -144,11 +215,16 @@ impl Robot {
             l3,
             l5: 0.70,
             joints: [
-                j(2.00e6, -170.0, 170.0),
-                j(2.00e6, 20.0, 100.0),
-                j(1.20e6, 60.0, 180.0),
-                j(0.60e6, -180.0, 180.0),
-                j(0.111e6, -135.0, 135.0),
+                // The wrist's point masses give J4 no inertia about its axis when q5 = 0
+                // (the drill then lies along it) and the mass matrix becomes singular. As
+                // bodies: the drill a 0.05 m-radius cylinder about that axis (½·m·r² =
+                // 0.016 kg·m²) and the J5 motor a 0.08 m one across it (≈ 0.014): J4
+                // 0.03 kg·m²; J5 the J5 motor about its own axis (½·5·0.08² = 0.016).
+                j(2.00e6, -170.0, 170.0, 0.0),
+                j(2.00e6, 20.0, 100.0, 0.0),
+                j(1.20e6, 60.0, 180.0, 0.0),
+                j(0.60e6, -180.0, 180.0, 0.03),
+                j(0.111e6, -135.0, 135.0, 0.016),
             ],
             masses: vec![
                 m("link 2", 2, 0.45 * l2, 18.0, l2),
@@ -196,6 +272,24 @@ impl Robot {
             positive(&format!("joints[{}].stiffness", i + 1), j.stiffness)?;
             finite(&format!("joints[{}].min", i + 1), j.min)?;
             finite(&format!("joints[{}].max", i + 1), j.max)?;
+            positive(
+                &format!("joints[{}].stop_stiffness", i + 1),
+                j.stop_stiffness,
+            )?;
+            if !(j.armature.is_finite() && j.armature >= 0.0) {
+                return Err(RobotError::Invalid {
+                    name: format!("joints[{}].armature", i + 1),
+                    value: j.armature,
+                    why: "must be ≥ 0 and finite",
+                });
+            }
+            if !(j.stop_damping.is_finite() && j.stop_damping >= 0.0) {
+                return Err(RobotError::Invalid {
+                    name: format!("joints[{}].stop_damping", i + 1),
+                    value: j.stop_damping,
+                    why: "must be ≥ 0 and finite",
+                });
+            }
             if j.min >= j.max {
                 return Err(RobotError::Range {
                     joint: i + 1,
@@ -326,6 +420,72 @@ impl Robot {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn end_stops_push_back_continuously_never_pull_and_balance_their_energy() {
+        let j = Robot::reference().joints[1];
+        // inside the range: nothing
+        assert_eq!(j.end_stop(0.5 * (j.min + j.max), 3.0), StopForce::default());
+        // continuous at contact
+        assert_eq!(j.end_stop(j.max, 1.0).torque, 0.0);
+        assert!(j.end_stop(j.max + 1e-12, 1.0).torque.abs() < 1e-4);
+        let mut r: u64 = 7;
+        let mut next = || {
+            r = r
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (r >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..2000 {
+            let side = if next() > 0.0 { j.max } else { j.min };
+            let q = side + 0.02 * next();
+            let qd = 2.0 * next();
+            let f = j.end_stop(q, qd);
+            let upper = q > j.max;
+            // pushes back into the range, never pulls
+            assert!(
+                if upper {
+                    f.torque <= 0.0
+                } else {
+                    f.torque >= 0.0
+                },
+                "{q} {qd}: {f:?}"
+            );
+            assert!(f.loss >= 0.0, "{q} {qd}: {f:?}");
+            // power into the link + rate of stored energy + loss = 0 along q̇
+            let h = 1e-7;
+            let de =
+                (j.end_stop(q + h * qd, qd).energy - j.end_stop(q - h * qd, qd).energy) / (2.0 * h);
+            let balance = f.torque * qd + de + f.loss;
+            assert!(
+                balance.abs() <= 1e-6 * (f.loss + de.abs() + 1.0),
+                "{q} {qd}: {balance}"
+            );
+            // the partials
+            if f.torque != 0.0 {
+                let hq = 1e-8;
+                let fq =
+                    (j.end_stop(q + hq, qd).torque - j.end_stop(q - hq, qd).torque) / (2.0 * hq);
+                let fv =
+                    (j.end_stop(q, qd + hq).torque - j.end_stop(q, qd - hq).torque) / (2.0 * hq);
+                assert!(
+                    (fq - f.d_q).abs() <= 1e-5 * f.d_q.abs() + 1e-3,
+                    "{fq} {}",
+                    f.d_q
+                );
+                assert!(
+                    (fv - f.d_qd).abs() <= 1e-5 * f.d_qd.abs() + 1e-3,
+                    "{fv} {}",
+                    f.d_qd
+                );
+            }
+        }
+        // the static stop is a spring of the joint's stiffness
+        let f = j.end_stop(j.min - 1e-3, 0.0);
+        assert!((f.torque / (j.stop_stiffness * 1e-3) - 1.0).abs() < 1e-12);
+        assert_eq!(f.loss, 0.0);
+    }
+
     use super::*;
 
     /// The numbers that stand just before `unit` in the `row` of the robot table of
@@ -360,6 +520,13 @@ mod tests {
         for (d, o) in k.iter().zip(&ours) {
             assert!((d - o).abs() <= 1e-9 * o, "{k:?} vs {ours:?}");
         }
+        let armatures: Vec<f64> = r.joints[3..].iter().map(|j| j.armature).collect();
+        assert_eq!(documented("armatures", " kg·m²"), armatures);
+        assert!(r.joints[..3].iter().all(|j| j.armature == 0.0));
+        assert!(r
+            .joints
+            .iter()
+            .all(|j| j.stop_stiffness == j.stiffness && j.stop_damping == 2.0));
     }
 
     #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{6b757e98-8d77-90be-dc9b-04855501120e}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{9eeaca62-6242-9235-1450-ae91f03bfe22}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -86,6 +86,9 @@
     <Unit name="1">
       <BaseUnit/>
       <DisplayUnit name="%" factor="100"/>
+    </Unit>
+    <Unit name="s/rad">
+      <BaseUnit s="1" rad="-1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -239,6 +242,15 @@
     <ScalarVariable name="joint[1].max" valueReference="1103" description="Upper joint limit" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="2.9670597283903604"/>
     </ScalarVariable>
+    <ScalarVariable name="joint[1].stop_stiffness" valueReference="1104" description="Stiffness of the end stops beyond the joint limits" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].stop_damping" valueReference="1105" description="Hunt–Crossley damping of the end stops (per rad/s of penetration rate)" causality="parameter" variability="fixed">
+      <Real unit="s/rad" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].armature" valueReference="1106" description="Inertia turning with the joint about its own axis (output flange, bearing, the parts the link masses leave out)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="joint[2].stiffness" valueReference="1200" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
     </ScalarVariable>
@@ -247,6 +259,15 @@
     </ScalarVariable>
     <ScalarVariable name="joint[2].max" valueReference="1203" description="Upper joint limit" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.7453292519943295"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].stop_stiffness" valueReference="1204" description="Stiffness of the end stops beyond the joint limits" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].stop_damping" valueReference="1205" description="Hunt–Crossley damping of the end stops (per rad/s of penetration rate)" causality="parameter" variability="fixed">
+      <Real unit="s/rad" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].armature" valueReference="1206" description="Inertia turning with the joint about its own axis (output flange, bearing, the parts the link masses leave out)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="joint[3].stiffness" valueReference="1300" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="1200000"/>
@@ -257,6 +278,15 @@
     <ScalarVariable name="joint[3].max" valueReference="1303" description="Upper joint limit" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
+    <ScalarVariable name="joint[3].stop_stiffness" valueReference="1304" description="Stiffness of the end stops beyond the joint limits" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="1200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].stop_damping" valueReference="1305" description="Hunt–Crossley damping of the end stops (per rad/s of penetration rate)" causality="parameter" variability="fixed">
+      <Real unit="s/rad" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].armature" valueReference="1306" description="Inertia turning with the joint about its own axis (output flange, bearing, the parts the link masses leave out)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="joint[4].stiffness" valueReference="1400" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="600000"/>
     </ScalarVariable>
@@ -266,6 +296,15 @@
     <ScalarVariable name="joint[4].max" valueReference="1403" description="Upper joint limit" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
     </ScalarVariable>
+    <ScalarVariable name="joint[4].stop_stiffness" valueReference="1404" description="Stiffness of the end stops beyond the joint limits" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="600000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].stop_damping" valueReference="1405" description="Hunt–Crossley damping of the end stops (per rad/s of penetration rate)" causality="parameter" variability="fixed">
+      <Real unit="s/rad" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].armature" valueReference="1406" description="Inertia turning with the joint about its own axis (output flange, bearing, the parts the link masses leave out)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.03"/>
+    </ScalarVariable>
     <ScalarVariable name="joint[5].stiffness" valueReference="1500" description="Torsional stiffness at 20 °C" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="111000"/>
     </ScalarVariable>
@@ -274,6 +313,15 @@
     </ScalarVariable>
     <ScalarVariable name="joint[5].max" valueReference="1503" description="Upper joint limit" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="2.356194490192345"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].stop_stiffness" valueReference="1504" description="Stiffness of the end stops beyond the joint limits" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" displayUnit="N.m/deg" min="1" start="111000"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].stop_damping" valueReference="1505" description="Hunt–Crossley damping of the end stops (per rad/s of penetration rate)" causality="parameter" variability="fixed">
+      <Real unit="s/rad" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].armature" valueReference="1506" description="Inertia turning with the joint about its own axis (output flange, bearing, the parts the link masses leave out)" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0" start="0.016"/>
     </ScalarVariable>
     <ScalarVariable name="joint[1].damping" valueReference="1101" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="1000"/>
@@ -947,21 +995,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="198" dependencies=""/>
-      <Unknown index="199" dependencies=""/>
-      <Unknown index="200" dependencies=""/>
-      <Unknown index="201" dependencies=""/>
-      <Unknown index="202" dependencies=""/>
-      <Unknown index="203" dependencies=""/>
-      <Unknown index="204" dependencies=""/>
-      <Unknown index="205" dependencies=""/>
-      <Unknown index="206" dependencies=""/>
-      <Unknown index="207" dependencies=""/>
-      <Unknown index="208" dependencies=""/>
-      <Unknown index="209" dependencies=""/>
-      <Unknown index="210" dependencies=""/>
-      <Unknown index="211" dependencies=""/>
-      <Unknown index="212" dependencies=""/>
       <Unknown index="213" dependencies=""/>
       <Unknown index="214" dependencies=""/>
       <Unknown index="215" dependencies=""/>
@@ -1025,23 +1058,23 @@
       <Unknown index="273" dependencies=""/>
       <Unknown index="274" dependencies=""/>
       <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="198"/>
-      <Unknown index="199"/>
-      <Unknown index="200"/>
-      <Unknown index="201"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
-      <Unknown index="206"/>
-      <Unknown index="207"/>
-      <Unknown index="208"/>
-      <Unknown index="209"/>
-      <Unknown index="210"/>
-      <Unknown index="211"/>
-      <Unknown index="212"/>
       <Unknown index="213"/>
       <Unknown index="214"/>
       <Unknown index="215"/>
@@ -1105,6 +1138,21 @@
       <Unknown index="273"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -99,8 +99,16 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
                     break;
                 };
                 let (r, conv) = reference(sc.name);
+                // a limit cycle's phase follows the rounding: its reference converges only to
+                // a few hundredths of a µm (its amplitude, which the next test checks, to far
+                // better than that)
+                let bound = if sc.name.starts_with("kv") {
+                    0.1e-6
+                } else {
+                    0.01e-6
+                };
                 assert!(
-                    conv < 0.01e-6,
+                    conv < bound,
                     "{}: reference converged only to {conv:e} m",
                     sc.name
                 );

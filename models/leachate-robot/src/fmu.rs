@@ -353,9 +353,21 @@ fn table() -> VariableTable<LeachateRobot> {
     VariableTable::new(v).expect("LeachateRobot variable table")
 }
 
+/// Units of this model beyond the catalogue: the end stops' Hunt–Crossley damping.
+static UNITS: &[fmu_src::model_description::units::UnitDef] =
+    &[fmu_src::model_description::units::UnitDef {
+        name: "s/rad",
+        base: fmu_src::model_description::units::BaseUnit::si(0, 0, 1, 0, 0, -1),
+        display: &[],
+    }];
+
 impl FmuModel for LeachateRobot {
     fn info() -> &'static ModelInfo {
         &INFO
+    }
+
+    fn units() -> &'static [fmu_src::model_description::units::UnitDef] {
+        UNITS
     }
 
     fn build_table() -> VariableTable<Self> {
@@ -485,6 +497,9 @@ impl FmuModel for LeachateRobot {
             ));
         }
         for w in sim.supply_warnings(&inputs) {
+            log.warn(w);
+        }
+        for w in sim.stop_warnings() {
             log.warn(w);
         }
         Ok(StepEnd::Continue)

@@ -1,7 +1,8 @@
 //! The coupled plant and its controller, as one ODE system y' = f(t, y).
 //!
 //! ```text
-//! M(q)q̈ + C(q,q̇)q̇ + g(q) = τ_s + Jᵀ(q)F,   τ_s = K(T)(θ − q) + D(θ̇ − q̇)
+//! M(q)q̈ + C(q,q̇)q̇ + g(q) = τ_s + τ_stop(q, q̇) + Jᵀ(q)F,   τ_s = K(T)(θ − q) + D(θ̇ − q̇)
+//! τ_stop: the end stops beyond the joint ranges (`manipulator::robot::Joint::end_stop`)
 //! hydraulics on:  per joint, actuator states (x_v, p_A, p_B, ω, θ) driven by τ_load = τ_s_j,
 //!                 servo integrator z_j, valve command from the PI servo on θ_j
 //! hydraulics off: θ = θ_cmd(t), θ̇ = θ̇_cmd(t)   (ideal actuators, the paper's assumption)
@@ -339,6 +340,11 @@ impl Plant {
         }
     }
 
+    /// The end stops' torques on the links (zero inside the joint ranges).
+    pub fn stop_torques(&self, q: &Vec5, qd: &Vec5) -> Vec5 {
+        Vec5::from_fn(|i, _| self.model.robot.joints[i].end_stop(q[i], qd[i]).torque)
+    }
+
     /// The right-hand side.
     pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Y {
         self.rhs_with(&self.arm_terms(y, inp), y, cmd, inp, k_spring)
@@ -356,7 +362,7 @@ impl Plant {
         let (q, qd) = (arm.q, arm.qd);
         let (theta, omega) = self.motor_side(y, cmd);
         let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
-        let rhs = tau_s + arm.load;
+        let rhs = tau_s + arm.load + self.stop_torques(&q, &qd);
         let qdd = arm
             .chol
             .as_ref()
@@ -402,11 +408,13 @@ impl Plant {
         let mm = mass_matrix_from(&self.model, &kin);
         let minv = mm.try_inverse().unwrap_or_else(manipulator::Mat5::zeros);
         let mut jm = Jmat::zeros();
+        let stops: [_; 5] =
+            std::array::from_fn(|j| self.model.robot.joints[j].end_stop(q[j], qd[j]));
         for i in 0..5 {
             jm[(i, 5 + i)] = 1.0;
             for j in 0..5 {
-                jm[(5 + i, j)] = -minv[(i, j)] * k_spring[j];
-                jm[(5 + i, 5 + j)] = -minv[(i, j)] * self.damping[j];
+                jm[(5 + i, j)] = minv[(i, j)] * (stops[j].d_q - k_spring[j]);
+                jm[(5 + i, 5 + j)] = minv[(i, j)] * (stops[j].d_qd - self.damping[j]);
             }
         }
         if !self.hydraulics {

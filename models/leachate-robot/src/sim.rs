@@ -44,6 +44,10 @@ pub struct Simulator {
     pub last: Stats,
     /// Joints whose load pressure is at the supply limit (warned once per episode).
     pub at_supply_limit: [bool; 5],
+    /// End stops touched since the start (bit 2j: joint j's lower stop, 2j + 1 its upper),
+    /// and those already warned of (each once per run).
+    pub stops_hit: u16,
+    pub stops_warned: u16,
     /// The step-size control's carried state.
     pub integrator: Integrator,
     /// What the last step was taken with (a change is a discontinuity: restart).
@@ -353,6 +357,8 @@ struct Stepper<'a> {
     lu: &'a mut LuCache,
     /// This doStep's error samples inside the steps taken.
     sampler: Option<Sampler>,
+    /// End stops touched at the ends of the steps taken (bits as [`Simulator::stops_hit`]).
+    stops: u16,
 }
 
 impl Stepper<'_> {
@@ -460,6 +466,7 @@ impl Problem<NY> for Stepper<'_> {
     }
 
     fn accepted(&mut self, t0: f64, y0: &Y, t1: f64, y1: &Y) -> Result<(), String> {
+        self.stops |= stops_touched(self.plant, y1);
         let Some(mut s) = self.sampler else {
             return Ok(());
         };
@@ -528,6 +535,8 @@ impl Simulator {
             rejected: 0,
             last: Stats::default(),
             at_supply_limit: [false; 5],
+            stops_hit: 0,
+            stops_warned: 0,
             integrator: Integrator::new(),
             last_inputs: None,
             anchor: None,
@@ -620,6 +629,12 @@ impl Simulator {
         if self.max_error.iter().any(|e| *e < 0.0) {
             return Err("a negative running maximum of the TCP error".into());
         }
+        if (self.stops_hit | self.stops_warned) >> 10 != 0 {
+            return Err(format!(
+                "end-stop flags {:#x}/{:#x} name joints that do not exist",
+                self.stops_hit, self.stops_warned
+            ));
+        }
         if let Some(a) = &self.anchor {
             if a.since_analysis >= ANALYSIS_EVERY {
                 return Err(format!(
@@ -663,6 +678,32 @@ impl Simulator {
         self.last_inputs = None;
     }
 
+    /// End stops touched for the first time since the last call: one message each, once
+    /// per run.
+    pub fn stop_warnings(&mut self) -> Vec<String> {
+        self.stops_hit |= stops_touched(&self.plant, &self.y);
+        let new = self.stops_hit & !self.stops_warned;
+        self.stops_warned |= new;
+        let r = &self.plant.model.robot;
+        (0..10)
+            .filter(|b| new & (1 << b) != 0)
+            .map(|b| {
+                let (j, upper) = (b / 2, b % 2 == 1);
+                let jt = &r.joints[j];
+                format!(
+                    "J{} reached its {} end stop by t = {} s (q{} = {:.2}°, range {:.1}°…{:.1}°): the arm rests on it",
+                    j + 1,
+                    if upper { "upper" } else { "lower" },
+                    self.time,
+                    j + 1,
+                    self.y[j].to_degrees(),
+                    jt.min.to_degrees(),
+                    jt.max.to_degrees()
+                )
+            })
+            .collect()
+    }
+
     /// Joints that have just reached the supply limit (|p_L| ≥ 95 % of p_s − p_t): the
     /// actuator can no longer hold its load and the arm sags; reported once until the
     /// pressure recovers.
@@ -683,12 +724,21 @@ impl Simulator {
                 p >= 0.95 * span
             };
             if now && !self.at_supply_limit[j] {
-                out.push(format!(
-                    "J{}: load pressure {:.2} MPa is at the limit of the supply ({:.2} MPa): the actuator cannot hold its load",
-                    j + 1,
-                    self.out.p_load[j] / 1e6,
-                    inp.p_supply / 1e6
-                ));
+                out.push(if span <= 0.0 {
+                    format!(
+                        "J{}: the supply ({:.2} MPa) is no higher than the tank ({:.2} MPa): the actuator cannot hold its load",
+                        j + 1,
+                        inp.p_supply / 1e6,
+                        a.tank_pressure / 1e6
+                    )
+                } else {
+                    format!(
+                        "J{}: load pressure {:.2} MPa is at the limit of the supply ({:.2} MPa): the actuator cannot hold its load",
+                        j + 1,
+                        self.out.p_load[j] / 1e6,
+                        inp.p_supply / 1e6
+                    )
+                });
             }
             self.at_supply_limit[j] = now;
         }
@@ -796,6 +846,7 @@ impl Simulator {
             anchor: &mut self.anchor,
             lu: &mut self.lu,
             sampler,
+            stops: 0,
         };
         let fail = |s: &mut Self, f: Failure, st: Stats| {
             s.last = st;
@@ -840,6 +891,7 @@ impl Simulator {
                 (y, (cmd, None), None)
             };
             let sampled = stepper.sampler.map(|s| s.max);
+            self.stops_hit |= stepper.stops;
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
             return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp);
@@ -853,6 +905,7 @@ impl Simulator {
         };
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
         let sampled = stepper.sampler.map(|s| s.max);
+        self.stops_hit |= stepper.stops;
         self.last_inputs = Some((*inp, self.held));
         self.finish(y, cmd, (None, sampled), t1, stats, inp)
     }
@@ -893,6 +946,19 @@ impl Simulator {
 }
 
 /// For external trajectories: the desired configuration the inputs ask for, or why not.
+/// The end stops `y` presses on (bits as [`Simulator::stops_hit`]).
+fn stops_touched(plant: &Plant, y: &Y) -> u16 {
+    let mut bits = 0;
+    for (j, jt) in plant.model.robot.joints.iter().enumerate() {
+        if y[j] < jt.min {
+            bits |= 1 << (2 * j);
+        } else if y[j] > jt.max {
+            bits |= 1 << (2 * j + 1);
+        }
+    }
+    bits
+}
+
 fn target_of(plant: &Plant, inp: &Inputs) -> Option<Result<Vec5, String>> {
     match plant.mode {
         TrajectoryMode::PaperLine => None,

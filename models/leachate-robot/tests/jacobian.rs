@@ -44,9 +44,15 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
             let row_scale = (0..NY).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
             let (an, num) = (jac[(r, c)], fd[r]);
             // The arm rows leave out gravity's, Coriolis' and M(q)'s dependence on the
-            // configuration (documented): bounded by 2 % of the row's spring terms.
-            let tol = if (5..10).contains(&r) && c < 10 {
+            // configuration (documented): bounded by 2 % of the row's spring terms, and
+            // by 3 % of the largest rate term in the rate columns.
+            let tol = if (5..10).contains(&r) && c < 5 {
                 0.02 * row_scale
+            } else if (5..10).contains(&r) && c < 10 {
+                // ∂q̈/∂q̇ leaves out only the Coriolis terms, small at these speeds next to
+                // the joint dampers' (2000 N·m·s/rad) that dominate these columns
+                let rates = (5..10).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
+                0.03 * rates
             } else {
                 1e-5 * num.abs().max(an.abs()) + 1e-7 * row_scale
             };
@@ -70,6 +76,31 @@ fn the_jacobian_matches_finite_differences_at_random_states() {
         }
         check(&sim, &y, &format!("random state {n}"));
     }
+}
+
+#[test]
+fn the_jacobian_holds_against_the_end_stops() {
+    // J2 pressed into its lower stop and moving further in, J3 beyond its upper one and
+    // leaving it: the stops' spring and Hunt–Crossley damping terms in the arm rows
+    let m = LeachateRobot::new();
+    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+    let r = &sim.plant.model.robot;
+    let mut y = sim.y;
+    // (penetrations of a static hold: the left-out M(q) dependence grows with the torques)
+    y[1] = r.joints[1].min - 0.001;
+    y[6] = -0.05;
+    y[2] = r.joints[2].max + 0.0005;
+    y[7] = -0.1;
+    // the motor sides where the springs carry the loads of a static hold (the left-out M(q)
+    // dependence multiplies the spring torques)
+    for j in [1, 2] {
+        y[act(j) + slot::THETA] = y[j] + 1.5e-3;
+    }
+    let stops = sim
+        .plant
+        .stop_torques(&y.fixed_rows::<5>(0).into(), &y.fixed_rows::<5>(5).into());
+    assert_eq!(stops.iter().filter(|t| **t != 0.0).count(), 2, "{stops}");
+    check(&sim, &y, "end stops");
 }
 
 #[test]
