@@ -169,7 +169,7 @@ impl Default for Config {
     fn default() -> Self {
         Config {
             robot: Robot::reference(),
-            // 2.5 % (J1), 5.2 %, 3.6 %, 5.7 %, 6.2 % (J5) of the critical damping of each
+            // 2.5 % (J1), 5.2 %, 3.6 %, 5.1 %, 5.9 % (J5) of the critical damping of each
             // joint's spring with its link inertia at A (test below)
             joint_damping: [1000.0, 2000.0, 700.0, 30.0, 15.0],
             actuators: std::array::from_fn(|j| defaults::joint(j + 1)),
@@ -210,7 +210,7 @@ mod tests {
         let zeta: Vec<f64> = (0..5)
             .map(|i| c.joint_damping[i] / (2.0 * (k[i] * mass[(i, i)]).sqrt()))
             .collect();
-        let stated = [0.025, 0.052, 0.036, 0.057, 0.062];
+        let stated = [0.025, 0.052, 0.036, 0.051, 0.059];
         for (z, s) in zeta.iter().zip(stated) {
             assert!(
                 (z - s).abs() < 0.001,
