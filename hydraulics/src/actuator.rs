@@ -496,7 +496,10 @@ impl Actuator {
     /// The flows in state `s` with valve command `command` (the command only sets the
     /// spool's target; the flows depend on the spool itself).
     pub fn flows(&self, s: &ActuatorState, i: &ActuatorInput) -> Flows {
-        let t = self.terms(s, i);
+        self.flows_from(s, i, &self.terms(s, i))
+    }
+
+    fn flows_from(&self, s: &ActuatorState, i: &ActuatorInput, t: &Terms) -> Flows {
         let p = &self.params;
         let (ps, pt) = (self.supply_port(i.p_supply), p.tank_pressure);
         Flows {
@@ -530,9 +533,22 @@ impl Actuator {
 
     /// Every power flow of the actuator in state `s` (W).
     pub fn power(&self, s: &ActuatorState, i: &ActuatorInput) -> Power {
+        self.derivative_and_power(s, i).1
+    }
+
+    /// The right-hand side and every power flow, from one evaluation of the valve terms.
+    pub fn derivative_and_power(
+        &self,
+        s: &ActuatorState,
+        i: &ActuatorInput,
+    ) -> (Derivative, Power) {
         let t = self.terms(s, i);
         let d = self.derivative_from(s, i, &t);
-        let f = self.flows(s, i);
+        (d, self.power_from(s, i, &t, &d))
+    }
+
+    fn power_from(&self, s: &ActuatorState, i: &ActuatorInput, t: &Terms, d: &Derivative) -> Power {
+        let f = self.flows_from(s, i, t);
         let p = &self.params;
         let n = p.ratio;
         let pt = p.tank_pressure;

@@ -14,8 +14,12 @@ pub fn body_coms(m: &Model, k: &Kinematics) -> [Vec3; 5] {
 
 /// Potential energy V(q) = Σ m_b·g0·z_b (J).
 pub fn potential_energy(m: &Model, q: &Vec5) -> f64 {
-    let k = forward(m, q);
-    let c = body_coms(m, &k);
+    potential_energy_from(m, &forward(m, q))
+}
+
+/// [`potential_energy`] from a computed forward pass.
+pub fn potential_energy_from(m: &Model, k: &Kinematics) -> f64 {
+    let c = body_coms(m, k);
     (0..5)
         .map(|b| m.bodies[b].mass * m.robot.gravity * c[b].z)
         .sum()

@@ -202,6 +202,16 @@ pub const CATALOGUE: &[UnitDef] = &[
         base: b(0, 0, 0, 0, 0),
         display: &[d("%", 100.0, 0.0)],
     },
+    UnitDef {
+        name: "J",
+        base: b(1, 2, -2, 0, 0),
+        display: &[d("kJ", 1e-3, 0.0)],
+    },
+    UnitDef {
+        name: "W",
+        base: b(1, 2, -3, 0, 0),
+        display: &[d("kW", 1e-3, 0.0)],
+    },
 ];
 
 /// The definition of `name`, or `None` when the catalogue does not know it.

@@ -1,10 +1,12 @@
 """The actuators' physical limits through fmpy: a tool force beyond what a joint can drive, and a
 supply that fails. The chambers stay between the make-up valves' floor and the relief valves'
-ceiling, nothing returns an error, and a falling arm comes to rest on its end stops."""
+ceiling, nothing returns an error, a falling arm comes to rest on its end stops, and the energy
+books close."""
 import ctypes
 import math
 
 import numpy as np
+import pytest
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
@@ -114,3 +116,38 @@ def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu):
     assert not [m for m in log if m[0] >= 3], log
     # with no supply no oil is drawn from it; before the failure it was
     assert rec[:900, 8].max() > 0.0 and abs(rec[-1, 8]) < 1e-6
+
+
+ENERGY = ["supplied", "external", "input_steps", "throttling", "leakage", "relief", "makeup",
+          "reducer_friction", "motor_viscous", "joint_damping", "end_stops", "kinetic", "potential",
+          "elastic", "oil", "balance"]
+LOSSES = ["throttling", "leakage", "relief", "makeup", "reducer_friction", "motor_viscous",
+          "joint_damping", "end_stops"]
+
+
+@pytest.mark.parametrize("case, stop, events", [
+    ("paper line", 40.0, []),
+    ("2000 N on X", 20.0, [(10.0, "F_tool.x", 2000.0)]),
+    ("supply failure", 60.0, [(10.0, "p_supply", 0.0)]),
+])
+def test_the_energy_books_close_and_no_loss_is_ever_negative(robot_fmu, case, stop, events):
+    f, vr, log = _robot(robot_fmu)
+    rec = _run(f, vr, stop, events, [f"energy.{n}" for n in ENERGY])
+    f.terminate()
+    f.freeInstance()
+    col = {n: rec[:, i] for i, n in enumerate(ENERGY)}
+    supplied = col["supplied"][-1]
+    assert supplied > 100.0, supplied
+    # the books: sources − losses − Δstored, reported by the FMU and recomputed here
+    stored = col["kinetic"] + col["potential"] + col["elastic"] + col["oil"]
+    losses = sum(col[n] for n in LOSSES)
+    # the first row is after one step; the start's stored energy is what balance refers to
+    start = stored[0] - (col["supplied"][0] + col["external"][0] + col["input_steps"][0] - losses[0]
+                         - col["balance"][0])
+    mine = col["supplied"] + col["external"] + col["input_steps"] - losses - (stored - start)
+    assert np.abs(mine - col["balance"]).max() <= 1e-9 * supplied
+    assert abs(col["balance"][-1]) <= 1e-6 * supplied, (case, col["balance"][-1], supplied)
+    # every loss integral starts at 0 and never falls (beyond the interpolation's rounding)
+    for n in LOSSES:
+        assert col[n].min() >= -1e-9, (n, col[n].min())
+        assert np.diff(col[n]).min() >= -1e-8, (n, np.diff(col[n]).min())

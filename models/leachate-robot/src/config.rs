@@ -46,6 +46,7 @@ pub const DEFAULT_ATOL_ANGLE: f64 = 1e-9;
 pub const DEFAULT_ATOL_RATE: f64 = 1e-7;
 pub const DEFAULT_ATOL_PRESSURE: f64 = 10.0;
 pub const DEFAULT_ATOL_SPOOL: f64 = 1e-7;
+pub const DEFAULT_ATOL_ENERGY: f64 = 1e-5;
 
 /// Every parameter, with its FMU variable declared on the field (`#[derive(Parameters)]`:
 /// the doc comment is the description, the value references absolute); the robot, the line,
@@ -129,6 +130,16 @@ pub struct Config {
     /// Absolute tolerance of the spool positions (fraction of full opening)
     #[fmu(vr = 29, name = "solver.atol_spool", tunable, min = 1e-15, max = 1.0)]
     pub atol_spool: f64,
+    /// Absolute tolerance of the energy integrals (the `energy.*` outputs)
+    #[fmu(
+        vr = 37,
+        name = "solver.atol_energy",
+        tunable,
+        unit = "J",
+        min = 1e-12,
+        max = 1e6
+    )]
+    pub atol_energy: f64,
     /// Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step
     #[fmu(vr = 36, name = "solver.interpolate", tunable)]
     pub interpolate: bool,
@@ -169,7 +180,7 @@ impl Default for Config {
     fn default() -> Self {
         Config {
             robot: Robot::reference(),
-            // 2.5 % (J1), 5.2 %, 3.6 %, 5.7 %, 6.2 % (J5) of the critical damping of each
+            // 2.5 % (J1), 5.2 %, 3.6 %, 5.1 %, 5.9 % (J5) of the critical damping of each
             // joint's spring with its link inertia at A (test below)
             joint_damping: [1000.0, 2000.0, 700.0, 30.0, 15.0],
             actuators: std::array::from_fn(|j| defaults::joint(j + 1)),
@@ -188,6 +199,7 @@ impl Default for Config {
             atol_rate: DEFAULT_ATOL_RATE,
             atol_pressure: DEFAULT_ATOL_PRESSURE,
             atol_spool: DEFAULT_ATOL_SPOOL,
+            atol_energy: DEFAULT_ATOL_ENERGY,
             method: 0,
             interpolate: true,
             calibration_residual: [0.0; 3],
@@ -210,7 +222,7 @@ mod tests {
         let zeta: Vec<f64> = (0..5)
             .map(|i| c.joint_damping[i] / (2.0 * (k[i] * mass[(i, i)]).sqrt()))
             .collect();
-        let stated = [0.025, 0.052, 0.036, 0.057, 0.062];
+        let stated = [0.025, 0.052, 0.036, 0.051, 0.059];
         for (z, s) in zeta.iter().zip(stated) {
             assert!(
                 (z - s).abs() < 0.001,

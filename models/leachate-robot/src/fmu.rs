@@ -303,6 +303,38 @@ fn table() -> VariableTable<LeachateRobot> {
             .units("m3/s", "L/min")
             .describe("Flow returned to the tank (negative: drawn from it by the make-up valves)"),
     );
+    // the energy books (J since the start), computed from the state when read
+    type EnergyOf = fn(&crate::sim::Energy) -> f64;
+    use crate::plant::energy as e;
+    let books: [(u32, &str, EnergyOf, &str); 16] = [
+        (460, "supplied", |b| b.integrals[e::SUPPLIED], "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)"),
+        (461, "external", |b| b.integrals[e::EXTERNAL], "Work of the tool force on the arm"),
+        (462, "input_steps", |b| b.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)"),
+        (463, "throttling", |b| b.integrals[e::THROTTLING], "Loss across the valve lands"),
+        (464, "leakage", |b| b.integrals[e::LEAKAGE], "Loss by the motors' cross-port leakage"),
+        (465, "relief", |b| b.integrals[e::RELIEF], "Loss in the cross-port relief valves"),
+        (466, "makeup", |b| b.integrals[e::MAKEUP], "Loss in the make-up check valves"),
+        (467, "reducer_friction", |b| b.integrals[e::REDUCER], "Loss by the reducers' mesh friction"),
+        (468, "motor_viscous", |b| b.integrals[e::MOTOR_VISCOUS], "Loss by the motors' viscous friction"),
+        (469, "joint_damping", |b| b.integrals[e::JOINT_DAMPING], "Loss in the joint dampers"),
+        (470, "end_stops", |b| b.integrals[e::END_STOPS], "Loss in the end stops"),
+        (471, "kinetic", |b| b.stored.kinetic, "Kinetic energy of the arm and the motors"),
+        (472, "potential", |b| b.stored.potential, "Potential energy of the arm in gravity"),
+        (473, "elastic", |b| b.stored.elastic, "Energy in the joint springs and end stops"),
+        (474, "oil", |b| b.stored.oil, "Compression energy of the oil"),
+        (475, "balance", |b| b.balance, "supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy"),
+    ];
+    for (vr, name, f, desc) in books {
+        v.push(
+            V::real(vr, &format!("energy.{name}"), move |m| {
+                m.sim.as_ref().map(|s| f(&s.energy())).unwrap_or(0.0)
+            })
+            .output()
+            .units("J", "kJ")
+            .quantity("Energy")
+            .describe(desc),
+        );
+    }
     let last = |m: &LeachateRobot| m.sim.as_ref().map(|s| s.last).unwrap_or_default();
     v.push(
         V::integer(420, "solver.steps", move |m| {
@@ -545,6 +577,10 @@ impl FmuModel for LeachateRobot {
                 && fin(s.cmd.theta_cmd.as_slice())
                 && fin(s.cmd.theta_d.as_slice())
                 && s.last.h_min.is_finite()
+                && fin(s.y.as_slice())
+                && s.stored0.is_finite()
+                && s.input_work.is_finite()
+                && fin(s.k_used.as_slice())
                 && s.integrator.h_next.is_none_or(f64::is_finite),
         )
     }

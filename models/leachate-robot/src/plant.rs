@@ -8,7 +8,8 @@
 //! hydraulics off: θ = θ_cmd(t), θ̇ = θ̇_cmd(t)   (ideal actuators, the paper's assumption)
 //! θ_cmd = θ_d + K̂⁻¹τ̂(θ_d) [+ K̂⁻¹Jᵀ F] + teach-in offsets
 //! ```
-//! State layout (40): q (0–4), q̇ (5–9), then per joint j: x_v, p_A, p_B, ω, θ, z at 10 + 6j.
+//! State layout (50): q (0–4), q̇ (5–9), per joint j: x_v, p_A, p_B, ω, θ, z at 10 + 6j, then
+//! the energy integrals at 40–49 ([`energy`]).
 use crate::config::{Config, TrajectoryMode};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
 use manipulator::compensator::{
@@ -16,7 +17,8 @@ use manipulator::compensator::{
     CompensatorBelief,
 };
 use manipulator::dynamics::{
-    gravity_from, mass_matrix_from, mass_matrix_with, rnea_with, tool_force_torque, BodyFrames,
+    gravity_from, mass_matrix_from, mass_matrix_with, potential_energy_from, rnea_with,
+    tool_force_torque, BodyFrames,
 };
 use manipulator::kinematics::{forward, inverse, inverse_rate, same_geometry, Kinematics};
 use manipulator::statics::compliant_equilibrium;
@@ -26,13 +28,66 @@ use serde::{Deserialize, Serialize};
 
 /// States of one joint's block: the actuator's and the servo integrator.
 pub const BLOCK: usize = hydraulics::actuator::NS + 1;
-pub const NY: usize = 10 + 5 * BLOCK;
+/// Offset of the energy integrals (see [`energy`]).
+pub const EN: usize = 10 + 5 * BLOCK;
+pub const NY: usize = EN + energy::N;
 pub type Y = nalgebra::SVector<f64, NY>;
 pub type Jmat = nalgebra::SMatrix<f64, NY, NY>;
 
 /// Offset of joint j's actuator states.
 pub const fn act(j: usize) -> usize {
     10 + BLOCK * j
+}
+
+/// The energy integrals after the joint blocks (J since the start): what the sources put in
+/// and what every loss took out, integrated with the states. Nothing depends on them.
+pub mod energy {
+    pub const N: usize = 10;
+    /// Hydraulic supply p_s·Q_s − p_t·Q_r (hydraulics on) or the ideal actuators' drive
+    /// τ_s·θ̇_cmd (off).
+    pub const SUPPLIED: usize = 0;
+    /// Work of the tool force on the arm, F·v_tcp.
+    pub const EXTERNAL: usize = 1;
+    pub const THROTTLING: usize = 2;
+    pub const LEAKAGE: usize = 3;
+    pub const RELIEF: usize = 4;
+    pub const MAKEUP: usize = 5;
+    /// The reducers' mesh friction.
+    pub const REDUCER: usize = 6;
+    pub const MOTOR_VISCOUS: usize = 7;
+    /// The joint dampers D·(θ̇ − q̇)².
+    pub const JOINT_DAMPING: usize = 8;
+    pub const END_STOPS: usize = 9;
+    /// The loss integrals.
+    pub const LOSSES: [usize; 8] = [
+        THROTTLING,
+        LEAKAGE,
+        RELIEF,
+        MAKEUP,
+        REDUCER,
+        MOTOR_VISCOUS,
+        JOINT_DAMPING,
+        END_STOPS,
+    ];
+}
+
+/// Energy stored in a state (J).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Stored {
+    /// ½q̇ᵀM(q)q̇ of the arm plus the motors' J_m·(N·ω)²/2.
+    pub kinetic: f64,
+    /// Gravity, Σ m·g0·z.
+    pub potential: f64,
+    /// The joint springs ½K(θ − q)² and the end stops.
+    pub elastic: f64,
+    /// The oil's compression energy.
+    pub oil: f64,
+}
+
+impl Stored {
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.potential + self.elastic + self.oil
+    }
 }
 
 /// Offsets inside a joint's block.
@@ -120,6 +175,8 @@ pub struct ArmTerms {
     pub chol: Option<nalgebra::Cholesky<f64, nalgebra::Const<5>>>,
     /// Jᵀ·F − (C q̇ + g) (N·m).
     pub load: Vec5,
+    /// Jᵀ·F (N·m).
+    pub jtf: Vec5,
 }
 
 /// Everything an output needs, computed from a state.
@@ -332,11 +389,13 @@ impl Plant {
         let frames = BodyFrames::new(&self.model, &kin);
         let mm = mass_matrix_with(&self.model, &kin, &frames);
         let bias = rnea_with(&self.model, &kin, &frames, &qd, &Vec5::zeros(), true);
+        let jtf = tool_force_torque(&kin, &inp.force);
         ArmTerms {
             q,
             qd,
             chol: mm.cholesky(),
-            load: tool_force_torque(&kin, &inp.force) - bias,
+            load: jtf - bias,
+            jtf,
         }
     }
 
@@ -362,7 +421,9 @@ impl Plant {
         let (q, qd) = (arm.q, arm.qd);
         let (theta, omega) = self.motor_side(y, cmd);
         let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
-        let rhs = tau_s + arm.load + self.stop_torques(&q, &qd);
+        let stops: [_; 5] =
+            std::array::from_fn(|j| self.model.robot.joints[j].end_stop(q[j], qd[j]));
+        let rhs = tau_s + arm.load + Vec5::from_fn(|j, _| stops[j].torque);
         let qdd = arm
             .chol
             .as_ref()
@@ -372,6 +433,13 @@ impl Plant {
         for i in 0..5 {
             dy[i] = qd[i];
             dy[5 + i] = qdd[i];
+            let slip = omega[i] - qd[i];
+            dy[EN + energy::JOINT_DAMPING] += self.damping[i] * slip * slip;
+            dy[EN + energy::END_STOPS] += stops[i].loss;
+        }
+        dy[EN + energy::EXTERNAL] = arm.jtf.dot(&qd);
+        if !self.hydraulics {
+            dy[EN + energy::SUPPLIED] = tau_s.dot(&omega);
         }
         if self.hydraulics {
             for j in 0..5 {
@@ -380,7 +448,7 @@ impl Plant {
                     integral: y[act(j) + slot::INTEGRAL],
                 };
                 let (u, dz) = self.servos[j].command(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
-                let d = self.actuators[j].derivative(
+                let (d, w) = self.actuators[j].derivative_and_power(
                     &s,
                     &ActuatorInput {
                         command: u,
@@ -392,6 +460,14 @@ impl Plant {
                 dy.fixed_rows_mut::<{ hydraulics::actuator::NS }>(o)
                     .copy_from_slice(&d);
                 dy[o + slot::INTEGRAL] = dz;
+                let e = &mut dy.fixed_rows_mut::<{ energy::N }>(EN);
+                e[energy::SUPPLIED] += w.supply;
+                e[energy::THROTTLING] += w.throttling;
+                e[energy::LEAKAGE] += w.leakage;
+                e[energy::RELIEF] += w.relief;
+                e[energy::MAKEUP] += w.makeup;
+                e[energy::REDUCER] += w.mesh_friction;
+                e[energy::MOTOR_VISCOUS] += w.viscous;
             }
         }
         dy
@@ -462,6 +538,35 @@ impl Plant {
             }
         }
         jm
+    }
+
+    /// The energy stored in state `y` with the command `cmd` (the motor side of ideal
+    /// actuators) and joint stiffnesses `k_spring`.
+    pub fn stored(&self, y: &Y, cmd: &Command, k_spring: &Vec5) -> Stored {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let qd = Vec5::from_fn(|i, _| y[5 + i]);
+        let (theta, _) = self.motor_side(y, cmd);
+        let kin = forward(&self.model, &q);
+        let mm = mass_matrix_from(&self.model, &kin);
+        let mut s = Stored {
+            kinetic: 0.5 * qd.dot(&(mm * qd)),
+            potential: potential_energy_from(&self.model, &kin),
+            elastic: 0.0,
+            oil: 0.0,
+        };
+        for j in 0..5 {
+            let d = theta[j] - q[j];
+            s.elastic +=
+                0.5 * k_spring[j] * d * d + self.model.robot.joints[j].end_stop(q[j], qd[j]).energy;
+        }
+        if self.hydraulics {
+            for j in 0..5 {
+                let a = Self::actuator_state(y, j);
+                s.kinetic += self.actuators[j].kinetic_energy(&a);
+                s.oil += self.actuators[j].oil_energy(&a);
+            }
+        }
+        s
     }
 
     /// Static equilibrium at the command `cmd`: link at rest on its springs, actuators

@@ -8,7 +8,7 @@
 //! a parameter changed is a restart (fresh Jacobian, step estimated anew), because
 //! inputs set between steps are steps in time.
 use crate::config::{Config, TrajectoryMode};
-use crate::plant::{Command, Inputs, Jmat, Outputs, Plant, Y};
+use crate::plant::{Command, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
 use crate::solver::Factored;
 use integrator::{Failure, Integrator, Method, Problem, Settings, Stats};
 use manipulator::kinematics::inverse;
@@ -48,6 +48,12 @@ pub struct Simulator {
     /// and those already warned of (each once per run).
     pub stops_hit: u16,
     pub stops_warned: u16,
+    /// Energy stored at the start (J), the work input steps did on the joint springs (a
+    /// stiffness change with temperature; a jump of the ideal actuators' command), and the
+    /// stiffnesses the stored energy was last evaluated with.
+    pub stored0: f64,
+    pub input_work: f64,
+    pub k_used: Vec5,
     /// The step-size control's carried state.
     pub integrator: Integrator,
     /// What the last step was taken with (a change is a discontinuity: restart).
@@ -80,6 +86,16 @@ pub const JACOBIAN_REFRESH: f64 = 1.0;
 
 /// A step size below this (s) is reported as a collapse warning.
 pub const STEP_WARNING: f64 = 1e-7;
+
+/// The energy books (J); see [`Simulator::energy`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Energy {
+    /// The integrals, indexed by [`crate::plant::energy`].
+    pub integrals: [f64; crate::plant::energy::N],
+    pub stored: Stored,
+    pub input_work: f64,
+    pub balance: f64,
+}
 
 /// Why a step was not taken.
 #[derive(Debug, Clone, PartialEq)]
@@ -252,7 +268,9 @@ pub const SCHUR_ITERATIONS: usize = 1000;
 /// Jacobian the QR iteration cannot reduce (nalgebra's uncapped one would loop for
 /// ever) gives no limit, and the step stays under error control alone.
 pub fn unstable_step_limit(jac: &Jmat) -> f64 {
-    let Some(schur) = nalgebra::Schur::try_new(*jac, f64::EPSILON, SCHUR_ITERATIONS) else {
+    // the dynamics only: the energy integrals' rows and columns are zero
+    let dynamic = jac.fixed_view::<EN, EN>(0, 0).into_owned();
+    let Some(schur) = nalgebra::Schur::try_new(dynamic, f64::EPSILON, SCHUR_ITERATIONS) else {
         return f64::INFINITY;
     };
     let ev = schur.complex_eigenvalues();
@@ -302,6 +320,7 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         ("solver.atol_rate", config.atol_rate),
         ("solver.atol_pressure", config.atol_pressure),
         ("solver.atol_spool", config.atol_spool),
+        ("solver.atol_energy", config.atol_energy),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(format!("{name} = {v} must be positive and finite"));
@@ -330,6 +349,9 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         atol[o + slot::OMEGA] = config.atol_rate;
         atol[o + slot::THETA] = config.atol_angle;
         atol[o + slot::INTEGRAL] = config.atol_angle;
+    }
+    for e in 0..crate::plant::energy::N {
+        atol[crate::plant::EN + e] = config.atol_energy;
     }
     let mut s = Settings::new(rtol, atol);
     s.method = method;
@@ -521,6 +543,8 @@ impl Simulator {
         let cmd = plant.command(start_time, &held, inputs)?;
         let y = plant.equilibrium(&cmd, inputs)?;
         let out = plant.outputs(&y, &cmd, inputs);
+        let k_used = plant.stiffness(inputs.temperature);
+        let stored0 = plant.stored(&y, &cmd, &k_used).total();
         let mut s = Simulator {
             plant: Arc::new(plant),
             settings,
@@ -537,6 +561,9 @@ impl Simulator {
             at_supply_limit: [false; 5],
             stops_hit: 0,
             stops_warned: 0,
+            stored0,
+            input_work: 0.0,
+            k_used,
             integrator: Integrator::new(),
             last_inputs: None,
             anchor: None,
@@ -629,6 +656,11 @@ impl Simulator {
         if self.max_error.iter().any(|e| *e < 0.0) {
             return Err("a negative running maximum of the TCP error".into());
         }
+        if !(self.stored0.is_finite() && self.input_work.is_finite())
+            || self.k_used.iter().any(|k| !(k.is_finite() && *k > 0.0))
+        {
+            return Err("energy books that are not finite, or a non-positive stiffness".into());
+        }
         if (self.stops_hit | self.stops_warned) >> 10 != 0 {
             return Err(format!(
                 "end-stop flags {:#x}/{:#x} name joints that do not exist",
@@ -676,6 +708,25 @@ impl Simulator {
         self.anchor = None;
         self.lu = LuCache::default();
         self.last_inputs = None;
+    }
+
+    /// The energy books at the current time: the integrals, what is stored, and the
+    /// balance sources − losses − (stored − stored at the start), which the integration's
+    /// accuracy alone keeps from 0.
+    pub fn energy(&self) -> Energy {
+        use crate::plant::energy as e;
+        let integrals: [f64; e::N] = std::array::from_fn(|i| self.y[EN + i]);
+        let stored = self.plant.stored(&self.y, &self.cmd, &self.k_used);
+        let losses: f64 = e::LOSSES.iter().map(|&i| integrals[i]).sum();
+        let balance = integrals[e::SUPPLIED] + integrals[e::EXTERNAL] + self.input_work
+            - losses
+            - (stored.total() - self.stored0);
+        Energy {
+            integrals,
+            stored,
+            input_work: self.input_work,
+            balance,
+        }
     }
 
     /// End stops touched for the first time since the last call: one message each, once
@@ -783,6 +834,20 @@ impl Simulator {
             // inputs set between steps are steps in time: restart from the current state
             self.ahead = None;
             self.integrator.restart();
+            // what the step did to the springs' energy is work of the input (the state is
+            // continuous; the stiffness, and without hydraulics the motor side, may jump)
+            let k_new = self.plant.stiffness(inp.temperature);
+            let cmd_new = if self.plant.hydraulics {
+                self.cmd
+            } else {
+                self.plant
+                    .command(t, &self.held, inp)
+                    .map_err(StepError::Failed)?
+            };
+            let before = self.plant.stored(&self.y, &self.cmd, &self.k_used).elastic;
+            let after = self.plant.stored(&self.y, &cmd_new, &k_new).elastic;
+            self.input_work += after - before;
+            self.k_used = k_new;
         }
         let t1 = t + h;
         let plant = self.plant.clone();

@@ -1,7 +1,7 @@
 //! The linear algebra of the integrator inside doStep: W = I − hγ·A for the plant's
 //! approximate Jacobian A, factorised by its block structure. The method and the step
 //! control live in the `integrator` crate (ROS34PW2 by default); see `crate::sim`.
-use crate::plant::{Jmat, BLOCK, Y};
+use crate::plant::{Jmat, BLOCK, EN, NY, Y};
 
 /// States of the five joint blocks together.
 const NA: usize = 5 * BLOCK;
@@ -9,7 +9,8 @@ type MB = nalgebra::SMatrix<f64, BLOCK, BLOCK>;
 type VB = nalgebra::SVector<f64, BLOCK>;
 type V10 = nalgebra::SVector<f64, 10>;
 
-/// W = I − hγ·A for one value of hγ, factorised by its structure: the arm block
+/// W = I − hγ·A for one value of hγ, factorised by its structure (the energy integrals at the
+/// end are an identity block): the arm block
 /// (q, q̇: 10 states) couples to each joint's block (actuator and servo, `BLOCK` states)
 /// only through that joint, so W = [[W11, W12], [W21, W22]] with W22 block-diagonal. We
 /// keep LU factors of the five joint blocks and of the 10×10 Schur complement
@@ -26,6 +27,20 @@ pub struct Factored {
 impl Factored {
     pub fn new(a: &Jmat, h_gamma: f64) -> Option<Factored> {
         let w = Jmat::identity() - a * h_gamma;
+        // the energy integrals: nothing depends on them and their rows are left out of the
+        // Jacobian, so W is the identity there; refuse anything else rather than drop it
+        for r in 0..NY {
+            for c in EN..NY {
+                if w[(r, c)] != if r == c { 1.0 } else { 0.0 } {
+                    return None;
+                }
+            }
+        }
+        for r in EN..NY {
+            if (0..EN).any(|c| w[(r, c)] != 0.0) {
+                return None;
+            }
+        }
         let w11 = w.fixed_view::<10, 10>(0, 0).into_owned();
         let w12 = w.fixed_view::<10, NA>(0, 10).into_owned();
         let w21 = w.fixed_view::<NA, 10>(10, 0).into_owned();
@@ -79,7 +94,7 @@ impl Factored {
             return Y::repeat(f64::NAN);
         };
         let x2 = c - self.h * x1;
-        let mut x = Y::zeros();
+        let mut x = *b; // the energy integrals: W = I
         x.fixed_rows_mut::<10>(0).copy_from(&x1);
         x.fixed_rows_mut::<NA>(10).copy_from(&x2);
         x

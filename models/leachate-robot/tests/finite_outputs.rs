@@ -29,6 +29,34 @@ fn walk(m: &LeachateRobot) -> Vec<String> {
 
 type Poison = (&'static str, fn(&mut Simulator, usize), usize);
 
+/// The states the energy outputs read: q, q̇, every chamber pressure, motor rate and angle
+/// (the spool and the servo integrator store no energy), and the energy integrals.
+const READ: [usize; 40] = {
+    use leachate_robot::plant::{act, slot, EN};
+    let mut r = [0; 40];
+    let mut n = 0;
+    while n < 10 {
+        r[n] = n;
+        n += 1;
+    }
+    let mut j = 0;
+    while j < 5 {
+        r[n] = act(j) + slot::P_A;
+        r[n + 1] = act(j) + slot::P_B;
+        r[n + 2] = act(j) + slot::OMEGA;
+        r[n + 3] = act(j) + slot::THETA;
+        n += 4;
+        j += 1;
+    }
+    let mut e = 0;
+    while e < 10 {
+        r[n] = EN + e;
+        n += 1;
+        e += 1;
+    }
+    r
+};
+
 /// One entry per field the promise reads: its name, how to poison element i, how many.
 const POISONS: &[Poison] = &[
     ("out.tcp", |s, i| s.out.tcp[i] = f64::NAN, 3),
@@ -52,6 +80,16 @@ const POISONS: &[Poison] = &[
     ("cmd.theta_cmd", |s, i| s.cmd.theta_cmd[i] = f64::NAN, 5),
     ("cmd.theta_d", |s, i| s.cmd.theta_d[i] = f64::NAN, 5),
     ("last.h_min", |s, _| s.last.h_min = f64::NAN, 1),
+    // the energy books: their integrals in y, the start's stored energy, the input work and
+    // the stiffnesses they are evaluated with
+    (
+        "y (what the books read)",
+        |s, i| s.y[READ[i]] = f64::NAN,
+        READ.len(),
+    ),
+    ("stored0", |s, _| s.stored0 = f64::NAN, 1),
+    ("input_work", |s, _| s.input_work = f64::NAN, 1),
+    ("k_used", |s, i| s.k_used[i] = f64::NAN, 5),
     (
         "integrator.h_next",
         |s, _| s.integrator.h_next = Some(f64::NAN),
@@ -93,7 +131,7 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     );
     assert_eq!(
         all.len(),
-        74,
+        90,
         "the table's computed Reals changed: review computed_reals_finite"
     );
 }

@@ -2,7 +2,7 @@
 //! states around the equilibrium and at states where every servo command is exactly
 //! zero (the point where the valve slope used to drop out of the Jacobian).
 use fmu_src::FmuModel;
-use leachate_robot::plant::{act, slot, BLOCK, NY, Y};
+use leachate_robot::plant::{act, slot, BLOCK, EN, NY, Y};
 use leachate_robot::{LeachateRobot, Simulator};
 
 fn lcg(seed: &mut u64) -> f64 {
@@ -33,6 +33,25 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
     let inp = LeachateRobot::new().inputs;
     let k = plant.stiffness(inp.temperature);
     let jac = plant.jacobian(y, &sim.cmd, &inp, &k);
+    for r in 0..NY {
+        for c in EN..NY {
+            assert_eq!(
+                jac[(r, c)],
+                0.0,
+                "{label}: something depends on energy integral {c}"
+            );
+        }
+    }
+    let f = plant.rhs(y, &sim.cmd, &inp, &k);
+    let mut shifted = *y;
+    for c in EN..NY {
+        shifted[c] += 1e3;
+    }
+    assert_eq!(
+        plant.rhs(&shifted, &sim.cmd, &inp, &k),
+        f,
+        "{label}: the dynamics read an energy integral"
+    );
     for c in 0..NY {
         let h = 1e-6 * scale(c);
         let (mut yp, mut ym) = (*y, *y);
@@ -40,7 +59,9 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
         ym[c] -= h;
         let fd =
             (plant.rhs(&yp, &sim.cmd, &inp, &k) - plant.rhs(&ym, &sim.cmd, &inp, &k)) / (2.0 * h);
-        for r in 0..NY {
+        // the energy integrals' rows are left out of the Jacobian (documented): nothing
+        // depends on them, so the W-method needs no more
+        for r in 0..EN {
             let row_scale = (0..NY).map(|j| jac[(r, j)].abs()).fold(0.0, f64::max);
             let (an, num) = (jac[(r, c)], fd[r]);
             // The arm rows leave out gravity's, Coriolis' and M(q)'s dependence on the

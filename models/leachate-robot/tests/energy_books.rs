@@ -1,0 +1,113 @@
+//! The plant's energy books against the gradient of the stored energy: along the right-hand
+//! side, d/dt (kinetic + potential + elastic + oil) = supplied + external − losses, at every
+//! state (random states, states of a supply failure, against the end stops), to the
+//! precision of a central difference. A term left out of the books or of the dynamics (a
+//! force without its power, a loss counted twice) breaks it.
+use fmu_src::FmuModel;
+use leachate_robot::plant::{energy as e, EN, Y};
+use leachate_robot::scenarios::Scenario;
+use leachate_robot::{LeachateRobot, Simulator};
+
+/// (d stored/dt along f, sources − losses) at y.
+fn rates(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs) -> (f64, f64) {
+    let p = &sim.plant;
+    let k = p.stiffness(inp.temperature);
+    let cmd = p.command(sim.time, &sim.held, inp).unwrap();
+    let f = p.rhs(y, &cmd, inp, &k);
+    let h = 1e-7;
+    let (yp, ym) = (y + f * h, y - f * h);
+    // the command moves with time too (ideal actuators): evaluate it at t ± h
+    let cp = p.command(sim.time + h, &sim.held, inp).unwrap();
+    let cm = p.command(sim.time - h, &sim.held, inp).unwrap();
+    let ds = (p.stored(&yp, &cp, &k).total() - p.stored(&ym, &cm, &k).total()) / (2.0 * h);
+    let losses: f64 = e::LOSSES.iter().map(|&i| f[EN + i]).sum();
+    (ds, f[EN + e::SUPPLIED] + f[EN + e::EXTERNAL] - losses)
+}
+
+fn check(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs, label: &str) {
+    let (ds, net) = rates(sim, y, inp);
+    let f = sim.plant.rhs(
+        y,
+        &sim.plant.command(sim.time, &sim.held, inp).unwrap(),
+        inp,
+        &sim.plant.stiffness(inp.temperature),
+    );
+    let scale = (0..e::N).map(|i| f[EN + i].abs()).fold(ds.abs(), f64::max);
+    assert!(
+        (ds - net).abs() <= 1e-5 * scale + 1e-6,
+        "{label}: d(stored)/dt {ds:e} W vs sources − losses {net:e} W"
+    );
+}
+
+#[test]
+fn the_books_are_the_gradient_of_the_stored_energy() {
+    let m = LeachateRobot::new();
+    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+    let mut seed = 11u64;
+    let mut rnd = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut inp = m.inputs;
+    inp.force = manipulator::Vec3::new(300.0, -50.0, 120.0);
+    for n in 0..20 {
+        let mut y = sim.y;
+        for i in 0..5 {
+            y[5 + i] += 0.05 * rnd();
+            y[i] += 0.01 * rnd();
+        }
+        for j in 0..5 {
+            let o = leachate_robot::plant::act(j);
+            y[o] += 0.5 * rnd();
+            y[o + 1] += 3e6 * rnd();
+            y[o + 2] += 3e6 * rnd();
+            y[o + 3] += 0.05 * rnd();
+        }
+        check(&sim, &y, &inp, &format!("random state {n}"));
+    }
+    // against the end stops, moving into them
+    let mut y = sim.y;
+    let r = &sim.plant.model.robot;
+    y[1] = r.joints[1].min - 0.001;
+    y[6] = -0.05;
+    check(&sim, &y, &inp, "end stop");
+}
+
+#[test]
+fn the_books_hold_through_a_supply_failure_and_with_ideal_actuators() {
+    let sc = Scenario {
+        name: "supply failure",
+        description: "",
+        duration: 30.0,
+        start: vec![],
+        events: vec![(10.0, "p_supply", 0.0)],
+    };
+    let mut m = sc.model().unwrap();
+    m.inputs.p_supply = 0.0;
+    let mut states = vec![];
+    sc.simulate(
+        0.01,
+        |_| {},
+        |k, s| {
+            if k % 250 == 0 {
+                states.push((s.clone(), s.y));
+            }
+        },
+    )
+    .unwrap();
+    for (i, (s, y)) in states.iter().enumerate() {
+        let inp = if s.time >= 10.0 {
+            m.inputs
+        } else {
+            LeachateRobot::new().inputs
+        };
+        check(s, y, &inp, &format!("supply failure, t = {}", s.time));
+        let _ = i;
+    }
+    let mut ideal = LeachateRobot::new();
+    ideal.config.hydraulics = false;
+    let sim = Simulator::new(&ideal.config, &ideal.inputs, 7.0).unwrap();
+    check(&sim, &sim.y, &ideal.inputs, "ideal actuators");
+}
