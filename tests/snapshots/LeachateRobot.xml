@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{9eeaca62-6242-9235-1450-ae91f03bfe22}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{fca7fcb3-6a65-2ebc-cc91-7396f4cbd338}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -87,6 +87,10 @@
       <BaseUnit/>
       <DisplayUnit name="%" factor="100"/>
     </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
+    </Unit>
     <Unit name="s/rad">
       <BaseUnit s="1" rad="-1"/>
     </Unit>
@@ -94,6 +98,9 @@
   <TypeDefinitions>
     <SimpleType name="Angle">
       <Real quantity="Angle" unit="rad" displayUnit="deg"/>
+    </SimpleType>
+    <SimpleType name="Energy">
+      <Real quantity="Energy" unit="J" displayUnit="kJ"/>
     </SimpleType>
     <SimpleType name="Fraction">
       <Real quantity="Fraction" unit="1" displayUnit="%"/>
@@ -202,6 +209,9 @@
     </ScalarVariable>
     <ScalarVariable name="solver.atol_spool" valueReference="29" description="Absolute tolerance of the spool positions (fraction of full opening)" causality="parameter" variability="tunable">
       <Real min="1e-15" max="1" start="1e-7"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.atol_energy" valueReference="37" description="Absolute tolerance of the energy integrals (the `energy.*` outputs)" causality="parameter" variability="tunable">
+      <Real unit="J" min="1e-12" max="1000000" start="1e-5"/>
     </ScalarVariable>
     <ScalarVariable name="solver.interpolate" valueReference="36" description="Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step" causality="parameter" variability="tunable">
       <Boolean start="true"/>
@@ -974,6 +984,54 @@
     <ScalarVariable name="Q_return" valueReference="392" description="Flow returned to the tank (negative: drawn from it by the make-up valves)" causality="output" variability="continuous">
       <Real unit="m3/s" displayUnit="L/min"/>
     </ScalarVariable>
+    <ScalarVariable name="energy.supplied" valueReference="460" description="Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.external" valueReference="461" description="Work of the tool force on the arm" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.input_steps" valueReference="462" description="Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.throttling" valueReference="463" description="Loss across the valve lands" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.leakage" valueReference="464" description="Loss by the motors' cross-port leakage" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.relief" valueReference="465" description="Loss in the cross-port relief valves" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.makeup" valueReference="466" description="Loss in the make-up check valves" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.reducer_friction" valueReference="467" description="Loss by the reducers' mesh friction" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.motor_viscous" valueReference="468" description="Loss by the motors' viscous friction" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.joint_damping" valueReference="469" description="Loss in the joint dampers" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.end_stops" valueReference="470" description="Loss in the end stops" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="471" description="Kinetic energy of the arm and the motors" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.potential" valueReference="472" description="Potential energy of the arm in gravity" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.elastic" valueReference="473" description="Energy in the joint springs and end stops" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.oil" valueReference="474" description="Compression energy of the oil" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.balance" valueReference="475" description="supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
     <ScalarVariable name="solver.steps" valueReference="420" description="Integration steps accepted in the last doStep" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
@@ -995,7 +1053,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="213" dependencies=""/>
       <Unknown index="214" dependencies=""/>
       <Unknown index="215" dependencies=""/>
       <Unknown index="216" dependencies=""/>
@@ -1073,9 +1130,25 @@
       <Unknown index="288" dependencies=""/>
       <Unknown index="289" dependencies=""/>
       <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="213"/>
       <Unknown index="214"/>
       <Unknown index="215"/>
       <Unknown index="216"/>
@@ -1153,6 +1226,23 @@
       <Unknown index="288"/>
       <Unknown index="289"/>
       <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
