@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{fca7fcb3-6a65-2ebc-cc91-7396f4cbd338}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{f65d277d-b8c1-217b-a58e-23123863ecca}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -210,8 +210,8 @@
     <ScalarVariable name="solver.atol_spool" valueReference="29" description="Absolute tolerance of the spool positions (fraction of full opening)" causality="parameter" variability="tunable">
       <Real min="1e-15" max="1" start="1e-7"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.atol_energy" valueReference="37" description="Absolute tolerance of the energy integrals (the `energy.*` outputs)" causality="parameter" variability="tunable">
-      <Real unit="J" min="1e-12" max="1000000" start="1e-5"/>
+    <ScalarVariable name="solver.energy_scale" valueReference="37" description="Energy below which the energy integrals (the `energy.*` outputs) are error-controlled in absolute terms: their absolute tolerance is the relative tolerance times this" causality="parameter" variability="tunable">
+      <Real unit="J" min="1e-6" max="1000000000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="solver.interpolate" valueReference="36" description="Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step" causality="parameter" variability="tunable">
       <Boolean start="true"/>

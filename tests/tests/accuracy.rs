@@ -182,7 +182,9 @@ fn an_unstable_servo_shows_its_limit_cycle_at_the_default_settings() {
 fn the_tolerance_is_honoured_from_setup_experiment_and_the_parameter_overrides_it() {
     let u = Unpacked::new("LeachateRobot");
     let api = Api::load(&u.library());
-    let sc = scenarios::by_name("force_pulse").unwrap();
+    // the paper line: 0.39 µm at 1e-3, 0.017 µm at 1e-8 (native runs). The pulse's transient
+    // is held to about 2 µm even at 1e-3 since the energy integrals share the step control.
+    let sc = scenarios::by_name("paper_line").unwrap();
     let (r, _) = reference(sc.name);
     let loose = deviation(&simulate(&u, &api, &sc, 0.01, Some(1e-3), &[]), 0.01, &r);
     let tight = deviation(&simulate(&u, &api, &sc, 0.01, Some(1e-8), &[]), 0.01, &r);

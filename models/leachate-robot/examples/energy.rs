@@ -2,7 +2,7 @@
 //! stored, and how far the balance is from zero.
 //!
 //! `cargo run --release -p leachate-robot --example energy` (`TOL=1e-7`: another relative
-//! tolerance; `ATOL_E=1e-5`: another absolute tolerance of the energy integrals, J)
+//! tolerance; `ENERGY_SCALE=10`: another `solver.energy_scale`, J)
 use leachate_robot::plant::energy as e;
 use leachate_robot::scenarios::{Scenario, Value};
 use std::time::Instant;
@@ -30,8 +30,11 @@ fn run(
                 if let Some(t) = std::env::var("TOL").ok().and_then(|v| v.parse().ok()) {
                     m.config.tolerance = t;
                 }
-                if let Some(a) = std::env::var("ATOL_E").ok().and_then(|v| v.parse().ok()) {
-                    m.config.atol_energy = a;
+                if let Some(a) = std::env::var("ENERGY_SCALE")
+                    .ok()
+                    .and_then(|v| v.parse().ok())
+                {
+                    m.config.energy_scale = a;
                 }
             },
             |_, s| {

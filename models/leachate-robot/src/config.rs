@@ -46,7 +46,9 @@ pub const DEFAULT_ATOL_ANGLE: f64 = 1e-9;
 pub const DEFAULT_ATOL_RATE: f64 = 1e-7;
 pub const DEFAULT_ATOL_PRESSURE: f64 = 10.0;
 pub const DEFAULT_ATOL_SPOOL: f64 = 1e-7;
-pub const DEFAULT_ATOL_ENERGY: f64 = 1e-5;
+/// The energy integrals' absolute tolerance is rtol × this (1e-5 J at the default 1e-6): it
+/// follows the host's tolerance, so a loose run is not held back by its books.
+pub const DEFAULT_ENERGY_SCALE: f64 = 10.0;
 
 /// Every parameter, with its FMU variable declared on the field (`#[derive(Parameters)]`:
 /// the doc comment is the description, the value references absolute); the robot, the line,
@@ -130,16 +132,16 @@ pub struct Config {
     /// Absolute tolerance of the spool positions (fraction of full opening)
     #[fmu(vr = 29, name = "solver.atol_spool", tunable, min = 1e-15, max = 1.0)]
     pub atol_spool: f64,
-    /// Absolute tolerance of the energy integrals (the `energy.*` outputs)
+    /// Energy below which the energy integrals (the `energy.*` outputs) are error-controlled in absolute terms: their absolute tolerance is the relative tolerance times this
     #[fmu(
         vr = 37,
-        name = "solver.atol_energy",
+        name = "solver.energy_scale",
         tunable,
         unit = "J",
-        min = 1e-12,
-        max = 1e6
+        min = 1e-6,
+        max = 1e9
     )]
-    pub atol_energy: f64,
+    pub energy_scale: f64,
     /// Let internal steps run past communication points while the inputs stay the same and interpolate the values there (cubic Hermite); false: every doStep ends an internal step
     #[fmu(vr = 36, name = "solver.interpolate", tunable)]
     pub interpolate: bool,
@@ -199,7 +201,7 @@ impl Default for Config {
             atol_rate: DEFAULT_ATOL_RATE,
             atol_pressure: DEFAULT_ATOL_PRESSURE,
             atol_spool: DEFAULT_ATOL_SPOOL,
-            atol_energy: DEFAULT_ATOL_ENERGY,
+            energy_scale: DEFAULT_ENERGY_SCALE,
             method: 0,
             interpolate: true,
             calibration_residual: [0.0; 3],

@@ -320,7 +320,7 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         ("solver.atol_rate", config.atol_rate),
         ("solver.atol_pressure", config.atol_pressure),
         ("solver.atol_spool", config.atol_spool),
-        ("solver.atol_energy", config.atol_energy),
+        ("solver.energy_scale", config.energy_scale),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(format!("{name} = {v} must be positive and finite"));
@@ -351,7 +351,7 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         atol[o + slot::INTEGRAL] = config.atol_angle;
     }
     for e in 0..crate::plant::energy::N {
-        atol[crate::plant::EN + e] = config.atol_energy;
+        atol[crate::plant::EN + e] = rtol * config.energy_scale;
     }
     let mut s = Settings::new(rtol, atol);
     s.method = method;
