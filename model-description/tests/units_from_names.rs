@@ -1,5 +1,5 @@
 //! Every unit of the catalogue against its own name: the SI dimensions and every display
-//! unit's factor are computed here from the symbols (m, s, kg, K, rad, N, Pa, Hz and the
+//! unit's factor are computed here from the symbols (m, s, kg, K, rad, N, Pa, J, W, Hz and the
 //! prefixed or customary ones: mm, L, min, bar, rev, ...), by a parser that shares no
 //! code with the catalogue. A wrong exponent or a wrong factor in `units.rs` fails here.
 use model_description::units::CATALOGUE;
@@ -37,6 +37,10 @@ fn atom(sym: &str) -> Q {
         "Pa" => ([1, -1, -2, 0, 0], 1.0),
         "MPa" => ([1, -1, -2, 0, 0], 1e6),
         "bar" => ([1, -1, -2, 0, 0], 1e5),
+        "J" => ([1, 2, -2, 0, 0], 1.0),
+        "kJ" => ([1, 2, -2, 0, 0], 1e3),
+        "W" => ([1, 2, -3, 0, 0], 1.0),
+        "kW" => ([1, 2, -3, 0, 0], 1e3),
         other => panic!("unknown symbol '{other}'"),
     };
     Q { dim, size }
