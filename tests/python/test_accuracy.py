@@ -18,7 +18,9 @@ SCENARIOS = {
     "force_pulse": (15.0, {}, [(10.0, "F_tool.x", 200.0), (10.5, "F_tool.x", 0.0)]),
     "supply_drop": (15.0, {}, [(10.0, "p_supply", 5e6)]),
     "temperature_step": (15.0, {}, [(10.0, "temperature", 333.15)]),
+    "paper_line": (40.0, {}, []),
 }
+TRANSIENTS = sorted(n for n in SCENARIOS if n != "paper_line")
 
 
 def reference(name):
@@ -60,7 +62,7 @@ def run(name, step=0.01, tolerance=None, maximum=False, start_values=()):
     return np.array(out)
 
 
-@pytest.mark.parametrize("name", sorted(SCENARIOS))
+@pytest.mark.parametrize("name", TRANSIENTS)
 def test_transients_through_fmpy_are_within_a_micrometre_of_rk4(name):
     got = run(name)
     ref = reference(name)
@@ -72,9 +74,11 @@ def test_transients_through_fmpy_are_within_a_micrometre_of_rk4(name):
 
 
 def test_a_loose_host_tolerance_is_used_and_costs_accuracy():
-    ref = reference("force_pulse")
-    loose = np.abs(run("force_pulse", tolerance=1e-3) - ref).max()
-    default = np.abs(run("force_pulse") - ref).max()
+    # on the paper line (0.39 µm at 1e-3, 0.035 µm at the default, native runs); the pulse's
+    # transient stays near 1–2 µm even at 1e-3, since the energy integrals share its steps
+    ref = reference("paper_line")
+    loose = np.abs(run("paper_line", tolerance=1e-3) - ref).max()
+    default = np.abs(run("paper_line") - ref).max()
     assert loose > 5 * default, (loose, default)
 
 
