@@ -96,7 +96,7 @@ def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu):
     qs = [f"q[{j}]" for j in range(1, 6)]
     vel = ["tcp_velocity.x", "tcp_velocity.y", "tcp_velocity.z"]
     # J2 sinks onto its lower stop within seconds; J5, a direct drive, swings the drill down
-    # through its open valve until it hangs (q5 ≈ 0) and is at rest by about 50 s
+    # through its open valve until it hangs (q5 ≈ 0) and is at rest well before 60 s (1.4 mm/s at 40 s)
     rec = _run(f, vr, 60.0, [(10.0, "p_supply", 0.0)], qs + vel + ["Q_supply", "Q_return"])
     lo = np.array([_param(f, vr, f"joint[{j}].min") for j in range(1, 6)])
     hi = np.array([_param(f, vr, f"joint[{j}].max") for j in range(1, 6)])

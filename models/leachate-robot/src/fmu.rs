@@ -303,31 +303,32 @@ fn table() -> VariableTable<LeachateRobot> {
             .units("m3/s", "L/min")
             .describe("Flow returned to the tank (negative: drawn from it by the make-up valves)"),
     );
-    // the energy books (J since the start), computed from the state when read
-    type EnergyOf = fn(&crate::sim::Energy) -> f64;
+    // the energy books (J since the start): the integrals are states; the stored energies
+    // and the balance are computed from the state when read
+    type EnergyOf = fn(&Simulator) -> f64;
     use crate::plant::energy as e;
     let books: [(u32, &str, EnergyOf, &str); 16] = [
-        (460, "supplied", |b| b.integrals[e::SUPPLIED], "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)"),
-        (461, "external", |b| b.integrals[e::EXTERNAL], "Work of the tool force on the arm"),
-        (462, "input_steps", |b| b.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)"),
-        (463, "throttling", |b| b.integrals[e::THROTTLING], "Loss across the valve lands"),
-        (464, "leakage", |b| b.integrals[e::LEAKAGE], "Loss by the motors' cross-port leakage"),
-        (465, "relief", |b| b.integrals[e::RELIEF], "Loss in the cross-port relief valves"),
-        (466, "makeup", |b| b.integrals[e::MAKEUP], "Loss in the make-up check valves"),
-        (467, "reducer_friction", |b| b.integrals[e::REDUCER], "Loss by the reducers' mesh friction"),
-        (468, "motor_viscous", |b| b.integrals[e::MOTOR_VISCOUS], "Loss by the motors' viscous friction"),
-        (469, "joint_damping", |b| b.integrals[e::JOINT_DAMPING], "Loss in the joint dampers"),
-        (470, "end_stops", |b| b.integrals[e::END_STOPS], "Loss in the end stops"),
-        (471, "kinetic", |b| b.stored.kinetic, "Kinetic energy of the arm and the motors"),
-        (472, "potential", |b| b.stored.potential, "Potential energy of the arm in gravity"),
-        (473, "elastic", |b| b.stored.elastic, "Energy in the joint springs and end stops"),
-        (474, "oil", |b| b.stored.oil, "Compression energy of the oil"),
-        (475, "balance", |b| b.balance, "supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy"),
+        (460, "supplied", |s| s.energy_integral(e::SUPPLIED), "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)"),
+        (461, "external", |s| s.energy_integral(e::EXTERNAL), "Work of the tool force on the arm"),
+        (462, "input_steps", |s| s.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)"),
+        (463, "throttling", |s| s.energy_integral(e::THROTTLING), "Loss across the valve lands"),
+        (464, "leakage", |s| s.energy_integral(e::LEAKAGE), "Loss by the motors' cross-port leakage"),
+        (465, "relief", |s| s.energy_integral(e::RELIEF), "Loss in the cross-port relief valves"),
+        (466, "makeup", |s| s.energy_integral(e::MAKEUP), "Loss in the make-up check valves"),
+        (467, "reducer_friction", |s| s.energy_integral(e::REDUCER), "Loss by the reducers' mesh friction"),
+        (468, "motor_viscous", |s| s.energy_integral(e::MOTOR_VISCOUS), "Loss by the motors' viscous friction"),
+        (469, "joint_damping", |s| s.energy_integral(e::JOINT_DAMPING), "Loss in the joint dampers"),
+        (470, "end_stops", |s| s.energy_integral(e::END_STOPS), "Loss in the end stops"),
+        (471, "kinetic", |s| s.stored_now().kinetic, "Kinetic energy of the arm and the motors"),
+        (472, "potential", |s| s.stored_now().potential, "Potential energy of the arm in gravity"),
+        (473, "elastic", |s| s.plant.elastic(&s.y, &s.cmd, &s.k_used), "Energy in the joint springs and end stops"),
+        (474, "oil", |s| s.stored_now().oil, "Compression energy of the oil"),
+        (475, "balance", |s| s.balance_with(&s.stored_now()), "supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy"),
     ];
     for (vr, name, f, desc) in books {
         v.push(
             V::real(vr, &format!("energy.{name}"), move |m| {
-                m.sim.as_ref().map(|s| f(&s.energy())).unwrap_or(0.0)
+                m.sim.as_ref().map(f).unwrap_or(0.0)
             })
             .output()
             .units("J", "kJ")

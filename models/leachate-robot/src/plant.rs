@@ -21,6 +21,7 @@ use manipulator::dynamics::{
     tool_force_torque, BodyFrames,
 };
 use manipulator::kinematics::{forward, inverse, inverse_rate, same_geometry, Kinematics};
+use manipulator::robot::StopForce;
 use manipulator::statics::compliant_equilibrium;
 use manipulator::trajectory::{pose_a, PaperLine};
 use manipulator::{Model, Vec3, Vec5};
@@ -399,9 +400,10 @@ impl Plant {
         }
     }
 
-    /// The end stops' torques on the links (zero inside the joint ranges).
-    pub fn stop_torques(&self, q: &Vec5, qd: &Vec5) -> Vec5 {
-        Vec5::from_fn(|i, _| self.model.robot.joints[i].end_stop(q[i], qd[i]).torque)
+    /// What each joint's end stops do at (q, q̇): torque, partials, loss and stored energy
+    /// (all zero inside the joint ranges).
+    pub fn stops(&self, q: &Vec5, qd: &Vec5) -> [StopForce; 5] {
+        std::array::from_fn(|j| self.model.robot.joints[j].end_stop(q[j], qd[j]))
     }
 
     /// The right-hand side.
@@ -421,8 +423,7 @@ impl Plant {
         let (q, qd) = (arm.q, arm.qd);
         let (theta, omega) = self.motor_side(y, cmd);
         let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
-        let stops: [_; 5] =
-            std::array::from_fn(|j| self.model.robot.joints[j].end_stop(q[j], qd[j]));
+        let stops = self.stops(&q, &qd);
         let rhs = tau_s + arm.load + Vec5::from_fn(|j, _| stops[j].torque);
         let qdd = arm
             .chol
@@ -484,8 +485,7 @@ impl Plant {
         let mm = mass_matrix_from(&self.model, &kin);
         let minv = mm.try_inverse().unwrap_or_else(manipulator::Mat5::zeros);
         let mut jm = Jmat::zeros();
-        let stops: [_; 5] =
-            std::array::from_fn(|j| self.model.robot.joints[j].end_stop(q[j], qd[j]));
+        let stops = self.stops(&q, &qd);
         for i in 0..5 {
             jm[(i, 5 + i)] = 1.0;
             for j in 0..5 {
@@ -545,20 +545,14 @@ impl Plant {
     pub fn stored(&self, y: &Y, cmd: &Command, k_spring: &Vec5) -> Stored {
         let q = Vec5::from_fn(|i, _| y[i]);
         let qd = Vec5::from_fn(|i, _| y[5 + i]);
-        let (theta, _) = self.motor_side(y, cmd);
         let kin = forward(&self.model, &q);
         let mm = mass_matrix_from(&self.model, &kin);
         let mut s = Stored {
             kinetic: 0.5 * qd.dot(&(mm * qd)),
             potential: potential_energy_from(&self.model, &kin),
-            elastic: 0.0,
+            elastic: self.elastic(y, cmd, k_spring),
             oil: 0.0,
         };
-        for j in 0..5 {
-            let d = theta[j] - q[j];
-            s.elastic +=
-                0.5 * k_spring[j] * d * d + self.model.robot.joints[j].end_stop(q[j], qd[j]).energy;
-        }
         if self.hydraulics {
             for j in 0..5 {
                 let a = Self::actuator_state(y, j);
@@ -567,6 +561,18 @@ impl Plant {
             }
         }
         s
+    }
+
+    /// The energy in the joint springs ½K(θ − q)² and the end stops (J): the part of
+    /// [`Plant::stored`] an input step can change, without its mass matrix and forward pass.
+    pub fn elastic(&self, y: &Y, cmd: &Command, k_spring: &Vec5) -> f64 {
+        let q = Vec5::from_fn(|i, _| y[i]);
+        let qd = Vec5::from_fn(|i, _| y[5 + i]);
+        let (theta, _) = self.motor_side(y, cmd);
+        let springs: f64 = (0..5)
+            .map(|j| 0.5 * k_spring[j] * (theta[j] - q[j]).powi(2))
+            .sum();
+        springs + self.stops(&q, &qd).iter().map(|f| f.energy).sum::<f64>()
     }
 
     /// Static equilibrium at the command `cmd`: link at rest on its springs, actuators

@@ -714,19 +714,32 @@ impl Simulator {
     /// balance sources − losses − (stored − stored at the start), which the integration's
     /// accuracy alone keeps from 0.
     pub fn energy(&self) -> Energy {
-        use crate::plant::energy as e;
-        let integrals: [f64; e::N] = std::array::from_fn(|i| self.y[EN + i]);
-        let stored = self.plant.stored(&self.y, &self.cmd, &self.k_used);
-        let losses: f64 = e::LOSSES.iter().map(|&i| integrals[i]).sum();
-        let balance = integrals[e::SUPPLIED] + integrals[e::EXTERNAL] + self.input_work
-            - losses
-            - (stored.total() - self.stored0);
+        let stored = self.stored_now();
         Energy {
-            integrals,
+            integrals: std::array::from_fn(|i| self.energy_integral(i)),
             stored,
             input_work: self.input_work,
-            balance,
+            balance: self.balance_with(&stored),
         }
+    }
+
+    /// One energy integral ([`crate::plant::energy`]) now (J): a state, nothing computed.
+    pub fn energy_integral(&self, i: usize) -> f64 {
+        self.y[EN + i]
+    }
+
+    /// The energy stored now (J): one forward pass and mass matrix.
+    pub fn stored_now(&self) -> Stored {
+        self.plant.stored(&self.y, &self.cmd, &self.k_used)
+    }
+
+    /// The books' balance with the stored energy `stored` of the current state.
+    pub fn balance_with(&self, stored: &Stored) -> f64 {
+        use crate::plant::energy as e;
+        let losses: f64 = e::LOSSES.iter().map(|&i| self.energy_integral(i)).sum();
+        self.energy_integral(e::SUPPLIED) + self.energy_integral(e::EXTERNAL) + self.input_work
+            - losses
+            - (stored.total() - self.stored0)
     }
 
     /// End stops touched for the first time since the last call: one message each, once
@@ -830,6 +843,8 @@ impl Simulator {
             )));
         }
         let continuing = self.last_inputs == Some((*inp, self.held));
+        // the command at t under the new inputs, when the restart had to make it
+        let mut restart_cmd = None;
         if !continuing {
             // inputs set between steps are steps in time: restart from the current state
             self.ahead = None;
@@ -837,15 +852,16 @@ impl Simulator {
             // what the step did to the springs' energy is work of the input (the state is
             // continuous; the stiffness, and without hydraulics the motor side, may jump)
             let k_new = self.plant.stiffness(inp.temperature);
-            let cmd_new = if self.plant.hydraulics {
-                self.cmd
+            let p = &self.plant;
+            let before = p.elastic(&self.y, &self.cmd, &self.k_used);
+            // with hydraulics the motor side is a state: only the stiffness can jump
+            let after = if p.hydraulics {
+                p.elastic(&self.y, &self.cmd, &k_new)
             } else {
-                self.plant
-                    .command(t, &self.held, inp)
-                    .map_err(StepError::Failed)?
+                let cmd = p.command(t, &self.held, inp).map_err(StepError::Failed)?;
+                restart_cmd = Some(cmd);
+                p.elastic(&self.y, &cmd, &k_new)
             };
-            let before = self.plant.stored(&self.y, &self.cmd, &self.k_used).elastic;
-            let after = self.plant.stored(&self.y, &cmd_new, &k_new).elastic;
             self.input_work += after - before;
             self.k_used = k_new;
         }
@@ -896,6 +912,8 @@ impl Simulator {
                 // only after a restart, and a restart ends `continuing`
                 if continuing && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0) {
                     cmds[0] = (t.to_bits(), self.cmd);
+                } else if let Some(c) = restart_cmd {
+                    cmds[0] = (t.to_bits(), c);
                 }
                 (t, self.y)
             }

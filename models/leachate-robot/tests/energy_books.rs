@@ -84,27 +84,23 @@ fn the_books_hold_through_a_supply_failure_and_with_ideal_actuators() {
         start: vec![],
         events: vec![(10.0, "p_supply", 0.0)],
     };
-    let mut m = sc.model().unwrap();
-    m.inputs.p_supply = 0.0;
     let mut states = vec![];
     sc.simulate(
         0.01,
         |_| {},
         |k, s| {
             if k % 250 == 0 {
-                states.push((s.clone(), s.y));
+                states.push(s.clone());
             }
         },
     )
     .unwrap();
-    for (i, (s, y)) in states.iter().enumerate() {
-        let inp = if s.time >= 10.0 {
-            m.inputs
-        } else {
-            LeachateRobot::new().inputs
-        };
-        check(s, y, &inp, &format!("supply failure, t = {}", s.time));
-        let _ = i;
+    for s in &states {
+        let mut inp = LeachateRobot::new().inputs;
+        if s.time >= 10.0 {
+            inp.p_supply = 0.0;
+        }
+        check(s, &s.y, &inp, &format!("supply failure, t = {}", s.time));
     }
     let mut ideal = LeachateRobot::new();
     ideal.config.hydraulics = false;

@@ -119,8 +119,12 @@ fn the_jacobian_holds_against_the_end_stops() {
     }
     let stops = sim
         .plant
-        .stop_torques(&y.fixed_rows::<5>(0).into(), &y.fixed_rows::<5>(5).into());
-    assert_eq!(stops.iter().filter(|t| **t != 0.0).count(), 2, "{stops}");
+        .stops(&y.fixed_rows::<5>(0).into(), &y.fixed_rows::<5>(5).into());
+    assert_eq!(
+        stops.iter().filter(|f| f.torque != 0.0).count(),
+        2,
+        "{stops:?}"
+    );
     check(&sim, &y, "end stops");
 }
 
