@@ -48,17 +48,22 @@ pub type Mat3 = nalgebra::Matrix3<f64>;
 /// Geometric Jacobian of a point: linear rows 0–2, angular rows 3–5.
 pub type Jac = nalgebra::SMatrix<f64, 6, 5>;
 
+/// The next number in [0, 1) of a seeded linear congruential sequence (Knuth's MMIX
+/// constants): the reproducible pseudo-random states and inputs of the tests here and in
+/// the crates that build on this one.
+pub fn lcg(state: &mut u64) -> f64 {
+    *state = state
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
+    (*state >> 11) as f64 / (1u64 << 53) as f64
+}
+
 /// Seeded random configurations inside the joint ranges (clipped to ±`limit` rad),
 /// for the tests that check one algorithm against another.
 #[cfg(test)]
 pub(crate) fn random_configs(m: &robot::Model, n: usize, seed: u64, limit: f64) -> Vec<Vec5> {
     let mut state = seed;
-    let mut rnd = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rnd = || lcg(&mut state);
     (0..n)
         .map(|_| {
             Vec5::from_fn(|i, _| {

@@ -430,12 +430,7 @@ mod tests {
         assert_eq!(j.end_stop(j.max, 1.0).torque, 0.0);
         assert!(j.end_stop(j.max + 1e-12, 1.0).torque.abs() < 1e-4);
         let mut r: u64 = 7;
-        let mut next = || {
-            r = r
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (r >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut next = || crate::lcg(&mut r) - 0.5;
         for _ in 0..2000 {
             let side = if next() > 0.0 { j.max } else { j.min };
             let q = side + 0.02 * next();

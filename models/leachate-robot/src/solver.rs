@@ -110,12 +110,7 @@ mod tests {
         // a matrix with the plant's structure: dense arm block, arm↔joint couplings
         let mut a = Jmat::zeros();
         let mut seed = 99u64;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        let mut rnd = || manipulator::lcg(&mut seed) - 0.5;
         for r in 0..10 {
             for c in 0..10 {
                 a[(r, c)] = 100.0 * rnd();

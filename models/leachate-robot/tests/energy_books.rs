@@ -44,12 +44,7 @@ fn the_books_are_the_gradient_of_the_stored_energy() {
     let m = LeachateRobot::new();
     let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
     let mut seed = 11u64;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    let mut rnd = || manipulator::lcg(&mut seed) - 0.5;
     let mut inp = m.inputs;
     inp.force = manipulator::Vec3::new(300.0, -50.0, 120.0);
     for n in 0..20 {

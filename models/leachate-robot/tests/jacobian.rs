@@ -6,10 +6,7 @@ use leachate_robot::plant::{act, slot, BLOCK, EN, NY, Y};
 use leachate_robot::{LeachateRobot, Simulator};
 
 fn lcg(seed: &mut u64) -> f64 {
-    *seed = seed
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
-    (*seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    manipulator::lcg(seed) - 0.5
 }
 
 /// Per-state perturbation scales: angles, rates, spool, pressure, motor, integrator.
