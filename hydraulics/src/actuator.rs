@@ -13,6 +13,10 @@
 //! | p_r, Δp_r | `relief_pressure`, `relief_override` | Pa |
 //! | Δp_m | `makeup_drop` | Pa |
 //! | ω_s | `friction_velocity` | rad/s (link-referred) |
+//! | F_c, F_s | `coulomb_torque`, `stiction_torque` | N·m (at the motor shaft) |
+//! | ω_st | `stribeck_velocity` | rad/s (link-referred) |
+//! | f_s | `seal_friction` | 1 (per unit of pressure torque D_m·(p_A + p_B)) |
+//! | x_u | `underlap` | 1 (fraction of full opening) |
 //!
 //! States x_v, p_A, p_B, ω, θ (θ and ω link-referred, θ_m = N·θ; pressures absolute).
 //! The valve is a critical-centre 4-way valve of four matched lands, each passing
@@ -30,10 +34,19 @@
 //! (V_t/2β)·ṗ_B     = −Q_B + D_m·N·ω + C_tm·p_L + Q_r + Q_mB,     p_L = p_A − p_B
 //! Q_r              = G_r·(ramp(p_L − p_r) − ramp(−p_L − p_r)),   G_r = Q_N/Δp_r   (cross-port relief)
 //! Q_mA             = G_m·ramp(p_t − p_A),                        G_m = Q_N/Δp_m   (make-up check valve)
-//! J_m·N·ω̇          = D_m·p_L − τ_f − b_m·N·ω − τ_load/N
-//! τ_f              = (1 − η)·max(|D_m·p_L|, |τ_load/N|)·ω/sqrt(ω² + ω_s²)   (reducer mesh friction)
+//! J_m·N·ω̇          = D_m·p_L − τ_f − τ_c − b_m·N·ω − τ_load/N
+//! τ_f              = (1 − η)·max(|D_m·p_L|, |τ_load/N|)·sw(ω)          (reducer mesh friction)
+//! τ_c              = [F_c + (F_s − F_c)·exp(−(ω/ω_st)²) + f_s·D_m·(p_A + p_B)]·sw(ω)
+//!                                                    (motor Coulomb, Stribeck and seal friction)
+//! sw(ω)            = ω/sqrt(ω² + ω_s²)
 //! θ̇                = ω
 //! ```
+//! With an underlap x_u the lands P→A and B→T open by max(x + x_u, 0) and P→B and A→T by
+//! max(x_u − x, 0): at the null all four pass oil (the valve's null leakage, P→T through
+//! both chambers) and the flow gain about the null doubles. x_u = 0 is the critical centre.
+//! The dry friction is regularised over ω_s ([`friction_torque`]): an error-controlled
+//! integrator can follow it, and at rest it holds nothing (the servo's integrator holds
+//! the joint instead).
 //! `ramp` is the C¹ ramp (0 below 0, x²/2ε up to ε = δ, x − ε/2 above). The mesh friction is
 //! four-quadrant: when the motor drives the load (motoring) the larger torque is the
 //! motor's and the load receives η·D_m·p_L; when the load drives the motor (lowering, or
@@ -71,10 +84,10 @@ pub struct ActuatorParams {
     /// Trapped oil volume of both chambers and their lines
     #[fmu(vr = 4, name = "V_t", unit = "m3", display = "L", min = 1e-9)]
     pub volume: f64,
-    /// Oil bulk modulus
+    /// Oil bulk modulus at 40 °C (the oil temperature moves it)
     #[fmu(vr = 5, name = "beta", unit = "Pa", display = "MPa", min = 1.0)]
     pub bulk_modulus: f64,
-    /// Motor cross-port leakage coefficient
+    /// Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)
     #[fmu(vr = 6, name = "C_tm", unit = "m3/(s.Pa)", min = 0.0)]
     pub leakage: f64,
     /// Motor displacement
@@ -89,7 +102,7 @@ pub struct ActuatorParams {
     /// Motor inertia
     #[fmu(vr = 8, name = "J_m", unit = "kg.m2", min = 1e-9)]
     pub motor_inertia: f64,
-    /// Motor viscous friction
+    /// Motor viscous friction at 40 °C (the oil temperature moves it)
     #[fmu(vr = 9, name = "b_m", unit = "N.m.s/rad", min = 0.0)]
     pub motor_viscous: f64,
     /// Reducer ratio
@@ -116,6 +129,27 @@ pub struct ActuatorParams {
         min = 1e-9
     )]
     pub friction_velocity: f64,
+    /// Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)
+    #[fmu(vr = 50, name = "tau_coulomb", unit = "N.m", min = -1.0)]
+    pub coulomb_torque: f64,
+    /// Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)
+    #[fmu(vr = 51, name = "tau_stiction", unit = "N.m", min = -1.0)]
+    pub stiction_torque: f64,
+    /// Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)
+    #[fmu(
+        vr = 52,
+        name = "omega_stribeck",
+        unit = "rad/s",
+        display = "deg/s",
+        min = 1e-9
+    )]
+    pub stribeck_velocity: f64,
+    /// Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)
+    #[fmu(vr = 53, unit = "1", display = "%", min = -1.0, max = 0.5)]
+    pub seal_friction: f64,
+    /// Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)
+    #[fmu(vr = 54, unit = "1", display = "%", min = -1.0, max = 0.2)]
+    pub underlap: f64,
     /// Pressure scale δ of the regularised square root and of the valves' ramps (Pa).
     #[fmu(skip)]
     pub regularization: f64,
@@ -233,6 +267,8 @@ pub struct Power {
     pub mesh_friction: f64,
     /// Dissipated by the motor's viscous friction, b_m·(N·ω)².
     pub viscous: f64,
+    /// Dissipated by the motor's Coulomb, Stribeck and seal friction, τ_c·N·ω.
+    pub friction: f64,
     /// Delivered to the joint spring, τ_load·ω.
     pub to_load: f64,
     /// d/dt of the oil's compression energy, (V_t/2)(p_A² + p_B²)/(2β).
@@ -250,6 +286,7 @@ impl Power {
             + self.makeup
             + self.mesh_friction
             + self.viscous
+            + self.friction
     }
 }
 
@@ -257,6 +294,25 @@ impl Power {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Actuator {
     pub params: ActuatorParams,
+}
+
+/// Dry friction with a Stribeck peak, regularised: the torque opposing a velocity `v`,
+/// `[F_c + (F_s − F_c)·exp(−(v/v_st)²)]·v/sqrt(v² + v_s²)`, and its slope in v. `F_c` is the
+/// Coulomb level, `F_s` the breakaway level (≥ F_c), `v_st` the Stribeck velocity and `v_s`
+/// the regularisation velocity: below v_s the friction acts like a steep viscous damper
+/// instead of sticking, which keeps the right-hand side Lipschitz for the error-controlled
+/// integrator. Its power F·v is never negative.
+pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64) -> (f64, f64) {
+    if coulomb == 0.0 && breakaway == 0.0 {
+        return (0.0, 0.0);
+    }
+    let decay = (-(v / v_st).powi(2)).exp();
+    let level = coulomb + (breakaway - coulomb) * decay;
+    let dlevel = -(breakaway - coulomb) * decay * 2.0 * v / (v_st * v_st);
+    let root = (v * v + v_s * v_s).sqrt();
+    let sw = v / root;
+    let dsw = v_s * v_s / (root * root * root);
+    (level * sw, dlevel * sw + level * dsw)
 }
 
 /// The C¹ ramp: 0 for x ≤ 0, x²/2ε up to ε, x − ε/2 beyond; and its slope.
@@ -292,6 +348,11 @@ struct Terms {
     dtf_dw: f64,
     dtf_dpl: f64,
     dtf_dtau: f64,
+    /// Motor friction (Coulomb, Stribeck, seal) at the motor (N·m) and its partials.
+    tau_c: f64,
+    dtc_dw: f64,
+    /// ∂τ_c/∂p_A = ∂τ_c/∂p_B.
+    dtc_dp: f64,
 }
 
 impl ActuatorParams {
@@ -330,6 +391,11 @@ impl ActuatorParams {
                 self.friction_velocity,
                 "must be positive",
             ),
+            (
+                "stribeck_velocity",
+                self.stribeck_velocity,
+                "must be positive",
+            ),
         ];
         for (name, value, why) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -344,6 +410,10 @@ impl ActuatorParams {
             ("leakage", self.leakage),
             ("motor_viscous", self.motor_viscous),
             ("tank_pressure", self.tank_pressure),
+            ("coulomb_torque", self.coulomb_torque),
+            ("stiction_torque", self.stiction_torque),
+            ("seal_friction", self.seal_friction),
+            ("underlap", self.underlap),
         ];
         for (name, value) in nonneg {
             if !(value.is_finite() && value >= 0.0) {
@@ -359,6 +429,27 @@ impl ActuatorParams {
                 name: "deadband".into(),
                 value: self.deadband,
                 why: "must be in [0, 0.5)",
+            });
+        }
+        if self.stiction_torque < self.coulomb_torque {
+            return Err(ParamError {
+                name: "stiction_torque".into(),
+                value: self.stiction_torque,
+                why: "the breakaway friction must be at least the Coulomb friction",
+            });
+        }
+        if self.underlap > 0.2 {
+            return Err(ParamError {
+                name: "underlap".into(),
+                value: self.underlap,
+                why: "must be at most 0.2 (20 % of full opening)",
+            });
+        }
+        if self.seal_friction > 0.5 {
+            return Err(ParamError {
+                name: "seal_friction".into(),
+                value: self.seal_friction,
+                why: "must be at most 0.5 (half the pressure torque)",
             });
         }
         if !(self.efficiency.is_finite() && self.efficiency > 0.0 && self.efficiency <= 1.0) {
@@ -413,27 +504,30 @@ impl Actuator {
         let x = s.spool;
         let (ps, pt) = (self.supply_port(i.p_supply), p.tank_pressure);
         let land = |dp: f64| (regularized_sqrt(dp, dl), regularized_sqrt_slope(dp, dl));
-        let (mut q_pa, mut q_bt, mut q_pb, mut q_at) = (0.0, 0.0, 0.0, 0.0);
-        let (into_a, out_of_b, da, db);
-        if x >= 0.0 {
-            let (ra, sa) = land(ps - s.p_a);
-            let (rb, sb) = land(s.p_b - pt);
-            q_pa = k * x * ra;
-            q_bt = k * x * rb;
-            into_a = q_pa;
-            out_of_b = q_bt;
-            da = (k * ra, -k * x * sa);
-            db = (k * rb, k * x * sb);
-        } else {
-            let (ra, sa) = land(s.p_a - pt);
-            let (rb, sb) = land(ps - s.p_b);
-            q_at = -k * x * ra;
-            q_pb = -k * x * rb;
-            into_a = -q_at;
-            out_of_b = -q_pb;
-            da = (k * ra, k * x * sa);
-            db = (k * rb, -k * x * sb);
-        }
+        // the openings of the lands P→A, B→T (o1) and P→B, A→T (o2); an underlap x_u opens
+        // all four at the null
+        let xu = p.underlap;
+        let (o1, o2) = ((x + xu).max(0.0), (xu - x).max(0.0));
+        // their slopes in x (the critical centre's x = 0 belongs to the P→A side)
+        let (g1, g2) = (
+            if x + xu >= 0.0 { 1.0 } else { 0.0 },
+            if xu - x > 0.0 { -1.0 } else { 0.0 },
+        );
+        // a land that is shut and stays shut under a small move contributes nothing
+        let (open1, open2) = (o1 > 0.0 || g1 != 0.0, o2 > 0.0 || g2 != 0.0);
+        let shut = (0.0, 0.0);
+        let (r_pa, s_pa) = if open1 { land(ps - s.p_a) } else { shut };
+        let (r_bt, s_bt) = if open1 { land(s.p_b - pt) } else { shut };
+        let (r_pb, s_pb) = if open2 { land(ps - s.p_b) } else { shut };
+        let (r_at, s_at) = if open2 { land(s.p_a - pt) } else { shut };
+        let q_pa = k * o1 * r_pa;
+        let q_bt = k * o1 * r_bt;
+        let q_pb = k * o2 * r_pb;
+        let q_at = k * o2 * r_at;
+        let into_a = q_pa - q_at;
+        let out_of_b = q_bt - q_pb;
+        let da = (k * (g1 * r_pa - g2 * r_at), -k * (o1 * s_pa + o2 * s_at));
+        let db = (k * (g1 * r_bt - g2 * r_pb), k * (o1 * s_bt + o2 * s_pb));
         let eps = p.regularization;
         let pl = s.p_load();
         let g_r = p.rated_flow / p.relief_override;
@@ -455,6 +549,20 @@ impl Actuator {
         } else {
             (to.abs(), 0.0, to.signum() / p.ratio)
         };
+        // motor friction: [τ_c + (τ_st − τ_c)·exp(−(ω/ω_st)²) + f_s·D·(p_A + p_B)]·sw(ω)
+        let (dry, ddry) = friction_torque(
+            s.omega,
+            p.coulomb_torque,
+            p.stiction_torque,
+            p.stribeck_velocity,
+            ws,
+        );
+        let (seal, dseal) = if s.p_a + s.p_b > 0.0 {
+            let f = p.seal_friction * p.displacement;
+            (f * (s.p_a + s.p_b), f)
+        } else {
+            (0.0, 0.0)
+        };
         Terms {
             u,
             q_pa,
@@ -473,6 +581,9 @@ impl Actuator {
             dtf_dw: loss * big * dsw,
             dtf_dpl: loss * dbig_dpl * sw,
             dtf_dtau: loss * dbig_dtau * sw,
+            tau_c: dry + seal * sw,
+            dtc_dw: ddry + seal * dsw,
+            dtc_dp: dseal * sw,
         }
     }
 
@@ -487,7 +598,11 @@ impl Actuator {
             (t.u - s.spool) / p.spool_time_constant,
             c * (t.into_a - motor - leak - t.relief + t.makeup[0]),
             c * (-t.out_of_b + motor + leak + t.relief + t.makeup[1]),
-            (p.displacement * pl - t.tau_f - p.motor_viscous * n * s.omega - i.tau_load / n)
+            (p.displacement * pl
+                - t.tau_f
+                - t.tau_c
+                - p.motor_viscous * n * s.omega
+                - i.tau_load / n)
                 / (p.motor_inertia * n),
             s.omega,
         ]
@@ -562,6 +677,7 @@ impl Actuator {
             makeup: f.makeup[0] * (pt - s.p_a) + f.makeup[1] * (pt - s.p_b),
             mesh_friction: t.tau_f * wm,
             viscous: p.motor_viscous * wm * wm,
+            friction: t.tau_c * wm,
             to_load: i.tau_load * s.omega,
             oil_rate: 0.5 * p.volume / p.bulk_modulus * (s.p_a * d[1] + s.p_b * d[2]),
             kinetic_rate: p.motor_inertia * wm * n * d[3],
@@ -653,9 +769,9 @@ impl Actuator {
                 ],
                 [
                     0.0,
-                    (p.displacement - t.dtf_dpl) / jm,
-                    -(p.displacement - t.dtf_dpl) / jm,
-                    (-t.dtf_dw - p.motor_viscous * n) / jm,
+                    (p.displacement - t.dtf_dpl - t.dtc_dp) / jm,
+                    (-(p.displacement - t.dtf_dpl) - t.dtc_dp) / jm,
+                    (-t.dtf_dw - t.dtc_dw - p.motor_viscous * n) / jm,
                     0.0,
                 ],
                 [0.0, 0.0, 0.0, 1.0, 0.0],
@@ -684,6 +800,11 @@ mod tests {
 
     fn j2() -> Actuator {
         Actuator::new(defaults::joint(2)).unwrap()
+    }
+
+    /// J2 with the realistic preset's motor friction, seal friction and underlap.
+    fn j2_realistic() -> Actuator {
+        Actuator::new(defaults::realistic(2)).unwrap()
     }
 
     fn state(spool: f64, p_a: f64, p_b: f64, omega: f64) -> ActuatorState {
@@ -746,7 +867,12 @@ mod tests {
 
     #[test]
     fn jacobian_matches_finite_differences_on_every_branch() {
-        let a = j2();
+        for a in [j2(), j2_realistic()] {
+            jacobian_matches_finite_differences(&a);
+        }
+    }
+
+    fn jacobian_matches_finite_differences(a: &Actuator) {
         let scale = [1e-7, 1.0, 1.0, 1e-8, 1e-6];
         for (s, inp) in branch_states() {
             let (d0, jac) = a.derivative_and_jacobian(&s, &inp);
@@ -801,8 +927,14 @@ mod tests {
     #[test]
     fn power_books_balance_exactly_and_no_loss_is_negative() {
         // supply = losses + power to the load + rates of stored energy, on every branch and
-        // on a spread of pseudo-random states (a fixed linear congruential sequence)
-        let a = j2();
+        // on a spread of pseudo-random states (a fixed linear congruential sequence), with
+        // and without the realistic friction and underlap
+        for a in [j2(), j2_realistic()] {
+            power_books_balance(&a);
+        }
+    }
+
+    fn power_books_balance(a: &Actuator) {
         let mut cases = branch_states();
         let mut r: u64 = 0x2545_f491_4f6c_dd1d;
         let mut next = || {
@@ -840,6 +972,7 @@ mod tests {
                 ("makeup", w.makeup),
                 ("mesh friction", w.mesh_friction),
                 ("viscous", w.viscous),
+                ("friction", w.friction),
             ] {
                 assert!(v >= 0.0, "{name} = {v} W in {s:?} {inp:?}");
             }
@@ -944,6 +1077,102 @@ mod tests {
             };
             assert!(a.power(&s, &input(0.0, tau)).mesh_friction > 0.0);
         }
+    }
+
+    #[test]
+    fn underlap_leaks_at_the_null_and_doubles_the_flow_gain() {
+        let (a, r) = (j2(), j2_realistic());
+        let pt = a.params.tank_pressure;
+        let s = ActuatorState::with_load(0.0, PS, pt);
+        // critical centre: nothing passes at the null
+        let f = a.flows(&s, &input(0.0, 0.0));
+        assert_eq!((f.supply, f.tank, f.load), (0.0, 0.0, 0.0));
+        // underlapped: P→A→T and P→B→T each pass K·x_u·sqrt(Δp/2), but no load flow
+        let f = r.flows(&s, &input(0.0, 0.0));
+        let xu = r.params.underlap;
+        let k = r.params.rated_flow * (2.0 / r.params.rated_pressure_drop).sqrt();
+        let want = 2.0 * k * xu * (0.5 * (PS - pt)).sqrt();
+        assert!(
+            (f.supply / want - 1.0).abs() < 1e-6,
+            "{} vs {want}",
+            f.supply
+        );
+        assert!((f.tank / f.supply - 1.0).abs() < 1e-12);
+        assert!(f.load.abs() < 1e-12 * want);
+        assert!(f.throttling > 0.0);
+        // inside the underlap the load flow gain is twice the critical centre's; outside it
+        // the two valves agree once the spool has passed x_u
+        let x = 0.5 * xu;
+        let gain = |act: &Actuator, x: f64| {
+            act.flows(&ActuatorState { spool: x, ..s }, &input(0.0, 0.0))
+                .load
+                / x
+        };
+        assert!((gain(&r, x) / gain(&a, x) - 2.0).abs() < 1e-6);
+        let far = 0.5;
+        let shifted = a
+            .flows(
+                &ActuatorState {
+                    spool: far + xu,
+                    ..s
+                },
+                &input(0.0, 0.0),
+            )
+            .load;
+        let under = r
+            .flows(&ActuatorState { spool: far, ..s }, &input(0.0, 0.0))
+            .load;
+        assert!((under / shifted - 1.0).abs() < 1e-9, "{under} vs {shifted}");
+    }
+
+    #[test]
+    fn dry_friction_peaks_at_breakaway_and_always_opposes_the_motion() {
+        let (fc, fs, vst, vs) = (1.0, 1.5, 0.01, 2e-3);
+        // well past the regularisation the level starts at the breakaway value and decays to
+        // the Coulomb value past the Stribeck velocity
+        let at = |v: f64| friction_torque(v, fc, fs, vst, vs).0;
+        let v = 0.2 * vst;
+        let level = fc + (fs - fc) * (-0.04f64).exp();
+        assert!((at(v) - level * v / (v * v + vs * vs).sqrt()).abs() < 1e-12);
+        assert!(
+            level > 1.45,
+            "near breakaway at a fifth of the Stribeck velocity"
+        );
+        assert!((at(1.0) - fc).abs() < 1e-4);
+        assert!(at(0.012) > at(0.1), "the Stribeck dip");
+        for i in -200..=200 {
+            let v = 1e-4 * i as f64;
+            let (t, d) = friction_torque(v, fc, fs, vst, vs);
+            assert!(t * v >= 0.0, "never drives: v {v}, τ {t}");
+            let h = 1e-9;
+            let fd = (at(v + h) - at(v - h)) / (2.0 * h);
+            assert!(
+                (fd - d).abs() <= 1e-5 * d.abs().max(1.0),
+                "v {v}: FD {fd} vs {d}"
+            );
+        }
+        assert_eq!(friction_torque(0.3, 0.0, 0.0, vst, vs), (0.0, 0.0));
+        assert_eq!(at(0.0), 0.0);
+    }
+
+    #[test]
+    fn motor_friction_costs_the_torque_it_states() {
+        // at a steady speed well past the Stribeck velocity, ω̇ = 0 needs the pressure torque
+        // to cover F_c + f_s·D·(p_A + p_B) more than without it
+        let (a, r) = (j2(), j2_realistic());
+        let p = &r.params;
+        let w = 50.0 * p.stribeck_velocity;
+        let s = ActuatorState {
+            omega: w,
+            ..ActuatorState::with_load(8e6, PS, p.tank_pressure)
+        };
+        let d0 = a.derivative(&s, &input(0.0, 3000.0))[3];
+        let d1 = r.derivative(&s, &input(0.0, 3000.0))[3];
+        let sw = w / (w * w + p.friction_velocity.powi(2)).sqrt();
+        let want = (p.coulomb_torque + p.seal_friction * p.displacement * (s.p_a + s.p_b)) * sw;
+        let got = (d0 - d1) * p.motor_inertia * p.ratio;
+        assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
+        assert!(r.power(&s, &input(0.0, 3000.0)).friction > 0.0);
     }
 
     #[test]

@@ -60,7 +60,42 @@ pub fn joint(j: usize) -> ActuatorParams {
         relief_override: 1e6,
         makeup_drop: 0.2e6,
         friction_velocity: 2e-3,
+        coulomb_torque: 0.0,
+        stiction_torque: 0.0,
+        stribeck_velocity: STRIBECK_VELOCITY,
+        seal_friction: 0.0,
+        underlap: 0.0,
         regularization: 1e4,
+    }
+}
+
+/// The Stribeck velocity of the motors and joint bearings (rad/s at the joint, 0.57 °/s):
+/// below the paper line's joint rates (0.02–0.05 rad/s), so the breakaway peak shows at
+/// starts, stops and reversals.
+pub const STRIBECK_VELOCITY: f64 = 0.01;
+
+/// The realistic preset's motor friction, as pressure equivalents (Pa): the Coulomb friction
+/// of a gear or axial-piston motor costs about 0.2 MPa of its pressure torque D_m·Δp and
+/// its breakaway about 0.3 MPa (starting torques 1–3 % below running torque at 14 MPa,
+/// the range makers of such motors state).
+pub const MOTOR_COULOMB_PRESSURE: f64 = 0.2e6;
+pub const MOTOR_BREAKAWAY_PRESSURE: f64 = 0.3e6;
+/// The realistic preset's seal friction: 1 % of the pressure torque D_m·(p_A + p_B).
+pub const SEAL_FRICTION: f64 = 0.01;
+/// The realistic preset's spool underlap: 1 % of full opening at each land (a servo valve's
+/// null leakage of a few per cent of rated flow).
+pub const UNDERLAP: f64 = 0.01;
+
+/// Joint `j`'s actuator with every effect of the realistic preset on: motor Coulomb,
+/// breakaway and seal friction, and the valve's underlap.
+pub fn realistic(j: usize) -> ActuatorParams {
+    let p = joint(j);
+    ActuatorParams {
+        coulomb_torque: p.displacement * MOTOR_COULOMB_PRESSURE,
+        stiction_torque: p.displacement * MOTOR_BREAKAWAY_PRESSURE,
+        seal_friction: SEAL_FRICTION,
+        underlap: UNDERLAP,
+        ..p
     }
 }
 

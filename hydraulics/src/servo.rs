@@ -4,9 +4,13 @@
 //! e  = θ_cmd − θ_meas                    (θ_meas: encoder, quantised to `encoder_resolution`)
 //! u  = kp·e + ki·z + kff·ω_cmd + kd·(ω_cmd − ω) + u_db,    ż = e (conditional integration)
 //! kp = K_v/ω_max, ki = kp/T_i, kff = feedforward/ω_max,  ω_max = Q_N·sqrt((p_s−p_t)/Δp_N)/(N·D_m)
-//! deadband compensation (optional): u = sgn(u₀)(|u₀|(1 − db) + db), the exact inverse of
-//! the valve's deadband, so the spool sees u₀ (continuous through zero)
+//! deadband compensation (optional): u = sgn(u₀)(|u₀|(1 − db̂) + db̂) with db̂ = b·db the
+//! band the servo believes in (`deadband_belief` b = 1: the exact inverse of the valve's
+//! deadband, so the spool sees u₀, continuous through zero; b < 1 leaves a band of
+//! (1 − b)·db uncompensated, b > 1 jumps over it)
 //! ```
+//! The gains are designed for the supply `design_supply` (21 MPa by default), whatever
+//! supply is present: a servo does not re-tune itself when the pressure sags.
 //! K_v is the velocity gain of the loop (1/s): the proportional-only loop of the
 //! reference robot loses stability above ≈ 10 s⁻¹ (link mode near 13–17 Hz), and its
 //! steady state droops by the valve opening the leakage needs (plus the deadband).
@@ -37,9 +41,15 @@ pub struct ServoParams {
     /// Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command
     #[fmu(vr = 4, tunable)]
     pub deadband_compensation: bool,
-    /// Encoder step, link-referred (0: ideal)
-    #[fmu(vr = 5, unit = "rad", display = "deg", min = 0.0, max = 0.01)]
+    /// Encoder step, link-referred (0: ideal; negative: the value of `preset`)
+    #[fmu(vr = 5, unit = "rad", display = "deg", min = -1.0, max = 0.01)]
     pub encoder_resolution: f64,
+    /// The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)
+    #[fmu(vr = 6, tunable, unit = "1", min = -1.0, max = 3.0)]
+    pub deadband_belief: f64,
+    /// Supply pressure the gains are designed for (0: the supply at initialisation)
+    #[fmu(vr = 7, unit = "Pa", display = "MPa", min = 0.0, max = 1e8)]
+    pub design_supply: f64,
 }
 
 impl Default for ServoParams {
@@ -51,6 +61,8 @@ impl Default for ServoParams {
             velocity_damping: 0.0,
             deadband_compensation: true,
             encoder_resolution: 0.0,
+            deadband_belief: 1.0,
+            design_supply: crate::defaults::SUPPLY_PRESSURE,
         }
     }
 }
@@ -89,10 +101,16 @@ pub struct Servo {
 }
 
 impl Servo {
-    /// Gains for `actuator` at supply pressure `p_supply`.
+    /// Gains for `actuator`, designed for the supply pressure `design_supply`, or for
+    /// `p_supply` (the supply at initialisation) when that is 0.
     pub fn new(params: ServoParams, actuator: &Actuator, p_supply: f64) -> Servo {
         let a = &actuator.params;
-        let dp = (p_supply - a.tank_pressure).max(1.0);
+        let design = if params.design_supply > 0.0 {
+            params.design_supply
+        } else {
+            p_supply
+        };
+        let dp = (design - a.tank_pressure).max(1.0);
         let w_max = a.rated_flow * (dp / a.rated_pressure_drop).sqrt() / (a.ratio * a.displacement);
         let kp = params.velocity_gain / w_max;
         let ki = if params.integral_time > 0.0 {
@@ -106,7 +124,7 @@ impl Servo {
             kff: params.feedforward / w_max,
             kd: params.velocity_damping * kp,
             deadband: if params.deadband_compensation {
-                a.deadband
+                (a.deadband * params.deadband_belief.max(0.0)).min(0.5)
             } else {
                 0.0
             },

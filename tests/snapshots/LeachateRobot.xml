@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{f65d277d-b8c1-217b-a58e-23123863ecca}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{61b27870-22f9-d309-1367-6d9709b1a3b0}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -183,6 +183,12 @@
     <ScalarVariable name="traj.end.z" valueReference="18" description="End C of the line" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.389"/>
     </ScalarVariable>
+    <ScalarVariable name="preset" valueReference="38" description="Values of the effect parameters left negative: 0 paper (no motor or joint friction beyond the reducers' efficiency, no backlash, no underlap, ideal encoder, exact deadband belief), 1 realistic (every effect at its documented value)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="oil_temperature" valueReference="39" description="Oil temperature, held by the power unit's cooler: sets the viscosity (leakage, motor viscous friction) and the bulk modulus from their values at 40 °C" causality="parameter" variability="fixed">
+      <Real unit="K" displayUnit="degC" min="253.15" max="373.15" start="313.15"/>
+    </ScalarVariable>
     <ScalarVariable name="calibration.residual.x" valueReference="22" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
     </ScalarVariable>
@@ -348,6 +354,51 @@
     <ScalarVariable name="joint[5].damping" valueReference="1501" description="Joint damping on θ̇ − q̇" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="15"/>
     </ScalarVariable>
+    <ScalarVariable name="joint[1].friction" valueReference="1107" description="Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].friction" valueReference="1207" description="Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].friction" valueReference="1307" description="Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].friction" valueReference="1407" description="Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].friction" valueReference="1507" description="Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].stiction" valueReference="1108" description="Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].stiction" valueReference="1208" description="Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].stiction" valueReference="1308" description="Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].stiction" valueReference="1408" description="Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].stiction" valueReference="1508" description="Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[1].lash" valueReference="1109" description="Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[2].lash" valueReference="1209" description="Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[3].lash" valueReference="1309" description="Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[4].lash" valueReference="1409" description="Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="joint[5].lash" valueReference="1509" description="Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[1].tau_v" valueReference="1110" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
     </ScalarVariable>
@@ -366,10 +417,10 @@
     <ScalarVariable name="actuator[1].V_t" valueReference="1114" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].beta" valueReference="1115" description="Oil bulk modulus at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].C_tm" valueReference="1116" description="Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[1].D_m" valueReference="1117" description="Motor displacement" causality="parameter" variability="fixed">
@@ -378,7 +429,7 @@
     <ScalarVariable name="actuator[1].J_m" valueReference="1118" description="Motor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1e-9" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].b_m" valueReference="1119" description="Motor viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].b_m" valueReference="1119" description="Motor viscous friction at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[1].N" valueReference="1120" description="Reducer ratio" causality="parameter" variability="fixed">
@@ -399,6 +450,21 @@
     <ScalarVariable name="actuator[1].omega_s" valueReference="1126" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[1].tau_coulomb" valueReference="1160" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].tau_stiction" valueReference="1161" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].omega_stribeck" valueReference="1162" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].seal_friction" valueReference="1163" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[1].underlap" valueReference="1164" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
     </ScalarVariable>
@@ -417,10 +483,10 @@
     <ScalarVariable name="actuator[2].V_t" valueReference="1214" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].beta" valueReference="1215" description="Oil bulk modulus at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].C_tm" valueReference="1216" description="Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].D_m" valueReference="1217" description="Motor displacement" causality="parameter" variability="fixed">
@@ -429,7 +495,7 @@
     <ScalarVariable name="actuator[2].J_m" valueReference="1218" description="Motor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1e-9" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].b_m" valueReference="1219" description="Motor viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].b_m" valueReference="1219" description="Motor viscous friction at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].N" valueReference="1220" description="Reducer ratio" causality="parameter" variability="fixed">
@@ -450,6 +516,21 @@
     <ScalarVariable name="actuator[2].omega_s" valueReference="1226" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[2].tau_coulomb" valueReference="1260" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].tau_stiction" valueReference="1261" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].omega_stribeck" valueReference="1262" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].seal_friction" valueReference="1263" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].underlap" valueReference="1264" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
     </ScalarVariable>
@@ -468,10 +549,10 @@
     <ScalarVariable name="actuator[3].V_t" valueReference="1314" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].beta" valueReference="1315" description="Oil bulk modulus at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].C_tm" valueReference="1316" description="Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].D_m" valueReference="1317" description="Motor displacement" causality="parameter" variability="fixed">
@@ -480,7 +561,7 @@
     <ScalarVariable name="actuator[3].J_m" valueReference="1318" description="Motor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1e-9" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].b_m" valueReference="1319" description="Motor viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].b_m" valueReference="1319" description="Motor viscous friction at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.005"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].N" valueReference="1320" description="Reducer ratio" causality="parameter" variability="fixed">
@@ -501,6 +582,21 @@
     <ScalarVariable name="actuator[3].omega_s" valueReference="1326" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[3].tau_coulomb" valueReference="1360" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].tau_stiction" valueReference="1361" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].omega_stribeck" valueReference="1362" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].seal_friction" valueReference="1363" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[3].underlap" valueReference="1364" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
     </ScalarVariable>
@@ -519,10 +615,10 @@
     <ScalarVariable name="actuator[4].V_t" valueReference="1414" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].beta" valueReference="1415" description="Oil bulk modulus at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].C_tm" valueReference="1416" description="Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="5e-13"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].D_m" valueReference="1417" description="Motor displacement" causality="parameter" variability="fixed">
@@ -531,7 +627,7 @@
     <ScalarVariable name="actuator[4].J_m" valueReference="1418" description="Motor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1e-9" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].b_m" valueReference="1419" description="Motor viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].b_m" valueReference="1419" description="Motor viscous friction at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.002"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].N" valueReference="1420" description="Reducer ratio" causality="parameter" variability="fixed">
@@ -552,6 +648,21 @@
     <ScalarVariable name="actuator[4].omega_s" valueReference="1426" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[4].tau_coulomb" valueReference="1460" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].tau_stiction" valueReference="1461" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].omega_stribeck" valueReference="1462" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].seal_friction" valueReference="1463" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[4].underlap" valueReference="1464" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed">
       <Real unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
     </ScalarVariable>
@@ -570,10 +681,10 @@
     <ScalarVariable name="actuator[5].V_t" valueReference="1514" description="Trapped oil volume of both chambers and their lines" causality="parameter" variability="fixed">
       <Real unit="m3" displayUnit="L" min="1e-9" start="0.0002"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].beta" valueReference="1515" description="Oil bulk modulus at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="1" start="1400000000"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor cross-port leakage coefficient" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].C_tm" valueReference="1516" description="Motor cross-port leakage coefficient at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="m3/(s.Pa)" min="0" start="1e-12"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].D_m" valueReference="1517" description="Motor displacement" causality="parameter" variability="fixed">
@@ -582,7 +693,7 @@
     <ScalarVariable name="actuator[5].J_m" valueReference="1518" description="Motor inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="1e-9" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].b_m" valueReference="1519" description="Motor viscous friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].b_m" valueReference="1519" description="Motor viscous friction at 40 °C (the oil temperature moves it)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].N" valueReference="1520" description="Reducer ratio" causality="parameter" variability="fixed">
@@ -603,6 +714,21 @@
     <ScalarVariable name="actuator[5].omega_s" valueReference="1526" description="Velocity over which the reducer's mesh friction is regularised (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.002"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[5].tau_coulomb" valueReference="1560" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].tau_stiction" valueReference="1561" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="-1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].omega_stribeck" valueReference="1562" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].seal_friction" valueReference="1563" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].underlap" valueReference="1564" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
+    </ScalarVariable>
     <ScalarVariable name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
     </ScalarVariable>
@@ -618,8 +744,14 @@
     <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.01" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].deadband_belief" valueReference="1136" description="The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)" causality="parameter" variability="tunable">
+      <Real unit="1" min="-1" max="3" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[1].design_supply" valueReference="1137" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
     <ScalarVariable name="servo[2].K_v" valueReference="1230" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -636,8 +768,14 @@
     <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.01" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].deadband_belief" valueReference="1236" description="The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)" causality="parameter" variability="tunable">
+      <Real unit="1" min="-1" max="3" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].design_supply" valueReference="1237" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
     <ScalarVariable name="servo[3].K_v" valueReference="1330" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -654,8 +792,14 @@
     <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.01" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].deadband_belief" valueReference="1336" description="The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)" causality="parameter" variability="tunable">
+      <Real unit="1" min="-1" max="3" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[3].design_supply" valueReference="1337" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
     <ScalarVariable name="servo[4].K_v" valueReference="1430" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -672,8 +816,14 @@
     <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.01" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].deadband_belief" valueReference="1436" description="The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)" causality="parameter" variability="tunable">
+      <Real unit="1" min="-1" max="3" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[4].design_supply" valueReference="1437" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
     <ScalarVariable name="servo[5].K_v" valueReference="1530" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -690,8 +840,14 @@
     <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" min="0" max="0.01" start="0"/>
+    <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.01" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].deadband_belief" valueReference="1536" description="The valve deadband the compensation assumes, relative to the true one (1: exact; negative: the value of `preset`)" causality="parameter" variability="tunable">
+      <Real unit="1" min="-1" max="3" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].design_supply" valueReference="1537" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
+      <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
     <ScalarVariable name="robot.mass.link2" valueReference="40" description="Mass of the element" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="18"/>
@@ -1011,10 +1167,13 @@
     <ScalarVariable name="energy.motor_viscous" valueReference="468" description="Loss by the motors' viscous friction" causality="output" variability="continuous">
       <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.joint_damping" valueReference="469" description="Loss in the joint dampers" causality="output" variability="continuous">
+    <ScalarVariable name="energy.joint_damping" valueReference="469" description="Loss in the joint dampers (in contact only, with backlash)" causality="output" variability="continuous">
       <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="energy.end_stops" valueReference="470" description="Loss in the end stops" causality="output" variability="continuous">
+      <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.friction" valueReference="476" description="Loss by dry friction: the motors' Coulomb, Stribeck and seal friction and the joints' bearing friction" causality="output" variability="continuous">
       <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="energy.kinetic" valueReference="471" description="Kinetic energy of the arm and the motors" causality="output" variability="continuous">
@@ -1053,58 +1212,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="214" dependencies=""/>
-      <Unknown index="215" dependencies=""/>
-      <Unknown index="216" dependencies=""/>
-      <Unknown index="217" dependencies=""/>
-      <Unknown index="218" dependencies=""/>
-      <Unknown index="219" dependencies=""/>
-      <Unknown index="220" dependencies=""/>
-      <Unknown index="221" dependencies=""/>
-      <Unknown index="222" dependencies=""/>
-      <Unknown index="223" dependencies=""/>
-      <Unknown index="224" dependencies=""/>
-      <Unknown index="225" dependencies=""/>
-      <Unknown index="226" dependencies=""/>
-      <Unknown index="227" dependencies=""/>
-      <Unknown index="228" dependencies=""/>
-      <Unknown index="229" dependencies=""/>
-      <Unknown index="230" dependencies=""/>
-      <Unknown index="231" dependencies=""/>
-      <Unknown index="232" dependencies=""/>
-      <Unknown index="233" dependencies=""/>
-      <Unknown index="234" dependencies=""/>
-      <Unknown index="235" dependencies=""/>
-      <Unknown index="236" dependencies=""/>
-      <Unknown index="237" dependencies=""/>
-      <Unknown index="238" dependencies=""/>
-      <Unknown index="239" dependencies=""/>
-      <Unknown index="240" dependencies=""/>
-      <Unknown index="241" dependencies=""/>
-      <Unknown index="242" dependencies=""/>
-      <Unknown index="243" dependencies=""/>
-      <Unknown index="244" dependencies=""/>
-      <Unknown index="245" dependencies=""/>
-      <Unknown index="246" dependencies=""/>
-      <Unknown index="247" dependencies=""/>
-      <Unknown index="248" dependencies=""/>
-      <Unknown index="249" dependencies=""/>
-      <Unknown index="250" dependencies=""/>
-      <Unknown index="251" dependencies=""/>
-      <Unknown index="252" dependencies=""/>
-      <Unknown index="253" dependencies=""/>
-      <Unknown index="254" dependencies=""/>
-      <Unknown index="255" dependencies=""/>
-      <Unknown index="256" dependencies=""/>
-      <Unknown index="257" dependencies=""/>
-      <Unknown index="258" dependencies=""/>
-      <Unknown index="259" dependencies=""/>
-      <Unknown index="260" dependencies=""/>
-      <Unknown index="261" dependencies=""/>
-      <Unknown index="262" dependencies=""/>
-      <Unknown index="263" dependencies=""/>
-      <Unknown index="264" dependencies=""/>
-      <Unknown index="265" dependencies=""/>
       <Unknown index="266" dependencies=""/>
       <Unknown index="267" dependencies=""/>
       <Unknown index="268" dependencies=""/>
@@ -1147,60 +1254,61 @@
       <Unknown index="305" dependencies=""/>
       <Unknown index="306" dependencies=""/>
       <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="214"/>
-      <Unknown index="215"/>
-      <Unknown index="216"/>
-      <Unknown index="217"/>
-      <Unknown index="218"/>
-      <Unknown index="219"/>
-      <Unknown index="220"/>
-      <Unknown index="221"/>
-      <Unknown index="222"/>
-      <Unknown index="223"/>
-      <Unknown index="224"/>
-      <Unknown index="225"/>
-      <Unknown index="226"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
-      <Unknown index="230"/>
-      <Unknown index="231"/>
-      <Unknown index="232"/>
-      <Unknown index="233"/>
-      <Unknown index="234"/>
-      <Unknown index="235"/>
-      <Unknown index="236"/>
-      <Unknown index="237"/>
-      <Unknown index="238"/>
-      <Unknown index="239"/>
-      <Unknown index="240"/>
-      <Unknown index="241"/>
-      <Unknown index="242"/>
-      <Unknown index="243"/>
-      <Unknown index="244"/>
-      <Unknown index="245"/>
-      <Unknown index="246"/>
-      <Unknown index="247"/>
-      <Unknown index="248"/>
-      <Unknown index="249"/>
-      <Unknown index="250"/>
-      <Unknown index="251"/>
-      <Unknown index="252"/>
-      <Unknown index="253"/>
-      <Unknown index="254"/>
-      <Unknown index="255"/>
-      <Unknown index="256"/>
-      <Unknown index="257"/>
-      <Unknown index="258"/>
-      <Unknown index="259"/>
-      <Unknown index="260"/>
-      <Unknown index="261"/>
-      <Unknown index="262"/>
-      <Unknown index="263"/>
-      <Unknown index="264"/>
-      <Unknown index="265"/>
       <Unknown index="266"/>
       <Unknown index="267"/>
       <Unknown index="268"/>
@@ -1243,6 +1351,59 @@
       <Unknown index="305"/>
       <Unknown index="306"/>
       <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

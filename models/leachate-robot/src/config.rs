@@ -78,6 +78,12 @@ pub struct Config {
     pub comp_length_scale: f64,
     #[fmu(group, vr = 0, prefix = "traj.")]
     pub line: PaperLine,
+    /// Values of the effect parameters left negative: 0 paper (no motor or joint friction beyond the reducers' efficiency, no backlash, no underlap, ideal encoder, exact deadband belief), 1 realistic (every effect at its documented value)
+    #[fmu(vr = 38, min = 0, max = 1)]
+    pub preset: i32,
+    /// Oil temperature, held by the power unit's cooler: sets the viscosity (leakage, motor viscous friction) and the bulk modulus from their values at 40 °C
+    #[fmu(vr = 39, unit = "K", display = "degC", min = 253.15, max = 373.15)]
+    pub oil_temperature: f64,
     /// TCP error the teach-in at A leaves (0: perfect calibration)
     // the calibration puts the loaded TCP at A + residual instead of A (the paper's
     // ±0.02/0.05/0.10 mm study)
@@ -169,10 +175,120 @@ pub struct Config {
         min = 0.0
     )]
     pub joint_damping: [f64; 5],
+    /// Coulomb friction of the joint's bearings and seals on the link (0: none; negative: the value of `preset`)
+    #[fmu(
+        vr = 1107,
+        stride = 100,
+        name = "joint[{}].friction",
+        unit = "N.m",
+        min = -1.0
+    )]
+    pub joint_friction: [f64; 5],
+    /// Breakaway friction of the joint's bearings and seals, at least its Coulomb friction (negative: the value of `preset`)
+    #[fmu(
+        vr = 1108,
+        stride = 100,
+        name = "joint[{}].stiction",
+        unit = "N.m",
+        min = -1.0
+    )]
+    pub joint_stiction: [f64; 5],
+    /// Backlash of the joint's reducer, the whole play between its flanks (0: none; negative: the value of `preset`)
+    #[fmu(
+        vr = 1109,
+        stride = 100,
+        name = "joint[{}].lash",
+        unit = "rad",
+        display = "deg",
+        min = -1.0,
+        max = 0.1
+    )]
+    pub joint_lash: [f64; 5],
     #[fmu(group, vr = 1110, stride = 100, prefix = "actuator[{}].")]
     pub actuators: [ActuatorParams; 5],
     #[fmu(group, vr = 1130, stride = 100, prefix = "servo[{}].")]
     pub servos: [ServoParams; 5],
+}
+
+/// The value of an effect parameter that asks for the preset's value (any negative value
+/// does).
+pub const PRESET: f64 = -1.0;
+
+/// The presets of [`Config::preset`].
+pub mod presets {
+    use std::f64::consts::PI;
+    pub const PAPER: i32 = 0;
+    pub const REALISTIC: i32 = 1;
+    /// Realistic joint bearing and seal friction (N·m on the link): J1's slewing ring with
+    /// its seal, the pins of J2 and J3 under the arm's weight, the light wrist joints.
+    pub const JOINT_FRICTION: [f64; 5] = [50.0, 10.0, 5.0, 2.0, 1.0];
+    /// Breakaway over Coulomb friction of the joints.
+    pub const JOINT_BREAKAWAY_RATIO: f64 = 1.5;
+    /// Realistic reducer backlash (rad): 0.05° (3 arcmin) for the worm gears of J1–J4, none
+    /// for J5's direct-drive motor.
+    pub const JOINT_LASH: [f64; 5] = [
+        0.05 * PI / 180.0,
+        0.05 * PI / 180.0,
+        0.05 * PI / 180.0,
+        0.05 * PI / 180.0,
+        0.0,
+    ];
+    /// Realistic encoder: 2¹⁶ counts per joint revolution (a 16-bit absolute encoder).
+    pub const ENCODER_RESOLUTION: f64 = 2.0 * PI / 65536.0;
+    /// Realistic deadband belief: the compensation uses the data sheet's band, the valve's
+    /// true band is 25 % wider (the servo believes 0.8 of it).
+    pub const DEADBAND_BELIEF: f64 = 0.8;
+}
+
+impl Config {
+    /// The configuration with every effect parameter left negative replaced by the value of
+    /// `preset` (paper or realistic); everything else as it is.
+    pub fn resolved(&self) -> Result<Config, String> {
+        let realistic = match self.preset {
+            presets::PAPER => false,
+            presets::REALISTIC => true,
+            p => return Err(format!("preset = {p} (0 paper, 1 realistic)")),
+        };
+        let pick = |v: f64, paper: f64, real: f64| {
+            if v < 0.0 {
+                if realistic {
+                    real
+                } else {
+                    paper
+                }
+            } else {
+                v
+            }
+        };
+        let mut c = self.clone();
+        for j in 0..5 {
+            let real = defaults::realistic(j + 1);
+            let a = &mut c.actuators[j];
+            a.coulomb_torque = pick(a.coulomb_torque, 0.0, real.coulomb_torque);
+            a.stiction_torque = pick(a.stiction_torque, 0.0, real.stiction_torque);
+            // a breakaway left to the preset is never below a Coulomb level set by hand
+            if self.actuators[j].stiction_torque < 0.0 && self.actuators[j].coulomb_torque >= 0.0 {
+                a.stiction_torque = a.stiction_torque.max(a.coulomb_torque);
+            }
+            a.seal_friction = pick(a.seal_friction, 0.0, real.seal_friction);
+            a.underlap = pick(a.underlap, 0.0, real.underlap);
+            let s = &mut c.servos[j];
+            s.encoder_resolution = pick(s.encoder_resolution, 0.0, presets::ENCODER_RESOLUTION);
+            s.deadband_belief = pick(s.deadband_belief, 1.0, presets::DEADBAND_BELIEF);
+            let fc = presets::JOINT_FRICTION[j];
+            c.joint_friction[j] = pick(c.joint_friction[j], 0.0, fc);
+            c.joint_stiction[j] = pick(
+                c.joint_stiction[j],
+                0.0,
+                fc * presets::JOINT_BREAKAWAY_RATIO,
+            );
+            if self.joint_stiction[j] < 0.0 && self.joint_friction[j] >= 0.0 {
+                c.joint_stiction[j] = c.joint_stiction[j].max(c.joint_friction[j]);
+            }
+            c.joint_lash[j] = pick(c.joint_lash[j], 0.0, presets::JOINT_LASH[j]);
+        }
+        Ok(c)
+    }
 }
 
 /// Default of [`Config::error_sample_period`]: the paper's 100 Hz (s).
@@ -185,8 +301,23 @@ impl Default for Config {
             // 2.5 % (J1), 5.2 %, 3.6 %, 5.1 %, 5.9 % (J5) of the critical damping of each
             // joint's spring with its link inertia at A (test below)
             joint_damping: [1000.0, 2000.0, 700.0, 30.0, 15.0],
-            actuators: std::array::from_fn(|j| defaults::joint(j + 1)),
-            servos: std::array::from_fn(|_| ServoParams::default()),
+            joint_friction: [PRESET; 5],
+            joint_stiction: [PRESET; 5],
+            joint_lash: [PRESET; 5],
+            actuators: std::array::from_fn(|j| ActuatorParams {
+                coulomb_torque: PRESET,
+                stiction_torque: PRESET,
+                seal_friction: PRESET,
+                underlap: PRESET,
+                ..defaults::joint(j + 1)
+            }),
+            servos: std::array::from_fn(|_| ServoParams {
+                encoder_resolution: PRESET,
+                deadband_belief: PRESET,
+                ..ServoParams::default()
+            }),
+            preset: 0,
+            oil_temperature: hydraulics::oil::REFERENCE_TEMPERATURE,
             line: PaperLine::default(),
             compensation: 2,
             hydraulics: true,

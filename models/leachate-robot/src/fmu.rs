@@ -307,7 +307,7 @@ fn table() -> VariableTable<LeachateRobot> {
     // and the balance are computed from the state when read
     type EnergyOf = fn(&Simulator) -> f64;
     use crate::plant::energy as e;
-    let books: [(u32, &str, EnergyOf, &str); 16] = [
+    let books: [(u32, &str, EnergyOf, &str); 17] = [
         (460, "supplied", |s| s.energy_integral(e::SUPPLIED), "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)"),
         (461, "external", |s| s.energy_integral(e::EXTERNAL), "Work of the tool force on the arm"),
         (462, "input_steps", |s| s.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)"),
@@ -317,8 +317,9 @@ fn table() -> VariableTable<LeachateRobot> {
         (466, "makeup", |s| s.energy_integral(e::MAKEUP), "Loss in the make-up check valves"),
         (467, "reducer_friction", |s| s.energy_integral(e::REDUCER), "Loss by the reducers' mesh friction"),
         (468, "motor_viscous", |s| s.energy_integral(e::MOTOR_VISCOUS), "Loss by the motors' viscous friction"),
-        (469, "joint_damping", |s| s.energy_integral(e::JOINT_DAMPING), "Loss in the joint dampers"),
+        (469, "joint_damping", |s| s.energy_integral(e::JOINT_DAMPING), "Loss in the joint dampers (in contact only, with backlash)"),
         (470, "end_stops", |s| s.energy_integral(e::END_STOPS), "Loss in the end stops"),
+        (476, "friction", |s| s.energy_integral(e::FRICTION), "Loss by dry friction: the motors' Coulomb, Stribeck and seal friction and the joints' bearing friction"),
         (471, "kinetic", |s| s.stored_now().kinetic, "Kinetic energy of the arm and the motors"),
         (472, "potential", |s| s.stored_now().potential, "Potential energy of the arm in gravity"),
         (473, "elastic", |s| s.plant.elastic(&s.y, &s.cmd, &s.k_used), "Energy in the joint springs and end stops"),

@@ -43,7 +43,7 @@ pub const fn act(j: usize) -> usize {
 /// The energy integrals after the joint blocks (J since the start): what the sources put in
 /// and what every loss took out, integrated with the states. Nothing depends on them.
 pub mod energy {
-    pub const N: usize = 10;
+    pub const N: usize = 11;
     /// Hydraulic supply p_s·Q_s − p_t·Q_r (hydraulics on) or the ideal actuators' drive
     /// τ_s·θ̇_cmd (off).
     pub const SUPPLIED: usize = 0;
@@ -59,8 +59,11 @@ pub mod energy {
     /// The joint dampers D·(θ̇ − q̇)².
     pub const JOINT_DAMPING: usize = 8;
     pub const END_STOPS: usize = 9;
+    /// Dry friction: the motors' Coulomb, Stribeck and seal friction and the joints'
+    /// bearing friction.
+    pub const FRICTION: usize = 10;
     /// The loss integrals.
-    pub const LOSSES: [usize; 8] = [
+    pub const LOSSES: [usize; 9] = [
         THROTTLING,
         LEAKAGE,
         RELIEF,
@@ -69,6 +72,7 @@ pub mod energy {
         MOTOR_VISCOUS,
         JOINT_DAMPING,
         END_STOPS,
+        FRICTION,
     ];
 }
 
@@ -99,6 +103,87 @@ pub mod slot {
     pub const OMEGA: usize = 3;
     pub const THETA: usize = 4;
     pub const INTEGRAL: usize = 5;
+}
+
+/// What one joint spring does: torque on the link, its partials, loss and energy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Spring {
+    /// Torque of the reducer output on the link (N·m).
+    pub torque: f64,
+    /// ∂torque/∂δ (δ = θ − q) and ∂torque/∂(θ̇ − q̇).
+    pub d_delta: f64,
+    pub d_slip: f64,
+    /// Power dissipated by the damper (W, never negative).
+    pub loss: f64,
+    /// Elastic energy (J).
+    pub energy: f64,
+}
+
+/// The joint spring k with damper d behind a reducer of backlash `lash` (the whole play),
+/// at deflection δ = θ − q and slip rate θ̇ − q̇:
+///
+/// ```text
+/// τ = k·dz(δ) + d·dz'(δ)·(θ̇ − q̇),   dz(δ) = sgn(δ)·ramp(|δ| − lash/2)
+/// ```
+/// with the C¹ ramp of width ε = lash/4 (0 inside the play, (x²/2ε) over ε, x − ε/2 beyond):
+/// inside the play the flanks do not touch and nothing is transmitted; in contact the mesh is
+/// the joint's spring and damper. Its energy k·∫dz and its loss d·dz'·(θ̇ − q̇)² ≥ 0 balance
+/// the power τ·(θ̇ − q̇) exactly. Without backlash it is the linear spring-damper.
+pub fn spring(k: f64, d: f64, lash: f64, delta: f64, slip: f64) -> Spring {
+    if lash <= 0.0 {
+        return Spring {
+            torque: k * delta + d * slip,
+            d_delta: k,
+            d_slip: d,
+            loss: d * slip * slip,
+            energy: 0.5 * k * delta * delta,
+        };
+    }
+    let eps = 0.25 * lash;
+    let x = delta.abs() - 0.5 * lash;
+    let sg = delta.signum();
+    // ramp, its slope and curvature, and its integral
+    let (r, r1, r2, integral) = if x <= 0.0 {
+        (0.0, 0.0, 0.0, 0.0)
+    } else if x < eps {
+        (
+            0.5 * x * x / eps,
+            x / eps,
+            1.0 / eps,
+            x * x * x / (6.0 * eps),
+        )
+    } else {
+        (
+            x - 0.5 * eps,
+            1.0,
+            0.0,
+            0.5 * x * x - 0.5 * eps * x + eps * eps / 6.0,
+        )
+    };
+    Spring {
+        torque: k * sg * r + d * r1 * slip,
+        d_delta: k * r1 + d * slip * r2 * sg,
+        d_slip: d * r1,
+        loss: d * r1 * slip * slip,
+        energy: k * integral,
+    }
+}
+
+/// The deflection at which [`spring`] carries `tau` at rest: τ/k past the play, the ramp
+/// inverted where it rounds (0 for no torque: the middle of the play).
+pub fn deflection_for(k: f64, lash: f64, tau: f64) -> f64 {
+    let y = tau / k;
+    if lash <= 0.0 || y == 0.0 {
+        return y;
+    }
+    let eps = 0.25 * lash;
+    let a = y.abs();
+    let x = if a < 0.5 * eps {
+        (2.0 * eps * a).sqrt()
+    } else {
+        a + 0.5 * eps
+    };
+    y.signum() * (0.5 * lash + x)
 }
 
 /// Inputs held over a communication step (SI: N, Pa, K, rad, m), each an FMU input
@@ -164,8 +249,16 @@ pub struct Plant {
     pub line: PaperLine,
     /// Teach-in offsets (rad), zero without calibration.
     pub offsets: Vec5,
-    /// The supply pressure the servo gains were computed for (Pa).
+    /// The supply pressure at initialisation (Pa): what the servo gains are designed for
+    /// when `design_supply` is 0.
     pub tuned_supply: f64,
+    /// The joints' bearing friction: Coulomb and breakaway levels (N·m on the link); its
+    /// Stribeck and regularisation velocities are the joint's actuator's.
+    pub bearing: [(f64, f64); 5],
+    /// The reducers' backlash (rad, the whole play).
+    pub lash: Vec5,
+    /// The resolved configuration's preset (0 paper, 1 realistic).
+    pub preset: i32,
 }
 
 /// State-only terms of the arm dynamics at one y.
@@ -219,12 +312,54 @@ impl Outputs {
 }
 
 impl Plant {
+    /// The plant of configuration `c` (its effect parameters resolved by its preset, the
+    /// actuators at its oil temperature) for the supply `p_supply` at initialisation.
     pub fn new(c: &Config, p_supply: f64) -> Result<Plant, String> {
+        let c = &c.resolved()?;
         let model = Model::new(c.robot.clone()).map_err(|e| e.to_string())?;
+        let t_oil = c.oil_temperature;
+        if !(t_oil.is_finite() && (253.15..=373.15).contains(&t_oil)) {
+            return Err(format!(
+                "oil_temperature = {t_oil} K: the oil laws hold from 253.15 K (−20 °C) to 373.15 K (100 °C)"
+            ));
+        }
         let mut actuators = Vec::with_capacity(5);
         for (j, a) in c.actuators.iter().enumerate() {
-            actuators
-                .push(Actuator::new(a.clone()).map_err(|e| format!("actuator J{}: {e}", j + 1))?);
+            actuators.push(
+                Actuator::new(hydraulics::oil::at(a, t_oil))
+                    .map_err(|e| format!("actuator J{}: {e}", j + 1))?,
+            );
+        }
+        for j in 0..5 {
+            let (fc, fs, lash) = (c.joint_friction[j], c.joint_stiction[j], c.joint_lash[j]);
+            let n = j + 1;
+            if !(fc.is_finite() && fc >= 0.0 && fs.is_finite() && fs >= fc) {
+                return Err(format!(
+                    "joint[{n}].friction = {fc}, joint[{n}].stiction = {fs}: need 0 ≤ friction ≤ stiction"
+                ));
+            }
+            if !(lash.is_finite() && (0.0..=0.1).contains(&lash)) {
+                return Err(format!("joint[{n}].lash = {lash} rad: must be in [0, 0.1]"));
+            }
+            let s = &c.servos[j];
+            if !(s.encoder_resolution.is_finite() && (0.0..=0.01).contains(&s.encoder_resolution)) {
+                return Err(format!(
+                    "servo[{n}].encoder_resolution = {} rad: must be in [0, 0.01]",
+                    s.encoder_resolution
+                ));
+            }
+            if !(s.deadband_belief.is_finite() && (0.0..=3.0).contains(&s.deadband_belief)) {
+                return Err(format!(
+                    "servo[{n}].deadband_belief = {}: must be in [0, 3]",
+                    s.deadband_belief
+                ));
+            }
+            if !(s.design_supply.is_finite() && s.design_supply >= 0.0) {
+                return Err(format!(
+                    "servo[{n}].design_supply = {} Pa: must be ≥ 0",
+                    s.design_supply
+                ));
+            }
         }
         let actuators: [Actuator; 5] = actuators.try_into().expect("five actuators");
         let servos =
@@ -257,6 +392,9 @@ impl Plant {
             line: c.line.clone(),
             offsets: Vec5::zeros(),
             tuned_supply: p_supply,
+            bearing: std::array::from_fn(|j| (c.joint_friction[j], c.joint_stiction[j])),
+            lash: Vec5::from_column_slice(&c.joint_lash),
+            preset: c.preset,
         })
     }
 
@@ -400,6 +538,34 @@ impl Plant {
         }
     }
 
+    /// The five joint springs between the motor side (θ, ω) and the link (q, q̇).
+    pub fn springs(
+        &self,
+        q: &Vec5,
+        qd: &Vec5,
+        theta: &Vec5,
+        omega: &Vec5,
+        k: &Vec5,
+    ) -> [Spring; 5] {
+        std::array::from_fn(|j| {
+            spring(
+                k[j],
+                self.damping[j],
+                self.lash[j],
+                theta[j] - q[j],
+                omega[j] - qd[j],
+            )
+        })
+    }
+
+    /// Joint j's bearing friction at link rate q̇ (the torque opposing it, N·m) and its slope,
+    /// with the Stribeck and regularisation velocities of the joint's actuator.
+    pub fn bearing_friction(&self, j: usize, qd: f64) -> (f64, f64) {
+        let (fc, fs) = self.bearing[j];
+        let a = &self.actuators[j].params;
+        hydraulics::actuator::friction_torque(qd, fc, fs, a.stribeck_velocity, a.friction_velocity)
+    }
+
     /// What each joint's end stops do at (q, q̇): torque, partials, loss and stored energy
     /// (all zero inside the joint ranges).
     pub fn stops(&self, q: &Vec5, qd: &Vec5) -> [StopForce; 5] {
@@ -422,9 +588,11 @@ impl Plant {
     ) -> Y {
         let (q, qd) = (arm.q, arm.qd);
         let (theta, omega) = self.motor_side(y, cmd);
-        let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
+        let springs = self.springs(&q, &qd, &theta, &omega, k_spring);
+        let tau_s = Vec5::from_fn(|j, _| springs[j].torque);
         let stops = self.stops(&q, &qd);
-        let rhs = tau_s + arm.load + Vec5::from_fn(|j, _| stops[j].torque);
+        let bearing: [(f64, f64); 5] = std::array::from_fn(|j| self.bearing_friction(j, qd[j]));
+        let rhs = tau_s + arm.load + Vec5::from_fn(|j, _| stops[j].torque - bearing[j].0);
         let qdd = arm
             .chol
             .as_ref()
@@ -434,9 +602,9 @@ impl Plant {
         for i in 0..5 {
             dy[i] = qd[i];
             dy[5 + i] = qdd[i];
-            let slip = omega[i] - qd[i];
-            dy[EN + energy::JOINT_DAMPING] += self.damping[i] * slip * slip;
+            dy[EN + energy::JOINT_DAMPING] += springs[i].loss;
             dy[EN + energy::END_STOPS] += stops[i].loss;
+            dy[EN + energy::FRICTION] += bearing[i].0 * qd[i];
         }
         dy[EN + energy::EXTERNAL] = arm.jtf.dot(&qd);
         if !self.hydraulics {
@@ -469,6 +637,7 @@ impl Plant {
                 e[energy::MAKEUP] += w.makeup;
                 e[energy::REDUCER] += w.mesh_friction;
                 e[energy::MOTOR_VISCOUS] += w.viscous;
+                e[energy::FRICTION] += w.friction;
             }
         }
         dy
@@ -486,23 +655,25 @@ impl Plant {
         let minv = mm.try_inverse().unwrap_or_else(manipulator::Mat5::zeros);
         let mut jm = Jmat::zeros();
         let stops = self.stops(&q, &qd);
+        let springs = self.springs(&q, &qd, &theta, &omega, k_spring);
         for i in 0..5 {
             jm[(i, 5 + i)] = 1.0;
             for j in 0..5 {
-                jm[(5 + i, j)] = minv[(i, j)] * (stops[j].d_q - k_spring[j]);
-                jm[(5 + i, 5 + j)] = minv[(i, j)] * (stops[j].d_qd - self.damping[j]);
+                let d_bearing = self.bearing_friction(j, qd[j]).1;
+                jm[(5 + i, j)] = minv[(i, j)] * (stops[j].d_q - springs[j].d_delta);
+                jm[(5 + i, 5 + j)] = minv[(i, j)] * (stops[j].d_qd - springs[j].d_slip - d_bearing);
             }
         }
         if !self.hydraulics {
             return jm;
         }
-        let tau_s = (theta - q).component_mul(k_spring) + (omega - qd).component_mul(&self.damping);
         for j in 0..5 {
             let o = act(j);
             let (th, om, zi) = (o + slot::THETA, o + slot::OMEGA, o + slot::INTEGRAL);
+            let (kd, dd) = (springs[j].d_delta, springs[j].d_slip);
             for i in 0..5 {
-                jm[(5 + i, th)] = minv[(i, j)] * k_spring[j];
-                jm[(5 + i, om)] = minv[(i, j)] * self.damping[j];
+                jm[(5 + i, th)] = minv[(i, j)] * kd;
+                jm[(5 + i, om)] = minv[(i, j)] * dd;
             }
             let s = Self::actuator_state(y, j);
             let z = ServoState { integral: y[zi] };
@@ -512,7 +683,7 @@ impl Plant {
                 &ActuatorInput {
                     command: sv.u,
                     p_supply: inp.p_supply,
-                    tau_load: tau_s[j],
+                    tau_load: springs[j].torque,
                 },
             );
             for r in 0..hydraulics::actuator::NS {
@@ -520,10 +691,10 @@ impl Plant {
                     jm[(o + r, o + c)] = aj.d_state[r][c];
                 }
                 let dt = aj.d_tau_load[r];
-                jm[(o + r, th)] += dt * k_spring[j];
-                jm[(o + r, om)] += dt * self.damping[j];
-                jm[(o + r, j)] -= dt * k_spring[j];
-                jm[(o + r, 5 + j)] -= dt * self.damping[j];
+                jm[(o + r, th)] += dt * kd;
+                jm[(o + r, om)] += dt * dd;
+                jm[(o + r, j)] -= dt * kd;
+                jm[(o + r, 5 + j)] -= dt * dd;
             }
             // the valve row: ∂ẋ_v/∂(θ, ω, z) through the servo law, its deadband
             // compensation and the valve's own deadband (slope 1 at zero command when
@@ -568,9 +739,11 @@ impl Plant {
     pub fn elastic(&self, y: &Y, cmd: &Command, k_spring: &Vec5) -> f64 {
         let q = Vec5::from_fn(|i, _| y[i]);
         let qd = Vec5::from_fn(|i, _| y[5 + i]);
-        let (theta, _) = self.motor_side(y, cmd);
-        let springs: f64 = (0..5)
-            .map(|j| 0.5 * k_spring[j] * (theta[j] - q[j]).powi(2))
+        let (theta, omega) = self.motor_side(y, cmd);
+        let springs: f64 = self
+            .springs(&q, &qd, &theta, &omega, k_spring)
+            .iter()
+            .map(|s| s.energy)
             .sum();
         springs + self.stops(&q, &qd).iter().map(|f| f.energy).sum::<f64>()
     }
@@ -581,41 +754,66 @@ impl Plant {
     pub fn equilibrium(&self, cmd: &Command, inp: &Inputs) -> Result<Y, String> {
         let k = self.stiffness(inp.temperature);
         let mut theta = cmd.theta_cmd;
+        // the backlash the springs take up beyond K⁻¹τ (zero without backlash)
+        let mut shift = Vec5::zeros();
         let mut y = Y::zeros();
-        for _ in 0..4 {
-            let q = compliant_equilibrium(&self.model, &theta, &inp.force, &k)
+        for _ in 0..8 {
+            let q = compliant_equilibrium(&self.model, &(theta - shift), &inp.force, &k)
                 .map_err(|e| e.to_string())?;
+            let tau = (theta - shift - q).component_mul(&k);
+            let new_shift =
+                Vec5::from_fn(|j, _| deflection_for(k[j], self.lash[j], tau[j]) - tau[j] / k[j]);
             for i in 0..5 {
                 y[i] = q[i];
                 y[5 + i] = 0.0;
             }
             if !self.hydraulics {
-                return Ok(y);
+                if (new_shift - shift).amax() < 1e-15 {
+                    return Ok(y);
+                }
+                shift = new_shift;
+                continue;
             }
             let mut next = theta;
             for j in 0..5 {
                 let a = &self.actuators[j];
-                let tau = k[j] * (theta[j] - q[j]);
-                let p_l = a.holding_pressure(tau);
+                let p_l = a.holding_pressure(tau[j]);
                 if p_l.abs() >= inp.p_supply - a.params.tank_pressure {
                     return Err(format!(
                         "J{} needs {:.2} MPa to hold {:.0} N·m, more than the supply {:.2} MPa minus tank can give",
                         j + 1,
                         p_l / 1e6,
-                        tau,
+                        tau[j],
                         inp.p_supply / 1e6
                     ));
                 }
-                let open = if p_l >= 0.0 { 1.0 } else { -1.0 };
                 let chambers = ActuatorState::with_load(p_l, inp.p_supply, a.params.tank_pressure);
-                let full = a.load_flow(
-                    &ActuatorState {
-                        spool: open,
-                        ..chambers
-                    },
-                    inp.p_supply,
-                );
-                let x = a.params.leakage * p_l / full.abs();
+                // the opening whose load flow feeds the leakage (the load flow rises with
+                // the opening; an underlap makes it non-linear about the null)
+                let leak = a.params.leakage * p_l;
+                let flow = |x: f64| {
+                    a.load_flow(
+                        &ActuatorState {
+                            spool: x,
+                            ..chambers
+                        },
+                        inp.p_supply,
+                    )
+                };
+                let (mut lo, mut hi) = (-1.0, 1.0);
+                let x = if leak == 0.0 {
+                    0.0
+                } else {
+                    for _ in 0..80 {
+                        let mid = 0.5 * (lo + hi);
+                        if flow(mid) < leak {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    0.5 * (lo + hi)
+                };
                 let db = a.params.deadband;
                 let u = if x == 0.0 {
                     0.0
@@ -632,10 +830,11 @@ impl Plant {
                 y[o + slot::THETA] = next[j];
                 y[o + slot::INTEGRAL] = self.servos[j].integral_for(u);
             }
-            if (next - theta).amax() < 1e-15 {
+            if (next - theta).amax() < 1e-15 && (new_shift - shift).amax() < 1e-15 {
                 break;
             }
             theta = next;
+            shift = new_shift;
         }
         Ok(y)
     }
@@ -649,7 +848,8 @@ impl Plant {
         let (_, theta_a) = self.set_point(&qa, &Vec3::zeros());
         let taught = inverse(&self.model, &(pose_a() + residual)).map_err(|e| e.to_string())?;
         let kin = forward(&self.model, &taught);
-        let needed = taught + gravity_from(&self.model, &kin).component_div(&k);
+        let g = gravity_from(&self.model, &kin);
+        let needed = taught + Vec5::from_fn(|j, _| deflection_for(k[j], self.lash[j], g[j]));
         Ok(needed - (theta_a - self.offsets))
     }
 
@@ -713,5 +913,51 @@ impl Plant {
             }
         }
         o
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_backlash_spring_carries_nothing_in_its_play_and_inverts_exactly() {
+        let (k, d, lash) = (2e6, 2000.0, 0.05f64.to_radians());
+        // inside the play: nothing transmitted, nothing stored, nothing lost
+        let s = spring(k, d, lash, 0.3 * lash, 0.2);
+        assert_eq!((s.torque, s.energy, s.loss), (0.0, 0.0, 0.0));
+        // far in contact: the linear spring shifted by half the play and the rounding
+        let delta = 0.01;
+        let s = spring(k, d, lash, delta, 0.0);
+        let eps = 0.25 * lash;
+        assert!((s.torque - k * (delta - 0.5 * lash - 0.5 * eps)).abs() < 1e-6);
+        // odd, continuous, its energy the integral of its torque
+        for i in -300..=300 {
+            let delta = 1e-6 * i as f64;
+            let a = spring(k, d, lash, delta, 0.0);
+            let b = spring(k, d, lash, -delta, 0.0);
+            assert_eq!(a.torque, -b.torque);
+            let h = 1e-9;
+            let de = (spring(k, d, lash, delta + h, 0.0).energy
+                - spring(k, d, lash, delta - h, 0.0).energy)
+                / (2.0 * h);
+            assert!(
+                (de - a.torque).abs() <= 1e-5 * a.torque.abs().max(1.0),
+                "δ {delta}"
+            );
+        }
+        // deflection_for inverts it at rest, in the rounding and beyond, either sign
+        for tau in [-4000.0, -20.0, -0.5, 0.0, 1e-3, 3.0, 150.0, 5000.0] {
+            let delta = deflection_for(k, lash, tau);
+            let back = spring(k, d, lash, delta, 0.0).torque;
+            assert!(
+                (back - tau).abs() <= 1e-9 * tau.abs().max(1.0),
+                "{tau}: {back}"
+            );
+        }
+        // no backlash: the linear spring-damper
+        let s = spring(k, d, 0.0, 1e-3, 0.1);
+        assert_eq!(s.torque, k * 1e-3 + d * 0.1);
+        assert_eq!(deflection_for(k, 0.0, 4000.0), 4000.0 / k);
     }
 }

@@ -41,7 +41,16 @@ fn check(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs, label: &st
 
 #[test]
 fn the_books_are_the_gradient_of_the_stored_energy() {
-    let m = LeachateRobot::new();
+    for preset in [0, 1] {
+        books_are_the_gradient(preset);
+    }
+}
+
+/// With `preset` 1 the books also carry the dry friction, the underlap's null leakage and
+/// the backlash (the spring's energy and its damper's loss in contact only).
+fn books_are_the_gradient(preset: i32) {
+    let mut m = LeachateRobot::new();
+    m.config.preset = preset;
     let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
     let mut seed = 11u64;
     let mut rnd = || manipulator::lcg(&mut seed) - 0.5;
@@ -60,7 +69,12 @@ fn the_books_are_the_gradient_of_the_stored_energy() {
             y[o + 2] += 3e6 * rnd();
             y[o + 3] += 0.05 * rnd();
         }
-        check(&sim, &y, &inp, &format!("random state {n}"));
+        check(
+            &sim,
+            &y,
+            &inp,
+            &format!("preset {preset}, random state {n}"),
+        );
     }
     // against the end stops, moving into them
     let mut y = sim.y;
@@ -68,6 +82,16 @@ fn the_books_are_the_gradient_of_the_stored_energy() {
     y[1] = r.joints[1].min - 0.001;
     y[6] = -0.05;
     check(&sim, &y, &inp, "end stop");
+    // inside the backlash and at its edge (the realistic preset's play; none in the paper's)
+    for play in [0.2, 0.6, 1.5] {
+        let mut y = sim.y;
+        for j in 0..5 {
+            let o = leachate_robot::plant::act(j);
+            y[o + 4] = y[j] + play * sim.plant.lash[j];
+            y[5 + j] = 0.01 * (j as f64 - 2.0);
+        }
+        check(&sim, &y, &inp, &format!("preset {preset}, play {play}"));
+    }
 }
 
 #[test]

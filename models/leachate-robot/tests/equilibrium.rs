@@ -6,11 +6,18 @@ use leachate_robot::{LeachateRobot, Simulator};
 
 #[test]
 fn initial_state_is_stationary() {
-    for hydraulics in [false, true] {
+    // the realistic preset too (backlash taken up by the gravity torques, underlapped valves
+    // feeding the leakage and their null flow), its encoder ideal: a quantised reading of
+    // the exact equilibrium leaves an error the integrator acts on
+    for (hydraulics, preset) in [(false, 0), (true, 0), (false, 1), (true, 1)] {
         for comp in 0..4 {
             let mut m = LeachateRobot::new();
             m.config.hydraulics = hydraulics;
             m.config.compensation = comp;
+            m.config.preset = preset;
+            for s in &mut m.config.servos {
+                s.encoder_resolution = 0.0;
+            }
             let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
             let k = sim.plant.stiffness(m.inputs.temperature);
             let d = sim.plant.rhs(&sim.y, &sim.cmd, &m.inputs, &k);
@@ -19,7 +26,7 @@ fn initial_state_is_stationary() {
                 let scale = if pressure { 1e-3 } else { 1e-6 };
                 assert!(
                     v.abs() < scale,
-                    "hydraulics {hydraulics} comp {comp}: d/dt y[{i}] = {v:e}"
+                    "hydraulics {hydraulics} preset {preset} comp {comp}: d/dt y[{i}] = {v:e}"
                 );
             }
             // at rest the supply feeds the leakage only: every watt drawn is lost

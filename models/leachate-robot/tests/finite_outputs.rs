@@ -31,9 +31,9 @@ type Poison = (&'static str, fn(&mut Simulator, usize), usize);
 
 /// The states the energy outputs read: q, q̇, every chamber pressure, motor rate and angle
 /// (the spool and the servo integrator store no energy), and the energy integrals.
-const READ: [usize; 40] = {
-    use leachate_robot::plant::{act, slot, EN};
-    let mut r = [0; 40];
+const READ: [usize; 30 + leachate_robot::plant::energy::N] = {
+    use leachate_robot::plant::{act, energy, slot, EN};
+    let mut r = [0; 30 + energy::N];
     let mut n = 0;
     while n < 10 {
         r[n] = n;
@@ -49,7 +49,7 @@ const READ: [usize; 40] = {
         j += 1;
     }
     let mut e = 0;
-    while e < 10 {
+    while e < energy::N {
         r[n] = EN + e;
         n += 1;
         e += 1;
@@ -131,7 +131,7 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     );
     assert_eq!(
         all.len(),
-        90,
+        91,
         "the table's computed Reals changed: review computed_reals_finite"
     );
 }

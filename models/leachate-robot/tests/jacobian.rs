@@ -26,6 +26,12 @@ fn scale(i: usize) -> f64 {
 }
 
 fn check(sim: &Simulator, y: &Y, label: &str) {
+    check_with(sim, y, label, true)
+}
+
+/// `configuration`: check the arm rows' q columns too, whose left-out gravity and M(q)
+/// terms the springs' terms bound only while every reducer is in contact.
+fn check_with(sim: &Simulator, y: &Y, label: &str, configuration: bool) {
     let plant = &sim.plant;
     let inp = LeachateRobot::new().inputs;
     let k = plant.stiffness(inp.temperature);
@@ -64,6 +70,9 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
             // The arm rows leave out gravity's, Coriolis' and M(q)'s dependence on the
             // configuration (documented): bounded by 2 % of the row's spring terms, and
             // by 3 % of the largest rate term in the rate columns.
+            if !configuration && (5..10).contains(&r) && c < 5 {
+                continue;
+            }
             let tol = if (5..10).contains(&r) && c < 5 {
                 0.02 * row_scale
             } else if (5..10).contains(&r) && c < 10 {
@@ -84,15 +93,51 @@ fn check(sim: &Simulator, y: &Y, label: &str) {
 
 #[test]
 fn the_jacobian_matches_finite_differences_at_random_states() {
-    let m = LeachateRobot::new();
-    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
-    let mut seed = 2024;
-    for n in 0..6 {
-        let mut y = sim.y;
-        for i in 0..NY {
-            y[i] += 0.2 * scale(i) * lcg(&mut seed);
+    // both presets: the realistic one adds the motors' dry and seal friction, the
+    // underlapped valves, the joints' bearing friction and the reducers' backlash. (Its
+    // encoder is left ideal here: a quantiser is a staircase whose slope is 0 almost
+    // everywhere, and the Jacobian keeps the loop's slope through it on purpose.)
+    for preset in [0, 1] {
+        let mut m = LeachateRobot::new();
+        m.config.preset = preset;
+        for s in &mut m.config.servos {
+            s.encoder_resolution = 0.0;
         }
-        check(&sim, &y, &format!("random state {n}"));
+        let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+        let mut seed = 2024;
+        for n in 0..6 {
+            let mut y = sim.y;
+            for i in 0..NY {
+                y[i] += 0.2 * scale(i) * lcg(&mut seed);
+            }
+            check(&sim, &y, &format!("preset {preset}, random state {n}"));
+        }
+    }
+}
+
+#[test]
+fn the_jacobian_holds_across_the_backlash_and_the_friction_band() {
+    // realistic preset: each joint's deflection inside the play, in the rounding at its
+    // edge, and in contact; link and motor rates inside the friction's regularisation and
+    // at the Stribeck peak
+    let mut m = LeachateRobot::new();
+    m.config.preset = 1;
+    for s in &mut m.config.servos {
+        s.encoder_resolution = 0.0;
+    }
+    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+    let lash = sim.plant.lash;
+    let cases: [(f64, f64); 4] = [(0.2, 1e-3), (0.55, 4e-3), (0.6, -0.012), (2.0, 0.03)];
+    for (n, &(play, rate)) in cases.iter().enumerate() {
+        let mut y = sim.y;
+        for j in 0..4 {
+            // deflection as a multiple of half the play (0.5…0.75: the rounding)
+            y[act(j) + slot::THETA] = y[j] + play * lash[j];
+            y[5 + j] = rate;
+            y[act(j) + slot::OMEGA] = -0.5 * rate;
+        }
+        // inside the play (case 0) the arm rows' q columns hold only left-out terms
+        check_with(&sim, &y, &format!("backlash and friction case {n}"), n > 0);
     }
 }
 

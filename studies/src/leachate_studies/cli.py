@@ -6,7 +6,8 @@ STUDIES = {
     "table7": ("table7", "Table 7: one model error at a time (sensitivity grid)"),
     "montecarlo": ("montecarlo", "Monte Carlo of the compensator's model errors"),
     "calibration": ("calibration", "teach-in residuals and structure temperature"),
-    "table8": ("table8", "Table 8: velocity ripple, tool-force step and pulse"),
+    "table8": ("table8", "Table 8: velocity ripple, tool-force step and pulse (--preset realistic: with every effect)"),
+    "error-budget": ("error_budget", "the paper line's max |e| with each realistic effect alone and all together"),
     "clog": ("clog_coupling", "robot + ClogContact co-simulation, and the same system as an SSP"),
 }
 

@@ -2,7 +2,9 @@
 200 N along −X on the tool, as a step at t = 10 s (held) and as a 0.5 s pulse; each with
 compensation 2 (full) and 3 (full + tool-force feed-forward), ideal and hydraulic
 actuators. The maxima per time window are computed where the cases run; the traces come
-back at 0.05 s for the plot. Writes disturbances.csv, disturbances.png and table8.jsonl.
+back at 0.05 s for the plot. Writes disturbances.csv, disturbances.png and table8.jsonl;
+with ``--preset realistic`` (every effect of the realistic preset on) the same as
+disturbances_realistic.* and table8_realistic.jsonl.
 """
 import argparse
 import math
@@ -21,11 +23,14 @@ def windows(stop):
     return {"before": [2.0, 10.0], "after": [10.0, end], "settled": [15.0, end]}
 
 
-def cases(stop=40.0, trace=5):
+PRESETS = {"paper": 0, "realistic": 1}
+
+
+def cases(stop=40.0, trace=5, preset="paper"):
     out = []
     for hyd in (False, True):
         for comp in (2, 3):
-            base = {"hydraulics": hyd, "compensation": comp}
+            base = {"hydraulics": hyd, "compensation": comp, "preset": PRESETS[preset]}
             tag = f"{'hydraulic' if hyd else 'ideal'}/{comp}"
             common = {"stop": stop, "record": SIGNALS, "windows": windows(stop), "stats": ["max_abs"],
                       "trace": trace}
@@ -47,9 +52,13 @@ def summarise(res):
 
 def main(argv=None):
     p = common_args(argparse.ArgumentParser(prog="leachate-studies table8", description=__doc__))
+    p.add_argument("--preset", choices=sorted(PRESETS), default="paper",
+                   help="the FMU's preset: paper (default) or realistic (friction, backlash, underlap, encoder, "
+                        "deadband belief)")
     a = p.parse_args(argv)
-    cs = cases()
-    res = run_study("table8", cs, a)
+    cs = cases(preset=a.preset)
+    suffix = "" if a.preset == "paper" else f"_{a.preset}"
+    res = run_study(f"table8{suffix}", cs, a)
     rows = []
     print(f"{'scenario':<10} {'actuators':<10} {'comp':>4}   max|e| 2–10 s (x y z) mm     max|e| 10–38 s (x y z) mm    15–38 s")
     for r in res:
@@ -81,9 +90,9 @@ def main(argv=None):
         ax.set_ylabel("tcp_error [mm]")
     axes[0][0].legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(out / "disturbances.png", dpi=100)
+    fig.savefig(out / f"disturbances{suffix}.png", dpi=100)
     plt.close(fig)
-    write_csv(out / "disturbances.csv",
+    write_csv(out / f"disturbances{suffix}.csv",
               ["scenario", "actuators", "compensation", "before_x_mm", "before_y_mm", "before_z_mm",
                "after_x_mm", "after_y_mm", "after_z_mm", "settled_x_mm", "settled_y_mm", "settled_z_mm"], rows)
     return rows
