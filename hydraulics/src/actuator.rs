@@ -15,6 +15,7 @@
 //! | ω_s | `friction_velocity` | rad/s (link-referred) |
 //! | F_c, F_s | `coulomb_torque`, `stiction_torque` | N·m (at the motor shaft) |
 //! | ω_st | `stribeck_velocity` | rad/s (link-referred) |
+//! | ω_d | `stick_velocity` | rad/s (link-referred) |
 //! | f_s | `seal_friction` | 1 (per unit of pressure torque D_m·(p_A + p_B)) |
 //! | x_u | `underlap` | 1 (fraction of full opening) |
 //!
@@ -36,17 +37,19 @@
 //! Q_mA             = G_m·ramp(p_t − p_A),                        G_m = Q_N/Δp_m   (make-up check valve)
 //! J_m·N·ω̇          = D_m·p_L − τ_f − τ_c − b_m·N·ω − τ_load/N
 //! τ_f              = (1 − η)·max(|D_m·p_L|, |τ_load/N|)·sw(ω)          (reducer mesh friction)
-//! τ_c              = [F_c + (F_s − F_c)·exp(−(ω/ω_st)²) + f_s·D_m·(p_A + p_B)]·sw(ω)
+//! τ_c              = [F_c + (F_s − F_c)·exp(−(ω/ω_st)²) + f_s·D_m·(p_A + p_B)]·sw_d(ω)
 //!                                                    (motor Coulomb, Stribeck and seal friction)
-//! sw(ω)            = ω/sqrt(ω² + ω_s²)
+//! sw(ω)            = ω/sqrt(ω² + ω_s²),   sw_d: the same over ω_d (τ_c's regularisation)
 //! θ̇                = ω
 //! ```
 //! With an underlap x_u the lands P→A and B→T open by max(x + x_u, 0) and P→B and A→T by
 //! max(x_u − x, 0): at the null all four pass oil (the valve's null leakage, P→T through
 //! both chambers) and the flow gain about the null doubles. x_u = 0 is the critical centre.
-//! The dry friction is regularised over ω_s ([`friction_torque`]): an error-controlled
+//! The dry friction is regularised over ω_d ([`friction_torque`]): an error-controlled
 //! integrator can follow it, and at rest it holds nothing (the servo's integrator holds
-//! the joint instead).
+//! the joint instead). A load below breakaway does not stick but creeps, at about
+//! ω_d·τ/F_s (10⁻⁴ rad/s by default: 0.35 °/min); a smaller ω_d creeps less and costs
+//! more integration steps at every reversal.
 //! `ramp` is the C¹ ramp (0 below 0, x²/2ε up to ε = δ, x − ε/2 above). The mesh friction is
 //! four-quadrant: when the motor drives the load (motoring) the larger torque is the
 //! motor's and the load receives η·D_m·p_L; when the load drives the motor (lowering, or
@@ -144,6 +147,15 @@ pub struct ActuatorParams {
         min = 1e-9
     )]
     pub stribeck_velocity: f64,
+    /// Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate
+    #[fmu(
+        vr = 55,
+        name = "omega_stick",
+        unit = "rad/s",
+        display = "deg/s",
+        min = 1e-9
+    )]
+    pub stick_velocity: f64,
     /// Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)
     #[fmu(vr = 53, unit = "1", display = "%", min = -1.0, max = 0.5)]
     pub seal_friction: f64,
@@ -396,6 +408,7 @@ impl ActuatorParams {
                 self.stribeck_velocity,
                 "must be positive",
             ),
+            ("stick_velocity", self.stick_velocity, "must be positive"),
         ];
         for (name, value, why) in positive {
             if !(value.is_finite() && value > 0.0) {
@@ -549,20 +562,23 @@ impl Actuator {
         } else {
             (to.abs(), 0.0, to.signum() / p.ratio)
         };
-        // motor friction: [τ_c + (τ_st − τ_c)·exp(−(ω/ω_st)²) + f_s·D·(p_A + p_B)]·sw(ω)
+        // motor friction: [τ_c + (τ_st − τ_c)·exp(−(ω/ω_st)²) + f_s·D·(p_A + p_B)]·sw_d(ω)
+        let wd = p.stick_velocity;
         let (dry, ddry) = friction_torque(
             s.omega,
             p.coulomb_torque,
             p.stiction_torque,
             p.stribeck_velocity,
-            ws,
+            wd,
         );
-        let (seal, dseal) = if s.p_a + s.p_b > 0.0 {
+        let (seal, dseal) = if s.p_a + s.p_b > 0.0 && p.seal_friction > 0.0 {
             let f = p.seal_friction * p.displacement;
             (f * (s.p_a + s.p_b), f)
         } else {
             (0.0, 0.0)
         };
+        let root_d = (s.omega * s.omega + wd * wd).sqrt();
+        let (sw_d, dsw_d) = (s.omega / root_d, wd * wd / (root_d * root_d * root_d));
         Terms {
             u,
             q_pa,
@@ -581,9 +597,9 @@ impl Actuator {
             dtf_dw: loss * big * dsw,
             dtf_dpl: loss * dbig_dpl * sw,
             dtf_dtau: loss * dbig_dtau * sw,
-            tau_c: dry + seal * sw,
-            dtc_dw: ddry + seal * dsw,
-            dtc_dp: dseal * sw,
+            tau_c: dry + seal * sw_d,
+            dtc_dw: ddry + seal * dsw_d,
+            dtc_dp: dseal * sw_d,
         }
     }
 
@@ -1168,7 +1184,7 @@ mod tests {
         };
         let d0 = a.derivative(&s, &input(0.0, 3000.0))[3];
         let d1 = r.derivative(&s, &input(0.0, 3000.0))[3];
-        let sw = w / (w * w + p.friction_velocity.powi(2)).sqrt();
+        let sw = w / (w * w + p.stick_velocity.powi(2)).sqrt();
         let want = (p.coulomb_torque + p.seal_friction * p.displacement * (s.p_a + s.p_b)) * sw;
         let got = (d0 - d1) * p.motor_inertia * p.ratio;
         assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");

@@ -63,6 +63,7 @@ pub fn joint(j: usize) -> ActuatorParams {
         coulomb_torque: 0.0,
         stiction_torque: 0.0,
         stribeck_velocity: STRIBECK_VELOCITY,
+        stick_velocity: STICK_VELOCITY,
         seal_friction: 0.0,
         underlap: 0.0,
         regularization: 1e4,
@@ -73,6 +74,10 @@ pub fn joint(j: usize) -> ActuatorParams {
 /// below the paper line's joint rates (0.02–0.05 rad/s), so the breakaway peak shows at
 /// starts, stops and reversals.
 pub const STRIBECK_VELOCITY: f64 = 0.01;
+
+/// The regularisation velocity of the dry friction (rad/s at the joint): a joint loaded just
+/// below its breakaway creeps at about this rate instead of sticking.
+pub const STICK_VELOCITY: f64 = 1e-4;
 
 /// The realistic preset's motor friction, as pressure equivalents (Pa): the Coulomb friction
 /// of a gear or axial-piston motor costs about 0.2 MPa of its pressure torque D_m·Δp and

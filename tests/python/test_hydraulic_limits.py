@@ -63,11 +63,16 @@ def _param(f, vr, name):
     return f.getReal([vr[name]])[0]
 
 
-def test_a_tool_force_beyond_the_motoring_capacity_keeps_the_chambers_in_range(robot_fmu):
+PRESETS = [pytest.param(0, id="paper"), pytest.param(1, id="realistic")]
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_a_tool_force_beyond_the_motoring_capacity_keeps_the_chambers_in_range(robot_fmu, preset):
     # 2000 N along +X while the arm holds its start pose: J3's static load then exceeds what
     # its motor can drive (η·N·D_m·(p_s − p_t)) but not what it withstands back-driven
-    # (N·D_m·(p_s − p_t)/η). The arm yields while the valve builds pressure, then holds.
-    f, vr, log = _robot(robot_fmu, {"trajectory": 0})
+    # (N·D_m·(p_s − p_t)/η). The arm yields while the valve builds pressure, then holds; in
+    # either preset (the realistic one adds dry friction, backlash and an underlapped valve).
+    f, vr, log = _robot(robot_fmu, {"trajectory": 0, "preset": preset})
     chambers = [f"p_{c}[{j}]" for c in "AB" for j in range(1, 6)]
     rec = _run(f, vr, 25.0, [(5.0, "F_tool.x", 2000.0)], chambers + ["q[3]", "theta_cmd[3]", "p_load[3]"])
     p_t, dp_m = _param(f, vr, "actuator[3].p_tank"), _param(f, vr, "actuator[3].dp_makeup")
@@ -83,16 +88,21 @@ def test_a_tool_force_beyond_the_motoring_capacity_keeps_the_chambers_in_range(r
     q3, cmd3, pl3 = rec[:, 10], rec[:, 11], rec[:, 12]
     yield_deg = np.degrees(np.abs(q3 - cmd3)).max()
     assert 0.2 < yield_deg < 2.0, yield_deg
-    # the load J3 holds at the end, at rest (friction zero): N·D_m·|p_L|
-    held = n * d * abs(pl3[-1])
-    supply = 21e6 - p_t
-    assert eta * n * d * supply < held < n * d * supply / eta, (held, eta * n * d * supply)
     assert math.degrees(abs(q3[-1] - cmd3[-1])) < 0.5
+    if preset == 0:
+        # the load J3 holds at the end, at rest (friction zero): N·D_m·|p_L|, between the
+        # motoring and the back-driven capacity. (The realistic preset's dry friction,
+        # backlash and integrator hunt slowly about the command instead: p_L swings between
+        # about 15 and 20 MPa, the yield above is the same.)
+        held = n * d * abs(pl3[-1])
+        supply = 21e6 - p_t
+        assert eta * n * d * supply < held < n * d * supply / eta, (held, eta * n * d * supply)
     assert not [m for m in log if m[0] >= 3], log
 
 
-def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu):
-    f, vr, log = _robot(robot_fmu)
+@pytest.mark.parametrize("preset", PRESETS)
+def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu, preset):
+    f, vr, log = _robot(robot_fmu, {"preset": preset})
     qs = [f"q[{j}]" for j in range(1, 6)]
     vel = ["tcp_velocity.x", "tcp_velocity.y", "tcp_velocity.z"]
     # J2 sinks onto its lower stop within seconds; J5, a direct drive, swings the drill down
@@ -106,7 +116,11 @@ def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu):
     # at rest, inside the range up to the stops' compression
     slack = math.radians(0.5)
     assert np.all(q >= lo - slack) and np.all(q <= hi + slack), np.degrees(q)
-    assert np.abs(rec[-100:, 5:8]).max() < 1e-5, "still moving"
+    # paper preset: at rest. Realistic: held by dry friction, which, regularised over
+    # omega_stick = 1e-4 rad/s, lets a joint loaded below breakaway creep at about that rate
+    # (J3 and J5 here: 0.1–0.2 mm/s at the tool) instead of sticking
+    creep = 1e-5 if preset == 0 else 3e-4
+    assert np.abs(rec[-100:, 5:8]).max() < creep, ("still moving", np.abs(rec[-100:, 5:8]).max())
     # J2 rests on its lower stop
     assert abs(q[1] - lo[1]) < slack, math.degrees(q[1])
     stops = [m[2] for m in log if "end stop" in m[2]]
@@ -119,19 +133,20 @@ def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu):
 
 
 ENERGY = ["supplied", "external", "input_steps", "throttling", "leakage", "relief", "makeup",
-          "reducer_friction", "motor_viscous", "joint_damping", "end_stops", "kinetic", "potential",
-          "elastic", "oil", "balance"]
+          "reducer_friction", "motor_viscous", "joint_damping", "end_stops", "friction", "kinetic",
+          "potential", "elastic", "oil", "balance"]
 LOSSES = ["throttling", "leakage", "relief", "makeup", "reducer_friction", "motor_viscous",
-          "joint_damping", "end_stops"]
+          "joint_damping", "end_stops", "friction"]
 
 
+@pytest.mark.parametrize("preset", PRESETS)
 @pytest.mark.parametrize("case, stop, events", [
     ("paper line", 40.0, []),
     ("2000 N on X", 20.0, [(10.0, "F_tool.x", 2000.0)]),
     ("supply failure", 60.0, [(10.0, "p_supply", 0.0)]),
 ])
-def test_the_energy_books_close_and_no_loss_is_ever_negative(robot_fmu, case, stop, events):
-    f, vr, log = _robot(robot_fmu)
+def test_the_energy_books_close_and_no_loss_is_ever_negative(robot_fmu, case, stop, events, preset):
+    f, vr, log = _robot(robot_fmu, {"preset": preset})
     rec = _run(f, vr, stop, events, [f"energy.{n}" for n in ENERGY])
     f.terminate()
     f.freeInstance()
@@ -151,3 +166,5 @@ def test_the_energy_books_close_and_no_loss_is_ever_negative(robot_fmu, case, st
     for n in LOSSES:
         assert col[n].min() >= -1e-9, (n, col[n].min())
         assert np.diff(col[n]).min() >= -1e-8, (n, np.diff(col[n]).min())
+    # dry friction is an effect of the realistic preset only
+    assert (col["friction"][-1] > 1.0) == (preset == 1), col["friction"][-1]

@@ -3,7 +3,7 @@ physical sense (Table 7 runs on a hand-started cluster in test_cluster.py)."""
 import numpy as np
 import pytest
 
-from leachate_studies import calibration, clog_coupling, montecarlo, run_cases, table8
+from leachate_studies import calibration, clog_coupling, error_budget, montecarlo, run_cases, table8
 
 
 @pytest.fixture(scope="module")
@@ -163,3 +163,26 @@ def test_the_coupled_run_converges_to_the_monolithic_reference():
         assert np.abs(f - hist[before, 3]).max() < df, h
         assert np.abs(x - hist[before, 1]).max() < dx, h
     assert ref["peak_force"] == pytest.approx(200.0, abs=1e-6)
+
+
+def test_the_error_budget_switches_every_effect_parameter_and_its_rows_are_the_presets(robot_fmu):
+    # the effect parameters are those whose start value asks for the preset (negative, as
+    # their descriptions say); the budget's effects must cover each exactly once, or "paper"
+    # and "realistic" are not the presets and "alone" is not alone
+    from fmpy import read_model_description
+    md = read_model_description(str(robot_fmu))
+    preset_valued = {v.name for v in md.modelVariables
+                     if v.type == "Real" and v.start is not None and float(v.start) < 0.0
+                     and "the value of `preset`" in (v.description or "")}
+    assert len(preset_valued) == 5 * 9, sorted(preset_valued)
+    listed = [name for pars in error_budget.EFFECTS.values() for name in pars]
+    assert len(listed) == len(set(listed)), "a parameter in two effects"
+    assert set(listed) == preset_valued, (set(listed) ^ preset_valued)
+    # "paper" through the study's parameters is the paper preset; one effect alone moves the
+    # result (backlash: the tool sags by about half the play at the 2.7 m reach)
+    ids = ["paper", "backlash"]
+    cases = [c for c in error_budget.cases(rows=ids, compensations=(2,))]
+    cases.append({"id": "preset 0", "params": {"hydraulics": True, "compensation": 2, "preset": 0}})
+    res = {r["id"]: r["max_mm"] for r in run_cases(cases, workers=0, progress=False)}
+    assert np.allclose(res["paper/2"], res["preset 0"], rtol=1e-9, atol=1e-12), res
+    assert res["backlash/2"][2] > 10 * res["paper/2"][2], res

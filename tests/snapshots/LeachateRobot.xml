@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{61b27870-22f9-d309-1367-6d9709b1a3b0}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{9e7351fa-1a77-e053-60c9-c646645e4f5b}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -459,6 +459,9 @@
     <ScalarVariable name="actuator[1].omega_stribeck" valueReference="1162" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[1].omega_stick" valueReference="1165" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[1].seal_friction" valueReference="1163" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     </ScalarVariable>
@@ -524,6 +527,9 @@
     </ScalarVariable>
     <ScalarVariable name="actuator[2].omega_stribeck" valueReference="1262" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[2].omega_stick" valueReference="1265" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].seal_friction" valueReference="1263" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
@@ -591,6 +597,9 @@
     <ScalarVariable name="actuator[3].omega_stribeck" valueReference="1362" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[3].omega_stick" valueReference="1365" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[3].seal_friction" valueReference="1363" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     </ScalarVariable>
@@ -657,6 +666,9 @@
     <ScalarVariable name="actuator[4].omega_stribeck" valueReference="1462" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
+    <ScalarVariable name="actuator[4].omega_stick" valueReference="1465" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    </ScalarVariable>
     <ScalarVariable name="actuator[4].seal_friction" valueReference="1463" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     </ScalarVariable>
@@ -722,6 +734,9 @@
     </ScalarVariable>
     <ScalarVariable name="actuator[5].omega_stribeck" valueReference="1562" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="actuator[5].omega_stick" valueReference="1565" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].seal_friction" valueReference="1563" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
       <Real unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
@@ -1212,11 +1227,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="266" dependencies=""/>
-      <Unknown index="267" dependencies=""/>
-      <Unknown index="268" dependencies=""/>
-      <Unknown index="269" dependencies=""/>
-      <Unknown index="270" dependencies=""/>
       <Unknown index="271" dependencies=""/>
       <Unknown index="272" dependencies=""/>
       <Unknown index="273" dependencies=""/>
@@ -1307,13 +1317,13 @@
       <Unknown index="358" dependencies=""/>
       <Unknown index="359" dependencies=""/>
       <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="266"/>
-      <Unknown index="267"/>
-      <Unknown index="268"/>
-      <Unknown index="269"/>
-      <Unknown index="270"/>
       <Unknown index="271"/>
       <Unknown index="272"/>
       <Unknown index="273"/>
@@ -1404,6 +1414,11 @@
       <Unknown index="358"/>
       <Unknown index="359"/>
       <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

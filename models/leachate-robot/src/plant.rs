@@ -253,7 +253,7 @@ pub struct Plant {
     /// when `design_supply` is 0.
     pub tuned_supply: f64,
     /// The joints' bearing friction: Coulomb and breakaway levels (N·m on the link); its
-    /// Stribeck and regularisation velocities are the joint's actuator's.
+    /// Stribeck and regularisation (`omega_stick`) velocities are the joint's actuator's.
     pub bearing: [(f64, f64); 5],
     /// The reducers' backlash (rad, the whole play).
     pub lash: Vec5,
@@ -559,11 +559,11 @@ impl Plant {
     }
 
     /// Joint j's bearing friction at link rate q̇ (the torque opposing it, N·m) and its slope,
-    /// with the Stribeck and regularisation velocities of the joint's actuator.
+    /// with the Stribeck and dry-friction regularisation velocities of the joint's actuator.
     pub fn bearing_friction(&self, j: usize, qd: f64) -> (f64, f64) {
         let (fc, fs) = self.bearing[j];
         let a = &self.actuators[j].params;
-        hydraulics::actuator::friction_torque(qd, fc, fs, a.stribeck_velocity, a.friction_velocity)
+        hydraulics::actuator::friction_torque(qd, fc, fs, a.stribeck_velocity, a.stick_velocity)
     }
 
     /// What each joint's end stops do at (q, q̇): torque, partials, loss and stored energy
@@ -959,5 +959,65 @@ mod tests {
         let s = spring(k, d, 0.0, 1e-3, 0.1);
         assert_eq!(s.torque, k * 1e-3 + d * 0.1);
         assert_eq!(deflection_for(k, 0.0, 4000.0), 4000.0 / k);
+    }
+
+    #[test]
+    fn servo_gains_follow_their_design_supply_not_the_initial_one() {
+        let c = Config::default();
+        let at = |c: &Config, p: f64| Plant::new(c, p).unwrap().servos;
+        assert_eq!(
+            at(&c, 14e6),
+            at(&c, 21e6),
+            "fixed gains: the initial supply changes nothing"
+        );
+        let mut retune = c.clone();
+        for s in &mut retune.servos {
+            s.design_supply = 0.0;
+        }
+        // design_supply = 0: tuned to the supply at initialisation, kp ∝ 1/sqrt(p_s − p_t)
+        let (lo, hi) = (at(&retune, 14e6), at(&retune, 21e6));
+        let gains = |s: &[Servo; 5]| s.iter().map(|s| (s.kp, s.ki, s.kff)).collect::<Vec<_>>();
+        assert_eq!(gains(&hi), gains(&at(&c, 21e6)));
+        let want = f64::sqrt((21e6 - 0.3e6) / (14e6 - 0.3e6));
+        assert!((lo[1].kp / hi[1].kp - want).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_preset_and_the_oil_temperature_reach_the_plant() {
+        let mut c = Config::default();
+        let paper = Plant::new(&c, 21e6).unwrap();
+        assert_eq!(paper.lash, Vec5::zeros());
+        assert_eq!(paper.actuators[1].params.coulomb_torque, 0.0);
+        assert_eq!(paper.servos[0].params.encoder_resolution, 0.0);
+        c.preset = 1;
+        let real = Plant::new(&c, 21e6).unwrap();
+        assert_eq!(real.lash[1], crate::config::presets::JOINT_LASH[1]);
+        assert_eq!(real.lash[4], 0.0, "J5 is a direct drive");
+        let want = hydraulics::defaults::realistic(2).coulomb_torque;
+        assert_eq!(real.actuators[1].params.coulomb_torque, want);
+        assert_eq!(real.bearing[0].0, crate::config::presets::JOINT_FRICTION[0]);
+        // a value set by hand wins over the preset, and 0 switches an effect off
+        c.joint_lash[1] = 0.0;
+        c.actuators[2].coulomb_torque = 0.25;
+        let mixed = Plant::new(&c, 21e6).unwrap();
+        assert_eq!(mixed.lash[1], 0.0);
+        assert_eq!(mixed.actuators[2].params.coulomb_torque, 0.25);
+        assert!(mixed.actuators[2].params.stiction_torque >= 0.25);
+        c.preset = 2;
+        assert!(Plant::new(&c, 21e6).unwrap_err().contains("preset = 2"));
+        // cold oil: less leakage, more viscous friction, stiffer
+        let mut cold = Config {
+            oil_temperature: 273.15,
+            ..Config::default()
+        };
+        let p = Plant::new(&cold, 21e6).unwrap();
+        let a = &p.actuators[1].params;
+        let b = &paper.actuators[1].params;
+        assert!(a.leakage < b.leakage && a.motor_viscous > b.motor_viscous);
+        assert!(a.bulk_modulus > b.bulk_modulus);
+        cold.oil_temperature = 500.0;
+        assert!(Plant::new(&cold, 21e6)
+            .unwrap_err()
+            .contains("oil_temperature"));
     }
 }
