@@ -44,7 +44,7 @@ demo: fmu venv
 studies-quick: fmu venv
 	$(VENV)/bin/leachate-studies table7 --workers 2 --no-progress
 
-## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8, clog coupling + SSP)
+## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8 in both presets, the error budget, clog coupling + SSP)
 studies: fmu venv
 	$(VENV)/bin/leachate-studies table7 --workers 2
 	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000
@@ -52,6 +52,8 @@ studies: fmu venv
 	$(VENV)/bin/leachate-studies calibration --workers 2
 	$(VENV)/bin/leachate-studies calibration --workers 2 --hydraulics --out target/studies/hydraulic
 	$(VENV)/bin/leachate-studies table8 --workers 2
+	$(VENV)/bin/leachate-studies table8 --workers 2 --preset realistic
+	$(VENV)/bin/leachate-studies error-budget --workers 2
 	$(VENV)/bin/leachate-studies clog --ssp
 
 lint:
