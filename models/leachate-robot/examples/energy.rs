@@ -59,6 +59,7 @@ fn run(
         "motor visc",
         "joint damp",
         "end stops",
+        "friction",
     ];
     println!("{name} ({duration} s, {wall:.0} ms)");
     for (i, n) in names.iter().enumerate() {
@@ -98,6 +99,20 @@ fn main() {
     run(
         "supply failure",
         vec![],
+        vec![(10.0, "p_supply", 0.0)],
+        60.0,
+    );
+    let realistic = || vec![("preset", Value::Integer(1))];
+    run("paper line, realistic preset", realistic(), vec![], 40.0);
+    run(
+        "2000 N on X, realistic preset",
+        realistic(),
+        vec![(10.0, "F_tool.x", 2000.0)],
+        20.0,
+    );
+    run(
+        "supply failure, realistic preset",
+        realistic(),
         vec![(10.0, "p_supply", 0.0)],
         60.0,
     );
