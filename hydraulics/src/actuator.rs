@@ -853,6 +853,9 @@ mod tests {
             (state(-0.1, 0.15e6, 24.9e6, 0.01), input(0.0, -4000.0)),
             (state(1e-3, 11e6, 10e6, 5e-4), input(0.0, 300.0)),
             (state(-0.4, 0.1e6, 0.12e6, -3e-4), input(-0.2, 10.0)),
+            // inside the dry friction's regularisation (ω_d = 1e-4 rad/s), either way
+            (state(0.05, 12e6, 9e6, 3e-5), input(0.1, 1500.0)),
+            (state(-0.02, 8e6, 11e6, -6e-5), input(-0.1, -800.0)),
         ]
     }
 
@@ -1150,8 +1153,9 @@ mod tests {
         let v = 0.2 * vst;
         let level = fc + (fs - fc) * (-0.04f64).exp();
         assert!((at(v) - level * v / (v * v + vs * vs).sqrt()).abs() < 1e-12);
+        let sw = v / (v * v + vs * vs).sqrt();
         assert!(
-            level > 1.45,
+            at(v) / sw > 1.45,
             "near breakaway at a fifth of the Stribeck velocity"
         );
         assert!((at(1.0) - fc).abs() < 1e-4);

@@ -38,7 +38,7 @@ pub struct ServoParams {
     /// Motor-velocity damping gain relative to the proportional gain
     #[fmu(vr = 3, tunable, unit = "s", min = 0.0, max = 100.0)]
     pub velocity_damping: f64,
-    /// Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command
+    /// Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)
     #[fmu(vr = 4, tunable)]
     pub deadband_compensation: bool,
     /// Encoder step, link-referred (0: ideal; negative: the value of `preset`)

@@ -242,7 +242,9 @@ pub mod presets {
 
 impl Config {
     /// The configuration with every effect parameter left negative replaced by the value of
-    /// `preset` (paper or realistic); everything else as it is.
+    /// `preset` (paper or realistic); everything else as it is. A breakaway friction left to
+    /// the preset while its Coulomb friction is set by hand follows it at the preset's ratio
+    /// (1.5), so a Coulomb friction of 0 switches that dry friction off.
     pub fn resolved(&self) -> Result<Config, String> {
         let realistic = match self.preset {
             presets::PAPER => false,
@@ -264,27 +266,32 @@ impl Config {
         for j in 0..5 {
             let real = defaults::realistic(j + 1);
             let a = &mut c.actuators[j];
-            a.coulomb_torque = pick(a.coulomb_torque, 0.0, real.coulomb_torque);
-            a.stiction_torque = pick(a.stiction_torque, 0.0, real.stiction_torque);
-            // a breakaway left to the preset is never below a Coulomb level set by hand
-            if self.actuators[j].stiction_torque < 0.0 && self.actuators[j].coulomb_torque >= 0.0 {
-                a.stiction_torque = a.stiction_torque.max(a.coulomb_torque);
-            }
+            // a breakaway left to the preset follows a Coulomb level set by hand, at the
+            // preset's ratio (so a Coulomb friction of 0 switches the motor's dry friction off)
+            let ratio = real.stiction_torque / real.coulomb_torque;
+            let (fc, fs) = (
+                self.actuators[j].coulomb_torque,
+                self.actuators[j].stiction_torque,
+            );
+            a.coulomb_torque = pick(fc, 0.0, real.coulomb_torque);
+            a.stiction_torque = if fs < 0.0 && fc >= 0.0 {
+                fc * ratio
+            } else {
+                pick(fs, 0.0, real.stiction_torque)
+            };
             a.seal_friction = pick(a.seal_friction, 0.0, real.seal_friction);
             a.underlap = pick(a.underlap, 0.0, real.underlap);
             let s = &mut c.servos[j];
             s.encoder_resolution = pick(s.encoder_resolution, 0.0, presets::ENCODER_RESOLUTION);
             s.deadband_belief = pick(s.deadband_belief, 1.0, presets::DEADBAND_BELIEF);
-            let fc = presets::JOINT_FRICTION[j];
-            c.joint_friction[j] = pick(c.joint_friction[j], 0.0, fc);
-            c.joint_stiction[j] = pick(
-                c.joint_stiction[j],
-                0.0,
-                fc * presets::JOINT_BREAKAWAY_RATIO,
-            );
-            if self.joint_stiction[j] < 0.0 && self.joint_friction[j] >= 0.0 {
-                c.joint_stiction[j] = c.joint_stiction[j].max(c.joint_friction[j]);
-            }
+            let (fc, fs) = (self.joint_friction[j], self.joint_stiction[j]);
+            let real_fc = presets::JOINT_FRICTION[j];
+            c.joint_friction[j] = pick(fc, 0.0, real_fc);
+            c.joint_stiction[j] = if fs < 0.0 && fc >= 0.0 {
+                fc * presets::JOINT_BREAKAWAY_RATIO
+            } else {
+                pick(fs, 0.0, real_fc * presets::JOINT_BREAKAWAY_RATIO)
+            };
             c.joint_lash[j] = pick(c.joint_lash[j], 0.0, presets::JOINT_LASH[j]);
         }
         Ok(c)

@@ -53,7 +53,8 @@ impl LeachateRobot {
     fn rebuild(&mut self) -> Result<(), ModelError> {
         if let Some(sim) = &mut self.sim {
             let offsets = sim.plant.offsets;
-            let mut plant = crate::plant::Plant::new(&self.config, self.inputs.p_supply)
+            // the supply at initialisation, which gains with design_supply = 0 are tuned to
+            let mut plant = crate::plant::Plant::new(&self.config, sim.plant.tuned_supply)
                 .map_err(ModelError::Invalid)?;
             plant.offsets = offsets;
             let settings = crate::sim::settings_of(&self.config, self.experiment_tolerance)

@@ -123,11 +123,12 @@ pub struct Spring {
 /// at deflection δ = θ − q and slip rate θ̇ − q̇:
 ///
 /// ```text
-/// τ = k·dz(δ) + d·dz'(δ)·(θ̇ − q̇),   dz(δ) = sgn(δ)·ramp(|δ| − lash/2)
+/// τ = k·dz(δ) + d·dz'(δ)·(θ̇ − q̇),   dz(δ) = sgn(δ)·ramp(|δ| − lash/2 + ε/2)
 /// ```
-/// with the C¹ ramp of width ε = lash/4 (0 inside the play, (x²/2ε) over ε, x − ε/2 beyond):
-/// inside the play the flanks do not touch and nothing is transmitted; in contact the mesh is
-/// the joint's spring and damper. Its energy k·∫dz and its loss d·dz'·(θ̇ − q̇)² ≥ 0 balance
+/// with the C¹ ramp of width ε = lash/4 centred on each flank (0 for |δ| < lash/2 − ε/2,
+/// rounded over ε, |δ| − lash/2 beyond): inside the play the flanks do not touch and nothing
+/// is transmitted; in contact the mesh is the joint's spring and damper, shifted by half the
+/// play, so the lost motion between reversals is `lash`. Its energy k·∫dz and its loss d·dz'·(θ̇ − q̇)² ≥ 0 balance
 /// the power τ·(θ̇ − q̇) exactly. Without backlash it is the linear spring-damper.
 pub fn spring(k: f64, d: f64, lash: f64, delta: f64, slip: f64) -> Spring {
     if lash <= 0.0 {
@@ -140,7 +141,8 @@ pub fn spring(k: f64, d: f64, lash: f64, delta: f64, slip: f64) -> Spring {
         };
     }
     let eps = 0.25 * lash;
-    let x = delta.abs() - 0.5 * lash;
+    // the rounding is centred on the flank, so that in contact the lost motion is the play
+    let x = delta.abs() - 0.5 * lash + 0.5 * eps;
     let sg = delta.signum();
     // ramp, its slope and curvature, and its integral
     let (r, r1, r2, integral) = if x <= 0.0 {
@@ -170,11 +172,15 @@ pub fn spring(k: f64, d: f64, lash: f64, delta: f64, slip: f64) -> Spring {
 }
 
 /// The deflection at which [`spring`] carries `tau` at rest: τ/k past the play, the ramp
-/// inverted where it rounds (0 for no torque: the middle of the play).
+/// inverted where it rounds. A torque that is zero but for round-off (below 10⁻⁹ of k·lash)
+/// leaves the joint in the middle of its play: any other torque needs a flank.
 pub fn deflection_for(k: f64, lash: f64, tau: f64) -> f64 {
     let y = tau / k;
-    if lash <= 0.0 || y == 0.0 {
+    if lash <= 0.0 {
         return y;
+    }
+    if y.abs() < 1e-9 * lash {
+        return 0.0;
     }
     let eps = 0.25 * lash;
     let a = y.abs();
@@ -183,7 +189,7 @@ pub fn deflection_for(k: f64, lash: f64, tau: f64) -> f64 {
     } else {
         a + 0.5 * eps
     };
-    y.signum() * (0.5 * lash + x)
+    y.signum() * (0.5 * lash - 0.5 * eps + x)
 }
 
 /// Inputs held over a communication step (SI: N, Pa, K, rad, m), each an FMU input
@@ -354,9 +360,10 @@ impl Plant {
                     s.deadband_belief
                 ));
             }
-            if !(s.design_supply.is_finite() && s.design_supply >= 0.0) {
+            let p_t = c.actuators[j].tank_pressure;
+            if !(s.design_supply.is_finite() && (s.design_supply == 0.0 || s.design_supply > p_t)) {
                 return Err(format!(
-                    "servo[{n}].design_supply = {} Pa: must be ≥ 0",
+                    "servo[{n}].design_supply = {} Pa: must be above the tank pressure ({p_t} Pa), or 0 for the supply at initialisation",
                     s.design_supply
                 ));
             }
@@ -752,12 +759,13 @@ impl Plant {
     /// holding the spring torques with the valve open just enough for the leakage, servo
     /// integrators at the values that hold that opening with zero error.
     pub fn equilibrium(&self, cmd: &Command, inp: &Inputs) -> Result<Y, String> {
+        const ITERATIONS: usize = 8;
         let k = self.stiffness(inp.temperature);
         let mut theta = cmd.theta_cmd;
         // the backlash the springs take up beyond K⁻¹τ (zero without backlash)
         let mut shift = Vec5::zeros();
         let mut y = Y::zeros();
-        for _ in 0..8 {
+        for _ in 0..ITERATIONS {
             let q = compliant_equilibrium(&self.model, &(theta - shift), &inp.force, &k)
                 .map_err(|e| e.to_string())?;
             let tau = (theta - shift - q).component_mul(&k);
@@ -831,12 +839,14 @@ impl Plant {
                 y[o + slot::INTEGRAL] = self.servos[j].integral_for(u);
             }
             if (next - theta).amax() < 1e-15 && (new_shift - shift).amax() < 1e-15 {
-                break;
+                return Ok(y);
             }
             theta = next;
             shift = new_shift;
         }
-        Ok(y)
+        Err(format!(
+            "the start equilibrium did not settle in {ITERATIONS} iterations (servo droop or backlash)"
+        ))
     }
 
     /// Teach-in calibration at pose A: the joint offsets that put the loaded TCP on
@@ -929,8 +939,10 @@ mod tests {
         // far in contact: the linear spring shifted by half the play and the rounding
         let delta = 0.01;
         let s = spring(k, d, lash, delta, 0.0);
-        let eps = 0.25 * lash;
-        assert!((s.torque - k * (delta - 0.5 * lash - 0.5 * eps)).abs() < 1e-6);
+        assert!((s.torque - k * (delta - 0.5 * lash)).abs() < 1e-6);
+        // in the play up to its rounding, nothing
+        assert_eq!(spring(k, d, lash, 0.37 * lash, 1.0).torque, 0.0);
+        assert!(spring(k, d, lash, 0.4 * lash, 0.0).torque > 0.0);
         // odd, continuous, its energy the integral of its torque
         for i in -300..=300 {
             let delta = 1e-6 * i as f64;
@@ -947,6 +959,11 @@ mod tests {
             );
         }
         // deflection_for inverts it at rest, in the rounding and beyond, either sign
+        assert_eq!(
+            deflection_for(k, lash, 1e-12),
+            0.0,
+            "round-off stays in the middle"
+        );
         for tau in [-4000.0, -20.0, -0.5, 0.0, 1e-3, 3.0, 150.0, 5000.0] {
             let delta = deflection_for(k, lash, tau);
             let back = spring(k, d, lash, delta, 0.0).torque;
@@ -1002,7 +1019,18 @@ mod tests {
         let mixed = Plant::new(&c, 21e6).unwrap();
         assert_eq!(mixed.lash[1], 0.0);
         assert_eq!(mixed.actuators[2].params.coulomb_torque, 0.25);
-        assert!(mixed.actuators[2].params.stiction_torque >= 0.25);
+        assert!((mixed.actuators[2].params.stiction_torque - 0.375).abs() < 1e-12);
+        c.joint_friction[0] = 0.0;
+        let off = Plant::new(&c, 21e6).unwrap();
+        assert_eq!(
+            off.bearing[0],
+            (0.0, 0.0),
+            "a Coulomb friction of 0 switches it off"
+        );
+        c.joint_friction[0] = -1.0;
+        c.servos[1].design_supply = 0.2e6;
+        assert!(Plant::new(&c, 21e6).unwrap_err().contains("design_supply"));
+        c.servos[1].design_supply = 21e6;
         c.preset = 2;
         assert!(Plant::new(&c, 21e6).unwrap_err().contains("preset = 2"));
         // cold oil: less leakage, more viscous friction, stiffer

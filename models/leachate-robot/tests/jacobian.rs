@@ -127,11 +127,18 @@ fn the_jacobian_holds_across_the_backlash_and_the_friction_band() {
     }
     let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
     let lash = sim.plant.lash;
-    let cases: [(f64, f64); 4] = [(0.2, 1e-3), (0.55, 4e-3), (0.6, -0.012), (2.0, 0.03)];
+    // (deflection in multiples of the play: inside it below 0.375, the rounding up to 0.625;
+    // rates from inside the dry friction's 1e-4 rad/s regularisation to past its Stribeck peak)
+    let cases: [(f64, f64); 5] = [
+        (0.2, 1e-3),
+        (0.55, 4e-3),
+        (0.6, -0.012),
+        (2.0, 0.03),
+        (2.0, 5e-5),
+    ];
     for (n, &(play, rate)) in cases.iter().enumerate() {
         let mut y = sim.y;
         for j in 0..4 {
-            // deflection as a multiple of half the play (0.5…0.75: the rounding)
             y[act(j) + slot::THETA] = y[j] + play * lash[j];
             y[5 + j] = rate;
             y[act(j) + slot::OMEGA] = -0.5 * rate;
