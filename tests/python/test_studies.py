@@ -183,6 +183,13 @@ def test_the_error_budget_switches_every_effect_parameter_and_its_rows_are_the_p
     ids = ["paper", "backlash"]
     cases = [c for c in error_budget.cases(rows=ids, compensations=(2,))]
     cases.append({"id": "preset 0", "params": {"hydraulics": True, "compensation": 2, "preset": 0}})
+    # a compensator told the backlash leans J2 and J3 on their loaded flanks: X and Z recover,
+    # J1's Y does not (it carries no gravity to pick a flank with)
+    told = error_budget.params_for("backlash", 2)
+    cases.append({"id": "backlash told", "params": {**told, "comp.lash_scale": 1.0}})
     res = {r["id"]: r["max_mm"] for r in run_cases(cases, workers=0, progress=False)}
     assert np.allclose(res["paper/2"], res["preset 0"], rtol=1e-9, atol=1e-12), res
     assert res["backlash/2"][2] > 10 * res["paper/2"][2], res
+    plain, comp = np.array(res["backlash/2"]), np.array(res["backlash told"])
+    assert comp[0] < 0.2 * plain[0] and comp[2] < 0.2 * plain[2], (plain, comp)
+    assert comp[1] > 0.5 * plain[1], (plain, comp)

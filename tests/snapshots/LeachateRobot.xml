@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{9e7351fa-1a77-e053-60c9-c646645e4f5b}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{906fb282-194e-4c01-1f81-3242f2551760}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -149,6 +149,9 @@
     </ScalarVariable>
     <ScalarVariable name="comp.length_scale" valueReference="7" description="Compensator's belief of the lengths (lever arms) relative to the truth" causality="parameter" variability="tunable">
       <Real min="0.1" max="10" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash_scale" valueReference="60" description="Compensator's belief of the reducers' backlash relative to the truth (0: it ignores the backlash, as the paper's does; 1: it adds half the play in the direction of each joint's gravity torque)" causality="parameter" variability="tunable">
+      <Real min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="traj.ripple_amplitude" valueReference="8" description="Scenario A: velocity ripple amplitude A added to the ripple joint, ω + A·sin(2πft)" causality="parameter" variability="tunable">
       <Real unit="rad/s" displayUnit="deg/s" min="0" max="1" start="0"/>
@@ -756,7 +759,7 @@
     <ScalarVariable name="servo[1].velocity_damping" valueReference="1133" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[1].deadband_compensation" valueReference="1134" description="Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[1].encoder_resolution" valueReference="1135" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -780,7 +783,7 @@
     <ScalarVariable name="servo[2].velocity_damping" valueReference="1233" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[2].deadband_compensation" valueReference="1234" description="Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[2].encoder_resolution" valueReference="1235" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -804,7 +807,7 @@
     <ScalarVariable name="servo[3].velocity_damping" valueReference="1333" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[3].deadband_compensation" valueReference="1334" description="Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[3].encoder_resolution" valueReference="1335" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -828,7 +831,7 @@
     <ScalarVariable name="servo[4].velocity_damping" valueReference="1433" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[4].deadband_compensation" valueReference="1434" description="Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[4].encoder_resolution" valueReference="1435" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -852,7 +855,7 @@
     <ScalarVariable name="servo[5].velocity_damping" valueReference="1533" description="Motor-velocity damping gain relative to the proportional gain" causality="parameter" variability="tunable">
       <Real unit="s" min="0" max="100" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command: the exact inverse of the valve deadband, signed by the raw command" causality="parameter" variability="tunable">
+    <ScalarVariable name="servo[5].deadband_compensation" valueReference="1534" description="Add the valve deadband to the command, signed by the raw command: the inverse of the deadband the servo believes in (deadband_belief times the valve's)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="servo[5].encoder_resolution" valueReference="1535" description="Encoder step, link-referred (0: ideal; negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -1227,7 +1230,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="271" dependencies=""/>
       <Unknown index="272" dependencies=""/>
       <Unknown index="273" dependencies=""/>
       <Unknown index="274" dependencies=""/>
@@ -1322,9 +1324,9 @@
       <Unknown index="363" dependencies=""/>
       <Unknown index="364" dependencies=""/>
       <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="271"/>
       <Unknown index="272"/>
       <Unknown index="273"/>
       <Unknown index="274"/>
@@ -1419,6 +1421,7 @@
       <Unknown index="363"/>
       <Unknown index="364"/>
       <Unknown index="365"/>
+      <Unknown index="366"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -76,6 +76,9 @@ pub struct Config {
     /// Compensator's belief of the lengths (lever arms) relative to the truth
     #[fmu(vr = 7, name = "comp.length_scale", tunable, min = BELIEF_SCALE_RANGE.0, max = BELIEF_SCALE_RANGE.1)]
     pub comp_length_scale: f64,
+    /// Compensator's belief of the reducers' backlash relative to the truth (0: it ignores the backlash, as the paper's does; 1: it adds half the play in the direction of each joint's gravity torque)
+    #[fmu(vr = 60, name = "comp.lash_scale", tunable, min = 0.0, max = 2.0)]
+    pub comp_lash_scale: f64,
     #[fmu(group, vr = 0, prefix = "traj.")]
     pub line: PaperLine,
     /// Values of the effect parameters left negative: 0 paper (no motor or joint friction beyond the reducers' efficiency, no backlash, no underlap, ideal encoder, exact deadband belief), 1 realistic (every effect at its documented value)
@@ -333,6 +336,7 @@ impl Default for Config {
             comp_stiffness_scale: 1.0,
             comp_mass_scale: 1.0,
             comp_length_scale: 1.0,
+            comp_lash_scale: 0.0,
             max_step: 0.0,
             tolerance: 0.0,
             atol_angle: DEFAULT_ATOL_ANGLE,

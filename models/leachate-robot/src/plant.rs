@@ -265,7 +265,12 @@ pub struct Plant {
     pub lash: Vec5,
     /// The resolved configuration's preset (0 paper, 1 realistic).
     pub preset: i32,
+    /// The backlash the compensator believes in (rad): `comp.lash_scale` × the true play.
+    pub lash_belief: Vec5,
 }
+
+/// The torque over which the backlash compensation turns from one flank to the other (N·m).
+pub const LASH_TORQUE: f64 = 20.0;
 
 /// State-only terms of the arm dynamics at one y.
 #[derive(Debug, Clone)]
@@ -378,6 +383,12 @@ impl Plant {
             c.comp_length_scale,
         )
         .map_err(|e| e.to_string())?;
+        if !(c.comp_lash_scale.is_finite() && (0.0..=2.0).contains(&c.comp_lash_scale)) {
+            return Err(format!(
+                "comp.lash_scale = {}: must be in [0, 2]",
+                c.comp_lash_scale
+            ));
+        }
         let compensation = Compensation::from_code(c.compensation)
             .ok_or_else(|| format!("compensation = {} (0…3)", c.compensation))?;
         let mode = TrajectoryMode::from_code(c.trajectory)
@@ -402,6 +413,7 @@ impl Plant {
             bearing: std::array::from_fn(|j| (c.joint_friction[j], c.joint_stiction[j])),
             lash: Vec5::from_column_slice(&c.joint_lash),
             preset: c.preset,
+            lash_belief: Vec5::from_column_slice(&c.joint_lash) * c.comp_lash_scale,
         })
     }
 
@@ -434,8 +446,27 @@ impl Plant {
     }
 
     fn set_point(&self, theta_d: &Vec5, force: &Vec3) -> (Vec5, Vec5) {
-        let comp = compensation_angles(self.compensation, &self.belief, theta_d, force);
+        let comp = self.with_lash(compensation_angles(
+            self.compensation,
+            &self.belief,
+            theta_d,
+            force,
+        ));
         (comp, theta_d + comp + self.offsets)
+    }
+
+    /// The compensation angles K̂⁻¹τ̂ with the backlash the compensator believes in
+    /// (`comp.lash_scale` × `joint[i].lash`): half the play in the direction of each joint's
+    /// compensated torque, `b̂/2·tanh(τ̂/τ₀)` with τ₀ = [`LASH_TORQUE`]. A joint whose torque is
+    /// below τ₀ (J1, which carries no gravity) has no flank to lean on and gets nothing.
+    fn with_lash(&self, comp: Vec5) -> Vec5 {
+        if self.lash_belief == Vec5::zeros() {
+            return comp;
+        }
+        Vec5::from_fn(|j, _| {
+            let tau = comp[j] * self.belief.stiffness[j];
+            comp[j] + 0.5 * self.lash_belief[j] * (tau / LASH_TORQUE).tanh()
+        })
     }
 
     /// The command at time t without its rate ([`Plant::command`] adds it), and the reference
@@ -473,6 +504,7 @@ impl Plant {
             kin.as_ref(),
             &inp.force,
         );
+        let comp = self.with_lash(comp);
         let theta_cmd = theta_d + comp + self.offsets;
         Ok((
             Command {

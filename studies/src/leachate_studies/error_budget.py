@@ -1,6 +1,7 @@
 """Error budget: the paper line's max |e| X/Y/Z (hydraulic actuators) for compensation 0–3,
 with the paper preset (no effect), each effect of the realistic preset switched on alone, and
-all of them together (the realistic preset). Writes error_budget.csv, error_budget.png (a bar
+all of them together (the realistic preset), and the realistic preset with the compensator
+told the backlash (``comp.lash_scale = 1``). Writes error_budget.csv, error_budget.png (a bar
 chart per axis) and error_budget.jsonl.
 
 An effect is a set of FMU parameters (EFFECTS). A case sets ``preset = 1`` and gives every
@@ -30,7 +31,7 @@ EFFECTS = {
     "encoder": _each("servo[{i}].{n}", ["encoder_resolution"], 0.0),
     "deadband belief": _each("servo[{i}].{n}", ["deadband_belief"], 1.0),
 }
-ROWS = ["paper", *EFFECTS, "realistic"]
+ROWS = ["paper", *EFFECTS, "realistic", "realistic, lash-compensated"]
 COMPENSATIONS = (0, 1, 2, 3)
 
 
@@ -39,6 +40,8 @@ def params_for(row: str, compensation: int) -> dict:
     p = {"hydraulics": True, "compensation": compensation, "preset": 1}
     if row == "realistic":
         return p
+    if row == "realistic, lash-compensated":
+        return {**p, "comp.lash_scale": 1.0}
     for name, pars in EFFECTS.items():
         if name != row:
             p.update(pars)
@@ -63,10 +66,10 @@ def main(argv=None):
     out = pathlib.Path(a.out)
     write_csv(out / "error_budget.csv", ["effect", "compensation", "max_e_x_mm", "max_e_y_mm", "max_e_z_mm"], rows)
     print("max |e| X / Y / Z (mm) on the paper line, hydraulic actuators")
-    print(f"{'effect':<16}" + "".join(f"{'compensation ' + str(c):>24}" for c in COMPENSATIONS))
+    print(f"{'effect':<28}" + "".join(f"{'compensation ' + str(c):>24}" for c in COMPENSATIONS))
     for row in ROWS:
         cells = [table.get((row, c)) for c in COMPENSATIONS]
-        print(f"{row:<16}" + "".join(f"{'%.3f / %.3f / %.3f' % tuple(v):>24}" if v else f"{'failed':>24}"
+        print(f"{row:<28}" + "".join(f"{'%.3f / %.3f / %.3f' % tuple(v):>24}" if v else f"{'failed':>24}"
                                      for v in cells))
     import matplotlib
     matplotlib.use("Agg")
@@ -86,7 +89,7 @@ def main(argv=None):
     axes[0].legend(fontsize=8, ncol=4)
     axes[0].set_title("Error budget: the paper line with each effect alone and all together")
     axes[-1].set_xticks(x)
-    axes[-1].set_xticklabels(ROWS, rotation=20)
+    axes[-1].set_xticklabels([r.replace(", ", ",\n") for r in ROWS], rotation=20)
     fig.tight_layout()
     fig.savefig(out / "error_budget.png", dpi=100)
     plt.close(fig)
