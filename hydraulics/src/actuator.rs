@@ -61,7 +61,7 @@
 //! With p_A + p_B = p_s + p_t (the symmetric state a matched valve keeps) the load pressure
 //! obeys the single-pressure model `(V_t/4β)·ṗ_L = Q_L − D_m·N·ω − C_tm·p_L` with
 //! `Q_L = Q_N·x·rsqrt((p_s − p_t − sgn(x)·p_L)/Δp_N)`; the tests check this equivalence.
-use crate::valve::{deadband, deadband_slope, regularized_sqrt, regularized_sqrt_slope};
+use crate::valve::{deadband, deadband_slope, ramp, regularized_sqrt, regularized_sqrt_slope};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -327,17 +327,6 @@ pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64
     (level * sw, dlevel * sw + level * dsw)
 }
 
-/// The C¹ ramp: 0 for x ≤ 0, x²/2ε up to ε, x − ε/2 beyond; and its slope.
-fn ramp(x: f64, eps: f64) -> (f64, f64) {
-    if x <= 0.0 {
-        (0.0, 0.0)
-    } else if x < eps {
-        (0.5 * x * x / eps, x / eps)
-    } else {
-        (x - 0.5 * eps, 1.0)
-    }
-}
-
 /// Everything the right-hand side, its Jacobian and the power books share.
 struct Terms {
     u: f64,
@@ -544,11 +533,11 @@ impl Actuator {
         let eps = p.regularization;
         let pl = s.p_load();
         let g_r = p.rated_flow / p.relief_override;
-        let (r1, s1) = ramp(pl - p.relief_pressure, eps);
-        let (r2, s2) = ramp(-pl - p.relief_pressure, eps);
+        let (r1, s1) = ramp(pl - p.relief_pressure, eps).value_and_slope();
+        let (r2, s2) = ramp(-pl - p.relief_pressure, eps).value_and_slope();
         let g_m = p.rated_flow / p.makeup_drop;
-        let (ma, sma) = ramp(pt - s.p_a, eps);
-        let (mb, smb) = ramp(pt - s.p_b, eps);
+        let (ma, sma) = ramp(pt - s.p_a, eps).value_and_slope();
+        let (mb, smb) = ramp(pt - s.p_b, eps).value_and_slope();
         // mesh friction: (1 − η)·max(|D·p_L|, |τ_load/N|)·sw(ω)
         let tm = p.displacement * pl;
         let to = i.tau_load / p.ratio;

@@ -25,6 +25,59 @@ pub fn deadband_slope(u: f64, db: f64) -> f64 {
     }
 }
 
+/// The C¹ ramp of width ε at x: 0 for x ≤ 0, x²/2ε up to ε, x − ε/2 beyond. It is what a
+/// valve passes past its setting (relief, make-up: nothing below it, so its loss is never
+/// negative) and the rounded flank of a reducer's backlash.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ramp {
+    pub value: f64,
+    /// d/dx, d²/dx² and ∫₀ˣ of the ramp.
+    pub slope: f64,
+    pub curvature: f64,
+    pub integral: f64,
+}
+
+impl Ramp {
+    pub fn value_and_slope(&self) -> (f64, f64) {
+        (self.value, self.slope)
+    }
+}
+
+/// The [`Ramp`] of width `eps` at `x`.
+pub fn ramp(x: f64, eps: f64) -> Ramp {
+    if x <= 0.0 {
+        Ramp {
+            value: 0.0,
+            slope: 0.0,
+            curvature: 0.0,
+            integral: 0.0,
+        }
+    } else if x < eps {
+        Ramp {
+            value: 0.5 * x * x / eps,
+            slope: x / eps,
+            curvature: 1.0 / eps,
+            integral: x * x * x / (6.0 * eps),
+        }
+    } else {
+        Ramp {
+            value: x - 0.5 * eps,
+            slope: 1.0,
+            curvature: 0.0,
+            integral: 0.5 * x * x - 0.5 * eps * x + eps * eps / 6.0,
+        }
+    }
+}
+
+/// The x > 0 at which the ramp of width `eps` takes the value `y` > 0.
+pub fn ramp_inverse(y: f64, eps: f64) -> f64 {
+    if y < 0.5 * eps {
+        (2.0 * eps * y).sqrt()
+    } else {
+        y + 0.5 * eps
+    }
+}
+
 /// `Δp/(Δp² + δ²)^¼`: equals `sgn(Δp)·sqrt|Δp|` for |Δp| ≫ δ, is odd, smooth and has
 /// the bounded slope `δ^(−½)` at zero, so the right-hand side stays Lipschitz when the
 /// pressure drop across an orifice vanishes or reverses.
@@ -130,6 +183,38 @@ mod tests {
             assert!((fx - dx).abs() <= 1e-6 * dx.abs().max(1e-12), "{fx} {dx}");
             assert!((fp - dp).abs() <= 1e-5 * dp.abs().max(1e-18), "{fp} {dp}");
             assert!((fs - ds).abs() <= 1e-5 * ds.abs().max(1e-18), "{fs} {ds}");
+        }
+    }
+
+    #[test]
+    fn the_ramp_is_c1_its_integral_and_inverse_hold() {
+        let eps = 0.3;
+        let h = 1e-7;
+        for i in -10..=40 {
+            let x = 0.0123 + 0.02 * i as f64;
+            let r = ramp(x, eps);
+            let fd =
+                |f: fn(&Ramp) -> f64| (f(&ramp(x + h, eps)) - f(&ramp(x - h, eps))) / (2.0 * h);
+            assert!((fd(|r| r.value) - r.slope).abs() < 1e-6, "slope at {x}");
+            assert!(
+                (fd(|r| r.integral) - r.value).abs() < 1e-6,
+                "integral at {x}"
+            );
+            if x > 0.0 && (x - eps).abs() > 1e-3 {
+                assert!(
+                    (fd(|r| r.slope) - r.curvature).abs() < 1e-5,
+                    "curvature at {x}"
+                );
+                assert!(
+                    (ramp_inverse(r.value, eps) - x).abs() < 1e-12,
+                    "inverse at {x}"
+                );
+            }
+        }
+        // continuous value and slope where the pieces meet
+        for at in [0.0, eps] {
+            let (a, b) = (ramp(at - 1e-12, eps), ramp(at + 1e-12, eps));
+            assert!((a.value - b.value).abs() < 1e-11 && (a.slope - b.slope).abs() < 1e-10);
         }
     }
 

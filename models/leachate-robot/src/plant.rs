@@ -11,6 +11,7 @@
 //! State layout (50): q (0–4), q̇ (5–9), per joint j: x_v, p_A, p_B, ω, θ, z at 10 + 6j, then
 //! the energy integrals at 40–49 ([`energy`]).
 use crate::config::{Config, TrajectoryMode};
+use hydraulics::valve::{ramp, ramp_inverse};
 use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
 use manipulator::compensator::{
     compensation_angles, compensation_angles_from, needs_forward_pass, Compensation,
@@ -142,32 +143,14 @@ pub fn spring(k: f64, d: f64, lash: f64, delta: f64, slip: f64) -> Spring {
     }
     let eps = 0.25 * lash;
     // the rounding is centred on the flank, so that in contact the lost motion is the play
-    let x = delta.abs() - 0.5 * lash + 0.5 * eps;
+    let r = ramp(delta.abs() - 0.5 * lash + 0.5 * eps, eps);
     let sg = delta.signum();
-    // ramp, its slope and curvature, and its integral
-    let (r, r1, r2, integral) = if x <= 0.0 {
-        (0.0, 0.0, 0.0, 0.0)
-    } else if x < eps {
-        (
-            0.5 * x * x / eps,
-            x / eps,
-            1.0 / eps,
-            x * x * x / (6.0 * eps),
-        )
-    } else {
-        (
-            x - 0.5 * eps,
-            1.0,
-            0.0,
-            0.5 * x * x - 0.5 * eps * x + eps * eps / 6.0,
-        )
-    };
     Spring {
-        torque: k * sg * r + d * r1 * slip,
-        d_delta: k * r1 + d * slip * r2 * sg,
-        d_slip: d * r1,
-        loss: d * r1 * slip * slip,
-        energy: k * integral,
+        torque: k * sg * r.value + d * r.slope * slip,
+        d_delta: k * r.slope + d * slip * r.curvature * sg,
+        d_slip: d * r.slope,
+        loss: d * r.slope * slip * slip,
+        energy: k * r.integral,
     }
 }
 
@@ -183,13 +166,7 @@ pub fn deflection_for(k: f64, lash: f64, tau: f64) -> f64 {
         return 0.0;
     }
     let eps = 0.25 * lash;
-    let a = y.abs();
-    let x = if a < 0.5 * eps {
-        (2.0 * eps * a).sqrt()
-    } else {
-        a + 0.5 * eps
-    };
-    y.signum() * (0.5 * lash - 0.5 * eps + x)
+    y.signum() * (0.5 * lash - 0.5 * eps + ramp_inverse(y.abs(), eps))
 }
 
 /// Inputs held over a communication step (SI: N, Pa, K, rad, m), each an FMU input
