@@ -67,6 +67,38 @@ impl Default for ServoParams {
     }
 }
 
+impl ServoParams {
+    /// The sensing and gain-design parameters (the gains' own ranges are the FMU's): an
+    /// encoder step in [0, 0.01] rad, a deadband belief in [0, 3], and a design supply above
+    /// `tank_pressure` (or 0: the supply at initialisation).
+    pub fn validate(&self, tank_pressure: f64) -> Result<(), crate::ParamError> {
+        let bad = |name: &str, value: f64, why: &'static str| {
+            Err(crate::ParamError {
+                name: name.into(),
+                value,
+                why,
+            })
+        };
+        let r = self.encoder_resolution;
+        if !(r.is_finite() && (0.0..=0.01).contains(&r)) {
+            return bad("encoder_resolution", r, "must be in [0, 0.01] rad");
+        }
+        let b = self.deadband_belief;
+        if !(b.is_finite() && (0.0..=3.0).contains(&b)) {
+            return bad("deadband_belief", b, "must be in [0, 3]");
+        }
+        let p = self.design_supply;
+        if !(p.is_finite() && (p == 0.0 || p > tank_pressure)) {
+            return bad(
+                "design_supply",
+                p,
+                "must be above the tank pressure, or 0 for the supply at initialisation",
+            );
+        }
+        Ok(())
+    }
+}
+
 /// The servo's output and its slopes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ServoOutput {

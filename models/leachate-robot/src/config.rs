@@ -265,36 +265,38 @@ impl Config {
                 v
             }
         };
+        // a breakaway left to the preset follows a Coulomb level set by hand, at the preset's
+        // ratio (so a Coulomb friction of 0 switches that dry friction off)
+        let dry = |fc: f64, fs: f64, real_fc: f64, ratio: f64| {
+            let coulomb = pick(fc, 0.0, real_fc);
+            let breakaway = if fs < 0.0 && fc >= 0.0 {
+                fc * ratio
+            } else {
+                pick(fs, 0.0, real_fc * ratio)
+            };
+            (coulomb, breakaway)
+        };
         let mut c = self.clone();
         for j in 0..5 {
             let real = defaults::realistic(j + 1);
             let a = &mut c.actuators[j];
-            // a breakaway left to the preset follows a Coulomb level set by hand, at the
-            // preset's ratio (so a Coulomb friction of 0 switches the motor's dry friction off)
-            let ratio = real.stiction_torque / real.coulomb_torque;
-            let (fc, fs) = (
-                self.actuators[j].coulomb_torque,
-                self.actuators[j].stiction_torque,
+            (a.coulomb_torque, a.stiction_torque) = dry(
+                a.coulomb_torque,
+                a.stiction_torque,
+                real.coulomb_torque,
+                real.stiction_torque / real.coulomb_torque,
             );
-            a.coulomb_torque = pick(fc, 0.0, real.coulomb_torque);
-            a.stiction_torque = if fs < 0.0 && fc >= 0.0 {
-                fc * ratio
-            } else {
-                pick(fs, 0.0, real.stiction_torque)
-            };
             a.seal_friction = pick(a.seal_friction, 0.0, real.seal_friction);
             a.underlap = pick(a.underlap, 0.0, real.underlap);
             let s = &mut c.servos[j];
             s.encoder_resolution = pick(s.encoder_resolution, 0.0, presets::ENCODER_RESOLUTION);
             s.deadband_belief = pick(s.deadband_belief, 1.0, presets::DEADBAND_BELIEF);
-            let (fc, fs) = (self.joint_friction[j], self.joint_stiction[j]);
-            let real_fc = presets::JOINT_FRICTION[j];
-            c.joint_friction[j] = pick(fc, 0.0, real_fc);
-            c.joint_stiction[j] = if fs < 0.0 && fc >= 0.0 {
-                fc * presets::JOINT_BREAKAWAY_RATIO
-            } else {
-                pick(fs, 0.0, real_fc * presets::JOINT_BREAKAWAY_RATIO)
-            };
+            (c.joint_friction[j], c.joint_stiction[j]) = dry(
+                c.joint_friction[j],
+                c.joint_stiction[j],
+                presets::JOINT_FRICTION[j],
+                presets::JOINT_BREAKAWAY_RATIO,
+            );
             c.joint_lash[j] = pick(c.joint_lash[j], 0.0, presets::JOINT_LASH[j]);
         }
         Ok(c)

@@ -240,8 +240,6 @@ pub struct Plant {
     pub bearing: [(f64, f64); 5],
     /// The reducers' backlash (rad, the whole play).
     pub lash: Vec5,
-    /// The resolved configuration's preset (0 paper, 1 realistic).
-    pub preset: i32,
     /// The backlash the compensator believes in (rad): `comp.lash_scale` × the true play.
     pub lash_belief: Vec5,
 }
@@ -329,26 +327,9 @@ impl Plant {
             if !(lash.is_finite() && (0.0..=0.1).contains(&lash)) {
                 return Err(format!("joint[{n}].lash = {lash} rad: must be in [0, 0.1]"));
             }
-            let s = &c.servos[j];
-            if !(s.encoder_resolution.is_finite() && (0.0..=0.01).contains(&s.encoder_resolution)) {
-                return Err(format!(
-                    "servo[{n}].encoder_resolution = {} rad: must be in [0, 0.01]",
-                    s.encoder_resolution
-                ));
-            }
-            if !(s.deadband_belief.is_finite() && (0.0..=3.0).contains(&s.deadband_belief)) {
-                return Err(format!(
-                    "servo[{n}].deadband_belief = {}: must be in [0, 3]",
-                    s.deadband_belief
-                ));
-            }
-            let p_t = c.actuators[j].tank_pressure;
-            if !(s.design_supply.is_finite() && (s.design_supply == 0.0 || s.design_supply > p_t)) {
-                return Err(format!(
-                    "servo[{n}].design_supply = {} Pa: must be above the tank pressure ({p_t} Pa), or 0 for the supply at initialisation",
-                    s.design_supply
-                ));
-            }
+            c.servos[j]
+                .validate(c.actuators[j].tank_pressure)
+                .map_err(|e| format!("servo[{n}].{e}"))?;
         }
         let actuators: [Actuator; 5] = actuators.try_into().expect("five actuators");
         let servos =
@@ -389,7 +370,6 @@ impl Plant {
             tuned_supply: p_supply,
             bearing: std::array::from_fn(|j| (c.joint_friction[j], c.joint_stiction[j])),
             lash: Vec5::from_column_slice(&c.joint_lash),
-            preset: c.preset,
             lash_belief: Vec5::from_column_slice(&c.joint_lash) * c.comp_lash_scale,
         })
     }
