@@ -285,6 +285,43 @@ mod tests {
     }
 
     #[test]
+    fn bad_sensing_and_design_parameters_are_named() {
+        let ok = ServoParams::default();
+        assert_eq!(ok.validate(0.3e6), Ok(()));
+        let cases = [
+            (
+                "encoder_resolution",
+                ServoParams {
+                    encoder_resolution: -1.0,
+                    ..ok.clone()
+                },
+            ),
+            (
+                "deadband_belief",
+                ServoParams {
+                    deadband_belief: f64::NAN,
+                    ..ok.clone()
+                },
+            ),
+            (
+                "design_supply",
+                ServoParams {
+                    design_supply: 0.2e6,
+                    ..ok.clone()
+                },
+            ),
+        ];
+        for (name, p) in cases {
+            assert_eq!(p.validate(0.3e6).unwrap_err().name, name);
+        }
+        let retune = ServoParams {
+            design_supply: 0.0,
+            ..ok
+        };
+        assert_eq!(retune.validate(0.3e6), Ok(()));
+    }
+
+    #[test]
     fn servo_slopes_match_finite_differences_including_zero_command() {
         for comp in [true, false] {
             let a = Actuator::new(defaults::joint(1)).unwrap();
