@@ -652,12 +652,13 @@ impl Plant {
         let mut jm = Jmat::zeros();
         let stops = self.stops(&q, &qd);
         let springs = self.springs(&q, &qd, &theta, &omega, k_spring);
+        let d_bearing: [f64; 5] = std::array::from_fn(|j| self.bearing_friction(j, qd[j]).1);
         for i in 0..5 {
             jm[(i, 5 + i)] = 1.0;
             for j in 0..5 {
-                let d_bearing = self.bearing_friction(j, qd[j]).1;
                 jm[(5 + i, j)] = minv[(i, j)] * (stops[j].d_q - springs[j].d_delta);
-                jm[(5 + i, 5 + j)] = minv[(i, j)] * (stops[j].d_qd - springs[j].d_slip - d_bearing);
+                jm[(5 + i, 5 + j)] =
+                    minv[(i, j)] * (stops[j].d_qd - springs[j].d_slip - d_bearing[j]);
             }
         }
         if !self.hydraulics {

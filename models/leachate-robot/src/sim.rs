@@ -853,17 +853,20 @@ impl Simulator {
             // continuous; the stiffness, and without hydraulics the motor side, may jump)
             let k_new = self.plant.stiffness(inp.temperature);
             let p = &self.plant;
-            let before = p.elastic(&self.y, &self.cmd, &self.k_used);
-            // with hydraulics the motor side is a state: only the stiffness can jump
-            let after = if p.hydraulics {
-                p.elastic(&self.y, &self.cmd, &k_new)
-            } else {
-                let cmd = p.command(t, &self.held, inp).map_err(StepError::Failed)?;
-                restart_cmd = Some(cmd);
-                p.elastic(&self.y, &cmd, &k_new)
-            };
-            self.input_work += after - before;
-            self.k_used = k_new;
+            // with hydraulics the motor side is a state: only the stiffness can jump, and an
+            // input step that leaves it (any but the temperature's) does no work
+            if !p.hydraulics || k_new != self.k_used {
+                let before = p.elastic(&self.y, &self.cmd, &self.k_used);
+                let after = if p.hydraulics {
+                    p.elastic(&self.y, &self.cmd, &k_new)
+                } else {
+                    let cmd = p.command(t, &self.held, inp).map_err(StepError::Failed)?;
+                    restart_cmd = Some(cmd);
+                    p.elastic(&self.y, &cmd, &k_new)
+                };
+                self.input_work += after - before;
+                self.k_used = k_new;
+            }
         }
         let t1 = t + h;
         let plant = self.plant.clone();
