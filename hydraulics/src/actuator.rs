@@ -47,9 +47,10 @@
 //! both chambers) and the flow gain about the null doubles. x_u = 0 is the critical centre.
 //! The dry friction is regularised over ω_d ([`friction_torque`]): an error-controlled
 //! integrator can follow it, and at rest it holds nothing (the servo's integrator holds
-//! the joint instead). A load below breakaway does not stick but creeps, at about
-//! ω_d·τ/F_s (10⁻⁴ rad/s by default: 0.35 °/min); a smaller ω_d creeps less and costs
-//! more integration steps at every reversal.
+//! the joint instead). A load τ below breakaway does not stick but creeps, where the
+//! friction F_s·ω/sqrt(ω² + ω_d²) carries it: at ω_d·s/sqrt(1 − s²) with s = τ/F_s, below
+//! ω_d (10⁻⁴ rad/s by default, 0.34 °/min) for loads up to 70 % of breakaway; a smaller ω_d
+//! creeps less and costs more integration steps at every reversal.
 //! `ramp` is the C¹ ramp (0 below 0, x²/2ε up to ε = δ, x − ε/2 above). The mesh friction is
 //! four-quadrant: when the motor drives the load (motoring) the larger torque is the
 //! motor's and the load receives η·D_m·p_L; when the load drives the motor (lowering, or

@@ -84,7 +84,7 @@ pub struct Stored {
     pub kinetic: f64,
     /// Gravity, Σ m·g0·z.
     pub potential: f64,
-    /// The joint springs ½K(θ − q)² and the end stops.
+    /// The joint springs (½K(θ − q)², or k·∫dz with backlash) and the end stops.
     pub elastic: f64,
     /// The oil's compression energy.
     pub oil: f64,
@@ -731,7 +731,7 @@ impl Plant {
         s
     }
 
-    /// The energy in the joint springs ½K(θ − q)² and the end stops (J): the part of
+    /// The energy in the joint springs ([`spring`]) and the end stops (J): the part of
     /// [`Plant::stored`] an input step can change, without its mass matrix and forward pass.
     pub fn elastic(&self, y: &Y, cmd: &Command, k_spring: &Vec5) -> f64 {
         let q = Vec5::from_fn(|i, _| y[i]);
