@@ -69,6 +69,8 @@ pub struct Simulator {
     pub sample_period: f64,
     #[serde(skip)]
     lu: LuCache,
+    #[serde(skip)]
+    stored_cache: StoredCache,
 }
 
 /// Internal steps one doStep may take before it is discarded (≈ 2 s of compute): a
@@ -292,6 +294,26 @@ impl std::fmt::Debug for LuCache {
 }
 
 impl PartialEq for LuCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// The stored energy of the last state it was asked for, keyed by everything
+/// [`Plant::stored`] reads from the simulator (the state, the motor-side command, the
+/// stiffnesses), so that the energy outputs read at one communication point make one forward
+/// pass and mass matrix, not four. A cache: not part of the serialised state or of equality;
+/// emptied when the plant is replaced.
+#[derive(Clone, Default)]
+struct StoredCache(std::cell::Cell<Option<(Y, Vec5, Vec5, Stored)>>);
+
+impl std::fmt::Debug for StoredCache {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "StoredCache(filled: {})", self.0.get().is_some())
+    }
+}
+
+impl PartialEq for StoredCache {
     fn eq(&self, _: &Self) -> bool {
         true
     }
@@ -571,6 +593,7 @@ impl Simulator {
             ahead: None,
             sample_period: config.error_sample_period,
             lu: LuCache::default(),
+            stored_cache: StoredCache::default(),
         };
         s.track_error();
         Ok(s)
@@ -587,6 +610,7 @@ impl Simulator {
     /// the old one is dropped and the integration restarts.
     pub fn set_plant(&mut self, plant: Plant) {
         self.plant = Arc::new(plant);
+        self.stored_cache = StoredCache::default();
         self.restart();
     }
 
@@ -730,7 +754,15 @@ impl Simulator {
 
     /// The energy stored now (J): one forward pass and mass matrix.
     pub fn stored_now(&self) -> Stored {
-        self.plant.stored(&self.y, &self.cmd, &self.k_used)
+        let key = (self.y, self.cmd.theta_cmd, self.k_used);
+        if let Some((y, theta, k, stored)) = self.stored_cache.0.get() {
+            if (y, theta, k) == key {
+                return stored;
+            }
+        }
+        let stored = self.plant.stored(&self.y, &self.cmd, &self.k_used);
+        self.stored_cache.0.set(Some((key.0, key.1, key.2, stored)));
+        stored
     }
 
     /// The books' balance with the stored energy `stored` of the current state.

@@ -126,3 +126,28 @@ fn the_books_hold_through_a_supply_failure_and_with_ideal_actuators() {
     let sim = Simulator::new(&ideal.config, &ideal.inputs, 7.0).unwrap();
     check(&sim, &sim.y, &ideal.inputs, "ideal actuators");
 }
+
+#[test]
+fn the_stored_energy_read_twice_is_the_state_s_and_follows_it() {
+    // Simulator::stored_now caches the last state's stored energy for the four outputs that
+    // read it: it must be the plant's for the current state after every step, and a new
+    // plant (a tunable parameter changed) must not see the old one's
+    let m = LeachateRobot::new();
+    let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
+    let fresh = |s: &Simulator| s.plant.stored(&s.y, &s.cmd, &s.k_used);
+    let mut t = 0.0;
+    for _ in 0..5 {
+        sim.step(t, 0.5, &m.inputs).unwrap();
+        t += 0.5;
+        assert_eq!(sim.stored_now(), fresh(&sim));
+        assert_eq!(sim.stored_now(), fresh(&sim), "read again");
+    }
+    let before = sim.stored_now();
+    let mut heavier = m.config.clone();
+    heavier.robot.masses[5].mass *= 2.0;
+    let mut plant = leachate_robot::plant::Plant::new(&heavier, sim.plant.tuned_supply).unwrap();
+    plant.offsets = sim.plant.offsets;
+    sim.set_plant(plant);
+    assert_eq!(sim.stored_now(), fresh(&sim));
+    assert_ne!(sim.stored_now().potential, before.potential);
+}
