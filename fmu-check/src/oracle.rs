@@ -60,6 +60,72 @@ pub fn allowed(f: Func, s: Ls) -> bool {
     }
 }
 
+/// The Model Exchange states (FMI 2.0.4 §3.2.3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MeLs {
+    Instantiated,
+    Init,
+    Event,
+    Continuous,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The functions of the Model Exchange table, grouped by row.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MeFunc {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInit,
+    ExitInit,
+    Terminate,
+    Reset,
+    Get,
+    SetReal,
+    /// fmi2SetInteger, fmi2SetBoolean, fmi2SetString
+    SetOther,
+    State,
+    DirectionalDerivative,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// fmi2GetEventIndicators, fmi2GetContinuousStates
+    GetStatesOrIndicators,
+    GetDerivatives,
+    GetNominals,
+    /// Co-Simulation's own functions (doStep, the status queries, the input and
+    /// output derivatives): never allowed in a Model Exchange instance.
+    CoSimulationOnly,
+}
+
+/// The standard's Model Exchange table of allowed calls (FMI 2.0.4 §3.2.3).
+pub fn allowed_me(f: MeFunc, s: MeLs) -> bool {
+    use MeLs::*;
+    let after_init = matches!(s, Event | Continuous | Terminated | Error);
+    match f {
+        MeFunc::SetDebugLogging | MeFunc::Reset => s != Fatal,
+        MeFunc::SetupExperiment | MeFunc::EnterInit => s == Instantiated,
+        MeFunc::ExitInit => s == Init,
+        MeFunc::Terminate => matches!(s, Event | Continuous | Error),
+        MeFunc::Get | MeFunc::DirectionalDerivative | MeFunc::GetStatesOrIndicators => {
+            s == Init || after_init
+        }
+        MeFunc::SetReal => matches!(s, Instantiated | Init | Event | Continuous),
+        MeFunc::SetOther => matches!(s, Instantiated | Init | Event),
+        MeFunc::State => s != Fatal,
+        MeFunc::EnterEventMode | MeFunc::SetTime => matches!(s, Event | Continuous),
+        MeFunc::NewDiscreteStates | MeFunc::EnterContinuousTimeMode => s == Event,
+        MeFunc::CompletedIntegratorStep | MeFunc::SetContinuousStates => s == Continuous,
+        MeFunc::GetDerivatives => after_init,
+        MeFunc::GetNominals => s == Instantiated || after_init,
+        MeFunc::CoSimulationOnly => false,
+    }
+}
+
 /// One life-cycle configuration: state, time, stop time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Cfg {

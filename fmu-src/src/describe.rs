@@ -26,6 +26,20 @@ pub fn capabilities(model_identifier: &str, directional_derivatives: bool) -> Co
     }
 }
 
+/// The Model Exchange flags this exporter states for a model with a continuous-time form.
+pub fn model_exchange_capabilities(model_identifier: &str, directional: bool) -> ModelExchange {
+    ModelExchange {
+        model_identifier: model_identifier.to_string(),
+        needs_execution_tool: false,
+        completed_integrator_step_not_needed: false,
+        can_be_instantiated_only_once_per_process: false,
+        can_not_use_memory_management_functions: true,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: directional,
+    }
+}
+
 /// The description of `M` with the GUID field left empty.
 fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescription, String> {
     let info = M::info();
@@ -154,6 +168,14 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
             .collect(),
     });
 
+    let me = M::MODEL_EXCHANGE;
+    if !me && (table.state_count() > 0 || M::EVENT_INDICATORS > 0) {
+        return Err(
+            "the table declares continuous states, or the model event indicators, but FmuModel::MODEL_EXCHANGE is false"
+                .into(),
+        );
+    }
+    let in_state_vector = |vr: u32| table.state_index(vr).or(table.derivative_index(vr));
     let mut variables = Vec::with_capacity(table.len());
     let mut outputs = Vec::new();
     let mut initial_unknowns = Vec::new();
@@ -168,18 +190,33 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
         })?;
         let initial = v.initial.or(default_initial);
         let with_start = needs_start(v.causality, initial);
-        variables.push(scalar_variable(v, &fresh, with_start));
+        let mut sv = scalar_variable(v, &fresh, with_start);
+        if let (Some(state), VariableKind::Real(r)) = (v.derivative_of, &mut sv.kind) {
+            r.derivative = index.get(&state).copied();
+        }
+        variables.push(sv);
         let idx = i as u32 + 1;
         if v.causality == Causality::Output {
+            // in Model Exchange an output depends on states besides the inputs it feeds
+            // through; Co-Simulation hosts read the inputs among them
+            let deps = match (me && table.state_count() > 0, &v.output_deps, &v.state_deps) {
+                (false, d, _) => d.clone(),
+                (true, Deps::Only(a), Some(Deps::Only(b))) => {
+                    Deps::Only(a.iter().chain(b).copied().collect())
+                }
+                (true, _, _) => Deps::All,
+            };
             outputs.push(Unknown {
                 index: idx,
-                dependencies: deps_text(&v.name, &v.output_deps)?,
+                dependencies: deps_text(&v.name, &dedup(deps))?,
                 dependencies_kind: None,
             });
         }
         let is_initial_unknown = (v.causality == Causality::Output
             && matches!(initial, Some(Initial::Approx) | Some(Initial::Calculated)))
-            || v.causality == Causality::CalculatedParameter;
+            || v.causality == Causality::CalculatedParameter
+            || (in_state_vector(v.vr).is_some()
+                && matches!(initial, Some(Initial::Approx) | Some(Initial::Calculated)));
         if is_initial_unknown {
             initial_unknowns.push(Unknown {
                 index: idx,
@@ -187,6 +224,15 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
                 dependencies_kind: None,
             });
         }
+    }
+
+    let mut derivatives = Vec::with_capacity(table.state_count());
+    for (_, d) in table.states() {
+        derivatives.push(Unknown {
+            index: index[&d.vr],
+            dependencies: deps_text(&d.name, &dedup(d.state_deps.clone().unwrap_or(Deps::All)))?,
+            dependencies_kind: None,
+        });
     }
 
     Ok(ModelDescription {
@@ -203,7 +249,10 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
             env!("CARGO_PKG_VERSION")
         )),
         variable_naming_convention: Some("structured".into()),
-        number_of_event_indicators: Some(0),
+        number_of_event_indicators: Some(M::EVENT_INDICATORS as u32),
+        model_exchange: me.then(|| {
+            model_exchange_capabilities(info.model_identifier, M::PROVIDES_STATE_JACOBIAN)
+        }),
         co_simulation: capabilities(info.model_identifier, M::PROVIDES_DIRECTIONAL_DERIVATIVE),
         unit_definitions,
         type_definitions,
@@ -227,12 +276,26 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
         model_variables: ModelVariables { variables },
         model_structure: ModelStructure {
             outputs: (!outputs.is_empty()).then_some(UnknownList { unknowns: outputs }),
-            derivatives: None,
+            derivatives: (!derivatives.is_empty()).then_some(UnknownList {
+                unknowns: derivatives,
+            }),
             initial_unknowns: (!initial_unknowns.is_empty()).then_some(UnknownList {
                 unknowns: initial_unknowns,
             }),
         },
     })
+}
+
+/// A dependency list without repeats (sorted when written).
+fn dedup(d: Deps) -> Deps {
+    match d {
+        Deps::All => Deps::All,
+        Deps::Only(mut v) => {
+            v.sort_unstable();
+            v.dedup();
+            Deps::Only(v)
+        }
+    }
 }
 
 fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVariable {
@@ -246,6 +309,7 @@ fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVar
             max: v.max.map(XsDouble),
             nominal: v.nominal.map(XsDouble),
             start: with_start.then(|| XsDouble(get(fresh))),
+            derivative: None,
         }),
         Access::Integer(get, _) => VariableKind::Integer(IntegerVariable {
             quantity: None,

@@ -5,12 +5,14 @@
 //! state, validates its arguments completely before changing anything (a refused call
 //! loses nothing), and reports through the instance's logger.
 use crate::describe::guid_with;
-use crate::model::{FmuModel, Log, ModelError, Status, StepEnd};
+use crate::model::{EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
 use crate::state::{self, Snapshot};
 use crate::variables::{Access, BaseType, TableHandle, Variable, VariableTable};
 use model_description::{Causality, Variability};
 
-/// The FMI 2.0 CS states (FMI 2.0 §4.2.4), as bits so that a function's allowed set is a mask.
+/// The life-cycle states of an instance, as bits so that a function's allowed set is a
+/// mask: Co-Simulation's (FMI 2.0 §4.2.4) and Model Exchange's (§3.2.3). The names are
+/// FMI 2.0's; FMI 3.0's states map onto the same set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[repr(u16)]
 pub enum FmiState {
@@ -23,11 +25,30 @@ pub enum FmiState {
     Terminated = 64,
     Error = 128,
     Fatal = 256,
+    EventMode = 512,
+    ContinuousTimeMode = 1024,
+}
+
+/// Which interface an instance was instantiated for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "Co-Simulation",
+            Interface::ModelExchange => "Model Exchange",
+        }
+    }
 }
 
 pub mod mask {
     use super::FmiState as S;
-    pub const ANY: u16 = 0x1ff;
+    pub const NONE: u16 = 0;
+    pub const ANY: u16 = 0x7ff;
     pub const NOT_FATAL: u16 = ANY & !(S::Fatal as u16);
     pub const INSTANTIATED: u16 = S::Instantiated as u16;
     pub const INIT: u16 = S::InitializationMode as u16;
@@ -48,13 +69,25 @@ pub mod mask {
         | S::StepFailed as u16
         | S::Terminated as u16;
     pub const OUTPUT_DERIVATIVES: u16 = AFTER_STEP;
+    // Model Exchange
+    pub const EVENT: u16 = S::EventMode as u16;
+    pub const CONTINUOUS: u16 = S::ContinuousTimeMode as u16;
+    pub const EVENT_OR_CONTINUOUS: u16 = EVENT | CONTINUOUS;
+    pub const ME_AFTER_INIT: u16 = EVENT | CONTINUOUS | S::Terminated as u16 | S::Error as u16;
+    pub const ME_GET: u16 = INIT | ME_AFTER_INIT;
+    pub const ME_SET_REAL: u16 = INSTANTIATED | INIT | EVENT | CONTINUOUS;
+    pub const ME_SET: u16 = INSTANTIATED | INIT | EVENT;
+    pub const ME_STATE: u16 = INSTANTIATED | ME_GET;
+    pub const ME_TERMINATE: u16 = EVENT | CONTINUOUS | S::Error as u16;
+    pub const ME_NOMINALS: u16 = INSTANTIATED | ME_AFTER_INIT;
 }
 
-/// The FMI 2.0 CS functions the state machine restricts, and the one table of the states
-/// each is allowed in (FMI 2.0 §4.2.4, the Co-Simulation state diagram): the glue's checks
+/// The FMI 2.0 functions the state machine restricts, and the one table of the states
+/// each is allowed in, per interface (FMI 2.0 §4.2.4 for Co-Simulation, §3.2.3 for Model
+/// Exchange; 0: not a function of that interface): the glue's checks
 /// (`Instance::allowed`) and the C ABI read it from here.
 macro_rules! fmi2_functions {
-    ($($variant:ident $name:literal $states:ident,)*) => {
+    ($($variant:ident $name:literal $cs:ident $me:ident,)*) => {
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
         pub enum Fmi2Fn {
             $($variant,)*
@@ -71,10 +104,16 @@ macro_rules! fmi2_functions {
                 }
             }
 
-            /// The states it is allowed in, as a mask of [`FmiState`] bits.
+            /// The Co-Simulation states it is allowed in, as a mask of [`FmiState`] bits.
             pub const fn states(self) -> u16 {
-                match self {
-                    $(Fmi2Fn::$variant => mask::$states,)*
+                self.states_in(Interface::CoSimulation)
+            }
+
+            /// The states of `interface` it is allowed in (0: not one of its functions).
+            pub const fn states_in(self, interface: Interface) -> u16 {
+                match (self, interface) {
+                    $((Fmi2Fn::$variant, Interface::CoSimulation) => mask::$cs,)*
+                    $((Fmi2Fn::$variant, Interface::ModelExchange) => mask::$me,)*
                 }
             }
         }
@@ -82,36 +121,46 @@ macro_rules! fmi2_functions {
 }
 
 fmi2_functions! {
-    SetDebugLogging "fmi2SetDebugLogging" NOT_FATAL,
-    SetupExperiment "fmi2SetupExperiment" INSTANTIATED,
-    EnterInitializationMode "fmi2EnterInitializationMode" INSTANTIATED,
-    ExitInitializationMode "fmi2ExitInitializationMode" INIT,
-    Terminate "fmi2Terminate" TERMINATE,
-    Reset "fmi2Reset" NOT_FATAL,
-    GetReal "fmi2GetReal" GET,
-    GetInteger "fmi2GetInteger" GET,
-    GetBoolean "fmi2GetBoolean" GET,
-    GetString "fmi2GetString" GET,
-    SetReal "fmi2SetReal" SET,
-    SetInteger "fmi2SetInteger" SET,
-    SetBoolean "fmi2SetBoolean" SET,
-    SetString "fmi2SetString" SET,
-    GetFmuState "fmi2GetFMUstate" STATE,
-    SetFmuState "fmi2SetFMUstate" STATE,
-    FreeFmuState "fmi2FreeFMUstate" STATE,
-    SerializedFmuStateSize "fmi2SerializedFMUstateSize" STATE,
-    SerializeFmuState "fmi2SerializeFMUstate" STATE,
-    DeSerializeFmuState "fmi2DeSerializeFMUstate" STATE,
-    GetDirectionalDerivative "fmi2GetDirectionalDerivative" GET,
-    SetRealInputDerivatives "fmi2SetRealInputDerivatives" SET,
-    GetRealOutputDerivatives "fmi2GetRealOutputDerivatives" OUTPUT_DERIVATIVES,
-    DoStep "fmi2DoStep" STEP_COMPLETE,
-    CancelStep "fmi2CancelStep" STEP_IN_PROGRESS,
-    GetStatus "fmi2GetStatus" STATUS,
-    GetRealStatus "fmi2GetRealStatus" STATUS,
-    GetIntegerStatus "fmi2GetIntegerStatus" STATUS,
-    GetBooleanStatus "fmi2GetBooleanStatus" STATUS,
-    GetStringStatus "fmi2GetStringStatus" STATUS,
+    SetDebugLogging "fmi2SetDebugLogging" NOT_FATAL NOT_FATAL,
+    SetupExperiment "fmi2SetupExperiment" INSTANTIATED INSTANTIATED,
+    EnterInitializationMode "fmi2EnterInitializationMode" INSTANTIATED INSTANTIATED,
+    ExitInitializationMode "fmi2ExitInitializationMode" INIT INIT,
+    Terminate "fmi2Terminate" TERMINATE ME_TERMINATE,
+    Reset "fmi2Reset" NOT_FATAL NOT_FATAL,
+    GetReal "fmi2GetReal" GET ME_GET,
+    GetInteger "fmi2GetInteger" GET ME_GET,
+    GetBoolean "fmi2GetBoolean" GET ME_GET,
+    GetString "fmi2GetString" GET ME_GET,
+    SetReal "fmi2SetReal" SET ME_SET_REAL,
+    SetInteger "fmi2SetInteger" SET ME_SET,
+    SetBoolean "fmi2SetBoolean" SET ME_SET,
+    SetString "fmi2SetString" SET ME_SET,
+    GetFmuState "fmi2GetFMUstate" STATE ME_STATE,
+    SetFmuState "fmi2SetFMUstate" STATE ME_STATE,
+    FreeFmuState "fmi2FreeFMUstate" STATE ME_STATE,
+    SerializedFmuStateSize "fmi2SerializedFMUstateSize" STATE ME_STATE,
+    SerializeFmuState "fmi2SerializeFMUstate" STATE ME_STATE,
+    DeSerializeFmuState "fmi2DeSerializeFMUstate" STATE ME_STATE,
+    GetDirectionalDerivative "fmi2GetDirectionalDerivative" GET ME_GET,
+    SetRealInputDerivatives "fmi2SetRealInputDerivatives" SET NONE,
+    GetRealOutputDerivatives "fmi2GetRealOutputDerivatives" OUTPUT_DERIVATIVES NONE,
+    DoStep "fmi2DoStep" STEP_COMPLETE NONE,
+    CancelStep "fmi2CancelStep" STEP_IN_PROGRESS NONE,
+    GetStatus "fmi2GetStatus" STATUS NONE,
+    GetRealStatus "fmi2GetRealStatus" STATUS NONE,
+    GetIntegerStatus "fmi2GetIntegerStatus" STATUS NONE,
+    GetBooleanStatus "fmi2GetBooleanStatus" STATUS NONE,
+    GetStringStatus "fmi2GetStringStatus" STATUS NONE,
+    EnterEventMode "fmi2EnterEventMode" NONE EVENT_OR_CONTINUOUS,
+    NewDiscreteStates "fmi2NewDiscreteStates" NONE EVENT,
+    EnterContinuousTimeMode "fmi2EnterContinuousTimeMode" NONE EVENT,
+    CompletedIntegratorStep "fmi2CompletedIntegratorStep" NONE CONTINUOUS,
+    SetTime "fmi2SetTime" NONE EVENT_OR_CONTINUOUS,
+    SetContinuousStates "fmi2SetContinuousStates" NONE CONTINUOUS,
+    GetEventIndicators "fmi2GetEventIndicators" NONE ME_GET,
+    GetContinuousStates "fmi2GetContinuousStates" NONE ME_GET,
+    GetDerivatives "fmi2GetDerivatives" NONE ME_AFTER_INIT,
+    GetNominalsOfContinuousStates "fmi2GetNominalsOfContinuousStates" NONE ME_NOMINALS,
 }
 
 /// Where log lines go: the host's logger behind the FFI, or a closure in tests.
@@ -166,6 +215,10 @@ pub struct Instance<M: FmuModel> {
     pub(crate) guid: String,
     pub(crate) tag: [u8; 16],
     table: TableHandle<M>,
+    /// Co-Simulation or Model Exchange, fixed at instantiation.
+    pub(crate) interface: Interface,
+    /// Model Exchange: time, states or inputs changed since the model last evaluated.
+    pub(crate) me_dirty: bool,
 }
 
 /// Simulation time: start + accumulated steps, summed with Kahan compensation so a long
@@ -229,12 +282,17 @@ impl<M: FmuModel> Instance<M> {
                 ));
             }
         }
-        if !is_cosimulation {
+        if !is_cosimulation && !M::MODEL_EXCHANGE {
             return Err(format!(
                 "fmi2Instantiate: {} supports Co-Simulation only (fmuType = fmi2CoSimulation)",
                 M::info().model_identifier
             ));
         }
+        let interface = if is_cosimulation {
+            Interface::CoSimulation
+        } else {
+            Interface::ModelExchange
+        };
         let table = TableHandle::acquire(M::table_cache(), M::build_table);
         let expected = guid_with::<M>(&table);
         if guid_given != expected {
@@ -263,7 +321,14 @@ impl<M: FmuModel> Instance<M> {
             tag: state::tag_of(&expected),
             guid: expected,
             table,
+            interface,
+            me_dirty: true,
         })
+    }
+
+    /// The interface this instance was instantiated for.
+    pub fn interface(&self) -> Interface {
+        self.interface
     }
 
     pub fn name(&self) -> &str {
@@ -337,10 +402,20 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states`]).
+    /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states_in`]).
     pub fn allowed(&mut self, func: Fmi2Fn) -> Result<(), Res> {
-        if self.state as u16 & func.states() != 0 {
+        let states = func.states_in(self.interface);
+        if self.state as u16 & states != 0 {
             Ok(())
+        } else if states == 0 {
+            let i = self.interface.name();
+            Err(self.fail(
+                Status::Error,
+                &format!(
+                    "{}: not a function of {i}, which this instance was instantiated for",
+                    func.name()
+                ),
+            ))
         } else {
             let st = self.state;
             Err(self.fail(
@@ -461,6 +536,30 @@ impl<M: FmuModel> Instance<M> {
                 return Err(self.model_failed(func, &e, false));
             }
             self.init_dirty = false;
+            self.me_dirty = true;
+        }
+        Ok(())
+    }
+
+    /// Model Exchange: initialises if needed, then lets the model evaluate at the current
+    /// time, states and inputs if any of them changed. A failed evaluation is the error
+    /// state (the host may restore a state, reset or free the instance).
+    fn me_fresh(&mut self, func: &str) -> Result<(), Res> {
+        self.ensure_initialized(func)?;
+        if self.interface == Interface::ModelExchange && self.me_dirty {
+            let mut log = self.new_log();
+            let r = self.model.evaluate(self.clock.time, &mut log);
+            self.flush(log);
+            if let Err(e) = r {
+                if e.status() == Status::Fatal {
+                    self.state = FmiState::Fatal;
+                } else if self.state != FmiState::InitializationMode {
+                    self.state = FmiState::Error;
+                }
+                let st = e.status();
+                return Err(self.fail(st, &format!("{func}: {e}")));
+            }
+            self.me_dirty = false;
         }
         Ok(())
     }
@@ -469,13 +568,16 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(Fmi2Fn::ExitInitializationMode) {
             return s;
         }
-        if let Err(s) = self.ensure_initialized("fmi2ExitInitializationMode") {
+        if let Err(s) = self.me_fresh("fmi2ExitInitializationMode") {
             return s;
         }
         if let Some(bad) = first_non_finite_output(&self.table, &self.model) {
             return self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {bad}"));
         }
-        self.state = FmiState::StepComplete;
+        self.state = match self.interface {
+            Interface::CoSimulation => FmiState::StepComplete,
+            Interface::ModelExchange => FmiState::EventMode,
+        };
         Status::Ok
     }
 
@@ -497,6 +599,7 @@ impl<M: FmuModel> Instance<M> {
         self.init_dirty = true;
         self.terminate_requested = false;
         self.string_buffer.clear();
+        self.me_dirty = true;
         Status::Ok
     }
 
@@ -513,7 +616,7 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         let func = f.name();
-        if let Err(s) = self.ensure_initialized(func) {
+        if let Err(s) = self.me_fresh(func) {
             return s;
         }
         let table = self.table.shared();
@@ -576,6 +679,15 @@ impl<M: FmuModel> Instance<M> {
     /// Whether `v` may be set in the current state; `Err` carries the reason.
     fn settable(&self, v: &Variable<M>) -> Result<(), String> {
         match v.causality {
+            Causality::Input
+                if self.state == FmiState::ContinuousTimeMode
+                    && v.variability != Variability::Continuous =>
+            {
+                return Err(format!(
+                    "'{}' is a discrete input: in Model Exchange it can change in event mode only",
+                    v.name
+                ))
+            }
             Causality::Input => return Ok(()),
             Causality::Parameter => {}
             c => {
@@ -588,9 +700,13 @@ impl<M: FmuModel> Instance<M> {
         }
         match (self.state, v.variability) {
             (FmiState::Instantiated | FmiState::InitializationMode, _) => Ok(()),
-            (FmiState::StepComplete, Variability::Tunable) => Ok(()),
-            (FmiState::StepComplete, Variability::Fixed) => Err(format!(
+            (FmiState::StepComplete | FmiState::EventMode, Variability::Tunable) => Ok(()),
+            (FmiState::StepComplete | FmiState::EventMode, Variability::Fixed) => Err(format!(
                 "'{}' is a fixed parameter and cannot change after initialization",
+                v.name
+            )),
+            (FmiState::ContinuousTimeMode, _) => Err(format!(
+                "'{}' is a parameter: in Model Exchange it can change in event mode only",
                 v.name
             )),
             _ => Err(format!(
@@ -630,8 +746,9 @@ impl<M: FmuModel> Instance<M> {
             vars.push(v);
         }
         let parameters = vars.iter().any(|v| v.causality == Causality::Parameter);
+        self.me_dirty = true;
         match self.state {
-            FmiState::StepComplete if parameters => {
+            FmiState::StepComplete | FmiState::EventMode if parameters => {
                 let mut copy = self.model.clone();
                 for (v, &val) in vars.iter().zip(values) {
                     write(&v.access, &mut copy, val);
@@ -788,7 +905,9 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// fmi2GetDirectionalDerivative: dv_unknown = (∂unknowns/∂knowns)·dv_known at the
-    /// current state, from the model's partials over the declared direct dependencies.
+    /// current state, from the model's partials over the declared direct dependencies:
+    /// outputs by inputs and parameters ([`FmuModel::directional_derivative`]) and, in
+    /// Model Exchange, state derivatives by states ([`FmuModel::state_jacobian`]).
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],
@@ -800,7 +919,7 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(Fmi2Fn::GetDirectionalDerivative) {
             return s;
         }
-        if let Err(s) = self.ensure_initialized(F) {
+        if let Err(s) = self.me_fresh(F) {
             return s;
         }
         if let Some(bad) = dv_known.iter().find(|x| !x.is_finite()) {
@@ -809,51 +928,311 @@ impl<M: FmuModel> Instance<M> {
                 &format!("{F}: seed value {bad} is not finite"),
             );
         }
+        let me = self.interface == Interface::ModelExchange;
         let table = self.table.shared();
+        // knowns: inputs and parameters, and in Model Exchange the states
+        let mut state_known = Vec::with_capacity(knowns.len());
         for &k in knowns {
             match lookup(&table, F, k, BaseType::Real) {
                 Err(m) => return self.fail(Status::Error, &m),
+                Ok(_) if me && table.state_index(k).is_some() => {
+                    state_known.push(table.state_index(k))
+                }
                 Ok(v) if !matches!(v.causality, Causality::Input | Causality::Parameter) => {
+                    let what = if me {
+                        "an input, parameter or continuous state"
+                    } else {
+                        "an input or parameter"
+                    };
                     return self.fail(
                         Status::Error,
-                        &format!("{F}: known '{}' is not an input or parameter", v.name),
+                        &format!("{F}: known '{}' is not {what}", v.name),
                     );
                 }
-                Ok(_) => {}
+                Ok(_) => state_known.push(None),
             }
         }
+        let jacobian = if me && state_known.iter().any(Option::is_some) {
+            match self.model.state_jacobian() {
+                Some(j) if j.len() == table.state_count().pow(2) => Some(j),
+                _ => {
+                    return self.fail(
+                        Status::Error,
+                        &format!("{F}: ∂der(x)/∂x is not available from this model"),
+                    )
+                }
+            }
+        } else {
+            None
+        };
+        let n = table.state_count();
         let mut result = vec![0.0; unknowns.len()];
         for (r, &u) in result.iter_mut().zip(unknowns) {
             let v = match lookup(&table, F, u, BaseType::Real) {
                 Err(m) => return self.fail(Status::Error, &m),
-                Ok(v) if v.causality != Causality::Output => {
-                    return self.fail(
-                        Status::Error,
-                        &format!("{F}: unknown '{}' is not an output", v.name),
-                    );
-                }
                 Ok(v) => v,
             };
+            let der = if me { table.derivative_index(u) } else { None };
+            if der.is_none() && v.causality != Causality::Output {
+                let what = if me {
+                    "an output or state derivative"
+                } else {
+                    "an output"
+                };
+                return self.fail(
+                    Status::Error,
+                    &format!("{F}: unknown '{}' is not {what}", v.name),
+                );
+            }
             let deps: &[u32] = match &v.output_deps {
                 crate::variables::Deps::Only(d) => d,
                 crate::variables::Deps::All => &[],
             };
-            for (&k, &dk) in knowns.iter().zip(dv_known) {
-                if !deps.contains(&k) {
-                    continue; // structural zero
+            for ((&k, &dk), sk) in knowns.iter().zip(dv_known).zip(&state_known) {
+                match (der, sk, &jacobian) {
+                    (Some(i), Some(j), Some(jac)) => {
+                        *r += jac[i * n + j] * dk;
+                        continue;
+                    }
+                    (None, None, _) if !deps.contains(&k) => continue, // structural zero
+                    _ => {}
                 }
-                match self.model.directional_derivative(u, k) {
-                    Some(d) => *r += d * dk,
-                    None => {
+                match (der, sk) {
+                    (None, None) => match self.model.directional_derivative(u, k) {
+                        Some(d) => *r += d * dk,
+                        None => {
+                            return self.fail(
+                                Status::Error,
+                                &format!("{F}: ∂{}/∂(vr {k}) is not available", v.name),
+                            );
+                        }
+                    },
+                    _ => {
                         return self.fail(
                             Status::Error,
-                            &format!("{F}: ∂{}/∂(vr {k}) is not available", v.name),
+                            &format!(
+                                "{F}: ∂{}/∂(vr {k}) is not available: this FMU gives the state derivatives by the states, and outputs by the inputs they feed through",
+                                v.name
+                            ),
                         );
                     }
                 }
             }
         }
         out.copy_from_slice(&result);
+        Status::Ok
+    }
+
+    /// The number of continuous states (Model Exchange).
+    pub fn state_count(&self) -> usize {
+        self.table.state_count()
+    }
+
+    /// Checks that an array call of Model Exchange passes exactly `expected` elements.
+    fn me_count(&mut self, func: &str, what: &str, n: usize, expected: usize) -> Result<(), Res> {
+        if n == expected {
+            Ok(())
+        } else {
+            Err(self.fail(
+                Status::Error,
+                &format!("{func}: {n} {what} given, the model has {expected}"),
+            ))
+        }
+    }
+
+    pub fn enter_event_mode(&mut self) -> Res {
+        if let Err(s) = self.allowed(Fmi2Fn::EnterEventMode) {
+            return s;
+        }
+        self.state = FmiState::EventMode;
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Res {
+        if let Err(s) = self.allowed(Fmi2Fn::EnterContinuousTimeMode) {
+            return s;
+        }
+        self.state = FmiState::ContinuousTimeMode;
+        Status::Ok
+    }
+
+    /// fmi2NewDiscreteStates: one event iteration at the current time.
+    pub fn new_discrete_states(&mut self) -> Result<EventUpdate, Res> {
+        const F: &str = "fmi2NewDiscreteStates";
+        self.allowed(Fmi2Fn::NewDiscreteStates)?;
+        self.me_fresh(F)?;
+        let before = self.model.step_checkpoint();
+        let mut log = self.new_log();
+        let r = self.model.event_update(self.clock.time, &mut log);
+        self.flush(log);
+        match r {
+            Ok(mut u) => {
+                self.me_dirty = true;
+                if let Some(t) = u.next_event_time {
+                    if !(t.is_finite() && t > self.clock.time) {
+                        u.next_event_time = None;
+                    }
+                }
+                Ok(u)
+            }
+            Err(e) => {
+                self.model.undo_step(before);
+                Err(self.model_failed(F, &e, true))
+            }
+        }
+    }
+
+    /// fmi2CompletedIntegratorStep: `(enterEventMode, terminateSimulation)`.
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Res> {
+        const F: &str = "fmi2CompletedIntegratorStep";
+        self.allowed(Fmi2Fn::CompletedIntegratorStep)?;
+        self.me_fresh(F)?;
+        let before = self.model.step_checkpoint();
+        let mut log = self.new_log();
+        let r = self
+            .model
+            .completed_integrator_step(self.clock.time, &mut log);
+        self.flush(log);
+        match r {
+            Ok(StepEnd::Continue) => Ok((false, false)),
+            Ok(StepEnd::Terminate(why)) => {
+                self.log(
+                    Status::Ok,
+                    "logEvents",
+                    &format!("{F}: the model ended the simulation: {why}"),
+                );
+                Ok((false, true))
+            }
+            Err(e) => {
+                self.model.undo_step(before);
+                Err(self.model_failed(F, &e, true))
+            }
+        }
+    }
+
+    /// fmi2SetTime: any finite time from the start time on (an integrator may go back
+    /// inside a step it rejects).
+    pub fn set_time(&mut self, t: f64) -> Res {
+        self.trace(|| format!("fmi2SetTime(time = {t})"));
+        if let Err(s) = self.allowed(Fmi2Fn::SetTime) {
+            return s;
+        }
+        if !(t.is_finite() && t >= self.clock.start) {
+            return self.fail(
+                Status::Error,
+                &format!(
+                    "fmi2SetTime: time {t} is not a finite time from the start time {} on",
+                    self.clock.start
+                ),
+            );
+        }
+        if t != self.clock.time {
+            self.clock.time = t;
+            self.clock.compensation = 0.0;
+            self.me_dirty = true;
+        }
+        Status::Ok
+    }
+
+    /// fmi2SetContinuousStates: all of them, each finite, or nothing changes.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Res {
+        const F: &str = "fmi2SetContinuousStates";
+        if let Err(s) = self.allowed(Fmi2Fn::SetContinuousStates) {
+            return s;
+        }
+        if let Err(s) = self.me_count(F, "states", x.len(), self.table.state_count()) {
+            return s;
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            let name = self.table.states().nth(i).map(|(s, _)| s.name.clone());
+            return self.fail(
+                Status::Error,
+                &format!(
+                    "{F}: state {i} ('{}') = {} is not finite; nothing changed",
+                    name.unwrap_or_default(),
+                    x[i]
+                ),
+            );
+        }
+        self.model.set_continuous_states(x);
+        self.me_dirty = true;
+        Status::Ok
+    }
+
+    /// Runs `read` on the model after evaluating, for the Model Exchange getters.
+    fn me_read(
+        &mut self,
+        f: Fmi2Fn,
+        what: &str,
+        out: &mut [f64],
+        expected: usize,
+        read: impl FnOnce(&M, &mut [f64]),
+    ) -> Res {
+        let func = f.name();
+        if let Err(s) = self.allowed(f) {
+            return s;
+        }
+        if let Err(s) = self.me_count(func, what, out.len(), expected) {
+            return s;
+        }
+        if expected == 0 {
+            return Status::Ok;
+        }
+        if let Err(s) = self.me_fresh(func) {
+            return s;
+        }
+        read(&self.model, out);
+        if let Some(i) = out.iter().position(|v| !v.is_finite()) {
+            self.state = FmiState::Error;
+            return self.fail(
+                Status::Error,
+                &format!("{func}: {what} {i} = {} is not finite", out[i]),
+            );
+        }
+        Status::Ok
+    }
+
+    pub fn get_derivatives(&mut self, dx: &mut [f64]) -> Res {
+        let n = self.table.state_count();
+        self.me_read(Fmi2Fn::GetDerivatives, "derivatives", dx, n, |m, o| {
+            m.derivatives(o)
+        })
+    }
+
+    pub fn get_event_indicators(&mut self, z: &mut [f64]) -> Res {
+        self.me_read(
+            Fmi2Fn::GetEventIndicators,
+            "event indicators",
+            z,
+            M::EVENT_INDICATORS,
+            |m, o| m.event_indicators(o),
+        )
+    }
+
+    pub fn get_continuous_states(&mut self, x: &mut [f64]) -> Res {
+        let n = self.table.state_count();
+        self.me_read(Fmi2Fn::GetContinuousStates, "states", x, n, |m, o| {
+            m.continuous_states(o)
+        })
+    }
+
+    /// The nominals need no evaluation (they are fixed), so they are available before
+    /// initialisation too.
+    pub fn get_nominals(&mut self, x: &mut [f64]) -> Res {
+        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        if let Err(s) = self.allowed(Fmi2Fn::GetNominalsOfContinuousStates) {
+            return s;
+        }
+        if let Err(s) = self.me_count(F, "nominals", x.len(), self.table.state_count()) {
+            return s;
+        }
+        self.model.nominals_of_continuous_states(x);
+        if let Some(i) = x.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+            return self.fail(
+                Status::Error,
+                &format!("{F}: nominal {i} = {} is not positive and finite", x[i]),
+            );
+        }
         Status::Ok
     }
 
@@ -942,8 +1321,26 @@ impl<M: FmuModel> Instance<M> {
             // there (possibly non-finite, which fmi2ExitInitializationMode refuses) is
             // not trusted
             FmiState::InitializationMode => false,
+            FmiState::StepComplete | FmiState::StepFailed
+                if self.interface == Interface::ModelExchange =>
+            {
+                return Err(format!(
+                    "life-cycle state {:?} is Co-Simulation's; this instance is Model Exchange",
+                    s.state
+                ))
+            }
+            FmiState::EventMode | FmiState::ContinuousTimeMode
+                if self.interface == Interface::CoSimulation =>
+            {
+                return Err(format!(
+                    "life-cycle state {:?} is Model Exchange's; this instance is Co-Simulation",
+                    s.state
+                ))
+            }
             FmiState::StepComplete
             | FmiState::StepFailed
+            | FmiState::EventMode
+            | FmiState::ContinuousTimeMode
             | FmiState::Terminated
             | FmiState::Error => {
                 if s.init_dirty {
@@ -960,14 +1357,15 @@ impl<M: FmuModel> Instance<M> {
                 ))
             }
         };
-        if s.terminate_requested && !matches!(s.state, FmiState::StepFailed | FmiState::Terminated)
-        {
+        let ends = s.state == FmiState::StepFailed
+            || (s.state == FmiState::Terminated && self.interface == Interface::CoSimulation);
+        if s.terminate_requested && !ends {
             return Err(format!(
                 "a requested termination in life-cycle state {:?}",
                 s.state
             ));
         }
-        check_clock(&s.clock, s.state)?;
+        check_clock(&s.clock, s.state, self.interface)?;
         let table = self.table.shared();
         for v in table.iter() {
             check_restored_value(v, &s.model, initialised)?;
@@ -987,6 +1385,7 @@ impl<M: FmuModel> Instance<M> {
         self.state = s.state;
         self.init_dirty = s.init_dirty || s.state == FmiState::InitializationMode;
         self.terminate_requested = s.terminate_requested;
+        self.me_dirty = true;
         Ok(())
     }
 
@@ -1063,7 +1462,7 @@ fn check_restored_value<M>(v: &Variable<M>, m: &M, initialised: bool) -> Result<
 
 /// A restored clock: times finite and ordered, the compensation term a rounding error,
 /// and no time passed before initialisation.
-fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
+fn check_clock(c: &Clock, st: FmiState, interface: Interface) -> Result<(), String> {
     let bad = |what: String| Err(format!("the clock is inconsistent: {what}"));
     if !c.start.is_finite() {
         return bad(format!("start time {} is not finite", c.start));
@@ -1076,7 +1475,7 @@ fn check_clock(c: &Clock, st: FmiState) -> Result<(), String> {
     if !(c.time.is_finite() && c.time >= c.start) {
         return bad(format!("time {} is before start time {}", c.time, c.start));
     }
-    if let Some(stop) = c.stop {
+    if let (Some(stop), Interface::CoSimulation) = (c.stop, interface) {
         // fmi2DoStep lets the last step pass the stop time by STEP_TOL of its size (at most
         // the whole run) plus rounding
         let slack = c.tolerance(c.time - c.start);

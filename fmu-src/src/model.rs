@@ -147,7 +147,22 @@ pub enum StepEnd {
     Terminate(String),
 }
 
-/// A model that the glue can export as an FMI 2.0 Co-Simulation FMU.
+/// What one event iteration (fmi2NewDiscreteStates) of a Model Exchange instance found.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EventUpdate {
+    /// Another iteration is needed before the discrete states are consistent.
+    pub new_discrete_states_needed: bool,
+    /// The model has reached its end.
+    pub terminate_simulation: bool,
+    /// The continuous states jumped (the host re-reads them and restarts its integrator).
+    pub values_of_continuous_states_changed: bool,
+    pub nominals_of_continuous_states_changed: bool,
+    /// The next time event (a change of the model's equations at a known instant).
+    pub next_event_time: Option<f64>,
+}
+
+/// A model that the glue can export as an FMI 2.0 Co-Simulation FMU, and also as Model
+/// Exchange when it provides its continuous-time form (see [`FmuModel::MODEL_EXCHANGE`]).
 pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn info() -> &'static ModelInfo;
 
@@ -239,6 +254,70 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// lets a NaN reach the host, so test it against the walk (LeachateRobot does).
     fn computed_reals_finite(&self) -> Option<bool> {
         None
+    }
+
+    /// Whether the model has a continuous-time form for Model Exchange: its table
+    /// declares the continuous states and their derivatives ([`Variable::derivative_of`],
+    /// in state-vector order; none is fine for a model of events only) and it implements
+    /// the methods below. The same binary then serves Co-Simulation (the model's own
+    /// integrator, [`FmuModel::do_step`]) and Model Exchange (the host's).
+    ///
+    /// [`Variable::derivative_of`]: crate::Variable::derivative_of
+    const MODEL_EXCHANGE: bool = false;
+
+    /// The number of event indicators (state events: a sign change of one makes the
+    /// host locate the instant and enter event mode there).
+    const EVENT_INDICATORS: usize = 0;
+
+    /// Whether [`FmuModel::state_jacobian`] is implemented (Model Exchange's
+    /// `providesDirectionalDerivative` follows it).
+    const PROVIDES_STATE_JACOBIAN: bool = false;
+
+    /// The continuous states, in the order of the table's derivatives.
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// Replaces the continuous states (the glue has checked that they are finite).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// Nominal magnitudes of the states, for the host's error control.
+    fn nominals_of_continuous_states(&self, x: &mut [f64]) {
+        x.fill(1.0);
+    }
+
+    /// Brings outputs, derivatives and event indicators up to date at time `t` with the
+    /// current states, inputs and parameters. The glue calls it before the first value
+    /// is read after any of them changed; an `Err` puts the instance in the error state.
+    fn evaluate(&mut self, _t: f64, _log: &mut Log) -> Result<(), ModelError> {
+        Err(ModelError::Fatal(
+            "this model has no continuous-time form".into(),
+        ))
+    }
+
+    /// The state derivatives at the last [`FmuModel::evaluate`].
+    fn derivatives(&self, _dx: &mut [f64]) {}
+
+    /// The event indicators at the last [`FmuModel::evaluate`].
+    fn event_indicators(&self, _z: &mut [f64]) {}
+
+    /// ∂der(x)/∂x at the last [`FmuModel::evaluate`], row-major (row i: derivative i).
+    fn state_jacobian(&self) -> Option<Vec<f64>> {
+        None
+    }
+
+    /// The host accepted an integration step ending at `t` (evaluated there): running
+    /// maxima, warnings, held values. `StepEnd::Terminate` asks the host to stop.
+    fn completed_integrator_step(
+        &mut self,
+        _t: f64,
+        _log: &mut Log,
+    ) -> Result<StepEnd, ModelError> {
+        Ok(StepEnd::Continue)
+    }
+
+    /// One event iteration at time `t` (evaluated there): update the discrete states,
+    /// say whether the continuous ones jumped and when the next time event is.
+    fn event_update(&mut self, _t: f64, _log: &mut Log) -> Result<EventUpdate, ModelError> {
+        Ok(EventUpdate::default())
     }
 
     /// Extra HTML for `documentation/index.html` (equations, usage).

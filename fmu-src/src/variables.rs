@@ -98,6 +98,11 @@ pub struct Variable<M> {
     pub output_deps: Deps,
     /// Dependence of an initial unknown on the knowns of initialisation.
     pub initial_deps: Deps,
+    /// For a state derivative (Model Exchange): the value reference of its state.
+    pub derivative_of: Option<u32>,
+    /// In Model Exchange, the continuous states (and inputs beyond `output_deps`) a
+    /// derivative or output depends on; `None` for a derivative means all knowns.
+    pub state_deps: Option<Deps>,
     pub access: Access<M>,
 }
 
@@ -118,6 +123,8 @@ impl<M> Variable<M> {
             nominal: None,
             output_deps: Deps::All,
             initial_deps: Deps::All,
+            derivative_of: None,
+            state_deps: None,
             access,
         }
     }
@@ -254,6 +261,25 @@ impl<M> Variable<M> {
         self
     }
 
+    /// The time derivative of the continuous state `state` (a Real local or output):
+    /// `der(x)` of Model Exchange. Derivatives are listed in the table in the order of
+    /// the model's state vector.
+    pub fn derivative_of(mut self, state: u32) -> Self {
+        self.derivative_of = Some(state);
+        self
+    }
+    /// A continuous state: a Real local whose value the glue sets through
+    /// fmi2SetContinuousStates, never through fmi2SetReal.
+    pub fn state(self) -> Self {
+        self.local()
+    }
+    /// In Model Exchange, this derivative or output depends on these states and inputs
+    /// (for an output: beyond its [`Variable::feedthrough`] inputs).
+    pub fn depends_on(mut self, vrs: &[u32]) -> Self {
+        self.state_deps = Some(Deps::Only(vrs.to_vec()));
+        self
+    }
+
     pub fn base_type(&self) -> BaseType {
         self.access.base_type()
     }
@@ -267,6 +293,9 @@ pub struct VariableTable<M> {
     /// Indices of the Reals a step must leave finite (outputs, locals, calculated
     /// parameters), in table order: checked after every step without walking the table.
     computed_reals: Vec<usize>,
+    /// The continuous states of Model Exchange as (state, derivative) indices into
+    /// `vars`, in the order of the model's state vector (the derivatives' table order).
+    states: Vec<(usize, usize)>,
 }
 
 impl<M> VariableTable<M> {
@@ -319,11 +348,72 @@ impl<M> VariableTable<M> {
             })
             .map(|(i, _)| i)
             .collect();
+        let index_of = |vr: u32| {
+            by_vr
+                .binary_search_by_key(&vr, |&(v, _)| v)
+                .ok()
+                .map(|i| by_vr[i].1)
+        };
+        let mut states: Vec<(usize, usize)> = Vec::new();
+        for (d, v) in vars.iter().enumerate() {
+            let Some(svr) = v.derivative_of else { continue };
+            let Some(s) = index_of(svr) else {
+                return Err(format!(
+                    "'{}' is the derivative of value reference {svr}, which is not in the table",
+                    v.name
+                ));
+            };
+            let sv = &vars[s];
+            let continuous_real = |x: &Variable<M>| {
+                matches!(x.access, Access::Real(..))
+                    && x.variability == Variability::Continuous
+                    && matches!(x.causality, Causality::Local | Causality::Output)
+            };
+            if !continuous_real(v) || !continuous_real(sv) {
+                return Err(format!(
+                    "'{}' and its state '{}' must both be continuous Real locals or outputs",
+                    v.name, sv.name
+                ));
+            }
+            if sv.derivative_of.is_some() {
+                return Err(format!(
+                    "'{}' is a state and a derivative: second derivatives are states of their own",
+                    sv.name
+                ));
+            }
+            if states.iter().any(|&(s2, _)| s2 == s) {
+                return Err(format!("state '{}' has two derivatives", sv.name));
+            }
+            states.push((s, d));
+        }
         Ok(VariableTable {
             vars,
             by_vr,
             computed_reals,
+            states,
         })
+    }
+
+    /// The continuous states and their derivatives, in state-vector order.
+    pub fn states(&self) -> impl Iterator<Item = (&Variable<M>, &Variable<M>)> + '_ {
+        self.states
+            .iter()
+            .map(|&(s, d)| (&self.vars[s], &self.vars[d]))
+    }
+
+    /// The number of continuous states.
+    pub fn state_count(&self) -> usize {
+        self.states.len()
+    }
+
+    /// Position of variable `vr` in the state vector, if it is a state.
+    pub fn state_index(&self, vr: u32) -> Option<usize> {
+        self.states.iter().position(|&(s, _)| self.vars[s].vr == vr)
+    }
+
+    /// Position of variable `vr` in the state vector, if it is a state derivative.
+    pub fn derivative_index(&self, vr: u32) -> Option<usize> {
+        self.states.iter().position(|&(_, d)| self.vars[d].vr == vr)
     }
 
     pub fn get(&self, vr: u32) -> Option<&Variable<M>> {

@@ -1,8 +1,8 @@
 //! The glue's one table of allowed states per FMI 2.0 function (`Fmi2Fn::states`) against
 //! the conformance oracle's, which fmu-check wrote from the standard sharing no code with the
 //! glue: the same answer for every function in every state a synchronous FMU can be in.
-use fmu_check::oracle::{allowed, Func, Ls};
-use fmu_src::instance::{Fmi2Fn, FmiState};
+use fmu_check::oracle::{allowed, allowed_me, Func, Ls, MeFunc, MeLs};
+use fmu_src::instance::{Fmi2Fn, FmiState, Interface};
 
 fn oracle_row(f: Fmi2Fn) -> Func {
     use Fmi2Fn::*;
@@ -28,6 +28,81 @@ fn oracle_row(f: Fmi2Fn) -> Func {
         CancelStep => Func::CancelStep,
         GetStatus | GetRealStatus | GetIntegerStatus | GetBooleanStatus | GetStringStatus => {
             Func::Status
+        }
+        // Model Exchange's own: never in a Co-Simulation instance (the CancelStep row of a
+        // synchronous FMU is the one that allows nothing)
+        EnterEventMode
+        | NewDiscreteStates
+        | EnterContinuousTimeMode
+        | CompletedIntegratorStep
+        | SetTime
+        | SetContinuousStates
+        | GetEventIndicators
+        | GetContinuousStates
+        | GetDerivatives
+        | GetNominalsOfContinuousStates => Func::CancelStep,
+    }
+}
+
+fn oracle_me_row(f: Fmi2Fn) -> MeFunc {
+    use Fmi2Fn::*;
+    match f {
+        SetDebugLogging => MeFunc::SetDebugLogging,
+        SetupExperiment => MeFunc::SetupExperiment,
+        EnterInitializationMode => MeFunc::EnterInit,
+        ExitInitializationMode => MeFunc::ExitInit,
+        Terminate => MeFunc::Terminate,
+        Reset => MeFunc::Reset,
+        GetReal | GetInteger | GetBoolean | GetString => MeFunc::Get,
+        SetReal => MeFunc::SetReal,
+        SetInteger | SetBoolean | SetString => MeFunc::SetOther,
+        GetFmuState
+        | SetFmuState
+        | FreeFmuState
+        | SerializedFmuStateSize
+        | SerializeFmuState
+        | DeSerializeFmuState => MeFunc::State,
+        GetDirectionalDerivative => MeFunc::DirectionalDerivative,
+        SetRealInputDerivatives
+        | GetRealOutputDerivatives
+        | DoStep
+        | CancelStep
+        | GetStatus
+        | GetRealStatus
+        | GetIntegerStatus
+        | GetBooleanStatus
+        | GetStringStatus => MeFunc::CoSimulationOnly,
+        EnterEventMode => MeFunc::EnterEventMode,
+        NewDiscreteStates => MeFunc::NewDiscreteStates,
+        EnterContinuousTimeMode => MeFunc::EnterContinuousTimeMode,
+        CompletedIntegratorStep => MeFunc::CompletedIntegratorStep,
+        SetTime => MeFunc::SetTime,
+        SetContinuousStates => MeFunc::SetContinuousStates,
+        GetEventIndicators | GetContinuousStates => MeFunc::GetStatesOrIndicators,
+        GetDerivatives => MeFunc::GetDerivatives,
+        GetNominalsOfContinuousStates => MeFunc::GetNominals,
+    }
+}
+
+#[test]
+fn the_glue_and_the_oracle_allow_the_same_model_exchange_calls() {
+    let states = [
+        (FmiState::Instantiated, MeLs::Instantiated),
+        (FmiState::InitializationMode, MeLs::Init),
+        (FmiState::EventMode, MeLs::Event),
+        (FmiState::ContinuousTimeMode, MeLs::Continuous),
+        (FmiState::Terminated, MeLs::Terminated),
+        (FmiState::Error, MeLs::Error),
+        (FmiState::Fatal, MeLs::Fatal),
+    ];
+    for &f in Fmi2Fn::ALL {
+        for (glue, oracle) in states {
+            assert_eq!(
+                f.states_in(Interface::ModelExchange) & glue as u16 != 0,
+                allowed_me(oracle_me_row(f), oracle),
+                "{} in {glue:?}",
+                f.name()
+            );
         }
     }
 }
@@ -58,5 +133,5 @@ fn the_glue_and_the_oracle_allow_the_same_calls() {
             );
         }
     }
-    assert_eq!(names.len(), 30);
+    assert_eq!(names.len(), 40);
 }

@@ -1,6 +1,6 @@
 //! The structural rules validators enforce, checked before a description is packaged.
 //! Each problem is reported as a sentence naming the variable and the rule.
-use crate::kinds::{initial_rules, needs_start, Causality, Initial};
+use crate::kinds::{initial_rules, needs_start, Causality, Initial, Variability};
 use crate::xml::{ModelDescription, ScalarVariable, VariableKind};
 use std::collections::{HashMap, HashSet};
 
@@ -149,14 +149,60 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
     {
         errs.push("ModelStructure/Outputs is present but empty".into());
     }
+    // state derivatives (a `derivative` attribute) and the states they name
+    let derivative_of = |v: &ScalarVariable| match &v.kind {
+        VariableKind::Real(r) => r.derivative,
+        _ => None,
+    };
+    let mut states = HashSet::new();
+    let mut expected_derivatives = Vec::new();
+    for (i, v) in vars.iter().enumerate() {
+        if let Some(s) = derivative_of(v) {
+            expected_derivatives.push(i as u32 + 1);
+            match index_of(s) {
+                Some(sv)
+                    if matches!(sv.kind, VariableKind::Real(_))
+                        && sv.variability() == Variability::Continuous =>
+                {
+                    if !states.insert(s) {
+                        errs.push(format!(
+                            "variable '{}': state {s} has a second derivative variable",
+                            v.name
+                        ));
+                    }
+                }
+                _ => errs.push(format!(
+                    "variable '{}': derivative = {s} is not a continuous Real variable",
+                    v.name
+                )),
+            }
+        }
+    }
+    let got_derivatives: Vec<u32> = md
+        .model_structure
+        .derivatives
+        .as_ref()
+        .map(|o| o.unknowns.iter().map(|u| u.index).collect())
+        .unwrap_or_default();
+    if got_derivatives != expected_derivatives {
+        errs.push(format!(
+            "ModelStructure/Derivatives lists {got_derivatives:?}, the state derivatives are {expected_derivatives:?}"
+        ));
+    }
+    if !expected_derivatives.is_empty() && md.model_exchange.is_none() {
+        errs.push("state derivatives are declared but there is no <ModelExchange>".into());
+    }
     let expected_initial: Vec<u32> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
+        .filter(|(i, v)| {
             let init = effective_initial(v);
-            (v.causality() == Causality::Output
-                && matches!(init, Some(Initial::Approx) | Some(Initial::Calculated)))
+            let approx_or_calculated =
+                matches!(init, Some(Initial::Approx) | Some(Initial::Calculated));
+            let in_state_vector = derivative_of(v).is_some() || states.contains(&(*i as u32 + 1));
+            (v.causality() == Causality::Output && approx_or_calculated)
                 || v.causality() == Causality::CalculatedParameter
+                || (in_state_vector && approx_or_calculated)
         })
         .map(|(i, _)| i as u32 + 1)
         .collect();
@@ -181,6 +227,7 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
     }
     let lists = [
         ("Outputs", &md.model_structure.outputs),
+        ("Derivatives", &md.model_structure.derivatives),
         ("InitialUnknowns", &md.model_structure.initial_unknowns),
     ];
     for (list_name, list) in lists {
@@ -196,7 +243,7 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
                             )),
                             Some(dv) => {
                                 let ok = match list_name {
-                                    "Outputs" => {
+                                    "Outputs" | "Derivatives" => {
                                         matches!(dv.causality(), Causality::Input)
                                             || dv.causality() == Causality::Local
                                     }

@@ -100,6 +100,12 @@ pub struct ModelDescription {
         skip_serializing_if = "Option::is_none"
     )]
     pub number_of_event_indicators: Option<u32>,
+    #[serde(
+        rename = "ModelExchange",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     pub co_simulation: CoSimulation,
     #[serde(
@@ -130,6 +136,27 @@ pub struct ModelDescription {
     pub model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     pub model_structure: ModelStructure,
+}
+
+/// The `<ModelExchange>` element: the FMU also exposes its continuous-time form.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    pub model_identifier: String,
+    #[serde(rename = "@needsExecutionTool", default)]
+    pub needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded", default)]
+    pub completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
+    pub can_be_instantiated_only_once_per_process: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions", default)]
+    pub can_not_use_memory_management_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate", default)]
+    pub can_get_and_set_fmu_state: bool,
+    #[serde(rename = "@canSerializeFMUstate", default)]
+    pub can_serialize_fmu_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative", default)]
+    pub provides_directional_derivative: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -374,6 +401,13 @@ pub struct RealVariable {
     pub nominal: Option<XsDouble>,
     #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
     pub start: Option<XsDouble>,
+    /// For a state derivative: the 1-based index of its state in ModelVariables.
+    #[serde(
+        rename = "@derivative",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub derivative: Option<u32>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]

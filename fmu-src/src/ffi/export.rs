@@ -1,6 +1,9 @@
-//! `export_fmu!`: the 34 FMI 2.0 CS symbols of a `cdylib`, each a shell around this module's
+//! `export_fmu!`: the 44 FMI 2.0 symbols of a `cdylib` (34 of Co-Simulation and the common
+//! functions, 10 of Model Exchange), each a shell around this module's
 //! generic functions.
-/// Exports the FMI 2.0 Co-Simulation C API for model type `$M`. Use once, in a `cdylib`.
+/// Exports the FMI 2.0 C API, Co-Simulation and Model Exchange, for model type `$M`. Use
+/// once, in a `cdylib`. A model without a continuous-time form refuses fmi2ModelExchange at
+/// fmi2Instantiate.
 #[macro_export]
 macro_rules! export_fmu {
     ($M:ty) => {
@@ -359,6 +362,98 @@ macro_rules! export_fmu {
                 unsafe {
                     get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetStringStatus, k)
                 }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { simple::<$M>(c, "fmi2EnterEventMode", |i| i.enter_event_mode()) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                e: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { new_discrete_states::<$M>(c, e) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe {
+                    simple::<$M>(c, "fmi2EnterContinuousTimeMode", |i| {
+                        i.enter_continuous_time_mode()
+                    })
+                }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                nsp: fmi2Boolean,
+                ev: *mut fmi2Boolean,
+                term: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { completed_integrator_step::<$M>(c, nsp, ev, term) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { set_time::<$M>(c, t) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { set_continuous_states::<$M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { get_derivatives::<$M>(c, dx, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { get_event_indicators::<$M>(c, z, ni) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { get_continuous_states::<$M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
+                // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
+                unsafe { get_nominals_of_continuous_states::<$M>(c, x, nx) }
             }
         };
     };

@@ -68,6 +68,10 @@ pub unsafe fn instantiate<M: FmuModel>(
                 }
             }
         };
+        if fmuType != FMI2_COSIMULATION && fmuType != FMI2_MODEL_EXCHANGE {
+            log_now(&name, &format!("fmi2Instantiate: fmuType {fmuType} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"));
+            return std::ptr::null_mut();
+        }
         let cname = c_text(&name);
         let sink = Box::new(move |st: Status, cat: &str, msg: &str| {
             // SAFETY: the host keeps its logger and environment valid while the instance lives.

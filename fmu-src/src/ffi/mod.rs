@@ -1,4 +1,4 @@
-//! The FMI 2.0 C ABI. The only module with `unsafe`.
+//! The FMI 2.0 C ABI, Co-Simulation and Model Exchange. The only module with `unsafe`.
 #![deny(clippy::undocumented_unsafe_blocks)]
 //!
 //! [`export_fmu!`](crate::export_fmu) expands, in a `cdylib` crate, to the 34 FMI 2.0
@@ -37,6 +37,7 @@ pub type fmi2StatusKind = c_int;
 
 pub const fmi2True: fmi2Boolean = 1;
 pub const fmi2False: fmi2Boolean = 0;
+const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 const FMI2_COSIMULATION: fmi2Type = 1;
 /// Counts above this are refused as implausible (no model has 16 M variables).
 const MAX_COUNT: usize = 1 << 24;
@@ -51,6 +52,17 @@ pub type fmi2LoggerFn = unsafe extern "C" fn(
     ...
 );
 pub type fmi2CallbackLogger = Option<fmi2LoggerFn>;
+
+/// What fmi2NewDiscreteStates reports (FMI 2.0 §3.2.2).
+#[repr(C)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
 
 #[repr(C)]
 pub struct fmi2CallbackFunctions {
@@ -241,10 +253,12 @@ unsafe fn host_logger(
 mod export;
 mod fmu_state;
 mod lifecycle;
+mod model_exchange;
 mod status;
 mod values;
 
 pub use fmu_state::*;
 pub use lifecycle::*;
+pub use model_exchange::*;
 pub use status::*;
 pub use values::*;
