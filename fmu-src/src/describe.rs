@@ -27,6 +27,8 @@ pub fn capabilities(model_identifier: &str, directional_derivatives: bool) -> Co
 }
 
 /// The Model Exchange flags this exporter states for a model with a continuous-time form.
+/// Its directional derivatives: the model's own partials (the state Jacobian, outputs by
+/// inputs), the other declared pairs by central differences of the model.
 pub fn model_exchange_capabilities(model_identifier: &str, directional: bool) -> ModelExchange {
     ModelExchange {
         model_identifier: model_identifier.to_string(),
@@ -251,7 +253,11 @@ fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescr
         variable_naming_convention: Some("structured".into()),
         number_of_event_indicators: Some(M::EVENT_INDICATORS as u32),
         model_exchange: me.then(|| {
-            model_exchange_capabilities(info.model_identifier, M::PROVIDES_STATE_JACOBIAN)
+            // the glue completes what the model does not give by differences of it
+            model_exchange_capabilities(
+                info.model_identifier,
+                M::PROVIDES_STATE_JACOBIAN || M::PROVIDES_DIRECTIONAL_DERIVATIVE,
+            )
         }),
         co_simulation: capabilities(info.model_identifier, M::PROVIDES_DIRECTIONAL_DERIVATIVE),
         unit_definitions,

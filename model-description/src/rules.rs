@@ -246,6 +246,7 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
                                     "Outputs" | "Derivatives" => {
                                         matches!(dv.causality(), Causality::Input)
                                             || dv.causality() == Causality::Local
+                                            || states.contains(&d)
                                     }
                                     _ => {
                                         matches!(

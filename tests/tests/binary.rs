@@ -40,6 +40,22 @@ const FMI2_CS: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
+/// Model Exchange's own functions, which every FMU of this exporter exports too (one
+/// binary serves both interfaces; a model without a continuous-time form refuses
+/// fmi2ModelExchange at fmi2Instantiate).
+const FMI2_ME: [&str; 10] = [
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetNominalsOfContinuousStates",
+];
+
 fn tool(cmd: &str, args: &[&str], file: &std::path::Path) -> String {
     let out = std::process::Command::new(cmd)
         .args(args)
@@ -64,6 +80,7 @@ fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
             .collect();
         exported.sort_unstable();
         let mut want = FMI2_CS.to_vec();
+        want.extend(FMI2_ME);
         want.sort_unstable();
         assert_eq!(exported, want, "{id}: exported symbols");
         let dynamic = tool("readelf", &["-d"], &u.library());

@@ -87,6 +87,27 @@ impl ClogContact {
         }
     }
 
+    /// Records the force now in the peak and breaks the clog if it reaches `limit`.
+    fn latch(&mut self, limit: f64, log: &mut Log) {
+        let f = self.contact_force().abs();
+        self.peak_force = self.peak_force.max(f);
+        if !self.broken && f >= limit {
+            self.broken = true;
+            self.breakthroughs += 1;
+            self.breakthrough_time = self.time;
+            log.info(
+                "logContact",
+                format!(
+                    "{}: breakthrough at t = {} s, force {:.1} N, penetration {:.3} mm",
+                    self.label,
+                    self.time,
+                    f,
+                    self.penetration() * 1e3
+                ),
+            );
+        }
+    }
+
     fn check(&self) -> Result<(), ModelError> {
         let positive = [
             ("stiffness", self.stiffness),
@@ -327,29 +348,53 @@ impl FmuModel for ClogContact {
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
         self.time = t + h;
-        let f = self.contact_force().abs();
-        self.peak_force = self.peak_force.max(f);
-        if !self.broken && f >= self.breakthrough_force {
-            self.broken = true;
-            self.breakthroughs += 1;
-            self.breakthrough_time = self.time;
-            log.info(
-                "logContact",
-                format!(
-                    "{}: breakthrough at t = {} s, force {:.1} N, penetration {:.3} mm",
-                    self.label,
-                    self.time,
-                    f,
-                    self.penetration() * 1e3
-                ),
-            );
-        }
+        self.latch(self.breakthrough_force, log);
         Ok(StepEnd::Continue)
+    }
+
+    // Model Exchange: no continuous states (the clog is a function of the tip's position
+    // and velocity and of its latch); the breakthrough is a state event the host locates.
+    const MODEL_EXCHANGE: bool = true;
+    const EVENT_INDICATORS: usize = 3;
+
+    fn evaluate(&mut self, t: f64, _log: &mut Log) -> Result<(), ModelError> {
+        self.time = t;
+        Ok(())
+    }
+
+    /// `[δ, L − δ, F_b − |F|]`: first touch and release, the end of the clog, and (intact
+    /// clog only; 1 N once broken) the breakthrough.
+    fn event_indicators(&self, z: &mut [f64]) {
+        let d = self.penetration();
+        z[0] = d;
+        z[1] = self.length - d;
+        z[2] = if self.broken {
+            1.0
+        } else {
+            self.breakthrough_force - self.contact_force().abs()
+        };
+    }
+
+    fn completed_integrator_step(
+        &mut self,
+        _t: f64,
+        _log: &mut Log,
+    ) -> Result<StepEnd, ModelError> {
+        self.peak_force = self.peak_force.max(self.contact_force().abs());
+        Ok(StepEnd::Continue)
+    }
+
+    /// The breakthrough latch at an event: the host locates the indicator's zero to within
+    /// its tolerance, on either side, so a force within 1 ppm of F_b breaks the clog.
+    fn event_update(&mut self, _t: f64, log: &mut Log) -> Result<fmu_src::EventUpdate, ModelError> {
+        self.latch(self.breakthrough_force * (1.0 - 1e-6), log);
+        Ok(fmu_src::EventUpdate::default())
     }
 
     fn documentation() -> String {
         "<h2>Equations</h2><p>Penetration δ = x_tip − x_clog. Intact: F = −max(0, k·δ + d·v). \
-         Breaks when |F| ≥ F_b at a communication point; then F = −F_s·tanh(v/v_s) for 0 &lt; δ &lt; L, else 0. \
+         Breaks when |F| ≥ F_b at a communication point (Co-Simulation) or at the state event \
+         F_b − |F| = 0 (Model Exchange); then F = −F_s·tanh(v/v_s) for 0 &lt; δ &lt; L, else 0. \
          Couple <code>F_contact.x</code> to the robot's <code>F_tool.x</code> and the robot's <code>tcp.x</code> (and velocity) to <code>x_tip</code>/<code>v_tip</code>.</p>"
             .into()
     }

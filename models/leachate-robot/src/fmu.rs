@@ -17,6 +17,86 @@ pub struct LeachateRobot {
     pub sim: Option<Simulator>,
     /// The tolerance the host gave fmi2SetupExperiment (if it defined one).
     pub experiment_tolerance: Option<f64>,
+    /// The state derivative at the current state: evaluated in Model Exchange, at the end
+    /// of each doStep in Co-Simulation; derived data, rebuilt after a restore.
+    #[serde(skip)]
+    pub derivative: Option<crate::plant::Y>,
+}
+
+/// Value references of the continuous states `x.…` (Model Exchange) and their derivatives.
+pub const VR_STATES: u32 = 3000;
+pub const VR_DERIVATIVES: u32 = 3100;
+
+/// The continuous states: name, unit and display unit, in state-vector order.
+pub fn state_names() -> Vec<(String, Option<&'static str>, Option<&'static str>)> {
+    use crate::plant::{act, energy as e, slot, EN, NY};
+    let mut v = vec![(String::new(), None, None); NY];
+    for j in 0..5 {
+        let n = j + 1;
+        v[j] = (format!("x.q[{n}]"), Some("rad"), Some("deg"));
+        v[5 + j] = (format!("x.qd[{n}]"), Some("rad/s"), Some("deg/s"));
+        let o = act(j);
+        v[o + slot::SPOOL] = (format!("x.spool[{n}]"), Some("1"), Some("%"));
+        v[o + slot::P_A] = (format!("x.p_A[{n}]"), Some("Pa"), Some("MPa"));
+        v[o + slot::P_B] = (format!("x.p_B[{n}]"), Some("Pa"), Some("MPa"));
+        v[o + slot::OMEGA] = (format!("x.omega[{n}]"), Some("rad/s"), Some("deg/s"));
+        v[o + slot::THETA] = (format!("x.theta[{n}]"), Some("rad"), Some("deg"));
+        v[o + slot::INTEGRAL] = (format!("x.servo_integral[{n}]"), None, None);
+    }
+    let books = [
+        (e::SUPPLIED, "supplied"),
+        (e::EXTERNAL, "external"),
+        (e::THROTTLING, "throttling"),
+        (e::LEAKAGE, "leakage"),
+        (e::RELIEF, "relief"),
+        (e::MAKEUP, "makeup"),
+        (e::REDUCER, "reducer_friction"),
+        (e::MOTOR_VISCOUS, "motor_viscous"),
+        (e::JOINT_DAMPING, "joint_damping"),
+        (e::END_STOPS, "end_stops"),
+        (e::FRICTION, "friction"),
+    ];
+    for (i, name) in books {
+        v[EN + i] = (format!("x.energy.{name}"), Some("J"), Some("kJ"));
+    }
+    v
+}
+
+/// The inputs' value references (every one a known of Model Exchange).
+const INPUT_VRS: [u32; 13] = [
+    200, 201, 202, 210, 211, 212, 213, 214, 220, 221, 222, 230, 231,
+];
+
+/// Which states and inputs derivative `i` depends on (ModelStructure/Derivatives): a
+/// joint's actuator block on itself, its joint's angle and rate and the inputs (the
+/// command, the supply); the arm's rates on the arm, every motor angle and rate and the
+/// inputs; the energy books on every other state and the inputs. The Jacobian test
+/// checks that nothing outside this structure is ever non-zero.
+pub fn derivative_dependencies(i: usize) -> Vec<u32> {
+    use crate::plant::{act, slot, BLOCK, EN};
+    let x = |k: usize| VR_STATES + k as u32;
+    let mut d: Vec<u32> = if i < 5 {
+        vec![x(5 + i)]
+    } else if i < 10 {
+        let mut d: Vec<u32> = (0..10).map(x).collect();
+        for j in 0..5 {
+            d.push(x(act(j) + slot::THETA));
+            d.push(x(act(j) + slot::OMEGA));
+        }
+        d
+    } else if i < EN {
+        let j = (i - 10) / BLOCK;
+        let mut d: Vec<u32> = (act(j)..act(j) + BLOCK).map(x).collect();
+        d.push(x(j));
+        d.push(x(5 + j));
+        d
+    } else {
+        (0..EN).map(x).collect()
+    };
+    if i >= 5 {
+        d.extend(INPUT_VRS);
+    }
+    d
 }
 
 static INFO: ModelInfo = ModelInfo {
@@ -34,6 +114,15 @@ static INFO: ModelInfo = ModelInfo {
 };
 
 impl LeachateRobot {
+    /// Component `i` of the state derivative: the cached one, or computed now (the first
+    /// read after a restored state in Co-Simulation).
+    fn derivative_at(&self, i: usize) -> f64 {
+        match (&self.derivative, &self.sim) {
+            (Some(d), _) => d[i],
+            (None, Some(s)) => s.derivative_now(&self.inputs)[i],
+            (None, None) => 0.0,
+        }
+    }
     fn out(&self) -> &Outputs {
         static NONE: Outputs = Outputs::ZERO;
         self.sim.as_ref().map_or(&NONE, |s| &s.out)
@@ -51,6 +140,7 @@ impl LeachateRobot {
         self.sim.as_ref().map(|s| s.max_error).unwrap_or_default()
     }
     fn rebuild(&mut self) -> Result<(), ModelError> {
+        self.derivative = None;
         if let Some(sim) = &mut self.sim {
             let offsets = sim.plant.offsets;
             // the supply at initialisation, which gains with design_supply = 0 are tuned to
@@ -385,16 +475,106 @@ fn table() -> VariableTable<LeachateRobot> {
             "False while an external target is unreachable and the last valid command is held",
         ),
     );
+    // Model Exchange: the continuous states and their derivatives, and what each output
+    // depends on there (beyond its Co-Simulation feedthrough, none)
+    let non_energy: Vec<u32> = (0..crate::plant::EN)
+        .map(|k| VR_STATES + k as u32)
+        .collect();
+    let states_and_inputs: Vec<u32> = non_energy.iter().chain(&INPUT_VRS).copied().collect();
+    for var in v.iter_mut() {
+        if var.causality != fmu_src::model_description::Causality::Output {
+            continue;
+        }
+        let deps: Vec<u32> = match var.vr {
+            // the energy integrals: their own state
+            460 | 461 | 463..=470 | 476 => {
+                let e = energy_state_of(var.vr);
+                vec![VR_STATES + (crate::plant::EN + e) as u32]
+            }
+            // the solver's statistics do not change in Model Exchange
+            420..=424 => vec![],
+            // the command, the target and what follows from them: time and inputs
+            361..=365 | 401..=405 | 411..=415 | 391 => INPUT_VRS.to_vec(),
+            // the balance: everything
+            475 => (0..crate::plant::NY as u32)
+                .map(|k| VR_STATES + k)
+                .chain(INPUT_VRS)
+                .collect(),
+            _ => states_and_inputs.clone(),
+        };
+        var.state_deps = Some(fmu_src::Deps::Only(deps));
+    }
+    let y_of = |m: &LeachateRobot, i: usize| m.sim.as_ref().map_or(0.0, |s| s.y[i]);
+    let names = state_names();
+    for (i, (name, unit, display)) in names.iter().enumerate() {
+        let mut st = V::real(VR_STATES + i as u32, name, move |m| y_of(m, i))
+            .state()
+            .describe("Continuous state of Model Exchange (set by fmi2SetContinuousStates)");
+        let mut der = V::real(
+            VR_DERIVATIVES + i as u32,
+            &format!("der({name})"),
+            move |m| m.derivative_at(i),
+        )
+        .local()
+        .derivative_of(VR_STATES + i as u32)
+        .depends_on(&derivative_dependencies(i))
+        .describe("Its time derivative");
+        if let Some(u) = unit {
+            st = match display {
+                Some(d) => st.units(u, d),
+                None => st.unit(u),
+            };
+            der = der.unit(per_second(u));
+        }
+        v.push(st);
+        v.push(der);
+    }
     VariableTable::new(v).expect("LeachateRobot variable table")
 }
 
-/// Units of this model beyond the catalogue: the end stops' Hunt–Crossley damping.
-static UNITS: &[fmu_src::model_description::units::UnitDef] =
-    &[fmu_src::model_description::units::UnitDef {
+/// The energy integral (index into [`crate::plant::energy`]) behind an `energy.…` output.
+fn energy_state_of(vr: u32) -> usize {
+    use crate::plant::energy as e;
+    match vr {
+        460 => e::SUPPLIED,
+        461 => e::EXTERNAL,
+        463 => e::THROTTLING,
+        464 => e::LEAKAGE,
+        465 => e::RELIEF,
+        466 => e::MAKEUP,
+        467 => e::REDUCER,
+        468 => e::MOTOR_VISCOUS,
+        469 => e::JOINT_DAMPING,
+        470 => e::END_STOPS,
+        _ => e::FRICTION,
+    }
+}
+
+/// The unit of a state's time derivative.
+fn per_second(unit: &str) -> &'static str {
+    match unit {
+        "rad" => "rad/s",
+        "rad/s" => "rad/s2",
+        "Pa" => "Pa/s",
+        "J" => "W",
+        _ => "1/s",
+    }
+}
+
+/// Units of this model beyond the catalogue: the end stops' Hunt–Crossley damping, and
+/// the rate of a chamber pressure (a state derivative of Model Exchange).
+static UNITS: &[fmu_src::model_description::units::UnitDef] = &[
+    fmu_src::model_description::units::UnitDef {
         name: "s/rad",
         base: fmu_src::model_description::units::BaseUnit::si(0, 0, 1, 0, 0, -1),
         display: &[],
-    }];
+    },
+    fmu_src::model_description::units::UnitDef {
+        name: "Pa/s",
+        base: fmu_src::model_description::units::BaseUnit::si(1, -1, -3, 0, 0, 0),
+        display: &[],
+    },
+];
 
 impl FmuModel for LeachateRobot {
     fn info() -> &'static ModelInfo {
@@ -420,6 +600,7 @@ impl FmuModel for LeachateRobot {
             inputs: default_inputs(),
             sim: None,
             experiment_tolerance: None,
+            derivative: None,
         }
     }
 
@@ -445,6 +626,7 @@ impl FmuModel for LeachateRobot {
                 ),
             );
         }
+        self.derivative = Some(sim.derivative_now(&self.inputs));
         self.sim = Some(sim);
         Ok(())
     }
@@ -537,7 +719,80 @@ impl FmuModel for LeachateRobot {
         for w in sim.stop_warnings() {
             log.warn(w);
         }
+        self.derivative = Some(sim.derivative_now(&inputs));
         Ok(StepEnd::Continue)
+    }
+
+    const MODEL_EXCHANGE: bool = true;
+    const PROVIDES_STATE_JACOBIAN: bool = true;
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        if let Some(s) = &self.sim {
+            x.copy_from_slice(s.y.as_slice());
+        }
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let Some(s) = &mut self.sim {
+            s.y.copy_from_slice(x);
+        }
+    }
+
+    fn nominals_of_continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(crate::sim::nominals().as_slice());
+    }
+
+    fn evaluate(&mut self, t: f64, _log: &mut Log) -> Result<(), ModelError> {
+        let inputs = self.inputs;
+        let Some(sim) = self.sim.as_mut() else {
+            return Err(ModelError::Fatal("evaluated before initialisation".into()));
+        };
+        let d = sim.me_evaluate(t, &inputs).map_err(ModelError::Failed)?;
+        if let Some(i) = d.iter().position(|v| !v.is_finite()) {
+            return Err(ModelError::Failed(format!(
+                "der({}) = {} at t = {t} s: the state the host set is outside what the model can evaluate",
+                state_names()[i].0,
+                d[i]
+            )));
+        }
+        self.derivative = Some(d);
+        Ok(())
+    }
+
+    fn derivatives(&self, dx: &mut [f64]) {
+        if let Some(d) = &self.derivative {
+            dx.copy_from_slice(d.as_slice());
+        }
+    }
+
+    fn state_jacobian(&self) -> Option<Vec<f64>> {
+        let j = self.sim.as_ref()?.me_jacobian(&self.inputs);
+        // nalgebra is column-major: the transpose's storage is row-major
+        Some(j.transpose().as_slice().to_vec())
+    }
+
+    fn completed_integrator_step(&mut self, _t: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
+        let inputs = self.inputs;
+        if let Some(sim) = self.sim.as_mut() {
+            for w in sim.me_completed_step(&inputs) {
+                log.warn(w);
+            }
+        }
+        Ok(StepEnd::Continue)
+    }
+
+    fn event_update(&mut self, t: f64, log: &mut Log) -> Result<fmu_src::EventUpdate, ModelError> {
+        let inputs = self.inputs;
+        let Some(sim) = self.sim.as_mut() else {
+            return Ok(fmu_src::EventUpdate::default());
+        };
+        for w in sim.me_completed_step(&inputs) {
+            log.warn(w);
+        }
+        Ok(fmu_src::EventUpdate {
+            next_event_time: sim.next_time_event(t),
+            ..Default::default()
+        })
     }
 
     /// A step changes the simulator only (the parameters' copy holds the robot's mass
@@ -558,6 +813,7 @@ impl FmuModel for LeachateRobot {
     /// and counts the table's computed Reals so that a new output cannot be forgotten here.
     fn computed_reals_finite(&self) -> Option<bool> {
         let s = self.sim.as_ref()?;
+        let d = self.derivative.as_ref()?;
         let o = &s.out;
         let fin = |v: &[f64]| v.iter().all(|x| x.is_finite());
         Some(
@@ -581,6 +837,7 @@ impl FmuModel for LeachateRobot {
                 && fin(s.cmd.theta_d.as_slice())
                 && s.last.h_min.is_finite()
                 && fin(s.y.as_slice())
+                && fin(d.as_slice())
                 && s.stored0.is_finite()
                 && s.input_work.is_finite()
                 && fin(s.k_used.as_slice())

@@ -841,6 +841,89 @@ impl Simulator {
         out
     }
 
+    /// Model Exchange: brings the command and the outputs to time `t` with the current
+    /// state and `inp`, and returns the state derivative there. Inputs that changed since
+    /// the last evaluation are a step of the inputs: what it does to the springs' energy
+    /// (a stiffness change with temperature; a jump of the ideal actuators' command) is
+    /// booked as input work, as in Co-Simulation.
+    pub fn me_evaluate(&mut self, t: f64, inp: &Inputs) -> Result<Y, String> {
+        let p = self.plant.clone();
+        let k_new = p.stiffness(inp.temperature);
+        let cmd = p.command(t, &self.held, inp)?;
+        if let Some((before, held)) = self.last_inputs {
+            if before != *inp || held != self.held {
+                let old = p.command(t, &held, &before)?;
+                self.input_work +=
+                    p.elastic(&self.y, &cmd, &k_new) - p.elastic(&self.y, &old, &self.k_used);
+            }
+        }
+        self.k_used = k_new;
+        self.last_inputs = Some((*inp, self.held));
+        self.ahead = None;
+        self.cmd = cmd;
+        self.time = t;
+        self.out = p.outputs(&self.y, &cmd, inp);
+        Ok(p.rhs(&self.y, &cmd, inp, &k_new))
+    }
+
+    /// The state derivative at the current state, command and inputs (the command of a
+    /// communication point inside an integration step is the reported one, without the
+    /// set-point's rate).
+    pub fn derivative_now(&self, inp: &Inputs) -> Y {
+        self.plant.rhs(&self.y, &self.cmd, inp, &self.k_used)
+    }
+
+    /// Model Exchange: ∂ẏ/∂y at the last [`Simulator::me_evaluate`]. The analytic
+    /// Jacobian of [`Plant::jacobian`] is exact for the kinematic rows and the actuators;
+    /// the rows it approximates (the arm's accelerations, whose gravity and Coriolis terms
+    /// it leaves out) and the energy books' rows (which the integrator does not need) are
+    /// taken by central differences over the states they depend on.
+    pub fn me_jacobian(&self, inp: &Inputs) -> Jmat {
+        let p = &self.plant;
+        let mut jm = p.jacobian(&self.y, &self.cmd, inp, &self.k_used);
+        let nominal = nominals();
+        for c in 0..EN {
+            let h = 1e-7 * self.y[c].abs().max(nominal[c]);
+            let (mut up, mut down) = (self.y, self.y);
+            up[c] += h;
+            down[c] -= h;
+            let fu = p.rhs(&up, &self.cmd, inp, &self.k_used);
+            let fd = p.rhs(&down, &self.cmd, inp, &self.k_used);
+            for r in (5..10).chain(EN..NY) {
+                jm[(r, c)] = (fu[r] - fd[r]) / (2.0 * h);
+            }
+        }
+        jm
+    }
+
+    /// Model Exchange: the host accepted a step ending at the evaluated time. The running
+    /// maximum of the TCP error, the end stops and the supply limit are tracked here (at
+    /// the host's steps, as Co-Simulation tracks them at its own), and an external target
+    /// is taken up.
+    pub fn me_completed_step(&mut self, inp: &Inputs) -> Vec<String> {
+        self.track_error();
+        let mut w = self.supply_warnings(inp);
+        w.extend(self.stop_warnings());
+        w.extend(self.update_target(inp));
+        w
+    }
+
+    /// Model Exchange: the next instant after `t` where the paper line's profile changes
+    /// piece (start, end of the first ramp, start of the last, end), a time event at which
+    /// the host restarts its integrator; none for external targets.
+    pub fn next_time_event(&self, t: f64) -> Option<f64> {
+        if self.plant.mode != TrajectoryMode::PaperLine {
+            return None;
+        }
+        let l = &self.plant.line;
+        let r = l.ramp.max(0.0);
+        let eps = 1e-12 * t.abs().max(1.0);
+        [0.0, r, l.duration - r, l.duration]
+            .into_iter()
+            .filter(|&e| e > t + eps)
+            .reduce(f64::min)
+    }
+
     /// Takes the external target from the inputs if it is valid; otherwise keeps the
     /// last valid one and returns the reason as a warning.
     pub fn update_target(&mut self, inp: &Inputs) -> Option<String> {
@@ -1063,7 +1146,22 @@ impl Simulator {
     }
 }
 
-/// For external trajectories: the desired configuration the inputs ask for, or why not.
+/// Nominal magnitudes of the states: 1 rad, 1 rad/s, the full spool stroke, 10 MPa,
+/// 1 rad·s for the servo integrals and 1 kJ for the energy books.
+pub fn nominals() -> Y {
+    use crate::plant::slot;
+    let mut n = Y::from_element(1.0);
+    for j in 0..5 {
+        let o = crate::plant::act(j);
+        n[o + slot::P_A] = 1e7;
+        n[o + slot::P_B] = 1e7;
+    }
+    for e in 0..crate::plant::energy::N {
+        n[EN + e] = 1e3;
+    }
+    n
+}
+
 /// The end stops `y` presses on (bits as [`Simulator::stops_hit`]).
 fn stops_touched(plant: &Plant, y: &Y) -> u16 {
     let mut bits = 0;
@@ -1077,6 +1175,7 @@ fn stops_touched(plant: &Plant, y: &Y) -> u16 {
     bits
 }
 
+/// For external trajectories: the desired configuration the inputs ask for, or why not.
 fn target_of(plant: &Plant, inp: &Inputs) -> Option<Result<Vec5, String>> {
     match plant.mode {
         TrajectoryMode::PaperLine => None,

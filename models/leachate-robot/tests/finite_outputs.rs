@@ -87,6 +87,8 @@ const POISONS: &[Poison] = &[
         |s, i| s.y[READ[i]] = f64::NAN,
         READ.len(),
     ),
+    // every state, which the `x.…` locals of Model Exchange read
+    ("y", |s, i| s.y[i] = f64::NAN, leachate_robot::plant::NY),
     ("stored0", |s, _| s.stored0 = f64::NAN, 1),
     ("input_work", |s, _| s.input_work = f64::NAN, 1),
     ("k_used", |s, i| s.k_used[i] = f64::NAN, 5),
@@ -120,6 +122,15 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
             covered.extend(bad);
         }
     }
+    // the state derivative the `der(x.…)` locals read
+    for i in 0..leachate_robot::plant::NY {
+        let mut m = base.clone();
+        m.derivative.as_mut().unwrap()[i] = f64::NAN;
+        assert_eq!(m.computed_reals_finite(), Some(false), "derivative[{i}]");
+        let bad = walk(&m);
+        assert!(!bad.is_empty(), "derivative[{i}] reaches no output");
+        covered.extend(bad);
+    }
     let all: Vec<String> = LeachateRobot::build_table()
         .computed_reals()
         .map(|v| v.name.clone())
@@ -131,7 +142,7 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     );
     assert_eq!(
         all.len(),
-        91,
+        91 + 2 * leachate_robot::plant::NY,
         "the table's computed Reals changed: review computed_reals_finite"
     );
 }
