@@ -259,6 +259,61 @@ pub struct Api {
     pub get_integer_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
     pub get_boolean_status: unsafe extern "C" fn(Component, c_int, *mut c_int) -> Status,
     pub get_string_status: unsafe extern "C" fn(Component, c_int, *mut *const c_char) -> Status,
+    /// Model Exchange's own functions, when the library exports them all.
+    pub me: Option<MeApi>,
+}
+
+/// fmi2EventInfo.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct EventInfo {
+    pub new_discrete_states_needed: c_int,
+    pub terminate_simulation: c_int,
+    pub nominals_of_continuous_states_changed: c_int,
+    pub values_of_continuous_states_changed: c_int,
+    pub next_event_time_defined: c_int,
+    pub next_event_time: f64,
+}
+
+type FArr = unsafe extern "C" fn(Component, *mut f64, usize) -> Status;
+
+/// The 10 functions of FMI 2.0 Model Exchange.
+pub struct MeApi {
+    pub enter_event_mode: F0,
+    pub new_discrete_states: unsafe extern "C" fn(Component, *mut EventInfo) -> Status,
+    pub enter_continuous_time_mode: F0,
+    pub completed_integrator_step:
+        unsafe extern "C" fn(Component, c_int, *mut c_int, *mut c_int) -> Status,
+    pub set_time: unsafe extern "C" fn(Component, f64) -> Status,
+    pub set_continuous_states: unsafe extern "C" fn(Component, *const f64, usize) -> Status,
+    pub get_event_indicators: FArr,
+    pub get_continuous_states: FArr,
+    pub get_derivatives: FArr,
+    pub get_nominals_of_continuous_states: FArr,
+}
+
+macro_rules! opt_sym {
+    ($lib:expr, $name:literal) => {
+        // SAFETY: the symbol, if present, has the FMI 2.0 signature of the field it fills.
+        unsafe { $lib.get($name).ok().map(|s| *s) }
+    };
+}
+
+impl MeApi {
+    fn load(lib: &Library) -> Option<MeApi> {
+        Some(MeApi {
+            enter_event_mode: opt_sym!(lib, b"fmi2EnterEventMode")?,
+            new_discrete_states: opt_sym!(lib, b"fmi2NewDiscreteStates")?,
+            enter_continuous_time_mode: opt_sym!(lib, b"fmi2EnterContinuousTimeMode")?,
+            completed_integrator_step: opt_sym!(lib, b"fmi2CompletedIntegratorStep")?,
+            set_time: opt_sym!(lib, b"fmi2SetTime")?,
+            set_continuous_states: opt_sym!(lib, b"fmi2SetContinuousStates")?,
+            get_event_indicators: opt_sym!(lib, b"fmi2GetEventIndicators")?,
+            get_continuous_states: opt_sym!(lib, b"fmi2GetContinuousStates")?,
+            get_derivatives: opt_sym!(lib, b"fmi2GetDerivatives")?,
+            get_nominals_of_continuous_states: opt_sym!(lib, b"fmi2GetNominalsOfContinuousStates")?,
+        })
+    }
 }
 
 macro_rules! sym {
@@ -335,6 +390,7 @@ impl Api {
             get_integer_status: sym!(lib, b"fmi2GetIntegerStatus"),
             get_boolean_status: sym!(lib, b"fmi2GetBooleanStatus"),
             get_string_status: sym!(lib, b"fmi2GetStringStatus"),
+            me: MeApi::load(&lib),
             _lib: lib,
         }
     }
@@ -356,6 +412,29 @@ impl<'a> Inst<'a> {
         resources: &str,
         logging_on: bool,
     ) -> Result<Self, Vec<Line>> {
+        Self::new_as(api, name, guid, resources, logging_on, 1)
+    }
+
+    /// Instantiates for Model Exchange (fmuType 0).
+    pub fn new_me(
+        api: &'a Api,
+        name: &str,
+        guid: &str,
+        resources: &str,
+        logging_on: bool,
+    ) -> Result<Self, Vec<Line>> {
+        Self::new_as(api, name, guid, resources, logging_on, 0)
+    }
+
+    /// Instantiates with the raw `fmu_type` (0 ME, 1 CS, anything else for the refusal).
+    pub fn new_as(
+        api: &'a Api,
+        name: &str,
+        guid: &str,
+        resources: &str,
+        logging_on: bool,
+        fmu_type: c_int,
+    ) -> Result<Self, Vec<Line>> {
         let log = LogBox::new();
         let n = CString::new(name).unwrap();
         let g = CString::new(guid).unwrap();
@@ -364,7 +443,7 @@ impl<'a> Inst<'a> {
         let c = unsafe {
             (api.instantiate)(
                 n.as_ptr(),
-                1,
+                fmu_type,
                 g.as_ptr(),
                 r.as_ptr(),
                 &*log.callbacks,
@@ -569,6 +648,71 @@ impl<'a> Inst<'a> {
             )
         };
         (st, s)
+    }
+}
+
+/// Model Exchange calls (the library must export them: [`Api::me`]).
+impl Inst<'_> {
+    pub fn me(&self) -> &MeApi {
+        self.api
+            .me
+            .as_ref()
+            .expect("the library exports Model Exchange")
+    }
+    pub fn enter_event_mode(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.me().enter_event_mode)(self.c) }
+    }
+    pub fn enter_continuous_time_mode(&self) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.me().enter_continuous_time_mode)(self.c) }
+    }
+    pub fn new_discrete_states(&self) -> (Status, EventInfo) {
+        let mut e = EventInfo::default();
+        // SAFETY: live component, writable struct.
+        let s = unsafe { (self.me().new_discrete_states)(self.c, &mut e) };
+        (s, e)
+    }
+    /// (status, enterEventMode, terminateSimulation)
+    pub fn completed_integrator_step(&self) -> (Status, bool, bool) {
+        let (mut ev, mut term) = (-1, -1);
+        // SAFETY: live component, writable flags.
+        let s = unsafe { (self.me().completed_integrator_step)(self.c, 1, &mut ev, &mut term) };
+        (s, ev == 1, term == 1)
+    }
+    pub fn set_time(&self, t: f64) -> Status {
+        // SAFETY: live component.
+        unsafe { (self.me().set_time)(self.c, t) }
+    }
+    pub fn set_states(&self, x: &[f64]) -> Status {
+        // SAFETY: an array of the length passed.
+        unsafe { (self.me().set_continuous_states)(self.c, x.as_ptr(), x.len()) }
+    }
+    fn read(&self, f: FArr, n: usize) -> (Status, Vec<f64>) {
+        let mut v = vec![f64::NAN; n];
+        // SAFETY: an array of the length passed.
+        let s = unsafe { f(self.c, v.as_mut_ptr(), n) };
+        (s, v)
+    }
+    pub fn get_states(&self, n: usize) -> (Status, Vec<f64>) {
+        self.read(self.me().get_continuous_states, n)
+    }
+    pub fn get_derivatives(&self, n: usize) -> (Status, Vec<f64>) {
+        self.read(self.me().get_derivatives, n)
+    }
+    pub fn get_event_indicators(&self, n: usize) -> (Status, Vec<f64>) {
+        self.read(self.me().get_event_indicators, n)
+    }
+    pub fn get_nominals(&self, n: usize) -> (Status, Vec<f64>) {
+        self.read(self.me().get_nominals_of_continuous_states, n)
+    }
+    /// setup, initialisation, the first event iteration, into continuous-time mode.
+    pub fn init_me(&self, start: f64) -> EventInfo {
+        self.init(start, None);
+        let (s, e) = self.new_discrete_states();
+        assert_eq!(s, OK, "{:?}", self.log.messages.all());
+        assert_eq!(self.enter_continuous_time_mode(), OK);
+        e
     }
 }
 

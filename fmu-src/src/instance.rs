@@ -326,6 +326,18 @@ impl<M: FmuModel> Instance<M> {
         })
     }
 
+    /// The `providesDirectionalDerivative` flag of this instance's interface: the model's
+    /// partials in Co-Simulation; in Model Exchange also its state Jacobian, completed by
+    /// differences of the model ([`Instance::directional_derivative`]).
+    pub fn provides_directional_derivative(&self) -> bool {
+        match self.interface {
+            Interface::CoSimulation => M::PROVIDES_DIRECTIONAL_DERIVATIVE,
+            Interface::ModelExchange => {
+                M::PROVIDES_DIRECTIONAL_DERIVATIVE || M::PROVIDES_STATE_JACOBIAN
+            }
+        }
+    }
+
     /// The interface this instance was instantiated for.
     pub fn interface(&self) -> Interface {
         self.interface

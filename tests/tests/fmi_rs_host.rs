@@ -6,6 +6,7 @@ use fmi_rs::model_description::fmi2::{Causality, ModelDescription};
 use fmi_rs::sim::fmi2::cs::simulate;
 use fmi_rs::sim::fmi2::recorder::Recorder;
 use fmi_rs::sim::fmi2::{SimulationSettings, Trajectories, VariableValue};
+use fmi_rs::sim::solver::ForwardEulerFactory;
 use integration_tests::{fmu_path, Unpacked, UnpackedExt};
 use std::sync::Arc;
 
@@ -60,6 +61,99 @@ fn fmi_rs_imports_and_steps_the_clog() {
     assert!((200.0 - 1e-9..205.0).contains(&p[0]), "{p:?}");
     assert!(peak < 200.0 + 1e-9 && peak > 190.0, "{peak}");
     assert_eq!(fmu.terminate(), fmi2Status::Ok);
+}
+
+/// fmi-rs's Model Exchange loop (fmusim's, with its forward-Euler solver) on `path`.
+fn fmi_rs_simulate_me(
+    id: &str,
+    stop: f64,
+    interval: f64,
+    euler_step: f64,
+    start_values: Vec<(String, String)>,
+) -> Trajectories {
+    let b = FMU2Builder::new(&fmu_path(id)).expect("open");
+    let unzipdir = b.unzipdir;
+    let md = Arc::new(b.model_description);
+    assert!(md.modelExchange.is_some(), "{id}: no <ModelExchange>");
+    let settings = SimulationSettings {
+        unzipdir: unzipdir.as_ref().to_path_buf(),
+        model_description: md.clone(),
+        start_time: 0.0,
+        stop_time: stop,
+        logging_on: false,
+        set_stop_time: true,
+        output_interval: interval,
+        log_time_scale: false,
+        tolerance: 1e-8,
+        set_tolerance: false,
+        start_values,
+        log_fmi_calls: false,
+        input_file: None,
+        early_return_allowed: false,
+        event_mode_used: false,
+        log_file: None,
+        initial_fmu_state_file: None,
+        final_fmu_state_file: None,
+    };
+    let outputs = md
+        .modelVariables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, _)| i)
+        .collect();
+    #[allow(clippy::arc_with_non_send_sync)]
+    let recorder = Arc::new(Recorder::new(Trajectories::new(md, outputs)));
+    let euler = ForwardEulerFactory {
+        fixed_step_size: euler_step,
+    };
+    fmi_rs::sim::fmi2::me::simulate(&settings, &euler, None, recorder.clone())
+        .expect("fmi-rs ME simulate");
+    Arc::try_unwrap(recorder)
+        .unwrap_or_else(|_| panic!("recorder still shared"))
+        .into_trajectories()
+}
+
+fn last_real(traj: &Trajectories, name: &str) -> f64 {
+    let md = &traj.model_description;
+    let col = traj
+        .variable_indices
+        .iter()
+        .position(|&i| md.modelVariables[i].name == name)
+        .unwrap_or_else(|| panic!("{name} is not recorded"));
+    match &traj.rows.last().unwrap()[col] {
+        VariableValue::Real(x) => *x,
+        VariableValue::Boolean(b) => *b as f64,
+        other => panic!("{other:?}"),
+    }
+}
+
+/// fmi-rs imports both FMUs as Model Exchange and runs its own ME loop: the clog (no
+/// states, a tip already past the breakthrough force: broken at the first event
+/// iteration), and the robot with ideal actuators on the paper line, whose forward-Euler
+/// trajectory (10 µs steps) must stay within 0.1 µm of the FMU's own Co-Simulation (measured:
+/// 2 nm).
+#[test]
+fn fmi_rs_runs_both_fmus_in_model_exchange() {
+    let clog = fmi_rs_simulate_me(
+        "ClogContact",
+        1.0,
+        0.01,
+        1e-3,
+        vec![("x_tip".into(), "2.758".into())],
+    );
+    assert_eq!(last_real(&clog, "broken"), 1.0);
+    assert_eq!(last_real(&clog, "breakthrough_time"), 0.0);
+    let sv = || vec![("hydraulics".to_string(), "false".to_string())];
+    let me = fmi_rs_simulate_me("LeachateRobot", 0.5, 0.05, 1e-5, sv());
+    let cs = fmi_rs_simulate("LeachateRobot", 0.5, 0.05, sv());
+    assert_eq!(me.time.len(), cs.time.len());
+    for name in ["tcp.x", "tcp.y", "tcp.z"] {
+        let (a, b) = (last_real(&me, name), last_real(&cs, name));
+        eprintln!("{name}: fmi-rs ME (Euler 10 µs) − CS = {:.3e} m", a - b);
+        assert!((a - b).abs() < 1e-7, "{name}: ME {a} vs CS {b}");
+    }
+    assert!(last_real(&me, "tcp_ref.x") > 2.656, "the line has started");
 }
 
 /// Runs fmi-rs's own CS simulation loop (the fmusim engine) and returns the output rows.

@@ -219,19 +219,18 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
     dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2GetDirectionalDerivative";
-    if !M::PROVIDES_DIRECTIONAL_DERIVATIVE {
-        // SAFETY: forwarded contract.
-        return unsafe {
-            unsupported::<M>(
-                c,
-                Fmi2Fn::GetDirectionalDerivative,
-                "providesDirectionalDerivative=\"false\" for this model",
-            )
-        };
-    }
     // SAFETY: forwarded contract; slices are built only for non-zero counts and non-NULL pointers.
     unsafe {
         guard::<M>(c, F, |inst| {
+            if !inst.provides_directional_derivative() {
+                return inst.unsupported(
+                    Fmi2Fn::GetDirectionalDerivative,
+                    &format!(
+                        "providesDirectionalDerivative=\"false\" for this model in {}",
+                        inst.interface().name()
+                    ),
+                );
+            }
             let unk = match array_args(
                 inst,
                 Fmi2Fn::GetDirectionalDerivative,
