@@ -19,6 +19,8 @@ use std::path::{Path, PathBuf};
 pub struct Entry {
     pub identifier: &'static str,
     pub xml: fn() -> Result<String, String>,
+    /// The FMI 3.0 description (the same model through the FMI 3.0 front end).
+    pub xml3: fn() -> Result<String, String>,
     pub html: fn() -> String,
     /// The model's reference results (FMI-LS-REF), if it declares a reference experiment.
     pub references: fn() -> Result<Option<ReferenceResults>, String>,
@@ -39,6 +41,7 @@ pub fn entry<M: FmuModel>() -> Entry {
     Entry {
         identifier: M::info().model_identifier,
         xml: xml_of::<M>,
+        xml3: fmu_src::fmi3::describe3::<M>,
         html: documentation_html::<M>,
         references: references_of::<M>,
     }
@@ -54,6 +57,19 @@ pub const PLATFORMS: [(&str, &str, &str); 6] = [
     ("darwin64", "{id}.dylib", "lib{id}.dylib"),
     ("darwin32", "{id}.dylib", "lib{id}.dylib"),
 ];
+
+/// The FMI 3.0 platform tuple of an FMI 2.0 platform folder (FMI 3.0 §2.5.1.1); `None` for
+/// darwin32, which FMI 3.0 has no tuple for.
+pub fn platform3(fmi2: &str) -> Option<&'static str> {
+    match fmi2 {
+        "linux64" => Some("x86_64-linux"),
+        "linux32" => Some("x86-linux"),
+        "win64" => Some("x86_64-windows"),
+        "win32" => Some("x86-windows"),
+        "darwin64" => Some("x86_64-darwin"),
+        _ => None,
+    }
+}
 
 fn platform(name: &str) -> Result<(&'static str, &'static str), String> {
     PLATFORMS
@@ -105,6 +121,38 @@ pub fn package_platforms(
     let xml = (entry.xml)()?;
     let html = (entry.html)();
     let refs = (entry.references)()?;
+    let path = write_zip(entry.identifier, &xml, &libs, &html, refs.as_ref(), out)?;
+    // the same binary as an FMI 3.0 FMU, in `<out>/fmi3/`
+    let xml3 = (entry.xml3)()?;
+    let libs3: Vec<(&str, String, Vec<u8>)> = libs
+        .iter()
+        .filter_map(|(p, n, b)| platform3(p).map(|t| (t, n.clone(), b.clone())))
+        .collect();
+    write_zip(
+        entry.identifier,
+        &xml3,
+        &libs3,
+        &html,
+        refs.as_ref(),
+        &out.join("fmi3"),
+    )?;
+    Ok(path)
+}
+
+/// Writes `<out>/<id>.fmu`: the description, the binaries `(platform folder, file name,
+/// bytes)`, the documentation and the reference results.
+fn write_zip(
+    id: &str,
+    xml: &str,
+    libs: &[(&str, String, Vec<u8>)],
+    html: &str,
+    refs: Option<&ReferenceResults>,
+    out: &Path,
+) -> Result<PathBuf, String> {
+    struct E<'a> {
+        identifier: &'a str,
+    }
+    let entry = E { identifier: id };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let final_path = out.join(format!("{}.fmu", entry.identifier));
     // written beside it and renamed at the end: a failed write leaves no truncated FMU
@@ -123,7 +171,7 @@ pub fn package_platforms(
     zip.start_file("modelDescription.xml", opts).map_err(err)?;
     zip.write_all(xml.as_bytes()).map_err(ioerr)?;
     zip.add_directory("binaries/", dir_opts).map_err(err)?;
-    for (plat, name, bytes) in &libs {
+    for (plat, name, bytes) in libs {
         zip.add_directory(format!("binaries/{plat}/"), dir_opts)
             .map_err(err)?;
         zip.start_file(
@@ -137,7 +185,7 @@ pub fn package_platforms(
     zip.start_file("documentation/index.html", opts)
         .map_err(err)?;
     zip.write_all(html.as_bytes()).map_err(ioerr)?;
-    if let Some(r) = &refs {
+    if let Some(r) = refs {
         zip.add_directory("extra/", dir_opts).map_err(err)?;
         zip.add_directory(format!("{LS_REF_DIR}/"), dir_opts)
             .map_err(err)?;

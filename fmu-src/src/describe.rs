@@ -42,6 +42,14 @@ pub fn model_exchange_capabilities(model_identifier: &str, directional: bool) ->
     }
 }
 
+/// The FMI 2.0 description of `M` with the GUID field left empty (also what the FMI 3.0
+/// description is written from).
+pub fn describe_unsigned_with<M: FmuModel>(
+    table: &VariableTable<M>,
+) -> Result<ModelDescription, String> {
+    describe_unsigned(table)
+}
+
 /// The description of `M` with the GUID field left empty.
 fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescription, String> {
     let info = M::info();

@@ -29,6 +29,14 @@ pub enum FmiState {
     ContinuousTimeMode = 1024,
 }
 
+/// Which standard's C API an instance serves: the core is the same, the names in its
+/// messages and the table of allowed states are the standard's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Standard {
+    Fmi2,
+    Fmi3,
+}
+
 /// Which interface an instance was instantiated for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Interface {
@@ -200,7 +208,7 @@ pub struct Instance<M: FmuModel> {
     pub(crate) name: String,
     pub(crate) resource_location: Option<String>,
     sink: LogSink,
-    logging_on: bool,
+    pub(crate) logging_on: bool,
     enabled: Vec<bool>,
     category_names: Vec<&'static str>,
     pub(crate) state: FmiState,
@@ -214,9 +222,16 @@ pub struct Instance<M: FmuModel> {
     /// This build's GUID and the snapshot tag derived from it (computed once).
     pub(crate) guid: String,
     pub(crate) tag: [u8; 16],
-    table: TableHandle<M>,
+    pub(crate) table: TableHandle<M>,
+    /// FMI 2.0 or FMI 3.0, fixed at instantiation.
+    pub(crate) standard: Standard,
+    /// FMI 3.0: the arrays and scalars the host addresses (computed once).
+    pub(crate) layout: Option<std::sync::Arc<crate::fmi3::Layout>>,
     /// Co-Simulation or Model Exchange, fixed at instantiation.
     pub(crate) interface: Interface,
+    /// FMI 3.0 Co-Simulation: the host handles events (`eventModeUsed`), so initialisation
+    /// ends in Event Mode and fmi3EnterStepMode leads to Step Mode.
+    pub(crate) event_mode_used: bool,
     /// Model Exchange: time, states or inputs changed since the model last evaluated.
     pub(crate) me_dirty: bool,
 }
@@ -321,9 +336,62 @@ impl<M: FmuModel> Instance<M> {
             tag: state::tag_of(&expected),
             guid: expected,
             table,
+            standard: Standard::Fmi2,
+            layout: None,
             interface,
+            event_mode_used: false,
             me_dirty: true,
         })
+    }
+
+    /// An FMI 3.0 instance: `token` must be this build's instantiation token (the
+    /// SHA-256 of its FMI 3.0 description). `Err` carries the message for the host.
+    pub fn new3(
+        name: &str,
+        token: &str,
+        interface: Interface,
+        resource_location: Option<String>,
+        logging_on: bool,
+        sink: LogSink,
+    ) -> Result<Self, String> {
+        let table = TableHandle::acquire(M::table_cache(), M::build_table);
+        let expected = crate::fmi3::token_with::<M>(&table);
+        let guid2 = guid_with::<M>(&table);
+        let rename = |m: String| crate::fmi3::rename(&m);
+        let func = match interface {
+            Interface::CoSimulation => "fmi3InstantiateCoSimulation",
+            Interface::ModelExchange => "fmi3InstantiateModelExchange",
+        };
+        if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
+            return Err(format!(
+                "{func}: {} supports Co-Simulation only",
+                M::info().model_identifier
+            ));
+        }
+        if token != expected {
+            return Err(format!(
+                "{func}: instantiationToken {token} does not match this binary's {expected}; the modelDescription.xml is from another build"
+            ));
+        }
+        let mut i = Self::new(
+            name,
+            &guid2,
+            interface == Interface::CoSimulation,
+            resource_location,
+            logging_on,
+            sink,
+        )
+        .map_err(rename)?;
+        i.standard = Standard::Fmi3;
+        i.tag = state::tag_of(&expected);
+        i.guid = expected;
+        i.layout = Some(std::sync::Arc::new(crate::fmi3::layout(&i.table)));
+        Ok(i)
+    }
+
+    /// The standard this instance serves.
+    pub fn standard(&self) -> Standard {
+        self.standard
     }
 
     /// The `providesDirectionalDerivative` flag of this instance's interface: the model's
@@ -396,7 +464,12 @@ impl<M: FmuModel> Instance<M> {
         if status >= Status::Warning && status != Status::Pending
             || (self.logging_on && self.category_on(category))
         {
-            (self.sink)(status, category, msg);
+            if self.standard == Standard::Fmi3 {
+                let m = crate::fmi3::rename(msg);
+                (self.sink)(status, category, &m);
+            } else {
+                (self.sink)(status, category, msg);
+            }
         }
     }
 
@@ -416,6 +489,9 @@ impl<M: FmuModel> Instance<M> {
 
     /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states_in`]).
     pub fn allowed(&mut self, func: Fmi2Fn) -> Result<(), Res> {
+        if self.standard == Standard::Fmi3 {
+            return self.allowed3(crate::fmi3::Fmi3Fn::of(func));
+        }
         let states = func.states_in(self.interface);
         if self.state as u16 & states != 0 {
             Ok(())
@@ -438,6 +514,29 @@ impl<M: FmuModel> Instance<M> {
                 ),
             ))
         }
+    }
+
+    /// `Err(status)` when the FMI 3.0 function `func` is not allowed now (FMI 3.0's table,
+    /// [`crate::fmi3::Fmi3Fn::states_in`]).
+    pub fn allowed3(&mut self, func: crate::fmi3::Fmi3Fn) -> Result<(), Res> {
+        let states = func.states_in(self.interface);
+        if self.state as u16 & states != 0 {
+            return Ok(());
+        }
+        let msg = if states == 0 {
+            format!(
+                "{}: not supported in {}, which this instance was instantiated for",
+                func.name(),
+                self.interface.name()
+            )
+        } else {
+            format!(
+                "{}: Illegal call sequence (not allowed in {}).",
+                func.name(),
+                crate::fmi3::state_name(self.state)
+            )
+        };
+        Err(self.fail(Status::Error, &msg))
     }
 
     fn flush(&mut self, log: Log) {
@@ -587,6 +686,7 @@ impl<M: FmuModel> Instance<M> {
             return self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {bad}"));
         }
         self.state = match self.interface {
+            Interface::CoSimulation if self.event_mode_used => FmiState::EventMode,
             Interface::CoSimulation => FmiState::StepComplete,
             Interface::ModelExchange => FmiState::EventMode,
         };
@@ -1161,7 +1261,35 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(Fmi2Fn::EnterEventMode) {
             return s;
         }
+        if self.interface == Interface::CoSimulation && !self.event_mode_used {
+            return self.fail(
+                Status::Error,
+                "fmi2EnterEventMode: the importer instantiated this FMU with eventModeUsed = false",
+            );
+        }
         self.state = FmiState::EventMode;
+        Status::Ok
+    }
+
+    /// fmi3EnterStepMode (FMI 3.0 Co-Simulation with event mode): from initialisation or
+    /// event mode into Step Mode.
+    pub fn enter_step_mode(&mut self) -> Res {
+        if let Err(s) = self.allowed3(crate::fmi3::Fmi3Fn::EnterStepMode) {
+            return s;
+        }
+        if !self.event_mode_used {
+            return self.fail(
+                Status::Error,
+                "fmi3EnterStepMode: the importer instantiated this FMU with eventModeUsed = false: it is in Step Mode after initialisation",
+            );
+        }
+        if self.state == FmiState::InitializationMode {
+            let s = self.exit_initialization_mode();
+            if s != Status::Ok {
+                return s;
+            }
+        }
+        self.state = FmiState::StepComplete;
         Status::Ok
     }
 
@@ -1446,8 +1574,14 @@ impl<M: FmuModel> Instance<M> {
                     s.state
                 ))
             }
-            FmiState::EventMode | FmiState::ContinuousTimeMode
-                if self.interface == Interface::CoSimulation =>
+            FmiState::ContinuousTimeMode if self.interface == Interface::CoSimulation => {
+                return Err(format!(
+                    "life-cycle state {:?} is Model Exchange's; this instance is Co-Simulation",
+                    s.state
+                ))
+            }
+            FmiState::EventMode
+                if self.interface == Interface::CoSimulation && !self.event_mode_used =>
             {
                 return Err(format!(
                     "life-cycle state {:?} is Model Exchange's; this instance is Co-Simulation",

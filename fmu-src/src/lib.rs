@@ -72,6 +72,7 @@ pub mod describe;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod finite;
+pub mod fmi3;
 pub mod instance;
 pub mod model;
 pub mod params;

@@ -269,6 +269,13 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// host locate the instant and enter event mode there).
     const EVENT_INDICATORS: usize = 0;
 
+    /// The value references of the event indicators, as variables of the table (FMI 3.0
+    /// lists them as `<EventIndicator>`s of the ModelStructure): [`FmuModel::EVENT_INDICATORS`]
+    /// of them, in the order of [`FmuModel::event_indicators`].
+    fn event_indicator_vrs() -> &'static [u32] {
+        &[]
+    }
+
     /// Whether [`FmuModel::state_jacobian`] is implemented (Model Exchange's
     /// `providesDirectionalDerivative` follows it).
     const PROVIDES_STATE_JACOBIAN: bool = false;

@@ -1,4 +1,4 @@
-//! What the shared libraries inside the FMUs export and need: the FMI functions only, glibc's
+//! What the shared libraries inside the FMUs export and need: the FMI 2.0 and 3.0 functions only, glibc's
 //! libraries only, and no glibc symbol newer than 2.17 (docs/platforms.md).
 use integration_tests::*;
 use std::path::Path;
@@ -56,6 +56,86 @@ const FMI2_ME: [&str; 10] = [
     "fmi2GetNominalsOfContinuousStates",
 ];
 
+/// FMI 3.0's functions (the fmi3FunctionTypes.h of FMI 3.0): every FMU of this exporter
+/// exports them too, the same binary serving the FMI 3.0 FMU (target/fmu/fmi3/).
+const FMI3: [&str; 75] = [
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
+    "fmi3DeserializeFMUState",
+    "fmi3DoStep",
+    "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterEventMode",
+    "fmi3EnterInitializationMode",
+    "fmi3EnterStepMode",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3ExitConfigurationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3FreeFMUState",
+    "fmi3FreeInstance",
+    "fmi3GetAdjointDerivative",
+    "fmi3GetBinary",
+    "fmi3GetBoolean",
+    "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
+    "fmi3GetFMUState",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt16",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetInt8",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetOutputDerivatives",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3GetString",
+    "fmi3GetUInt16",
+    "fmi3GetUInt32",
+    "fmi3GetUInt64",
+    "fmi3GetUInt8",
+    "fmi3GetVariableDependencies",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3Reset",
+    "fmi3SerializeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SetBinary",
+    "fmi3SetBoolean",
+    "fmi3SetClock",
+    "fmi3SetContinuousStates",
+    "fmi3SetDebugLogging",
+    "fmi3SetFMUState",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt16",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetInt8",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3SetString",
+    "fmi3SetTime",
+    "fmi3SetUInt16",
+    "fmi3SetUInt32",
+    "fmi3SetUInt64",
+    "fmi3SetUInt8",
+    "fmi3Terminate",
+    "fmi3UpdateDiscreteStates",
+];
+
 fn tool(cmd: &str, args: &[&str], file: &std::path::Path) -> String {
     let out = std::process::Command::new(cmd)
         .args(args)
@@ -81,6 +161,7 @@ fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
         exported.sort_unstable();
         let mut want = FMI2_CS.to_vec();
         want.extend(FMI2_ME);
+        want.extend(FMI3);
         want.sort_unstable();
         assert_eq!(exported, want, "{id}: exported symbols");
         let dynamic = tool("readelf", &["-d"], &u.library());

@@ -7,6 +7,7 @@
 #[macro_export]
 macro_rules! export_fmu {
     ($M:ty) => {
+        $crate::export_fmi3!($M);
         const _: () = {
             use std::ffi::c_char;
             use $crate::ffi::*;

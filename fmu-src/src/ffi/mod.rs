@@ -251,6 +251,8 @@ unsafe fn host_logger(
 }
 
 mod export;
+mod export3;
+pub mod fmi3;
 mod fmu_state;
 mod lifecycle;
 mod model_exchange;

@@ -795,17 +795,18 @@ impl FmuModel for LeachateRobot {
         })
     }
 
-    /// A step changes the simulator only (the parameters' copy holds the robot's mass
-    /// list and names on the heap): that is all a failed step needs put back.
+    /// A step changes the simulator and the derivative cache only (the parameters' copy
+    /// holds the robot's mass list and names on the heap): that is all a failed step needs
+    /// put back.
     fn step_checkpoint(&self) -> Box<dyn std::any::Any> {
-        Box::new(self.sim.clone())
+        Box::new((self.sim.clone(), self.derivative))
     }
 
     fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
-        let sim = checkpoint
-            .downcast::<Option<Simulator>>()
+        let before = checkpoint
+            .downcast::<(Option<Simulator>, Option<crate::plant::Y>)>()
             .expect("the checkpoint of step_checkpoint");
-        self.sim = *sim;
+        (self.sim, self.derivative) = *before;
     }
 
     /// Every computed Real of the table is read from these fields (or is a difference of two of

@@ -1,0 +1,758 @@
+//! The FMI 3.0 C ABI: thin shells over the same core as FMI 2.0's, with FMI 3.0's
+//! arguments (arrays of values per reference, `bool` booleans, the non-variadic logger),
+//! its table of allowed states and its names in every message ([`crate::fmi3`]).
+use super::*;
+use crate::fmi3::Fmi3Fn;
+use crate::instance::Interface;
+
+pub type fmi3Instance = *mut c_void;
+pub type fmi3InstanceEnvironment = *mut c_void;
+pub type fmi3FMUState = *mut c_void;
+pub type fmi3ValueReference = u32;
+pub type fmi3Boolean = bool;
+pub type fmi3String = *const c_char;
+pub type fmi3Byte = u8;
+pub type fmi3Binary = *const u8;
+pub type fmi3Status = c_int;
+/// fmi3LogMessageCallback (non-variadic in FMI 3.0).
+pub type fmi3LogMessageFn =
+    unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
+pub type fmi3LogMessageCallback = Option<fmi3LogMessageFn>;
+
+/// # Safety
+/// `logger` is the host's fmi3LogMessageCallback, `env` its instanceEnvironment.
+unsafe fn call_logger3(
+    logger: fmi3LogMessageFn,
+    env: fmi3InstanceEnvironment,
+    status: Status,
+    category: &str,
+    msg: &str,
+) {
+    let cat = c_text(category);
+    let text = c_text(msg);
+    // SAFETY: both are live NUL-terminated strings for the duration of the call.
+    unsafe { logger(env, status as fmi3Status, cat.as_ptr(), text.as_ptr()) }
+}
+
+pub extern "C" fn get_version3() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+/// # Safety
+/// FMI 3.0 fmi3Instantiate{ModelExchange,CoSimulation} contract.
+pub unsafe fn instantiate3<M: FmuModel>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    interface: Interface,
+) -> fmi3Instance {
+    quiet_panics();
+    let func = match interface {
+        Interface::CoSimulation => "fmi3InstantiateCoSimulation",
+        Interface::ModelExchange => "fmi3InstantiateModelExchange",
+    };
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let say = |msg: &str| {
+            if let Some(l) = logMessage {
+                // SAFETY: the host's logger and environment, valid for the call.
+                unsafe {
+                    call_logger3(l, instanceEnvironment, Status::Error, "logStatusError", msg)
+                }
+            }
+        };
+        if instanceName.is_null() {
+            say(&format!("{func}: instanceName is NULL"));
+            return std::ptr::null_mut();
+        }
+        // SAFETY: FMI strings are NUL-terminated; the reads stop at the bounds.
+        let Ok(name) = (unsafe { bounded_str(instanceName, MAX_NAME_BYTES) }) else {
+            say(&format!(
+                "{func}: instanceName is longer than the {MAX_NAME_BYTES} bytes accepted"
+            ));
+            return std::ptr::null_mut();
+        };
+        let name = name.to_string_lossy().into_owned();
+        if name.is_empty() {
+            say(&format!("{func}: instanceName is empty"));
+            return std::ptr::null_mut();
+        }
+        // SAFETY: as above.
+        let Some(token) = (unsafe { opt_str(instantiationToken) }) else {
+            say(&format!("{func}: instantiationToken is NULL"));
+            return std::ptr::null_mut();
+        };
+        let resources = if resourcePath.is_null() {
+            None
+        } else {
+            // SAFETY: as above.
+            match unsafe { bounded_str(resourcePath, MAX_RESOURCE_LOCATION_BYTES) } {
+                Ok(r) => Some(r.to_string_lossy().into_owned()),
+                Err(()) => {
+                    say(&format!("{func}: resourcePath is longer than the {MAX_RESOURCE_LOCATION_BYTES} bytes accepted"));
+                    return std::ptr::null_mut();
+                }
+            }
+        };
+        let env = instanceEnvironment;
+        let sink: crate::instance::LogSink = match logMessage {
+            Some(l) => Box::new(move |st: Status, cat: &str, msg: &str| {
+                // SAFETY: the host keeps its logger and environment valid while the instance lives.
+                unsafe { call_logger3(l, env, st, cat, msg) }
+            }),
+            None => Box::new(|_, _, _| {}),
+        };
+        match Instance::<M>::new3(
+            &name,
+            &token.to_string_lossy(),
+            interface,
+            resources,
+            loggingOn,
+            sink,
+        ) {
+            Ok(inst) => Box::into_raw(Box::new(inst)) as fmi3Instance,
+            Err(msg) => {
+                say(&msg);
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    r.unwrap_or_else(|p| {
+        let what = panic_text(&*p);
+        if let Some(l) = logMessage {
+            let msg = format!(
+                "{func}: {} could not be instantiated: the model panicked while building its variable table or start state ({what})",
+                M::info().model_identifier
+            );
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                // SAFETY: the host's logger and environment.
+                unsafe { call_logger3(l, instanceEnvironment, Status::Fatal, "logStatusFatal", &msg) }
+            }));
+        }
+        std::ptr::null_mut()
+    })
+}
+
+/// # Safety
+/// FMI 3.0 fmi3InstantiateScheduledExecution contract: refused (not supported).
+pub unsafe fn instantiate_scheduled_execution3<M: FmuModel>(
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    if let Some(l) = logMessage {
+        let msg = format!(
+            "fmi3InstantiateScheduledExecution: {} does not support Scheduled Execution (no <ScheduledExecution> in its description)",
+            M::info().model_identifier
+        );
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            // SAFETY: the host's logger and environment.
+            unsafe {
+                call_logger3(
+                    l,
+                    instanceEnvironment,
+                    Status::Error,
+                    "logStatusError",
+                    &msg,
+                )
+            }
+        }));
+    }
+    std::ptr::null_mut()
+}
+
+/// # Safety
+/// FMI 3.0 contract: `categories` holds `n` strings when `n > 0`.
+pub unsafe fn set_debug_logging3<M: FmuModel>(
+    c: fmi3Instance,
+    on: fmi3Boolean,
+    n: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    // SAFETY: forwarded contract (the FMI 2.0 function reads the same arguments).
+    unsafe { set_debug_logging::<M>(c, on as fmi2Boolean, n, categories) }
+}
+
+/// # Safety
+/// `c` as in [`guard`].
+pub unsafe fn enter_initialization_mode3<M: FmuModel>(
+    c: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: f64,
+    startTime: f64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: f64,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi3EnterInitializationMode", |inst| {
+            let s = inst.setup_experiment(
+                toleranceDefined.then_some(tolerance),
+                startTime,
+                stopTimeDefined.then_some(stopTime),
+            );
+            if s != Status::Ok {
+                return s;
+            }
+            inst.enter_initialization_mode()
+        })
+    }
+}
+
+/// Checks the counts and pointers of an FMI 3.0 array call; `Ok(vrs)` with the references.
+///
+/// # Safety
+/// `vr` holds `nvr` references when `nvr > 0` and is non-NULL.
+unsafe fn args3<'a, M: FmuModel>(
+    inst: &mut Instance<M>,
+    f2: Fmi2Fn,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values_null: bool,
+    n_values: usize,
+) -> Result<&'a [u32], Status> {
+    let any = array_args(inst, f2, nvr, &[("valueReferences", vr.is_null())])?;
+    let name = Fmi3Fn::of(f2).name();
+    if n_values > 0 && values_null {
+        return Err(inst.fail(
+            Status::Error,
+            &format!("{name}: 'values' is NULL while nValues is {n_values}"),
+        ));
+    }
+    if n_values > (1 << 24) {
+        return Err(inst.fail(
+            Status::Error,
+            &format!("{name}: nValues {n_values} is implausibly large"),
+        ));
+    }
+    Ok(if any {
+        // SAFETY: non-NULL and `nvr` long per the contract (checked above for nvr > 0).
+        unsafe { std::slice::from_raw_parts(vr, nvr) }
+    } else {
+        &[]
+    })
+}
+
+/// The FMI 3.0 getters of the types this FMU has: (vrs, nvr, values, nValues).
+macro_rules! array_get3 {
+    ($fn:ident, $f:ident, $f2:ident, $cty:ty, $rty:ty, $zero:expr, $method:ident, $conv:expr) => {
+        /// # Safety
+        /// FMI 3.0 contract: `vr` holds `nvr` references and `value` `n_values` values when
+        /// those counts are non-zero.
+        pub unsafe fn $fn<M: FmuModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            value: *mut $cty,
+            n_values: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded contract; slices are built only for non-zero counts and
+            // non-NULL pointers.
+            unsafe {
+                guard::<M>(c, Fmi3Fn::$f.name(), |inst| {
+                    let vrs = match args3(inst, Fmi2Fn::$f2, vr, nvr, value.is_null(), n_values) {
+                        Ok(v) => v,
+                        Err(s) => return s,
+                    };
+                    let mut tmp: Vec<$rty> = vec![$zero; n_values];
+                    let s = inst.$method(vrs, &mut tmp);
+                    if s == Status::Ok && n_values > 0 {
+                        let out = std::slice::from_raw_parts_mut(value, n_values);
+                        for (o, t) in out.iter_mut().zip(tmp) {
+                            *o = $conv(t);
+                        }
+                    }
+                    s
+                })
+            }
+        }
+    };
+}
+
+array_get3!(
+    get_float64_3,
+    GetFloat64,
+    GetReal,
+    f64,
+    f64,
+    0.0,
+    get_float64,
+    |x| x
+);
+array_get3!(
+    get_int32_3,
+    GetInt32,
+    GetInteger,
+    i32,
+    i32,
+    0,
+    get_int32,
+    |x| x
+);
+array_get3!(
+    get_boolean_3,
+    GetBoolean,
+    GetBoolean,
+    bool,
+    bool,
+    false,
+    get_boolean3,
+    |x| x
+);
+
+/// # Safety
+/// FMI 3.0 contract; the returned strings stay valid until the next fmi3GetString.
+pub unsafe fn get_string_3<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *mut fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi3GetString", |inst| {
+            let vrs = match args3(inst, Fmi2Fn::GetString, vr, nvr, value.is_null(), n_values) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            let mut tmp = vec![String::new(); n_values];
+            let s = inst.get_string3(vrs, &mut tmp);
+            if s == Status::Ok && n_values > 0 {
+                inst.string_buffer = tmp.iter().map(|t| c_text(t)).collect();
+                let out = std::slice::from_raw_parts_mut(value, n_values);
+                for (o, t) in out.iter_mut().zip(&inst.string_buffer) {
+                    *o = t.as_ptr();
+                }
+            }
+            s
+        })
+    }
+}
+
+/// The FMI 3.0 setters of the types this FMU has.
+macro_rules! array_set3 {
+    ($fn:ident, $f:ident, $f2:ident, $cty:ty, $method:ident, $conv:expr) => {
+        /// # Safety
+        /// FMI 3.0 contract: `vr` holds `nvr` references and `value` `n_values` values when
+        /// those counts are non-zero.
+        pub unsafe fn $fn<M: FmuModel>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            value: *const $cty,
+            n_values: usize,
+        ) -> fmi3Status {
+            // SAFETY: forwarded contract; slices are built only for non-zero counts and
+            // non-NULL pointers.
+            unsafe {
+                guard::<M>(c, Fmi3Fn::$f.name(), |inst| {
+                    let vrs = match args3(inst, Fmi2Fn::$f2, vr, nvr, value.is_null(), n_values) {
+                        Ok(v) => v,
+                        Err(s) => return s,
+                    };
+                    let vals: Vec<_> = if n_values > 0 {
+                        std::slice::from_raw_parts(value, n_values)
+                            .iter()
+                            .map($conv)
+                            .collect()
+                    } else {
+                        Vec::new()
+                    };
+                    inst.$method(vrs, &vals)
+                })
+            }
+        }
+    };
+}
+
+array_set3!(
+    set_float64_3,
+    SetFloat64,
+    SetReal,
+    f64,
+    set_float64,
+    |x: &f64| *x
+);
+array_set3!(
+    set_int32_3,
+    SetInt32,
+    SetInteger,
+    i32,
+    set_int32,
+    |x: &i32| *x
+);
+array_set3!(
+    set_boolean_3,
+    SetBoolean,
+    SetBoolean,
+    bool,
+    set_boolean3,
+    |x: &bool| *x
+);
+
+/// # Safety
+/// FMI 3.0 contract: `vr` and `value` hold their counts when those are non-zero.
+pub unsafe fn set_string_3<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    value: *const fmi3String,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, "fmi3SetString", |inst| {
+            let vrs = match args3(inst, Fmi2Fn::SetString, vr, nvr, value.is_null(), n_values) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            let mut vals = Vec::with_capacity(n_values);
+            let raw: &[fmi3String] = if n_values > 0 {
+                std::slice::from_raw_parts(value, n_values)
+            } else {
+                &[]
+            };
+            for (i, &p) in raw.iter().enumerate() {
+                if p.is_null() {
+                    return inst.fail(Status::Error, &format!("fmi3SetString: value {i} is NULL"));
+                }
+                let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("fmi3SetString: value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"),
+                    );
+                };
+                match text.to_str() {
+                    Err(_) => {
+                        return inst.fail(
+                            Status::Error,
+                            &format!("fmi3SetString: value {i} is not UTF-8"),
+                        )
+                    }
+                    Ok(s) => vals.push(s),
+                }
+            }
+            inst.set_string3(vrs, &vals)
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: `vr` holds `nvr` references when `nvr > 0`.
+pub unsafe fn no_variables3<M: FmuModel>(
+    c: fmi3Instance,
+    f: Fmi3Fn,
+    type_name: &'static str,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; the slice is built only for nvr > 0 and non-NULL.
+    unsafe {
+        guard::<M>(c, f.name(), |inst| {
+            if nvr > 0 && vr.is_null() {
+                if let Err(s) = inst.allowed3(f) {
+                    return s;
+                }
+                return inst.fail(
+                    Status::Error,
+                    &format!(
+                        "{}{type_name}: 'valueReferences' is NULL while the count is {nvr}",
+                        f.name()
+                    ),
+                );
+            }
+            let vrs: &[u32] = if nvr > 0 {
+                std::slice::from_raw_parts(vr, nvr)
+            } else {
+                &[]
+            };
+            inst.no_variables_of(f, type_name, vrs)
+        })
+    }
+}
+
+/// # Safety
+/// `c` as in [`guard`].
+pub unsafe fn unsupported3<M: FmuModel>(
+    c: fmi3Instance,
+    f: Fmi3Fn,
+    why: &'static str,
+) -> fmi3Status {
+    // SAFETY: forwarded contract.
+    unsafe {
+        guard::<M>(c, f.name(), |inst| {
+            if let Err(s) = inst.allowed3(f) {
+                return s;
+            }
+            inst.fail(
+                Status::Error,
+                &format!("{} is not supported: {why}", f.name()),
+            )
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: the arrays hold their counts when those are non-zero.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn derivative3<M: FmuModel>(
+    c: fmi3Instance,
+    adjoint: bool,
+    unknowns: *const fmi3ValueReference,
+    n_unknowns: usize,
+    knowns: *const fmi3ValueReference,
+    n_knowns: usize,
+    seed: *const f64,
+    n_seed: usize,
+    sensitivity: *mut f64,
+    n_sensitivity: usize,
+) -> fmi3Status {
+    let f = if adjoint {
+        Fmi3Fn::GetAdjointDerivative
+    } else {
+        Fmi3Fn::GetDirectionalDerivative
+    };
+    // SAFETY: forwarded contract; slices are built only for non-zero counts and non-NULL
+    // pointers.
+    unsafe {
+        guard::<M>(c, f.name(), |inst| {
+            if let Err(s) = inst.allowed3(f) {
+                return s;
+            }
+            if !inst.provides_directional_derivative() {
+                return inst.fail(
+                    Status::Error,
+                    &format!("{} is not supported: providesDirectionalDerivative=\"false\" for this model", f.name()),
+                );
+            }
+            for (name, n, null) in [
+                ("unknowns", n_unknowns, unknowns.is_null()),
+                ("knowns", n_knowns, knowns.is_null()),
+                ("seed", n_seed, seed.is_null()),
+                ("sensitivity", n_sensitivity, sensitivity.is_null()),
+            ] {
+                if n > 0 && null {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("{}: '{name}' is NULL while its count is {n}", f.name()),
+                    );
+                }
+                if n > (1 << 24) {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("{}: count {n} of '{name}' is implausibly large", f.name()),
+                    );
+                }
+            }
+            let sl = |p: *const u32, n: usize| {
+                if n > 0 {
+                    std::slice::from_raw_parts(p, n)
+                } else {
+                    &[][..]
+                }
+            };
+            let (u, k) = (sl(unknowns, n_unknowns), sl(knowns, n_knowns));
+            let sd: &[f64] = if n_seed > 0 {
+                std::slice::from_raw_parts(seed, n_seed)
+            } else {
+                &[]
+            };
+            let mut out = vec![0.0; n_sensitivity];
+            let s = if adjoint {
+                inst.adjoint3(u, k, sd, &mut out)
+            } else {
+                inst.directional3(u, k, sd, &mut out)
+            };
+            if s == Status::Ok && n_sensitivity > 0 {
+                std::slice::from_raw_parts_mut(sensitivity, n_sensitivity).copy_from_slice(&out);
+            }
+            s
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: the flags and the time point to writable values.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn update_discrete_states3<M: FmuModel>(
+    c: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut f64,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; every pointer is checked before it is written.
+    unsafe {
+        guard::<M>(c, "fmi3UpdateDiscreteStates", |inst| {
+            if let Err(s) = inst.allowed3(Fmi3Fn::UpdateDiscreteStates) {
+                return s;
+            }
+            for (name, null) in [
+                (
+                    "discreteStatesNeedUpdate",
+                    discreteStatesNeedUpdate.is_null(),
+                ),
+                ("terminateSimulation", terminateSimulation.is_null()),
+                (
+                    "nominalsOfContinuousStatesChanged",
+                    nominalsOfContinuousStatesChanged.is_null(),
+                ),
+                (
+                    "valuesOfContinuousStatesChanged",
+                    valuesOfContinuousStatesChanged.is_null(),
+                ),
+                ("nextEventTimeDefined", nextEventTimeDefined.is_null()),
+                ("nextEventTime", nextEventTime.is_null()),
+            ] {
+                if null {
+                    return inst.fail(
+                        Status::Error,
+                        &format!("fmi3UpdateDiscreteStates: '{name}' is NULL"),
+                    );
+                }
+            }
+            match inst.new_discrete_states() {
+                Err(s) => s,
+                Ok(u) => {
+                    *discreteStatesNeedUpdate = u.new_discrete_states_needed;
+                    *terminateSimulation = u.terminate_simulation;
+                    *nominalsOfContinuousStatesChanged = u.nominals_of_continuous_states_changed;
+                    *valuesOfContinuousStatesChanged = u.values_of_continuous_states_changed;
+                    *nextEventTimeDefined = u.next_event_time.is_some();
+                    *nextEventTime = u.next_event_time.unwrap_or(0.0);
+                    Status::Ok
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: the flags point to writable values.
+pub unsafe fn completed_integrator_step3<M: FmuModel>(
+    c: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; the flags are written only when non-NULL.
+    unsafe {
+        guard::<M>(c, "fmi3CompletedIntegratorStep", |inst| {
+            if let Err(s) = inst.allowed3(Fmi3Fn::CompletedIntegratorStep) {
+                return s;
+            }
+            if enterEventMode.is_null() || terminateSimulation.is_null() {
+                return inst.fail(
+                    Status::Error,
+                    "fmi3CompletedIntegratorStep: a flag pointer is NULL",
+                );
+            }
+            match inst.completed_integrator_step() {
+                Err(s) => s,
+                Ok((event, terminate)) => {
+                    *enterEventMode = event;
+                    *terminateSimulation = terminate;
+                    Status::Ok
+                }
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: `n` points to a writable size.
+pub unsafe fn get_number3<M: FmuModel>(c: fmi3Instance, f: Fmi3Fn, n: *mut usize) -> fmi3Status {
+    // SAFETY: forwarded contract; `n` is written only when non-NULL.
+    unsafe {
+        guard::<M>(c, f.name(), |inst| {
+            if let Err(s) = inst.allowed3(f) {
+                return s;
+            }
+            if n.is_null() {
+                return inst.fail(
+                    Status::Error,
+                    &format!("{}: the count pointer is NULL", f.name()),
+                );
+            }
+            *n = if f == Fmi3Fn::GetNumberOfContinuousStates {
+                inst.state_count()
+            } else {
+                M::EVENT_INDICATORS
+            };
+            Status::Ok
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: the output flags and the time point to writable values.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn do_step3<M: FmuModel>(
+    c: fmi3Instance,
+    currentCommunicationPoint: f64,
+    communicationStepSize: f64,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    eventHandlingNeeded: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    earlyReturn: *mut fmi3Boolean,
+    lastSuccessfulTime: *mut f64,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; every pointer is checked before it is written.
+    unsafe {
+        guard::<M>(c, "fmi3DoStep", |inst| {
+            if let Err(s) = inst.allowed3(Fmi3Fn::DoStep) {
+                return s;
+            }
+            for (name, null) in [
+                ("eventHandlingNeeded", eventHandlingNeeded.is_null()),
+                ("terminateSimulation", terminateSimulation.is_null()),
+                ("earlyReturn", earlyReturn.is_null()),
+                ("lastSuccessfulTime", lastSuccessfulTime.is_null()),
+            ] {
+                if null {
+                    return inst.fail(Status::Error, &format!("fmi3DoStep: '{name}' is NULL"));
+                }
+            }
+            let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+            *eventHandlingNeeded = false;
+            *earlyReturn = false;
+            *terminateSimulation = inst.terminate_requested;
+            *lastSuccessfulTime = inst.time();
+            s
+        })
+    }
+}
+
+/// # Safety
+/// FMI 3.0 fmi3InstantiateCoSimulation contract.
+pub unsafe fn instantiate_cs3<M: FmuModel>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    // SAFETY: forwarded contract.
+    let c = unsafe {
+        instantiate3::<M>(
+            instanceName,
+            instantiationToken,
+            resourcePath,
+            loggingOn,
+            instanceEnvironment,
+            logMessage,
+            Interface::CoSimulation,
+        )
+    };
+    if !c.is_null() {
+        // SAFETY: a live Box<Instance<M>> just made by instantiate3, not yet shared.
+        unsafe { (*(c as *mut Instance<M>)).event_mode_used = eventModeUsed };
+    }
+    c
+}
