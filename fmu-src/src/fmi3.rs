@@ -351,6 +351,23 @@ fn num(x: f64) -> String {
 /// The FMI 3.0 description of `M` with the token left empty (what the token hashes).
 pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<String, String> {
     let md = describe_unsigned_with::<M>(table)?;
+    if M::event_indicator_vrs().len() != M::EVENT_INDICATORS {
+        return Err(format!(
+            "FmuModel::event_indicator_vrs names {} variables for {} event indicators",
+            M::event_indicator_vrs().len(),
+            M::EVENT_INDICATORS
+        ));
+    }
+    for vr in M::event_indicator_vrs() {
+        if !matches!(
+            table.get(*vr).map(|v| v.base_type()),
+            Some(crate::BaseType::Real)
+        ) {
+            return Err(format!(
+                "event indicator value reference {vr} is not a Real of the table"
+            ));
+        }
+    }
     let lay = layout(table);
     let info = M::info();
     let index_vr: Vec<u32> = md

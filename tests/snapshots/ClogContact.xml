@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{8e7d6f35-ce57-4ac5-5ee7-e9255d351a30}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{ef5b3498-12fe-5705-bf70-73fa3793462d}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="ClogContact" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ClogContact" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -86,6 +86,15 @@
     <ScalarVariable name="breakthrough_time" valueReference="24" description="Time of the breakthrough (−1 before it)" causality="output" variability="discrete">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="z.touch" valueReference="30" description="Event indicator: penetration δ (contact begins or ends at 0)" causality="local" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.end" valueReference="31" description="Event indicator: L − δ (the tip leaves the clog at 0)" causality="local" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="z.breakthrough" valueReference="32" description="Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken" causality="local" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point" causality="output" variability="discrete">
       <Real unit="N"/>
     </ScalarVariable>
@@ -97,7 +106,7 @@
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11" dependencies="1 2 3 9 10"/>
@@ -105,7 +114,7 @@
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
       <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies="1 2 3 9 10"/>
+      <Unknown index="19" dependencies="1 2 3 9 10"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

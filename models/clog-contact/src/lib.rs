@@ -87,6 +87,18 @@ impl ClogContact {
         }
     }
 
+    /// The event indicators `[δ, L − δ, F_b − |F|]`: first touch and release, the end of the
+    /// clog, and (intact clog only; 1 N once broken) the breakthrough.
+    pub fn indicators(&self) -> [f64; 3] {
+        let d = self.penetration();
+        let z = if self.broken {
+            1.0
+        } else {
+            self.breakthrough_force - self.contact_force().abs()
+        };
+        [d, self.length - d, z]
+    }
+
     /// Records the force now in the peak and breaks the clog if it reaches `limit`.
     fn latch(&mut self, limit: f64, log: &mut Log) {
         let f = self.contact_force().abs();
@@ -233,6 +245,20 @@ fn table() -> VariableTable<ClogContact> {
             .unit("s")
             .initial_depends_on(&[])
             .describe("Time of the breakthrough (−1 before it)"),
+        V::real(30, "z.touch", |m| m.indicators()[0])
+            .local()
+            .units("m", "mm")
+            .describe("Event indicator: penetration δ (contact begins or ends at 0)"),
+        V::real(31, "z.end", |m| m.indicators()[1])
+            .local()
+            .units("m", "mm")
+            .describe("Event indicator: L − δ (the tip leaves the clog at 0)"),
+        V::real(32, "z.breakthrough", |m| m.indicators()[2])
+            .local()
+            .unit("N")
+            .describe(
+                "Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken",
+            ),
         V::real(25, "peak_force", |m| m.peak_force)
             .output()
             .discrete()
@@ -362,17 +388,13 @@ impl FmuModel for ClogContact {
         Ok(())
     }
 
-    /// `[δ, L − δ, F_b − |F|]`: first touch and release, the end of the clog, and (intact
-    /// clog only; 1 N once broken) the breakthrough.
+    /// `[δ, L − δ, F_b − |F|]` ([`ClogContact::indicators`]).
     fn event_indicators(&self, z: &mut [f64]) {
-        let d = self.penetration();
-        z[0] = d;
-        z[1] = self.length - d;
-        z[2] = if self.broken {
-            1.0
-        } else {
-            self.breakthrough_force - self.contact_force().abs()
-        };
+        z.copy_from_slice(&self.indicators());
+    }
+
+    fn event_indicator_vrs() -> &'static [u32] {
+        &[30, 31, 32]
     }
 
     fn completed_integrator_step(
