@@ -3,7 +3,8 @@
 //!
 //! Archive layout: `modelDescription.xml`, `binaries/<platform>/<id>.<so|dll|dylib>` (linux64 by
 //! default; any FMI 2.0 platform folders with [`package_platforms`]),
-//! `documentation/index.html`. Entries are written in a fixed order with a fixed
+//! `documentation/index.html`. Beside `<out>/<id>.fmu` (FMI 2.0) the same binaries go into
+//! `<out>/fmi3/<id>.fmu` with the FMI 3.0 description and platform tuples. Entries are written in a fixed order with a fixed
 //! timestamp (1980-01-01) and fixed permissions, so the zip depends only on content.
 #![forbid(unsafe_code)]
 

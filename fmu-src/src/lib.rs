@@ -1,16 +1,22 @@
-//! FMI 2.0 Co-Simulation glue for models written in plain Rust.
+//! FMI glue for models written in plain Rust: FMI 2.0 and FMI 3.0, Co-Simulation and Model
+//! Exchange, from one model and one binary.
 //!
 //! A model implements [`FmuModel`]: a variable table ([`VariableTable`]), start values
-//! ([`FmuModel::new`]), initialisation and a step. This crate supplies the rest:
+//! ([`FmuModel::new`]), initialisation and a step, and optionally its continuous-time form
+//! (states, derivatives, event indicators: [`FmuModel::MODEL_EXCHANGE`]). This crate supplies
+//! the rest, in layers:
 //!
-//! * [`instance`]: the FMI state machine (allowed states per function, argument checks,
-//!   logging, time keeping, rollback of failed steps);
+//! * [`instance`]: the version-neutral core: life cycle (allowed states per function, one
+//!   table per standard), argument checks, logging, time keeping, rollback of failed steps,
+//!   Model Exchange's evaluation on demand, directional derivatives;
+//! * [`fmi3`]: FMI 3.0's table of allowed states, its arrays and its `modelDescription.xml`;
 //! * [`describe`]: `modelDescription.xml`, the GUID (the SHA-256 of its XML bytes) and the
 //!   HTML documentation, all from the one table;
 //! * [`state`]: FMU state snapshots and their versioned, SHA-256-checked serialisation;
 //!   every restored state is validated like a set before it replaces anything;
-//! * [`ffi`]: the C ABI, exported with [`export_fmu!`] from a `cdylib`; the only place
-//!   with `unsafe`, with `catch_unwind` at every entry point.
+//! * [`ffi`]: the C ABIs of both standards, exported with [`export_fmu!`] from a `cdylib`;
+//!   the only place with `unsafe` (every block with its `// SAFETY:`), with `catch_unwind` at
+//!   every entry point.
 //!
 //! A complete model, exercised through the same safe instance API the C ABI wraps
 //! (see `docs/exporting.md` for the cdylib and packaging steps):
