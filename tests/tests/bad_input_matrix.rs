@@ -113,7 +113,74 @@ fn run_clog(case: &str) -> (Option<Status>, Vec<String>) {
 }
 
 /// Runs `case`; returns (status, all messages) and checks what the "then" column says.
+/// The Model Exchange rows: on LeachateRobot in continuous-time mode (unless the row says
+/// otherwise); "no effect" checks the states read back and the derivatives evaluate.
+fn run_me(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
+    const NX: usize = 51;
+    let u = Unpacked::new("LeachateRobot");
+    let api = Api::load(&u.library());
+    let guid = u.guid();
+    if case == "me-bad-fmu-type" {
+        let e = Inst::new_as(&api, "r", &guid, "", false, 7)
+            .err()
+            .expect("refused");
+        return (None, e.into_iter().map(|l| l.3).collect());
+    }
+    let i = Inst::new_me(&api, "r", &guid, "", false).unwrap();
+    if case == "me-derivatives-before-init" {
+        let s = i.get_derivatives(NX).0;
+        let msgs = i.log.messages.all().into_iter().map(|l| l.3).collect();
+        i.init_me(0.0);
+        assert_eq!(i.get_derivatives(NX).0, OK, "{case}: usable after");
+        return (Some(s), msgs);
+    }
+    i.init_me(0.0);
+    assert_eq!(i.set_time(0.5), OK);
+    let (_, x0) = i.get_states(NX);
+    let me = i.me();
+    let s = match case {
+        "me-nan-state" => {
+            let mut x = x0.clone();
+            x[7] = f64::NAN;
+            i.set_states(&x)
+        }
+        "me-short-states" => i.set_states(&x0[..NX - 1]),
+        // SAFETY: a NULL array with a count is what is refused.
+        "me-null-states" => unsafe { (me.get_derivatives)(i.c, null_mut(), NX) },
+        "me-null-event-info" => {
+            assert_eq!(i.enter_event_mode(), OK);
+            // SAFETY: a NULL struct pointer is what is refused.
+            let s = unsafe { (me.new_discrete_states)(i.c, null_mut()) };
+            assert_eq!(
+                i.new_discrete_states().0,
+                OK,
+                "{case}: the iteration goes on"
+            );
+            assert_eq!(i.enter_continuous_time_mode(), OK);
+            s
+        }
+        "me-time-before-start" => i.set_time(-1.0),
+        "me-time-nan" => i.set_time(f64::NAN),
+        "me-integer-in-continuous-time" => i.set_integer(u.vr("compensation"), 1),
+        "me-parameter-in-continuous-time" => i.set_real(u.vr("comp.stiffness_scale"), 1.1),
+        "me-do-step" => i.step(0.5, 0.01),
+        other => panic!("no Model Exchange case '{other}'"),
+    };
+    let msgs: Vec<String> = i.log.messages.all().into_iter().map(|l| l.3).collect();
+    assert_eq!(then, "no effect", "{case}");
+    assert_eq!(i.get_states(NX), (OK, x0), "{case}: the states changed");
+    let (st, dx) = i.get_derivatives(NX);
+    assert!(
+        st == OK && dx.iter().all(|d| d.is_finite()),
+        "{case}: not usable after"
+    );
+    (Some(s), msgs)
+}
+
 fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
+    if case.starts_with("me-") {
+        return run_me(case, then);
+    }
     if matches!(case, "refused-tunable-clog" | "oversized-string") {
         assert!(then.starts_with("no effect"), "{case}");
         return run_clog(case);
