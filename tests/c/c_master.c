@@ -4,6 +4,10 @@
  *
  *   c_master <unzipdir> <modelIdentifier> <guid> run <stop> <step> <vr,vr,...> [rvr=value ...]
  *       prints "time,out1,out2,..." rows (%.17g) to stdout; rvr=value sets a Real before init
+ *   c_master <unzipdir> <modelIdentifier> <guid> me <stop> <output interval> <euler step> <nx> <vr,...>
+ *       Model Exchange: the FMU's states integrated here by explicit Euler with event
+ *       iteration at initialisation and at the FMU's time events, fmi2CompletedIntegratorStep
+ *       after every step; the same rows as "run" at every output interval
  *   c_master <unzipdir> <modelIdentifier> <guid> cycles <n> <steps>
  *       n × (instantiate, initialise, <steps> steps, get/serialise/free state, terminate, free)
  *       for leak checking under valgrind
@@ -30,6 +34,80 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 #define RESOLVE(T, f) T *f = (T *)dlsym(lib, #f); if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
 #define CHECK(x) do { fmi2Status s_ = (x); if (s_ > fmi2Warning) { fprintf(stderr, "%s failed: %d\n", #x, s_); return 3; } } while (0)
 
+/* The Model Exchange loop (mode "me"). */
+static int run_me(void *lib, char **argv, const fmi2CallbackFunctions *cb) {
+    RESOLVE(fmi2InstantiateTYPE, fmi2Instantiate)
+    RESOLVE(fmi2FreeInstanceTYPE, fmi2FreeInstance)
+    RESOLVE(fmi2SetupExperimentTYPE, fmi2SetupExperiment)
+    RESOLVE(fmi2EnterInitializationModeTYPE, fmi2EnterInitializationMode)
+    RESOLVE(fmi2ExitInitializationModeTYPE, fmi2ExitInitializationMode)
+    RESOLVE(fmi2TerminateTYPE, fmi2Terminate)
+    RESOLVE(fmi2GetRealTYPE, fmi2GetReal)
+    RESOLVE(fmi2NewDiscreteStatesTYPE, fmi2NewDiscreteStates)
+    RESOLVE(fmi2EnterContinuousTimeModeTYPE, fmi2EnterContinuousTimeMode)
+    RESOLVE(fmi2EnterEventModeTYPE, fmi2EnterEventMode)
+    RESOLVE(fmi2CompletedIntegratorStepTYPE, fmi2CompletedIntegratorStep)
+    RESOLVE(fmi2SetTimeTYPE, fmi2SetTime)
+    RESOLVE(fmi2SetContinuousStatesTYPE, fmi2SetContinuousStates)
+    RESOLVE(fmi2GetContinuousStatesTYPE, fmi2GetContinuousStates)
+    RESOLVE(fmi2GetDerivativesTYPE, fmi2GetDerivatives)
+    double stop = atof(argv[5]), interval = atof(argv[6]), h = atof(argv[7]);
+    size_t nx = (size_t)atoi(argv[8]);
+    fmi2ValueReference vr[64];
+    size_t n = 0;
+    for (char *t = strtok(argv[9], ","); t && n < 64; t = strtok(NULL, ",")) vr[n++] = (fmi2ValueReference)atoi(t);
+    char resources[4200];
+    snprintf(resources, sizeof resources, "file://%s/resources", argv[1]);
+    fmi2Component c = fmi2Instantiate("c_master_me", fmi2ModelExchange, argv[3], resources, cb, fmi2False, fmi2False);
+    if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, stop));
+    CHECK(fmi2EnterInitializationMode(c));
+    CHECK(fmi2ExitInitializationMode(c));
+    fmi2EventInfo ev = {fmi2True, fmi2False, fmi2False, fmi2False, fmi2False, 0.0};
+    while (ev.newDiscreteStatesNeeded) CHECK(fmi2NewDiscreteStates(c, &ev));
+    CHECK(fmi2EnterContinuousTimeMode(c));
+    double *x = calloc(nx + 1, sizeof *x), *dx = calloc(nx + 1, sizeof *dx);
+    fmi2Real out[64];
+    double t = 0.0;
+    long rows = (long)(stop / interval + 0.5), per = (long)(interval / h + 0.5);
+    CHECK(fmi2GetReal(c, vr, n, out));
+    printf("%.17g", 0.0);
+    for (size_t i = 0; i < n; i++) printf(",%.17g", out[i]);
+    printf("\n");
+    for (long r = 1; r <= rows; r++) {
+        for (long k = 0; k < per; k++) {
+            double t1 = ((r - 1) * per + k + 1) * h;
+            int time_event = ev.nextEventTimeDefined && ev.nextEventTime <= t1;
+            if (time_event) t1 = ev.nextEventTime;
+            CHECK(fmi2GetContinuousStates(c, x, nx));
+            CHECK(fmi2GetDerivatives(c, dx, nx));
+            for (size_t i = 0; i < nx; i++) x[i] += (t1 - t) * dx[i];
+            t = t1;
+            CHECK(fmi2SetTime(c, t));
+            CHECK(fmi2SetContinuousStates(c, x, nx));
+            fmi2Boolean enter = fmi2False, term = fmi2False;
+            CHECK(fmi2CompletedIntegratorStep(c, fmi2True, &enter, &term));
+            if (term) { fprintf(stderr, "the FMU ended the run at %g\n", t); return 4; }
+            if (time_event || enter) {
+                CHECK(fmi2EnterEventMode(c));
+                ev.newDiscreteStatesNeeded = fmi2True;
+                while (ev.newDiscreteStatesNeeded) CHECK(fmi2NewDiscreteStates(c, &ev));
+                CHECK(fmi2EnterContinuousTimeMode(c));
+                if (time_event) k--; /* the regular grid point is still ahead */
+            }
+        }
+        CHECK(fmi2GetReal(c, vr, n, out));
+        printf("%.17g", t);
+        for (size_t i = 0; i < n; i++) printf(",%.17g", out[i]);
+        printf("\n");
+    }
+    CHECK(fmi2Terminate(c));
+    fmi2FreeInstance(c);
+    free(x);
+    free(dx);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     if (argc < 5) { fprintf(stderr, "usage: see the header of c_master.c\n"); return 1; }
     char path[4096];
@@ -51,6 +129,7 @@ int main(int argc, char **argv) {
     RESOLVE(fmi2SerializeFMUstateTYPE, fmi2SerializeFMUstate)
     RESOLVE(fmi2DeSerializeFMUstateTYPE, fmi2DeSerializeFMUstate)
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+    if (strcmp(argv[4], "me") == 0 && argc >= 10) return run_me(lib, argv, &cb);
     char resources[4200];
     snprintf(resources, sizeof resources, "file://%s/resources", argv[1]);
 

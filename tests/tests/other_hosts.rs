@@ -27,6 +27,60 @@ fn c_master_rows(u: &Unpacked, stop: f64) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// The C master's Model Exchange loop (explicit Euler, the FMU's time events, event
+/// iteration) against its Co-Simulation run of the same FMU: the robot in ME from a C host.
+#[test]
+fn the_c_master_integrates_the_robot_in_model_exchange() {
+    let u = Unpacked::new("LeachateRobot");
+    let (stop, interval) = (0.2, 0.01);
+    let vrs: Vec<String> = OUTPUTS.iter().map(|n| u.vr(n).to_string()).collect();
+    let started = std::time::Instant::now();
+    let out = std::process::Command::new(c_master())
+        .arg(u.dir.path())
+        .arg("LeachateRobot")
+        .arg(u.guid())
+        .args([
+            "me",
+            &stop.to_string(),
+            &interval.to_string(),
+            "1e-6",
+            "51",
+            &vrs.join(","),
+        ])
+        .output()
+        .expect("run c_master me");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let me: Vec<Vec<f64>> = String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect())
+        .collect();
+    let cs = c_master_rows(&u, stop);
+    assert_eq!(me.len(), cs.len());
+    let mut worst: f64 = 0.0;
+    for (a, b) in me.iter().zip(&cs) {
+        assert!((a[0] - b[0]).abs() < 1e-9, "time {} vs {}", a[0], b[0]);
+        // the TCP errors (m); p_load[2] (Pa) relative
+        for i in 1..4 {
+            worst = worst.max((a[i] - b[i]).abs());
+        }
+        assert!(
+            (a[4] - b[4]).abs() <= 1e-3 * b[4].abs().max(1e5),
+            "p_load[2]: {} vs {}",
+            a[4],
+            b[4]
+        );
+    }
+    eprintln!(
+        "C master, Model Exchange (Euler 1 µs) vs Co-Simulation: {worst:.3e} m over {stop} s ({:.1} s)",
+        started.elapsed().as_secs_f64()
+    );
+    assert!(worst < 1e-7, "{worst:e} m");
+}
+
 #[test]
 fn c_master_fmi_rs_and_raw_host_agree() {
     let stop = 40.0;
