@@ -44,6 +44,53 @@ fn every_snapshot_belongs_to_a_registered_fmu() {
     assert!(ids.len() >= 4, "{ids:?}");
 }
 
+/// Each registered FMU's FMI 3.0 twin (`fmi3/` beside it) with its modelDescription.xml.
+fn all3() -> Vec<(Registered, String)> {
+    registry()
+        .into_iter()
+        .map(|r| {
+            let p = r.packaged();
+            let p3 = p
+                .parent()
+                .unwrap()
+                .join("fmi3")
+                .join(p.file_name().unwrap());
+            let mut z = zip::ZipArchive::new(
+                std::fs::File::open(&p3).unwrap_or_else(|e| panic!("{}: {e}", p3.display())),
+            )
+            .unwrap();
+            let mut xml = String::new();
+            z.by_name("modelDescription.xml")
+                .unwrap()
+                .read_to_string(&mut xml)
+                .unwrap();
+            (r, xml)
+        })
+        .collect()
+}
+
+#[test]
+fn fmi3_model_descriptions_match_their_snapshots() {
+    let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();
+    for (e, xml) in all3() {
+        assert!(xml.contains("fmiVersion=\"3.0\""), "{}", e.id);
+        let path = snapshots().join(format!("{}.fmi3.xml", e.id));
+        if update {
+            std::fs::write(&path, &xml).unwrap();
+            continue;
+        }
+        let old = std::fs::read_to_string(&path)
+            .unwrap_or_else(|_| panic!("{} missing: UPDATE_SNAPSHOTS=1", path.display()));
+        let first = old.lines().zip(xml.lines()).position(|(a, b)| a != b);
+        assert!(
+            old == xml,
+            "{}: the FMI 3.0 interface changed (first difference at line {}): review it and run UPDATE_SNAPSHOTS=1",
+            e.id,
+            first.map_or(0, |f| f + 1)
+        );
+    }
+}
+
 #[test]
 fn model_descriptions_match_their_snapshots() {
     let update = std::env::var("UPDATE_SNAPSHOTS").is_ok();

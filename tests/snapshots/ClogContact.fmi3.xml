@@ -1,0 +1,82 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="ClogContact" instantiationToken="{b88e53ba-0031-0cb5-595c-3cfd173a44d3}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="ClogContact" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" providesEvaluateDiscreteStates="false"/>
+  <CoSimulation modelIdentifier="ClogContact" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+      <DisplayUnit name="um" factor="1000000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+      <DisplayUnit name="ms" factor="1000"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="N/mm" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Events and informational messages"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
+    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logCalls" description="Every FMI call with its arguments"/>
+    <Category name="logAll" description="All of the above"/>
+    <Category name="logContact" description="Contact events: first touch, breakthrough"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="4294967040" causality="independent" variability="continuous" description="Simulation time"/>
+    <Float64 name="x_clog" valueReference="1" description="Position of the clog face along X" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="2.756"/>
+    <Float64 name="stiffness" valueReference="2" description="Contact stiffness of the intact clog" causality="parameter" variability="tunable" unit="N/m" displayUnit="N/mm" min="0.001" start="200000"/>
+    <Float64 name="damping" valueReference="3" description="Contact damping of the intact clog" causality="parameter" variability="tunable" unit="N.s/m" min="0" start="500"/>
+    <Float64 name="breakthrough_force" valueReference="4" description="Contact force at which the clog breaks" causality="parameter" variability="tunable" unit="N" min="1e-6" start="200"/>
+    <Float64 name="friction_force" valueReference="5" description="Sliding friction after breakthrough" causality="parameter" variability="tunable" unit="N" min="0" start="20"/>
+    <Float64 name="friction_velocity" valueReference="6" description="Velocity scale of the smoothed friction sign, tanh(v/v_s)" causality="parameter" variability="tunable" unit="m/s" displayUnit="mm/s" min="1e-9" start="0.001"/>
+    <Float64 name="length" valueReference="7" description="Clog length along X; no force beyond it" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="1e-6" start="0.05"/>
+    <String name="label" valueReference="8" description="Free text naming the clog (reported in log messages)" causality="parameter" variability="fixed"><Start value="clog"/></String>
+    <Float64 name="x_tip" valueReference="10" description="Drill-tip position along X" causality="input" variability="continuous" unit="m" displayUnit="mm" start="2.656"/>
+    <Float64 name="v_tip" valueReference="11" description="Drill-tip velocity along X" causality="input" variability="continuous" unit="m/s" displayUnit="mm/s" start="0"/>
+    <Float64 name="F_contact.x" valueReference="20" description="Force of the clog on the tool along X (negative: pushes the drill back)" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="penetration" valueReference="21" description="Tip position past the clog face" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Boolean name="broken" valueReference="22" description="The clog has broken through" causality="output" variability="discrete"/>
+    <Int32 name="breakthroughs" valueReference="23" description="Number of breakthroughs so far (0 or 1)" causality="output" variability="discrete"/>
+    <Float64 name="breakthrough_time" valueReference="24" description="Time of the breakthrough (−1 before it)" causality="output" variability="discrete" unit="s"/>
+    <Float64 name="z.touch" valueReference="30" description="Event indicator: penetration δ (contact begins or ends at 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="z.end" valueReference="31" description="Event indicator: L − δ (the tip leaves the clog at 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="z.breakthrough" valueReference="32" description="Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken" causality="local" variability="continuous" unit="N"/>
+    <Float64 name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point" causality="output" variability="discrete" unit="N"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="20" dependencies="10 11"/>
+    <Output valueReference="21" dependencies="10"/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 10 11"/>
+    <InitialUnknown valueReference="21" dependencies="1 10"/>
+    <InitialUnknown valueReference="22" dependencies=""/>
+    <InitialUnknown valueReference="23" dependencies=""/>
+    <InitialUnknown valueReference="24" dependencies=""/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 10 11"/>
+    <EventIndicator valueReference="30"/>
+    <EventIndicator valueReference="31"/>
+    <EventIndicator valueReference="32"/>
+  </ModelStructure>
+</fmiModelDescription>
