@@ -27,6 +27,16 @@ def test_fmpy_validates_the_fmi3_fmu(name):
     assert md.instantiationToken != read_model_description(fmu_path(name)).guid
 
 
+@pytest.mark.parametrize("path", ["target/fmu-test/fmi3/GlueProbe.fmu",
+                                  "tests/cargo-fmu/cylinder/target/fmu/fmi3/HydraulicCylinder.fmu"])
+def test_fmpy_validates_the_fmi3_twins_of_the_fixture_and_the_cargo_fmu_crate(path):
+    from conftest import ROOT
+    p = ROOT / path
+    if not p.exists():
+        pytest.fail(f"{p} is missing: run `make fmu` first")
+    assert validate_fmu(str(p)) == []
+
+
 def test_the_robot_vectors_are_arrays():
     md = read_model_description(fmu3("LeachateRobot"))
     by_name = {v.name: v for v in md.modelVariables}
