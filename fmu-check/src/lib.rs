@@ -9,6 +9,8 @@
 //!   of every call from the standard's table of allowed calls and the argument class;
 //! * [`fuzz`]: seeded random call sequences checked against the oracle, shrunk to a
 //!   minimal reproducer when they fail;
+//! * [`fuzz_me`]: the same for Model Exchange, against a reference model of the ME life
+//!   cycle ([`oracle::allowed_me`]);
 //! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
 //!   arguments, state save/restore and serialisation round trips, reset and rerun, two
 //!   interleaved instances, one instance per thread, the fuzzer) and its report, as text
@@ -20,5 +22,6 @@
 pub mod check;
 pub mod cli;
 pub mod fuzz;
+pub mod fuzz_me;
 pub mod host;
 pub mod oracle;

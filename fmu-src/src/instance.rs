@@ -1375,6 +1375,7 @@ impl<M: FmuModel> Instance<M> {
             self.clock.time = t;
             self.clock.compensation = 0.0;
             self.me_dirty = true;
+            self.model.set_time(t);
         }
         Status::Ok
     }

@@ -283,6 +283,10 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The continuous states, in the order of the table's derivatives.
     fn continuous_states(&self, _x: &mut [f64]) {}
 
+    /// The host set a new time (fmi2SetTime): a model that keeps its own clock follows
+    /// it here, so that an FMU state saved before the next evaluation is consistent.
+    fn set_time(&mut self, _t: f64) {}
+
     /// Replaces the continuous states (the glue has checked that they are finite).
     fn set_continuous_states(&mut self, _x: &[f64]) {}
 

@@ -52,6 +52,33 @@ fn random_call_sequences_never_crash_and_always_explain() {
     );
 }
 
+/// The same for Model Exchange: random ME call sequences on both shipped FMUs, every status
+/// one the reference model of the ME life cycle allows (fmu_check::fuzz_me).
+#[test]
+fn random_model_exchange_sequences_follow_the_reference() {
+    use fmu_check::fuzz_me::{sequence_me, MeFmu};
+    let fmus = [
+        MeFmu::new(Unpacked::new("ClogContact")).expect("ClogContact has ME"),
+        MeFmu::new(Unpacked::new("LeachateRobot")).expect("LeachateRobot has ME"),
+    ];
+    let n: u64 = std::env::var("CONFORMANCE_ME_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(2_000);
+    const CALLS: usize = 40;
+    for seed in 0..n {
+        let f = &fmus[(seed % 2) as usize];
+        if let Err((step, msg, trace)) = sequence_me(f, seed, CALLS) {
+            panic!(
+                "{} seed {seed}, call {step}: {msg}\n  {}",
+                f.u.description().model_name,
+                trace.join("\n  ")
+            );
+        }
+    }
+    eprintln!("{n} random Model Exchange sequences of {CALLS} calls, every status as the reference allows");
+}
+
 fn paper_run(u: &Unpacked, api: &Api, name: &str, steps: u32) -> Vec<u64> {
     let vrs: Vec<u32> = ["tcp_error.x", "tcp_error.z", "p_load[2]"]
         .iter()

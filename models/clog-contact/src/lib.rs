@@ -383,6 +383,10 @@ impl FmuModel for ClogContact {
     const MODEL_EXCHANGE: bool = true;
     const EVENT_INDICATORS: usize = 3;
 
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
     fn evaluate(&mut self, t: f64, _log: &mut Log) -> Result<(), ModelError> {
         self.time = t;
         Ok(())

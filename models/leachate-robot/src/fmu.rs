@@ -732,6 +732,12 @@ impl FmuModel for LeachateRobot {
         }
     }
 
+    fn set_time(&mut self, t: f64) {
+        if let Some(s) = &mut self.sim {
+            s.time = t;
+        }
+    }
+
     fn set_continuous_states(&mut self, x: &[f64]) {
         if let Some(s) = &mut self.sim {
             s.y.copy_from_slice(x);
