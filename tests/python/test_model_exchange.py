@@ -108,3 +108,28 @@ def test_model_exchange_refuses_bad_calls_and_keeps_its_state(robot_fmu):
     assert np.isfinite(dx).all() and np.abs(dx[:5]).max() < 1e-3  # at rest at the line's start
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_the_coupling_outputs_depend_on_states_only(robot_fmu):
+    # a host coupling tcp.x / tcp_velocity.x to the clog and F_contact.x back to F_tool.x
+    # must see no algebraic loop: the description says so, and the values agree
+    md = read_model_description(robot_fmu)
+    inputs = {v.name for v in md.modelVariables if v.causality == "input"}
+    for u in md.outputs:
+        if u.variable.name in ("tcp.x", "tcp_velocity.x", "q[2]", "p_load[2]"):
+            deps = {d.name for d in u.dependencies}
+            assert deps and not deps & inputs, (u.variable.name, deps & inputs)
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(robot_fmu),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="loop")
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.newDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    before = fmu.getReal([vr["tcp.x"], vr["tcp_velocity.x"]])
+    fmu.setReal([vr["F_tool.x"]], [500.0])
+    assert fmu.getReal([vr["tcp.x"], vr["tcp_velocity.x"]]) == before
+    fmu.terminate()
+    fmu.freeInstance()

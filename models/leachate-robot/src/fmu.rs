@@ -495,6 +495,19 @@ fn table() -> VariableTable<LeachateRobot> {
             420..=424 => vec![],
             // the command, the target and what follows from them: time and inputs
             361..=365 | 401..=405 | 411..=415 | 391 => INPUT_VRS.to_vec(),
+            // functions of the state alone (the coupling outputs tcp and its velocity among
+            // them, so that a host sees no algebraic loop through the tool force): the arm's
+            // pose and rates, gravity, the valves and chambers, the stored energies
+            300..=302
+            | 312..=314
+            | 321..=325
+            | 351..=355
+            | 371..=375
+            | 381..=385
+            | 441..=445
+            | 451..=455
+            | 472
+            | 474 => non_energy.clone(),
             // the balance: everything
             475 => (0..crate::plant::NY as u32)
                 .map(|k| VR_STATES + k)
