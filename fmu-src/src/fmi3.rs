@@ -190,6 +190,9 @@ mod m3 {
     pub const STEP_FAILED: u16 = S::StepFailed as u16;
     pub const CS_GET: u16 = INIT | EVENT | STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
     pub const ME_GET3: u16 = INIT | EVENT | CONTINUOUS | TERMINATED | ERROR;
+    /// fmi3Get{VariableType} in Instantiated too: the start values or those set (FMI 3.0).
+    pub const CS_GET_VALUES: u16 = INSTANTIATED | CS_GET;
+    pub const ME_GET_VALUES: u16 = INSTANTIATED | ME_GET3;
     pub const CS_SET: u16 = INSTANTIATED | INIT | EVENT | STEP_COMPLETE;
     pub const ME_SET_FLOAT: u16 = INSTANTIATED | INIT | EVENT | CONTINUOUS;
     pub const ME_SET_OTHER: u16 = INSTANTIATED | INIT | EVENT;
@@ -212,16 +215,16 @@ fmi3_functions! {
     EnterEventMode "fmi3EnterEventMode" STEP_COMPLETE EVENT_OR_CONTINUOUS,
     Terminate "fmi3Terminate" CS_TERMINATE ME_TERMINATE3,
     Reset "fmi3Reset" NOT_FATAL NOT_FATAL,
-    GetFloat64 "fmi3GetFloat64" CS_GET ME_GET3,
-    GetInt32 "fmi3GetInt32" CS_GET ME_GET3,
-    GetBoolean "fmi3GetBoolean" CS_GET ME_GET3,
-    GetString "fmi3GetString" CS_GET ME_GET3,
-    GetOther "fmi3Get (Float32, Int8…UInt64 but Int32, Binary)" CS_GET ME_GET3,
+    GetFloat64 "fmi3GetFloat64" CS_GET_VALUES ME_GET_VALUES,
+    GetInt32 "fmi3GetInt32" CS_GET_VALUES ME_GET_VALUES,
+    GetBoolean "fmi3GetBoolean" CS_GET_VALUES ME_GET_VALUES,
+    GetString "fmi3GetString" CS_GET_VALUES ME_GET_VALUES,
+    GetOther "fmi3Get" CS_GET_VALUES ME_GET_VALUES,
     SetFloat64 "fmi3SetFloat64" CS_SET ME_SET_FLOAT,
     SetInt32 "fmi3SetInt32" CS_SET ME_SET_OTHER,
     SetBoolean "fmi3SetBoolean" CS_SET ME_SET_OTHER,
     SetString "fmi3SetString" CS_SET ME_SET_OTHER,
-    SetOther "fmi3Set (Float32, Int8…UInt64 but Int32, Binary)" CS_SET ME_SET_OTHER,
+    SetOther "fmi3Set" CS_SET ME_SET_OTHER,
     GetClock "fmi3GetClock" NONE NONE,
     SetClock "fmi3SetClock" NONE NONE,
     GetNumberOfVariableDependencies "fmi3GetNumberOfVariableDependencies" CS_STATE ME_STATE3,
@@ -488,11 +491,16 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
     }
     if let Some(lc) = &md.log_categories {
         let _ = writeln!(w, "  <LogCategories>");
-        for c in &lc.categories {
+        // FMI 3.0 has no pending status; the descriptions name FMI 3.0's statuses
+        for c in lc
+            .categories
+            .iter()
+            .filter(|c| c.name != "logStatusPending")
+        {
             let d = c
                 .description
                 .as_deref()
-                .map(|d| format!(" description=\"{}\"", esc(d)))
+                .map(|d| format!(" description=\"{}\"", esc(&d.replace("fmi2", "fmi3"))))
                 .unwrap_or_default();
             let _ = writeln!(w, "    <Category name=\"{}\"{d}/>", esc(&c.name));
         }

@@ -1,4 +1,5 @@
-//! One FMU instance: the FMI 2.0 Co-Simulation state machine around a model.
+//! One FMU instance: the version-neutral core around a model. FMI 2.0 and FMI 3.0,
+//! Co-Simulation and Model Exchange, share it; each standard has its table of allowed states.
 //!
 //! Everything here is safe Rust; [`crate::ffi`] turns C pointers into the slices and
 //! strings these methods take. Every method checks that it is allowed in the current
@@ -483,6 +484,10 @@ impl<M: FmuModel> Instance<M> {
     pub fn trace(&mut self, what: impl FnOnce() -> String) {
         if self.logging_on && self.category_on("logCalls") {
             let m = what();
+            let m = match self.standard {
+                Standard::Fmi3 => crate::fmi3::rename(&m),
+                Standard::Fmi2 => m,
+            };
             (self.sink)(Status::Ok, "logCalls", &m);
         }
     }
@@ -550,9 +555,12 @@ impl<M: FmuModel> Instance<M> {
     /// step itself is rolled back by the caller), a discarded step enters StepFailed.
     fn model_failed(&mut self, func: &str, e: &ModelError, during_step: bool) -> Res {
         let st = e.status();
+        let cs = self.interface == Interface::CoSimulation;
         match e {
             ModelError::Fatal(_) => self.state = FmiState::Fatal,
-            ModelError::Discard(_) if during_step => self.state = FmiState::StepFailed,
+            // Model Exchange has no failed-step state: a discarded event iteration or
+            // completed step changes nothing (the caller has put the model back)
+            ModelError::Discard(_) if during_step && cs => self.state = FmiState::StepFailed,
             ModelError::Failed(_) if during_step => self.state = FmiState::Error,
             _ => {}
         }
@@ -657,7 +665,10 @@ impl<M: FmuModel> Instance<M> {
     /// state (the host may restore a state, reset or free the instance).
     fn me_fresh(&mut self, func: &str) -> Result<(), Res> {
         self.ensure_initialized(func)?;
-        if self.interface == Interface::ModelExchange && self.me_dirty {
+        if self.interface == Interface::ModelExchange
+            && self.me_dirty
+            && self.state != FmiState::Instantiated
+        {
             let mut log = self.new_log();
             let r = self.model.evaluate(self.clock.time, &mut log);
             self.flush(log);
@@ -728,9 +739,6 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         let func = f.name();
-        if let Err(s) = self.me_fresh(func) {
-            return s;
-        }
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
@@ -738,6 +746,10 @@ impl<M: FmuModel> Instance<M> {
                 Ok(v) => vars.push(v),
                 Err(m) => return self.fail(Status::Error, &m),
             }
+        }
+        // the references are checked before anything is initialised or evaluated
+        if let Err(s) = self.me_fresh(func) {
+            return s;
         }
         for (o, v) in out.iter_mut().zip(vars) {
             *o = read(&v.access, &self.model);
@@ -1429,7 +1441,9 @@ impl<M: FmuModel> Instance<M> {
         }
         read(&self.model, out);
         if let Some(i) = out.iter().position(|v| !v.is_finite()) {
-            self.state = FmiState::Error;
+            if self.state != FmiState::InitializationMode {
+                self.state = FmiState::Error;
+            }
             return self.fail(
                 Status::Error,
                 &format!("{func}: {what} {i} = {} is not finite", out[i]),

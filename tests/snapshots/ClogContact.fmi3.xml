@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ClogContact" instantiationToken="{b88e53ba-0031-0cb5-595c-3cfd173a44d3}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ClogContact" instantiationToken="{cae94f24-2e87-b7f9-6a44-ecb9261c271d}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="ClogContact" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="ClogContact" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -30,11 +30,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
-    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
     <Category name="logContact" description="Contact events: first touch, breakthrough"/>
@@ -60,7 +59,7 @@
     <Float64 name="z.touch" valueReference="30" description="Event indicator: penetration δ (contact begins or ends at 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="z.end" valueReference="31" description="Event indicator: L − δ (the tip leaves the clog at 0)" causality="local" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="z.breakthrough" valueReference="32" description="Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken" causality="local" variability="continuous" unit="N"/>
-    <Float64 name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point" causality="output" variability="discrete" unit="N"/>
+    <Float64 name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point (Model Exchange: at the host's completed steps and events)" causality="output" variability="continuous" unit="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="20" dependencies="10 11"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{ef5b3498-12fe-5705-bf70-73fa3793462d}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{419d7cfd-4a7a-e163-0c27-1d4f723c11a7}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="ClogContact" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ClogContact" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -95,7 +95,7 @@
     <ScalarVariable name="z.breakthrough" valueReference="32" description="Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken" causality="local" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point" causality="output" variability="discrete">
+    <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point (Model Exchange: at the host's completed steps and events)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>

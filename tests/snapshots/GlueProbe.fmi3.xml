@@ -1,13 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{a53d5b4e-1795-a4ef-7d96-734897841bc5}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{0f6b736c-2745-b9ad-d48c-cd6363cbc706}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="GlueProbe" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
-    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>

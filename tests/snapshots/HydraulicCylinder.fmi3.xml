@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydraulicCylinder" instantiationToken="{0e545513-7f2f-585e-3a58-abe18ec66a4b}" description="Valve-controlled double-acting hydraulic cylinder with end stops" author="fmu-src tests" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HydraulicCylinder" instantiationToken="{942fd983-465b-8873-5808-26eb54b65d5a}" description="Valve-controlled double-acting hydraulic cylinder with end stops" author="fmu-src tests" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="HydraulicCylinder" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,11 +53,10 @@
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
-    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
   </LogCategories>

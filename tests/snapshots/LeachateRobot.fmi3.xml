@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="LeachateRobot" instantiationToken="{0223d269-6d38-50c6-e39d-1cf7a18d8fe8}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="LeachateRobot" instantiationToken="{0d6d50dd-ed70-54e2-924a-db739b627c90}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="LeachateRobot" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="LeachateRobot" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -117,11 +117,10 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
-    <Category name="logStatusWarning" description="Calls that returned fmi2Warning"/>
-    <Category name="logStatusDiscard" description="Calls that returned fmi2Discard"/>
-    <Category name="logStatusError" description="Calls that returned fmi2Error"/>
-    <Category name="logStatusFatal" description="Calls that returned fmi2Fatal"/>
-    <Category name="logStatusPending" description="Calls that returned fmi2Pending"/>
+    <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that returned fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that returned fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that returned fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI call with its arguments"/>
     <Category name="logAll" description="All of the above"/>
     <Category name="logController" description="Controller events: targets out of reach, holds, calibration"/>
@@ -448,107 +447,107 @@
     <Float64 name="solver.step_size" valueReference="423" description="The step the error control proposes next (carried into the next doStep; 0 = estimated anew)" causality="output" variability="continuous" unit="s" displayUnit="ms"/>
     <Int32 name="solver.total_steps" valueReference="424" description="Integration steps accepted since the start" causality="output" variability="discrete"/>
     <Boolean name="command_valid" valueReference="391" description="False while an external target is unreachable and the last valid command is held" causality="output" variability="discrete"/>
-    <Float64 name="x.q[1]" valueReference="3000" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.q[1]" valueReference="3000" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3000"/>
-    <Float64 name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3001"/>
-    <Float64 name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3002"/>
-    <Float64 name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3003"/>
-    <Float64 name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3004"/>
-    <Float64 name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3005"/>
-    <Float64 name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3006"/>
-    <Float64 name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3007"/>
-    <Float64 name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3008"/>
-    <Float64 name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3009"/>
-    <Float64 name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
     <Float64 name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous" unit="1/s" derivative="3010"/>
-    <Float64 name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3011"/>
-    <Float64 name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3012"/>
-    <Float64 name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3013"/>
-    <Float64 name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3014"/>
-    <Float64 name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous"/>
+    <Float64 name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous"/>
     <Float64 name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous" derivative="3015"/>
-    <Float64 name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
     <Float64 name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous" unit="1/s" derivative="3016"/>
-    <Float64 name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3017"/>
-    <Float64 name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3018"/>
-    <Float64 name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3019"/>
-    <Float64 name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3020"/>
-    <Float64 name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous"/>
+    <Float64 name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous"/>
     <Float64 name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous" derivative="3021"/>
-    <Float64 name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
     <Float64 name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous" unit="1/s" derivative="3022"/>
-    <Float64 name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3023"/>
-    <Float64 name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3024"/>
-    <Float64 name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3025"/>
-    <Float64 name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3026"/>
-    <Float64 name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous"/>
+    <Float64 name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous"/>
     <Float64 name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous" derivative="3027"/>
-    <Float64 name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
     <Float64 name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous" unit="1/s" derivative="3028"/>
-    <Float64 name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3029"/>
-    <Float64 name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3030"/>
-    <Float64 name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3031"/>
-    <Float64 name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3032"/>
-    <Float64 name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous"/>
+    <Float64 name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous"/>
     <Float64 name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous" derivative="3033"/>
-    <Float64 name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
+    <Float64 name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="1" displayUnit="%"/>
     <Float64 name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous" unit="1/s" derivative="3034"/>
-    <Float64 name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3035"/>
-    <Float64 name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
+    <Float64 name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="Pa" displayUnit="MPa"/>
     <Float64 name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous" unit="Pa/s" derivative="3036"/>
-    <Float64 name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad/s" displayUnit="deg/s"/>
     <Float64 name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous" unit="rad/s2" derivative="3037"/>
-    <Float64 name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="rad" displayUnit="deg"/>
     <Float64 name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous" unit="rad/s" derivative="3038"/>
-    <Float64 name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous"/>
+    <Float64 name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous"/>
     <Float64 name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous" derivative="3039"/>
-    <Float64 name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3040"/>
-    <Float64 name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3041"/>
-    <Float64 name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3042"/>
-    <Float64 name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3043"/>
-    <Float64 name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3044"/>
-    <Float64 name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3045"/>
-    <Float64 name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3046"/>
-    <Float64 name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3047"/>
-    <Float64 name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3048"/>
-    <Float64 name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3049"/>
-    <Float64 name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
+    <Float64 name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous" unit="J" displayUnit="kJ"/>
     <Float64 name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous" unit="W" derivative="3050"/>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{d8b4e995-dbb3-55ad-9085-6210082e0f5c}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{beff3c5d-8388-668e-da68-bfa47d98e447}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="LeachateRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -1239,307 +1239,307 @@
     <ScalarVariable name="command_valid" valueReference="391" description="False while an external target is unreachable and the last valid command is held" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="x.q[1]" valueReference="3000" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.q[1]" valueReference="3000" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="367"/>
     </ScalarVariable>
-    <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="369"/>
     </ScalarVariable>
-    <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="371"/>
     </ScalarVariable>
-    <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="373"/>
     </ScalarVariable>
-    <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="375"/>
     </ScalarVariable>
-    <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="377"/>
     </ScalarVariable>
-    <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="379"/>
     </ScalarVariable>
-    <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="381"/>
     </ScalarVariable>
-    <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="383"/>
     </ScalarVariable>
-    <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="385"/>
     </ScalarVariable>
-    <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="1/s" derivative="387"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="389"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="391"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="393"/>
     </ScalarVariable>
-    <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="395"/>
     </ScalarVariable>
-    <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous">
       <Real derivative="397"/>
     </ScalarVariable>
-    <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="1/s" derivative="399"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="401"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="403"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="405"/>
     </ScalarVariable>
-    <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="407"/>
     </ScalarVariable>
-    <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous">
       <Real derivative="409"/>
     </ScalarVariable>
-    <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="1/s" derivative="411"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="413"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="415"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="417"/>
     </ScalarVariable>
-    <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="419"/>
     </ScalarVariable>
-    <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous">
       <Real derivative="421"/>
     </ScalarVariable>
-    <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="1/s" derivative="423"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="425"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="427"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="429"/>
     </ScalarVariable>
-    <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="431"/>
     </ScalarVariable>
-    <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous">
       <Real derivative="433"/>
     </ScalarVariable>
-    <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="1/s" derivative="435"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="437"/>
     </ScalarVariable>
-    <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="Pa/s" derivative="439"/>
     </ScalarVariable>
-    <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s2" derivative="441"/>
     </ScalarVariable>
-    <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="rad/s" derivative="443"/>
     </ScalarVariable>
-    <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous">
       <Real derivative="445"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="447"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="449"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="451"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="453"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="455"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="457"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="459"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="461"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="463"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous">
       <Real unit="W" derivative="465"/>
     </ScalarVariable>
-    <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (set by fmi2SetContinuousStates)" causality="local" variability="continuous">
+    <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous">

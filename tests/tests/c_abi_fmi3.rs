@@ -280,6 +280,27 @@ fn co_simulation_with_arrays_counts_and_the_state_table() {
     let c = fmu.cs(false);
     assert!(!c.is_null(), "{}", fmu.messages());
     let (q, target, tcp) = (fmu.vr("q"), fmu.vr("q_target"), fmu.vr("tcp.x"));
+    // FMI 3.0 reads start values in Instantiated; a host boolean byte other than 0/1 is
+    // true (read as a byte, never as a Rust bool)
+    assert_eq!(fmu.get_f64(c, &[target], 5).0, OK);
+    let set_b = f!(
+        fmu,
+        b"fmi3SetBoolean",
+        unsafe extern "C" fn(Inst, *const u32, usize, *const u8, usize) -> Status
+    );
+    let get_b = f!(
+        fmu,
+        b"fmi3GetBoolean",
+        unsafe extern "C" fn(Inst, *const u32, usize, *mut u8, usize) -> Status
+    );
+    let hyd = fmu.vr("hydraulics");
+    let mut back = [9u8];
+    // SAFETY: arrays of one.
+    unsafe {
+        assert_eq!(set_b(c, &hyd, 1, &2u8, 1), OK);
+        assert_eq!(get_b(c, &hyd, 1, back.as_mut_ptr(), 1), OK);
+    }
+    assert_eq!(back[0], 1);
     // a step before initialisation: FMI 3.0's name and state in the message
     assert_eq!(fmu.step(c, 0.0, 0.01).0, ERROR);
     assert!(fmu

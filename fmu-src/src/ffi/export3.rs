@@ -222,7 +222,7 @@ macro_rules! export_fmi3 {
                 c: fmi3Instance,
                 vr: *const fmi3ValueReference,
                 nvr: usize,
-                v: *const bool,
+                v: *const u8,
                 nv: usize,
             ) -> fmi3Status {
                 // SAFETY: the host calls under the FMI 3.0 contract, which the `# Safety` section of

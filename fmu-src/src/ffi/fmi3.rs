@@ -383,13 +383,15 @@ array_set3!(
     set_int32,
     |x: &i32| *x
 );
+// host booleans are read as bytes (any non-zero is true): a byte other than 0 or 1 read
+// as a Rust bool would be undefined behaviour
 array_set3!(
     set_boolean_3,
     SetBoolean,
     SetBoolean,
-    bool,
+    u8,
     set_boolean3,
-    |x: &bool| *x
+    |x: &u8| *x != 0
 );
 
 /// # Safety
@@ -451,6 +453,15 @@ pub unsafe fn no_variables3<M: FmuModel>(
     // SAFETY: forwarded contract; the slice is built only for nvr > 0 and non-NULL.
     unsafe {
         guard::<M>(c, f.name(), |inst| {
+            if nvr > (1 << 24) {
+                if let Err(s) = inst.allowed3(f) {
+                    return s;
+                }
+                return inst.fail(
+                    Status::Error,
+                    &format!("{}{type_name}: count {nvr} is implausibly large", f.name()),
+                );
+            }
             if nvr > 0 && vr.is_null() {
                 if let Err(s) = inst.allowed3(f) {
                     return s;
@@ -717,7 +728,14 @@ pub unsafe fn do_step3<M: FmuModel>(
                     return inst.fail(Status::Error, &format!("fmi3DoStep: '{name}' is NULL"));
                 }
             }
-            let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+            let mut s = inst.do_step(currentCommunicationPoint, communicationStepSize);
+            if s == Status::Discard && inst.terminate_requested {
+                // FMI 3.0: the model ending the run is fmi3OK with terminateSimulation (a
+                // discard leaves its outputs undefined); the instance stays in Step Mode
+                // until the importer calls fmi3Terminate
+                s = Status::Ok;
+                inst.state = crate::instance::FmiState::StepComplete;
+            }
             *eventHandlingNeeded = false;
             *earlyReturn = false;
             *terminateSimulation = inst.terminate_requested;

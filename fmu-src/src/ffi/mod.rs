@@ -1,8 +1,9 @@
 //! The FMI 2.0 C ABI, Co-Simulation and Model Exchange. The only module with `unsafe`.
 #![deny(clippy::undocumented_unsafe_blocks)]
 //!
-//! [`export_fmu!`](crate::export_fmu) expands, in a `cdylib` crate, to the 34 FMI 2.0
-//! Co-Simulation symbols; each is a thin shell around one of the generic functions here.
+//! [`export_fmu!`](crate::export_fmu) expands, in a `cdylib` crate, to the 44 FMI 2.0 symbols
+//! (Co-Simulation and Model Exchange) and, through `export_fmi3!`, the 75 of FMI 3.0; each is a
+//! thin shell around one of the generic functions here.
 //! Each of those: checks the component pointer, runs the call inside `catch_unwind`
 //! (a panic poisons the instance and returns fmi2Fatal, never unwinds into the host),
 //! checks the call is allowed in the current state, handles `n == 0` before touching a

@@ -259,12 +259,13 @@ fn table() -> VariableTable<ClogContact> {
             .describe(
                 "Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken",
             ),
+        // continuous (a running maximum, non-smooth): Model Exchange raises it at every
+        // completed integrator step, not only at events
         V::real(25, "peak_force", |m| m.peak_force)
             .output()
-            .discrete()
             .unit("N")
             .initial_depends_on(&[1, 2, 3, VR_X, VR_V])
-            .describe("Largest contact force magnitude seen at a communication point"),
+            .describe("Largest contact force magnitude seen at a communication point (Model Exchange: at the host's completed steps and events)"),
     ];
     VariableTable::new(vars).expect("ClogContact variable table")
 }

@@ -522,7 +522,9 @@ fn table() -> VariableTable<LeachateRobot> {
     for (i, (name, unit, display)) in names.iter().enumerate() {
         let mut st = V::real(VR_STATES + i as u32, name, move |m| y_of(m, i))
             .state()
-            .describe("Continuous state of Model Exchange (set by fmi2SetContinuousStates)");
+            .describe(
+                "Continuous state of Model Exchange (the host sets it through SetContinuousStates)",
+            );
         let mut der = V::real(
             VR_DERIVATIVES + i as u32,
             &format!("der({name})"),

@@ -849,16 +849,22 @@ impl Simulator {
     pub fn me_evaluate(&mut self, t: f64, inp: &Inputs) -> Result<Y, String> {
         let p = self.plant.clone();
         let k_new = p.stiffness(inp.temperature);
-        let cmd = p.command(t, &self.held, inp)?;
+        // an external target follows the inputs continuously (the last valid one is held
+        // while they ask for an unreachable one): no discrete state changes between events
+        let target = match target_of(&p, inp) {
+            Some(Ok(q)) => q,
+            _ => self.held,
+        };
+        let cmd = p.command(t, &target, inp)?;
         if let Some((before, held)) = self.last_inputs {
-            if before != *inp || held != self.held {
+            if before != *inp || held != target {
                 let old = p.command(t, &held, &before)?;
                 self.input_work +=
                     p.elastic(&self.y, &cmd, &k_new) - p.elastic(&self.y, &old, &self.k_used);
             }
         }
         self.k_used = k_new;
-        self.last_inputs = Some((*inp, self.held));
+        self.last_inputs = Some((*inp, target));
         self.ahead = None;
         self.cmd = cmd;
         self.time = t;
