@@ -22,6 +22,8 @@
 pub mod check;
 pub mod cli;
 pub mod fuzz;
+pub mod fuzz3;
 pub mod fuzz_me;
 pub mod host;
+pub mod host3;
 pub mod oracle;

@@ -218,7 +218,7 @@ impl Call {
 
 /// The communication-point tolerance docs/bad-input.md promises (relative 1e-6 of the
 /// step, plus 8 ulps of the time).
-fn cp_matches(cp: f64, t: f64, h: f64) -> bool {
+pub(crate) fn cp_matches(cp: f64, t: f64, h: f64) -> bool {
     cp.is_finite() && (cp - t).abs() <= 1e-6 * h.abs() + 8.0 * f64::EPSILON * t.abs().max(1.0)
 }
 
@@ -394,5 +394,80 @@ impl Oracle {
     /// agree on it in these sequences).
     pub fn time(&self) -> f64 {
         self.now[0].t
+    }
+}
+
+/// The FMI 3.0 states an instance of an FMU without clocks or configuration mode can be
+/// in (FMI 3.0 §2.3, §3.2, §4.2), plus the two the glue's documented behaviour adds:
+/// `StepDiscarded` after fmi3DoStep returned fmi3Discard, and `Error` after a call failed
+/// (FMI 3.0: "the FMU enters state Terminated", so it allows what Terminated allows).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Ls3 {
+    Instantiated,
+    Init,
+    Event,
+    Step,
+    StepDiscarded,
+    Continuous,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The FMI 3.0 functions the FMI 3.0 sequences call, grouped where the standard's lists
+/// treat them alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Func3 {
+    SetDebugLogging,
+    Reset,
+    /// fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState (and the serialisation calls)
+    State,
+    EnterInit,
+    ExitInit,
+    Terminate,
+    GetFloat64,
+    SetFloat64,
+    EnterEventMode,
+    UpdateDiscreteStates,
+    EnterContinuousTimeMode,
+    EnterStepMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// fmi3GetContinuousStateDerivatives, fmi3GetContinuousStates, fmi3GetEventIndicators
+    GetStates,
+    GetNominals,
+    DoStep,
+}
+
+/// FMI 3.0's allowed calls for `f` in `s`, for Model Exchange (`me`) or Co-Simulation
+/// with or without event mode (`event_mode`), written from the "Allowed Function Calls"
+/// of each state in FMI 3.0 §2.3.2–§2.3.8 (common states), §3.2.1 (Continuous-Time Mode)
+/// and §4.2.1 (Step Mode), and the super states FMU State Settable and Initialized.
+pub fn allowed3(f: Func3, s: Ls3, me: bool, event_mode: bool) -> bool {
+    use Ls3::*;
+    // an error leads to Terminated; FMI 3.0 allows there what it allows in Terminated
+    let terminated = matches!(s, Terminated | Error);
+    let cs = !me;
+    match f {
+        Func3::SetDebugLogging | Func3::Reset | Func3::State => s != Fatal,
+        Func3::EnterInit => s == Instantiated,
+        Func3::ExitInit => s == Init,
+        // the super state Initialized: Event Mode, Step Mode, Continuous-Time Mode
+        Func3::Terminate => matches!(s, Event | Step | StepDiscarded | Continuous),
+        Func3::GetFloat64 => s != Fatal,
+        Func3::SetFloat64 => matches!(s, Instantiated | Init | Event | Step | Continuous),
+        Func3::EnterEventMode if me => s == Continuous,
+        Func3::EnterEventMode => event_mode && s == Step,
+        Func3::UpdateDiscreteStates => (me || event_mode) && s == Event,
+        Func3::EnterContinuousTimeMode => me && s == Event,
+        Func3::EnterStepMode => cs && event_mode && s == Event,
+        Func3::CompletedIntegratorStep | Func3::SetTime | Func3::SetContinuousStates => {
+            me && s == Continuous
+        }
+        Func3::GetStates | Func3::GetNominals => {
+            me && (matches!(s, Init | Event | Continuous) || terminated)
+        }
+        Func3::DoStep => cs && s == Step,
     }
 }

@@ -150,9 +150,12 @@ pub fn layout<M>(table: &VariableTable<M>) -> Layout {
 }
 
 /// The FMI 3.0 functions whose allowed states the glue checks, and FMI 3.0's one table of
-/// those states per interface (FMI 3.0 §3.2 and §4.2 state machines, for an FMU without
-/// clocks, configuration mode, or Co-Simulation event mode): the FMI 3.0 front end checks
-/// against this table, through [`Fmi3Fn::of`] for the calls it hands to the core.
+/// those states per interface (the "Allowed Function Calls" of each state in FMI 3.0 §2.3,
+/// §3.2 and §4.2, for an FMU without clocks or configuration mode). An instance in the
+/// core's Error state allows what Terminated allows (FMI 3.0: a call returning fmi3Error
+/// leads to Terminated). The FMI 3.0 front end checks against this table, through
+/// [`Fmi3Fn::of`] for the calls it hands to the core; fmu-check's FMI 3.0 sequences check it
+/// against a table written separately from the standard's text.
 macro_rules! fmi3_functions {
     ($($variant:ident $name:literal $cs:ident $me:ident,)*) => {
         #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -196,14 +199,13 @@ mod m3 {
     pub const CS_SET: u16 = INSTANTIATED | INIT | EVENT | STEP_COMPLETE;
     pub const ME_SET_FLOAT: u16 = INSTANTIATED | INIT | EVENT | CONTINUOUS;
     pub const ME_SET_OTHER: u16 = INSTANTIATED | INIT | EVENT;
-    pub const CS_TERMINATE: u16 = EVENT | STEP_COMPLETE | STEP_FAILED | ERROR;
-    pub const INIT_OR_EVENT: u16 = INIT | EVENT;
-    pub const ME_TERMINATE3: u16 = EVENT | CONTINUOUS | ERROR;
+    /// The super state Initialized; not after an error (FMI 3.0: an error is Terminated).
+    pub const CS_TERMINATE: u16 = EVENT | STEP_COMPLETE | STEP_FAILED;
+    pub const ME_TERMINATE3: u16 = EVENT | CONTINUOUS;
     pub const CS_STATE: u16 = INSTANTIATED | CS_GET;
     pub const ME_STATE3: u16 = INSTANTIATED | ME_GET3;
     pub const CS_OUTPUT_DERIVATIVES: u16 = STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
     pub const ME_DERIVATIVES: u16 = INIT | EVENT | CONTINUOUS | TERMINATED | ERROR;
-    pub const ME_NOMINALS3: u16 = INSTANTIATED | ME_DERIVATIVES;
     pub const CONFIGURATION_CS: u16 = INSTANTIATED | STEP_COMPLETE;
     pub const CONFIGURATION_ME: u16 = INSTANTIATED | EVENT;
 }
@@ -212,7 +214,7 @@ fmi3_functions! {
     SetDebugLogging "fmi3SetDebugLogging" NOT_FATAL NOT_FATAL,
     EnterInitializationMode "fmi3EnterInitializationMode" INSTANTIATED INSTANTIATED,
     ExitInitializationMode "fmi3ExitInitializationMode" INIT INIT,
-    EnterEventMode "fmi3EnterEventMode" STEP_COMPLETE EVENT_OR_CONTINUOUS,
+    EnterEventMode "fmi3EnterEventMode" STEP_COMPLETE CONTINUOUS,
     Terminate "fmi3Terminate" CS_TERMINATE ME_TERMINATE3,
     Reset "fmi3Reset" NOT_FATAL NOT_FATAL,
     GetFloat64 "fmi3GetFloat64" CS_GET_VALUES ME_GET_VALUES,
@@ -244,15 +246,15 @@ fmi3_functions! {
     UpdateDiscreteStates "fmi3UpdateDiscreteStates" EVENT EVENT,
     EnterContinuousTimeMode "fmi3EnterContinuousTimeMode" NONE EVENT,
     CompletedIntegratorStep "fmi3CompletedIntegratorStep" NONE CONTINUOUS,
-    SetTime "fmi3SetTime" NONE EVENT_OR_CONTINUOUS,
+    SetTime "fmi3SetTime" NONE CONTINUOUS,
     SetContinuousStates "fmi3SetContinuousStates" NONE CONTINUOUS,
     GetContinuousStateDerivatives "fmi3GetContinuousStateDerivatives" NONE ME_DERIVATIVES,
     GetEventIndicators "fmi3GetEventIndicators" NONE ME_DERIVATIVES,
     GetContinuousStates "fmi3GetContinuousStates" NONE ME_DERIVATIVES,
-    GetNominalsOfContinuousStates "fmi3GetNominalsOfContinuousStates" NONE ME_NOMINALS3,
+    GetNominalsOfContinuousStates "fmi3GetNominalsOfContinuousStates" NONE ME_DERIVATIVES,
     GetNumberOfEventIndicators "fmi3GetNumberOfEventIndicators" NOT_FATAL NOT_FATAL,
     GetNumberOfContinuousStates "fmi3GetNumberOfContinuousStates" NOT_FATAL NOT_FATAL,
-    EnterStepMode "fmi3EnterStepMode" INIT_OR_EVENT NONE,
+    EnterStepMode "fmi3EnterStepMode" EVENT NONE,
     GetOutputDerivatives "fmi3GetOutputDerivatives" CS_OUTPUT_DERIVATIVES NONE,
     DoStep "fmi3DoStep" STEP_COMPLETE NONE,
     ActivateModelPartition "fmi3ActivateModelPartition" NONE NONE,

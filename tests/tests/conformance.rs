@@ -79,6 +79,43 @@ fn random_model_exchange_sequences_follow_the_reference() {
     eprintln!("{n} random Model Exchange sequences of {CALLS} calls, every status as the reference allows");
 }
 
+/// The same for FMI 3.0: random FMI 3.0 call sequences on both shipped FMI 3.0 FMUs, in
+/// Co-Simulation without and with event mode and in Model Exchange, every status one the
+/// reference model of FMI 3.0's life cycle allows (fmu_check::fuzz3, table
+/// fmu_check::oracle::allowed3). `CONFORMANCE_FMI3_SEQUENCES=n` changes the number.
+#[test]
+fn random_fmi3_sequences_follow_the_reference() {
+    use fmu_check::fuzz3::{sequence3, Fmu3};
+    let fmus: Vec<Fmu3> = ["ClogContact", "LeachateRobot"]
+        .iter()
+        .map(|id| {
+            Fmu3::open(&integration_tests::root().join(format!("target/fmu/fmi3/{id}.fmu")))
+                .unwrap_or_else(|e| panic!("{id}: {e}"))
+        })
+        .collect();
+    let n: u64 = std::env::var("CONFORMANCE_FMI3_SEQUENCES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3_000);
+    const CALLS: usize = 40;
+    let mut per_kind = std::collections::BTreeMap::new();
+    for seed in 0..n {
+        let f = &fmus[(seed % 2) as usize];
+        let kinds = f.kinds();
+        assert_eq!(kinds.len(), 3, "CS, CS with event mode, ME");
+        let kind = kinds[((seed / 2) % 3) as usize];
+        *per_kind.entry(format!("{kind:?}")).or_insert(0u64) += 1;
+        if let Err((step, msg, trace)) = sequence3(f, kind, seed, CALLS) {
+            panic!(
+                "{} seed {seed}, call {step}: {msg}\n  {}",
+                f.u.md.model_name,
+                trace.join("\n  ")
+            );
+        }
+    }
+    eprintln!("{n} random FMI 3.0 sequences of {CALLS} calls ({per_kind:?}), every status as the reference allows");
+}
+
 fn paper_run(u: &Unpacked, api: &Api, name: &str, steps: u32) -> Vec<u64> {
     let vrs: Vec<u32> = ["tcp_error.x", "tcp_error.z", "p_load[2]"]
         .iter()

@@ -1,0 +1,452 @@
+//! Seeded random FMI 3.0 call sequences, for Co-Simulation (with and without event mode)
+//! and Model Exchange: valid and invalid calls (NaN and negative steps, wrong counts,
+//! NULL flags, NaN states and times, every function in every state, the other
+//! interface's functions, state round trips), each status checked against a reference
+//! model of FMI 3.0's life cycle ([`crate::oracle::allowed3`], written from the standard's
+//! state descriptions) and docs/bad-input.md. Where the outcome depends on the model (a
+//! value out of range, an evaluation the model refuses, a step it discards) every
+//! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
+//! FMU writes must be 0 or 1, and every fmi3Error must come with a message.
+use crate::fuzz::Rng;
+use crate::host3::*;
+use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
+
+/// One configuration of the FMI 3.0 life cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cfg3 {
+    pub ls: Ls3,
+    pub t: f64,
+    pub start: f64,
+    pub stop: Option<f64>,
+}
+
+/// A loaded FMI 3.0 FMU: its description, library and what the sequences pick from.
+pub struct Fmu3 {
+    pub u: Unpacked3,
+    pub api: Api3,
+    /// (value reference, number of values) of every Float64 variable.
+    pub floats: Vec<(u32, usize)>,
+    /// The same for the continuous Float64 inputs.
+    pub inputs: Vec<(u32, usize)>,
+}
+
+impl Fmu3 {
+    pub fn open(path: &std::path::Path) -> Result<Fmu3, String> {
+        let u = Unpacked3::open(path)?;
+        let id =
+            u.md.cs_id
+                .clone()
+                .or_else(|| u.md.me_id.clone())
+                .ok_or("neither <CoSimulation> nor <ModelExchange> in the description")?;
+        let api = Api3::load(&u.library(&id))?;
+        let floats = u.md.floats.iter().map(|f| (f.vr, f.n)).collect();
+        let inputs =
+            u.md.floats
+                .iter()
+                .filter(|f| f.causality == "input")
+                .map(|f| (f.vr, f.n))
+                .collect();
+        Ok(Fmu3 {
+            u,
+            api,
+            floats,
+            inputs,
+        })
+    }
+
+    /// The interfaces this FMU has: Co-Simulation without and, if it has event mode, with
+    /// event mode; Model Exchange.
+    pub fn kinds(&self) -> Vec<Kind3> {
+        let mut k = Vec::new();
+        if self.u.md.cs_id.is_some() {
+            k.push(Kind3::CoSimulation { event_mode: false });
+            if self.u.md.has_event_mode {
+                k.push(Kind3::CoSimulation { event_mode: true });
+            }
+        }
+        if self.u.md.me_id.is_some() {
+            k.push(Kind3::ModelExchange);
+        }
+        k
+    }
+}
+
+/// A failed sequence: the call index, what went wrong, and the calls made so far.
+pub type Failure3 = (usize, String, Vec<String>);
+
+/// Runs one sequence of `calls` random calls on a new instance of `kind`.
+pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure3> {
+    let mut rng = Rng(seed ^ 0xF3F3_0003);
+    let me = kind == Kind3::ModelExchange;
+    let event_mode = kind == Kind3::CoSimulation { event_mode: true };
+    let nx = if me { f.u.md.states } else { 0 };
+    let nz = if me { f.u.md.event_indicators } else { 0 };
+    let inst = Inst3::new(&f.api, &f.u, kind, &f.u.md.token)
+        .ok_or_else(|| (0, format!("{kind:?}: instantiation returned NULL"), vec![]))?;
+    let api = &f.api;
+    let fresh = Cfg3 {
+        ls: Ls3::Instantiated,
+        t: 0.0,
+        start: 0.0,
+        stop: None,
+    };
+    let mut cfgs = vec![fresh];
+    let mut trace = Vec::new();
+    let mut saved: Option<(FmuState, Vec<Cfg3>)> = None;
+    let mut last_x = vec![0.0; nx];
+    let mut bad_flags: Option<String> = None;
+    let flags_ok = |b: &[u8]| b.iter().all(|&x| x <= 1);
+    for step in 0..calls {
+        let logged = inst.log.len();
+        let k = rng.below(20);
+        let mut predicted: Vec<(Status, Cfg3)> = Vec::new();
+        let status: Status;
+        let what: String;
+        // predicted outcomes for every configuration the instance may be in: refused
+        // (error, nothing changes) unless allowed and valid; then `ok`, and where the model
+        // decides (`model`), also a refusal or, after initialisation, the error state
+        macro_rules! each {
+            ($f:expr, $valid:expr, $ok:expr, $model:expr) => {
+                for &c in &cfgs {
+                    if !allowed3($f, c.ls, me, event_mode) || !$valid(c) {
+                        predicted.push((ERROR, c));
+                        continue;
+                    }
+                    let ok: Cfg3 = $ok(c);
+                    predicted.push((OK, ok));
+                    if $model {
+                        predicted.push((ERROR, c));
+                        if c.ls != Ls3::Init {
+                            predicted.push((
+                                ERROR,
+                                Cfg3 {
+                                    ls: Ls3::Error,
+                                    ..c
+                                },
+                            ));
+                        }
+                    }
+                }
+            };
+        }
+        let always = |_c: Cfg3| true;
+        let same = |c: Cfg3| c;
+        match k {
+            0 => {
+                let start = rng.pick(&[0.0, 0.0, 1.0, f64::NAN, -2.0]);
+                let stop = rng.pick(&[None, Some(100.0), Some(start - 1.0), Some(f64::NAN)]);
+                let tol = rng.pick(&[None, Some(1e-6), Some(-1.0), Some(f64::NAN)]);
+                what = format!(
+                    "fmi3EnterInitializationMode(tol {tol:?}, start {start}, stop {stop:?})"
+                );
+                status = inst.enter_init(tol, start, stop);
+                let valid = start.is_finite()
+                    && stop.is_none_or(|s| s >= start)
+                    && tol.is_none_or(|t| t.is_finite() && t > 0.0);
+                each!(
+                    Func3::EnterInit,
+                    |_c: Cfg3| valid,
+                    |_c: Cfg3| Cfg3 {
+                        ls: Ls3::Init,
+                        t: start,
+                        start,
+                        stop,
+                    },
+                    false
+                );
+            }
+            1 => {
+                what = "fmi3ExitInitializationMode".into();
+                status = inst.call(api.exit_initialization_mode);
+                let next = if me || event_mode {
+                    Ls3::Event
+                } else {
+                    Ls3::Step
+                };
+                each!(
+                    Func3::ExitInit,
+                    always,
+                    |c: Cfg3| Cfg3 { ls: next, ..c },
+                    true
+                );
+            }
+            2 => {
+                what = "fmi3EnterEventMode".into();
+                status = inst.call(api.enter_event_mode);
+                each!(
+                    Func3::EnterEventMode,
+                    always,
+                    |c: Cfg3| Cfg3 {
+                        ls: Ls3::Event,
+                        ..c
+                    },
+                    false
+                );
+            }
+            3 => {
+                what = "fmi3UpdateDiscreteStates".into();
+                let (s, flags, _) = inst.update_discrete_states();
+                status = s;
+                if s == OK && !flags_ok(&flags) {
+                    bad_flags = Some(format!("{what} wrote flags {flags:?}"));
+                }
+                each!(Func3::UpdateDiscreteStates, always, same, true);
+            }
+            4 => {
+                what = "fmi3EnterContinuousTimeMode".into();
+                status = inst.call(api.enter_continuous_time_mode);
+                each!(
+                    Func3::EnterContinuousTimeMode,
+                    always,
+                    |c: Cfg3| Cfg3 {
+                        ls: Ls3::Continuous,
+                        ..c
+                    },
+                    false
+                );
+            }
+            5 => {
+                what = "fmi3EnterStepMode".into();
+                status = inst.call(api.enter_step_mode);
+                each!(
+                    Func3::EnterStepMode,
+                    always,
+                    |c: Cfg3| Cfg3 { ls: Ls3::Step, ..c },
+                    false
+                );
+            }
+            6 => {
+                what = "fmi3CompletedIntegratorStep".into();
+                let (s, flags) = inst.completed_integrator_step();
+                status = s;
+                if s == OK && !flags_ok(&flags) {
+                    bad_flags = Some(format!("{what} wrote flags {flags:?}"));
+                }
+                each!(Func3::CompletedIntegratorStep, always, same, true);
+            }
+            7 => {
+                let dt = rng.pick(&[0.0, 1e-3, 0.1, 5.0, -1.0, f64::NAN, f64::INFINITY]);
+                let t = cfgs[0].t + dt;
+                what = format!("fmi3SetTime({t})");
+                status = inst.set_time(t);
+                each!(
+                    Func3::SetTime,
+                    |c: Cfg3| t.is_finite() && t >= c.start,
+                    |c: Cfg3| Cfg3 { t, ..c },
+                    false
+                );
+            }
+            8 => {
+                let kind = rng.below(4);
+                let mut x = last_x.clone();
+                let (valid, s) = match kind {
+                    0 if nx > 0 => {
+                        x[rng.below(nx as u64) as usize] = f64::NAN;
+                        (false, inst.set_states(&x))
+                    }
+                    1 => (false, inst.set_states(&vec![0.0; nx + 1])),
+                    _ => {
+                        for v in &mut x {
+                            *v *= 1.0 + 1e-6 * (rng.below(3) as f64 - 1.0);
+                        }
+                        (true, inst.set_states(&x))
+                    }
+                };
+                what = format!("fmi3SetContinuousStates(kind {kind})");
+                status = s;
+                each!(Func3::SetContinuousStates, |_c: Cfg3| valid, same, false);
+            }
+            9..=12 => {
+                let (func, n, name, fp) = match k {
+                    9 => (
+                        Func3::GetStates,
+                        nx,
+                        "fmi3GetContinuousStateDerivatives",
+                        api.get_derivatives,
+                    ),
+                    10 => (
+                        Func3::GetStates,
+                        nx,
+                        "fmi3GetContinuousStates",
+                        api.get_continuous_states,
+                    ),
+                    11 => (
+                        Func3::GetStates,
+                        nz,
+                        "fmi3GetEventIndicators",
+                        api.get_event_indicators,
+                    ),
+                    _ => (
+                        Func3::GetNominals,
+                        nx,
+                        "fmi3GetNominalsOfContinuousStates",
+                        api.get_nominals,
+                    ),
+                };
+                let wrong = rng.below(4) == 0;
+                let count = if wrong { n + 1 } else { n };
+                what = format!("{name}({count})");
+                let (s, x) = inst.read(fp, count);
+                status = s;
+                if k == 10 && s == OK && count == nx {
+                    last_x = x.clone();
+                }
+                if k == 12 && s == OK && x.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+                    bad_flags = Some(format!("{what} returned nominals {x:?} (must be > 0)"));
+                }
+                // evaluations may fail (garbage states); nominals never evaluate
+                let model = k != 12 && count > 0;
+                each!(func, |_c: Cfg3| !wrong, same, model);
+            }
+            13 => {
+                let n = 1 + rng.below(3) as usize;
+                let picked: Vec<(u32, usize)> = (0..n)
+                    .map(|_| f.floats[rng.below(f.floats.len() as u64) as usize])
+                    .collect();
+                let vrs: Vec<u32> = picked.iter().map(|p| p.0).collect();
+                let total: usize = picked.iter().map(|p| p.1).sum();
+                let wrong = rng.below(5) == 0;
+                let n_values = if wrong { total + 1 } else { total };
+                what = format!("fmi3GetFloat64({vrs:?}, nValues {n_values})");
+                status = inst.get_float64(&vrs, n_values).0;
+                each!(Func3::GetFloat64, |_c: Cfg3| !wrong, same, true);
+            }
+            14 if !f.inputs.is_empty() => {
+                let (vr, n) = f.inputs[rng.below(f.inputs.len() as u64) as usize];
+                let x = rng.real();
+                what = format!("fmi3SetFloat64({vr} = {x} ×{n})");
+                status = inst.set_float64(&[vr], &vec![x; n]);
+                // range and finiteness: the description decides (nothing changes if refused)
+                for &c in &cfgs {
+                    if allowed3(Func3::SetFloat64, c.ls, me, event_mode) {
+                        predicted.push((OK, c));
+                    }
+                    predicted.push((ERROR, c));
+                }
+            }
+            15 => {
+                let h = rng.pick(&[0.01, 0.01, 0.1, 1e-3, 0.0, -0.01, f64::NAN]);
+                let off = rng.pick(&[0.0, 0.0, 0.0, 0.5]);
+                let cp = cfgs[0].t + off;
+                what = format!("fmi3DoStep({cp}, {h})");
+                let (s, flags, last) = inst.do_step(cp, h);
+                status = s;
+                if (s == OK || s == DISCARD) && !flags_ok(&flags) {
+                    bad_flags = Some(format!("{what} wrote flags {flags:?}"));
+                }
+                if s == OK
+                    && flags[2] == 0
+                    && !(last - (cp + h)).abs().le(&(1e-9 * (1.0 + cp.abs())))
+                {
+                    bad_flags = Some(format!(
+                        "{what}: lastSuccessfulTime {last} after a full step"
+                    ));
+                }
+                for &c in &cfgs {
+                    let valid = h.is_finite()
+                        && h > 0.0
+                        && cp_matches(cp, c.t, h)
+                        && c.stop.is_none_or(|stop| c.t + h <= stop + 1e-6 * h);
+                    if !allowed3(Func3::DoStep, c.ls, me, event_mode) || !valid {
+                        predicted.push((ERROR, c));
+                        continue;
+                    }
+                    predicted.push((OK, Cfg3 { t: c.t + h, ..c }));
+                    predicted.push((
+                        DISCARD,
+                        Cfg3 {
+                            ls: Ls3::StepDiscarded,
+                            ..c
+                        },
+                    ));
+                    predicted.push((
+                        ERROR,
+                        Cfg3 {
+                            ls: Ls3::Error,
+                            ..c
+                        },
+                    ));
+                }
+            }
+            16 => {
+                what = "fmi3Terminate".into();
+                status = inst.call(api.terminate);
+                each!(
+                    Func3::Terminate,
+                    always,
+                    |c: Cfg3| Cfg3 {
+                        ls: Ls3::Terminated,
+                        ..c
+                    },
+                    false
+                );
+            }
+            17 => {
+                what = "fmi3Reset".into();
+                status = inst.call(api.reset);
+                each!(Func3::Reset, always, |_c: Cfg3| fresh, false);
+            }
+            18 => {
+                what = "fmi3SetDebugLogging(true, 0 categories)".into();
+                // SAFETY: a live instance; no categories.
+                status = unsafe {
+                    (api.set_debug_logging)(inst.c, rng.below(2) == 0, 0, std::ptr::null())
+                };
+                each!(Func3::SetDebugLogging, always, same, false);
+            }
+            _ => match saved.take() {
+                None => {
+                    let (s, st) = inst.get_state();
+                    what = "fmi3GetFMUState".into();
+                    status = s;
+                    each!(Func3::State, always, same, false);
+                    if s == OK {
+                        saved = Some((st, cfgs.clone()));
+                    }
+                }
+                Some((st, from)) => {
+                    what = "fmi3SetFMUState (a saved one)".into();
+                    status = inst.set_state(st);
+                    for &c in &cfgs {
+                        if allowed3(Func3::State, c.ls, me, event_mode) {
+                            predicted.extend(from.iter().map(|&k| (OK, k)));
+                        } else {
+                            predicted.push((ERROR, c));
+                        }
+                    }
+                    inst.free_state(st);
+                }
+            },
+        }
+        trace.push(format!("{what} -> {status}"));
+        if let Some(b) = bad_flags.take() {
+            return Err((step, b, trace));
+        }
+        let mut next: Vec<Cfg3> = Vec::new();
+        for (_, c) in predicted.iter().filter(|(s, _)| *s == status) {
+            if !next.contains(c) {
+                next.push(*c);
+            }
+        }
+        if next.is_empty() {
+            let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
+            return Err((
+                step,
+                format!(
+                    "{kind:?}: {what} returned {status}; the reference allows {expected:?} from {:?}; log: {}",
+                    cfgs.iter().map(|c| c.ls).collect::<Vec<_>>(),
+                    inst.log.last()
+                ),
+                trace,
+            ));
+        }
+        cfgs = next;
+        if status == ERROR && inst.log.len() == logged {
+            return Err((step, format!("{what}: fmi3Error without a message"), trace));
+        }
+    }
+    if let Some((s, _)) = saved {
+        inst.free_state(s);
+    }
+    Ok(())
+}
