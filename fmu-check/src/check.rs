@@ -97,9 +97,9 @@ impl Report {
 }
 
 /// A check's outcome: `Ok(detail)` passed, `Err(detail)` a deviation.
-type Outcome = Result<String, String>;
+pub(crate) type Outcome = Result<String, String>;
 
-fn run(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> Outcome) {
+pub(crate) fn run(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> Outcome) {
     eprintln!("fmu-check: running {name}");
     let r = catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|p| {
         let what = p
@@ -214,6 +214,12 @@ pub fn check(path: &Path, o: &Options) -> Report {
             detail,
         })
     };
+    if is_fmi3(path) {
+        let (name, token) = crate::check3::check3(path, o, &mut report.findings);
+        report.model_name = name;
+        report.guid = token;
+        return report;
+    }
     let u = match Unpacked::open(path) {
         Ok(u) => u,
         Err(e) => {
@@ -522,8 +528,38 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Some(exe) => fuzz_in_child(exe, path, o),
             None => fuzz_here(path, o),
         });
+        if let Some(me) = crate::fuzz_me::MeFmu::new(u) {
+            run(findings, "Model Exchange random call sequences", || {
+                let calls = 40;
+                for seed in o.seed..o.seed + o.sequences {
+                    if let Err((step, msg, trace)) = crate::fuzz_me::sequence_me(&me, seed, calls) {
+                        return Err(format!(
+                            "seed {seed}, call {step}: {msg} (calls: {})",
+                            trace.join(", ")
+                        ));
+                    }
+                }
+                Ok(format!(
+                    "{} sequences of {calls} calls, every status as the FMI 2.0 Model Exchange life cycle predicts",
+                    o.sequences
+                ))
+            });
+        }
     }
     report
+}
+
+/// Whether the FMU at `path` is an FMI 3.0 FMU (read from its modelDescription.xml only).
+pub fn is_fmi3(path: &Path) -> bool {
+    let read = || -> Option<String> {
+        let f = std::fs::File::open(path).ok()?;
+        let mut z = zip::ZipArchive::new(f).ok()?;
+        let mut e = z.by_name("modelDescription.xml").ok()?;
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut e, &mut s).ok()?;
+        Some(s)
+    };
+    read().is_some_and(|xml| crate::host3::Description3::is_fmi3(&xml))
 }
 
 /// The child's side: the sequences of `o`, each announced on stdout before it runs (and
@@ -543,7 +579,7 @@ pub fn fuzz_child(path: &Path, o: &Options) -> i32 {
     }
 }
 
-fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
+pub(crate) fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
     let child = |trace: Option<u64>| {
         let mut c = std::process::Command::new(exe);
         c.arg("--fuzz-child").arg(path);
@@ -604,6 +640,9 @@ fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
 }
 
 fn fuzz_here(path: &Path, o: &Options) -> Outcome {
+    if is_fmi3(path) {
+        return crate::check3::fuzz3_here(&crate::fuzz3::Fmu3::open(path)?, o);
+    }
     {
         let f = Fmu::new(Unpacked::open(path)?);
         {

@@ -1,6 +1,8 @@
 //! # fmu-check
 //!
-//! A dynamic conformance checker for any FMI 2.0 Co-Simulation FMU. Static validators
+//! A dynamic conformance checker for FMI 2.0 FMUs (Co-Simulation, and Model Exchange
+//! where they have it) and FMI 3.0 FMUs (Co-Simulation with and without event mode, Model
+//! Exchange). Static validators
 //! (fmpy validate, the FMI Compliance Checker) read the description; this one runs the
 //! binary the way hosts do and the way careless hosts do:
 //!
@@ -11,6 +13,8 @@
 //!   minimal reproducer when they fail;
 //! * [`fuzz_me`]: the same for Model Exchange, against a reference model of the ME life
 //!   cycle ([`oracle::allowed_me`]);
+//! * [`host3`], [`fuzz3`]: an FMI 3.0 host and random FMI 3.0 sequences against FMI 3.0's
+//!   table of allowed calls ([`oracle::allowed3`]); [`check3`] the FMI 3.0 battery;
 //! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
 //!   arguments, state save/restore and serialisation round trips, reset and rerun, two
 //!   interleaved instances, one instance per thread, the fuzzer) and its report, as text
@@ -20,6 +24,7 @@
 #![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
 
 pub mod check;
+pub mod check3;
 pub mod cli;
 pub mod fuzz;
 pub mod fuzz3;

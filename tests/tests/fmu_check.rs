@@ -1,5 +1,5 @@
-//! fmu-check on the two shipped FMUs: every check passes, including the oracle-checked
-//! random sequences.
+//! fmu-check on the two shipped FMUs, FMI 2.0 (Co-Simulation and Model Exchange) and
+//! FMI 3.0: every check passes, including the oracle-checked random sequences.
 use fmu_check::check::{check, Options};
 use integration_tests::fmu_path;
 
@@ -22,6 +22,7 @@ fn clean(id: &str) {
         "two interleaved instances",
         "one instance per thread",
         "random call sequences",
+        "Model Exchange random call sequences",
     ] {
         assert!(
             r.findings.iter().any(|f| f.check == name),
@@ -39,4 +40,37 @@ fn fmu_check_finds_nothing_wrong_with_leachate_robot() {
 #[test]
 fn fmu_check_finds_nothing_wrong_with_clog_contact() {
     clean("ClogContact");
+}
+
+/// The FMI 3.0 battery on the FMI 3.0 twin of `id`: every check ran and passed.
+fn clean3(id: &str) {
+    let o = Options {
+        sequences: 300,
+        ..Options::default()
+    };
+    let path = integration_tests::root().join(format!("target/fmu/fmi3/{id}.fmu"));
+    assert!(fmu_check::check::is_fmi3(&path));
+    assert!(!fmu_check::check::is_fmi3(&fmu_path(id)));
+    let r = check(&path, &o);
+    assert_eq!(r.deviations(), 0, "{}", r.text());
+    for name in [
+        "FMI 3.0 description",
+        "FMI 3.0 wrong token refused",
+        "FMI 3.0 run CoSimulation { event_mode: false }",
+        "FMI 3.0 run CoSimulation { event_mode: true }",
+        "FMI 3.0 run ModelExchange",
+        "FMI 3.0 random call sequences",
+    ] {
+        assert!(
+            r.findings.iter().any(|f| f.check == name),
+            "{id}: '{name}' did not run:\n{}",
+            r.text()
+        );
+    }
+}
+
+#[test]
+fn fmu_check_finds_nothing_wrong_with_the_fmi3_fmus() {
+    clean3("LeachateRobot");
+    clean3("ClogContact");
 }

@@ -1,0 +1,283 @@
+//! The battery for an FMI 3.0 FMU: its description read, a wrong instantiation token
+//! refused, a full run in each interface it has (Co-Simulation without and with event mode,
+//! Model Exchange with a fixed-step Euler loop), reset and rerun, an FMU state restored
+//! mid-run continuing like the original, and the oracle-checked random FMI 3.0 sequences
+//! ([`crate::fuzz3`]).
+use crate::check::{run, Finding, Options, Outcome};
+use crate::fuzz3::{sequence3, Fmu3};
+use crate::host3::*;
+use std::path::Path;
+
+fn expect(what: &str, got: Status, i: &Inst3) -> Result<(), String> {
+    if got == OK {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} returned {got}, expected fmi3OK (last message: '{}')",
+            i.log.last()
+        ))
+    }
+}
+
+/// The value references of the Float64 outputs and their number of values.
+fn outputs(f: &Fmu3) -> (Vec<u32>, usize) {
+    let outs: Vec<&Float64> =
+        f.u.md
+            .floats
+            .iter()
+            .filter(|v| v.causality == "output")
+            .collect();
+    (
+        outs.iter().map(|v| v.vr).collect(),
+        outs.iter().map(|v| v.n).sum(),
+    )
+}
+
+/// The communication step of the Co-Simulation runs.
+const H: f64 = 1e-3;
+/// The Euler step of the Model Exchange runs: small, because explicit Euler on a stiff
+/// model (the robot's oil volumes) is only stable at small steps.
+const H_ME: f64 = 1e-5;
+
+fn event_iteration(i: &Inst3) -> Result<(), String> {
+    for _ in 0..100 {
+        let (s, flags, _) = i.update_discrete_states();
+        expect("fmi3UpdateDiscreteStates", s, i)?;
+        if flags.iter().any(|&b| b > 1) {
+            return Err(format!("fmi3UpdateDiscreteStates wrote flags {flags:?}"));
+        }
+        if flags[0] == 0 {
+            return Ok(());
+        }
+    }
+    Err("the event iteration did not converge in 100 calls".into())
+}
+
+/// A new instance of `kind`, initialised at the default start time and, after the event
+/// iteration where there is one, in Step Mode or Continuous-Time Mode.
+fn start3(f: &Fmu3, kind: Kind3) -> Result<Inst3<'_>, String> {
+    let i = Inst3::new(&f.api, &f.u, kind, &f.u.md.token)
+        .ok_or_else(|| format!("{kind:?}: instantiation returned NULL"))?;
+    let start = f.u.md.start.unwrap_or(0.0);
+    expect(
+        "fmi3EnterInitializationMode",
+        i.enter_init(None, start, None),
+        &i,
+    )?;
+    expect(
+        "fmi3ExitInitializationMode",
+        i.call(f.api.exit_initialization_mode),
+        &i,
+    )?;
+    match kind {
+        Kind3::ModelExchange => {
+            event_iteration(&i)?;
+            expect(
+                "fmi3EnterContinuousTimeMode",
+                i.call(f.api.enter_continuous_time_mode),
+                &i,
+            )?;
+        }
+        Kind3::CoSimulation { event_mode: true } => {
+            event_iteration(&i)?;
+            expect("fmi3EnterStepMode", i.call(f.api.enter_step_mode), &i)?;
+        }
+        Kind3::CoSimulation { event_mode: false } => {}
+    }
+    Ok(i)
+}
+
+/// Step `k` (from t = start + k·H to the next): a communication step, or in Model Exchange
+/// an explicit Euler step with the event handling a host does; the outputs' bits after it.
+fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<Vec<u64>, String> {
+    let me = kind == Kind3::ModelExchange;
+    let h = if me { H_ME } else { H };
+    let t = f.u.md.start.unwrap_or(0.0) + k as f64 * h;
+    let (nx, nz) = (f.u.md.states, f.u.md.event_indicators);
+    if me {
+        let (s, x) = i.read(f.api.get_continuous_states, nx);
+        expect("fmi3GetContinuousStates", s, i)?;
+        let (s, dx) = i.read(f.api.get_derivatives, nx);
+        expect("fmi3GetContinuousStateDerivatives", s, i)?;
+        expect("fmi3SetTime", i.set_time(t + h), i)?;
+        let x1: Vec<f64> = x.iter().zip(&dx).map(|(x, d)| x + h * d).collect();
+        expect("fmi3SetContinuousStates", i.set_states(&x1), i)?;
+        let (s, z) = i.read(f.api.get_event_indicators, nz);
+        expect("fmi3GetEventIndicators", s, i)?;
+        if z.iter().any(|v| !v.is_finite()) {
+            return Err(format!("event indicators {z:?} at t = {}", t + h));
+        }
+        let (s, flags) = i.completed_integrator_step();
+        expect("fmi3CompletedIntegratorStep", s, i)?;
+        if flags.iter().any(|&b| b > 1) {
+            return Err(format!("fmi3CompletedIntegratorStep wrote flags {flags:?}"));
+        }
+        if flags[0] == 1 {
+            expect("fmi3EnterEventMode", i.call(f.api.enter_event_mode), i)?;
+            event_iteration(i)?;
+            expect(
+                "fmi3EnterContinuousTimeMode",
+                i.call(f.api.enter_continuous_time_mode),
+                i,
+            )?;
+        }
+    } else {
+        let (s, flags, last) = i.do_step(t, h);
+        expect(&format!("fmi3DoStep at t = {t}"), s, i)?;
+        if flags.iter().any(|&b| b > 1) {
+            return Err(format!("fmi3DoStep wrote flags {flags:?}"));
+        }
+        if (last - (t + h)).abs() > 1e-9 * (1.0 + t.abs()) {
+            return Err(format!(
+                "fmi3DoStep: lastSuccessfulTime {last}, expected {}",
+                t + h
+            ));
+        }
+        if flags[0] == 1 && kind == (Kind3::CoSimulation { event_mode: true }) {
+            expect("fmi3EnterEventMode", i.call(f.api.enter_event_mode), i)?;
+            event_iteration(i)?;
+            expect("fmi3EnterStepMode", i.call(f.api.enter_step_mode), i)?;
+        }
+    }
+    let (outs, n_out) = outputs(f);
+    let (s, v) = i.get_float64(&outs, n_out);
+    expect("fmi3GetFloat64 of the outputs", s, i)?;
+    if let Some(bad) = v.iter().position(|x| !x.is_finite()) {
+        return Err(format!("output value {bad} is {} at t = {}", v[bad], t + h));
+    }
+    Ok(v.iter().map(|x| x.to_bits()).collect())
+}
+
+/// The outputs' bits after each of steps `from..to` of `i`.
+fn advance_range(
+    f: &Fmu3,
+    kind: Kind3,
+    i: &Inst3,
+    from: usize,
+    to: usize,
+) -> Result<Vec<u64>, String> {
+    let mut bits = Vec::new();
+    for k in from..to {
+        bits.extend(advance(f, kind, i, k)?);
+    }
+    Ok(bits)
+}
+
+/// Runs `steps` steps on a new instance, then terminates it; the outputs' bits.
+fn run3(f: &Fmu3, kind: Kind3, steps: usize) -> Result<Vec<u64>, String> {
+    let i = start3(f, kind)?;
+    let bits = advance_range(f, kind, &i, 0, steps)?;
+    expect("fmi3Terminate", i.call(f.api.terminate), &i)?;
+    Ok(bits)
+}
+
+/// Every check on the FMI 3.0 FMU at `path`, into `findings`; the model name and token.
+pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String, String) {
+    let f = match Fmu3::open(path) {
+        Ok(f) => f,
+        Err(e) => {
+            findings.push(Finding {
+                check: "FMI 3.0 FMU loads".into(),
+                passed: false,
+                detail: e,
+            });
+            return (String::new(), String::new());
+        }
+    };
+    let md = &f.u.md;
+    let kinds = f.kinds();
+    run(findings, "FMI 3.0 description", || {
+        if md.token.is_empty() {
+            return Err("no instantiationToken".into());
+        }
+        if kinds.is_empty() {
+            return Err("neither Co-Simulation nor Model Exchange".into());
+        }
+        Ok(format!(
+            "{} Float64 variables ({} values), {} states, {} event indicators; interfaces {kinds:?}",
+            md.floats.len(),
+            md.floats.iter().map(|v| v.n).sum::<usize>(),
+            md.states,
+            md.event_indicators
+        ))
+    });
+    run(findings, "FMI 3.0 wrong token refused", || {
+        for &kind in &kinds {
+            if Inst3::new(&f.api, &f.u, kind, "{00000000-0000-0000-0000-000000000000}").is_some() {
+                return Err(format!("{kind:?}: an instance with a wrong token was made"));
+            }
+        }
+        Ok("NULL for a wrong instantiation token in every interface".into())
+    });
+    let steps = o.steps.max(2);
+    for &kind in &kinds {
+        run(findings, &format!("FMI 3.0 run {kind:?}"), || {
+            let a = run3(&f, kind, steps)?;
+            let b = run3(&f, kind, steps)?;
+            if a != b {
+                return Err("two fresh instances gave different outputs".into());
+            }
+            // save half-way, run on, restore, run the second half again
+            let half = steps / 2;
+            let i = start3(&f, kind)?;
+            advance_range(&f, kind, &i, 0, half)?;
+            let (s, st) = i.get_state();
+            expect("fmi3GetFMUState", s, &i)?;
+            let first = advance_range(&f, kind, &i, half, steps)?;
+            expect("fmi3SetFMUState", i.set_state(st), &i)?;
+            expect("fmi3FreeFMUState", i.free_state(st), &i)?;
+            let again = advance_range(&f, kind, &i, half, steps)?;
+            let tail = &a[a.len() - first.len()..];
+            if first != tail || again != first {
+                return Err(
+                    "an FMU state restored mid-run does not continue like the original".into(),
+                );
+            }
+            Ok(format!(
+                "{steps} steps (CS 1 ms, ME Euler 10 µs), outputs finite, repeatable, and the same after a state restored at step {}",
+                steps / 2
+            ))
+        });
+    }
+    if o.sequences > 0 {
+        run(findings, "FMI 3.0 random call sequences", || {
+            match &o.isolate {
+                Some(exe) => crate::check::fuzz_in_child(exe, path, o),
+                None => fuzz3_here(&f, o),
+            }
+        });
+    }
+    (md.model_name.clone(), md.token.clone())
+}
+
+/// The oracle-checked FMI 3.0 sequences of `o`, spread over the interfaces.
+pub fn fuzz3_here(f: &Fmu3, o: &Options) -> Outcome {
+    let kinds = f.kinds();
+    let calls = 40;
+    let mut failures = Vec::new();
+    for seed in o.seed..o.seed + o.sequences {
+        let kind = kinds[(seed % kinds.len() as u64) as usize];
+        if std::env::var_os("FMU_CHECK_CHILD").is_some() {
+            use std::io::Write;
+            println!("SEQ {seed}");
+            let _ = std::io::stdout().flush();
+        }
+        if let Err((step, msg, trace)) = sequence3(f, kind, seed, calls) {
+            failures.push(format!(
+                "seed {seed}, call {step}: {msg} (calls: {})",
+                trace.join(", ")
+            ));
+            if failures.len() >= 8 {
+                break;
+            }
+        }
+    }
+    if failures.is_empty() {
+        Ok(format!(
+            "{} sequences of {calls} calls over {kinds:?}, every status as FMI 3.0's life cycle predicts",
+            o.sequences
+        ))
+    } else {
+        Err(failures.join(" | "))
+    }
+}
