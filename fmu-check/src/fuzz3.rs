@@ -6,7 +6,8 @@
 //! state descriptions) and docs/bad-input.md. Where the outcome depends on the model (a
 //! value out of range, an evaluation the model refuses, a step it discards) every
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
-//! FMU writes must be 0 or 1, and every fmi3Error must come with a message.
+//! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
+//! name an FMI 2.0 function.
 use crate::fuzz::Rng;
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
@@ -443,6 +444,15 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
         cfgs = next;
         if status == ERROR && inst.log.len() == logged {
             return Err((step, format!("{what}: fmi3Error without a message"), trace));
+        }
+        // an FMI 3.0 instance speaks FMI 3.0: no FMI 2.0 function names in its messages
+        if let Some(m) = inst
+            .log
+            .since(logged)
+            .into_iter()
+            .find(|m| m.contains("fmi2"))
+        {
+            return Err((step, format!("{what} logged FMI 2.0 names: {m}"), trace));
         }
     }
     if let Some((s, _)) = saved {

@@ -304,6 +304,13 @@ impl Log3 {
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }
+    /// The messages logged after the first `n`.
+    pub fn since(&self, n: usize) -> Vec<String> {
+        self.0
+            .lock()
+            .map(|m| m.iter().skip(n).map(|(_, s)| s.clone()).collect())
+            .unwrap_or_default()
+    }
     pub fn last(&self) -> String {
         self.0
             .lock()

@@ -262,10 +262,12 @@ fmi3_functions! {
 
 impl Fmi3Fn {
     /// The FMI 3.0 function through which a host reaches the core operation `f` (the
-    /// core's checks and messages name the FMI 3.0 function and use this table).
-    pub const fn of(f: Fmi2Fn) -> Fmi3Fn {
+    /// core's checks and messages name the FMI 3.0 function and use this table); `None`
+    /// for FMI 2.0 functions FMI 3.0 does not have (the asynchronous status queries,
+    /// fmi2CancelStep, fmi2SetRealInputDerivatives), which no FMI 3.0 instance reaches.
+    pub const fn of(f: Fmi2Fn) -> Option<Fmi3Fn> {
         use Fmi2Fn as F;
-        match f {
+        Some(match f {
             F::SetDebugLogging => Fmi3Fn::SetDebugLogging,
             F::SetupExperiment | F::EnterInitializationMode => Fmi3Fn::EnterInitializationMode,
             F::ExitInitializationMode => Fmi3Fn::ExitInitializationMode,
@@ -286,15 +288,15 @@ impl Fmi3Fn {
             F::SerializeFmuState => Fmi3Fn::SerializeFmuState,
             F::DeSerializeFmuState => Fmi3Fn::DeserializeFmuState,
             F::GetDirectionalDerivative => Fmi3Fn::GetDirectionalDerivative,
-            F::SetRealInputDerivatives => Fmi3Fn::ActivateModelPartition,
-            F::GetRealOutputDerivatives => Fmi3Fn::GetOutputDerivatives,
-            F::DoStep => Fmi3Fn::DoStep,
-            F::CancelStep
+            F::SetRealInputDerivatives
+            | F::CancelStep
             | F::GetStatus
             | F::GetRealStatus
             | F::GetIntegerStatus
             | F::GetBooleanStatus
-            | F::GetStringStatus => Fmi3Fn::ActivateModelPartition,
+            | F::GetStringStatus => return None,
+            F::GetRealOutputDerivatives => Fmi3Fn::GetOutputDerivatives,
+            F::DoStep => Fmi3Fn::DoStep,
             F::EnterEventMode => Fmi3Fn::EnterEventMode,
             F::NewDiscreteStates => Fmi3Fn::UpdateDiscreteStates,
             F::EnterContinuousTimeMode => Fmi3Fn::EnterContinuousTimeMode,
@@ -305,22 +307,8 @@ impl Fmi3Fn {
             F::GetContinuousStates => Fmi3Fn::GetContinuousStates,
             F::GetDerivatives => Fmi3Fn::GetContinuousStateDerivatives,
             F::GetNominalsOfContinuousStates => Fmi3Fn::GetNominalsOfContinuousStates,
-        }
+        })
     }
-}
-
-/// The FMI 3.0 name of an FMI 2.0 function named in a core message.
-pub fn rename(msg: &str) -> String {
-    let mut out = msg.to_string();
-    // longest names first, so that fmi2GetRealStatus is not read as fmi2GetReal + Status
-    let mut names: Vec<Fmi2Fn> = Fmi2Fn::ALL.to_vec();
-    names.sort_by_key(|f| std::cmp::Reverse(f.name().len()));
-    for f in names {
-        if out.contains(f.name()) {
-            out = out.replace(f.name(), Fmi3Fn::of(f).name());
-        }
-    }
-    out.replace("fmi2Instantiate", "fmi3Instantiate")
 }
 
 /// The states FmiState can be in, as the FMI 3.0 state names (for messages).
@@ -721,7 +709,7 @@ impl<M: FmuModel> Instance<M> {
         with_time: bool,
     ) -> Result<Vec<Option<u32>>, Status> {
         self.allowed(f)?;
-        let name = Fmi3Fn::of(f).name();
+        let name = Fmi3Fn::of(f).map_or(f.name(), Fmi3Fn::name);
         let lay = self.layout3();
         let mut out = Vec::with_capacity(n_values);
         for &vr in vrs {

@@ -6,6 +6,7 @@
 //! state, validates its arguments completely before changing anything (a refused call
 //! loses nothing), and reports through the instance's logger.
 use crate::describe::guid_with;
+use crate::error::{Func, GlueError};
 use crate::model::{EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
 use crate::state::{self, Snapshot};
 use crate::variables::{Access, BaseType, Deps, TableHandle, Variable, VariableTable};
@@ -110,6 +111,14 @@ macro_rules! fmi2_functions {
             pub const fn name(self) -> &'static str {
                 match self {
                     $(Fmi2Fn::$variant => $name,)*
+                }
+            }
+
+            /// The function of C name `name`.
+            pub fn by_name(name: &str) -> Option<Fmi2Fn> {
+                match name {
+                    $($name => Some(Fmi2Fn::$variant),)*
+                    _ => None,
                 }
             }
 
@@ -232,7 +241,7 @@ pub struct Instance<M: FmuModel> {
     pub(crate) interface: Interface,
     /// FMI 3.0 Co-Simulation: the host handles events (`eventModeUsed`), so initialisation
     /// ends in Event Mode and fmi3EnterStepMode leads to Step Mode.
-    pub(crate) event_mode_used: bool,
+    event_mode_used: bool,
     /// Model Exchange: time, states or inputs changed since the model last evaluated.
     pub(crate) me_dirty: bool,
 }
@@ -346,11 +355,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// An FMI 3.0 instance: `token` must be this build's instantiation token (the
-    /// SHA-256 of its FMI 3.0 description). `Err` carries the message for the host.
+    /// SHA-256 of its FMI 3.0 description); `event_mode_used`: a Co-Simulation host that
+    /// handles events (initialisation ends in Event Mode). `Err` carries the message for
+    /// the host.
     pub fn new3(
         name: &str,
         token: &str,
         interface: Interface,
+        event_mode_used: bool,
         resource_location: Option<String>,
         logging_on: bool,
         sink: LogSink,
@@ -358,7 +370,6 @@ impl<M: FmuModel> Instance<M> {
         let table = TableHandle::acquire(M::table_cache(), M::build_table);
         let expected = crate::fmi3::token_with::<M>(&table);
         let guid2 = guid_with::<M>(&table);
-        let rename = |m: String| crate::fmi3::rename(&m);
         let func = match interface {
             Interface::CoSimulation => "fmi3InstantiateCoSimulation",
             Interface::ModelExchange => "fmi3InstantiateModelExchange",
@@ -382,8 +393,9 @@ impl<M: FmuModel> Instance<M> {
             logging_on,
             sink,
         )
-        .map_err(rename)?;
+        .map_err(|m| m.replace("fmi2Instantiate", func))?;
         i.standard = Standard::Fmi3;
+        i.event_mode_used = event_mode_used && interface == Interface::CoSimulation;
         i.tag = state::tag_of(&expected);
         i.guid = expected;
         i.layout = Some(std::sync::Arc::new(crate::fmi3::layout(&i.table)));
@@ -465,13 +477,26 @@ impl<M: FmuModel> Instance<M> {
         if status >= Status::Warning && status != Status::Pending
             || (self.logging_on && self.category_on(category))
         {
-            if self.standard == Standard::Fmi3 {
-                let m = crate::fmi3::rename(msg);
-                (self.sink)(status, category, &m);
-            } else {
-                (self.sink)(status, category, msg);
-            }
+            (self.sink)(status, category, msg);
         }
+    }
+
+    /// The C name, in this instance's standard, of the function the FMI 2.0 front end
+    /// calls `c_name` (the FMI 3.0 front end reuses FMI 2.0's entry points for the calls
+    /// the standards share).
+    pub fn name_of(&self, c_name: &'static str) -> &'static str {
+        match Fmi2Fn::by_name(c_name) {
+            Some(f) => Func::from(f).name(self.standard),
+            None => c_name,
+        }
+    }
+
+    /// Logs `e` in this instance's standard's names and returns its status.
+    pub fn report(&mut self, e: GlueError) -> Res {
+        let st = e.status();
+        let msg = e.message(self.standard);
+        self.log(st, st.category(), &msg);
+        st
     }
 
     /// Logs an error and returns its status.
@@ -480,68 +505,54 @@ impl<M: FmuModel> Instance<M> {
         status
     }
 
-    /// Records a call in the `logCalls` trace.
+    /// Records a call in the `logCalls` trace: `what` is its name (C names already
+    /// in the instance's standard, from the front end).
     pub fn trace(&mut self, what: impl FnOnce() -> String) {
         if self.logging_on && self.category_on("logCalls") {
             let m = what();
-            let m = match self.standard {
-                Standard::Fmi3 => crate::fmi3::rename(&m),
-                Standard::Fmi2 => m,
-            };
             (self.sink)(Status::Ok, "logCalls", &m);
         }
     }
 
-    /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states_in`]).
+    /// Records a call of the core operation `func` with `args` in the `logCalls` trace,
+    /// named as the instance's standard names it.
+    fn trace_call(&mut self, func: Fmi2Fn, args: impl FnOnce() -> String) {
+        let name = Func::from(func).name(self.standard);
+        self.trace(|| format!("{name}({})", args()));
+    }
+
+    /// `Err(status)` when `func` is not allowed now ([`Fmi2Fn::states_in`]; an FMI 3.0
+    /// instance checks FMI 3.0's table for the FMI 3.0 function that reaches it).
     pub fn allowed(&mut self, func: Fmi2Fn) -> Result<(), Res> {
-        if self.standard == Standard::Fmi3 {
-            return self.allowed3(crate::fmi3::Fmi3Fn::of(func));
-        }
-        let states = func.states_in(self.interface);
-        if self.state as u16 & states != 0 {
-            Ok(())
-        } else if states == 0 {
-            let i = self.interface.name();
-            Err(self.fail(
-                Status::Error,
-                &format!(
-                    "{}: not a function of {i}, which this instance was instantiated for",
-                    func.name()
-                ),
-            ))
-        } else {
-            let st = self.state;
-            Err(self.fail(
-                Status::Error,
-                &format!(
-                    "{}: Illegal call sequence (not allowed in state {st:?}).",
-                    func.name()
-                ),
-            ))
-        }
+        let states = match (self.standard, crate::fmi3::Fmi3Fn::of(func)) {
+            (Standard::Fmi3, Some(f3)) => f3.states_in(self.interface),
+            (Standard::Fmi3, None) => 0,
+            (Standard::Fmi2, _) => func.states_in(self.interface),
+        };
+        self.allowed_in(func.into(), states)
     }
 
     /// `Err(status)` when the FMI 3.0 function `func` is not allowed now (FMI 3.0's table,
     /// [`crate::fmi3::Fmi3Fn::states_in`]).
     pub fn allowed3(&mut self, func: crate::fmi3::Fmi3Fn) -> Result<(), Res> {
         let states = func.states_in(self.interface);
+        self.allowed_in(func.into(), states)
+    }
+
+    fn allowed_in(&mut self, func: Func, states: u16) -> Result<(), Res> {
         if self.state as u16 & states != 0 {
-            return Ok(());
-        }
-        let msg = if states == 0 {
-            format!(
-                "{}: not supported in {}, which this instance was instantiated for",
-                func.name(),
-                self.interface.name()
-            )
+            Ok(())
+        } else if states == 0 {
+            Err(self.report(GlueError::NotInInterface {
+                func,
+                interface: self.interface,
+            }))
         } else {
-            format!(
-                "{}: Illegal call sequence (not allowed in {}).",
-                func.name(),
-                crate::fmi3::state_name(self.state)
-            )
-        };
-        Err(self.fail(Status::Error, &msg))
+            Err(self.report(GlueError::IllegalCall {
+                func,
+                state: self.state,
+            }))
+        }
     }
 
     fn flush(&mut self, log: Log) {
@@ -553,8 +564,7 @@ impl<M: FmuModel> Instance<M> {
     /// Maps a model error to its status and the state change FMI prescribes: a refused
     /// request changes nothing, a failure during a step enters the error state (the
     /// step itself is rolled back by the caller), a discarded step enters StepFailed.
-    fn model_failed(&mut self, func: &str, e: &ModelError, during_step: bool) -> Res {
-        let st = e.status();
+    fn model_failed(&mut self, func: Fmi2Fn, e: &ModelError, during_step: bool) -> Res {
         let cs = self.interface == Interface::CoSimulation;
         match e {
             ModelError::Fatal(_) => self.state = FmiState::Fatal,
@@ -564,7 +574,7 @@ impl<M: FmuModel> Instance<M> {
             ModelError::Failed(_) if during_step => self.state = FmiState::Error,
             _ => {}
         }
-        self.fail(st, &format!("{func}: {e}"))
+        self.report(GlueError::model(func, e.clone()))
     }
 
     pub fn set_debug_logging(&mut self, on: bool, cats: &[&str]) -> Res {
@@ -577,10 +587,10 @@ impl<M: FmuModel> Instance<M> {
                 Some(i) => idx.push(i),
                 None => {
                     let valid = self.category_names.join(", ");
-                    return self.fail(
-                        Status::Error,
-                        &format!("fmi2SetDebugLogging: unknown log category '{c}'; valid: {valid}"),
-                    );
+                    return self.report(GlueError::invalid(
+                        Fmi2Fn::SetDebugLogging,
+                        format!("unknown log category '{c}'; valid: {valid}"),
+                    ));
                 }
             }
         }
@@ -606,25 +616,25 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if !start.is_finite() {
-            return self.fail(
-                Status::Error,
-                &format!("fmi2SetupExperiment: startTime {start} is not finite"),
-            );
+            return self.report(GlueError::invalid(
+                Fmi2Fn::SetupExperiment,
+                format!("startTime {start} is not finite"),
+            ));
         }
         if let Some(t) = stop {
             if t.is_nan() || t < start {
-                return self.fail(
-                    Status::Error,
-                    &format!("fmi2SetupExperiment: stopTime {t} is before startTime {start}"),
-                );
+                return self.report(GlueError::invalid(
+                    Fmi2Fn::SetupExperiment,
+                    format!("stopTime {t} is before startTime {start}"),
+                ));
             }
         }
         if let Some(tol) = tolerance {
             if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(
-                    Status::Error,
-                    &format!("fmi2SetupExperiment: tolerance {tol} must be positive"),
-                );
+                return self.report(GlueError::invalid(
+                    Fmi2Fn::SetupExperiment,
+                    format!("tolerance {tol} must be positive"),
+                ));
             }
         }
         self.clock = Clock {
@@ -646,7 +656,7 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
-    fn ensure_initialized(&mut self, func: &str) -> Result<(), Res> {
+    fn ensure_initialized(&mut self, func: Fmi2Fn) -> Result<(), Res> {
         if self.state == FmiState::InitializationMode && self.init_dirty {
             let mut log = self.new_log();
             let r = self.model.initialize(self.clock.start, &mut log);
@@ -663,7 +673,7 @@ impl<M: FmuModel> Instance<M> {
     /// Model Exchange: initialises if needed, then lets the model evaluate at the current
     /// time, states and inputs if any of them changed. A failed evaluation is the error
     /// state (the host may restore a state, reset or free the instance).
-    fn me_fresh(&mut self, func: &str) -> Result<(), Res> {
+    fn me_fresh(&mut self, func: Fmi2Fn) -> Result<(), Res> {
         self.ensure_initialized(func)?;
         if self.interface == Interface::ModelExchange
             && self.me_dirty
@@ -678,8 +688,7 @@ impl<M: FmuModel> Instance<M> {
                 } else if self.state != FmiState::InitializationMode {
                     self.state = FmiState::Error;
                 }
-                let st = e.status();
-                return Err(self.fail(st, &format!("{func}: {e}")));
+                return Err(self.report(GlueError::model(func, e)));
             }
             self.me_dirty = false;
         }
@@ -690,11 +699,11 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(Fmi2Fn::ExitInitializationMode) {
             return s;
         }
-        if let Err(s) = self.me_fresh("fmi2ExitInitializationMode") {
+        if let Err(s) = self.me_fresh(Fmi2Fn::ExitInitializationMode) {
             return s;
         }
         if let Some(bad) = first_non_finite_output(&self.table, &self.model) {
-            return self.fail(Status::Error, &format!("fmi2ExitInitializationMode: {bad}"));
+            return self.report(GlueError::invalid(Fmi2Fn::ExitInitializationMode, bad));
         }
         self.state = match self.interface {
             Interface::CoSimulation if self.event_mode_used => FmiState::EventMode,
@@ -738,13 +747,13 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(f) {
             return s;
         }
-        let func = f.name();
+        let func = f;
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             match lookup(&table, func, vr, ty) {
                 Ok(v) => vars.push(v),
-                Err(m) => return self.fail(Status::Error, &m),
+                Err(e) => return self.report(e),
             }
         }
         // the references are checked before anything is initialised or evaluated
@@ -856,16 +865,16 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(f) {
             return s;
         }
-        let func = f.name();
+        let func = f;
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &val) in vrs.iter().zip(values) {
             let v = match lookup(&table, func, vr, ty) {
                 Ok(v) => v,
-                Err(m) => return self.fail(Status::Error, &m),
+                Err(e) => return self.report(e),
             };
             if let Err(m) = self.settable(v).and_then(|_| check(v, val)) {
-                return self.fail(Status::Error, &format!("{func}: {m}"));
+                return self.report(GlueError::invalid(func, m));
             }
             vars.push(v);
         }
@@ -890,7 +899,8 @@ impl<M: FmuModel> Instance<M> {
                     } else {
                         "the call is refused and nothing changed"
                     };
-                    return self.fail(st, &format!("{func}: {e}; {what}"));
+                    let name = Func::from(func).name(self.standard);
+                    return self.fail(st, &format!("{name}: {e}; {what}"));
                 }
                 self.model = copy;
             }
@@ -964,36 +974,32 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Res {
-        self.trace(|| {
-            format!(
-                "fmi2DoStep(currentCommunicationPoint = {current}, communicationStepSize = {h})"
-            )
+        self.trace_call(Fmi2Fn::DoStep, || {
+            format!("currentCommunicationPoint = {current}, communicationStepSize = {h}")
         });
         if let Err(s) = self.allowed(Fmi2Fn::DoStep) {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.fail(
-                Status::Error,
-                &format!("fmi2DoStep: communicationStepSize {h} must be positive and finite"),
-            );
+            return self.report(GlueError::invalid(
+                Fmi2Fn::DoStep,
+                format!("communicationStepSize {h} must be positive and finite"),
+            ));
         }
         let t = self.clock.time;
         let tol = self.clock.tolerance(h);
         if !current.is_finite() || (current - t).abs() > tol {
-            return self.fail(
-                Status::Error,
-                &format!("fmi2DoStep: currentCommunicationPoint {current} does not match the FMU's time {t}"),
-            );
+            return self.report(GlueError::invalid(
+                Fmi2Fn::DoStep,
+                format!("currentCommunicationPoint {current} does not match the FMU's time {t}"),
+            ));
         }
         if let Some(stop) = self.clock.stop {
             if t + h > stop + tol {
-                return self.fail(
-                    Status::Error,
-                    &format!(
-                        "fmi2DoStep: a step of {h} s from {t} s passes the stop time {stop} s"
-                    ),
-                );
+                return self.report(GlueError::invalid(
+                    Fmi2Fn::DoStep,
+                    format!("a step of {h} s from {t} s passes the stop time {stop} s"),
+                ));
             }
         }
         let before = self.model.step_checkpoint();
@@ -1013,17 +1019,31 @@ impl<M: FmuModel> Instance<M> {
                 self.clock.advance(h);
                 if let StepEnd::Terminate(why) = end {
                     self.terminate_requested = true;
-                    self.state = FmiState::StepFailed;
-                    return self.fail(
-                        Status::Discard,
-                        &format!("fmi2DoStep: the model ended the simulation: {why}"),
-                    );
+                    let why = format!("the model ended the simulation: {why}");
+                    return match self.standard {
+                        // FMI 2.0: fmi2Discard, and fmi2Terminated answers true
+                        Standard::Fmi2 => {
+                            self.state = FmiState::StepFailed;
+                            self.report(GlueError::Ended {
+                                func: Fmi2Fn::DoStep.into(),
+                                why,
+                            })
+                        }
+                        // FMI 3.0: fmi3OK with terminateSimulation, still in Step Mode
+                        // until the importer calls fmi3Terminate (a discard would leave
+                        // the outputs undefined)
+                        Standard::Fmi3 => {
+                            let name = Func::from(Fmi2Fn::DoStep).name(self.standard);
+                            self.log(Status::Ok, "logEvents", &format!("{name}: {why}"));
+                            Status::Ok
+                        }
+                    };
                 }
                 Status::Ok
             }
             Err(e) => {
                 self.model.undo_step(before);
-                self.model_failed("fmi2DoStep", &e, true)
+                self.model_failed(Fmi2Fn::DoStep, &e, true)
             }
         }
     }
@@ -1043,7 +1063,7 @@ impl<M: FmuModel> Instance<M> {
         dv_known: &[f64],
         out: &mut [f64],
     ) -> Res {
-        const F: &str = "fmi2GetDirectionalDerivative";
+        const F: Fmi2Fn = Fmi2Fn::GetDirectionalDerivative;
         if let Err(s) = self.allowed(Fmi2Fn::GetDirectionalDerivative) {
             return s;
         }
@@ -1051,10 +1071,10 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if let Some(bad) = dv_known.iter().find(|x| !x.is_finite()) {
-            return self.fail(
-                Status::Error,
-                &format!("{F}: seed value {bad} is not finite"),
-            );
+            return self.report(GlueError::invalid(
+                F,
+                format!("seed value {bad} is not finite"),
+            ));
         }
         let me = self.interface == Interface::ModelExchange;
         let table = self.table.shared();
@@ -1063,7 +1083,7 @@ impl<M: FmuModel> Instance<M> {
         let mut known_state = Vec::with_capacity(knowns.len());
         for &k in knowns {
             match lookup(&table, F, k, BaseType::Real) {
-                Err(m) => return self.fail(Status::Error, &m),
+                Err(e) => return self.report(e),
                 Ok(_) if me && table.state_index(k).is_some() => {
                     known_state.push(table.state_index(k))
                 }
@@ -1073,10 +1093,10 @@ impl<M: FmuModel> Instance<M> {
                     } else {
                         "an input or parameter"
                     };
-                    return self.fail(
-                        Status::Error,
-                        &format!("{F}: known '{}' is not {what}", v.name),
-                    );
+                    return self.report(GlueError::invalid(
+                        F,
+                        format!("known '{}' is not {what}", v.name),
+                    ));
                 }
                 Ok(_) => known_state.push(None),
             }
@@ -1086,7 +1106,7 @@ impl<M: FmuModel> Instance<M> {
         let mut unknown_der = Vec::with_capacity(unknowns.len());
         for &u in unknowns {
             let v = match lookup(&table, F, u, BaseType::Real) {
-                Err(m) => return self.fail(Status::Error, &m),
+                Err(e) => return self.report(e),
                 Ok(v) => v,
             };
             let der = if me { table.derivative_index(u) } else { None };
@@ -1096,10 +1116,10 @@ impl<M: FmuModel> Instance<M> {
                 } else {
                     "an output"
                 };
-                return self.fail(
-                    Status::Error,
-                    &format!("{F}: unknown '{}' is not {what}", v.name),
-                );
+                return self.report(GlueError::invalid(
+                    F,
+                    format!("unknown '{}' is not {what}", v.name),
+                ));
             }
             unknown_vars.push(v);
             unknown_der.push(der);
@@ -1111,10 +1131,10 @@ impl<M: FmuModel> Instance<M> {
             match self.model.state_jacobian() {
                 Some(j) if j.len() == n * n => Some(j),
                 _ => {
-                    return self.fail(
-                        Status::Error,
-                        &format!("{F}: the model's ∂der(x)/∂x is not available"),
-                    )
+                    return self.report(GlueError::invalid(
+                        F,
+                        "the model's ∂der(x)/∂x is not available",
+                    ))
                 }
             }
         } else {
@@ -1163,20 +1183,20 @@ impl<M: FmuModel> Instance<M> {
                             ) {
                                 Ok(c) => columns[ki] = Some(c),
                                 Err(e) => {
-                                    return self.fail(
-                                        Status::Error,
-                                        &format!("{F}: ∂/∂(vr {k}) by differences: {e}"),
-                                    )
+                                    return self.report(GlueError::invalid(
+                                        F,
+                                        format!("∂/∂(vr {k}) by differences: {e}"),
+                                    ))
                                 }
                             }
                         }
                         columns[ki].as_ref().map_or(0.0, |c| c[ui])
                     }
                     None => {
-                        return self.fail(
-                            Status::Error,
-                            &format!("{F}: ∂{}/∂(vr {k}) is not available", v.name),
-                        );
+                        return self.report(GlueError::invalid(
+                            F,
+                            format!("∂{}/∂(vr {k}) is not available", v.name),
+                        ));
                     }
                 };
                 result[ui] += d * dk;
@@ -1258,14 +1278,14 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// Checks that an array call of Model Exchange passes exactly `expected` elements.
-    fn me_count(&mut self, func: &str, what: &str, n: usize, expected: usize) -> Result<(), Res> {
+    fn me_count(&mut self, func: Fmi2Fn, what: &str, n: usize, expected: usize) -> Result<(), Res> {
         if n == expected {
             Ok(())
         } else {
-            Err(self.fail(
-                Status::Error,
-                &format!("{func}: {n} {what} given, the model has {expected}"),
-            ))
+            Err(self.report(GlueError::invalid(
+                func,
+                format!("{n} {what} given, the model has {expected}"),
+            )))
         }
     }
 
@@ -1274,10 +1294,10 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if self.interface == Interface::CoSimulation && !self.event_mode_used {
-            return self.fail(
-                Status::Error,
-                "fmi2EnterEventMode: the importer instantiated this FMU with eventModeUsed = false",
-            );
+            return self.report(GlueError::invalid(
+                Fmi2Fn::EnterEventMode,
+                "the importer instantiated this FMU with eventModeUsed = false",
+            ));
         }
         self.state = FmiState::EventMode;
         Status::Ok
@@ -1290,10 +1310,7 @@ impl<M: FmuModel> Instance<M> {
             return s;
         }
         if !self.event_mode_used {
-            return self.fail(
-                Status::Error,
-                "fmi3EnterStepMode: the importer instantiated this FMU with eventModeUsed = false: it is in Step Mode after initialisation",
-            );
+            return self.report(GlueError::invalid(crate::fmi3::Fmi3Fn::EnterStepMode, "the importer instantiated this FMU with eventModeUsed = false: it is in Step Mode after initialisation"));
         }
         if self.state == FmiState::InitializationMode {
             let s = self.exit_initialization_mode();
@@ -1315,7 +1332,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2NewDiscreteStates: one event iteration at the current time.
     pub fn new_discrete_states(&mut self) -> Result<EventUpdate, Res> {
-        const F: &str = "fmi2NewDiscreteStates";
+        const F: Fmi2Fn = Fmi2Fn::NewDiscreteStates;
         self.allowed(Fmi2Fn::NewDiscreteStates)?;
         self.me_fresh(F)?;
         let before = self.model.step_checkpoint();
@@ -1341,7 +1358,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2CompletedIntegratorStep: `(enterEventMode, terminateSimulation)`.
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Res> {
-        const F: &str = "fmi2CompletedIntegratorStep";
+        const F: Fmi2Fn = Fmi2Fn::CompletedIntegratorStep;
         self.allowed(Fmi2Fn::CompletedIntegratorStep)?;
         self.me_fresh(F)?;
         let before = self.model.step_checkpoint();
@@ -1353,10 +1370,11 @@ impl<M: FmuModel> Instance<M> {
         match r {
             Ok(StepEnd::Continue) => Ok((false, false)),
             Ok(StepEnd::Terminate(why)) => {
+                let name = Func::from(F).name(self.standard);
                 self.log(
                     Status::Ok,
                     "logEvents",
-                    &format!("{F}: the model ended the simulation: {why}"),
+                    &format!("{name}: the model ended the simulation: {why}"),
                 );
                 Ok((false, true))
             }
@@ -1370,18 +1388,18 @@ impl<M: FmuModel> Instance<M> {
     /// fmi2SetTime: any finite time from the start time on (an integrator may go back
     /// inside a step it rejects).
     pub fn set_time(&mut self, t: f64) -> Res {
-        self.trace(|| format!("fmi2SetTime(time = {t})"));
+        self.trace_call(Fmi2Fn::SetTime, || format!("time = {t}"));
         if let Err(s) = self.allowed(Fmi2Fn::SetTime) {
             return s;
         }
         if !(t.is_finite() && t >= self.clock.start) {
-            return self.fail(
-                Status::Error,
-                &format!(
-                    "fmi2SetTime: time {t} is not a finite time from the start time {} on",
+            return self.report(GlueError::invalid(
+                Fmi2Fn::SetTime,
+                format!(
+                    "time {t} is not a finite time from the start time {} on",
                     self.clock.start
                 ),
-            );
+            ));
         }
         if t != self.clock.time {
             self.clock.time = t;
@@ -1394,7 +1412,7 @@ impl<M: FmuModel> Instance<M> {
 
     /// fmi2SetContinuousStates: all of them, each finite, or nothing changes.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Res {
-        const F: &str = "fmi2SetContinuousStates";
+        const F: Fmi2Fn = Fmi2Fn::SetContinuousStates;
         if let Err(s) = self.allowed(Fmi2Fn::SetContinuousStates) {
             return s;
         }
@@ -1403,14 +1421,14 @@ impl<M: FmuModel> Instance<M> {
         }
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             let name = self.table.states().nth(i).map(|(s, _)| s.name.clone());
-            return self.fail(
-                Status::Error,
-                &format!(
-                    "{F}: state {i} ('{}') = {} is not finite; nothing changed",
+            return self.report(GlueError::invalid(
+                F,
+                format!(
+                    "state {i} ('{}') = {} is not finite; nothing changed",
                     name.unwrap_or_default(),
                     x[i]
                 ),
-            );
+            ));
         }
         self.model.set_continuous_states(x);
         self.me_dirty = true;
@@ -1426,7 +1444,7 @@ impl<M: FmuModel> Instance<M> {
         expected: usize,
         read: impl FnOnce(&M, &mut [f64]),
     ) -> Res {
-        let func = f.name();
+        let func = f;
         if let Err(s) = self.allowed(f) {
             return s;
         }
@@ -1444,10 +1462,10 @@ impl<M: FmuModel> Instance<M> {
             if self.state != FmiState::InitializationMode {
                 self.state = FmiState::Error;
             }
-            return self.fail(
-                Status::Error,
-                &format!("{func}: {what} {i} = {} is not finite", out[i]),
-            );
+            return self.report(GlueError::invalid(
+                func,
+                format!("{what} {i} = {} is not finite", out[i]),
+            ));
         }
         Status::Ok
     }
@@ -1479,7 +1497,7 @@ impl<M: FmuModel> Instance<M> {
     /// The nominals need no evaluation (they are fixed), so they are available before
     /// initialisation too.
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Res {
-        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        const F: Fmi2Fn = Fmi2Fn::GetNominalsOfContinuousStates;
         if let Err(s) = self.allowed(Fmi2Fn::GetNominalsOfContinuousStates) {
             return s;
         }
@@ -1488,10 +1506,10 @@ impl<M: FmuModel> Instance<M> {
         }
         self.model.nominals_of_continuous_states(x);
         if let Some(i) = x.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
-            return self.fail(
-                Status::Error,
-                &format!("{F}: nominal {i} = {} is not positive and finite", x[i]),
-            );
+            return self.report(GlueError::invalid(
+                F,
+                format!("nominal {i} = {} is not positive and finite", x[i]),
+            ));
         }
         Status::Ok
     }
@@ -1511,7 +1529,10 @@ impl<M: FmuModel> Instance<M> {
             // a failed step leaves the time where it was: the time is the last success
             Ok(self.clock.time)
         } else {
-            Err(self.fail(Status::Discard, &format!("fmi2GetRealStatus: status kind {kind} has no Real value (only fmi2LastSuccessfulTime)")))
+            Err(self.report(GlueError::NoStatus {
+                func: Fmi2Fn::GetRealStatus.into(),
+                why: format!("status kind {kind} has no Real value (only fmi2LastSuccessfulTime)"),
+            }))
         }
     }
     /// fmi2Terminated (kind 3) is the only Boolean status.
@@ -1520,15 +1541,22 @@ impl<M: FmuModel> Instance<M> {
         if kind == 3 {
             Ok(self.terminate_requested)
         } else {
-            Err(self.fail(Status::Discard, &format!("fmi2GetBooleanStatus: status kind {kind} has no Boolean value (only fmi2Terminated)")))
+            Err(self.report(GlueError::NoStatus {
+                func: Fmi2Fn::GetBooleanStatus.into(),
+                why: format!("status kind {kind} has no Boolean value (only fmi2Terminated)"),
+            }))
         }
     }
     pub fn get_status_unsupported(&mut self, func: Fmi2Fn, kind: i32) -> Res {
         if let Err(s) = self.allowed(func) {
             return s;
         }
-        let func = func.name();
-        self.fail(Status::Discard, &format!("{func}: status kind {kind} is not available: this FMU never runs a step asynchronously"))
+        self.report(GlueError::NoStatus {
+            func: func.into(),
+            why: format!(
+                "status kind {kind} is not available: this FMU never runs a step asynchronously"
+            ),
+        })
     }
 
     /// Answers a function this FMU does not provide, after the state check.
@@ -1536,8 +1564,10 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(func) {
             return s;
         }
-        let func = func.name();
-        self.fail(Status::Error, &format!("{func} is not supported: {why}"))
+        self.report(GlueError::Unsupported {
+            func: func.into(),
+            why: why.to_string(),
+        })
     }
 
     pub fn snapshot(&self) -> Snapshot<M> {
@@ -1787,20 +1817,26 @@ fn first_non_finite_output<M: FmuModel>(table: &VariableTable<M>, m: &M) -> Opti
     })
 }
 
-/// The variable `vr` of type `ty`, or the message why not.
-fn lookup<'t, M>(
-    table: &'t VariableTable<M>,
-    func: &str,
+/// The variable `vr` of type `ty`, or why not.
+fn lookup<M>(
+    table: &VariableTable<M>,
+    func: Fmi2Fn,
     vr: u32,
     ty: BaseType,
-) -> Result<&'t Variable<M>, String> {
+) -> Result<&Variable<M>, GlueError> {
     match table.get(vr) {
-        None => Err(format!("{func}: unknown value reference {vr}")),
-        Some(v) if v.base_type() != ty => Err(format!(
-            "{func}: value reference {vr} ('{}') is {}, not {}",
-            v.name,
-            article(v.base_type().name()),
-            article(ty.name())
+        None => Err(GlueError::invalid(
+            func,
+            format!("unknown value reference {vr}"),
+        )),
+        Some(v) if v.base_type() != ty => Err(GlueError::invalid(
+            func,
+            format!(
+                "value reference {vr} ('{}') is {}, not {}",
+                v.name,
+                article(v.base_type().name()),
+                article(ty.name())
+            ),
         )),
         Some(v) => Ok(v),
     }

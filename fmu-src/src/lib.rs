@@ -9,6 +9,9 @@
 //! * [`instance`]: the version-neutral core: life cycle (allowed states per function, one
 //!   table per standard), argument checks, logging, time keeping, rollback of failed steps,
 //!   Model Exchange's evaluation on demand, directional derivatives;
+//! * [`error`]: the glue's error type, [`error::GlueError`]: why a call was refused or
+//!   failed, as data; the instance turns it into its status and a message that names the
+//!   function as its standard does;
 //! * [`fmi3`]: FMI 3.0's table of allowed states, its arrays and its `modelDescription.xml`;
 //! * [`describe`]: `modelDescription.xml`, the GUID (the SHA-256 of its XML bytes) and the
 //!   HTML documentation, all from the one table;
@@ -75,6 +78,7 @@
 extern crate self as fmu_src;
 
 pub mod describe;
+pub mod error;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod finite;

@@ -47,6 +47,7 @@ macro_rules! export_fmi3 {
                         env,
                         log,
                         $crate::instance::Interface::ModelExchange,
+                        false,
                     )
                 }
             }

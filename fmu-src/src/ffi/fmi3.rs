@@ -2,6 +2,7 @@
 //! arguments (arrays of values per reference, `bool` booleans, the non-variadic logger),
 //! its table of allowed states and its names in every message ([`crate::fmi3`]).
 use super::*;
+use crate::error::GlueError;
 use crate::fmi3::Fmi3Fn;
 use crate::instance::Interface;
 
@@ -40,6 +41,7 @@ pub extern "C" fn get_version3() -> *const c_char {
 
 /// # Safety
 /// FMI 3.0 fmi3Instantiate{ModelExchange,CoSimulation} contract.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate3<M: FmuModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
@@ -48,6 +50,7 @@ pub unsafe fn instantiate3<M: FmuModel>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
     interface: Interface,
+    event_mode_used: bool,
 ) -> fmi3Instance {
     quiet_panics();
     let func = match interface {
@@ -108,6 +111,7 @@ pub unsafe fn instantiate3<M: FmuModel>(
             &name,
             &token.to_string_lossy(),
             interface,
+            event_mode_used,
             resources,
             loggingOn,
             sink,
@@ -213,7 +217,7 @@ unsafe fn args3<'a, M: FmuModel>(
     n_values: usize,
 ) -> Result<&'a [u32], Status> {
     let any = array_args(inst, f2, nvr, &[("valueReferences", vr.is_null())])?;
-    let name = Fmi3Fn::of(f2).name();
+    let name = Fmi3Fn::of(f2).map_or(f2.name(), Fmi3Fn::name);
     if n_values > 0 && values_null {
         return Err(inst.fail(
             Status::Error,
@@ -418,20 +422,20 @@ pub unsafe fn set_string_3<M: FmuModel>(
             };
             for (i, &p) in raw.iter().enumerate() {
                 if p.is_null() {
-                    return inst.fail(Status::Error, &format!("fmi3SetString: value {i} is NULL"));
+                    return inst.report(GlueError::invalid(
+                        crate::fmi3::Fmi3Fn::SetString,
+                        format!("value {i} is NULL"),
+                    ));
                 }
                 let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
-                    return inst.fail(
-                        Status::Error,
-                        &format!("fmi3SetString: value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"),
-                    );
+                    return inst.report(GlueError::invalid(crate::fmi3::Fmi3Fn::SetString, format!("value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have")));
                 };
                 match text.to_str() {
                     Err(_) => {
-                        return inst.fail(
-                            Status::Error,
-                            &format!("fmi3SetString: value {i} is not UTF-8"),
-                        )
+                        return inst.report(GlueError::invalid(
+                            crate::fmi3::Fmi3Fn::SetString,
+                            format!("value {i} is not UTF-8"),
+                        ))
                     }
                     Ok(s) => vals.push(s),
                 }
@@ -620,10 +624,10 @@ pub unsafe fn update_discrete_states3<M: FmuModel>(
                 ("nextEventTime", nextEventTime.is_null()),
             ] {
                 if null {
-                    return inst.fail(
-                        Status::Error,
-                        &format!("fmi3UpdateDiscreteStates: '{name}' is NULL"),
-                    );
+                    return inst.report(GlueError::invalid(
+                        crate::fmi3::Fmi3Fn::UpdateDiscreteStates,
+                        format!("'{name}' is NULL"),
+                    ));
                 }
             }
             match inst.new_discrete_states() {
@@ -657,10 +661,10 @@ pub unsafe fn completed_integrator_step3<M: FmuModel>(
                 return s;
             }
             if enterEventMode.is_null() || terminateSimulation.is_null() {
-                return inst.fail(
-                    Status::Error,
-                    "fmi3CompletedIntegratorStep: a flag pointer is NULL",
-                );
+                return inst.report(GlueError::invalid(
+                    crate::fmi3::Fmi3Fn::CompletedIntegratorStep,
+                    "a flag pointer is NULL",
+                ));
             }
             match inst.completed_integrator_step() {
                 Err(s) => s,
@@ -725,17 +729,15 @@ pub unsafe fn do_step3<M: FmuModel>(
                 ("lastSuccessfulTime", lastSuccessfulTime.is_null()),
             ] {
                 if null {
-                    return inst.fail(Status::Error, &format!("fmi3DoStep: '{name}' is NULL"));
+                    return inst.report(GlueError::invalid(
+                        crate::fmi3::Fmi3Fn::DoStep,
+                        format!("'{name}' is NULL"),
+                    ));
                 }
             }
-            let mut s = inst.do_step(currentCommunicationPoint, communicationStepSize);
-            if s == Status::Discard && inst.terminate_requested {
-                // FMI 3.0: the model ending the run is fmi3OK with terminateSimulation (a
-                // discard leaves its outputs undefined); the instance stays in Step Mode
-                // until the importer calls fmi3Terminate
-                s = Status::Ok;
-                inst.state = crate::instance::FmiState::StepComplete;
-            }
+            // the core applies FMI 3.0's rule: a model ending the run is fmi3OK with
+            // terminateSimulation, in Step Mode
+            let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
             *eventHandlingNeeded = false;
             *earlyReturn = false;
             *terminateSimulation = inst.terminate_requested;
@@ -757,7 +759,7 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     // SAFETY: forwarded contract.
-    let c = unsafe {
+    unsafe {
         instantiate3::<M>(
             instanceName,
             instantiationToken,
@@ -766,11 +768,7 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
             instanceEnvironment,
             logMessage,
             Interface::CoSimulation,
+            eventModeUsed,
         )
-    };
-    if !c.is_null() {
-        // SAFETY: a live Box<Instance<M>> just made by instantiate3, not yet shared.
-        unsafe { (*(c as *mut Instance<M>)).event_mode_used = eventModeUsed };
     }
-    c
 }

@@ -1,5 +1,6 @@
 //! FMU state: get, set, free, serialise and deserialise (every restored state validated).
 use super::*;
+use crate::error::GlueError;
 
 /// # Safety
 /// `state` is NULL, or points to NULL or to a state this library made.
@@ -11,7 +12,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
                 return s;
             }
             if state.is_null() {
-                return inst.fail(Status::Error, "fmi2GetFMUstate: FMUstate is NULL");
+                return inst.report(GlueError::invalid(Fmi2Fn::GetFmuState, "FMUstate is NULL"));
             }
             let snap = inst.snapshot();
             if (*state).is_null() {
@@ -19,10 +20,10 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             } else {
                 let existing = &mut *(*state as *mut Snapshot<M>);
                 if existing.tag != inst.tag() {
-                    return inst.fail(
-                        Status::Error,
-                        "fmi2GetFMUstate: *FMUstate is a state of another FMU",
-                    );
+                    return inst.report(GlueError::invalid(
+                        Fmi2Fn::GetFmuState,
+                        "*FMUstate is a state of another FMU",
+                    ));
                 }
                 *existing = snap;
             }
@@ -38,9 +39,10 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
 /// made by this exporter (all share the `repr(C)` layout with the tag first).
 unsafe fn borrow_state<'a, M: FmuModel>(
     inst: &mut Instance<M>,
-    func: &str,
+    func: &'static str,
     state: fmi2FMUstate,
 ) -> Result<&'a Snapshot<M>, Status> {
+    let func = inst.name_of(func);
     if state.is_null() {
         return Err(inst.fail(Status::Error, &format!("{func}: FMUstate is NULL")));
     }
@@ -71,10 +73,10 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
                     let snap = snap.clone();
                     match inst.restore(&snap) {
                         Ok(()) => Status::Ok,
-                        Err(m) => inst.fail(
-                            Status::Error,
-                            &format!("fmi2SetFMUstate: the state is refused and the instance is unchanged: {m}"),
-                        ),
+                        Err(m) => inst.report(GlueError::invalid(
+                            Fmi2Fn::SetFmuState,
+                            format!("the state is refused and the instance is unchanged: {m}"),
+                        )),
                     }
                 }
             }
@@ -121,7 +123,10 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
                 return s;
             }
             if size.is_null() {
-                return inst.fail(Status::Error, "fmi2SerializedFMUstateSize: size is NULL");
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::SerializedFmuStateSize,
+                    "size is NULL",
+                ));
             }
             let snap = match borrow_state::<M>(inst, "fmi2SerializedFMUstateSize", state) {
                 Ok(s) => s,
@@ -132,7 +137,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
                     *size = b.len();
                     Status::Ok
                 }
-                Err(m) => inst.fail(Status::Error, &format!("fmi2SerializedFMUstateSize: {m}")),
+                Err(m) => inst.report(GlueError::invalid(Fmi2Fn::SerializedFmuStateSize, m)),
             }
         })
     }
@@ -158,22 +163,19 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
             };
             let blob = match state::serialize(snap, inst.guid()) {
                 Ok(b) => b,
-                Err(m) => return inst.fail(Status::Error, &format!("fmi2SerializeFMUstate: {m}")),
+                Err(m) => return inst.report(GlueError::invalid(Fmi2Fn::SerializeFmuState, m)),
             };
             if bytes.is_null() {
-                return inst.fail(
-                    Status::Error,
-                    "fmi2SerializeFMUstate: serializedState is NULL",
-                );
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::SerializeFmuState,
+                    "serializedState is NULL",
+                ));
             }
             if size < blob.len() {
-                return inst.fail(
-                    Status::Error,
-                    &format!(
-                        "fmi2SerializeFMUstate: buffer of {size} bytes, the state needs {}",
-                        blob.len()
-                    ),
-                );
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::SerializeFmuState,
+                    format!("buffer of {size} bytes, the state needs {}", blob.len()),
+                ));
             }
             std::ptr::copy_nonoverlapping(blob.as_ptr(), bytes as *mut u8, blob.len());
             Status::Ok
@@ -197,26 +199,27 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
                 return s;
             }
             if state.is_null() {
-                return inst.fail(Status::Error, "fmi2DeSerializeFMUstate: FMUstate is NULL");
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::DeSerializeFmuState,
+                    "FMUstate is NULL",
+                ));
             }
             if bytes.is_null() || size == 0 {
-                return inst.fail(
-                    Status::Error,
-                    "fmi2DeSerializeFMUstate: serializedState is NULL or empty",
-                );
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::DeSerializeFmuState,
+                    "serializedState is NULL or empty",
+                ));
             }
             let blob = std::slice::from_raw_parts(bytes as *const u8, size);
             let snap = match state::deserialize::<M>(blob, inst.guid()) {
                 Ok(s) => s,
-                Err(m) => {
-                    return inst.fail(Status::Error, &format!("fmi2DeSerializeFMUstate: {m}"))
-                }
+                Err(m) => return inst.report(GlueError::invalid(Fmi2Fn::DeSerializeFmuState, m)),
             };
             if let Err(m) = inst.check_snapshot(&snap) {
-                return inst.fail(
-                    Status::Error,
-                    &format!("fmi2DeSerializeFMUstate: the state is refused: {m}"),
-                );
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::DeSerializeFmuState,
+                    format!("the state is refused: {m}"),
+                ));
             }
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;

@@ -1,5 +1,6 @@
 //! Life cycle: instantiate, free, logging, experiment set-up, the mode changes, doStep.
 use super::*;
+use crate::error::GlueError;
 
 /// # Safety
 /// FMI 2.0 fmi2Instantiate contract.
@@ -149,10 +150,10 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
             for (i, &p) in ptrs.iter().enumerate() {
                 match opt_str(p) {
                     None => {
-                        return inst.fail(
-                            Status::Error,
-                            &format!("fmi2SetDebugLogging: category {i} is NULL"),
-                        )
+                        return inst.report(GlueError::invalid(
+                            Fmi2Fn::SetDebugLogging,
+                            format!("category {i} is NULL"),
+                        ))
                     }
                     Some(s) => names.push(s.to_string_lossy().into_owned()),
                 }

@@ -179,13 +179,17 @@ unsafe fn guard<M: FmuModel>(
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     match catch_unwind(AssertUnwindSafe(|| {
         let s = f(&mut *inst);
-        inst.trace(|| format!("{func} -> {s:?}"));
+        let name = inst.name_of(func);
+        inst.trace(|| format!("{name} -> {s:?}"));
         s
     })) {
         Ok(s) => s as fmi2Status,
         Err(p) => {
             let what = panic_text(&*p);
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.poison(func, &what)));
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                let name = inst.name_of(func);
+                inst.poison(name, &what)
+            }));
             FMI_FATAL
         }
     }
@@ -199,7 +203,7 @@ fn array_args<M: FmuModel>(
     ptrs: &[(&str, bool)],
 ) -> Result<bool, Status> {
     inst.allowed(f)?;
-    let func = f.name();
+    let func = crate::error::Func::from(f).name(inst.standard());
     if n == 0 {
         return Ok(false);
     }

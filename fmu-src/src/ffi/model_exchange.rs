@@ -1,5 +1,6 @@
 //! Model Exchange: the modes, time and states, derivatives, event indicators, nominals.
 use super::*;
+use crate::error::GlueError;
 
 fn flag(b: bool) -> fmi2Boolean {
     if b {
@@ -22,7 +23,10 @@ pub unsafe fn new_discrete_states<M: FmuModel>(
                 return s;
             }
             if eventInfo.is_null() {
-                return inst.fail(Status::Error, "fmi2NewDiscreteStates: 'eventInfo' is NULL");
+                return inst.report(GlueError::invalid(
+                    Fmi2Fn::NewDiscreteStates,
+                    "'eventInfo' is NULL",
+                ));
             }
             match inst.new_discrete_states() {
                 Err(s) => s,
@@ -61,10 +65,10 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
                 ("terminateSimulation", terminateSimulation.is_null()),
             ] {
                 if null {
-                    return inst.fail(
-                        Status::Error,
-                        &format!("fmi2CompletedIntegratorStep: '{name}' is NULL"),
-                    );
+                    return inst.report(GlueError::invalid(
+                        Fmi2Fn::CompletedIntegratorStep,
+                        format!("'{name}' is NULL"),
+                    ));
                 }
             }
             match inst.completed_integrator_step() {

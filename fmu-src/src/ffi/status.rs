@@ -1,5 +1,6 @@
 //! The status queries of a (never asynchronous) Co-Simulation step.
 use super::*;
+use crate::error::GlueError;
 
 /// # Safety
 /// `c` as in [`guard`]; `value` NULL or writable.
@@ -14,7 +15,7 @@ pub unsafe fn get_real_status<M: FmuModel>(
             match inst.get_real_status(kind) {
                 Err(s) => s,
                 Ok(_) if value.is_null() => {
-                    inst.fail(Status::Error, "fmi2GetRealStatus: value is NULL")
+                    inst.report(GlueError::invalid(Fmi2Fn::GetRealStatus, "value is NULL"))
                 }
                 Ok(v) => {
                     *value = v;
@@ -37,9 +38,10 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
         guard::<M>(c, "fmi2GetBooleanStatus", |inst| {
             match inst.get_boolean_status(kind) {
                 Err(s) => s,
-                Ok(_) if value.is_null() => {
-                    inst.fail(Status::Error, "fmi2GetBooleanStatus: value is NULL")
-                }
+                Ok(_) if value.is_null() => inst.report(GlueError::invalid(
+                    Fmi2Fn::GetBooleanStatus,
+                    "value is NULL",
+                )),
                 Ok(v) => {
                     *value = v as fmi2Boolean;
                     Status::Ok

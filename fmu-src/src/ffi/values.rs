@@ -1,6 +1,7 @@
 //! Variable access: get and set per type, directional derivatives, the derivative
 //! functions this FMU declines.
 use super::*;
+use crate::error::GlueError;
 
 macro_rules! getter {
     ($fn:ident, $f:ident, $cty:ty, $rty:ty, $zero:expr, $method:ident, $conv:expr) => {
@@ -173,20 +174,20 @@ pub unsafe fn set_string<M: FmuModel>(
             let mut vals = Vec::with_capacity(nvr);
             for (i, &p) in std::slice::from_raw_parts(value, nvr).iter().enumerate() {
                 if p.is_null() {
-                    return inst.fail(Status::Error, &format!("fmi2SetString: value {i} is NULL"));
+                    return inst.report(GlueError::invalid(
+                        Fmi2Fn::SetString,
+                        format!("value {i} is NULL"),
+                    ));
                 }
                 let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
-                    return inst.fail(
-                        Status::Error,
-                        &format!("fmi2SetString: value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"),
-                    );
+                    return inst.report(GlueError::invalid(Fmi2Fn::SetString, format!("value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have")));
                 };
                 match text.to_str() {
                     Err(_) => {
-                        return inst.fail(
-                            Status::Error,
-                            &format!("fmi2SetString: value {i} is not UTF-8"),
-                        )
+                        return inst.report(GlueError::invalid(
+                            Fmi2Fn::SetString,
+                            format!("value {i} is not UTF-8"),
+                        ))
                     }
                     Ok(s) => vals.push(s),
                 }

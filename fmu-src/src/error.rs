@@ -1,0 +1,168 @@
+//! The glue's error type: why a call was refused or failed, as data, before it becomes a
+//! status and a log line. The core builds these; [`crate::instance::Instance::report`]
+//! turns one into its status and its message, naming the function as the instance's
+//! standard does (fmi2DoStep or fmi3DoStep, "state StepComplete" or "Step Mode").
+use crate::fmi3::{state_name, Fmi3Fn};
+use crate::instance::{Fmi2Fn, FmiState, Interface, Standard};
+use crate::model::{ModelError, Status};
+use std::fmt;
+
+/// The function a refusal is about: one of the core's operations (named per standard), or
+/// a function only FMI 3.0 has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Func {
+    Core(Fmi2Fn),
+    Fmi3(Fmi3Fn),
+}
+
+impl Func {
+    /// Its C name in `standard`.
+    pub fn name(self, standard: Standard) -> &'static str {
+        match (self, standard) {
+            (Func::Core(f), Standard::Fmi2) => f.name(),
+            (Func::Core(f), Standard::Fmi3) => Fmi3Fn::of(f).map_or(f.name(), Fmi3Fn::name),
+            (Func::Fmi3(f), _) => f.name(),
+        }
+    }
+}
+
+impl From<Fmi2Fn> for Func {
+    fn from(f: Fmi2Fn) -> Func {
+        Func::Core(f)
+    }
+}
+
+impl From<Fmi3Fn> for Func {
+    fn from(f: Fmi3Fn) -> Func {
+        Func::Fmi3(f)
+    }
+}
+
+/// Why the glue refused or failed a call. Every variant but `Model` with a failure means
+/// nothing changed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GlueError {
+    /// The function is not allowed in the instance's current state.
+    IllegalCall { func: Func, state: FmiState },
+    /// The function belongs to the other interface.
+    NotInInterface { func: Func, interface: Interface },
+    /// An argument the standard or the description rules out (a NULL pointer, a count
+    /// that does not match, NaN, a time that does not fit, an unknown reference, a value
+    /// out of range or of a variable that cannot be set now).
+    Invalid { func: Func, why: String },
+    /// The model refused the request or failed; its status is the model's.
+    Model { func: Func, error: ModelError },
+    /// The function exists, but this FMU does not provide it.
+    Unsupported { func: Func, why: String },
+    /// A status query this FMU has no value for (fmi2Discard).
+    NoStatus { func: Func, why: String },
+    /// The model ended the simulation in a step (FMI 2.0: fmi2Discard, then fmi2Terminated
+    /// answers true; FMI 3.0 reports it as terminateSimulation instead).
+    Ended { func: Func, why: String },
+}
+
+impl GlueError {
+    pub fn invalid(func: impl Into<Func>, why: impl Into<String>) -> GlueError {
+        GlueError::Invalid {
+            func: func.into(),
+            why: why.into(),
+        }
+    }
+
+    pub fn model(func: impl Into<Func>, error: ModelError) -> GlueError {
+        GlueError::Model {
+            func: func.into(),
+            error,
+        }
+    }
+
+    /// The status the call returns.
+    pub fn status(&self) -> Status {
+        match self {
+            GlueError::Model { error, .. } => error.status(),
+            GlueError::NoStatus { .. } | GlueError::Ended { .. } => Status::Discard,
+            _ => Status::Error,
+        }
+    }
+
+    /// The message logged, in `standard`'s names.
+    pub fn message(&self, standard: Standard) -> String {
+        match self {
+            GlueError::IllegalCall { func, state } => {
+                let name = func.name(standard);
+                match standard {
+                    Standard::Fmi2 => {
+                        format!("{name}: Illegal call sequence (not allowed in state {state:?}).")
+                    }
+                    Standard::Fmi3 => format!(
+                        "{name}: Illegal call sequence (not allowed in {}).",
+                        state_name(*state)
+                    ),
+                }
+            }
+            GlueError::NotInInterface { func, interface } => {
+                let name = func.name(standard);
+                let i = interface.name();
+                match standard {
+                    Standard::Fmi2 => format!(
+                        "{name}: not a function of {i}, which this instance was instantiated for"
+                    ),
+                    Standard::Fmi3 => format!(
+                        "{name}: not supported in {i}, which this instance was instantiated for"
+                    ),
+                }
+            }
+            GlueError::Invalid { func, why }
+            | GlueError::NoStatus { func, why }
+            | GlueError::Ended { func, why } => {
+                format!("{}: {why}", func.name(standard))
+            }
+            GlueError::Model { func, error } => format!("{}: {error}", func.name(standard)),
+            GlueError::Unsupported { func, why } => {
+                format!("{} is not supported: {why}", func.name(standard))
+            }
+        }
+    }
+}
+
+impl fmt::Display for GlueError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(Standard::Fmi2))
+    }
+}
+
+impl std::error::Error for GlueError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_function_as_the_standard_does() {
+        let e = GlueError::IllegalCall {
+            func: Fmi2Fn::DoStep.into(),
+            state: FmiState::EventMode,
+        };
+        assert_eq!(e.status(), Status::Error);
+        assert_eq!(
+            e.message(Standard::Fmi2),
+            "fmi2DoStep: Illegal call sequence (not allowed in state EventMode)."
+        );
+        assert_eq!(
+            e.message(Standard::Fmi3),
+            "fmi3DoStep: Illegal call sequence (not allowed in Event Mode)."
+        );
+        let e = GlueError::invalid(Fmi2Fn::GetReal, "unknown value reference 7");
+        assert_eq!(
+            e.message(Standard::Fmi3),
+            "fmi3GetFloat64: unknown value reference 7"
+        );
+        let e = GlueError::model(Fmi2Fn::DoStep, ModelError::Discard("too far".into()));
+        assert_eq!(e.status(), Status::Discard);
+        let e = GlueError::NoStatus {
+            func: Fmi2Fn::GetRealStatus.into(),
+            why: "no value".into(),
+        };
+        assert_eq!(e.status(), Status::Discard);
+    }
+}
