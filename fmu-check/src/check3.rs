@@ -1,8 +1,10 @@
 //! The battery for an FMI 3.0 FMU: its description read, a wrong instantiation token
-//! refused, a full run in each interface it has (Co-Simulation without and with event mode,
-//! Model Exchange with a fixed-step Euler loop), reset and rerun, an FMU state restored
-//! mid-run continuing like the original, and the oracle-checked random FMI 3.0 sequences
-//! ([`crate::fuzz3`]).
+//! refused, a run in each interface it has (Co-Simulation without and with event mode;
+//! Model Exchange with a fixed-step Euler loop that handles the step events
+//! fmi3CompletedIntegratorStep asks for, but locates no time or state events), the same
+//! outputs from a second fresh instance, an FMU state restored half-way continuing like
+//! the original, and the oracle-checked random FMI 3.0 sequences ([`crate::fuzz3`]).
+//! Limits: binaries for x86_64-linux, Float64 variables with fixed array sizes.
 use crate::check::{run, Finding, Options, Outcome};
 use crate::fuzz3::{sequence3, Fmu3};
 use crate::host3::*;
@@ -189,9 +191,6 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
     run(findings, "FMI 3.0 description", || {
         if md.token.is_empty() {
             return Err("no instantiationToken".into());
-        }
-        if kinds.is_empty() {
-            return Err("neither Co-Simulation nor Model Exchange".into());
         }
         Ok(format!(
             "{} Float64 variables ({} values), {} states, {} event indicators; interfaces {kinds:?}",

@@ -1,7 +1,8 @@
 //! Seeded random FMI 3.0 call sequences, for Co-Simulation (with and without event mode)
-//! and Model Exchange: valid and invalid calls (NaN and negative steps, wrong counts,
-//! NULL flags, NaN states and times, every function in every state, the other
-//! interface's functions, state round trips), each status checked against a reference
+//! and Model Exchange: valid and invalid calls (NaN, zero and negative steps, wrong
+//! communication points and counts, NaN states and times, invalid experiments, every
+//! function in every state, the other interface's functions, FMU state round trips), each
+//! status checked against a reference
 //! model of FMI 3.0's life cycle ([`crate::oracle::allowed3`], written from the standard's
 //! state descriptions) and docs/bad-input.md. Where the outcome depends on the model (a
 //! value out of range, an evaluation the model refuses, a step it discards) every
@@ -72,6 +73,30 @@ impl Fmu3 {
     }
 }
 
+/// The function each random draw calls (for the crash trace).
+const CALL_NAMES: [&str; 20] = [
+    "fmi3EnterInitializationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3EnterEventMode",
+    "fmi3UpdateDiscreteStates",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterStepMode",
+    "fmi3CompletedIntegratorStep",
+    "fmi3SetTime",
+    "fmi3SetContinuousStates",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetEventIndicators",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetFloat64",
+    "fmi3SetFloat64",
+    "fmi3DoStep",
+    "fmi3Terminate",
+    "fmi3Reset",
+    "fmi3SetDebugLogging",
+    "fmi3GetFMUState or fmi3SetFMUState",
+];
+
 /// A failed sequence: the call index, what went wrong, and the calls made so far.
 pub type Failure3 = (usize, String, Vec<String>);
 
@@ -97,17 +122,24 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
     let mut last_x = vec![0.0; nx];
     let mut bad_flags: Option<String> = None;
     let flags_ok = |b: &[u8]| b.iter().all(|&x| x <= 1);
+    let tracing = std::env::var_os("FMU_CHECK_TRACE").is_some();
     for step in 0..calls {
         let logged = inst.log.len();
         let k = rng.below(20);
+        if tracing {
+            // before the call, so a crash is reported with the call that caused it
+            eprintln!("CALL {}", CALL_NAMES[k as usize]);
+        }
         let mut predicted: Vec<(Status, Cfg3)> = Vec::new();
         let status: Status;
         let what: String;
         // predicted outcomes for every configuration the instance may be in: refused
         // (error, nothing changes) unless allowed and valid; then `ok`, and where the model
         // decides (`model`), also a refusal or, after initialisation, the error state
+        let called: Func3;
         macro_rules! each {
             ($f:expr, $valid:expr, $ok:expr, $model:expr) => {
+                called = $f;
                 for &c in &cfgs {
                     if !allowed3($f, c.ls, me, event_mode) || !$valid(c) {
                         predicted.push((ERROR, c));
@@ -318,6 +350,7 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                 what = format!("fmi3SetFloat64({vr} = {x} ×{n})");
                 status = inst.set_float64(&[vr], &vec![x; n]);
                 // range and finiteness: the description decides (nothing changes if refused)
+                called = Func3::SetFloat64;
                 for &c in &cfgs {
                     if allowed3(Func3::SetFloat64, c.ls, me, event_mode) {
                         predicted.push((OK, c));
@@ -343,6 +376,7 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                         "{what}: lastSuccessfulTime {last} after a full step"
                     ));
                 }
+                called = Func3::DoStep;
                 for &c in &cfgs {
                     let valid = h.is_finite()
                         && h > 0.0
@@ -353,13 +387,10 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                         continue;
                     }
                     predicted.push((OK, Cfg3 { t: c.t + h, ..c }));
-                    predicted.push((
-                        DISCARD,
-                        Cfg3 {
-                            ls: Ls3::StepDiscarded,
-                            ..c
-                        },
-                    ));
+                    // discarded: rolled back, still in Step Mode (FMI 3.0); refused by the
+                    // model: nothing changed
+                    predicted.push((DISCARD, c));
+                    predicted.push((ERROR, c));
                     predicted.push((
                         ERROR,
                         Cfg3 {
@@ -408,6 +439,7 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                 Some((st, from)) => {
                     what = "fmi3SetFMUState (a saved one)".into();
                     status = inst.set_state(st);
+                    called = Func3::State;
                     for &c in &cfgs {
                         if allowed3(Func3::State, c.ls, me, event_mode) {
                             predicted.extend(from.iter().map(|&k| (OK, k)));
@@ -444,6 +476,20 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
         cfgs = next;
         if status == ERROR && inst.log.len() == logged {
             return Err((step, format!("{what}: fmi3Error without a message"), trace));
+        }
+        // a call FMI 3.0 allows in every state the instance may be in must not be refused
+        // as out of sequence (the model may still refuse it for its own reasons)
+        if status == ERROR {
+            let f3 = called;
+            let m = inst.log.last();
+            let sequence = m.contains("Illegal call sequence") || m.contains("not supported in");
+            if sequence && cfgs.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
+                return Err((
+                    step,
+                    format!("{what} refused as out of sequence: {m}"),
+                    trace,
+                ));
+            }
         }
         // an FMI 3.0 instance speaks FMI 3.0: no FMI 2.0 function names in its messages
         if let Some(m) = inst

@@ -468,7 +468,7 @@ impl<'a> Inst3<'a> {
         let mut b = [7u8; 2];
         let p = b.as_mut_ptr();
         // SAFETY: a live instance; two writable bytes.
-        let s = unsafe { (self.api.completed_integrator_step)(self.c, true, p, p.add(1)) };
+        let s = unsafe { (self.api.completed_integrator_step)(self.c, false, p, p.add(1)) };
         (s, b)
     }
     /// fmi3DoStep: status, [eventHandlingNeeded, terminateSimulation, earlyReturn] and
@@ -478,7 +478,8 @@ impl<'a> Inst3<'a> {
         let mut last = f64::NAN;
         let p = b.as_mut_ptr();
         // SAFETY: a live instance; three writable bytes and a writable f64.
-        let s = unsafe { (self.api.do_step)(self.c, t, h, true, p, p.add(1), p.add(2), &mut last) };
+        let s =
+            unsafe { (self.api.do_step)(self.c, t, h, false, p, p.add(1), p.add(2), &mut last) };
         (s, b, last)
     }
     pub fn get_state(&self) -> (Status, FmuState) {

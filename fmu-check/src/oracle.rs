@@ -398,16 +398,15 @@ impl Oracle {
 }
 
 /// The FMI 3.0 states an instance of an FMU without clocks or configuration mode can be
-/// in (FMI 3.0 §2.3, §3.2, §4.2), plus the two the glue's documented behaviour adds:
-/// `StepDiscarded` after fmi3DoStep returned fmi3Discard, and `Error` after a call failed
-/// (FMI 3.0: "the FMU enters state Terminated", so it allows what Terminated allows).
+/// in (FMI 3.0 §2.3, §3.2, §4.2), plus `Error` after a call failed (FMI 3.0: "the FMU
+/// enters state Terminated", so it allows what Terminated allows). A discarded fmi3DoStep
+/// leaves the FMU "in the same state as before the call": Step Mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Ls3 {
     Instantiated,
     Init,
     Event,
     Step,
-    StepDiscarded,
     Continuous,
     Terminated,
     Error,
@@ -420,7 +419,7 @@ pub enum Ls3 {
 pub enum Func3 {
     SetDebugLogging,
     Reset,
-    /// fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState (and the serialisation calls)
+    /// fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState
     State,
     EnterInit,
     ExitInit,
@@ -454,7 +453,7 @@ pub fn allowed3(f: Func3, s: Ls3, me: bool, event_mode: bool) -> bool {
         Func3::EnterInit => s == Instantiated,
         Func3::ExitInit => s == Init,
         // the super state Initialized: Event Mode, Step Mode, Continuous-Time Mode
-        Func3::Terminate => matches!(s, Event | Step | StepDiscarded | Continuous),
+        Func3::Terminate => matches!(s, Event | Step | Continuous),
         Func3::GetFloat64 => s != Fatal,
         Func3::SetFloat64 => matches!(s, Instantiated | Init | Event | Step | Continuous),
         Func3::EnterEventMode if me => s == Continuous,

@@ -44,14 +44,9 @@ pub fn model_exchange_capabilities(model_identifier: &str, directional: bool) ->
 
 /// The FMI 2.0 description of `M` with the GUID field left empty (also what the FMI 3.0
 /// description is written from).
-pub fn describe_unsigned_with<M: FmuModel>(
+pub fn describe_unsigned<M: FmuModel>(
     table: &VariableTable<M>,
 ) -> Result<ModelDescription, String> {
-    describe_unsigned(table)
-}
-
-/// The description of `M` with the GUID field left empty.
-fn describe_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<ModelDescription, String> {
     let info = M::info();
     let fresh = M::new();
     let index: BTreeMap<u32, u32> = table
@@ -401,6 +396,12 @@ pub fn guid_with<M: FmuModel>(table: &VariableTable<M>) -> String {
         Ok(Err(e)) => format!("unwritable description: {e:?}"),
         Err(e) => format!("invalid description: {e}"),
     };
+    guid_of_text(&text)
+}
+
+/// The first 128 bits of the SHA-256 of `text`, as `{8-4-4-4-12}` hex digits: the GUID of
+/// an FMI 2.0 description and the instantiation token of an FMI 3.0 one.
+pub fn guid_of_text(text: &str) -> String {
     let h = Sha256::digest(text.as_bytes());
     let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
     format!(

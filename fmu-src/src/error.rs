@@ -5,7 +5,6 @@
 use crate::fmi3::{state_name, Fmi3Fn};
 use crate::instance::{Fmi2Fn, FmiState, Interface, Standard};
 use crate::model::{ModelError, Status};
-use std::fmt;
 
 /// The function a refusal is about: one of the core's operations (named per standard), or
 /// a function only FMI 3.0 has.
@@ -20,7 +19,14 @@ impl Func {
     pub fn name(self, standard: Standard) -> &'static str {
         match (self, standard) {
             (Func::Core(f), Standard::Fmi2) => f.name(),
-            (Func::Core(f), Standard::Fmi3) => Fmi3Fn::of(f).map_or(f.name(), Fmi3Fn::name),
+            (Func::Core(f), Standard::Fmi3) => match Fmi3Fn::of(f) {
+                Some(f3) => f3.name(),
+                // no FMI 3.0 instance reaches the FMI 2.0-only functions
+                None => {
+                    debug_assert!(false, "{} has no FMI 3.0 counterpart", f.name());
+                    f.name()
+                }
+            },
             (Func::Fmi3(f), _) => f.name(),
         }
     }
@@ -38,8 +44,11 @@ impl From<Fmi3Fn> for Func {
     }
 }
 
-/// Why the glue refused or failed a call. Every variant but `Model` with a failure means
-/// nothing changed.
+/// Why the glue refused or failed a call. A refusal (illegal call, other interface,
+/// invalid argument, unsupported, no status) changes nothing, except where the caller
+/// documents otherwise (a step whose result is not finite is rolled back into the error
+/// state); `Model` carries the model's own status and the caller applies the state change
+/// FMI prescribes for it; `Ended` is a step that completed and ended the run.
 #[derive(Debug, Clone, PartialEq)]
 pub enum GlueError {
     /// The function is not allowed in the instance's current state.
@@ -124,14 +133,6 @@ impl GlueError {
         }
     }
 }
-
-impl fmt::Display for GlueError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message(Standard::Fmi2))
-    }
-}
-
-impl std::error::Error for GlueError {}
 
 #[cfg(test)]
 mod tests {

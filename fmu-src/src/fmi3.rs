@@ -11,12 +11,12 @@
 //! (`fmi3GetVariableDependencies`), `fmi3EvaluateDiscreteStates`
 //! (`providesEvaluateDiscreteStates="false"`). Types without variables here (Float32,
 //! the 8/16/64-bit integers, UInt32, Binary) are refused as for any unknown reference.
-use crate::describe::describe_unsigned_with;
+use crate::describe::{describe_unsigned, guid_of_text};
+use crate::error::GlueError;
 use crate::instance::{Fmi2Fn, FmiState, Interface};
 use crate::model::FmuModel;
 use crate::variables::{Variable, VariableTable};
 use model_description::*;
-use sha2::{Digest, Sha256};
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
@@ -55,14 +55,6 @@ impl Layout {
     /// The FMI 3.0 variable a table scalar appears in.
     pub fn owner(&self, scalar: u32) -> Option<u32> {
         self.owner.get(&scalar).copied()
-    }
-    /// Expands FMI 3.0 value references into the table's scalars, in order.
-    pub fn expand(&self, vrs: &[u32]) -> Result<Vec<u32>, u32> {
-        let mut out = Vec::with_capacity(vrs.len());
-        for &vr in vrs {
-            out.extend_from_slice(self.elements(vr).ok_or(vr)?);
-        }
-        Ok(out)
     }
 }
 
@@ -133,9 +125,7 @@ pub fn layout<M>(table: &VariableTable<M>) -> Layout {
                 i += run;
                 continue;
             }
-            run = 1;
         }
-        let _ = run;
         out.owner.insert(v.vr, v.vr);
         out.by_vr.insert(v.vr, out.vars.len());
         out.vars.push(Var3 {
@@ -149,6 +139,11 @@ pub fn layout<M>(table: &VariableTable<M>) -> Layout {
     out
 }
 
+/// One cell is wider than the standard's lists on purpose: the counts
+/// (fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators; Model Exchange only)
+/// are listed for Instantiated and Event Mode, but fmi-rs's Model Exchange loop asks for
+/// them in Continuous-Time Mode, so they are answered in every state but Fatal.
+///
 /// The FMI 3.0 functions whose allowed states the glue checks, and FMI 3.0's one table of
 /// those states per interface (the "Allowed Function Calls" of each state in FMI 3.0 §2.3,
 /// §3.2 and §4.2, for an FMU without clocks or configuration mode). An instance in the
@@ -252,8 +247,8 @@ fmi3_functions! {
     GetEventIndicators "fmi3GetEventIndicators" NONE ME_DERIVATIVES,
     GetContinuousStates "fmi3GetContinuousStates" NONE ME_DERIVATIVES,
     GetNominalsOfContinuousStates "fmi3GetNominalsOfContinuousStates" NONE ME_DERIVATIVES,
-    GetNumberOfEventIndicators "fmi3GetNumberOfEventIndicators" NOT_FATAL NOT_FATAL,
-    GetNumberOfContinuousStates "fmi3GetNumberOfContinuousStates" NOT_FATAL NOT_FATAL,
+    GetNumberOfEventIndicators "fmi3GetNumberOfEventIndicators" NONE NOT_FATAL,
+    GetNumberOfContinuousStates "fmi3GetNumberOfContinuousStates" NONE NOT_FATAL,
     EnterStepMode "fmi3EnterStepMode" EVENT NONE,
     GetOutputDerivatives "fmi3GetOutputDerivatives" CS_OUTPUT_DERIVATIVES NONE,
     DoStep "fmi3DoStep" STEP_COMPLETE NONE,
@@ -343,7 +338,7 @@ fn num(x: f64) -> String {
 
 /// The FMI 3.0 description of `M` with the token left empty (what the token hashes).
 pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<String, String> {
-    let md = describe_unsigned_with::<M>(table)?;
+    let md = describe_unsigned::<M>(table)?;
     if M::event_indicator_vrs().len() != M::EVENT_INDICATORS {
         return Err(format!(
             "FmuModel::event_indicator_vrs names {} variables for {} event indicators",
@@ -663,16 +658,7 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
 pub fn token_with<M: FmuModel>(table: &VariableTable<M>) -> String {
     let text =
         describe3_unsigned::<M>(table).unwrap_or_else(|e| format!("invalid description: {e}"));
-    let h = Sha256::digest(text.as_bytes());
-    let x: String = h.iter().take(16).map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &x[0..8],
-        &x[8..12],
-        &x[12..16],
-        &x[16..20],
-        &x[20..32]
-    )
+    guid_of_text(&text)
 }
 
 /// The FMI 3.0 `modelDescription.xml` of `M`, signed with its token.
@@ -709,7 +695,6 @@ impl<M: FmuModel> Instance<M> {
         with_time: bool,
     ) -> Result<Vec<Option<u32>>, Status> {
         self.allowed(f)?;
-        let name = Fmi3Fn::of(f).map_or(f.name(), Fmi3Fn::name);
         let lay = self.layout3();
         let mut out = Vec::with_capacity(n_values);
         for &vr in vrs {
@@ -720,30 +705,40 @@ impl<M: FmuModel> Instance<M> {
             match lay.elements(vr) {
                 Some(e) => out.extend(e.iter().map(|x| Some(*x))),
                 None if vr == TIME_VR => {
-                    return Err(self.fail(
-                        Status::Error,
-                        &format!("{name}: 'time' is the independent variable and cannot be set"),
-                    ))
+                    return Err(self.report(GlueError::invalid(
+                        f,
+                        "'time' is the independent variable and cannot be set",
+                    )))
                 }
                 None => {
-                    return Err(self.fail(
-                        Status::Error,
-                        &format!("{name}: unknown value reference {vr}"),
-                    ))
+                    return Err(self.report(GlueError::invalid(
+                        f,
+                        format!("unknown value reference {vr}"),
+                    )))
                 }
             }
         }
         if out.len() != n_values {
-            return Err(self.fail(
-                Status::Error,
-                &format!(
-                    "{name}: nValues = {n_values}, but the {} value references hold {} values",
+            return Err(self.report(GlueError::invalid(
+                f,
+                format!(
+                    "nValues = {n_values}, but the {} value references hold {} values",
                     vrs.len(),
                     out.len()
                 ),
-            ));
+            )));
         }
         Ok(out)
+    }
+
+    /// The table's scalars behind FMI 3.0 value references `vrs` (no `time`), checked
+    /// against the host's `n_values`.
+    fn scalars3(&mut self, f: Fmi2Fn, vrs: &[u32], n_values: usize) -> Result<Vec<u32>, Status> {
+        Ok(self
+            .expand3(f, vrs, n_values, false)?
+            .into_iter()
+            .flatten()
+            .collect())
     }
 
     /// fmi3GetFloat64 (arrays expanded, `time` answered from the clock).
@@ -771,71 +766,50 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        match self.expand3(Fmi2Fn::SetReal, vrs, values.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.set_real(&scalars, values)
-            }
+        match self.scalars3(Fmi2Fn::SetReal, vrs, values.len()) {
+            Ok(scalars) => self.set_real(&scalars, values),
             Err(s) => s,
         }
     }
 
     pub fn get_int32(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        match self.expand3(Fmi2Fn::GetInteger, vrs, out.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.get_integer(&scalars, out)
-            }
+        match self.scalars3(Fmi2Fn::GetInteger, vrs, out.len()) {
+            Ok(scalars) => self.get_integer(&scalars, out),
             Err(s) => s,
         }
     }
 
     pub fn set_int32(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        match self.expand3(Fmi2Fn::SetInteger, vrs, values.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.set_integer(&scalars, values)
-            }
+        match self.scalars3(Fmi2Fn::SetInteger, vrs, values.len()) {
+            Ok(scalars) => self.set_integer(&scalars, values),
             Err(s) => s,
         }
     }
 
     pub fn get_boolean3(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        match self.expand3(Fmi2Fn::GetBoolean, vrs, out.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.get_boolean(&scalars, out)
-            }
+        match self.scalars3(Fmi2Fn::GetBoolean, vrs, out.len()) {
+            Ok(scalars) => self.get_boolean(&scalars, out),
             Err(s) => s,
         }
     }
 
     pub fn set_boolean3(&mut self, vrs: &[u32], values: &[bool]) -> Status {
-        match self.expand3(Fmi2Fn::SetBoolean, vrs, values.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.set_boolean(&scalars, values)
-            }
+        match self.scalars3(Fmi2Fn::SetBoolean, vrs, values.len()) {
+            Ok(scalars) => self.set_boolean(&scalars, values),
             Err(s) => s,
         }
     }
 
     pub fn get_string3(&mut self, vrs: &[u32], out: &mut [String]) -> Status {
-        match self.expand3(Fmi2Fn::GetString, vrs, out.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.get_string(&scalars, out)
-            }
+        match self.scalars3(Fmi2Fn::GetString, vrs, out.len()) {
+            Ok(scalars) => self.get_string(&scalars, out),
             Err(s) => s,
         }
     }
 
     pub fn set_string3(&mut self, vrs: &[u32], values: &[&str]) -> Status {
-        match self.expand3(Fmi2Fn::SetString, vrs, values.len(), false) {
-            Ok(s) => {
-                let scalars: Vec<u32> = s.into_iter().flatten().collect();
-                self.set_string(&scalars, values)
-            }
+        match self.scalars3(Fmi2Fn::SetString, vrs, values.len()) {
+            Ok(scalars) => self.set_string(&scalars, values),
             Err(s) => s,
         }
     }
@@ -867,12 +841,12 @@ impl<M: FmuModel> Instance<M> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
-        let u = match self.expand3(Fmi2Fn::GetDirectionalDerivative, unknowns, out.len(), false) {
-            Ok(u) => u.into_iter().flatten().collect::<Vec<_>>(),
+        let u = match self.scalars3(Fmi2Fn::GetDirectionalDerivative, unknowns, out.len()) {
+            Ok(u) => u,
             Err(s) => return s,
         };
-        let k = match self.expand3(Fmi2Fn::GetDirectionalDerivative, knowns, seed.len(), false) {
-            Ok(k) => k.into_iter().flatten().collect::<Vec<_>>(),
+        let k = match self.scalars3(Fmi2Fn::GetDirectionalDerivative, knowns, seed.len()) {
+            Ok(k) => k,
             Err(s) => return s,
         };
         self.directional_derivative(&u, &k, seed, out)
@@ -890,17 +864,12 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed3(Fmi3Fn::GetAdjointDerivative) {
             return s;
         }
-        let u = match self.expand3(
-            Fmi2Fn::GetDirectionalDerivative,
-            unknowns,
-            seed.len(),
-            false,
-        ) {
-            Ok(u) => u.into_iter().flatten().collect::<Vec<_>>(),
+        let u = match self.scalars3(Fmi2Fn::GetDirectionalDerivative, unknowns, seed.len()) {
+            Ok(u) => u,
             Err(s) => return s,
         };
-        let k = match self.expand3(Fmi2Fn::GetDirectionalDerivative, knowns, out.len(), false) {
-            Ok(k) => k.into_iter().flatten().collect::<Vec<_>>(),
+        let k = match self.scalars3(Fmi2Fn::GetDirectionalDerivative, knowns, out.len()) {
+            Ok(k) => k,
             Err(s) => return s,
         };
         let mut result = vec![0.0; k.len()];

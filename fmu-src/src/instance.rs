@@ -181,6 +181,15 @@ fmi2_functions! {
     GetNominalsOfContinuousStates "fmi2GetNominalsOfContinuousStates" NONE ME_NOMINALS,
 }
 
+/// The C name in `standard` of the function FMI 2.0 calls `c_name` (other names as they
+/// are).
+pub fn name_in(c_name: &'static str, standard: Standard) -> &'static str {
+    match (standard, Fmi2Fn::by_name(c_name)) {
+        (Standard::Fmi3, Some(f)) => Func::from(f).name(standard),
+        _ => c_name,
+    }
+}
+
 /// Where log lines go: the host's logger behind the FFI, or a closure in tests.
 pub type LogSink = Box<dyn FnMut(Status, &str, &str)>;
 
@@ -485,10 +494,7 @@ impl<M: FmuModel> Instance<M> {
     /// calls `c_name` (the FMI 3.0 front end reuses FMI 2.0's entry points for the calls
     /// the standards share).
     pub fn name_of(&self, c_name: &'static str) -> &'static str {
-        match Fmi2Fn::by_name(c_name) {
-            Some(f) => Func::from(f).name(self.standard),
-            None => c_name,
-        }
+        name_in(c_name, self.standard)
     }
 
     /// Logs `e` in this instance's standard's names and returns its status.
@@ -570,7 +576,11 @@ impl<M: FmuModel> Instance<M> {
             ModelError::Fatal(_) => self.state = FmiState::Fatal,
             // Model Exchange has no failed-step state: a discarded event iteration or
             // completed step changes nothing (the caller has put the model back)
-            ModelError::Discard(_) if during_step && cs => self.state = FmiState::StepFailed,
+            // FMI 2.0 Co-Simulation: a discarded step is StepFailed; FMI 3.0: the FMU is
+            // "in the same state as before the call" (Step Mode), the step rolled back
+            ModelError::Discard(_) if during_step && cs && self.standard == Standard::Fmi2 => {
+                self.state = FmiState::StepFailed
+            }
             ModelError::Failed(_) if during_step => self.state = FmiState::Error,
             _ => {}
         }
@@ -738,16 +748,15 @@ impl<M: FmuModel> Instance<M> {
     /// Reads `vrs` of type `ty` with `read`, after the state check and lazy initialisation.
     fn get_with<T>(
         &mut self,
-        f: Fmi2Fn,
+        func: Fmi2Fn,
         ty: BaseType,
         vrs: &[u32],
         out: &mut [T],
         read: impl Fn(&Access<M>, &M) -> T,
     ) -> Res {
-        if let Err(s) = self.allowed(f) {
+        if let Err(s) = self.allowed(func) {
             return s;
         }
-        let func = f;
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
@@ -855,17 +864,16 @@ impl<M: FmuModel> Instance<M> {
     /// copy replaces the instance's model.
     fn set_with<T: Copy>(
         &mut self,
-        f: Fmi2Fn,
+        func: Fmi2Fn,
         ty: BaseType,
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&Variable<M>, T) -> Result<(), String>,
         write: impl Fn(&Access<M>, &mut M, T),
     ) -> Res {
-        if let Err(s) = self.allowed(f) {
+        if let Err(s) = self.allowed(func) {
             return s;
         }
-        let func = f;
         let table = self.table.shared();
         let mut vars = Vec::with_capacity(vrs.len());
         for (&vr, &val) in vrs.iter().zip(values) {
@@ -1303,20 +1311,12 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
-    /// fmi3EnterStepMode (FMI 3.0 Co-Simulation with event mode): from initialisation or
-    /// event mode into Step Mode.
+    /// fmi3EnterStepMode (FMI 3.0 Co-Simulation with event mode): from Event Mode into
+    /// Step Mode (the table allows it in Event Mode only, which an instance without event
+    /// mode never reaches).
     pub fn enter_step_mode(&mut self) -> Res {
         if let Err(s) = self.allowed3(crate::fmi3::Fmi3Fn::EnterStepMode) {
             return s;
-        }
-        if !self.event_mode_used {
-            return self.report(GlueError::invalid(crate::fmi3::Fmi3Fn::EnterStepMode, "the importer instantiated this FMU with eventModeUsed = false: it is in Step Mode after initialisation"));
-        }
-        if self.state == FmiState::InitializationMode {
-            let s = self.exit_initialization_mode();
-            if s != Status::Ok {
-                return s;
-            }
         }
         self.state = FmiState::StepComplete;
         Status::Ok
@@ -1438,14 +1438,13 @@ impl<M: FmuModel> Instance<M> {
     /// Runs `read` on the model after evaluating, for the Model Exchange getters.
     fn me_read(
         &mut self,
-        f: Fmi2Fn,
+        func: Fmi2Fn,
         what: &str,
         out: &mut [f64],
         expected: usize,
         read: impl FnOnce(&M, &mut [f64]),
     ) -> Res {
-        let func = f;
-        if let Err(s) = self.allowed(f) {
+        if let Err(s) = self.allowed(func) {
             return s;
         }
         if let Err(s) = self.me_count(func, what, out.len(), expected) {
@@ -1494,8 +1493,8 @@ impl<M: FmuModel> Instance<M> {
         })
     }
 
-    /// The nominals need no evaluation (they are fixed), so they are available before
-    /// initialisation too.
+    /// The nominals need no evaluation (they are fixed): FMI 2.0 allows them before
+    /// initialisation too, FMI 3.0 from Initialization Mode on (each standard's table).
     pub fn get_nominals(&mut self, x: &mut [f64]) -> Res {
         const F: Fmi2Fn = Fmi2Fn::GetNominalsOfContinuousStates;
         if let Err(s) = self.allowed(Fmi2Fn::GetNominalsOfContinuousStates) {
@@ -1653,8 +1652,12 @@ impl<M: FmuModel> Instance<M> {
                 ))
             }
         };
+        let cs = self.interface == Interface::CoSimulation;
+        // FMI 2.0 ends a run in StepFailed (fmi2Discard); FMI 3.0 stays in Step Mode
+        // with terminateSimulation; both may have terminated since
         let ends = s.state == FmiState::StepFailed
-            || (s.state == FmiState::Terminated && self.interface == Interface::CoSimulation);
+            || (s.state == FmiState::Terminated && cs)
+            || (s.state == FmiState::StepComplete && cs && self.standard == Standard::Fmi3);
         if s.terminate_requested && !ends {
             return Err(format!(
                 "a requested termination in life-cycle state {:?}",

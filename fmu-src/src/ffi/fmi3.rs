@@ -217,18 +217,17 @@ unsafe fn args3<'a, M: FmuModel>(
     n_values: usize,
 ) -> Result<&'a [u32], Status> {
     let any = array_args(inst, f2, nvr, &[("valueReferences", vr.is_null())])?;
-    let name = Fmi3Fn::of(f2).map_or(f2.name(), Fmi3Fn::name);
     if n_values > 0 && values_null {
-        return Err(inst.fail(
-            Status::Error,
-            &format!("{name}: 'values' is NULL while nValues is {n_values}"),
-        ));
+        return Err(inst.report(GlueError::invalid(
+            f2,
+            format!("'values' is NULL while nValues is {n_values}"),
+        )));
     }
     if n_values > (1 << 24) {
-        return Err(inst.fail(
-            Status::Error,
-            &format!("{name}: nValues {n_values} is implausibly large"),
-        ));
+        return Err(inst.report(GlueError::invalid(
+            f2,
+            format!("nValues {n_values} is implausibly large"),
+        )));
     }
     Ok(if any {
         // SAFETY: non-NULL and `nvr` long per the contract (checked above for nvr > 0).
@@ -323,12 +322,8 @@ pub unsafe fn get_string_3<M: FmuModel>(
             };
             let mut tmp = vec![String::new(); n_values];
             let s = inst.get_string3(vrs, &mut tmp);
-            if s == Status::Ok && n_values > 0 {
-                inst.string_buffer = tmp.iter().map(|t| c_text(t)).collect();
-                let out = std::slice::from_raw_parts_mut(value, n_values);
-                for (o, t) in out.iter_mut().zip(&inst.string_buffer) {
-                    *o = t.as_ptr();
-                }
+            if s == Status::Ok {
+                lend_strings(inst, &tmp, value);
             }
             s
         })
@@ -414,33 +409,10 @@ pub unsafe fn set_string_3<M: FmuModel>(
                 Ok(v) => v,
                 Err(s) => return s,
             };
-            let mut vals = Vec::with_capacity(n_values);
-            let raw: &[fmi3String] = if n_values > 0 {
-                std::slice::from_raw_parts(value, n_values)
-            } else {
-                &[]
-            };
-            for (i, &p) in raw.iter().enumerate() {
-                if p.is_null() {
-                    return inst.report(GlueError::invalid(
-                        crate::fmi3::Fmi3Fn::SetString,
-                        format!("value {i} is NULL"),
-                    ));
-                }
-                let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
-                    return inst.report(GlueError::invalid(crate::fmi3::Fmi3Fn::SetString, format!("value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have")));
-                };
-                match text.to_str() {
-                    Err(_) => {
-                        return inst.report(GlueError::invalid(
-                            crate::fmi3::Fmi3Fn::SetString,
-                            format!("value {i} is not UTF-8"),
-                        ))
-                    }
-                    Ok(s) => vals.push(s),
-                }
+            match read_host_strings(value, n_values) {
+                Ok(vals) => inst.set_string3(vrs, &vals),
+                Err(why) => inst.report(GlueError::invalid(Fmi2Fn::SetString, why)),
             }
-            inst.set_string3(vrs, &vals)
         })
     }
 }
@@ -501,10 +473,10 @@ pub unsafe fn unsupported3<M: FmuModel>(
             if let Err(s) = inst.allowed3(f) {
                 return s;
             }
-            inst.fail(
-                Status::Error,
-                &format!("{} is not supported: {why}", f.name()),
-            )
+            inst.report(GlueError::Unsupported {
+                func: f.into(),
+                why: why.into(),
+            })
         })
     }
 }

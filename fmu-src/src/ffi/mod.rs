@@ -16,7 +16,7 @@
 )]
 
 use crate::instance::{
-    Fmi2Fn, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
+    name_in, Fmi2Fn, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
 };
 use crate::model::{FmuModel, Status};
 use crate::state::{self, Snapshot};
@@ -155,6 +155,62 @@ unsafe fn bounded_str<'a>(p: *const c_char, max: usize) -> Result<&'a CStr, ()> 
     }
 }
 
+/// The host's strings `ptrs[0..n]`, each checked: not NULL, at most [`MAX_STRING_BYTES`]
+/// bytes, UTF-8. `Err` says which one is not, and why.
+///
+/// # Safety
+/// `ptrs` holds `n` pointers when `n > 0`, each NULL or NUL-terminated.
+unsafe fn read_host_strings<'a>(
+    ptrs: *const *const c_char,
+    n: usize,
+) -> Result<Vec<&'a str>, String> {
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let mut vals = Vec::with_capacity(n);
+    // SAFETY: `ptrs` holds `n` pointers (the caller's contract, checked non-NULL).
+    for (i, &p) in unsafe { std::slice::from_raw_parts(ptrs, n) }
+        .iter()
+        .enumerate()
+    {
+        if p.is_null() {
+            return Err(format!("value {i} is NULL"));
+        }
+        // SAFETY: a non-NULL, NUL-terminated host string; the read stops at the bound.
+        let Ok(text) = (unsafe { bounded_str(p, MAX_STRING_BYTES) }) else {
+            return Err(format!(
+                "value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have"
+            ));
+        };
+        match text.to_str() {
+            Err(_) => return Err(format!("value {i} is not UTF-8")),
+            Ok(s) => vals.push(s),
+        }
+    }
+    Ok(vals)
+}
+
+/// Lends `values` to the host: copies them into the instance's string buffer (valid until
+/// its next string read) and writes their pointers to `out[0..values.len()]`.
+///
+/// # Safety
+/// `out` holds `values.len()` writable pointers when `values` is not empty.
+unsafe fn lend_strings<M: FmuModel>(
+    inst: &mut Instance<M>,
+    values: &[String],
+    out: *mut *const c_char,
+) {
+    if values.is_empty() {
+        return;
+    }
+    inst.string_buffer = values.iter().map(|t| c_text(t)).collect();
+    // SAFETY: the caller's contract: `out` holds `values.len()` pointers.
+    let out = unsafe { std::slice::from_raw_parts_mut(out, values.len()) };
+    for (o, t) in out.iter_mut().zip(&inst.string_buffer) {
+        *o = t.as_ptr();
+    }
+}
+
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     p.downcast_ref::<&str>()
         .map(|s| s.to_string())
@@ -179,15 +235,15 @@ unsafe fn guard<M: FmuModel>(
     let inst = unsafe { &mut *(c as *mut Instance<M>) };
     match catch_unwind(AssertUnwindSafe(|| {
         let s = f(&mut *inst);
-        let name = inst.name_of(func);
-        inst.trace(|| format!("{name} -> {s:?}"));
+        let standard = inst.standard();
+        inst.trace(|| format!("{} -> {s:?}", name_in(func, standard)));
         s
     })) {
         Ok(s) => s as fmi2Status,
         Err(p) => {
             let what = panic_text(&*p);
             let _ = catch_unwind(AssertUnwindSafe(|| {
-                let name = inst.name_of(func);
+                let name = name_in(func, inst.standard());
                 inst.poison(name, &what)
             }));
             FMI_FATAL

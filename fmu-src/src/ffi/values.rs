@@ -87,11 +87,7 @@ pub unsafe fn get_string<M: FmuModel>(
             let mut tmp = vec![String::new(); nvr];
             let s = inst.get_string(vrs, &mut tmp);
             if s == Status::Ok {
-                inst.string_buffer = tmp.iter().map(|t| c_text(t)).collect();
-                let out = std::slice::from_raw_parts_mut(value, nvr);
-                for (o, t) in out.iter_mut().zip(&inst.string_buffer) {
-                    *o = t.as_ptr();
-                }
+                lend_strings(inst, &tmp, value);
             }
             s
         })
@@ -171,28 +167,10 @@ pub unsafe fn set_string<M: FmuModel>(
                 Ok(true) => {}
             }
             let vrs = std::slice::from_raw_parts(vr, nvr);
-            let mut vals = Vec::with_capacity(nvr);
-            for (i, &p) in std::slice::from_raw_parts(value, nvr).iter().enumerate() {
-                if p.is_null() {
-                    return inst.report(GlueError::invalid(
-                        Fmi2Fn::SetString,
-                        format!("value {i} is NULL"),
-                    ));
-                }
-                let Ok(text) = bounded_str(p, MAX_STRING_BYTES) else {
-                    return inst.report(GlueError::invalid(Fmi2Fn::SetString, format!("value {i} is longer than the {MAX_STRING_BYTES} bytes a String may have")));
-                };
-                match text.to_str() {
-                    Err(_) => {
-                        return inst.report(GlueError::invalid(
-                            Fmi2Fn::SetString,
-                            format!("value {i} is not UTF-8"),
-                        ))
-                    }
-                    Ok(s) => vals.push(s),
-                }
+            match read_host_strings(value, nvr) {
+                Ok(vals) => inst.set_string(vrs, &vals),
+                Err(why) => inst.report(GlueError::invalid(Fmi2Fn::SetString, why)),
             }
-            inst.set_string(vrs, &vals)
         })
     }
 }
