@@ -357,11 +357,23 @@ pub struct Inst3<'a> {
 impl<'a> Inst3<'a> {
     /// Instantiates `kind` with `token`; `None` when the FMU returned NULL.
     pub fn new(api: &'a Api3, u: &Unpacked3, kind: Kind3, token: &str) -> Option<Inst3<'a>> {
+        Self::instantiate(api, u, kind, token).ok()
+    }
+
+    /// Instantiates `kind` with `token`; when the FMU returns NULL, `Err` holds what it
+    /// logged.
+    pub fn instantiate(
+        api: &'a Api3,
+        u: &Unpacked3,
+        kind: Kind3,
+        token: &str,
+    ) -> Result<Inst3<'a>, Vec<String>> {
         let log = Log3::default();
         let env = Arc::as_ptr(&log.0) as *mut c_void;
-        let name = CString::new("fmu-check").ok()?;
-        let token = CString::new(token).ok()?;
-        let res = CString::new(u.resource_path()).ok()?;
+        let cstr = |s: &str| CString::new(s).map_err(|_| vec![format!("{s:?} holds a NUL")]);
+        let name = cstr("fmu-check")?;
+        let token = cstr(token)?;
+        let res = cstr(&u.resource_path())?;
         // SAFETY: valid strings for the call; env stays alive in `log` as long as the
         // instance (freed in Drop before log is dropped).
         let c = unsafe {
@@ -391,7 +403,11 @@ impl<'a> Inst3<'a> {
                 ),
             }
         };
-        (!c.is_null()).then_some(Inst3 { api, c, log })
+        if c.is_null() {
+            Err(log.since(0))
+        } else {
+            Ok(Inst3 { api, c, log })
+        }
     }
 
     pub fn enter_init(&self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {

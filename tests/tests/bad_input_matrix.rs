@@ -1,5 +1,5 @@
-//! Runs every row of docs/bad-input.md against LeachateRobot.fmu: status and message as
-//! documented, and (where the row says "no effect") the instance unchanged and usable.
+//! Runs every row of docs/bad-input.md against LeachateRobot.fmu (FMI 2.0 Co-Simulation and
+//! Model Exchange, and its FMI 3.0 twin): status and message as documented, and (where the row says "no effect") the instance unchanged and usable.
 use integration_tests::*;
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
@@ -25,12 +25,12 @@ fn rows() -> Vec<Row> {
         .map(|l| {
             let cells: Vec<String> = l.split('|').map(|c| c.trim().to_string()).collect();
             let status = match cells[3].as_str() {
-                "fmi2OK" => Some(OK),
-                "fmi2Warning" => Some(WARNING),
-                "fmi2Discard" => Some(DISCARD),
-                "fmi2Error" => Some(ERROR),
-                "fmi2Fatal" => Some(FATAL),
-                _ => None, // a NULL component
+                "fmi2OK" | "fmi3OK" => Some(OK),
+                "fmi2Warning" | "fmi3Warning" => Some(WARNING),
+                "fmi2Discard" | "fmi3Discard" => Some(DISCARD),
+                "fmi2Error" | "fmi3Error" => Some(ERROR),
+                "fmi2Fatal" | "fmi3Fatal" => Some(FATAL),
+                _ => None, // a NULL component or instance
             };
             Row {
                 case: cells[1].clone(),
@@ -177,9 +177,122 @@ fn run_me(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
     (Some(s), msgs)
 }
 
+/// The FMI 3.0 rows, on the FMI 3.0 twin of LeachateRobot through fmu-check's FMI 3.0 host:
+/// "no effect" compares one more step's outputs with a twin that never had the bad call.
+fn run_fmi3(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
+    use fmu_check::fuzz3::Fmu3;
+    use fmu_check::host3::{Inst3, Kind3};
+    let f = Fmu3::open(&root().join("target/fmu/fmi3/LeachateRobot.fmu")).expect("FMI 3.0 FMU");
+    let api = &f.api;
+    let msgs = |i: &Inst3| i.log.since(0);
+    let vr = |name: &str| {
+        f.u.md
+            .floats
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no Float64 {name}"))
+            .vr
+    };
+    let cs = Kind3::CoSimulation { event_mode: false };
+    if case == "fmi3-wrong-token" {
+        let token = "{00000000-0000-0000-0000-000000000000}";
+        return match Inst3::instantiate(api, &f.u, cs, token) {
+            Err(logged) => (None, logged),
+            Ok(_) => panic!("{case}: an instance with a wrong token was made"),
+        };
+    }
+    let kind = match case {
+        "fmi3-step-in-event-mode" => Kind3::CoSimulation { event_mode: true },
+        "fmi3-me-set-time-in-event-mode" | "fmi3-me-do-step" => Kind3::ModelExchange,
+        _ => cs,
+    };
+    let start = |kind: Kind3| {
+        let i = Inst3::new(api, &f.u, kind, &f.u.md.token).expect("instance");
+        assert_eq!(i.enter_init(None, 0.0, None), OK);
+        assert_eq!(i.call(api.exit_initialization_mode), OK);
+        if kind == cs {
+            assert_eq!(i.do_step(0.0, 0.01).0, OK);
+        }
+        i
+    };
+    let (i, twin) = (start(kind), start(kind));
+    let q = vr("q");
+    let s = match case {
+        "fmi3-nan-input" => i.set_float64(&[vr("F_tool.x")], &[f64::NAN]),
+        "fmi3-wrong-nvalues" => i.get_float64(&[q], 4).0,
+        "fmi3-set-time" => i.set_float64(&[0xFFFF_FF00], &[1.0]),
+        "fmi3-negative-step" => i.do_step(0.01, -0.01).0,
+        "fmi3-null-flag" => {
+            let (mut b, mut last) = ([0u8; 2], 0.0);
+            let p = b.as_mut_ptr();
+            // SAFETY: a live instance; the NULL first flag is what is refused, the rest
+            // are writable.
+            unsafe {
+                (api.do_step)(
+                    i.c,
+                    0.01,
+                    0.01,
+                    false,
+                    std::ptr::null_mut(),
+                    p,
+                    p.add(1),
+                    &mut last,
+                )
+            }
+        }
+        "fmi3-event-mode-not-used" => i.call(api.enter_event_mode),
+        "fmi3-step-in-event-mode" => i.do_step(0.0, 0.01).0,
+        "fmi3-me-set-time-in-event-mode" => i.set_time(0.5),
+        "fmi3-me-do-step" => i.do_step(0.0, 0.01).0,
+        other => panic!("no FMI 3.0 case '{other}'"),
+    };
+    let messages = msgs(&i);
+    assert_eq!(then, "no effect", "{case}");
+    // one more step (or, in Event Mode, leaving it and a step of the interface) on both
+    let (outs, n): (Vec<u32>, usize) = {
+        let o: Vec<_> =
+            f.u.md
+                .floats
+                .iter()
+                .filter(|v| v.causality == "output")
+                .collect();
+        (
+            o.iter().map(|v| v.vr).collect(),
+            o.iter().map(|v| v.n).sum(),
+        )
+    };
+    let after = |j: &Inst3| -> Vec<u64> {
+        match kind {
+            Kind3::ModelExchange => {
+                assert_eq!(j.update_discrete_states().0, OK, "{case}");
+                assert_eq!(j.call(api.enter_continuous_time_mode), OK, "{case}");
+                assert_eq!(j.set_time(0.001), OK, "{case}");
+            }
+            Kind3::CoSimulation { event_mode: true } => {
+                assert_eq!(j.update_discrete_states().0, OK, "{case}");
+                assert_eq!(j.call(api.enter_step_mode), OK, "{case}");
+                assert_eq!(j.do_step(0.0, 0.01).0, OK, "{case}");
+            }
+            _ => assert_eq!(j.do_step(0.01, 0.01).0, OK, "{case}: not usable after"),
+        }
+        let (st, v) = j.get_float64(&outs, n);
+        assert_eq!(st, OK, "{case}");
+        v.iter().map(|x| x.to_bits()).collect()
+    };
+    assert_eq!(
+        after(&i),
+        after(&twin),
+        "{case}: the bad call changed something"
+    );
+    (Some(s), messages)
+}
+
 fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
     if case.starts_with("me-") {
         return run_me(case, then);
+    }
+    if case.starts_with("fmi3-") {
+        return run_fmi3(case, then);
     }
     if matches!(case, "refused-tunable-clog" | "oversized-string") {
         assert!(then.starts_with("no effect"), "{case}");
