@@ -1,6 +1,7 @@
 //! What one 0.01 s doStep costs through the glue (the safe `Instance` API the C ABI wraps)
 //! against the model's own step, for ClogContact (a few arithmetic operations: the glue's
-//! floor) and LeachateRobot on the paper line: median of 7 runs of 4000 steps each.
+//! floor) and LeachateRobot on the paper line: median of 7 runs of 4000 steps each; and the
+//! part of it the robot's end-of-step derivative takes.
 //! `cargo run --release -p integration-tests --example step_cost`
 use clog_contact::ClogContact;
 use fmu_src::{describe, FmuModel, Instance, Status};
@@ -51,5 +52,25 @@ fn main() {
         "LeachateRobot paper run: {robot:.2} ms through the glue, {native:.2} ms the simulator alone \
          (glue {:.2} µs a step)",
         (robot - native) / 4.0
+    );
+    // part of the glue's share: the model's end-of-step derivative (the der(x.*) locals,
+    // computed in every doStep so that the finiteness check covers them)
+    let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).expect("init");
+    for k in 0..400 {
+        sim.step(k as f64 * 0.01, 0.01, &m.inputs).expect("step");
+    }
+    let derivative = median_ms(|| {
+        let t0 = Instant::now();
+        let mut acc = 0.0;
+        for _ in 0..4000 {
+            acc += std::hint::black_box(sim.derivative_now(&m.inputs))[0];
+        }
+        std::hint::black_box(acc);
+        t0.elapsed().as_secs_f64() * 1e3
+    });
+    println!(
+        "  of which the end-of-step derivative: {:.2} µs a step ({:.1} % of a doStep through the glue)",
+        derivative / 4.0,
+        100.0 * derivative / robot
     );
 }
