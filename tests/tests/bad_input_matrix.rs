@@ -203,7 +203,9 @@ fn run_fmi3(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
     }
     let kind = match case {
         "fmi3-step-in-event-mode" => Kind3::CoSimulation { event_mode: true },
-        "fmi3-me-set-time-in-event-mode" | "fmi3-me-do-step" => Kind3::ModelExchange,
+        "fmi3-me-set-time-in-event-mode" | "fmi3-me-do-step" | "fmi3-me-null-states" => {
+            Kind3::ModelExchange
+        }
         _ => cs,
     };
     let start = |kind: Kind3| {
@@ -244,6 +246,10 @@ fn run_fmi3(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
         "fmi3-step-in-event-mode" => i.do_step(0.0, 0.01).0,
         "fmi3-me-set-time-in-event-mode" => i.set_time(0.5),
         "fmi3-me-do-step" => i.do_step(0.0, 0.01).0,
+        // SAFETY: a live instance; the NULL array with a count is what is refused.
+        "fmi3-me-null-states" => unsafe {
+            (api.get_continuous_states)(i.c, std::ptr::null_mut(), f.u.md.states)
+        },
         other => panic!("no FMI 3.0 case '{other}'"),
     };
     let messages = msgs(&i);

@@ -1,6 +1,7 @@
 //! Model Exchange: the modes, time and states, derivatives, event indicators, nominals.
 use super::*;
 use crate::error::GlueError;
+use crate::instance::Standard;
 
 fn flag(b: bool) -> fmi2Boolean {
     if b {
@@ -100,7 +101,11 @@ pub unsafe fn set_continuous_states<M: FmuModel>(
     // SAFETY: forwarded contract; the slice is built only for nx > 0 and a non-NULL pointer.
     unsafe {
         guard::<M>(c, "fmi2SetContinuousStates", |inst| {
-            match array_args(inst, Fmi2Fn::SetContinuousStates, nx, &[("x", x.is_null())]) {
+            let arg = match inst.standard() {
+                Standard::Fmi2 => "x",
+                Standard::Fmi3 => "continuousStates",
+            };
+            match array_args(inst, Fmi2Fn::SetContinuousStates, nx, &[(arg, x.is_null())]) {
                 Err(s) => s,
                 Ok(false) => inst.set_continuous_states(&[]),
                 Ok(true) => inst.set_continuous_states(std::slice::from_raw_parts(x, nx)),
@@ -112,7 +117,7 @@ pub unsafe fn set_continuous_states<M: FmuModel>(
 /// The Model Exchange array getters: checks, then the instance fills a scratch vector
 /// that is copied out only on success.
 macro_rules! me_getter {
-    ($fn:ident, $f:ident, $arg:literal, $method:ident) => {
+    ($fn:ident, $f:ident, $arg:literal, $arg3:literal, $method:ident) => {
         /// # Safety
         /// FMI 2.0 contract: the array holds `n` values when `n > 0`.
         pub unsafe fn $fn<M: FmuModel>(
@@ -124,7 +129,12 @@ macro_rules! me_getter {
             // pointer.
             unsafe {
                 guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
-                    let any = match array_args(inst, Fmi2Fn::$f, n, &[($arg, out.is_null())]) {
+                    // the argument as the instance's standard names it
+                    let arg = match inst.standard() {
+                        Standard::Fmi2 => $arg,
+                        Standard::Fmi3 => $arg3,
+                    };
+                    let any = match array_args(inst, Fmi2Fn::$f, n, &[(arg, out.is_null())]) {
                         Err(s) => return s,
                         Ok(any) => any,
                     };
@@ -144,11 +154,13 @@ me_getter!(
     get_derivatives,
     GetDerivatives,
     "derivatives",
+    "derivatives",
     get_derivatives
 );
 me_getter!(
     get_event_indicators,
     GetEventIndicators,
+    "eventIndicators",
     "eventIndicators",
     get_event_indicators
 );
@@ -156,11 +168,13 @@ me_getter!(
     get_continuous_states,
     GetContinuousStates,
     "x",
+    "continuousStates",
     get_continuous_states
 );
 me_getter!(
     get_nominals_of_continuous_states,
     GetNominalsOfContinuousStates,
     "x_nominal",
+    "nominals",
     get_nominals
 );
