@@ -22,6 +22,23 @@ pub const DISCARD: Status = 2;
 pub const ERROR: Status = 3;
 pub const FATAL: Status = 4;
 
+/// Extracts the FMU archive `fmu` into a new temporary directory; the directory and the
+/// text of its modelDescription.xml (FMI 2.0 and FMI 3.0 alike).
+pub fn unpack(fmu: &Path) -> Result<(tempfile::TempDir, String), String> {
+    let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let mut z = zip::ZipArchive::new(f)
+        .map_err(|e| format!("{}: not a zip archive: {e}", fmu.display()))?;
+    let dir = tempfile::Builder::new()
+        .prefix("fmu-check ")
+        .tempdir()
+        .map_err(|e| e.to_string())?;
+    z.extract(dir.path())
+        .map_err(|e| format!("{}: {e}", fmu.display()))?;
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        .map_err(|e| format!("modelDescription.xml: {e}"))?;
+    Ok((dir, xml))
+}
+
 /// An FMU unpacked into a temporary directory.
 pub struct Unpacked {
     pub dir: tempfile::TempDir,
@@ -31,17 +48,7 @@ pub struct Unpacked {
 impl Unpacked {
     /// Unpacks `fmu` and takes its Co-Simulation model identifier from its description.
     pub fn open(fmu: &Path) -> Result<Self, String> {
-        let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        let mut z = zip::ZipArchive::new(f)
-            .map_err(|e| format!("{}: not a zip archive: {e}", fmu.display()))?;
-        let dir = tempfile::Builder::new()
-            .prefix("fmu-check ")
-            .tempdir()
-            .map_err(|e| e.to_string())?;
-        z.extract(dir.path())
-            .map_err(|e| format!("{}: {e}", fmu.display()))?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-            .map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let (dir, xml) = unpack(fmu)?;
         let md = model_description::ModelDescription::from_xml(&xml)
             .map_err(|e| format!("modelDescription.xml does not parse: {e:?}"))?;
         Ok(Unpacked {

@@ -141,17 +141,7 @@ pub struct Unpacked3 {
 
 impl Unpacked3 {
     pub fn open(fmu: &Path) -> Result<Unpacked3, String> {
-        let f = std::fs::File::open(fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
-        let mut z = zip::ZipArchive::new(f)
-            .map_err(|e| format!("{}: not a zip archive: {e}", fmu.display()))?;
-        let dir = tempfile::Builder::new()
-            .prefix("fmu-check3 ")
-            .tempdir()
-            .map_err(|e| e.to_string())?;
-        z.extract(dir.path())
-            .map_err(|e| format!("{}: {e}", fmu.display()))?;
-        let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-            .map_err(|e| format!("modelDescription.xml: {e}"))?;
+        let (dir, xml) = crate::host::unpack(fmu)?;
         if !Description3::is_fmi3(&xml) {
             return Err("not an FMI 3.0 FMU (fmiVersion is not 3.x)".into());
         }
