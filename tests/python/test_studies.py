@@ -108,6 +108,49 @@ def test_the_coupled_system_as_an_ssp_runs_in_fmpy_and_libcosim(tmp_path):
     assert out["libcosim_peak"] >= p["breakthrough_force"]
 
 
+@pytest.fixture(scope="module")
+def coupled_at_10ms(tmp_path_factory):
+    """Both coupling styles at 0.01 s to 10 s in fmpy's SSP simulator and libcosim (both
+    Jacobi, reading the SSPs this project writes), and in the project's own masters."""
+    out = tmp_path_factory.mktemp("coupling")
+    runs = {}
+    for coupling in ("plain", "tlm"):
+        ssp = clog_coupling.write_ssp(out / f"{coupling}.ssp", stop=10.0, coupling=coupling)
+        runs[("fmpy", coupling)], _ = clog_coupling.fmpy_ssp_run(ssp, 10.0, 0.01)
+        runs[("libcosim", coupling)] = clog_coupling.libcosim_run(ssp, 10.0, 0.01)
+        for master in ("jacobi", "gauss-seidel"):
+            runs[(master, coupling)], _ = clog_coupling.coupled_run(stop=10.0, h=0.01, coupling=coupling,
+                                                                    master=master, series=True)
+    return runs
+
+
+@pytest.mark.parametrize("host", ["fmpy", "libcosim", "jacobi", "gauss-seidel"])
+def test_tlm_ports_couple_robot_and_clog_within_the_acceptance_at_10ms(coupled_at_10ms, host):
+    tlm, plain = coupled_at_10ms[(host, "tlm")], coupled_at_10ms[(host, "plain")]
+    assert tlm is not None and plain is not None, "libcosimpy is in requirements.txt"
+    # peak within 2 % of the monolithic reference, breakthrough within one step, at most one
+    # contact loss, port energy drift below 1 % of the work done on the clog
+    assert clog_coupling.passes(tlm, 0.01), tlm
+    # the line only takes energy: the mean waves a zero-order hold exchanges are passive
+    assert 0.0 <= tlm["energy_drift_pct"] < 1.0, tlm
+    # the plain force/velocity exchange, measured beside it, is worse on every count
+    assert abs(plain["peak_error_pct"]) > abs(tlm["peak_error_pct"]), (plain, tlm)
+    assert abs(plain["breakthrough_error_steps"]) > abs(tlm["breakthrough_error_steps"]), (plain, tlm)
+
+
+def test_the_ssp_hosts_run_the_tlm_system_as_the_projects_jacobi_master_does(coupled_at_10ms):
+    # fmpy's SSP simulator and libcosim read the archive's connections and parameter
+    # bindings; both exchange Jacobi-style, so they run what our Jacobi loop runs (up to
+    # their first step, where fmpy's connectors still hold 0 for tlm.Zc, and fmpy's clock,
+    # a running sum of the step: 2e-8 s apart on the breakthrough)
+    ours = coupled_at_10ms[("jacobi", "tlm")]
+    for host in ("fmpy", "libcosim"):
+        theirs = coupled_at_10ms[(host, "tlm")]
+        assert theirs["breakthrough_s"] == pytest.approx(ours["breakthrough_s"], abs=1e-6), host
+        assert theirs["peak_N"] == pytest.approx(ours["peak_N"], rel=1e-9), host
+        assert theirs["energy_drift_pct"] == pytest.approx(ours["energy_drift_pct"], abs=1e-3), host
+
+
 def test_statistics_computed_on_the_worker_are_those_of_the_full_trace():
     case = [c for c in table8.cases(stop=20.0) if c["id"] == "B pulse/hydraulic/3"][0]
     full = {k: v for k, v in case.items() if k not in ("stats", "windows", "trace")}

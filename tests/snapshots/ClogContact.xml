@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{419d7cfd-4a7a-e163-0c27-1d4f723c11a7}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="ClogContact" guid="{a2d99f9c-cc43-3037-aadb-81e524b5689b}" description="Clog in a leachate-grid aperture as seen by the drill: spring-damper contact that breaks through at a force limit, then slides with friction" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="ClogContact" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="ClogContact" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -26,6 +26,10 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+      <DisplayUnit name="kJ" factor="0.001"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -65,13 +69,22 @@
     <ScalarVariable name="label" valueReference="8" description="Free text naming the clog (reported in log messages)" causality="parameter" variability="fixed">
       <String start="clog"/>
     </ScalarVariable>
-    <ScalarVariable name="x_tip" valueReference="10" description="Drill-tip position along X" causality="input" variability="continuous">
+    <ScalarVariable name="impedance" valueReference="9" description="Characteristic impedance Z_c of the TLM port (0: no port; the force follows x_tip and v_tip)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="round_trip" valueReference="13" description="TLM port: communication steps a wave takes robot → clog → robot in the master, 2 for Jacobi (fmpy's SSP simulator, libcosim), 1 for Gauss-Seidel; the clog's own spring is stiffened by the line's static compliance round_trip·h/(2·Z_c), so that line and clog in series have the stiffness k (0: no correction)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="tlm.c" valueReference="12" description="TLM port: the wave arriving from the robot's end of the line (the robot's tlm.wave)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_tip" valueReference="10" description="Drill-tip position along X (with the TLM port: read at initialisation only, as the line's start)" causality="input" variability="continuous">
       <Real unit="m" displayUnit="mm" start="2.656"/>
     </ScalarVariable>
-    <ScalarVariable name="v_tip" valueReference="11" description="Drill-tip velocity along X" causality="input" variability="continuous">
+    <ScalarVariable name="v_tip" valueReference="11" description="Drill-tip velocity along X (not used with the TLM port)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="F_contact.x" valueReference="20" description="Force of the clog on the tool along X (negative: pushes the drill back)" causality="output" variability="continuous">
+    <ScalarVariable name="F_contact.x" valueReference="20" description="Force of the clog on the tool along X (negative: pushes the drill back); with the TLM port, at the line's end for the wave tlm.c" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="penetration" valueReference="21" description="Tip position past the clog face" causality="output" variability="continuous">
@@ -86,6 +99,18 @@
     <ScalarVariable name="breakthrough_time" valueReference="24" description="Time of the breakthrough (−1 before it)" causality="output" variability="discrete">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="tlm.wave" valueReference="26" description="TLM port: the wave sent back to the robot (its tlm.c), c − 2·Z_c·u with u the line end's mean velocity over the last step (0 at the start: the line at rest)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tlm.Zc" valueReference="27" description="TLM port: the impedance, for the robot's tlm.Zc" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_end" valueReference="28" description="TLM port: the clog's end of the line, where the clog meets the tool (x_tip at the start)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <ScalarVariable name="work" valueReference="29" description="Work done on the clog by the tool: without the port, the held force times v_tip·h per step; with it, exact at the line's end (the line's own energy is in its waves: docs/coupling.md)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
     <ScalarVariable name="z.touch" valueReference="30" description="Event indicator: penetration δ (contact begins or ends at 0)" causality="local" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
@@ -95,26 +120,34 @@
     <ScalarVariable name="z.breakthrough" valueReference="32" description="Event indicator: F_b − |F| while intact (the clog breaks at 0), 1 N once broken" causality="local" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point (Model Exchange: at the host's completed steps and events)" causality="output" variability="continuous">
+    <ScalarVariable name="peak_force" valueReference="25" description="Largest contact force magnitude seen at a communication point (with the TLM port: at any instant; Model Exchange: at the host's completed steps and events)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="11" dependencies="9 10"/>
-      <Unknown index="12" dependencies="9"/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
+      <Unknown index="14" dependencies="11 12 13"/>
+      <Unknown index="15" dependencies="12"/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="11" dependencies="1 2 3 9 10"/>
-      <Unknown index="12" dependencies="1 9"/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="19" dependencies="1 2 3 9 10"/>
+      <Unknown index="14" dependencies="1 2 3 9 11 12 13"/>
+      <Unknown index="15" dependencies="1 12"/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies="9"/>
+      <Unknown index="21" dependencies="12"/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="26" dependencies="1 2 3 12 13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{beff3c5d-8388-668e-da68-bfa47d98e447}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{108694df-f617-480e-92f0-e33f722c02e6}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="LeachateRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -64,6 +64,9 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
       <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -954,6 +957,12 @@
     <ScalarVariable name="temperature" valueReference="231" description="Structure temperature (joint stiffness drift)" causality="input" variability="continuous">
       <Real unit="K" displayUnit="degC" min="200" max="400" start="293.15"/>
     </ScalarVariable>
+    <ScalarVariable name="tlm.c" valueReference="240" description="Wave variable arriving at the tool's transmission-line (TLM) port from the line's other end: the port pushes back along −X with F = c + Z_c·v_tcp.x, computed at every internal step (0 with tlm.Zc = 0: no port)" causality="input" variability="continuous">
+      <Real unit="N" min="-1000000" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tlm.Zc" valueReference="241" description="Characteristic impedance Z_c of the TLM port's line (0: no port)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="0" max="100000000" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="tcp_velocity.x" valueReference="312" description="TCP velocity J(q)·q̇" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
@@ -962,6 +971,12 @@
     </ScalarVariable>
     <ScalarVariable name="tcp_velocity.z" valueReference="314" description="TCP velocity J(q)·q̇" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tlm.F" valueReference="316" description="Force of the TLM port on the tool, c + Z_c·tcp_velocity.x, pushing along −X (at the communication point)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tlm.wave" valueReference="317" description="Wave variable the TLM port sends to the line's other end (its tlm.c there): c + 2·Z_c·v with v the tool's mean velocity along X over the last step; before the first step and in Model Exchange Z_c·tcp_velocity.x, the wave of an unloaded line (couple TLM in Co-Simulation)" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="tcp.x" valueReference="300" description="Actual TCP position" causality="output" variability="continuous">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
@@ -1243,463 +1258,463 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="367"/>
+      <Real unit="rad/s" derivative="371"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="369"/>
+      <Real unit="rad/s" derivative="373"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="371"/>
+      <Real unit="rad/s" derivative="375"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="373"/>
+      <Real unit="rad/s" derivative="377"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="375"/>
+      <Real unit="rad/s" derivative="379"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="377"/>
+      <Real unit="rad/s2" derivative="381"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="379"/>
+      <Real unit="rad/s2" derivative="383"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="381"/>
+      <Real unit="rad/s2" derivative="385"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="383"/>
+      <Real unit="rad/s2" derivative="387"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="385"/>
+      <Real unit="rad/s2" derivative="389"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="387"/>
+      <Real unit="1/s" derivative="391"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="389"/>
+      <Real unit="Pa/s" derivative="393"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="391"/>
+      <Real unit="Pa/s" derivative="395"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="393"/>
+      <Real unit="rad/s2" derivative="397"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="395"/>
+      <Real unit="rad/s" derivative="399"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="397"/>
+      <Real derivative="401"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="399"/>
+      <Real unit="1/s" derivative="403"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="401"/>
+      <Real unit="Pa/s" derivative="405"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="403"/>
+      <Real unit="Pa/s" derivative="407"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="405"/>
+      <Real unit="rad/s2" derivative="409"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="407"/>
+      <Real unit="rad/s" derivative="411"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="409"/>
+      <Real derivative="413"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="411"/>
+      <Real unit="1/s" derivative="415"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="413"/>
+      <Real unit="Pa/s" derivative="417"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="415"/>
+      <Real unit="Pa/s" derivative="419"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="417"/>
+      <Real unit="rad/s2" derivative="421"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="419"/>
+      <Real unit="rad/s" derivative="423"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="421"/>
+      <Real derivative="425"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="423"/>
+      <Real unit="1/s" derivative="427"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="425"/>
+      <Real unit="Pa/s" derivative="429"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="427"/>
+      <Real unit="Pa/s" derivative="431"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="429"/>
+      <Real unit="rad/s2" derivative="433"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="431"/>
+      <Real unit="rad/s" derivative="435"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="433"/>
+      <Real derivative="437"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="435"/>
+      <Real unit="1/s" derivative="439"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="437"/>
+      <Real unit="Pa/s" derivative="441"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="439"/>
+      <Real unit="Pa/s" derivative="443"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="441"/>
+      <Real unit="rad/s2" derivative="445"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="443"/>
+      <Real unit="rad/s" derivative="447"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="445"/>
+      <Real derivative="449"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="447"/>
+      <Real unit="W" derivative="451"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="449"/>
+      <Real unit="W" derivative="453"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="451"/>
+      <Real unit="W" derivative="455"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="453"/>
+      <Real unit="W" derivative="457"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="455"/>
+      <Real unit="W" derivative="459"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="457"/>
+      <Real unit="W" derivative="461"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="459"/>
+      <Real unit="W" derivative="463"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="461"/>
+      <Real unit="W" derivative="465"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="463"/>
+      <Real unit="W" derivative="467"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="465"/>
+      <Real unit="W" derivative="469"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="467"/>
+      <Real unit="W" derivative="471"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="272" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="273" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="274" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="275" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="276" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="277" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="278" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="279" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="280" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="281" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="282" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="283" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="284" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="285" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="286" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="287" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="288" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="289" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="290" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="291" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="292" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="293" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="294" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="295" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="296" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="297" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="298" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="299" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="300" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="301" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="302" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="303" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="304" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="305" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="306" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="307" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="308" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="309" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="310" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="311" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="312" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="313" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="314" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="315" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="316" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="317" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="318" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="319" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="320" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="321" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="322" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="323" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="324" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="325" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="326" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="327" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="328" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="329" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="330" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="331" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="332" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="333" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="334" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="335" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="336" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="337" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="338" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="339" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="340" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="341" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
-      <Unknown index="342" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="343" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="344" dependencies="447"/>
-      <Unknown index="345" dependencies="449"/>
-      <Unknown index="346" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="347" dependencies="451"/>
-      <Unknown index="348" dependencies="453"/>
-      <Unknown index="349" dependencies="455"/>
-      <Unknown index="350" dependencies="457"/>
-      <Unknown index="351" dependencies="459"/>
-      <Unknown index="352" dependencies="461"/>
-      <Unknown index="353" dependencies="463"/>
-      <Unknown index="354" dependencies="465"/>
-      <Unknown index="355" dependencies="467"/>
-      <Unknown index="356" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="357" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="358" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="359" dependencies="367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="360" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467"/>
-      <Unknown index="361" dependencies=""/>
-      <Unknown index="362" dependencies=""/>
-      <Unknown index="363" dependencies=""/>
-      <Unknown index="364" dependencies=""/>
+      <Unknown index="274" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="275" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="276" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="277" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="278" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="279" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="280" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="281" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="282" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="283" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="284" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="285" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="286" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="287" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="288" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="289" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="290" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="291" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="292" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="293" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="294" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="295" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="296" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="297" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="298" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="299" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="300" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="301" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="302" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="303" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="304" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="305" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="306" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="307" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="308" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="309" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="310" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="311" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="312" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="313" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="314" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="315" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="316" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="317" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="318" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="319" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="320" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="321" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="322" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="323" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="324" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="325" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="326" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="327" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="328" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="329" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="330" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="331" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="332" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="333" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="334" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="335" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="336" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="337" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="338" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="339" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="340" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="341" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="342" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="343" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="344" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="345" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="346" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="347" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="348" dependencies="451"/>
+      <Unknown index="349" dependencies="453"/>
+      <Unknown index="350" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="351" dependencies="455"/>
+      <Unknown index="352" dependencies="457"/>
+      <Unknown index="353" dependencies="459"/>
+      <Unknown index="354" dependencies="461"/>
+      <Unknown index="355" dependencies="463"/>
+      <Unknown index="356" dependencies="465"/>
+      <Unknown index="357" dependencies="467"/>
+      <Unknown index="358" dependencies="469"/>
+      <Unknown index="359" dependencies="471"/>
+      <Unknown index="360" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="361" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="362" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="363" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="364" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471"/>
       <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271"/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="368" dependencies="377"/>
-      <Unknown index="370" dependencies="379"/>
       <Unknown index="372" dependencies="381"/>
       <Unknown index="374" dependencies="383"/>
       <Unknown index="376" dependencies="385"/>
-      <Unknown index="378" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 393 395 405 407 417 419 429 431 441 443"/>
-      <Unknown index="380" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 393 395 405 407 417 419 429 431 441 443"/>
-      <Unknown index="382" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 393 395 405 407 417 419 429 431 441 443"/>
-      <Unknown index="384" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 393 395 405 407 417 419 429 431 441 443"/>
-      <Unknown index="386" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 393 395 405 407 417 419 429 431 441 443"/>
-      <Unknown index="388" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="390" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="392" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="394" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="396" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="398" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 377 387 389 391 393 395 397"/>
-      <Unknown index="400" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="402" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="404" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="406" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="408" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="410" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 369 379 399 401 403 405 407 409"/>
-      <Unknown index="412" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="414" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="416" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="418" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="420" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="422" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 371 381 411 413 415 417 419 421"/>
-      <Unknown index="424" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="426" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="428" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="430" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="432" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="434" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 373 383 423 425 427 429 431 433"/>
-      <Unknown index="436" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="438" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="440" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="442" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="444" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="446" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 375 385 435 437 439 441 443 445"/>
-      <Unknown index="448" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="450" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="452" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="454" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="456" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="458" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="460" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="462" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="464" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="466" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
-      <Unknown index="468" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 367 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445"/>
+      <Unknown index="378" dependencies="387"/>
+      <Unknown index="380" dependencies="389"/>
+      <Unknown index="382" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
+      <Unknown index="384" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
+      <Unknown index="386" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
+      <Unknown index="388" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
+      <Unknown index="390" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
+      <Unknown index="392" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="394" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="396" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="398" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="400" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="402" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
+      <Unknown index="404" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="406" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="408" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="410" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="412" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="414" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
+      <Unknown index="416" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="418" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="420" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="422" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="424" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="426" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
+      <Unknown index="428" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="430" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="432" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="434" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="436" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="438" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
+      <Unknown index="440" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="442" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="444" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="446" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="448" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="450" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
+      <Unknown index="452" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="454" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="456" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="458" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="460" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="462" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="464" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="466" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="468" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="470" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="472" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="272"/>
-      <Unknown index="273"/>
       <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
@@ -1895,6 +1910,10 @@
       <Unknown index="466"/>
       <Unknown index="467"/>
       <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

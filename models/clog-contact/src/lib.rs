@@ -33,10 +33,26 @@ pub struct ClogContact {
     pub friction_velocity: f64,
     pub length: f64,
     pub label: String,
+    /// Characteristic impedance Z_c of the TLM port (N·s/m); 0: no port, the plain
+    /// x_tip/v_tip inputs.
+    pub impedance: f64,
+    /// Steps a wave takes robot → clog → robot in the host's master: 2 Jacobi, 1
+    /// Gauss-Seidel, 0 no correction of the line's compliance.
+    pub round_trip: i32,
     // inputs
     pub x: f64,
     pub v: f64,
+    /// The wave arriving at the port from the robot's end of the line (N).
+    pub wave_in: f64,
     // state
+    /// The clog's end of the TLM line (m): where the clog meets the tool with the port.
+    pub x_end: f64,
+    /// The wave the port sent over the last step (N).
+    pub wave_out: f64,
+    /// Work done on the clog by the tool (J).
+    pub work: f64,
+    /// The line's static compliance round_trip·h/(2·Z_c) at the last step (m/N).
+    pub line_compliance: f64,
     pub broken: bool,
     pub breakthroughs: i32,
     pub breakthrough_time: f64,
@@ -44,14 +60,118 @@ pub struct ClogContact {
     pub time: f64,
 }
 
+/// What the clog does at its end of a TLM line with the wave `c` arriving: how fast the end
+/// moves (m/s, +X into the clog) and the compression it carries (N, ≥ 0 while intact).
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// No force: the end moves with the wave alone, u = c/Z_c.
+    Free,
+    /// Intact spring-damper in contact: F = k·δ + d·u = c − Z_c·u.
+    Contact,
+    /// Broken, inside the clog: F = F_s·tanh(u/v_s) = c − Z_c·u, u constant.
+    Slide,
+}
+
 impl ClogContact {
-    /// Penetration of the tip into the clog (m), negative before contact.
+    /// The TLM port is on.
+    pub fn port(&self) -> bool {
+        self.impedance > 0.0
+    }
+
+    /// Where the clog meets the tool: the tip (plain coupling) or the line's end (TLM).
+    fn tip(&self) -> f64 {
+        if self.port() {
+            self.x_end
+        } else {
+            self.x
+        }
+    }
+
+    /// Penetration of the tip into the clog (m), negative before contact: with the TLM
+    /// port, the line end's and the line's compression F·C (the tool's, quasi-statically).
     pub fn penetration(&self) -> f64 {
-        self.x - self.x_clog
+        let d = self.end_penetration();
+        if self.port() {
+            d + self.contact_force().abs() * self.line_compliance
+        } else {
+            d
+        }
+    }
+
+    /// Penetration of the clog's end of the line (the tip without the port).
+    fn end_penetration(&self) -> f64 {
+        self.tip() - self.x_clog
+    }
+
+    /// The clog's own stiffness behind the line: k stiffened by the line's compliance C
+    /// (1/k_c = 1/k − C), so that line and clog in series have the stiffness k.
+    fn port_stiffness(&self) -> f64 {
+        1.0 / (1.0 / self.stiffness - self.line_compliance)
+    }
+
+    /// The phase at penetration `d` with the wave `c` held.
+    fn phase(&self, d: f64, c: f64) -> Phase {
+        let (k, z, dm) = (self.port_stiffness(), self.impedance, self.damping);
+        if !self.broken {
+            if (d > 0.0 && k * z * d + dm * c > 0.0) || (d == 0.0 && c > 0.0) {
+                Phase::Contact
+            } else {
+                Phase::Free
+            }
+        } else {
+            let u = self.slide_velocity(c);
+            if (d > 0.0 && d < self.length)
+                || (d == 0.0 && u > 0.0)
+                || (d == self.length && u < 0.0)
+            {
+                Phase::Slide
+            } else {
+                Phase::Free
+            }
+        }
+    }
+
+    /// The end's velocity while sliding: the root of Z_c·u + F_s·tanh(u/v_s) = c, increasing
+    /// in u, between (c − F_s)/Z_c and (c + F_s)/Z_c (bisection to the last bit).
+    fn slide_velocity(&self, c: f64) -> f64 {
+        let (z, fs, vs) = (self.impedance, self.friction_force, self.friction_velocity);
+        let g = |u: f64| z * u + fs * (u / vs).tanh() - c;
+        let (mut lo, mut hi) = ((c - fs) / z, (c + fs) / z);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if g(mid) > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// The end's velocity u and the compression F at penetration `d` in `phase` (c held).
+    fn port_state(&self, phase: Phase, d: f64, c: f64) -> (f64, f64) {
+        let (k, z, dm) = (self.port_stiffness(), self.impedance, self.damping);
+        match phase {
+            Phase::Free => (c / z, 0.0),
+            Phase::Contact => ((c - k * d) / (z + dm), (k * z * d + dm * c) / (z + dm)),
+            Phase::Slide => {
+                let u = self.slide_velocity(c);
+                (u, c - z * u)
+            }
+        }
     }
 
     /// Force on the tool along X (N) for the current inputs and latch.
     pub fn contact_force(&self) -> f64 {
+        if self.port() {
+            let d = self.end_penetration();
+            return -self
+                .port_state(self.phase(d, self.wave_in), d, self.wave_in)
+                .1;
+        }
         let d = self.penetration();
         if d <= 0.0 {
             return 0.0;
@@ -65,8 +185,29 @@ impl ClogContact {
         }
     }
 
-    /// (∂F/∂x_tip, ∂F/∂v_tip) of [`ClogContact::contact_force`] (N/m, N·s/m).
+    /// ∂F/∂tlm.c of [`ClogContact::contact_force`] with the TLM port (1).
+    pub fn contact_force_wave_partial(&self) -> f64 {
+        let d = self.end_penetration();
+        let (z, dm) = (self.impedance, self.damping);
+        match self.phase(d, self.wave_in) {
+            Phase::Free => 0.0,
+            Phase::Contact => -dm / (z + dm),
+            Phase::Slide => {
+                // F = c − Z_c·u(c), u'(c) = 1/(Z_c + F_s/v_s·sech²(u/v_s))
+                let u = self.slide_velocity(self.wave_in);
+                let th = (u / self.friction_velocity).tanh();
+                let slope = self.friction_force / self.friction_velocity * (1.0 - th * th);
+                -(1.0 - z / (z + slope))
+            }
+        }
+    }
+
+    /// (∂F/∂x_tip, ∂F/∂v_tip) of [`ClogContact::contact_force`] (N/m, N·s/m); zero with
+    /// the TLM port, where the force follows the line's end, not the inputs.
     pub fn contact_force_partials(&self) -> (f64, f64) {
+        if self.port() {
+            return (0.0, 0.0);
+        }
         let d = self.penetration();
         if d <= 0.0 {
             (0.0, 0.0)
@@ -104,20 +245,136 @@ impl ClogContact {
         let f = self.contact_force().abs();
         self.peak_force = self.peak_force.max(f);
         if !self.broken && f >= limit {
-            self.broken = true;
-            self.breakthroughs += 1;
-            self.breakthrough_time = self.time;
-            log.info(
-                "logContact",
-                format!(
-                    "{}: breakthrough at t = {} s, force {:.1} N, penetration {:.3} mm",
-                    self.label,
-                    self.time,
-                    f,
-                    self.penetration() * 1e3
-                ),
-            );
+            self.break_through(self.time, f, log);
         }
+    }
+
+    fn break_through(&mut self, time: f64, f: f64, log: &mut Log) {
+        self.broken = true;
+        self.breakthroughs += 1;
+        self.breakthrough_time = time;
+        log.info(
+            "logContact",
+            format!(
+                "{}: breakthrough at t = {} s, force {:.1} N, penetration {:.3} mm",
+                self.label,
+                time,
+                f,
+                self.penetration() * 1e3
+            ),
+        );
+    }
+
+    /// One communication step at the clog's end of the TLM line, the arriving wave c held:
+    /// the end's motion is exact piece by piece (linear while free or sliding, an
+    /// exponential approach to δ = c/k in contact), and the clog breaks at the instant the
+    /// force reaches F_b inside the step. The wave sent back is the step's mean,
+    /// c − 2·Z_c·Δx/h.
+    fn step_port(&mut self, t: f64, h: f64, log: &mut Log) -> Result<(), ModelError> {
+        let c = self.wave_in;
+        self.line_compliance = f64::from(self.round_trip) * h / (2.0 * self.impedance);
+        if self.line_compliance * self.stiffness >= 0.5 {
+            return Err(ModelError::Invalid(format!(
+                "{}: the TLM line (impedance {} N.s/m, compliance {:.3e} m/N at the step {h} s, round trip {}) is at least half as soft as the clog (stiffness {} N/m): raise the impedance above {} N.s/m or shorten the step",
+                self.label,
+                self.impedance,
+                self.line_compliance,
+                self.round_trip,
+                self.stiffness,
+                f64::from(self.round_trip) * h * self.stiffness
+            )));
+        }
+        let (k, z, dm, fb, len) = (
+            self.port_stiffness(),
+            self.impedance,
+            self.damping,
+            self.breakthrough_force,
+            self.length,
+        );
+        let x0 = self.x_end;
+        let mut d = self.end_penetration();
+        let mut s = 0.0;
+        let mut pieces = 0;
+        // set where the force fell to zero: the next piece is free whatever round-off says
+        let mut separated = false;
+        while s < h {
+            pieces += 1;
+            if pieces > 16 {
+                return Err(ModelError::Failed(format!(
+                    "{}: the contact switched phase more than 16 times in the step from t = {t} s",
+                    self.label
+                )));
+            }
+            let rest = h - s;
+            let phase = if separated {
+                Phase::Free
+            } else {
+                self.phase(d, c)
+            };
+            let (u, f0) = self.port_state(phase, d, c);
+            self.peak_force = self.peak_force.max(f0.abs());
+            // the piece: its length, the penetration at its end, a breakthrough at its end
+            let (dt, d1, breaks, sep) = match phase {
+                Phase::Free | Phase::Slide => {
+                    // linear; boundaries: the face from outside, the clog's end (broken)
+                    let slide = phase == Phase::Slide;
+                    let b = if (u > 0.0 && d < 0.0) || (u < 0.0 && slide) {
+                        Some(0.0)
+                    } else if (u > 0.0 && slide) || (u < 0.0 && self.broken && d > len) {
+                        Some(len)
+                    } else {
+                        None
+                    };
+                    match b.map(|b| (b, (b - d) / u)).filter(|(_, st)| *st < rest) {
+                        Some((b, st)) => (st, b, false, false),
+                        None => (rest, d + u * rest, false, separated),
+                    }
+                }
+                Phase::Contact => {
+                    let (d_inf, tau) = (c / k, (z + dm) / k);
+                    let d_break = (fb * (z + dm) - dm * c) / (k * z);
+                    let d_sep = -dm * c / (k * z);
+                    let target = if d >= d_break {
+                        Some((d, true))
+                    } else if d_inf > d_break {
+                        Some((d_break, true))
+                    } else if c < 0.0 && d_inf < d_sep && d > d_sep {
+                        Some((d_sep, false))
+                    } else {
+                        None
+                    };
+                    let hit = target
+                        .map(|(b, br)| (b, br, (tau * ((d - d_inf) / (b - d_inf)).ln()).max(0.0)))
+                        .filter(|(_, _, st)| *st < rest);
+                    match hit {
+                        Some((b, br, st)) => (st, b, br, !br),
+                        None => (
+                            rest,
+                            d_inf + (d - d_inf) * (-rest / tau).exp(),
+                            false,
+                            false,
+                        ),
+                    }
+                }
+            };
+            let f1 = self.port_state(phase, d1, c).1;
+            self.work += match phase {
+                Phase::Free => 0.0,
+                Phase::Slide => f0 * u * dt,
+                // ∫F dδ with F = (k·Z_c·δ + d·c)/(Z_c + d)
+                Phase::Contact => (0.5 * k * z * (d1 * d1 - d * d) + dm * c * (d1 - d)) / (z + dm),
+            };
+            self.peak_force = self.peak_force.max(f1.abs());
+            d = d1;
+            self.x_end = self.x_clog + d;
+            s = if dt >= rest { h } else { s + dt };
+            separated = sep;
+            if breaks {
+                self.break_through(t + s, f1.abs(), log);
+            }
+        }
+        self.wave_out = c - 2.0 * z * (self.x_end - x0) / h;
+        Ok(())
     }
 
     fn check(&self) -> Result<(), ModelError> {
@@ -137,6 +394,20 @@ impl ClogContact {
                 });
             }
         }
+        if !(0..=2).contains(&self.round_trip) {
+            return Err(ModelError::Invalid(format!(
+                "round_trip {} is not 0, 1 or 2",
+                self.round_trip
+            )));
+        }
+        if self.impedance < 0.0 {
+            return Err(ModelError::OutOfRange {
+                name: "impedance".into(),
+                value: self.impedance,
+                min: 0.0,
+                max: f64::INFINITY,
+            });
+        }
         if self.friction_force > self.breakthrough_force {
             return Err(ModelError::Invalid(format!(
                 "friction_force {} N exceeds breakthrough_force {} N: the clog would hold more after breaking than before",
@@ -149,6 +420,7 @@ impl ClogContact {
 
 pub const VR_X: u32 = 10;
 pub const VR_V: u32 = 11;
+pub const VR_C: u32 = 12;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "ClogContact",
@@ -209,22 +481,39 @@ fn table() -> VariableTable<ClogContact> {
             .set_string(|m, s| m.label = s)
             .fixed()
             .describe("Free text naming the clog (reported in log messages)"),
+        V::real(9, "impedance", |m| m.impedance)
+            .set_real(|m, x| m.impedance = x)
+            .fixed()
+            .unit("N.s/m")
+            .min(0.0)
+            .describe("Characteristic impedance Z_c of the TLM port (0: no port; the force follows x_tip and v_tip)"),
+        V::integer(13, "round_trip", |m| m.round_trip)
+            .set_integer(|m, x| m.round_trip = x)
+            .fixed()
+            .min(0.0)
+            .max(2.0)
+            .describe("TLM port: communication steps a wave takes robot → clog → robot in the master, 2 for Jacobi (fmpy's SSP simulator, libcosim), 1 for Gauss-Seidel; the clog's own spring is stiffened by the line's static compliance round_trip·h/(2·Z_c), so that line and clog in series have the stiffness k (0: no correction)"),
+        V::real(VR_C, "tlm.c", |m| m.wave_in)
+            .set_real(|m, x| m.wave_in = x)
+            .input()
+            .unit("N")
+            .describe("TLM port: the wave arriving from the robot's end of the line (the robot's tlm.wave)"),
         V::real(VR_X, "x_tip", |m| m.x)
             .set_real(|m, x| m.x = x)
             .input()
             .units("m", "mm")
-            .describe("Drill-tip position along X"),
+            .describe("Drill-tip position along X (with the TLM port: read at initialisation only, as the line's start)"),
         V::real(VR_V, "v_tip", |m| m.v)
             .set_real(|m, x| m.v = x)
             .input()
             .units("m/s", "mm/s")
-            .describe("Drill-tip velocity along X"),
+            .describe("Drill-tip velocity along X (not used with the TLM port)"),
         V::real(20, "F_contact.x", |m| m.contact_force())
             .output()
             .unit("N")
-            .feedthrough(&[VR_X, VR_V])
-            .initial_depends_on(&[1, 2, 3, VR_X, VR_V])
-            .describe("Force of the clog on the tool along X (negative: pushes the drill back)"),
+            .feedthrough(&[VR_X, VR_V, VR_C])
+            .initial_depends_on(&[1, 2, 3, 9, VR_X, VR_V, VR_C])
+            .describe("Force of the clog on the tool along X (negative: pushes the drill back); with the TLM port, at the line's end for the wave tlm.c"),
         V::real(21, "penetration", |m| m.penetration())
             .output()
             .units("m", "mm")
@@ -245,6 +534,26 @@ fn table() -> VariableTable<ClogContact> {
             .unit("s")
             .initial_depends_on(&[])
             .describe("Time of the breakthrough (−1 before it)"),
+        V::real(26, "tlm.wave", |m| m.wave_out)
+            .output()
+            .unit("N")
+            .initial_depends_on(&[])
+            .describe("TLM port: the wave sent back to the robot (its tlm.c), c − 2·Z_c·u with u the line end's mean velocity over the last step (0 at the start: the line at rest)"),
+        V::real(27, "tlm.Zc", |m| m.impedance)
+            .output()
+            .unit("N.s/m")
+            .initial_depends_on(&[9])
+            .describe("TLM port: the impedance, for the robot's tlm.Zc"),
+        V::real(28, "x_end", |m| m.x_end)
+            .output()
+            .units("m", "mm")
+            .initial_depends_on(&[VR_X])
+            .describe("TLM port: the clog's end of the line, where the clog meets the tool (x_tip at the start)"),
+        V::real(29, "work", |m| m.work)
+            .output()
+            .unit("J")
+            .initial_depends_on(&[])
+            .describe("Work done on the clog by the tool: without the port, the held force times v_tip·h per step; with it, exact at the line's end (the line's own energy is in its waves: docs/coupling.md)"),
         V::real(30, "z.touch", |m| m.indicators()[0])
             .local()
             .units("m", "mm")
@@ -265,7 +574,7 @@ fn table() -> VariableTable<ClogContact> {
             .output()
             .unit("N")
             .initial_depends_on(&[1, 2, 3, VR_X, VR_V])
-            .describe("Largest contact force magnitude seen at a communication point (Model Exchange: at the host's completed steps and events)"),
+.describe("Largest contact force magnitude seen at a communication point (with the TLM port: at any instant; Model Exchange: at the host's completed steps and events)"),
     ];
     VariableTable::new(vars).expect("ClogContact variable table")
 }
@@ -294,8 +603,15 @@ impl FmuModel for ClogContact {
             friction_velocity: 1e-3,
             length: 0.05,
             label: "clog".into(),
+            impedance: 0.0,
+            round_trip: 2,
             x: 2.656,
             v: 0.0,
+            wave_in: 0.0,
+            x_end: 2.656,
+            wave_out: 0.0,
+            work: 0.0,
+            line_compliance: 0.0,
             broken: false,
             breakthroughs: 0,
             breakthrough_time: -1.0,
@@ -307,6 +623,11 @@ impl FmuModel for ClogContact {
     fn initialize(&mut self, start_time: f64, _log: &mut Log) -> Result<(), ModelError> {
         self.check()?;
         self.time = start_time;
+        // the line starts at the tip, at rest and unloaded
+        self.x_end = self.x;
+        self.wave_out = 0.0;
+        self.work = 0.0;
+        self.line_compliance = 0.0;
         self.peak_force = self.contact_force().abs();
         Ok(())
     }
@@ -366,6 +687,11 @@ impl FmuModel for ClogContact {
 
     fn directional_derivative(&self, unknown: u32, known: u32) -> Option<f64> {
         match (unknown, known) {
+            (20, VR_C) => Some(if self.port() {
+                self.contact_force_wave_partial()
+            } else {
+                0.0
+            }),
             (20, VR_X) => Some(self.contact_force_partials().0),
             (20, VR_V) => Some(self.contact_force_partials().1),
             (21, VR_X) => Some(1.0),
@@ -374,6 +700,13 @@ impl FmuModel for ClogContact {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
+        if self.port() {
+            self.step_port(t, h, log)?;
+            self.time = t + h;
+            return Ok(StepEnd::Continue);
+        }
+        // the force for the inputs the host holds over the step, times the tip's travel
+        self.work += -self.contact_force() * self.v * h;
         self.time = t + h;
         self.latch(self.breakthrough_force, log);
         Ok(StepEnd::Continue)
@@ -389,6 +722,12 @@ impl FmuModel for ClogContact {
     }
 
     fn evaluate(&mut self, t: f64, _log: &mut Log) -> Result<(), ModelError> {
+        if self.port() {
+            return Err(ModelError::Invalid(format!(
+                "{}: the TLM port (impedance = {} N.s/m) needs Co-Simulation, where the clog integrates its end of the line; in Model Exchange the host's solver couples the contact directly: set impedance = 0",
+                self.label, self.impedance
+            )));
+        }
         self.time = t;
         Ok(())
     }
@@ -493,5 +832,172 @@ mod tests {
         m.friction_force = 500.0;
         let e = m.initialize(0.0, &mut Log::default()).unwrap_err();
         assert!(e.to_string().contains("friction_force"));
+    }
+
+    /// A clog with its TLM port on, the line starting at `x0`.
+    fn with_port(z: f64, round_trip: i32, x0: f64) -> ClogContact {
+        let mut m = ClogContact::new();
+        m.impedance = z;
+        m.round_trip = round_trip;
+        m.x = x0;
+        m.initialize(0.0, &mut Log::default()).unwrap();
+        m
+    }
+
+    #[test]
+    fn the_line_end_moves_as_an_independent_integration_of_its_law_says() {
+        // one step with a wave that presses hard: the end enters the clog, the force rises
+        // through F_b inside the step, the clog breaks there and slides on. Reference: the
+        // end's law c − Z_c·u = F(δ, u) solved for u and integrated by RK4 at 1 µs, the
+        // crossing located between two of its steps
+        let (z, h, c) = (2e4, 0.02, 2000.0);
+        let mut m = with_port(z, 0, 2.70 - 0.2e-3);
+        m.x_clog = 2.70;
+        m.wave_in = c;
+        let (k, d, fb) = (m.stiffness, m.damping, m.breakthrough_force);
+        let u_of = |delta: f64| -> f64 {
+            if delta <= 0.0 {
+                c / z
+            } else {
+                (c - k * delta) / (z + d)
+            }
+        };
+        let (mut delta, mut t, dt) = (-0.2e-3, 0.0, 1e-6);
+        let force = |delta: f64| {
+            if delta > 0.0 {
+                k * delta + d * u_of(delta)
+            } else {
+                0.0
+            }
+        };
+        while force(delta) < fb {
+            let k1 = u_of(delta);
+            let k2 = u_of(delta + 0.5 * dt * k1);
+            let k3 = u_of(delta + 0.5 * dt * k2);
+            let k4 = u_of(delta + dt * k3);
+            delta += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+            t += dt;
+        }
+        let mut log = Log::default();
+        m.do_step(0.0, h, &mut log).unwrap();
+        assert!(m.broken && m.breakthroughs == 1);
+        assert!(
+            (m.breakthrough_time - t).abs() < 2e-6,
+            "{} vs {t}",
+            m.breakthrough_time
+        );
+        assert!(m.breakthrough_time > 0.0 && m.breakthrough_time < h);
+        assert!((m.peak_force - fb).abs() < 1e-9 * fb, "{}", m.peak_force);
+        // then sliding: the friction force against c − Z_c·u, inside the clog
+        let f = -m.contact_force();
+        assert!(f > 0.0 && f <= m.friction_force, "{f}");
+        let u = m.slide_velocity(c);
+        assert!((c - z * u - f).abs() < 1e-9 * c);
+        // the wave sent back is the step's mean: c − 2·Z_c·Δx/h
+        let dx = m.x_end - (2.70 - 0.2e-3);
+        assert!((m.wave_out - (c - 2.0 * z * dx / h)).abs() < 1e-9 * c);
+    }
+
+    #[test]
+    fn a_velocity_source_through_the_line_breaks_the_clog_where_a_rigid_tool_would() {
+        // the other end of the line driven at V (a rigid tool on an ideal motion), a Jacobi
+        // exchange of the waves every h: against the rigid contact's F = k·V·(t − t_touch)
+        // + d·V the clog breaks within one step of its time, at exactly F_b, having never
+        // lost the contact; the source's work, the clog's and the line's own energy balance
+        // to well below 1 %, and the line takes energy (passive), never gives it
+        for (h, z) in [(0.01, 1e4), (0.001, 1e4), (0.01, 5e3)] {
+            let v = 3e-3;
+            let x0 = 2.70 - 0.1;
+            let mut m = with_port(z, 2, x0);
+            m.x_clog = 2.70;
+            let (k, d, fb) = (m.stiffness, m.damping, m.breakthrough_force);
+            let t_touch = 0.1 / v;
+            let t_break = t_touch + (fb - d * v) / (k * v);
+            let mut log = Log::default();
+            let mut w_src = 0.0; // the wave out of the source's end
+            let (mut w_source_work, mut touched, mut lost) = (0.0, false, 0);
+            let (mut w0, mut drift) = (0.0, 0.0);
+            let n = ((t_break + 0.5) / h) as usize;
+            for i in 0..n {
+                let t = i as f64 * h;
+                let c_clog = w_src;
+                let w_clog = m.wave_out;
+                // Jacobi: both ends step on the other's wave of the last step
+                m.wave_in = c_clog;
+                let c_src = w_clog;
+                let f_src = c_src + z * v;
+                m.do_step(t, h, &mut log).unwrap();
+                w_source_work += f_src * v * h;
+                w_src = c_src + 2.0 * z * v;
+                let f = -m.contact_force();
+                if !m.broken {
+                    if f > 0.0 {
+                        touched = true;
+                    } else if touched {
+                        lost += 1;
+                    }
+                    // the line's energy: both waves in flight, h·w²/(4·Z_c) each
+                    let e_line = h * (w_src * w_src + m.wave_out * m.wave_out) / (4.0 * z);
+                    let balance = w_source_work - m.work - e_line;
+                    if !touched {
+                        w0 = balance;
+                    } else {
+                        drift = balance - w0;
+                        assert!(drift >= -1e-12, "h {h}, Z_c {z}: the line gave {drift} J");
+                    }
+                }
+            }
+            assert_eq!(m.breakthroughs, 1, "h {h}, Z_c {z}");
+            assert_eq!(lost, 0, "h {h}, Z_c {z}");
+            // over the whole episode, up to the last point before the breakthrough
+            assert!(
+                drift < 0.01 * fb * fb / (2.0 * k),
+                "h {h}, Z_c {z}: drift {drift} J"
+            );
+            assert!(
+                (m.breakthrough_time - t_break).abs() <= h,
+                "h {h}, Z_c {z}: {} vs {t_break}",
+                m.breakthrough_time
+            );
+            assert!((m.peak_force - fb).abs() < 1e-9 * fb, "{}", m.peak_force);
+        }
+    }
+
+    #[test]
+    fn the_wave_partial_matches_finite_differences_in_every_phase() {
+        for (x_end, broken) in [(2.70 + 0.4e-3, false), (2.70 + 2e-3, true), (2.69, false)] {
+            let mut m = with_port(1e4, 2, 2.69);
+            m.x_clog = 2.70;
+            m.x_end = x_end;
+            m.broken = broken;
+            m.line_compliance = 0.01 / 1e4;
+            m.wave_in = 90.0;
+            let an = m.contact_force_wave_partial();
+            let eps = 1e-4;
+            let f = |c: f64| {
+                let mut n = m.clone();
+                n.wave_in = c;
+                n.contact_force()
+            };
+            let fd = (f(90.0 + eps) - f(90.0 - eps)) / (2.0 * eps);
+            assert!(
+                (an - fd).abs() < 1e-6,
+                "δ {x_end}, broken {broken}: {an} vs {fd}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_port_is_refused_in_model_exchange_and_below_the_clogs_stiffness() {
+        let mut m = with_port(1e4, 2, 2.6);
+        let e = m.evaluate(0.0, &mut Log::default()).unwrap_err();
+        assert!(e.to_string().contains("Co-Simulation"), "{e}");
+        // a line softer than half the clog at this step: named, with the impedance to use
+        let mut m = with_port(1e3, 2, 2.6);
+        let e = m.do_step(0.0, 0.01, &mut Log::default()).unwrap_err();
+        assert!(
+            e.to_string().contains("raise the impedance above 4000"),
+            "{e}"
+        );
     }
 }

@@ -21,6 +21,11 @@ pub struct LeachateRobot {
     /// of each doStep in Co-Simulation; derived data, rebuilt after a restore.
     #[serde(skip)]
     pub derivative: Option<crate::plant::Y>,
+    /// The TLM port's wave variable over the last doStep, c + 2·Z_c·Δx/h (Δx/h: the tool's
+    /// mean velocity along X); `None` before the first step and in Model Exchange, where
+    /// the wave is Z_c·v at the current state.
+    #[serde(default)]
+    pub port_wave: Option<f64>,
 }
 
 /// Value references of the continuous states `x.…` (Model Exchange) and their derivatives.
@@ -63,8 +68,8 @@ pub fn state_names() -> Vec<(String, Option<&'static str>, Option<&'static str>)
 }
 
 /// The inputs' value references (every one a known of Model Exchange).
-const INPUT_VRS: [u32; 13] = [
-    200, 201, 202, 210, 211, 212, 213, 214, 220, 221, 222, 230, 231,
+const INPUT_VRS: [u32; 15] = [
+    200, 201, 202, 210, 211, 212, 213, 214, 220, 221, 222, 230, 231, 240, 241,
 ];
 
 /// Which states and inputs derivative `i` depends on (ModelStructure/Derivatives): a
@@ -123,6 +128,13 @@ impl LeachateRobot {
             (None, None) => 0.0,
         }
     }
+    /// The TLM port's outgoing wave ([`LeachateRobot::port_wave`]); before the first step
+    /// (and in Model Exchange) that of an unloaded line, Z_c·v: no feedthrough from c, so a
+    /// master meets no algebraic loop at initialisation.
+    fn port_wave(&self) -> f64 {
+        self.port_wave
+            .unwrap_or_else(|| self.inputs.port_zc * self.out().tcp_velocity.x)
+    }
     fn out(&self) -> &Outputs {
         static NONE: Outputs = Outputs::ZERO;
         self.sim.as_ref().map_or(&NONE, |s| &s.out)
@@ -167,6 +179,9 @@ fn default_inputs() -> Inputs {
         temperature: 293.15,
         q_target: inverse(&model, &b).expect("B is reachable"),
         tcp_target: b,
+        port_c: 0.0,
+        port_zc: 0.0,
+        port_v: 0.0,
     }
 }
 
@@ -273,6 +288,22 @@ fn table() -> VariableTable<LeachateRobot> {
             .describe("TCP velocity J(q)·q̇"),
         );
     }
+    v.push(
+        V::real(316, "tlm.F", |m| {
+            m.inputs.port_force(m.out().tcp_velocity.x)
+        })
+        .output()
+        .unit("N")
+        .feedthrough(&[240, 241])
+        .describe("Force of the TLM port on the tool, c + Z_c·tcp_velocity.x, pushing along −X (at the communication point)"),
+    );
+    v.push(
+        V::real(317, "tlm.wave", |m| m.port_wave())
+            .output()
+            .unit("N")
+            .feedthrough(&[241])
+            .describe("Wave variable the TLM port sends to the line's other end (its tlm.c there): c + 2·Z_c·v with v the tool's mean velocity along X over the last step; before the first step and in Model Exchange Z_c·tcp_velocity.x, the wave of an unloaded line (couple TLM in Co-Simulation)"),
+    );
     for (name, base, f, desc) in outs {
         for (k, xyz) in XYZ.iter().enumerate() {
             v.push(
@@ -616,6 +647,7 @@ impl FmuModel for LeachateRobot {
             sim: None,
             experiment_tolerance: None,
             derivative: None,
+            port_wave: None,
         }
     }
 
@@ -643,6 +675,7 @@ impl FmuModel for LeachateRobot {
         }
         self.derivative = Some(sim.derivative_now(&self.inputs));
         self.sim = Some(sim);
+        self.port_wave = None;
         Ok(())
     }
 
@@ -689,10 +722,15 @@ impl FmuModel for LeachateRobot {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
-        let inputs = self.inputs;
+        let mut inputs = self.inputs;
         let Some(sim) = self.sim.as_mut() else {
             return Err(ModelError::Fatal("doStep before initialisation".into()));
         };
+        let x0 = sim.out.tcp.x;
+        if inputs.port_on() {
+            // the compensator feeds the port force at the step's start forward
+            inputs.port_v = sim.out.tcp_velocity.x;
+        }
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
@@ -735,6 +773,9 @@ impl FmuModel for LeachateRobot {
             log.warn(w);
         }
         self.derivative = Some(sim.derivative_now(&inputs));
+        self.port_wave = inputs
+            .port_on()
+            .then(|| inputs.port_c + 2.0 * inputs.port_zc * (sim.out.tcp.x - x0) / h);
         Ok(StepEnd::Continue)
     }
 
@@ -863,7 +904,9 @@ impl FmuModel for LeachateRobot {
                 && s.stored0.is_finite()
                 && s.input_work.is_finite()
                 && fin(s.k_used.as_slice())
-                && s.integrator.h_next.is_none_or(f64::is_finite),
+                && s.integrator.h_next.is_none_or(f64::is_finite)
+                && self.inputs.port_force(o.tcp_velocity.x).is_finite()
+                && self.port_wave.is_none_or(f64::is_finite),
         )
     }
 

@@ -202,6 +202,55 @@ pub struct Inputs {
         max = 400.0
     )]
     pub temperature: f64,
+    /// Wave variable arriving at the tool's transmission-line (TLM) port from the line's
+    /// other end: the port pushes back along −X with F = c + Z_c·v_tcp.x, computed at every
+    /// internal step (0 with tlm.Zc = 0: no port)
+    #[fmu(vr = 240, name = "tlm.c", input, unit = "N", min = -1e6, max = 1e6)]
+    pub port_c: f64,
+    /// Characteristic impedance Z_c of the TLM port's line (0: no port)
+    #[fmu(vr = 241, name = "tlm.Zc", input, unit = "N.s/m", min = 0.0, max = 1e8)]
+    pub port_zc: f64,
+    /// The tool velocity along X the compensator's feed-forward of the port force uses
+    /// (m/s): the one at the start of the communication step (Model Exchange: 0).
+    #[fmu(skip)]
+    #[serde(default)]
+    pub port_v: f64,
+}
+
+impl Inputs {
+    /// The TLM port is connected.
+    pub fn port_on(&self) -> bool {
+        self.port_c != 0.0 || self.port_zc != 0.0
+    }
+
+    /// The port's compression force c + Z_c·v for a tool velocity v along X (N); it acts
+    /// on the tool along −X.
+    pub fn port_force(&self, v: f64) -> f64 {
+        self.port_c + self.port_zc * v
+    }
+
+    /// The tool force on an arm at rest: F_tool and the port's c.
+    pub fn rest_force(&self) -> Vec3 {
+        let mut f = self.force;
+        f.x -= self.port_c;
+        f
+    }
+
+    /// The tool force the compensator feeds forward: F_tool and, with the port connected,
+    /// its force at the velocity held for the step.
+    pub fn command_force(&self) -> Vec3 {
+        let mut f = self.force;
+        if self.port_on() {
+            f.x -= self.port_force(self.port_v);
+        }
+        f
+    }
+}
+
+/// ∂v_tcp.x/∂q̇: the X row of the TCP Jacobian (m/rad), also the joint torques of a unit
+/// force along X at the tool.
+pub fn x_row(kin: &Kinematics) -> Vec5 {
+    tool_force_torque(kin, &Vec3::new(1.0, 0.0, 0.0))
 }
 
 /// The controller's command at one time.
@@ -459,7 +508,7 @@ impl Plant {
             &self.belief,
             &theta_d,
             kin.as_ref(),
-            &inp.force,
+            &inp.command_force(),
         );
         let comp = self.with_lash(comp);
         let theta_cmd = theta_d + comp + self.offsets;
@@ -487,7 +536,8 @@ impl Plant {
                 .ok_or_else(|| format!("the line passes a singular configuration at t = {t} s"))?;
             theta_d_rate[j] += self.line.ripple_rate(t);
             const EPS: f64 = 1e-3;
-            let (comp_ahead, _) = self.set_point(&(c.theta_d + theta_d_rate * EPS), &inp.force);
+            let (comp_ahead, _) =
+                self.set_point(&(c.theta_d + theta_d_rate * EPS), &inp.command_force());
             c.omega_cmd = theta_d_rate + (comp_ahead - c.comp) / EPS;
         }
         Ok(c)
@@ -524,7 +574,12 @@ impl Plant {
         let frames = BodyFrames::new(&self.model, &kin);
         let mm = mass_matrix_with(&self.model, &kin, &frames);
         let bias = rnea_with(&self.model, &kin, &frames, &qd, &Vec5::zeros(), true);
-        let jtf = tool_force_torque(&kin, &inp.force);
+        let mut jtf = tool_force_torque(&kin, &inp.force);
+        if inp.port_on() {
+            // the TLM port: its force from this state's tool velocity
+            let a = x_row(&kin);
+            jtf -= a * inp.port_force(a.dot(&qd));
+        }
         ArmTerms {
             q,
             qd,
@@ -661,6 +716,16 @@ impl Plant {
                     minv[(i, j)] * (stops[j].d_qd - springs[j].d_slip - d_bearing[j]);
             }
         }
+        if inp.port_on() {
+            // the TLM port's damping: ∂(−a·(c + Z_c·a·q̇))/∂q̇ = −Z_c·a·aᵀ
+            let a = x_row(&kin);
+            let d = minv * (a * a.transpose()) * inp.port_zc;
+            for i in 0..5 {
+                for j in 0..5 {
+                    jm[(5 + i, 5 + j)] -= d[(i, j)];
+                }
+            }
+        }
         if !self.hydraulics {
             return jm;
         }
@@ -756,7 +821,7 @@ impl Plant {
         let mut shift = Vec5::zeros();
         let mut y = Y::zeros();
         for _ in 0..ITERATIONS {
-            let q = compliant_equilibrium(&self.model, &(theta - shift), &inp.force, &k)
+            let q = compliant_equilibrium(&self.model, &(theta - shift), &inp.rest_force(), &k)
                 .map_err(|e| e.to_string())?;
             let tau = (theta - shift - q).component_mul(&k);
             let new_shift =

@@ -131,6 +131,11 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
         assert!(!bad.is_empty(), "derivative[{i}] reaches no output");
         covered.extend(bad);
     }
+    // the TLM port's wave of the last step, which tlm.wave reads
+    let mut m = base.clone();
+    m.port_wave = Some(f64::NAN);
+    assert_eq!(m.computed_reals_finite(), Some(false), "port_wave");
+    assert_eq!(walk(&m), ["tlm.wave"]);
     let all: Vec<String> = LeachateRobot::build_table()
         .computed_reals()
         .map(|v| v.name.clone())
@@ -142,7 +147,7 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     );
     assert_eq!(
         all.len(),
-        91 + 2 * leachate_robot::plant::NY,
+        93 + 2 * leachate_robot::plant::NY,
         "the table's computed Reals changed: review computed_reals_finite"
     );
 }

@@ -209,3 +209,72 @@ fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
         );
     }
 }
+
+#[test]
+fn the_tlm_ports_damping_in_the_jacobian_matches_finite_differences() {
+    // the port adds −a·(c + Z_c·a·q̇) to the joint torques (a: the TCP Jacobian's X row):
+    // its part of ∂q̈/∂q̇, isolated as the difference between the port on and off (which
+    // cancels the Coriolis terms the Jacobian leaves out), against the same difference of
+    // central finite differences; and c enters the rates, not the Jacobian
+    let m = LeachateRobot::new();
+    let sim = Simulator::new(&m.config, &m.inputs, 5.0).unwrap();
+    let plant = &sim.plant;
+    let off = m.inputs;
+    let mut on = off;
+    on.port_c = 150.0;
+    on.port_zc = 5e4;
+    let k = plant.stiffness(off.temperature);
+    let mut seed = 99;
+    let mut y = sim.y;
+    for i in 5..10 {
+        y[i] += 0.02 * lcg(&mut seed);
+    }
+    let d_jac = plant.jacobian(&y, &sim.cmd, &on, &k) - plant.jacobian(&y, &sim.cmd, &off, &k);
+    let mut largest = 0.0f64;
+    for c in 5..10 {
+        let h = 1e-7;
+        let (mut yp, mut ym) = (y, y);
+        yp[c] += h;
+        ym[c] -= h;
+        let fd = |inp| {
+            (plant.rhs(&yp, &sim.cmd, inp, &k) - plant.rhs(&ym, &sim.cmd, inp, &k)) / (2.0 * h)
+        };
+        let d_fd = fd(&on) - fd(&off);
+        for r in 5..10 {
+            largest = largest.max(d_jac[(r, c)].abs());
+            assert!(
+                (d_jac[(r, c)] - d_fd[r]).abs() <= 1e-5 * d_fd[r].abs() + 1e-3,
+                "∂q̈{r}/∂q̇{c}: analytic {:e}, finite differences {:e}",
+                d_jac[(r, c)],
+                d_fd[r]
+            );
+        }
+    }
+    // the port's damping is no round-off: Z_c·a·aᵀ through M⁻¹ is tens of 1/s here
+    assert!(largest > 1.0, "{largest}");
+    // nothing else changes: the port enters the arm rows only
+    for r in (0..5).chain(10..NY) {
+        for c in 0..NY {
+            assert_eq!(d_jac[(r, c)], 0.0, "∂f{r}/∂y{c}");
+        }
+    }
+    // the port force at rest: −c along X at the tool, as F_tool.x = −c would be
+    let mut plain = off;
+    plain.force.x = -on.port_c;
+    let mut rest = y;
+    for i in 5..10 {
+        rest[i] = 0.0;
+    }
+    let (a, b) = (
+        plant.rhs(&rest, &sim.cmd, &on, &k),
+        plant.rhs(&rest, &sim.cmd, &plain, &k),
+    );
+    for r in 5..10 {
+        assert!(
+            (a[r] - b[r]).abs() <= 1e-9 * b[r].abs().max(1.0),
+            "{r}: {} vs {}",
+            a[r],
+            b[r]
+        );
+    }
+}
