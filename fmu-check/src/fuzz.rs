@@ -85,6 +85,9 @@ pub struct Fmu {
     pub serialize: bool,
     /// providesDirectionalDerivative.
     pub derivatives: bool,
+    /// canInterpolateInputs, and maxOutputDerivativeOrder ≥ 1.
+    pub interpolates: bool,
+    pub output_derivatives: bool,
 }
 
 impl Fmu {
@@ -112,6 +115,10 @@ impl Fmu {
         let cs = &md.co_simulation;
         let (states, serialize) = (cs.can_get_and_set_fmu_state, cs.can_serialize_fmu_state);
         let derivatives = cs.provides_directional_derivative;
+        let (interpolates, output_derivatives) = (
+            cs.can_interpolate_inputs,
+            cs.max_output_derivative_order >= 1,
+        );
         Fmu {
             u,
             api,
@@ -122,6 +129,8 @@ impl Fmu {
             states,
             serialize,
             derivatives,
+            interpolates,
+            output_derivatives,
         }
     }
 }
@@ -437,7 +446,12 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                                 order.as_ptr(),
                                 out.as_ptr(),
                             );
-                            (s, Call::SetInputDerivatives)
+                            (
+                                s,
+                                Call::SetInputDerivatives {
+                                    supported: f.interpolates,
+                                },
+                            )
                         }
                         _ => {
                             let s = (api.get_real_output_derivatives)(
@@ -447,7 +461,12 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                                 order.as_ptr(),
                                 out.as_mut_ptr(),
                             );
-                            (s, Call::GetOutputDerivatives)
+                            (
+                                s,
+                                Call::GetOutputDerivatives {
+                                    supported: f.output_derivatives,
+                                },
+                            )
                         }
                     }
                 }

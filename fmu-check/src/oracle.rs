@@ -180,8 +180,14 @@ pub enum Call {
     DirectionalDerivative {
         args_ok: bool,
     },
-    SetInputDerivatives,
-    GetOutputDerivatives,
+    /// `supported`: the FMU states canInterpolateInputs (resp. maxOutputDerivativeOrder ≥ 1),
+    /// so an allowed call may succeed, or be refused for its arguments with no effect.
+    SetInputDerivatives {
+        supported: bool,
+    },
+    GetOutputDerivatives {
+        supported: bool,
+    },
     /// `which`: 0 GetStatus, 1 Real, 2 Integer, 3 Boolean, 4 String.
     Status {
         which: u8,
@@ -209,8 +215,8 @@ impl Call {
             | Call::FreeState
             | Call::SerialRoundTrip { .. } => Func::State,
             Call::DirectionalDerivative { .. } => Func::DirectionalDerivative,
-            Call::SetInputDerivatives => Func::SetInputDerivatives,
-            Call::GetOutputDerivatives => Func::GetOutputDerivatives,
+            Call::SetInputDerivatives { .. } => Func::SetInputDerivatives,
+            Call::GetOutputDerivatives { .. } => Func::GetOutputDerivatives,
             Call::Status { .. } => Func::Status,
         }
     }
@@ -329,7 +335,13 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
                 vec![same(ERROR)]
             }
         }
-        Call::SetInputDerivatives | Call::GetOutputDerivatives => vec![same(ERROR)],
+        Call::SetInputDerivatives { supported } | Call::GetOutputDerivatives { supported } => {
+            if *supported {
+                vec![same(OK), same(ERROR)]
+            } else {
+                vec![same(ERROR)]
+            }
+        }
         Call::Status { which, kind, null } => {
             let supported = matches!((which, kind), (1, 2) | (3, 3));
             if !supported {

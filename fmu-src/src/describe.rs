@@ -262,7 +262,11 @@ pub fn describe_unsigned<M: FmuModel>(
                 M::PROVIDES_STATE_JACOBIAN || M::PROVIDES_DIRECTIONAL_DERIVATIVE,
             )
         }),
-        co_simulation: capabilities(info.model_identifier, M::PROVIDES_DIRECTIONAL_DERIVATIVE),
+        co_simulation: CoSimulation {
+            can_interpolate_inputs: M::INTERPOLATES_INPUTS,
+            max_output_derivative_order: M::MAX_OUTPUT_DERIVATIVE_ORDER,
+            ..capabilities(info.model_identifier, M::PROVIDES_DIRECTIONAL_DERIVATIVE)
+        },
         unit_definitions,
         type_definitions,
         log_categories: Some(LogCategories {

@@ -1064,6 +1064,97 @@ impl<M: FmuModel> Instance<M> {
     /// model's partials where it has them, and every other pair (outputs by states,
     /// derivatives by inputs) by central differences of the model itself, evaluated on a
     /// copy so that the instance is untouched.
+    /// fmi2SetRealInputDerivatives: first derivatives of Real inputs, every element checked
+    /// (an input, order 1, finite, accepted by the model) before any is taken.
+    pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Res {
+        const F: Fmi2Fn = Fmi2Fn::SetRealInputDerivatives;
+        self.trace_call(F, || {
+            format!("vr = {vrs:?}, order = {orders:?}, value = {values:?}")
+        });
+        if !M::INTERPOLATES_INPUTS {
+            return self.unsupported(
+                F,
+                "canInterpolateInputs=\"false\": inputs are held constant over a step",
+            );
+        }
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        let table = self.table.shared();
+        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
+            let v = match lookup(&table, F, vr, BaseType::Real) {
+                Ok(v) => v,
+                Err(e) => return self.report(e),
+            };
+            let why = if v.causality != Causality::Input {
+                Some(format!("'{}' is not an input", v.name))
+            } else if order != 1 {
+                Some(format!(
+                    "order {order} for '{}': this FMU interpolates inputs linearly (order 1 only)",
+                    v.name
+                ))
+            } else if !value.is_finite() {
+                Some(format!("the derivative of '{}' is {value}", v.name))
+            } else {
+                self.model
+                    .input_derivative_refused(vr, value)
+                    .map(|w| format!("'{}': {w}", v.name))
+            };
+            if let Some(why) = why {
+                return self.report(GlueError::invalid(F, why));
+            }
+        }
+        for (&vr, &value) in vrs.iter().zip(values) {
+            self.model.set_input_derivative(vr, value);
+        }
+        Status::Ok
+    }
+
+    /// fmi2GetRealOutputDerivatives: first derivatives of Real outputs at the current
+    /// communication point, from the model.
+    pub fn output_derivatives(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Res {
+        const F: Fmi2Fn = Fmi2Fn::GetRealOutputDerivatives;
+        self.trace_call(F, || format!("vr = {vrs:?}, order = {orders:?}"));
+        if M::MAX_OUTPUT_DERIVATIVE_ORDER == 0 {
+            return self.unsupported(F, "maxOutputDerivativeOrder=\"0\"");
+        }
+        if let Err(s) = self.allowed(F) {
+            return s;
+        }
+        let table = self.table.shared();
+        for (i, (&vr, &order)) in vrs.iter().zip(orders).enumerate() {
+            let v = match lookup(&table, F, vr, BaseType::Real) {
+                Ok(v) => v,
+                Err(e) => return self.report(e),
+            };
+            let r = if v.causality != Causality::Output {
+                Err(format!("'{}' is not an output", v.name))
+            } else if order < 1 || order as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {
+                Err(format!(
+                    "order {order} for '{}': maxOutputDerivativeOrder is {}",
+                    v.name,
+                    M::MAX_OUTPUT_DERIVATIVE_ORDER
+                ))
+            } else {
+                self.model
+                    .output_derivative(vr)
+                    .map_err(|w| format!("'{}': {w}", v.name))
+                    .and_then(|x| {
+                        if x.is_finite() {
+                            Ok(x)
+                        } else {
+                            Err(format!("the derivative of '{}' is {x}", v.name))
+                        }
+                    })
+            };
+            match r {
+                Ok(x) => out[i] = x,
+                Err(why) => return self.report(GlueError::invalid(F, why)),
+            }
+        }
+        Status::Ok
+    }
+
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],

@@ -246,6 +246,31 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         None
     }
 
+    /// Co-Simulation: the model interpolates Real inputs over a step from their first time
+    /// derivatives, u(t) = u(t_c) + u̇·(t − t_c) (`canInterpolateInputs`; the glue then
+    /// answers fmi2SetRealInputDerivatives of order 1).
+    const INTERPOLATES_INPUTS: bool = false;
+
+    /// Why the first derivative `value` of input `vr` cannot be taken (`None`: it can). The
+    /// glue asks for every element of a call before it sets any, so a refusal changes nothing.
+    fn input_derivative_refused(&self, _vr: u32, _value: f64) -> Option<String> {
+        Some("this model holds its inputs over a step".into())
+    }
+
+    /// Takes the first derivative of input `vr` for the steps to come (checked by
+    /// [`FmuModel::input_derivative_refused`] first).
+    fn set_input_derivative(&mut self, _vr: u32, _value: f64) {}
+
+    /// Co-Simulation: the highest order [`FmuModel::output_derivative`] answers
+    /// (`maxOutputDerivativeOrder`; 0: none).
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 0;
+
+    /// The first time derivative of Real output `vr` at the current communication point, or
+    /// why this output has none.
+    fn output_derivative(&self, _vr: u32) -> Result<f64, String> {
+        Err("this model computes no output derivatives".into())
+    }
+
     /// A cheaper equivalent of the check the glue makes after initialisation and after every
     /// step, that each Real output, local and calculated parameter is finite (it calls every
     /// getter). `Some(true)` promises they all are, and the glue skips its walk; `Some(false)`

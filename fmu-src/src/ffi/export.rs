@@ -260,38 +260,26 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *const fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *const fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
                 // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
-                unsafe {
-                    unsupported::<$M>(
-                        c,
-                        $crate::instance::Fmi2Fn::SetRealInputDerivatives,
-                        "canInterpolateInputs=\"false\": inputs are held constant over a step",
-                    )
-                }
+                unsafe { set_real_input_derivatives::<$M>(c, vr, n, order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *mut fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
                 // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
-                unsafe {
-                    unsupported::<$M>(
-                        c,
-                        $crate::instance::Fmi2Fn::GetRealOutputDerivatives,
-                        "maxOutputDerivativeOrder=\"0\"",
-                    )
-                }
+                unsafe { get_real_output_derivatives::<$M>(c, vr, n, order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(

@@ -187,6 +187,78 @@ pub unsafe fn unsupported<M: FmuModel>(
 }
 
 /// # Safety
+/// FMI 2.0 contract: `vr`, `order` and `value` hold `n` elements when `n` > 0.
+pub unsafe fn set_real_input_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: Fmi2Fn = Fmi2Fn::SetRealInputDerivatives;
+    // SAFETY: forwarded contract; slices are built only for a non-zero count and non-NULL
+    // pointers.
+    unsafe {
+        guard::<M>(c, F.name(), |inst| {
+            match array_args(
+                inst,
+                F,
+                n,
+                &[
+                    ("vr", vr.is_null()),
+                    ("order", order.is_null()),
+                    ("value", value.is_null()),
+                ],
+            ) {
+                Err(s) => s,
+                Ok(false) => inst.set_input_derivatives(&[], &[], &[]),
+                Ok(true) => inst.set_input_derivatives(
+                    std::slice::from_raw_parts(vr, n),
+                    std::slice::from_raw_parts(order, n),
+                    std::slice::from_raw_parts(value, n),
+                ),
+            }
+        })
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `order` hold `n` elements, `value` room for `n`, when `n` > 0.
+pub unsafe fn get_real_output_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: Fmi2Fn = Fmi2Fn::GetRealOutputDerivatives;
+    // SAFETY: forwarded contract; slices are built only for a non-zero count and non-NULL
+    // pointers.
+    unsafe {
+        guard::<M>(c, F.name(), |inst| {
+            match array_args(
+                inst,
+                F,
+                n,
+                &[
+                    ("vr", vr.is_null()),
+                    ("order", order.is_null()),
+                    ("value", value.is_null()),
+                ],
+            ) {
+                Err(s) => s,
+                Ok(false) => inst.output_derivatives(&[], &[], &mut []),
+                Ok(true) => inst.output_derivatives(
+                    std::slice::from_raw_parts(vr, n),
+                    std::slice::from_raw_parts(order, n),
+                    std::slice::from_raw_parts_mut(value, n),
+                ),
+            }
+        })
+    }
+}
+
+/// # Safety
 /// FMI 2.0 contract: the arrays hold `nu` / `nk` elements when those are > 0.
 pub unsafe fn get_directional_derivative<M: FmuModel>(
     c: fmi2Component,

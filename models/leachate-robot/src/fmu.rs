@@ -26,6 +26,10 @@ pub struct LeachateRobot {
     /// the wave is Z_c·v at the current state.
     #[serde(default)]
     pub port_wave: Option<f64>,
+    /// First derivatives of the interpolated inputs (fmi2SetRealInputDerivatives): they hold
+    /// until set again.
+    #[serde(default)]
+    pub rates: crate::plant::InputRates,
 }
 
 /// Value references of the continuous states `x.…` (Model Exchange) and their derivatives.
@@ -648,6 +652,7 @@ impl FmuModel for LeachateRobot {
             experiment_tolerance: None,
             derivative: None,
             port_wave: None,
+            rates: Default::default(),
         }
     }
 
@@ -727,6 +732,15 @@ impl FmuModel for LeachateRobot {
             return Err(ModelError::Fatal("doStep before initialisation".into()));
         };
         let x0 = sim.out.tcp.x;
+        sim.rates = self.rates;
+        let end = self.rates.at(&inputs, t, t + h);
+        let (lo, hi) = crate::config::SUPPLY_RANGE;
+        if !(lo..=hi).contains(&end.p_supply) {
+            return Err(ModelError::Invalid(format!(
+                "p_supply would reach {} Pa at the step's end (its derivative {} Pa/s from {} Pa), outside [{lo}, {hi}] Pa",
+                end.p_supply, self.rates.p_supply, inputs.p_supply
+            )));
+        }
         if inputs.port_on() {
             // the compensator feeds the port force at the step's start forward
             inputs.port_v = sim.out.tcp_velocity.x;
@@ -757,6 +771,13 @@ impl FmuModel for LeachateRobot {
             crate::sim::StepError::Discard(m) => ModelError::Discard(m),
             crate::sim::StepError::Failed(m) => ModelError::Failed(m),
         })?;
+        // interpolated inputs end the step at their interpolated values
+        if !self.rates.is_zero() {
+            inputs.force = end.force;
+            inputs.p_supply = end.p_supply;
+            self.inputs.force = end.force;
+            self.inputs.p_supply = end.p_supply;
+        }
         if st.accepted > 0 && st.h_min < crate::sim::STEP_WARNING && h > crate::sim::STEP_WARNING {
             log.warn(format!(
                 "the integration step fell to {:.2e} s between t = {t} s and {} s ({} steps, {} rejected): the dynamics are very fast here",
@@ -777,6 +798,72 @@ impl FmuModel for LeachateRobot {
             .port_on()
             .then(|| inputs.port_c + 2.0 * inputs.port_zc * (sim.out.tcp.x - x0) / h);
         Ok(StepEnd::Continue)
+    }
+
+    const INTERPOLATES_INPUTS: bool = true;
+
+    fn input_derivative_refused(&self, vr: u32, _value: f64) -> Option<String> {
+        match vr {
+            200..=202 | 230 => None,
+            _ => Some(
+                "only F_tool.x/y/z and p_supply interpolate: the targets and the temperature are held over a step, and so is the TLM port (its wave is the line's delayed value by design)"
+                    .into(),
+            ),
+        }
+    }
+
+    fn set_input_derivative(&mut self, vr: u32, value: f64) {
+        match vr {
+            200..=202 => self.rates.force[(vr - 200) as usize] = value,
+            230 => self.rates.p_supply = value,
+            _ => {}
+        }
+    }
+
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    /// Along the model's own motion: the output at (y ± ε·ẏ, t ± ε) with the command and the
+    /// inputs there, central differences (ε = 1 µs). Outputs that are running maxima, solver
+    /// statistics or the TLM wave of the last step have none.
+    fn output_derivative(&self, vr: u32) -> Result<f64, String> {
+        let sim = self
+            .sim
+            .as_ref()
+            .ok_or("no derivative before initialisation")?;
+        let table = fmu_src::TableHandle::acquire(Self::table_cache(), Self::build_table);
+        let v = table.get(vr).ok_or("unknown value reference")?;
+        let without = [
+            "tcp_error_max.",
+            "tlm.wave",
+            "solver.",
+            "energy.input_steps",
+        ];
+        if without.iter().any(|p| v.name.starts_with(p)) {
+            return Err(
+                "a running maximum, a statistic or a step's value: no time derivative".into(),
+            );
+        }
+        let fmu_src::Access::Real(get, _) = &v.access else {
+            return Err("not a Real".into());
+        };
+        // the state derivative under the full command (the cached one may hold a reported
+        // command, without the set-point's rate, which the servo rows feel)
+        let cmd = sim.plant.command(sim.time, &sim.held, &self.inputs)?;
+        let d = sim.plant.rhs(&sim.y, &cmd, &self.inputs, &sim.k_used);
+        const EPS: f64 = 1e-6;
+        let at = |e: f64| -> Result<f64, String> {
+            let mut m = self.clone();
+            let s = m.sim.as_mut().expect("initialised");
+            let t = s.time + e;
+            let inp = self.rates.at(&self.inputs, s.time, t);
+            s.y += d * e;
+            s.cmd = s.plant.command(t, &s.held, &inp)?;
+            s.out = s.plant.outputs(&s.y, &s.cmd, &inp);
+            s.time = t;
+            m.inputs = inp;
+            Ok(get(&m))
+        };
+        Ok((at(EPS)? - at(-EPS)?) / (2.0 * EPS))
     }
 
     const MODEL_EXCHANGE: bool = true;

@@ -247,6 +247,34 @@ impl Inputs {
     }
 }
 
+/// First time derivatives of the inputs that interpolate over a communication step
+/// (fmi2SetRealInputDerivatives): u(t) = u(t₀) + u̇·(t − t₀).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct InputRates {
+    /// d F_tool/dt (N/s).
+    pub force: Vec3,
+    /// d p_supply/dt (Pa/s).
+    pub p_supply: f64,
+}
+
+impl InputRates {
+    pub fn is_zero(&self) -> bool {
+        *self == InputRates::default()
+    }
+
+    /// The inputs `inp`, given at `t0`, at time `t`.
+    pub fn at(&self, inp: &Inputs, t0: f64, t: f64) -> Inputs {
+        if self.is_zero() {
+            return *inp;
+        }
+        let dt = t - t0;
+        let mut u = *inp;
+        u.force += self.force * dt;
+        u.p_supply += self.p_supply * dt;
+        u
+    }
+}
+
 /// ∂v_tcp.x/∂q̇: the X row of the TCP Jacobian (m/rad), also the joint torques of a unit
 /// force along X at the tool.
 pub fn x_row(kin: &Kinematics) -> Vec5 {

@@ -58,6 +58,10 @@ pub struct Simulator {
     pub integrator: Integrator,
     /// What the last step was taken with (a change is a discontinuity: restart).
     pub last_inputs: Option<(Inputs, Vec5)>,
+    /// The inputs' first derivatives over the next steps (fmi2SetRealInputDerivatives):
+    /// each step interpolates its inputs from their values at its start.
+    #[serde(default)]
+    pub rates: crate::plant::InputRates,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
     /// Internal steps may run past communication points (see [`Config::interpolate`]).
@@ -392,6 +396,9 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
 struct Stepper<'a> {
     plant: &'a Plant,
     inp: &'a Inputs,
+    /// The inputs' derivatives, from `inp` at `t0`.
+    rates: crate::plant::InputRates,
+    t0: f64,
     held: &'a Vec5,
     k: Vec5,
     /// Commands by time (a handful per step: the stage times and the step ends).
@@ -406,12 +413,17 @@ struct Stepper<'a> {
 }
 
 impl Stepper<'_> {
+    /// The inputs at time t: held, or interpolated from their derivatives.
+    fn inputs_at(&self, t: f64) -> Inputs {
+        self.rates.at(self.inp, self.t0, t)
+    }
+
     fn command(&mut self, t: f64) -> Result<Command, String> {
         let key = t.to_bits();
         if let Some((_, c)) = self.cmds.iter().find(|(k, _)| *k == key) {
             return Ok(*c);
         }
-        let c = self.plant.command(t, self.held, self.inp)?;
+        let c = self.plant.command(t, self.held, &self.inputs_at(t))?;
         self.cmds[self.next] = (key, c);
         self.next = (self.next + 1) % self.cmds.len();
         Ok(c)
@@ -421,7 +433,7 @@ impl Stepper<'_> {
 impl Problem<NY> for Stepper<'_> {
     fn rhs(&mut self, t: f64, y: &Y) -> Result<Y, String> {
         let c = self.command(t)?;
-        Ok(self.plant.rhs(y, &c, self.inp, &self.k))
+        Ok(self.plant.rhs(y, &c, &self.inputs_at(t), &self.k))
     }
 
     /// f(t, y) and h·A_t = f(t + h, y) − f(t, y) with y held: the command's motion over
@@ -430,6 +442,13 @@ impl Problem<NY> for Stepper<'_> {
     fn first_stage(&mut self, t: f64, h: f64, y: &Y) -> Result<(Y, Y), String> {
         let c0 = self.command(t)?;
         let c1 = self.command(t + h)?;
+        if !self.rates.is_zero() {
+            // interpolated inputs: the tool force moves the arm terms too
+            let (u0, u1) = (self.inputs_at(t), self.inputs_at(t + h));
+            let f0 = self.plant.rhs(y, &c0, &u0, &self.k);
+            let f1 = self.plant.rhs(y, &c1, &u1, &self.k);
+            return Ok((f0, f1 - f0));
+        }
         let arm = self.plant.arm_terms(y, self.inp);
         let f0 = self.plant.rhs_with(&arm, y, &c0, self.inp, &self.k);
         let f1 = self.plant.rhs_with(&arm, y, &c1, self.inp, &self.k);
@@ -588,6 +607,7 @@ impl Simulator {
             k_used,
             integrator: Integrator::new(),
             last_inputs: None,
+            rates: Default::default(),
             anchor: None,
             interpolate: config.interpolate,
             ahead: None,
@@ -991,6 +1011,9 @@ impl Simulator {
         }
         let t1 = t + h;
         let plant = self.plant.clone();
+        // the inputs at the step's end (interpolated, or as held): the outputs'
+        let end_inputs = self.rates.at(inp, t, t1);
+        let inp_end = &end_inputs;
         let mut sampler = Sampler::new(self.sample_period, t, t1);
         if let (Some(s), Some(a), true) = (&mut sampler, &self.ahead, self.interpolate) {
             // the part of the doStep inside the step already taken
@@ -1007,7 +1030,7 @@ impl Simulator {
                     // for the outputs only: the next step starts from the end of the
                     // one taken (`ahead`), or after a restart from a fresh command
                     let (cmd, tcp_ref) = plant
-                        .reported_command(t1, &self.held, inp)
+                        .reported_command(t1, &self.held, inp_end)
                         .map_err(StepError::Failed)?;
                     self.last_inputs = Some((*inp, self.held));
                     let sampled = sampler.map(|s| s.max);
@@ -1017,7 +1040,7 @@ impl Simulator {
                         (Some(tcp_ref), sampled),
                         t1,
                         Stats::default(),
-                        inp,
+                        inp_end,
                     );
                 }
             }
@@ -1046,6 +1069,8 @@ impl Simulator {
         let mut stepper = Stepper {
             plant: &plant,
             inp,
+            rates: self.rates,
+            t0: t,
             held: &self.held,
             k,
             cmds,
@@ -1090,7 +1115,7 @@ impl Simulator {
                 // t1 lies inside the step just taken: the next step starts from its end
                 // (`ahead`), so the outputs need only the reported command
                 let reported = plant
-                    .reported_command(t1, &self.held, inp)
+                    .reported_command(t1, &self.held, inp_end)
                     .map_err(StepError::Failed)?;
                 (a.at(t1), (reported.0, Some(reported.1)), Some(a))
             } else {
@@ -1101,7 +1126,7 @@ impl Simulator {
             self.stops_hit |= stepper.stops;
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
-            return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp);
+            return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp_end);
         }
         let r = self
             .integrator
@@ -1114,7 +1139,7 @@ impl Simulator {
         let sampled = stepper.sampler.map(|s| s.max);
         self.stops_hit |= stepper.stops;
         self.last_inputs = Some((*inp, self.held));
-        self.finish(y, cmd, (None, sampled), t1, stats, inp)
+        self.finish(y, cmd, (None, sampled), t1, stats, inp_end)
     }
 
     fn finish(
