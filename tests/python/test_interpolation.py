@@ -42,7 +42,28 @@ def test_the_description_states_what_the_calls_do(robot_fmu, clog_fmu):
     cs = read_model_description(robot_fmu).coSimulation
     assert cs.canInterpolateInputs and cs.maxOutputDerivativeOrder == 1
     cs = read_model_description(clog_fmu).coSimulation
-    assert not cs.canInterpolateInputs and cs.maxOutputDerivativeOrder == 0
+    assert cs.canInterpolateInputs and cs.maxOutputDerivativeOrder == 1
+
+
+def test_the_clog_breaks_at_its_instant_inside_a_step_from_interpolated_inputs(clog_fmu):
+    # the tip enters at 0.2 m/s from 0.1 mm before the face: k·δ + d·v = 200 N after 3 ms
+    vr, fmu = _started(clog_fmu, steps=0, name="clog")
+    x_c, k, d = (fmu.getReal([vr[n]])[0] for n in ("x_clog", "stiffness", "damping"))
+    fmu.setReal([vr["x_tip"], vr["v_tip"]], [x_c - 1e-4, 0.2])
+    fmu.setRealInputDerivatives([vr["x_tip"]], [1], [0.2])
+    # F_contact.x changes at ∂F/∂x·ẋ (in contact: −k·ẋ)
+    fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.001)
+    assert fmu.getRealOutputDerivatives([vr["F_contact.x"]], [1])[0] == pytest.approx(-k * 0.2, rel=1e-12)
+    fmu.doStep(currentCommunicationPoint=0.001, communicationStepSize=0.009)
+    t_b = (200.0 - d * 0.2 + k * 1e-4) / (k * 0.2)
+    assert fmu.getBoolean([vr["broken"]])[0]
+    assert fmu.getReal([vr["breakthrough_time"]])[0] == pytest.approx(t_b, abs=1e-12)
+    assert fmu.getReal([vr["peak_force"]])[0] == pytest.approx(200.0, rel=1e-12)
+    # the TLM wave is held over a step by design: its derivative is refused
+    with pytest.raises(FMICallException):
+        fmu.setRealInputDerivatives([vr["tlm.c"]], [1], [1.0])
+    fmu.terminate()
+    fmu.freeInstance()
 
 
 def test_the_tools_position_changes_at_the_velocity_it_reports(robot_fmu):

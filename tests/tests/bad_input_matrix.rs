@@ -431,6 +431,35 @@ fn run(case: &str, then: &str) -> (Option<Status>, Vec<String>) {
             "fixed-after-init" => i.set_boolean(vr("hydraulics"), false),
             "tunable-out-of-range" => i.set_integer(vr("compensation"), 7),
             "output-set" => i.set_real(vr("tcp.x"), 1.0),
+            "input-derivative-order" | "input-derivative-held" | "input-derivative-null" => {
+                let name = if case == "input-derivative-held" {
+                    "q_target[1]"
+                } else {
+                    "F_tool.x"
+                };
+                let (v, value) = ([vr(name)], [1.0]);
+                let order = [if case == "input-derivative-order" {
+                    2
+                } else {
+                    1
+                }];
+                let order_ptr = if case == "input-derivative-null" {
+                    null()
+                } else {
+                    order.as_ptr()
+                };
+                (api.set_real_input_derivatives)(i.c, v.as_ptr(), 1, order_ptr, value.as_ptr())
+            }
+            "output-derivative-order" => {
+                let (v, order, mut out) = ([vr("tcp.x")], [2], [0.0]);
+                (api.get_real_output_derivatives)(
+                    i.c,
+                    v.as_ptr(),
+                    1,
+                    order.as_ptr(),
+                    out.as_mut_ptr(),
+                )
+            }
             "unreachable-tcp-target" => {
                 assert_eq!(i.set_real(vr("tcp_target.x"), 9.0), OK);
                 i.step(t, 0.01)

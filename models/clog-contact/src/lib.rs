@@ -44,6 +44,12 @@ pub struct ClogContact {
     pub v: f64,
     /// The wave arriving at the port from the robot's end of the line (N).
     pub wave_in: f64,
+    /// First derivatives of x_tip and v_tip over the steps to come
+    /// (fmi2SetRealInputDerivatives; 0: held).
+    #[serde(default)]
+    pub x_rate: f64,
+    #[serde(default)]
+    pub v_rate: f64,
     // state
     /// The clog's end of the TLM line (m): where the clog meets the tool with the port.
     pub x_end: f64,
@@ -263,6 +269,66 @@ impl ClogContact {
                 self.penetration() * 1e3
             ),
         );
+    }
+
+    /// A plain step with x_tip and v_tip interpolated from their derivatives: the intact
+    /// clog's force k·δ + d·v is linear in time, so the breakthrough is found at its instant;
+    /// the work by Gauss–Legendre quadrature on each piece between the touch, the break and
+    /// the clog's end.
+    fn step_interpolated(&mut self, t: f64, h: f64, log: &mut Log) {
+        let (x0, v0, xr, vr) = (self.x, self.v, self.x_rate, self.v_rate);
+        let (k, d, fb) = (self.stiffness, self.damping, self.breakthrough_force);
+        let at = |m: &ClogContact, s: f64| {
+            let mut c = m.clone();
+            c.x = x0 + xr * s;
+            c.v = v0 + vr * s;
+            c
+        };
+        let power = |m: &ClogContact, s: f64| {
+            let c = at(m, s);
+            -c.contact_force() * c.v
+        };
+        // two-point Gauss–Legendre: exact for the intact clog's quadratic power, and it never
+        // evaluates a piece's ends, where the damper's force jumps at the touch
+        let gauss = |m: &ClogContact, a: f64, b: f64| {
+            let (c, r) = (0.5 * (a + b), 0.5 * (b - a) / 3f64.sqrt());
+            0.5 * (b - a) * (power(m, c - r) + power(m, c + r))
+        };
+        self.peak_force = self.peak_force.max(self.contact_force().abs());
+        let mut s_break = None;
+        if !self.broken {
+            let (g0, g) = (k * (x0 - self.x_clog) + d * v0, k * xr + d * vr);
+            let s = if g0 >= fb { 0.0 } else { (fb - g0) / g };
+            if g0 >= fb || (g > 0.0 && s <= h) {
+                let pen = x0 + xr * s - self.x_clog;
+                if pen > 0.0 {
+                    s_break = Some(s);
+                }
+            }
+        }
+        // pieces without a kink: split at the face and at the clog's end
+        let mut cuts: Vec<f64> = [self.x_clog, self.x_clog + self.length]
+            .iter()
+            .filter(|_| xr != 0.0)
+            .map(|xc| (xc - x0) / xr)
+            .filter(|s| *s > 0.0 && *s < h)
+            .collect();
+        cuts.extend(s_break);
+        cuts.push(h);
+        cuts.sort_by(f64::total_cmp);
+        let mut a = 0.0;
+        for b in cuts {
+            self.work += gauss(self, a, b);
+            if s_break == Some(b) {
+                *self = at(self, b);
+                self.peak_force = self.peak_force.max(self.contact_force().abs());
+                self.break_through(t + b, self.contact_force().abs(), log);
+            }
+            a = b;
+        }
+        (self.x, self.v) = (x0 + xr * h, v0 + vr * h);
+        self.time = t + h;
+        self.peak_force = self.peak_force.max(self.contact_force().abs());
     }
 
     /// One communication step at the clog's end of the TLM line, the arriving wave c held:
@@ -608,6 +674,8 @@ impl FmuModel for ClogContact {
             x: 2.656,
             v: 0.0,
             wave_in: 0.0,
+            x_rate: 0.0,
+            v_rate: 0.0,
             x_end: 2.656,
             wave_out: 0.0,
             work: 0.0,
@@ -705,11 +773,72 @@ impl FmuModel for ClogContact {
             self.time = t + h;
             return Ok(StepEnd::Continue);
         }
+        if self.x_rate != 0.0 || self.v_rate != 0.0 {
+            self.step_interpolated(t, h, log);
+            return Ok(StepEnd::Continue);
+        }
         // the force for the inputs the host holds over the step, times the tip's travel
         self.work += -self.contact_force() * self.v * h;
         self.time = t + h;
         self.latch(self.breakthrough_force, log);
         Ok(StepEnd::Continue)
+    }
+
+    const INTERPOLATES_INPUTS: bool = true;
+
+    fn input_derivative_refused(&self, vr: u32, _value: f64) -> Option<String> {
+        match vr {
+            VR_C => Some(
+                "the TLM wave is held over a step: it is the line's delayed value by design".into(),
+            ),
+            VR_X | VR_V if self.port() => {
+                Some("x_tip and v_tip are not used with the TLM port".into())
+            }
+            _ => None,
+        }
+    }
+
+    fn set_input_derivative(&mut self, vr: u32, value: f64) {
+        match vr {
+            VR_X => self.x_rate = value,
+            VR_V => self.v_rate = value,
+            _ => {}
+        }
+    }
+
+    const MAX_OUTPUT_DERIVATIVE_ORDER: u32 = 1;
+
+    /// Plain coupling: through the contact law's partials and the inputs' derivatives. TLM
+    /// port: along the line end's motion with the wave held.
+    fn output_derivative(&self, vr: u32) -> Result<f64, String> {
+        let (df, dpen, dend, dwork) = if self.port() {
+            let d = self.end_penetration();
+            let phase = self.phase(d, self.wave_in);
+            let (u, f) = self.port_state(phase, d, self.wave_in);
+            let k = self.port_stiffness();
+            let df2 = if phase == Phase::Contact {
+                k * self.impedance * u / (self.impedance + self.damping)
+            } else {
+                0.0
+            };
+            (-df2, u + self.line_compliance * df2, u, f * u)
+        } else {
+            let (fx, fv) = self.contact_force_partials();
+            (
+                fx * self.x_rate + fv * self.v_rate,
+                self.x_rate,
+                0.0,
+                -self.contact_force() * self.v,
+            )
+        };
+        match vr {
+            20 => Ok(df),
+            21 => Ok(dpen),
+            27 => Ok(0.0),
+            28 => Ok(dend),
+            29 => Ok(dwork),
+            _ => Err("a latch, a running maximum or a step's value: no time derivative".into()),
+        }
     }
 
     // Model Exchange: no continuous states (the clog is a function of the tip's position
@@ -999,5 +1128,97 @@ mod tests {
             e.to_string().contains("raise the impedance above 4000"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn interpolated_inputs_break_the_clog_at_its_instant_inside_the_step() {
+        // the tip enters at 0.2 m/s from 0.1 mm before the face: F = k·δ + d·v reaches
+        // 200 N 3 ms into the step (δ = 0.5 mm); held inputs see no contact in this step
+        let mut log = Log::default();
+        let mut m = ClogContact::new();
+        m.initialize(0.0, &mut log).unwrap();
+        let (xc, k, d) = (m.x_clog, m.stiffness, m.damping);
+        m.x = xc - 1e-4;
+        m.v = 0.2;
+        let mut held = m.clone();
+        m.set_input_derivative(VR_X, 0.2);
+        m.do_step(0.0, 0.01, &mut log).unwrap();
+        let s_b = (m.breakthrough_force - d * 0.2 + k * 1e-4) / (k * 0.2);
+        assert!((s_b - 3e-3).abs() < 1e-12);
+        assert!(
+            m.broken && (m.breakthrough_time - s_b).abs() < 1e-12,
+            "{}",
+            m.breakthrough_time
+        );
+        assert!(
+            (m.peak_force - m.breakthrough_force).abs() < 1e-9,
+            "{}",
+            m.peak_force
+        );
+        assert!((m.x - (xc - 1e-4 + 0.2 * 0.01)).abs() < 1e-15);
+        // the work, exactly: the spring-damper from the touch to the break, then friction
+        let (s0, fs) = (5e-4, m.friction_force * (0.2 / m.friction_velocity).tanh());
+        let intact = 0.2 * (0.5 * k * 0.2 * (s_b - s0).powi(2) + d * 0.2 * (s_b - s0));
+        let sliding = fs * 0.2 * (0.01 - s_b);
+        assert!(
+            (m.work - (intact + sliding)).abs() < 1e-9 * m.work,
+            "{} vs {}",
+            m.work,
+            intact + sliding
+        );
+        held.do_step(0.0, 0.01, &mut log).unwrap();
+        assert!(!held.broken && held.peak_force == 0.0);
+    }
+
+    #[test]
+    fn output_derivatives_match_finite_differences_plain_and_through_the_line() {
+        // plain: the contact law along the inputs' derivatives
+        let mut m = ClogContact::new();
+        m.initialize(0.0, &mut Log::default()).unwrap();
+        m.x = m.x_clog + 4e-4;
+        m.v = 3e-3;
+        m.set_input_derivative(VR_X, 3e-3);
+        m.set_input_derivative(VR_V, -0.02);
+        let e = 1e-6;
+        let moved = |s: f64| {
+            let mut c = m.clone();
+            c.x += 3e-3 * s;
+            c.v += -0.02 * s;
+            c
+        };
+        let fd = (moved(e).contact_force() - moved(-e).contact_force()) / (2.0 * e);
+        let an = m.output_derivative(20).unwrap();
+        assert!((an - fd).abs() < 1e-6 * fd.abs(), "{an} vs {fd}");
+        assert_eq!(m.output_derivative(21), Ok(3e-3));
+        assert!(
+            m.output_derivative(25).is_err(),
+            "peak_force is a running maximum"
+        );
+        // through the line: the end's motion over a short step, the wave held (round_trip 0:
+        // a step's length sets the line's compliance otherwise, and the short step's differs)
+        let mut p = with_port(1e4, 0, 2.70 - 1e-4);
+        p.x_clog = 2.70;
+        p.wave_in = 300.0;
+        p.do_step(0.0, 0.01, &mut Log::default()).unwrap();
+        assert!(p.contact_force() < 0.0, "in contact");
+        let (f0, pen0, x0) = (p.contact_force(), p.penetration(), p.x_end);
+        let (df, dpen, dx) = (
+            p.output_derivative(20).unwrap(),
+            p.output_derivative(21).unwrap(),
+            p.output_derivative(28).unwrap(),
+        );
+        let mut q = p.clone();
+        let dt = 1e-7;
+        q.do_step(0.01, dt, &mut Log::default()).unwrap();
+        for (name, an, fd) in [
+            ("F_contact.x", df, (q.contact_force() - f0) / dt),
+            ("penetration", dpen, (q.penetration() - pen0) / dt),
+            ("x_end", dx, (q.x_end - x0) / dt),
+        ] {
+            assert!(
+                (an - fd).abs() < 1e-4 * fd.abs().max(1e-9),
+                "{name}: {an} vs {fd}"
+            );
+        }
     }
 }
