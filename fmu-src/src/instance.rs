@@ -1056,14 +1056,6 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    /// fmi2GetDirectionalDerivative: dv_unknown = (∂unknowns/∂knowns)·dv_known at the
-    /// current state, over the declared dependencies (other pairs are structural zeros).
-    /// Co-Simulation: outputs by the inputs and parameters they feed through, from the
-    /// model's partials ([`FmuModel::directional_derivative`]). Model Exchange: state
-    /// derivatives by states from [`FmuModel::state_jacobian`], outputs by inputs from the
-    /// model's partials where it has them, and every other pair (outputs by states,
-    /// derivatives by inputs) by central differences of the model itself, evaluated on a
-    /// copy so that the instance is untouched.
     /// fmi2SetRealInputDerivatives: first derivatives of Real inputs, every element checked
     /// (an input, order 1, finite, accepted by the model) before any is taken.
     pub fn set_input_derivatives(&mut self, vrs: &[u32], orders: &[i32], values: &[f64]) -> Res {
@@ -1155,6 +1147,14 @@ impl<M: FmuModel> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2GetDirectionalDerivative: dv_unknown = (∂unknowns/∂knowns)·dv_known at the
+    /// current state, over the declared dependencies (other pairs are structural zeros).
+    /// Co-Simulation: outputs by the inputs and parameters they feed through, from the
+    /// model's partials ([`FmuModel::directional_derivative`]). Model Exchange: state
+    /// derivatives by states from [`FmuModel::state_jacobian`], outputs by inputs from the
+    /// model's partials where it has them, and every other pair (outputs by states,
+    /// derivatives by inputs) by central differences of the model itself, evaluated on a
+    /// copy so that the instance is untouched.
     pub fn directional_derivative(
         &mut self,
         unknowns: &[u32],

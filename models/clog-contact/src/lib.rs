@@ -295,18 +295,29 @@ impl ClogContact {
             0.5 * (b - a) * (power(m, c - r) + power(m, c + r))
         };
         self.peak_force = self.peak_force.max(self.contact_force().abs());
-        let mut s_break = None;
-        if !self.broken {
-            let (g0, g) = (k * (x0 - self.x_clog) + d * v0, k * xr + d * vr);
-            let s = if g0 >= fb { 0.0 } else { (fb - g0) / g };
-            if g0 >= fb || (g > 0.0 && s <= h) {
-                let pen = x0 + xr * s - self.x_clog;
-                if pen > 0.0 {
-                    s_break = Some(s);
-                }
+        // the break: the first instant in contact, δ(s) = δ₀ + ẋ·s > 0, where the intact force
+        // G(s) = k·δ(s) + d·v(s), linear in s, reaches F_b (at the touch itself when the
+        // damper's d·v already does)
+        let (mut s_break, mut f_break) = (None, fb);
+        let d0 = x0 - self.x_clog;
+        let contact = if xr > 0.0 {
+            Some(((-d0 / xr).max(0.0), h))
+        } else if d0 > 0.0 {
+            Some((0.0, if xr < 0.0 { (-d0 / xr).min(h) } else { h }))
+        } else {
+            None
+        };
+        if let (false, Some((lo, hi))) = (self.broken, contact) {
+            let g = k * xr + d * vr;
+            let g_lo = k * (d0 + xr * lo).max(0.0) + d * (v0 + vr * lo);
+            if lo <= hi && g_lo >= fb {
+                (s_break, f_break) = (Some(lo), g_lo);
+            } else if lo <= hi && g > 0.0 && lo + (fb - g_lo) / g <= hi {
+                s_break = Some(lo + (fb - g_lo) / g);
             }
         }
-        // pieces without a kink: split at the face and at the clog's end
+        // pieces without a kink: split at the face, the clog's end and the break (a kink
+        // where k·δ + d·v crosses 0 is left in: the damper pulling out of a receding clog)
         let mut cuts: Vec<f64> = [self.x_clog, self.x_clog + self.length]
             .iter()
             .filter(|_| xr != 0.0)
@@ -316,19 +327,21 @@ impl ClogContact {
         cuts.extend(s_break);
         cuts.push(h);
         cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
         let mut a = 0.0;
         for b in cuts {
             self.work += gauss(self, a, b);
-            if s_break == Some(b) {
+            if s_break == Some(b) && !self.broken {
                 *self = at(self, b);
-                self.peak_force = self.peak_force.max(self.contact_force().abs());
-                self.break_through(t + b, self.contact_force().abs(), log);
+                self.peak_force = self.peak_force.max(f_break);
+                self.break_through(t + b, f_break, log);
             }
             a = b;
         }
         (self.x, self.v) = (x0 + xr * h, v0 + vr * h);
         self.time = t + h;
-        self.peak_force = self.peak_force.max(self.contact_force().abs());
+        // and, as without interpolation, the latch at the step's end
+        self.latch(fb, log);
     }
 
     /// One communication step at the clog's end of the TLM line, the arriving wave c held:
@@ -440,6 +453,12 @@ impl ClogContact {
             }
         }
         self.wave_out = c - 2.0 * z * (self.x_end - x0) / h;
+        if !(self.x_end.is_finite() && self.wave_out.is_finite()) {
+            return Err(ModelError::Failed(format!(
+                "{}: the line's end left the finite range (impedance {} N.s/m for the wave {c} N)",
+                self.label, self.impedance
+            )));
+        }
         Ok(())
     }
 
@@ -464,6 +483,14 @@ impl ClogContact {
             return Err(ModelError::Invalid(format!(
                 "round_trip {} is not 0, 1 or 2",
                 self.round_trip
+            )));
+        }
+        if self.line_compliance < 0.0
+            || (self.port() && self.line_compliance * self.stiffness >= 0.5)
+        {
+            return Err(ModelError::Invalid(format!(
+                "stiffness {} N/m with the TLM line's compliance {:.3e} m/N of the last step: the line is at least half as soft as the clog",
+                self.stiffness, self.line_compliance
             )));
         }
         if self.impedance < 0.0 {
@@ -1219,6 +1246,46 @@ mod tests {
                 (an - fd).abs() < 1e-4 * fd.abs().max(1e-9),
                 "{name}: {an} vs {fd}"
             );
+        }
+    }
+
+    #[test]
+    fn an_interpolated_tip_fast_enough_breaks_the_clog_at_the_touch_once() {
+        // at 0.5 m/s the damper alone (d·v = 250 N) exceeds F_b at the touch: the clog breaks
+        // there, once, with the force it met; a break falling on the step's end counts once
+        let mut log = Log::default();
+        let mut m = ClogContact::new();
+        m.initialize(0.0, &mut log).unwrap();
+        let xc = m.x_clog;
+        m.x = xc - 1e-3;
+        m.v = 0.5;
+        m.set_input_derivative(VR_X, 0.5);
+        m.do_step(0.0, 0.01, &mut log).unwrap();
+        assert_eq!(m.breakthroughs, 1);
+        assert!(
+            (m.breakthrough_time - 2e-3).abs() < 1e-12,
+            "{}",
+            m.breakthrough_time
+        );
+        assert!((m.peak_force - 250.0).abs() < 1e-9, "{}", m.peak_force);
+        // a break on the step's end: F = 80 N + 4·10⁴ N/s · s reaches 200 N at 3 ms; steps
+        // ending a few ulps either side of it break once at most, and at F_b
+        for h in [
+            0.003 - 4e-18,
+            0.003 - 1e-18,
+            0.003,
+            0.003 + 1e-18,
+            0.003 + 4e-18,
+        ] {
+            let mut m = ClogContact::new();
+            m.initialize(0.0, &mut log).unwrap();
+            m.x = xc - 1e-4;
+            m.v = 0.2;
+            m.set_input_derivative(VR_X, 0.2);
+            m.do_step(0.0, h, &mut log).unwrap();
+            assert!(m.breakthroughs <= 1, "{h}");
+            assert!((m.peak_force - 200.0).abs() < 1e-6, "{h}: {}", m.peak_force);
+            assert_eq!(m.check_restored(Some(h)), Ok(()), "{h}");
         }
     }
 }

@@ -205,6 +205,9 @@ type Vec5Of = fn(&LeachateRobot) -> Vec5;
 
 const XYZ: [&str; 3] = ["x", "y", "z"];
 
+/// The range of each `F_tool` component (N), as its declaration states.
+const FORCE_LIMIT: f64 = 1e5;
+
 fn table() -> VariableTable<LeachateRobot> {
     // parameters and inputs: declared on the structs that hold them (#[derive(Parameters)]
     // on Config, Robot, PaperLine, ActuatorParams, ServoParams, Inputs)
@@ -741,6 +744,12 @@ impl FmuModel for LeachateRobot {
                 end.p_supply, self.rates.p_supply, inputs.p_supply
             )));
         }
+        if let Some(i) = (0..3).find(|&i| end.force[i].abs() > FORCE_LIMIT) {
+            return Err(ModelError::Invalid(format!(
+                "F_tool.{} would reach {} N at the step's end (its derivative {} N/s from {} N), outside [-{FORCE_LIMIT}, {FORCE_LIMIT}] N",
+                XYZ[i], end.force[i], self.rates.force[i], inputs.force[i]
+            )));
+        }
         if inputs.port_on() {
             // the compensator feeds the port force at the step's start forward
             inputs.port_v = sim.out.tcp_velocity.x;
@@ -771,6 +780,7 @@ impl FmuModel for LeachateRobot {
             crate::sim::StepError::Discard(m) => ModelError::Discard(m),
             crate::sim::StepError::Failed(m) => ModelError::Failed(m),
         })?;
+        self.inputs.port_v = inputs.port_v;
         // interpolated inputs end the step at their interpolated values
         if !self.rates.is_zero() {
             inputs.force = end.force;
@@ -944,18 +954,29 @@ impl FmuModel for LeachateRobot {
         })
     }
 
-    /// A step changes the simulator and the derivative cache only (the parameters' copy
-    /// holds the robot's mass list and names on the heap): that is all a failed step needs
-    /// put back.
+    /// A step changes the simulator, the derivative cache, the interpolated inputs and the
+    /// TLM wave only (the parameters' copy holds the robot's mass list and names on the
+    /// heap): that is all a failed step needs put back.
     fn step_checkpoint(&self) -> Box<dyn std::any::Any> {
-        Box::new((self.sim.clone(), self.derivative))
+        Box::new((
+            self.sim.clone(),
+            self.derivative,
+            self.inputs,
+            self.port_wave,
+        ))
     }
 
     fn undo_step(&mut self, checkpoint: Box<dyn std::any::Any>) {
+        type Saved = (
+            Option<Simulator>,
+            Option<crate::plant::Y>,
+            Inputs,
+            Option<f64>,
+        );
         let before = checkpoint
-            .downcast::<(Option<Simulator>, Option<crate::plant::Y>)>()
+            .downcast::<Saved>()
             .expect("the checkpoint of step_checkpoint");
-        (self.sim, self.derivative) = *before;
+        (self.sim, self.derivative, self.inputs, self.port_wave) = *before;
     }
 
     /// Every computed Real of the table is read from these fields (or is a difference of two of

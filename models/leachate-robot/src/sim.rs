@@ -62,6 +62,9 @@ pub struct Simulator {
     /// each step interpolates its inputs from their values at its start.
     #[serde(default)]
     pub rates: crate::plant::InputRates,
+    /// The last step interpolated its inputs.
+    #[serde(default)]
+    pub ramped: bool,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
     /// Internal steps may run past communication points (see [`Config::interpolate`]).
@@ -608,6 +611,7 @@ impl Simulator {
             integrator: Integrator::new(),
             last_inputs: None,
             rates: Default::default(),
+            ramped: false,
             anchor: None,
             interpolate: config.interpolate,
             ahead: None,
@@ -983,7 +987,11 @@ impl Simulator {
                 self.sample_period
             )));
         }
-        let continuing = self.last_inputs == Some((*inp, self.held));
+        // a step with interpolated inputs neither continues one nor is continued: the step
+        // already taken past its end (`ahead`) ran on other inputs
+        let continuing =
+            self.last_inputs == Some((*inp, self.held)) && self.rates.is_zero() && !self.ramped;
+        self.ramped = !self.rates.is_zero();
         // the command at t under the new inputs, when the restart had to make it
         let mut restart_cmd = None;
         if !continuing {

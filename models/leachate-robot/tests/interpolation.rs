@@ -56,8 +56,10 @@ fn a_force_ramp_with_its_derivative_follows_the_ramp_not_a_staircase() {
     // the held force pushes the tool by a fraction of a millimetre over the ramp
     let moved = (tcp(&fine) - tcp(&start)).norm();
     assert!(moved > 1e-5, "{moved}");
+    // (1.2 nm against 437 µm; 0.23 µm while a step held past a communication point was
+    // reused under a new derivative)
     assert!(
-        e_interp < 0.05 * e_coarse && e_interp < 1e-3 * moved,
+        e_interp < 1e-4 * e_coarse && e_interp < 1e-6 * moved,
         "interpolated {e_interp:e} m, 0.1 s stairs {e_coarse:e} m off the 1 ms stairs (moved {moved:e} m)"
     );
 }

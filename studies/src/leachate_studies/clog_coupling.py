@@ -62,26 +62,28 @@ RECORDED = {"robot": ["energy.external"], "clog": ["F_contact.x", "peak_force", 
 SOURCES = {"robot": ("LeachateRobot.fmu", ROBOT_FMU), "clog": ("ClogContact.fmu", CLOG_FMU)}
 
 
-def initial_tip() -> float:
+def initial_tip(robot_params=None) -> float:
     """The robot's tcp.x after initialisation with the study's parameters (m): where the TLM
     line starts (the clog's x_tip start value; it reads x_tip at initialisation only)."""
     r = Runner(ROBOT_FMU, "robot")
-    r.start(PARAMETERS["robot"], 1.0)
+    r.start({**PARAMETERS["robot"], **(robot_params or {})}, 1.0)
     x = float(r.fmu.getReal([r.vr("tcp.x")])[0])
     r.fmu.terminate()
     r.fmu.freeInstance()
     return x
 
 
-def parameters(coupling: str, master: str = "jacobi") -> dict:
+def parameters(coupling: str, master: str = "jacobi", robot_params=None) -> dict:
     """Each component's parameters for a coupling style; `master` sets the clog's round_trip
-    (2 Jacobi, 1 Gauss-Seidel), by which it corrects the line's compliance."""
+    (2 Jacobi, 1 Gauss-Seidel), by which it corrects the line's compliance; `robot_params`
+    (overrides) move the line's start with the tool."""
     if coupling == "plain":
         return {k: dict(v) for k, v in PARAMETERS.items()}
     if coupling == "tlm":
         return {"robot": dict(PARAMETERS["robot"]),
                 "clog": {**PARAMETERS["clog"], "impedance": IMPEDANCE,
-                         "round_trip": 1 if master == "gauss-seidel" else 2, "x_tip": initial_tip()}}
+                         "round_trip": 1 if master == "gauss-seidel" else 2,
+                         "x_tip": initial_tip(robot_params)}}
     raise ValueError(f"unknown coupling '{coupling}' (plain, tlm)")
 
 
@@ -144,7 +146,7 @@ def coupled_run(robot_params=None, clog_params=None, stop=40.0, h=0.01, coupling
     """The robot and the clog under the project's own master. Returns (rows, peak, broke_at)
     with rows of (t, tcp.x, tcp_velocity.x, F_contact.x, tcp_error.x, tcp_error.z), or with
     `series` the judged figures and the series behind them."""
-    p = parameters(coupling, master)
+    p = parameters(coupling, master, robot_params)
     robot = Runner(ROBOT_FMU, "robot")
     clog = Runner(CLOG_FMU, "clog")
     robot.start({**p["robot"], **(robot_params or {})}, stop)
