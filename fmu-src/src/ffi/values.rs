@@ -186,6 +186,37 @@ pub unsafe fn unsupported<M: FmuModel>(
     unsafe { guard::<M>(c, f.name(), |inst| inst.unsupported(f, why)) }
 }
 
+/// The `vr` and `order` arrays of fmi2Set/GetReal…Derivatives, checked as every array
+/// argument is (`value`: whether the values' pointer is NULL); empty for a count of 0.
+///
+/// # Safety
+/// FMI 2.0 contract: `vr` and `order` hold `n` elements when `n` > 0.
+unsafe fn derivative_args<'a, M: FmuModel>(
+    inst: &mut Instance<M>,
+    f: Fmi2Fn,
+    n: usize,
+    vr: *const fmi2ValueReference,
+    order: *const fmi2Integer,
+    value_null: bool,
+) -> Result<(&'a [u32], &'a [i32]), Status> {
+    let ptrs = [
+        ("vr", vr.is_null()),
+        ("order", order.is_null()),
+        ("value", value_null),
+    ];
+    if !array_args(inst, f, n, &ptrs)? {
+        return Ok((&[], &[]));
+    }
+    // SAFETY: n > 0 and neither pointer is NULL (array_args); the host's arrays hold n
+    // elements by the contract.
+    unsafe {
+        Ok((
+            std::slice::from_raw_parts(vr, n),
+            std::slice::from_raw_parts(order, n),
+        ))
+    }
+}
+
 /// # Safety
 /// FMI 2.0 contract: `vr`, `order` and `value` hold `n` elements when `n` > 0.
 pub unsafe fn set_real_input_derivatives<M: FmuModel>(
@@ -196,27 +227,20 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     value: *const fmi2Real,
 ) -> fmi2Status {
     const F: Fmi2Fn = Fmi2Fn::SetRealInputDerivatives;
-    // SAFETY: forwarded contract; slices are built only for a non-zero count and non-NULL
-    // pointers.
+    // SAFETY: forwarded contract; the values are read only for a non-zero count and
+    // non-NULL pointers (derivative_args).
     unsafe {
         guard::<M>(c, F.name(), |inst| {
-            match array_args(
-                inst,
-                F,
-                n,
-                &[
-                    ("vr", vr.is_null()),
-                    ("order", order.is_null()),
-                    ("value", value.is_null()),
-                ],
-            ) {
+            match derivative_args(inst, F, n, vr, order, value.is_null()) {
                 Err(s) => s,
-                Ok(false) => inst.set_input_derivatives(&[], &[], &[]),
-                Ok(true) => inst.set_input_derivatives(
-                    std::slice::from_raw_parts(vr, n),
-                    std::slice::from_raw_parts(order, n),
-                    std::slice::from_raw_parts(value, n),
-                ),
+                Ok((v, o)) => {
+                    let x = if v.is_empty() {
+                        &[]
+                    } else {
+                        std::slice::from_raw_parts(value, n)
+                    };
+                    inst.set_input_derivatives(v, o, x)
+                }
             }
         })
     }
@@ -232,27 +256,20 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: Fmi2Fn = Fmi2Fn::GetRealOutputDerivatives;
-    // SAFETY: forwarded contract; slices are built only for a non-zero count and non-NULL
-    // pointers.
+    // SAFETY: forwarded contract; the values are written only for a non-zero count and
+    // non-NULL pointers (derivative_args).
     unsafe {
         guard::<M>(c, F.name(), |inst| {
-            match array_args(
-                inst,
-                F,
-                n,
-                &[
-                    ("vr", vr.is_null()),
-                    ("order", order.is_null()),
-                    ("value", value.is_null()),
-                ],
-            ) {
+            match derivative_args(inst, F, n, vr, order, value.is_null()) {
                 Err(s) => s,
-                Ok(false) => inst.output_derivatives(&[], &[], &mut []),
-                Ok(true) => inst.output_derivatives(
-                    std::slice::from_raw_parts(vr, n),
-                    std::slice::from_raw_parts(order, n),
-                    std::slice::from_raw_parts_mut(value, n),
-                ),
+                Ok((v, o)) => {
+                    let x: &mut [f64] = if v.is_empty() {
+                        &mut []
+                    } else {
+                        std::slice::from_raw_parts_mut(value, n)
+                    };
+                    inst.output_derivatives(v, o, x)
+                }
             }
         })
     }

@@ -1157,18 +1157,26 @@ mod tests {
         );
     }
 
+    /// An initialised clog whose tip is `gap` before the face, moving in at `v`, with its
+    /// position interpolated over the steps (ẋ = v).
+    fn entering(gap: f64, v: f64) -> ClogContact {
+        let mut m = ClogContact::new();
+        m.initialize(0.0, &mut Log::default()).unwrap();
+        m.x = m.x_clog - gap;
+        m.v = v;
+        m.set_input_derivative(VR_X, v);
+        m
+    }
+
     #[test]
     fn interpolated_inputs_break_the_clog_at_its_instant_inside_the_step() {
         // the tip enters at 0.2 m/s from 0.1 mm before the face: F = k·δ + d·v reaches
         // 200 N 3 ms into the step (δ = 0.5 mm); held inputs see no contact in this step
         let mut log = Log::default();
-        let mut m = ClogContact::new();
-        m.initialize(0.0, &mut log).unwrap();
+        let mut m = entering(1e-4, 0.2);
         let (xc, k, d) = (m.x_clog, m.stiffness, m.damping);
-        m.x = xc - 1e-4;
-        m.v = 0.2;
         let mut held = m.clone();
-        m.set_input_derivative(VR_X, 0.2);
+        held.set_input_derivative(VR_X, 0.0);
         m.do_step(0.0, 0.01, &mut log).unwrap();
         let s_b = (m.breakthrough_force - d * 0.2 + k * 1e-4) / (k * 0.2);
         assert!((s_b - 3e-3).abs() < 1e-12);
@@ -1254,12 +1262,7 @@ mod tests {
         // at 0.5 m/s the damper alone (d·v = 250 N) exceeds F_b at the touch: the clog breaks
         // there, once, with the force it met; a break falling on the step's end counts once
         let mut log = Log::default();
-        let mut m = ClogContact::new();
-        m.initialize(0.0, &mut log).unwrap();
-        let xc = m.x_clog;
-        m.x = xc - 1e-3;
-        m.v = 0.5;
-        m.set_input_derivative(VR_X, 0.5);
+        let mut m = entering(1e-3, 0.5);
         m.do_step(0.0, 0.01, &mut log).unwrap();
         assert_eq!(m.breakthroughs, 1);
         assert!(
@@ -1277,11 +1280,7 @@ mod tests {
             0.003 + 1e-18,
             0.003 + 4e-18,
         ] {
-            let mut m = ClogContact::new();
-            m.initialize(0.0, &mut log).unwrap();
-            m.x = xc - 1e-4;
-            m.v = 0.2;
-            m.set_input_derivative(VR_X, 0.2);
+            let mut m = entering(1e-4, 0.2);
             m.do_step(0.0, h, &mut log).unwrap();
             assert!(m.breakthroughs <= 1, "{h}");
             assert!((m.peak_force - 200.0).abs() < 1e-6, "{h}: {}", m.peak_force);

@@ -735,7 +735,6 @@ impl FmuModel for LeachateRobot {
             return Err(ModelError::Fatal("doStep before initialisation".into()));
         };
         let x0 = sim.out.tcp.x;
-        sim.rates = self.rates;
         let end = self.rates.at(&inputs, t, t + h);
         let (lo, hi) = crate::config::SUPPLY_RANGE;
         if !(lo..=hi).contains(&end.p_supply) {
@@ -757,7 +756,7 @@ impl FmuModel for LeachateRobot {
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
-        let r = sim.step(t, h, &inputs);
+        let r = sim.step_interpolated(t, h, &inputs, &self.rates);
         let st = sim.last;
         if log.wants("logSolver") {
             log.info(

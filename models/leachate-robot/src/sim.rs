@@ -8,7 +8,7 @@
 //! a parameter changed is a restart (fresh Jacobian, step estimated anew), because
 //! inputs set between steps are steps in time.
 use crate::config::{Config, TrajectoryMode};
-use crate::plant::{Command, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
+use crate::plant::{Command, InputRates, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
 use crate::solver::Factored;
 use integrator::{Failure, Integrator, Method, Problem, Settings, Stats};
 use manipulator::kinematics::inverse;
@@ -58,10 +58,6 @@ pub struct Simulator {
     pub integrator: Integrator,
     /// What the last step was taken with (a change is a discontinuity: restart).
     pub last_inputs: Option<(Inputs, Vec5)>,
-    /// The inputs' first derivatives over the next steps (fmi2SetRealInputDerivatives):
-    /// each step interpolates its inputs from their values at its start.
-    #[serde(default)]
-    pub rates: crate::plant::InputRates,
     /// The last step interpolated its inputs.
     #[serde(default)]
     pub ramped: bool,
@@ -610,7 +606,6 @@ impl Simulator {
             k_used,
             integrator: Integrator::new(),
             last_inputs: None,
-            rates: Default::default(),
             ramped: false,
             anchor: None,
             interpolate: config.interpolate,
@@ -975,6 +970,19 @@ impl Simulator {
 
     /// Advances from `t` to exactly `t + h` with the inputs `inp` held.
     pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
+        self.step_interpolated(t, h, inp, &InputRates::default())
+    }
+
+    /// Advances from `t` to exactly `t + h` with the inputs `inp` (their values at `t`)
+    /// interpolated by their first derivatives `rates` (fmi2SetRealInputDerivatives).
+    pub fn step_interpolated(
+        &mut self,
+        t: f64,
+        h: f64,
+        inp: &Inputs,
+        rates: &InputRates,
+    ) -> Result<(), StepError> {
+        let rates = *rates;
         if !(h.is_finite() && h > 0.0) {
             return Err(StepError::TooLong(format!(
                 "a step of {h} s cannot be taken"
@@ -990,8 +998,8 @@ impl Simulator {
         // a step with interpolated inputs neither continues one nor is continued: the step
         // already taken past its end (`ahead`) ran on other inputs
         let continuing =
-            self.last_inputs == Some((*inp, self.held)) && self.rates.is_zero() && !self.ramped;
-        self.ramped = !self.rates.is_zero();
+            self.last_inputs == Some((*inp, self.held)) && rates.is_zero() && !self.ramped;
+        self.ramped = !rates.is_zero();
         // the command at t under the new inputs, when the restart had to make it
         let mut restart_cmd = None;
         if !continuing {
@@ -1020,7 +1028,7 @@ impl Simulator {
         let t1 = t + h;
         let plant = self.plant.clone();
         // the inputs at the step's end (interpolated, or as held): the outputs'
-        let end_inputs = self.rates.at(inp, t, t1);
+        let end_inputs = rates.at(inp, t, t1);
         let inp_end = &end_inputs;
         let mut sampler = Sampler::new(self.sample_period, t, t1);
         if let (Some(s), Some(a), true) = (&mut sampler, &self.ahead, self.interpolate) {
@@ -1077,7 +1085,7 @@ impl Simulator {
         let mut stepper = Stepper {
             plant: &plant,
             inp,
-            rates: self.rates,
+            rates,
             t0: t,
             held: &self.held,
             k,
