@@ -190,6 +190,10 @@ mod m3 {
     pub const ME_GET3: u16 = INIT | EVENT | CONTINUOUS | TERMINATED | ERROR;
     /// fmi3Get{VariableType} in Instantiated too: the start values or those set (FMI 3.0).
     pub const CS_GET_VALUES: u16 = INSTANTIATED | CS_GET;
+    /// fmi3GetFloat64 and fmi3SetFloat64 in Intermediate Update Mode too (StepInProgress),
+    /// for the intermediate variables the host registered (checked per variable).
+    pub const CS_GET_FLOAT: u16 = CS_GET_VALUES | STEP_IN_PROGRESS;
+    pub const CS_SET_FLOAT: u16 = CS_SET | STEP_IN_PROGRESS;
     pub const ME_GET_VALUES: u16 = INSTANTIATED | ME_GET3;
     pub const CS_SET: u16 = INSTANTIATED | INIT | EVENT | STEP_COMPLETE;
     pub const ME_SET_FLOAT: u16 = INSTANTIATED | INIT | EVENT | CONTINUOUS;
@@ -212,12 +216,12 @@ fmi3_functions! {
     EnterEventMode "fmi3EnterEventMode" STEP_COMPLETE CONTINUOUS,
     Terminate "fmi3Terminate" CS_TERMINATE ME_TERMINATE3,
     Reset "fmi3Reset" NOT_FATAL NOT_FATAL,
-    GetFloat64 "fmi3GetFloat64" CS_GET_VALUES ME_GET_VALUES,
+    GetFloat64 "fmi3GetFloat64" CS_GET_FLOAT ME_GET_VALUES,
     GetInt32 "fmi3GetInt32" CS_GET_VALUES ME_GET_VALUES,
     GetBoolean "fmi3GetBoolean" CS_GET_VALUES ME_GET_VALUES,
     GetString "fmi3GetString" CS_GET_VALUES ME_GET_VALUES,
     GetOther "fmi3Get" CS_GET_VALUES ME_GET_VALUES,
-    SetFloat64 "fmi3SetFloat64" CS_SET ME_SET_FLOAT,
+    SetFloat64 "fmi3SetFloat64" CS_SET_FLOAT ME_SET_FLOAT,
     SetInt32 "fmi3SetInt32" CS_SET ME_SET_OTHER,
     SetBoolean "fmi3SetBoolean" CS_SET ME_SET_OTHER,
     SetString "fmi3SetString" CS_SET ME_SET_OTHER,
@@ -318,7 +322,8 @@ pub fn state_name(s: FmiState) -> &'static str {
         FmiState::Terminated => "Terminated",
         FmiState::Error => "Error",
         FmiState::Fatal => "Fatal",
-        FmiState::StepInProgress | FmiState::StepCanceled => "Step Mode",
+        FmiState::StepInProgress => "Intermediate Update Mode",
+        FmiState::StepCanceled => "Step Mode",
     }
 }
 
@@ -412,8 +417,10 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
     }
     let _ = writeln!(
         w,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"{dd}\" providesAdjointDerivatives=\"{dd}\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"false\" mightReturnEarlyFromDoStep=\"false\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
-        esc(info.model_identifier)
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"{dd}\" providesAdjointDerivatives=\"{dd}\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"{iu}\" mightReturnEarlyFromDoStep=\"{early}\" canReturnEarlyAfterIntermediateUpdate=\"{iu}\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
+        esc(info.model_identifier),
+        iu = M::PROVIDES_INTERMEDIATE_UPDATE,
+        early = M::RETURNS_EARLY_AT_EVENTS || M::PROVIDES_INTERMEDIATE_UPDATE,
     );
     if let Some(ud) = &md.unit_definitions {
         let _ = writeln!(w, "  <UnitDefinitions>");
@@ -536,6 +543,9 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
         }
         if let Some(i) = first.initial {
             let _ = write!(attrs, " initial=\"{}\"", i.as_str());
+        }
+        if table.get(v3.elements[0]).is_some_and(M::is_intermediate) {
+            let _ = write!(attrs, " intermediateUpdate=\"true\"");
         }
         let starts: Vec<String> = elems.iter().filter_map(|e| e.start_text()).collect();
         let mut children = String::new();
@@ -679,6 +689,44 @@ use crate::instance::Instance;
 use crate::model::Status;
 
 impl<M: FmuModel> Instance<M> {
+    /// Takes fmi3InstantiateCoSimulation's early-return and intermediate-update arguments:
+    /// each of `required` (FMI 3.0 references) must be a variable with
+    /// `intermediateUpdate="true"`; `Err` names the first that is not. A callback from a host
+    /// is kept only when the model provides intermediate updates.
+    pub(crate) fn take_cs_arguments(
+        &mut self,
+        early_return_allowed: bool,
+        hook: Option<crate::ffi::fmi3::IntermediateHook>,
+        required: &[u32],
+    ) -> Result<(), String> {
+        let lay = self.layout3();
+        let mut scalars = Vec::new();
+        for &vr in required {
+            let Some(els) = lay.elements(vr) else {
+                return Err(format!(
+                    "fmi3InstantiateCoSimulation: requiredIntermediateVariables names {vr}, which is not a variable of this FMU"
+                ));
+            };
+            for &e in els {
+                match self.table.get(e) {
+                    Some(v) if M::is_intermediate(v) => scalars.push(e),
+                    Some(v) => {
+                        return Err(format!(
+                            "fmi3InstantiateCoSimulation: requiredIntermediateVariables names '{}', which has no intermediateUpdate=\"true\" (the host may get or set only continuous Real inputs and outputs in Intermediate Update Mode{})",
+                            v.name,
+                            if M::PROVIDES_INTERMEDIATE_UPDATE { "" } else { ", and this FMU provides no intermediate update" }
+                        ))
+                    }
+                    None => unreachable!("the layout's elements are the table's"),
+                }
+            }
+        }
+        self.early_return_allowed = early_return_allowed;
+        self.intermediate_hook = hook.filter(|_| M::PROVIDES_INTERMEDIATE_UPDATE);
+        self.intermediate_vrs = scalars;
+        Ok(())
+    }
+
     fn layout3(&self) -> std::sync::Arc<Layout> {
         self.layout
             .clone()

@@ -7,7 +7,7 @@
 //! loses nothing), and reports through the instance's logger.
 use crate::describe::guid_with;
 use crate::error::{Func, GlueError};
-use crate::model::{EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
+use crate::model::{EarlyStep, EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
 use crate::state::{self, Snapshot};
 use crate::variables::{Access, BaseType, Deps, TableHandle, Variable, VariableTable};
 use model_description::{Causality, Variability};
@@ -253,6 +253,17 @@ pub struct Instance<M: FmuModel> {
     event_mode_used: bool,
     /// Model Exchange: time, states or inputs changed since the model last evaluated.
     pub(crate) me_dirty: bool,
+    /// FMI 3.0 Co-Simulation: the host allows early return (`earlyReturnAllowed`).
+    pub(crate) early_return_allowed: bool,
+    /// FMI 3.0 Co-Simulation: the host's intermediate-update callback, if it gave one and
+    /// the model provides intermediate updates.
+    pub(crate) intermediate_hook: Option<crate::ffi::fmi3::IntermediateHook>,
+    /// The variables the host registered for Intermediate Update Mode
+    /// (`requiredIntermediateVariables`), each an intermediate variable of the table.
+    pub(crate) intermediate_vrs: Vec<u32>,
+    /// In Intermediate Update Mode: (`intermediateVariableGetAllowed`,
+    /// `intermediateVariableSetRequested`) of the callback in progress.
+    pub(crate) intermediate_access: (bool, bool),
 }
 
 /// Simulation time: start + accumulated steps, summed with Kahan compensation so a long
@@ -280,7 +291,7 @@ impl Clock {
         self.compensation = (t - self.time) - y;
         self.time = t;
     }
-    fn tolerance(&self, h: f64) -> f64 {
+    pub(crate) fn tolerance(&self, h: f64) -> f64 {
         STEP_TOL * h.abs() + 8.0 * f64::EPSILON * self.time.abs().max(1.0)
     }
 }
@@ -360,6 +371,10 @@ impl<M: FmuModel> Instance<M> {
             interface,
             event_mode_used: false,
             me_dirty: true,
+            early_return_allowed: false,
+            intermediate_hook: None,
+            intermediate_vrs: Vec::new(),
+            intermediate_access: (false, false),
         })
     }
 
@@ -761,7 +776,12 @@ impl<M: FmuModel> Instance<M> {
         let mut vars = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             match lookup(&table, func, vr, ty) {
-                Ok(v) => vars.push(v),
+                Ok(v) => {
+                    if let Err(m) = self.intermediate_ok(v, false) {
+                        return self.report(GlueError::invalid(func, m));
+                    }
+                    vars.push(v)
+                }
                 Err(e) => return self.report(e),
             }
         }
@@ -818,8 +838,44 @@ impl<M: FmuModel> Instance<M> {
         )
     }
 
+    /// In Intermediate Update Mode, whether the host may read (`set` false) or set `v`: one
+    /// of the variables it registered, and the callback allows the access. Always in any other
+    /// state.
+    fn intermediate_ok(&self, v: &Variable<M>, set: bool) -> Result<(), String> {
+        if self.state != FmiState::StepInProgress {
+            return Ok(());
+        }
+        let (get_allowed, set_requested) = self.intermediate_access;
+        if !self.intermediate_vrs.contains(&v.vr) {
+            return Err(format!(
+                "'{}' is not one of the requiredIntermediateVariables given at instantiation, so it cannot be {} in Intermediate Update Mode",
+                v.name,
+                if set { "set" } else { "read" }
+            ));
+        }
+        if set && v.causality != Causality::Input {
+            return Err(format!(
+                "'{}' is {}: only inputs are set in Intermediate Update Mode",
+                v.name,
+                article(v.causality.as_str())
+            ));
+        }
+        match (set, get_allowed, set_requested) {
+            (false, false, _) => Err(format!(
+                "this intermediate update has intermediateVariableGetAllowed = false: '{}' cannot be read",
+                v.name
+            )),
+            (true, _, false) => Err(format!(
+                "this intermediate update has intermediateVariableSetRequested = false: '{}' cannot be set",
+                v.name
+            )),
+            _ => Ok(()),
+        }
+    }
+
     /// Whether `v` may be set in the current state; `Err` carries the reason.
     fn settable(&self, v: &Variable<M>) -> Result<(), String> {
+        self.intermediate_ok(v, true)?;
         match v.causality {
             Causality::Input
                 if self.state == FmiState::ContinuousTimeMode
@@ -982,37 +1038,84 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub fn do_step(&mut self, current: f64, h: f64) -> Res {
+        if let Err(s) = self.check_step(current, h) {
+            return s;
+        }
+        self.advance(h, false).0
+    }
+
+    /// The checks of a doStep before anything moves: the state, a positive finite step
+    /// from the FMU's own time, not past the stop time, no event waiting for Event Mode.
+    pub(crate) fn check_step(&mut self, current: f64, h: f64) -> Result<(), Res> {
         self.trace_call(Fmi2Fn::DoStep, || {
             format!("currentCommunicationPoint = {current}, communicationStepSize = {h}")
         });
-        if let Err(s) = self.allowed(Fmi2Fn::DoStep) {
-            return s;
-        }
+        self.allowed(Fmi2Fn::DoStep)?;
         if !(h.is_finite() && h > 0.0) {
-            return self.report(GlueError::invalid(
+            return Err(self.report(GlueError::invalid(
                 Fmi2Fn::DoStep,
                 format!("communicationStepSize {h} must be positive and finite"),
-            ));
+            )));
         }
         let t = self.clock.time;
         let tol = self.clock.tolerance(h);
         if !current.is_finite() || (current - t).abs() > tol {
-            return self.report(GlueError::invalid(
+            return Err(self.report(GlueError::invalid(
                 Fmi2Fn::DoStep,
                 format!("currentCommunicationPoint {current} does not match the FMU's time {t}"),
-            ));
+            )));
         }
         if let Some(stop) = self.clock.stop {
             if t + h > stop + tol {
-                return self.report(GlueError::invalid(
+                return Err(self.report(GlueError::invalid(
                     Fmi2Fn::DoStep,
                     format!("a step of {h} s from {t} s passes the stop time {stop} s"),
-                ));
+                )));
             }
         }
+        if self.model.event_pending() {
+            return Err(self.report(GlueError::invalid(
+                Fmi2Fn::DoStep,
+                format!(
+                    "the last step returned early at {t} s with eventHandlingNeeded: call fmi3EnterEventMode and fmi3UpdateDiscreteStates before the next step"
+                ),
+            )));
+        }
+        Ok(())
+    }
+
+    /// The step's end within the clock's tolerance of `t_end` (a sub-step ending there is the
+    /// last one).
+    pub(crate) fn reached(&self, t_end: f64, h: f64) -> bool {
+        self.clock.time >= t_end - self.clock.tolerance(h)
+    }
+
+    /// Advances the model by `h` from the current time (after [`Instance::check_step`]);
+    /// `early`: the FMI 3.0 host allows early return, so the model may stop at an event
+    /// inside the step (the time it stopped at comes back). A failed step leaves model and
+    /// clock as they were.
+    pub(crate) fn advance(&mut self, h: f64, early: bool) -> (Res, Option<f64>) {
+        let t = self.clock.time;
         let before = self.model.step_checkpoint();
         let mut log = self.new_log();
-        let r = self.model.do_step(t, h, &mut log);
+        let r = if early {
+            self.model
+                .do_step_early(t, h, self.event_mode_used, &mut log)
+                .and_then(|e| match e.stopped_at {
+                    Some(s) if !(s.is_finite() && s >= t && s < t + h) => {
+                        Err(ModelError::Failed(format!(
+                            "the model stopped its step at {s} s, outside [{t}, {}) s",
+                            t + h
+                        )))
+                    }
+                    _ => Ok(e),
+                })
+        } else {
+            self.model.do_step(t, h, &mut log).map(|end| EarlyStep {
+                end,
+                stopped_at: None,
+            })
+        };
         self.flush(log);
         let r = r.and_then(
             |end| match first_non_finite_output(&self.table, &self.model) {
@@ -1023,12 +1126,20 @@ impl<M: FmuModel> Instance<M> {
             },
         );
         match r {
-            Ok(end) => {
-                self.clock.advance(h);
+            Ok(EarlyStep { end, stopped_at }) => {
+                match stopped_at {
+                    Some(s) => {
+                        self.clock.time = s;
+                        self.clock.compensation = 0.0;
+                        let name = Func::from(Fmi2Fn::DoStep).name(self.standard);
+                        self.trace(|| format!("{name}: returns early at {s} s (an event)"));
+                    }
+                    None => self.clock.advance(h),
+                }
                 if let StepEnd::Terminate(why) = end {
                     self.terminate_requested = true;
                     let why = format!("the model ended the simulation: {why}");
-                    return match self.standard {
+                    let s = match self.standard {
                         // FMI 2.0: fmi2Discard, and fmi2Terminated answers true
                         Standard::Fmi2 => {
                             self.state = FmiState::StepFailed;
@@ -1046,14 +1157,31 @@ impl<M: FmuModel> Instance<M> {
                             Status::Ok
                         }
                     };
+                    return (s, stopped_at);
                 }
-                Status::Ok
+                (Status::Ok, stopped_at)
             }
             Err(e) => {
                 self.model.undo_step(before);
-                self.model_failed(Fmi2Fn::DoStep, &e, true)
+                (self.model_failed(Fmi2Fn::DoStep, &e, true), None)
             }
         }
+    }
+
+    /// What an early return requested after an intermediate update needs to go back: the
+    /// model and the clock as they were.
+    pub(crate) fn sub_checkpoint(&self) -> (Box<dyn std::any::Any>, Clock) {
+        (self.model.step_checkpoint(), self.clock)
+    }
+
+    pub(crate) fn sub_restore(&mut self, (m, c): (Box<dyn std::any::Any>, Clock)) {
+        self.model.undo_step(m);
+        self.clock = c;
+    }
+
+    /// Whether the host asked for early return and the model can stop at events.
+    pub(crate) fn returns_early(&self) -> bool {
+        self.early_return_allowed && M::RETURNS_EARLY_AT_EVENTS
     }
 
     /// fmi2SetRealInputDerivatives: first derivatives of Real inputs, every element checked

@@ -94,8 +94,8 @@ pub use finite::{first_non_finite, first_non_finite_skipping};
 pub use fmu_derive::Parameters;
 pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
 pub use model::{
-    DefaultExperiment, EventUpdate, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment,
-    Status, StepEnd,
+    DefaultExperiment, EarlyStep, EventUpdate, FmuModel, Log, ModelError, ModelInfo,
+    ReferenceExperiment, Status, StepEnd,
 };
 pub use model_description;
 pub use params::{element_name, Block, Parameters};

@@ -20,6 +20,18 @@ pub enum Status {
 }
 
 impl Status {
+    /// The status a C status code stands for (an unknown code is Fatal).
+    pub fn from_c(s: i32) -> Status {
+        match s {
+            0 => Status::Ok,
+            1 => Status::Warning,
+            2 => Status::Discard,
+            3 => Status::Error,
+            5 => Status::Pending,
+            _ => Status::Fatal,
+        }
+    }
+
     /// The standard log category a message of this status belongs to.
     pub fn category(self) -> &'static str {
         match self {
@@ -147,6 +159,16 @@ pub enum StepEnd {
     Terminate(String),
 }
 
+/// How an FMI 3.0 Co-Simulation step that may return early ended (see
+/// [`FmuModel::do_step_early`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EarlyStep {
+    pub end: StepEnd,
+    /// The time the step stopped at, before `t + h`, because of an event there; `None`: the
+    /// step reached `t + h`.
+    pub stopped_at: Option<f64>,
+}
+
 /// What one event iteration (fmi2NewDiscreteStates) of a Model Exchange instance found.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EventUpdate {
@@ -244,6 +266,60 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// outside that list are structural zeros and never asked for.
     fn directional_derivative(&self, _unknown: u32, _known: u32) -> Option<f64> {
         None
+    }
+
+    /// FMI 3.0 Co-Simulation: [`FmuModel::do_step_early`] may stop a step at an event inside
+    /// it (`mightReturnEarlyFromDoStep`).
+    const RETURNS_EARLY_AT_EVENTS: bool = false;
+
+    /// Advances from `t` towards `t + h` and may stop before `t + h` at an event, with the
+    /// model consistent at the time it stopped at. Called instead of [`FmuModel::do_step`]
+    /// when the FMI 3.0 host allows early return. `event_mode`: the host handles events in
+    /// Event Mode, so the model stops *before* the event's discrete change (the left limit:
+    /// [`FmuModel::event_pending`] is then true) and makes it in [`FmuModel::event_update`];
+    /// otherwise it makes the change itself and stops just after it. The default never stops
+    /// early.
+    fn do_step_early(
+        &mut self,
+        t: f64,
+        h: f64,
+        _event_mode: bool,
+        log: &mut Log,
+    ) -> Result<EarlyStep, ModelError> {
+        self.do_step(t, h, log).map(|end| EarlyStep {
+            end,
+            stopped_at: None,
+        })
+    }
+
+    /// An event found by [`FmuModel::do_step_early`] waits for [`FmuModel::event_update`]
+    /// (the glue refuses another step until the host has handled it in Event Mode).
+    fn event_pending(&self) -> bool {
+        false
+    }
+
+    /// FMI 3.0 Co-Simulation: the model calls the host back at its internal steps inside a
+    /// communication step (`providesIntermediateUpdate`, `canReturnEarlyAfterIntermediateUpdate`):
+    /// the glue advances it from one [`FmuModel::next_intermediate_point`] to the next, and
+    /// between them the host may read and set the [`FmuModel::is_intermediate`] variables and
+    /// ask the step to end early.
+    const PROVIDES_INTERMEDIATE_UPDATE: bool = false;
+
+    /// The end of the model's next internal step from `t`, in `(t, t_end]` (the glue clamps
+    /// it there): where the host is called back. The default, `t_end`, never stops inside.
+    fn next_intermediate_point(&self, _t: f64, t_end: f64) -> f64 {
+        t_end
+    }
+
+    /// Whether the host may read (an output) or set (an input) variable `v` in Intermediate
+    /// Update Mode (`intermediateUpdate="true"`). By default, with
+    /// [`FmuModel::PROVIDES_INTERMEDIATE_UPDATE`], every continuous Real input and output.
+    fn is_intermediate(v: &crate::Variable<Self>) -> bool {
+        use model_description::{Causality, Variability};
+        Self::PROVIDES_INTERMEDIATE_UPDATE
+            && v.base_type() == crate::variables::BaseType::Real
+            && v.variability == Variability::Continuous
+            && matches!(v.causality, Causality::Input | Causality::Output)
     }
 
     /// Co-Simulation: the model interpolates Real inputs over a step from their first time

@@ -59,8 +59,12 @@ fn fmi_rs_steps_the_fmi3_clog_and_reads_the_robot_arrays() {
         "no step in Event Mode"
     );
     assert_eq!(fmu.enterStepMode(), fmi3Status::Ok);
+    // fmi-rs also allows early return: the clog returns from the step whose held tip is
+    // already at 200 N at its start, with eventHandlingNeeded, and breaks in Event Mode
+    let mut bo = [false];
+    let mut events = Vec::new();
+    let mut t = 0.0;
     for k in 0..100 {
-        let t = k as f64 * 0.01;
         assert_eq!(
             fmu.setFloat64(&[x_tip], &[2.756 + 0.00002 * k as f64]),
             fmi3Status::Ok
@@ -69,10 +73,50 @@ fn fmi_rs_steps_the_fmi3_clog_and_reads_the_robot_arrays() {
             fmu.doStep(t, 0.01, true, &mut ev, &mut term, &mut early, &mut last),
             fmi3Status::Ok
         );
-        assert!(!ev && !term && !early);
+        assert!(!term);
+        if ev {
+            assert!(early && last == t, "the event is at the step's start");
+            assert_eq!(fmu.getBoolean(&[broken], &mut bo), fmi3Status::Ok);
+            assert!(
+                !bo[0],
+                "the outputs before Event Mode are the intact clog's"
+            );
+            assert_eq!(
+                fmu.doStep(t, 0.01, true, &mut ev, &mut term, &mut early, &mut last),
+                fmi3Status::Error,
+                "no step while the event waits"
+            );
+            assert_eq!(fmu.enterEventMode(), fmi3Status::Ok);
+            assert_eq!(
+                fmu.updateDiscreteStates(&mut a, &mut bb, &mut c, &mut d, &mut next),
+                fmi3Status::Ok
+            );
+            assert_eq!(fmu.enterStepMode(), fmi3Status::Ok);
+            assert_eq!(fmu.getBoolean(&[broken], &mut bo), fmi3Status::Ok);
+            assert!(bo[0], "broken after the event iteration");
+            events.push((k, t));
+            assert_eq!(
+                fmu.doStep(t, 0.01, true, &mut ev, &mut term, &mut early, &mut last),
+                fmi3Status::Ok
+            );
+        }
+        assert!(!ev && !early);
         assert!((last - (t + 0.01)).abs() < 1e-12);
+        t = last;
     }
-    let mut bo = [false];
+    // 2e5 N/m · 20 µm per step: 200 N at the 50th tip position (the 51st in round-off),
+    // where the clog breaks
+    let first = (0..100)
+        .find(|&k| 2.0e5 * ((2.756 + 0.00002 * k as f64) - 2.756) >= 200.0)
+        .unwrap();
+    assert_eq!(events.len(), 1, "{events:?}");
+    assert_eq!(events[0].0, first, "{events:?}");
+    let mut bt = [0.0];
+    assert_eq!(
+        fmu.getFloat64(&[vr("breakthrough_time")], &mut bt),
+        fmi3Status::Ok
+    );
+    assert_eq!(bt[0], events[0].1);
     assert_eq!(fmu.getBoolean(&[broken], &mut bo), fmi3Status::Ok);
     assert!(bo[0], "the clog breaks at 200 N");
     let mut p = [0.0];

@@ -4,7 +4,7 @@
 use super::*;
 use crate::error::GlueError;
 use crate::fmi3::Fmi3Fn;
-use crate::instance::Interface;
+use crate::instance::{FmiState, Interface};
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -19,6 +19,37 @@ pub type fmi3Status = c_int;
 pub type fmi3LogMessageFn =
     unsafe extern "C" fn(fmi3InstanceEnvironment, fmi3Status, fmi3String, fmi3String);
 pub type fmi3LogMessageCallback = Option<fmi3LogMessageFn>;
+
+/// fmi3IntermediateUpdateCallback.
+pub type fmi3IntermediateUpdateFn = unsafe extern "C" fn(
+    fmi3InstanceEnvironment,
+    f64,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    fmi3Boolean,
+    *mut fmi3Boolean,
+    *mut f64,
+);
+pub type fmi3IntermediateUpdateCallback = Option<fmi3IntermediateUpdateFn>;
+
+/// The host's intermediate-update callback and its environment, kept by the instance and
+/// called only by [`do_step3`], with no borrow of the instance alive (the host calls the
+/// instance back from inside it).
+#[derive(Clone, Copy)]
+pub struct IntermediateHook {
+    callback: fmi3IntermediateUpdateFn,
+    env: fmi3InstanceEnvironment,
+}
+
+/// The Co-Simulation arguments of fmi3InstantiateCoSimulation, read and checked by
+/// [`instantiate_cs3`] before the instance exists.
+pub struct CsArguments {
+    event_mode_used: bool,
+    early_return_allowed: bool,
+    hook: Option<IntermediateHook>,
+    required: Vec<u32>,
+}
 
 /// # Safety
 /// `logger` is the host's fmi3LogMessageCallback, `env` its instanceEnvironment.
@@ -50,9 +81,10 @@ pub unsafe fn instantiate3<M: FmuModel>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
     interface: Interface,
-    event_mode_used: bool,
+    cs: Option<CsArguments>,
 ) -> fmi3Instance {
     quiet_panics();
+    let event_mode_used = cs.as_ref().is_some_and(|c| c.event_mode_used);
     let func = match interface {
         Interface::CoSimulation => "fmi3InstantiateCoSimulation",
         Interface::ModelExchange => "fmi3InstantiateModelExchange",
@@ -115,7 +147,13 @@ pub unsafe fn instantiate3<M: FmuModel>(
             resources,
             loggingOn,
             sink,
-        ) {
+        )
+        .and_then(|mut inst| {
+            if let Some(cs) = cs {
+                inst.take_cs_arguments(cs.early_return_allowed, cs.hook, &cs.required)?;
+            }
+            Ok(inst)
+        }) {
             Ok(inst) => Box::into_raw(Box::new(inst)) as fmi3Instance,
             Err(msg) => {
                 say(&msg);
@@ -676,7 +714,17 @@ pub unsafe fn get_number3<M: FmuModel>(c: fmi3Instance, f: Fmi3Fn, n: *mut usize
 }
 
 /// # Safety
-/// FMI 3.0 contract: the output flags and the time point to writable values.
+/// FMI 3.0 contract: the output flags and the time point to writable values; the
+/// intermediate-update callback given at instantiation, if any, is callable.
+///
+/// With early return allowed, the model may stop at an event inside the step
+/// ([`FmuModel::do_step_early`]). With an intermediate-update callback (and a model that
+/// provides it), the step runs from one of the model's internal steps to the next
+/// ([`FmuModel::next_intermediate_point`]) and calls the host back after each, the last too, in
+/// Intermediate Update Mode, with no borrow of the instance alive: the host calls
+/// fmi3GetFloat64 and fmi3SetFloat64 on this instance from inside the callback. An early
+/// return the host asks for there stops the step at the time it asks (before the last
+/// intermediate point: the last piece is taken again, from its start, to that time).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step3<M: FmuModel>(
     c: fmi3Instance,
@@ -688,9 +736,14 @@ pub unsafe fn do_step3<M: FmuModel>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut f64,
 ) -> fmi3Status {
-    // SAFETY: forwarded contract; every pointer is checked before it is written.
+    const NAME: &str = "fmi3DoStep";
+    let h = communicationStepSize;
+    // what the sub-steps need to know, from the checks
+    let mut plan = None;
+    // SAFETY: forwarded contract; every pointer is checked before it is written, and each
+    // `guard` borrows the instance only for its own closure.
     unsafe {
-        guard::<M>(c, "fmi3DoStep", |inst| {
+        let s = guard::<M>(c, NAME, |inst| {
             if let Err(s) = inst.allowed3(Fmi3Fn::DoStep) {
                 return s;
             }
@@ -707,29 +760,191 @@ pub unsafe fn do_step3<M: FmuModel>(
                     ));
                 }
             }
-            // the core applies FMI 3.0's rule: a model ending the run is fmi3OK with
-            // terminateSimulation, in Step Mode
-            let s = inst.do_step(currentCommunicationPoint, communicationStepSize);
-            *eventHandlingNeeded = false;
-            *earlyReturn = false;
+            if let Err(s) = inst.check_step(currentCommunicationPoint, h) {
+                return s;
+            }
+            plan = Some((
+                inst.time() + h,
+                inst.intermediate_hook,
+                inst.early_return_allowed,
+            ));
+            Status::Ok
+        });
+        let Some((mut t_end, hook, may_return_early)) = plan else {
+            return s;
+        };
+        let mut worst = Status::Ok;
+        let mut early = false;
+        loop {
+            // one piece: to the model's next intermediate point, or to the step's end
+            let mut pause = None;
+            let mut back = None;
+            let s = guard::<M>(c, NAME, |inst| {
+                let t = inst.time();
+                let mut piece = t_end - t;
+                if hook.is_some() {
+                    let p = inst.model().next_intermediate_point(t, t_end);
+                    if p.is_finite() && p > t && p < t_end {
+                        piece = p - t;
+                    }
+                    if may_return_early {
+                        back = Some(inst.sub_checkpoint());
+                    }
+                }
+                let (st, stopped) = inst.advance(piece, inst.returns_early());
+                if st > Status::Warning {
+                    return st;
+                }
+                if stopped.is_some() {
+                    early = true;
+                } else if hook.is_some() && !inst.terminate_requested {
+                    // after every piece, the last too: the host may still ask for an earlier end
+                    let t_now = inst.time();
+                    let set = inst.intermediate_vrs.iter().any(|vr| {
+                        inst.table
+                            .get(*vr)
+                            .is_some_and(|v| v.causality == model_description::Causality::Input)
+                    });
+                    inst.intermediate_access = (true, set);
+                    inst.state = FmiState::StepInProgress;
+                    pause = Some((t_now, set));
+                }
+                st
+            });
+            worst = worst.max(Status::from_c(s));
+            if worst > Status::Warning {
+                return worst as fmi3Status;
+            }
+            let Some((t_now, set)) = pause else {
+                break;
+            };
+            let Some(hook) = hook else { break };
+            let (mut requested, mut at) = (false, t_now);
+            // the host's code, with no borrow of the instance alive
+            (hook.callback)(
+                hook.env,
+                t_now,
+                set,
+                true,
+                true,
+                may_return_early,
+                &mut requested,
+                &mut at,
+            );
+            let mut stop = false;
+            let s = guard::<M>(c, NAME, |inst| {
+                if inst.state() != FmiState::StepInProgress {
+                    // the host's calls in the callback ended the instance (a panic, Fatal)
+                    return inst.fail(
+                        Status::Error,
+                        &format!("{NAME}: the instance failed during the intermediate update at {t_now} s"),
+                    );
+                }
+                inst.state = FmiState::StepComplete;
+                inst.intermediate_access = (false, false);
+                if !(requested && may_return_early) {
+                    stop = inst.reached(t_end, h);
+                    return Status::Ok;
+                }
+                early = true;
+                if !at.is_finite() || at > t_now {
+                    // later than here: compute up to it (no later than the step's end)
+                    if at.is_finite() && at < t_end {
+                        t_end = at;
+                    }
+                    stop = inst.reached(t_end, h);
+                    return Status::Ok;
+                }
+                stop = true;
+                let tol = inst.clock.tolerance(h);
+                if at >= t_now - tol {
+                    return Status::Ok;
+                }
+                // before here: take the last piece again, from its start to that time
+                if let Some(b) = back.take() {
+                    inst.sub_restore(b);
+                }
+                let t = inst.time();
+                if at > t + tol {
+                    let (st, _) = inst.advance(at - t, inst.returns_early());
+                    return st;
+                }
+                if at < t - tol {
+                    let msg = format!(
+                        "{NAME}: earlyReturnTime {at} s lies before the intermediate update at {t} s, which the host accepted: the step returns there"
+                    );
+                    inst.log(Status::Warning, "logStatusWarning", &msg);
+                    return Status::Warning;
+                }
+                Status::Ok
+            });
+            worst = worst.max(Status::from_c(s));
+            if worst > Status::Warning {
+                return worst as fmi3Status;
+            }
+            if stop {
+                break;
+            }
+        }
+        let s = guard::<M>(c, NAME, |inst| {
+            let event = early && inst.model().event_pending();
+            *eventHandlingNeeded = event;
+            *earlyReturn = early && !inst.reached(currentCommunicationPoint + h, h);
             *terminateSimulation = inst.terminate_requested;
             *lastSuccessfulTime = inst.time();
-            s
-        })
+            Status::Ok
+        });
+        worst.max(Status::from_c(s)) as fmi3Status
     }
 }
 
 /// # Safety
-/// FMI 3.0 fmi3InstantiateCoSimulation contract.
+/// FMI 3.0 fmi3InstantiateCoSimulation contract: `required` holds `n_required` references
+/// when `n_required > 0`.
+#[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate_cs3<M: FmuModel>(
     instanceName: fmi3String,
     instantiationToken: fmi3String,
     resourcePath: fmi3String,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
+    earlyReturnAllowed: fmi3Boolean,
+    required: *const fmi3ValueReference,
+    n_required: usize,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
+    intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
+    let required = if n_required == 0 {
+        Vec::new()
+    } else if required.is_null() || n_required > MAX_COUNT {
+        if let Some(l) = logMessage {
+            let msg = format!("fmi3InstantiateCoSimulation: requiredIntermediateVariables is NULL or implausibly long while nRequiredIntermediateVariables is {n_required}");
+            // SAFETY: the host's logger and environment, valid for the call.
+            unsafe {
+                call_logger3(
+                    l,
+                    instanceEnvironment,
+                    Status::Error,
+                    "logStatusError",
+                    &msg,
+                )
+            }
+        }
+        return std::ptr::null_mut();
+    } else {
+        // SAFETY: the contract: `n_required` references, checked non-NULL.
+        unsafe { std::slice::from_raw_parts(required, n_required) }.to_vec()
+    };
+    let cs = CsArguments {
+        event_mode_used: eventModeUsed,
+        early_return_allowed: earlyReturnAllowed,
+        hook: intermediateUpdate.map(|callback| IntermediateHook {
+            callback,
+            env: instanceEnvironment,
+        }),
+        required,
+    };
     // SAFETY: forwarded contract.
     unsafe {
         instantiate3::<M>(
@@ -740,7 +955,7 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
             instanceEnvironment,
             logMessage,
             Interface::CoSimulation,
-            eventModeUsed,
+            Some(cs),
         )
     }
 }

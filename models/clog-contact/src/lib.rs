@@ -60,6 +60,10 @@ pub struct ClogContact {
     /// The line's static compliance round_trip·h/(2·Z_c) at the last step (m/N).
     pub line_compliance: f64,
     pub broken: bool,
+    /// FMI 3.0 with Event Mode: a step stopped at the instant the force reached F_b, and the
+    /// break waits for fmi3UpdateDiscreteStates (the outputs show the intact clog at F_b).
+    #[serde(default)]
+    pub break_pending: bool,
     pub breakthroughs: i32,
     pub breakthrough_time: f64,
     pub peak_force: f64,
@@ -275,7 +279,15 @@ impl ClogContact {
     /// clog's force k·δ + d·v is linear in time, so the breakthrough is found at its instant;
     /// the work by Gauss–Legendre quadrature on each piece between the touch, the break and
     /// the clog's end.
-    fn step_interpolated(&mut self, t: f64, h: f64, log: &mut Log) {
+    /// `stop`: FMI 3.0 early return, `Some(event_mode)`: the step ends at the break, with
+    /// the break made (or, in Event Mode, left pending); the time it ends at comes back.
+    fn step_interpolated(
+        &mut self,
+        t: f64,
+        h: f64,
+        stop: Option<bool>,
+        log: &mut Log,
+    ) -> Option<f64> {
         let (x0, v0, xr, vr) = (self.x, self.v, self.x_rate, self.v_rate);
         let (k, d, fb) = (self.stiffness, self.damping, self.breakthrough_force);
         let at = |m: &ClogContact, s: f64| {
@@ -334,6 +346,18 @@ impl ClogContact {
             if s_break == Some(b) && !self.broken {
                 *self = at(self, b);
                 self.peak_force = self.peak_force.max(f_break);
+                if b < h {
+                    if let Some(event_mode) = stop {
+                        // early return at the break: the inputs as they are there
+                        self.time = t + b;
+                        if event_mode {
+                            self.break_pending = true;
+                        } else {
+                            self.break_through(t + b, f_break, log);
+                        }
+                        return Some(t + b);
+                    }
+                }
                 self.break_through(t + b, f_break, log);
             }
             a = b;
@@ -342,6 +366,7 @@ impl ClogContact {
         self.time = t + h;
         // and, as without interpolation, the latch at the step's end
         self.latch(fb, log);
+        None
     }
 
     /// One communication step at the clog's end of the TLM line, the arriving wave c held:
@@ -349,7 +374,16 @@ impl ClogContact {
     /// exponential approach to δ = c/k in contact), and the clog breaks at the instant the
     /// force reaches F_b inside the step. The wave sent back is the step's mean,
     /// c − 2·Z_c·Δx/h.
-    fn step_port(&mut self, t: f64, h: f64, log: &mut Log) -> Result<(), ModelError> {
+    ///
+    /// `stop`: as for [`ClogContact::step_interpolated`]; the wave sent is then the mean over
+    /// the part of the step taken (the end's own value when the break is at its start).
+    fn step_port(
+        &mut self,
+        t: f64,
+        h: f64,
+        stop: Option<bool>,
+        log: &mut Log,
+    ) -> Result<Option<f64>, ModelError> {
         let c = self.wave_in;
         self.line_compliance = f64::from(self.round_trip) * h / (2.0 * self.impedance);
         if self.line_compliance * self.stiffness >= 0.5 {
@@ -449,6 +483,20 @@ impl ClogContact {
             s = if dt >= rest { h } else { s + dt };
             separated = sep;
             if breaks {
+                if let (Some(event_mode), true) = (stop, s < h) {
+                    self.wave_out = if s > 0.0 {
+                        c - 2.0 * z * (self.x_end - x0) / s
+                    } else {
+                        c - 2.0 * z * u
+                    };
+                    self.time = t + s;
+                    if event_mode {
+                        self.break_pending = true;
+                    } else {
+                        self.break_through(t + s, f1.abs(), log);
+                    }
+                    return Ok(Some(t + s));
+                }
                 self.break_through(t + s, f1.abs(), log);
             }
         }
@@ -459,7 +507,48 @@ impl ClogContact {
                 self.label, self.impedance
             )));
         }
-        Ok(())
+        Ok(None)
+    }
+
+    /// A step that stops at the break (`stop`, see [`ClogContact::step_interpolated`]) or
+    /// runs to its end (`None`).
+    fn step(
+        &mut self,
+        t: f64,
+        h: f64,
+        stop: Option<bool>,
+        log: &mut Log,
+    ) -> Result<Option<f64>, ModelError> {
+        if self.port() {
+            let at = self.step_port(t, h, stop, log)?;
+            if at.is_none() {
+                self.time = t + h;
+            }
+            return Ok(at);
+        }
+        if self.x_rate != 0.0 || self.v_rate != 0.0 {
+            return Ok(self.step_interpolated(t, h, stop, log));
+        }
+        // held inputs: the force is the same over the step; one at F_b breaks the clog at the
+        // step's start, where an early return stops
+        if let Some(event_mode) = stop {
+            let f = self.contact_force().abs();
+            if !self.broken && f >= self.breakthrough_force {
+                self.peak_force = self.peak_force.max(f);
+                self.time = t;
+                if event_mode {
+                    self.break_pending = true;
+                } else {
+                    self.break_through(t, f, log);
+                }
+                return Ok(Some(t));
+            }
+        }
+        // the force for the inputs the host holds over the step, times the tip's travel
+        self.work += -self.contact_force() * self.v * h;
+        self.time = t + h;
+        self.latch(self.breakthrough_force, log);
+        Ok(None)
     }
 
     fn check(&self) -> Result<(), ModelError> {
@@ -708,6 +797,7 @@ impl FmuModel for ClogContact {
             work: 0.0,
             line_compliance: 0.0,
             broken: false,
+            break_pending: false,
             breakthroughs: 0,
             breakthrough_time: -1.0,
             peak_force: 0.0,
@@ -748,6 +838,11 @@ impl FmuModel for ClogContact {
         // before initialisation no step has been taken: the clog is intact; after it, a
         // breakthrough happened at a communication point up to now (the model sums t + h
         // as the host sends it, the instance's clock with compensation: ulps apart)
+        if self.break_pending && (self.broken || time.is_none()) {
+            return Err(ModelError::Invalid(
+                "break_pending = true: only an intact clog, after initialisation, has a breakthrough waiting".into(),
+            ));
+        }
         let latch_ok = match (self.broken, self.breakthroughs, time) {
             (false, 0, _) => self.breakthrough_time == -1.0,
             (true, 1, Some(t)) => self.breakthrough_time <= t + 1e-9 * t.abs().max(1.0),
@@ -795,20 +890,30 @@ impl FmuModel for ClogContact {
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Log) -> Result<StepEnd, ModelError> {
-        if self.port() {
-            self.step_port(t, h, log)?;
-            self.time = t + h;
-            return Ok(StepEnd::Continue);
-        }
-        if self.x_rate != 0.0 || self.v_rate != 0.0 {
-            self.step_interpolated(t, h, log);
-            return Ok(StepEnd::Continue);
-        }
-        // the force for the inputs the host holds over the step, times the tip's travel
-        self.work += -self.contact_force() * self.v * h;
-        self.time = t + h;
-        self.latch(self.breakthrough_force, log);
+        self.step(t, h, None, log)?;
         Ok(StepEnd::Continue)
+    }
+
+    /// FMI 3.0 with early return: the step ends at the breakthrough, inside it (TLM port,
+    /// interpolated inputs) or at its start (held inputs already at F_b).
+    const RETURNS_EARLY_AT_EVENTS: bool = true;
+
+    fn do_step_early(
+        &mut self,
+        t: f64,
+        h: f64,
+        event_mode: bool,
+        log: &mut Log,
+    ) -> Result<fmu_src::EarlyStep, ModelError> {
+        let stopped_at = self.step(t, h, Some(event_mode), log)?;
+        Ok(fmu_src::EarlyStep {
+            end: StepEnd::Continue,
+            stopped_at,
+        })
+    }
+
+    fn event_pending(&self) -> bool {
+        self.break_pending
     }
 
     const INTERPOLATES_INPUTS: bool = true;
@@ -908,7 +1013,14 @@ impl FmuModel for ClogContact {
 
     /// The breakthrough latch at an event: the host locates the indicator's zero to within
     /// its tolerance, on either side, so a force within 1 ppm of F_b breaks the clog.
-    fn event_update(&mut self, _t: f64, log: &mut Log) -> Result<fmu_src::EventUpdate, ModelError> {
+    /// Co-Simulation with Event Mode: the break a step stopped at ([`ClogContact::break_pending`]).
+    fn event_update(&mut self, t: f64, log: &mut Log) -> Result<fmu_src::EventUpdate, ModelError> {
+        if self.break_pending {
+            self.break_pending = false;
+            let f = self.contact_force().abs();
+            self.break_through(t, f, log);
+            return Ok(fmu_src::EventUpdate::default());
+        }
         self.latch(self.breakthrough_force * (1.0 - 1e-6), log);
         Ok(fmu_src::EventUpdate::default())
     }

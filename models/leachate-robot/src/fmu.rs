@@ -809,6 +809,17 @@ impl FmuModel for LeachateRobot {
         Ok(StepEnd::Continue)
     }
 
+    /// FMI 3.0: the host is called back at the end of each internal integration step, and
+    /// may read the outputs there, set F_tool, p_supply or the TLM wave for the rest of the
+    /// step, and ask the step to end early (at any time: the piece is integrated again to it).
+    const PROVIDES_INTERMEDIATE_UPDATE: bool = true;
+
+    fn next_intermediate_point(&self, t: f64, t_end: f64) -> f64 {
+        self.sim
+            .as_ref()
+            .map_or(t_end, |s| s.next_internal_point(t, t_end))
+    }
+
     const INTERPOLATES_INPUTS: bool = true;
 
     fn input_derivative_refused(&self, vr: u32, _value: f64) -> Option<String> {

@@ -968,6 +968,18 @@ impl Simulator {
         }
     }
 
+    /// The end of the internal step that the next call of [`Simulator::step`] from `t` would
+    /// take first, no later than `t_end`: the step already taken past `t` (`ahead`), or the
+    /// integrator's next step size; `t_end` when neither is known (after a restart).
+    pub fn next_internal_point(&self, t: f64, t_end: f64) -> f64 {
+        let end = match (&self.ahead, self.interpolate, self.integrator.h_next) {
+            (Some(a), true, _) if a.t1 > t => a.t1,
+            (_, _, Some(h)) => t + h,
+            _ => t_end,
+        };
+        end.min(t_end)
+    }
+
     /// Advances from `t` to exactly `t + h` with the inputs `inp` held.
     pub fn step(&mut self, t: f64, h: f64, inp: &Inputs) -> Result<(), StepError> {
         self.step_interpolated(t, h, inp, &InputRates::default())

@@ -1,0 +1,128 @@
+"""FMI 3.0 early return and intermediate update through fmpy: the clog returns early at its
+breakthrough (fmi3DoStep with eventHandlingNeeded, the break made in Event Mode), the robot
+calls the master back at its internal steps and returns early where the master asks; the
+coupled runs of leachate_studies.fmi3_master against the monolithic reference; and the
+refusals in Intermediate Update Mode, which change nothing."""
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+
+from conftest import FMU_DIR
+from leachate_studies import fmi3_master as m3
+from leachate_studies.clog_coupling import passes, reference
+
+CLOG3 = str(FMU_DIR / "fmi3" / "ClogContact.fmu")
+ROBOT3 = str(FMU_DIR / "fmi3" / "LeachateRobot.fmu")
+
+
+def test_fmpy_simulate_gets_the_breakthrough_as_an_event_at_its_instant():
+    # the tip pushed 20 µm per 10 ms step into the clog (2e5 N/m): 200 N between two points
+    t = np.arange(0.0, 1.0001, 0.01)
+    signal = np.array(list(zip(t, 2.756 + 0.002 * t, np.full_like(t, 0.002))),
+                      dtype=[("time", float), ("x_tip", float), ("v_tip", float)])
+    r = simulate_fmu(CLOG3, stop_time=1.0, output_interval=0.01, input=signal,
+                     early_return_allowed=True, use_event_mode=True,
+                     output=["broken", "F_contact.x", "breakthrough_time"])
+    bt = float(r["breakthrough_time"][-1])
+    # fmpy records the point the step returned at twice: before and after Event Mode
+    at = np.flatnonzero(np.isclose(r["time"], bt, atol=1e-12))
+    assert len(at) >= 2, (bt, r["time"][:5])
+    assert not r["broken"][at[0]] and r["broken"][at[-1]]
+    # the first communication point whose tip makes 200 N (held inputs: F = k·δ + d·v)
+    f = 2e5 * (2.756 + 0.002 * t - 2.756) + 500.0 * 0.002
+    assert bt == pytest.approx(t[np.argmax(f >= 200.0)], abs=1e-12)
+    # without early return the break shows one step later, at the step's end
+    r2 = simulate_fmu(CLOG3, stop_time=1.0, output_interval=0.01, input=signal,
+                      output=["breakthrough_time"])
+    assert float(r2["breakthrough_time"][-1]) == pytest.approx(bt + 0.01, abs=1e-9)
+
+
+def test_the_tlm_clog_stops_at_its_break_inside_the_step_and_the_robot_follows():
+    out, rows = m3.events_run(stop=10.0, h=0.01)
+    assert out["events"] == 1
+    assert passes(out, 0.01), out
+    # the break is a communication point of its own, between two of the grid
+    bt = out["breakthrough_s"]
+    assert np.any(np.abs(rows[:, 0] - bt) < 1e-12)
+    assert abs(bt / 0.01 - round(bt / 0.01)) > 1e-6
+
+
+def test_intermediate_updates_couple_the_plain_contact_at_the_robots_steps():
+    ref = reference()
+    out, _ = m3.intermediate_run(stop=10.0, h=0.01)
+    # the plain coupling that breaks 206-215 N through the FMI 2.0 masters at this step
+    assert passes(out, 0.01), out
+    assert abs(out["peak_N"] - ref["peak_force"]) < 0.2, out
+    assert abs(out["breakthrough_s"] - ref["breakthrough_time"]) < 1e-3, out
+    assert out["events"] == 1 and out["intermediate_updates"] > 1000
+
+
+def _robot(callback, required=("tcp.x", "F_tool.x")):
+    r = m3.Fmu3(ROBOT3, "robot", intermediate=callback, required=required)
+    r.start({}, 2.0)
+    return r
+
+
+def test_early_return_where_the_master_asks_inside_the_last_piece():
+    asked = {}
+
+    def cb(_env, t, _set, _get, _finished, can_return, requested, when):
+        if "at" not in asked and t > 0.003:
+            # an instant before this intermediate point: the piece is taken again to it
+            asked["at"], asked["t"] = 0.5 * (t + asked.get("last", 0.0)), t
+            requested[0], when[0] = True, asked["at"]
+        asked["last"] = t
+    r = _robot(cb)
+    r.set({"F_tool.x": -100.0})
+    _, _, early, last = r.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+    assert early and last == asked["at"] < asked["t"]
+    x = r.get("tcp.x")[0]
+    # a twin without callback, stepped straight to that instant
+    twin = m3.Fmu3(ROBOT3, "twin")
+    twin.start({}, 2.0)
+    twin.set({"F_tool.x": -100.0})
+    twin.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=last)
+    assert abs(x - twin.get("tcp.x")[0]) < 1e-9
+    # and the run goes on from there
+    _, _, early, last2 = r.fmu.doStep(currentCommunicationPoint=last, communicationStepSize=0.01)
+    assert last2 == pytest.approx(last + 0.01, abs=1e-12)
+    for f in (r, twin):
+        f.close()
+
+
+def test_refusals_in_intermediate_update_mode_change_nothing():
+    refused = []
+    calls = {"n": 0}
+
+    def bad(_env, t, set_requested, _get, _finished, _can, _req, _when):
+        calls["n"] += 1
+        f = holder["r"]
+        for what, call in [
+            ("set an output", lambda: f.fmu.setFloat64([f.vr["tcp.x"]], [1.0])),
+            ("set an unregistered input", lambda: f.fmu.setFloat64([f.vr["p_supply"]], [1e7])),
+            ("read an unregistered output", lambda: f.fmu.getFloat64([f.vr["tcp.z"]])),
+            ("a step inside a step", lambda: f.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)),
+            ("save the state", lambda: f.fmu.getFMUState()),
+            ("set a NaN", lambda: f.fmu.setFloat64([f.vr["F_tool.x"]], [float("nan")])),
+        ]:
+            try:
+                call()
+            except FMICallException:
+                refused.append(what)
+    holder = {}
+    holder["r"] = r = _robot(bad)
+    twin = _robot(lambda *a: None)
+    for k in range(3):
+        for f in (r, twin):
+            f.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
+    assert calls["n"] > 0 and len(refused) == 6 * calls["n"], refused[:7]
+    names = ["tcp.x", "tcp.y", "tcp.z", "q_meas[3]"] if "q_meas[3]" in r.vr else ["tcp.x", "tcp.y", "tcp.z"]
+    assert r.get(*names) == twin.get(*names)
+    for f in (r, twin):
+        f.close()
+
+
+def test_a_parameter_cannot_be_registered_as_an_intermediate_variable():
+    with pytest.raises(Exception, match="instantiate"):
+        m3.Fmu3(ROBOT3, "robot", intermediate=lambda *a: None, required=("compensation",))
