@@ -5,12 +5,18 @@
 //!
 //! What FMI 3.0 adds and this front end answers "not supported" (with the matching flags):
 //! Scheduled Execution (`fmi3InstantiateScheduledExecution` returns NULL), clocks, structural
-//! parameters and configuration mode, intermediate update and early return (`providesIntermediateUpdate="false"`,
-//! `mightReturnEarlyFromDoStep="false"`), output derivatives
+//! parameters and configuration mode, output derivatives
 //! (`maxOutputDerivativeOrder="0"`), per-element dependencies
 //! (`fmi3GetVariableDependencies`), `fmi3EvaluateDiscreteStates`
 //! (`providesEvaluateDiscreteStates="false"`). Types without variables here (Float32,
 //! the 8/16/64-bit integers, UInt32, Binary) are refused as for any unknown reference.
+//!
+//! Early return and intermediate update follow the model: `mightReturnEarlyFromDoStep` with
+//! [`FmuModel::RETURNS_EARLY_AT_EVENTS`] (or intermediate update), `providesIntermediateUpdate`
+//! and `canReturnEarlyAfterIntermediateUpdate` with [`FmuModel::PROVIDES_INTERMEDIATE_UPDATE`],
+//! `intermediateUpdate="true"` on the variables [`FmuModel::is_intermediate`] names. In
+//! Intermediate Update Mode (the core's `StepInProgress`) only fmi3GetFloat64 and
+//! fmi3SetFloat64 are allowed, on the variables the host registered.
 use crate::describe::{describe_unsigned, guid_of_text};
 use crate::error::GlueError;
 use crate::instance::{Fmi2Fn, FmiState, Interface};
