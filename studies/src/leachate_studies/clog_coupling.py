@@ -17,7 +17,9 @@ Masters: the project's own loops here (``gauss-seidel``: the clog steps first an
 gets its output of the same step; ``jacobi``: both step on the outputs of the last step), and
 the SSP hosts: fmpy's SSP simulator and libcosim, both Jacobi, reading the archives this
 module writes (``robot_clog.ssp``, ``robot_clog_tlm.ssp``: SystemStructure.ssd with its
-parameter bindings, and both FMUs).
+parameter bindings, and both FMUs). Through the FMI 3.0 FMUs, ``fmi3-events`` (TLM, the clog
+returns early at its breakthrough) and ``fmi3-intermediate`` (plain, coupled at the robot's
+internal steps through its intermediate updates): see :mod:`leachate_studies.fmi3_master`.
 
 Every run is judged against the monolithic reference (robot and clog integrated as one system
 by RK4, ``models/clog-contact/tests/reference/robot_clog_monolithic.json``): peak contact
@@ -369,15 +371,27 @@ def ssp_runs(ssp, stop, h=0.01):
     return out
 
 
-def table(out: pathlib.Path, steps=(0.01, 0.001), stop=10.0, hosts=("gauss-seidel", "jacobi", "fmpy", "libcosim")):
+# the FMI 3.0 masters of leachate_studies.fmi3_master, each with the coupling it is built for
+FMI3_MASTERS = {"fmi3-events": "tlm", "fmi3-intermediate": "plain"}
+
+
+def table(out: pathlib.Path, steps=(0.01, 0.001), stop=10.0,
+          hosts=("gauss-seidel", "jacobi", "fmpy", "libcosim", "fmi3-events", "fmi3-intermediate")):
     """Every master × coupling × step against the monolithic reference; writes
-    clog_coupling_table.md and .json under `out` and returns the rows."""
+    clog_coupling_table.md and .json under `out` and returns the rows. The FMI 3.0 masters run
+    their one coupling each."""
+    from . import fmi3_master
     rows = []
     for h in steps:
         for coupling in ("plain", "tlm"):
             ssp = write_ssp(out / f"robot_clog{'' if coupling == 'plain' else '_tlm'}.ssp", stop, coupling)
             for host in hosts:
-                if host in ("gauss-seidel", "jacobi"):
+                if host in FMI3_MASTERS:
+                    if FMI3_MASTERS[host] != coupling:
+                        continue
+                    run = fmi3_master.events_run if host == "fmi3-events" else fmi3_master.intermediate_run
+                    r, _ = run(stop=stop, h=h)
+                elif host in ("gauss-seidel", "jacobi"):
                     r, _ = coupled_run(stop=stop, h=h, coupling=coupling, master=host, series=True)
                 elif host == "fmpy":
                     r, _ = fmpy_ssp_run(ssp, stop, h)
@@ -434,6 +448,10 @@ def main(argv=None):
     tlm, tlm_rows = coupled_run(stop=a.stop, coupling="tlm", series=True)
     print(f"coupled through the TLM ports (Gauss-Seidel, 0.01 s): breakthrough at t = {tlm['breakthrough_s']:.4f} s, "
           f"peak contact force {tlm['peak_N']:.1f} N")
+    from .fmi3_master import intermediate_run
+    f3, _ = intermediate_run(stop=min(a.stop, 10.0))
+    print(f"coupled through FMI 3.0 intermediate updates (plain, 0.01 s, to {min(a.stop, 10.0)} s): breakthrough at "
+          f"t = {f3['breakthrough_s']:.4f} s, peak contact force {f3['peak_N']:.2f} N")
     out.mkdir(parents=True, exist_ok=True)
     np.savetxt(out / "clog_coupling.csv", rows, delimiter=",",
                header="time_s,tcp_x_m,tcp_velocity_x_m_s,F_contact_x_N,tcp_error_x_m,tcp_error_z_m", comments="")
