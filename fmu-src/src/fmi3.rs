@@ -200,6 +200,8 @@ mod m3 {
     /// for the intermediate variables the host registered (checked per variable).
     pub const CS_GET_FLOAT: u16 = CS_GET_VALUES | STEP_IN_PROGRESS;
     pub const CS_SET_FLOAT: u16 = CS_SET | STEP_IN_PROGRESS;
+    /// fmi3Reset: not from inside a step's intermediate update.
+    pub const NOT_FATAL_NOT_INTERMEDIATE: u16 = NOT_FATAL & !STEP_IN_PROGRESS;
     pub const ME_GET_VALUES: u16 = INSTANTIATED | ME_GET3;
     pub const CS_SET: u16 = INSTANTIATED | INIT | EVENT | STEP_COMPLETE;
     pub const ME_SET_FLOAT: u16 = INSTANTIATED | INIT | EVENT | CONTINUOUS;
@@ -221,7 +223,7 @@ fmi3_functions! {
     ExitInitializationMode "fmi3ExitInitializationMode" INIT INIT,
     EnterEventMode "fmi3EnterEventMode" STEP_COMPLETE CONTINUOUS,
     Terminate "fmi3Terminate" CS_TERMINATE ME_TERMINATE3,
-    Reset "fmi3Reset" NOT_FATAL NOT_FATAL,
+    Reset "fmi3Reset" NOT_FATAL_NOT_INTERMEDIATE NOT_FATAL,
     GetFloat64 "fmi3GetFloat64" CS_GET_FLOAT ME_GET_VALUES,
     GetInt32 "fmi3GetInt32" CS_GET_VALUES ME_GET_VALUES,
     GetBoolean "fmi3GetBoolean" CS_GET_VALUES ME_GET_VALUES,

@@ -1096,15 +1096,16 @@ impl<M: FmuModel> Instance<M> {
     /// clock as they were.
     pub(crate) fn advance(&mut self, h: f64, early: bool) -> (Res, Option<f64>) {
         let t = self.clock.time;
+        let tol = self.clock.tolerance(h);
         let before = self.model.step_checkpoint();
         let mut log = self.new_log();
         let r = if early {
             self.model
                 .do_step_early(t, h, self.event_mode_used, &mut log)
                 .and_then(|e| match e.stopped_at {
-                    Some(s) if !(s.is_finite() && s >= t && s < t + h) => {
+                    Some(s) if !(s.is_finite() && s >= t && s <= t + h + tol) => {
                         Err(ModelError::Failed(format!(
-                            "the model stopped its step at {s} s, outside [{t}, {}) s",
+                            "the model stopped its step at {s} s, outside [{t}, {}] s",
                             t + h
                         )))
                     }
@@ -1128,6 +1129,8 @@ impl<M: FmuModel> Instance<M> {
         match r {
             Ok(EarlyStep { end, stopped_at }) => {
                 match stopped_at {
+                    // an event within round-off of the step's end: the step's end, the event kept
+                    Some(s) if s >= t + h - tol => self.clock.advance(h),
                     Some(s) => {
                         self.clock.time = s;
                         self.clock.compensation = 0.0;
@@ -1174,9 +1177,59 @@ impl<M: FmuModel> Instance<M> {
         (self.model.step_checkpoint(), self.clock)
     }
 
-    pub(crate) fn sub_restore(&mut self, (m, c): (Box<dyn std::any::Any>, Clock)) {
+    /// Puts back what [`Instance::sub_checkpoint`] kept. `keep_inputs`: the registered
+    /// intermediate inputs keep the values the host set last (FMI 3.0: "the values set last
+    /// remain"), the rest of the model goes back.
+    pub(crate) fn sub_restore(
+        &mut self,
+        (m, c): (Box<dyn std::any::Any>, Clock),
+        keep_inputs: bool,
+    ) {
+        let table = self.table.shared();
+        let inputs: Vec<(&Variable<M>, f64)> = if keep_inputs {
+            self.intermediate_vrs
+                .iter()
+                .filter_map(|vr| table.get(*vr))
+                .filter(|v| v.causality == Causality::Input)
+                .filter_map(|v| match &v.access {
+                    Access::Real(g, Some(_)) => Some((v, g(&self.model))),
+                    _ => None,
+                })
+                .collect()
+        } else {
+            Vec::new()
+        };
         self.model.undo_step(m);
         self.clock = c;
+        for (v, x) in inputs {
+            if let Access::Real(_, Some(set)) = &v.access {
+                set(&mut self.model, x);
+            }
+        }
+    }
+
+    /// Ends a step early exactly at `at` (FMI 3.0: the time the host asked for, reached by
+    /// the pieces within round-off).
+    pub(crate) fn land_at(&mut self, at: f64) {
+        self.clock.time = at;
+        self.clock.compensation = 0.0;
+    }
+
+    /// Ends a whole step as one step of `h` from `start` would (the pieces' sum, within
+    /// round-off of it, replaced by the compensated sum).
+    pub(crate) fn land_step(&mut self, start: Clock, h: f64) {
+        self.clock = start;
+        self.clock.advance(h);
+    }
+
+    /// The clock, for a step's start ([`Instance::land_step`]).
+    pub(crate) fn clock(&self) -> Clock {
+        self.clock
+    }
+
+    /// The host handles events in Event Mode (FMI 3.0 Co-Simulation `eventModeUsed`).
+    pub(crate) fn event_mode_used(&self) -> bool {
+        self.event_mode_used
     }
 
     /// Whether the host asked for early return and the model can stop at events.
@@ -1884,6 +1937,14 @@ impl<M: FmuModel> Instance<M> {
             ));
         }
         check_clock(&s.clock, s.state, self.interface)?;
+        // an event a step stopped at waits for Event Mode: only an instance with Event Mode
+        // can go on from it (another could neither step nor enter Event Mode)
+        if s.model.event_pending() && !(cs && self.event_mode_used) {
+            return Err(
+                "the state holds an event waiting for Event Mode, and this instance was instantiated without eventModeUsed"
+                    .into(),
+            );
+        }
         let table = self.table.shared();
         for v in table.iter() {
             check_restored_value(v, &s.model, initialised)?;

@@ -105,24 +105,98 @@ def test_refusals_in_intermediate_update_mode_change_nothing():
             ("a step inside a step", lambda: f.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)),
             ("save the state", lambda: f.fmu.getFMUState()),
             ("set a NaN", lambda: f.fmu.setFloat64([f.vr["F_tool.x"]], [float("nan")])),
+            ("reset", lambda: f.fmu.reset()),
+            ("terminate", lambda: f.fmu.terminate()),
+            ("enter Event Mode", lambda: f.fmu.enterEventMode()),
         ]:
             try:
                 call()
             except FMICallException:
                 refused.append(what)
+        # freeing the instance in the middle of its own step is refused too (no status to
+        # see: the instance goes on, as the comparison below shows)
+        f.fmu.fmi3FreeInstance(f.fmu.component)
     holder = {}
     holder["r"] = r = _robot(bad)
     twin = _robot(lambda *a: None)
     for k in range(3):
         for f in (r, twin):
             f.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
-    assert calls["n"] > 0 and len(refused) == 6 * calls["n"], refused[:7]
+    assert calls["n"] > 0 and len(refused) == 9 * calls["n"], refused[:10]
     names = ["tcp.x", "tcp.y", "tcp.z", "q_meas[3]"] if "q_meas[3]" in r.vr else ["tcp.x", "tcp.y", "tcp.z"]
     assert r.get(*names) == twin.get(*names)
     for f in (r, twin):
         f.close()
 
 
-def test_a_parameter_cannot_be_registered_as_an_intermediate_variable():
+def test_a_parameter_cannot_be_registered_as_an_intermediate_variable(capfd):
     with pytest.raises(Exception, match="instantiate"):
         m3.Fmu3(ROBOT3, "robot", intermediate=lambda *a: None, required=("compensation",))
+    assert "'compensation', which has no intermediateUpdate" in capfd.readouterr().out
+
+
+def test_an_earlier_end_is_ignored_when_early_return_is_not_allowed():
+    seen = []
+
+    def cb(_env, t, _set, _get, _finished, can_return, requested, when):
+        seen.append(can_return)
+        requested[0], when[0] = True, 0.5 * t
+    r = m3.Fmu3(ROBOT3, "robot", early_return=False, intermediate=cb, required=("tcp.x",))
+    r.start({}, 2.0)
+    _, _, early, last = r.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.01)
+    assert seen and not any(seen)
+    assert not early and last == 0.01
+    r.close()
+
+
+def test_a_later_end_inside_the_step_is_reached_exactly():
+    def cb(_env, t, _set, _get, _finished, _can, requested, when):
+        requested[0], when[0] = True, 0.0123
+    r = _robot(cb)
+    _, _, early, last = r.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.02)
+    assert early and last == 0.0123
+    r.close()
+
+
+def _clog_to_the_break(event_mode):
+    """A TLM clog driven by a constant wave until its step stops at the breakthrough."""
+    c = m3.Fmu3(CLOG3, "clog", event_mode=event_mode)
+    c.start({"impedance": 1e4, "x_tip": 2.75, "x_clog": 2.756}, 10.0)
+    c.set({"tlm.c": 300.0})
+    t = 0.0
+    for _ in range(1000):
+        event, _, early, last = c.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+        t = last
+        if early:
+            return c, event, t
+    raise AssertionError("no breakthrough")
+
+
+def test_without_event_mode_the_clog_breaks_and_returns_just_after():
+    c, event, t = _clog_to_the_break(event_mode=False)
+    assert not event
+    broken = c.fmu.getBoolean([c.vr["broken"]])[0]
+    assert broken and c.get("breakthrough_time")[0] == t
+    assert abs(t / 0.01 - round(t / 0.01)) > 1e-6, "inside a step"
+    c.close()
+
+
+def test_a_pending_break_restores_only_into_an_instance_with_event_mode():
+    c, event, t = _clog_to_the_break(event_mode=True)
+    assert event and not c.fmu.getBoolean([c.vr["broken"]])[0]
+    assert c.get("F_contact.x")[0] == pytest.approx(-200.0, abs=1e-6), "the left limit: intact at F_b"
+    blob = c.fmu.serializeFMUState(c.fmu.getFMUState())
+    plain = m3.Fmu3(CLOG3, "plain")
+    plain.start({"impedance": 1e4, "x_tip": 2.75, "x_clog": 2.756}, 10.0)
+    with pytest.raises(FMICallException):
+        plain.fmu.setFMUState(plain.fmu.deserializeFMUState(blob))
+    twin = m3.Fmu3(CLOG3, "twin", event_mode=True)
+    twin.start({"impedance": 1e4, "x_tip": 2.75, "x_clog": 2.756}, 10.0)
+    twin.fmu.setFMUState(twin.fmu.deserializeFMUState(blob))
+    with pytest.raises(FMICallException):
+        twin.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+    twin.fmu.enterEventMode()
+    twin.handle_event()
+    assert twin.fmu.getBoolean([twin.vr["broken"]])[0] and twin.get("breakthrough_time")[0] == t
+    for f in (c, plain, twin):
+        f.close()

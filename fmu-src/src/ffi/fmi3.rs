@@ -21,6 +21,7 @@ pub type fmi3LogMessageFn =
 pub type fmi3LogMessageCallback = Option<fmi3LogMessageFn>;
 
 /// fmi3IntermediateUpdateCallback.
+/// The two results are written by the host as C `bool`s: taken as bytes here.
 pub type fmi3IntermediateUpdateFn = unsafe extern "C" fn(
     fmi3InstanceEnvironment,
     f64,
@@ -28,9 +29,21 @@ pub type fmi3IntermediateUpdateFn = unsafe extern "C" fn(
     fmi3Boolean,
     fmi3Boolean,
     fmi3Boolean,
-    *mut fmi3Boolean,
+    *mut u8,
     *mut f64,
 );
+
+/// The model and clock at a step's start, kept when the step runs in pieces.
+pub struct StartCheckpoint(Option<Box<dyn std::any::Any>>, crate::instance::Clock);
+
+impl StartCheckpoint {
+    fn take_checkpoint(self) -> (Box<dyn std::any::Any>, crate::instance::Clock) {
+        (
+            self.0.expect("kept whenever the step runs in pieces"),
+            self.1,
+        )
+    }
+}
 pub type fmi3IntermediateUpdateCallback = Option<fmi3IntermediateUpdateFn>;
 
 /// The host's intermediate-update callback and its environment, kept by the instance and
@@ -763,16 +776,21 @@ pub unsafe fn do_step3<M: FmuModel>(
             if let Err(s) = inst.check_step(currentCommunicationPoint, h) {
                 return s;
             }
+            let checkpoint = inst.intermediate_hook.map(|_| inst.sub_checkpoint().0);
             plan = Some((
-                inst.time() + h,
+                (inst.clock(), StartCheckpoint(checkpoint, inst.clock())),
                 inst.intermediate_hook,
                 inst.early_return_allowed,
+                inst.terminate_requested,
             ));
             Status::Ok
         });
-        let Some((mut t_end, hook, may_return_early)) = plan else {
+        let Some((start, hook, may_return_early, was_ending)) = plan else {
             return s;
         };
+        // the step's end: the whole step, or the time the host asked to return at
+        let mut t_end = start.0.time + h;
+        let mut landing = None;
         let mut worst = Status::Ok;
         let mut early = false;
         loop {
@@ -784,7 +802,7 @@ pub unsafe fn do_step3<M: FmuModel>(
                 let mut piece = t_end - t;
                 if hook.is_some() {
                     let p = inst.model().next_intermediate_point(t, t_end);
-                    if p.is_finite() && p > t && p < t_end {
+                    if p.is_finite() && p > t && p < t_end - inst.clock().tolerance(h) {
                         piece = p - t;
                     }
                     if may_return_early {
@@ -797,7 +815,7 @@ pub unsafe fn do_step3<M: FmuModel>(
                 }
                 if stopped.is_some() {
                     early = true;
-                } else if hook.is_some() && !inst.terminate_requested {
+                } else if hook.is_some() && (was_ending || !inst.terminate_requested) {
                     // after every piece, the last too: the host may still ask for an earlier end
                     let t_now = inst.time();
                     let set = inst.intermediate_vrs.iter().any(|vr| {
@@ -813,13 +831,14 @@ pub unsafe fn do_step3<M: FmuModel>(
             });
             worst = worst.max(Status::from_c(s));
             if worst > Status::Warning {
-                return worst as fmi3Status;
+                break;
             }
             let Some((t_now, set)) = pause else {
                 break;
             };
             let Some(hook) = hook else { break };
-            let (mut requested, mut at) = (false, t_now);
+            // the host writes its booleans as C bytes: read as bytes, never as a Rust bool
+            let (mut requested, mut at) = (0u8, t_now);
             // the host's code, with no borrow of the instance alive
             (hook.callback)(
                 hook.env,
@@ -833,16 +852,20 @@ pub unsafe fn do_step3<M: FmuModel>(
             );
             let mut stop = false;
             let s = guard::<M>(c, NAME, |inst| {
-                if inst.state() != FmiState::StepInProgress {
-                    // the host's calls in the callback ended the instance (a panic, Fatal)
-                    return inst.fail(
-                        Status::Error,
-                        &format!("{NAME}: the instance failed during the intermediate update at {t_now} s"),
-                    );
+                match inst.state() {
+                    FmiState::StepInProgress => {}
+                    // a panic in a call the host made from the callback
+                    FmiState::Fatal => return Status::Fatal,
+                    _ => {
+                        return inst.fail(
+                            Status::Error,
+                            &format!("{NAME}: the instance failed during the intermediate update at {t_now} s"),
+                        )
+                    }
                 }
                 inst.state = FmiState::StepComplete;
                 inst.intermediate_access = (false, false);
-                if !(requested && may_return_early) {
+                if !(requested != 0 && may_return_early) {
                     stop = inst.reached(t_end, h);
                     return Status::Ok;
                 }
@@ -851,24 +874,31 @@ pub unsafe fn do_step3<M: FmuModel>(
                     // later than here: compute up to it (no later than the step's end)
                     if at.is_finite() && at < t_end {
                         t_end = at;
+                        landing = Some(at);
                     }
                     stop = inst.reached(t_end, h);
                     return Status::Ok;
                 }
                 stop = true;
-                let tol = inst.clock.tolerance(h);
+                let tol = inst.clock().tolerance(h);
                 if at >= t_now - tol {
+                    landing = Some(t_now);
                     return Status::Ok;
                 }
-                // before here: take the last piece again, from its start to that time
+                // before here: take the last piece again, from its start to that time, the
+                // inputs the host set last kept
                 if let Some(b) = back.take() {
-                    inst.sub_restore(b);
+                    inst.sub_restore(b, true);
                 }
                 let t = inst.time();
                 if at > t + tol {
-                    let (st, _) = inst.advance(at - t, inst.returns_early());
+                    let (st, stopped) = inst.advance(at - t, inst.returns_early());
+                    if st <= Status::Warning && stopped.is_none() {
+                        landing = Some(at);
+                    }
                     return st;
                 }
+                landing = Some(t);
                 if at < t - tol {
                     let msg = format!(
                         "{NAME}: earlyReturnTime {at} s lies before the intermediate update at {t} s, which the host accepted: the step returns there"
@@ -879,22 +909,53 @@ pub unsafe fn do_step3<M: FmuModel>(
                 Status::Ok
             });
             worst = worst.max(Status::from_c(s));
-            if worst > Status::Warning {
-                return worst as fmi3Status;
-            }
-            if stop {
+            if worst > Status::Warning || stop {
                 break;
             }
         }
         let s = guard::<M>(c, NAME, |inst| {
-            let event = early && inst.model().event_pending();
-            *eventHandlingNeeded = event;
-            *earlyReturn = early && !inst.reached(currentCommunicationPoint + h, h);
+            if worst > Status::Warning {
+                // a failed piece after others: the whole step goes back (a discarded step
+                // leaves the FMU as it was before the call)
+                if hook.is_some() && inst.state() != FmiState::Fatal {
+                    inst.sub_restore(start.1.take_checkpoint(), false);
+                }
+                return Status::Ok;
+            }
+            match landing {
+                Some(t) => inst.land_at(t),
+                None if inst.reached(start.0.time + h, h) => inst.land_step(start.0, h),
+                None => {}
+            }
+            *eventHandlingNeeded = early && inst.event_mode_used() && inst.model().event_pending();
+            *earlyReturn = early && !inst.reached(start.0.time + h, h);
             *terminateSimulation = inst.terminate_requested;
             *lastSuccessfulTime = inst.time();
             Status::Ok
         });
         worst.max(Status::from_c(s)) as fmi3Status
+    }
+}
+
+/// # Safety
+/// FMI 3.0 contract: `c` is NULL or a live instance. Refused (the instance is not freed)
+/// from inside the intermediate-update callback of a step in progress, which goes on using it.
+pub unsafe fn free_instance3<M: FmuModel>(c: fmi3Instance) {
+    // SAFETY: forwarded contract; the guard's borrow ends before the instance is freed.
+    unsafe {
+        let busy = guard::<M>(c, "fmi3FreeInstance", |inst| {
+            if inst.state() == FmiState::StepInProgress {
+                inst.fail(
+                    Status::Error,
+                    "fmi3FreeInstance: called from inside the intermediate-update callback of a fmi3DoStep in progress; the instance is not freed (free it after fmi3DoStep returns)",
+                )
+            } else {
+                Status::Ok
+            }
+        });
+        if busy == Status::Ok as fmi3Status {
+            free_instance::<M>(c);
+        }
     }
 }
 
