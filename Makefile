@@ -99,6 +99,7 @@ bench: fmu venv
 	$(CARGO) run --release -p integration-tests --example state_cost
 	$(CARGO) run --release -p integration-tests --example step_cost
 	$(PY) examples/speed_fmpy.py
+	$(PY) examples/speed_coupling.py
 
 py-test: fmu venv
 	$(PY) -m pytest tests/python -q

@@ -218,6 +218,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// Equal to `other` but for the TLM wave and the feed-forward velocity (`tlm.c`,
+    /// `port_v`): what changes at every communication point of a TLM coupling.
+    pub fn same_but_wave(&self, other: &Inputs) -> bool {
+        Inputs {
+            port_c: other.port_c,
+            port_v: other.port_v,
+            ..*self
+        } == *other
+    }
+
     /// The TLM port is connected.
     pub fn port_on(&self) -> bool {
         self.port_c != 0.0 || self.port_zc != 0.0

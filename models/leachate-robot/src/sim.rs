@@ -1011,13 +1011,25 @@ impl Simulator {
         // already taken past its end (`ahead`) ran on other inputs
         let continuing =
             self.last_inputs == Some((*inp, self.held)) && rates.is_zero() && !self.ramped;
+        // only the TLM wave (and the velocity its feed-forward uses) changed: a new wave at
+        // every communication point is the port's normal working, not a discontinuity worth
+        // a fresh step estimate and Jacobian (a W-method keeps its order with the old one)
+        let wave_only = !continuing
+            && rates.is_zero()
+            && !self.ramped
+            && self
+                .last_inputs
+                .is_some_and(|(before, held)| held == self.held && before.same_but_wave(inp));
         self.ramped = !rates.is_zero();
         // the command at t under the new inputs, when the restart had to make it
         let mut restart_cmd = None;
         if !continuing {
             // inputs set between steps are steps in time: restart from the current state
+            // (the step taken past the last point ran on the old inputs)
             self.ahead = None;
-            self.integrator.restart();
+            if !wave_only {
+                self.integrator.restart();
+            }
             // what the step did to the springs' energy is work of the input (the state is
             // continuous; the stiffness, and without hydraulics the motor side, may jump)
             let k_new = self.plant.stiffness(inp.temperature);
