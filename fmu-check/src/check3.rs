@@ -80,7 +80,7 @@ fn start3(f: &Fmu3, kind: Kind3) -> Result<Inst3<'_>, String> {
                 &i,
             )?;
         }
-        Kind3::CoSimulation { event_mode: true } => {
+        Kind3::CoSimulation { event_mode: true } | Kind3::CoSimulationEarlyReturn => {
             event_iteration(&i)?;
             expect("fmi3EnterStepMode", i.call(f.api.enter_step_mode), &i)?;
         }
@@ -251,7 +251,7 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
 
 /// The oracle-checked FMI 3.0 sequences of `o`, spread over the interfaces.
 pub fn fuzz3_here(f: &Fmu3, o: &Options) -> Outcome {
-    let kinds = f.kinds();
+    let kinds = f.fuzz_kinds();
     let calls = 40;
     let mut failures = Vec::new();
     for seed in o.seed..o.seed + o.sequences {

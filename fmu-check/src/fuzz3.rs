@@ -20,6 +20,9 @@ pub struct Cfg3 {
     pub t: f64,
     pub start: f64,
     pub stop: Option<f64>,
+    /// A step returned early with eventHandlingNeeded: the event waits for Event Mode
+    /// (fmi3UpdateDiscreteStates), and fmi3DoStep is refused until then.
+    pub pending: bool,
 }
 
 /// A loaded FMI 3.0 FMU: its description, library and what the sequences pick from.
@@ -71,6 +74,16 @@ impl Fmu3 {
         }
         k
     }
+
+    /// [`Fmu3::kinds`], and Co-Simulation with event mode and early return allowed for an FMU
+    /// that might return early: the interfaces the random sequences run in.
+    pub fn fuzz_kinds(&self) -> Vec<Kind3> {
+        let mut k = self.kinds();
+        if self.u.md.cs_id.is_some() && self.u.md.has_event_mode && self.u.md.might_return_early {
+            k.push(Kind3::CoSimulationEarlyReturn);
+        }
+        k
+    }
 }
 
 /// The function each random draw calls (for the crash trace).
@@ -104,7 +117,8 @@ pub type Failure3 = (usize, String, Vec<String>);
 pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure3> {
     let mut rng = Rng(seed ^ 0xF3F3_0003);
     let me = kind == Kind3::ModelExchange;
-    let event_mode = kind == Kind3::CoSimulation { event_mode: true };
+    let event_mode = kind.event_mode();
+    let early = kind == Kind3::CoSimulationEarlyReturn;
     let nx = if me { f.u.md.states } else { 0 };
     let nz = if me { f.u.md.event_indicators } else { 0 };
     let inst = Inst3::new(&f.api, &f.u, kind, &f.u.md.token)
@@ -115,9 +129,40 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
         t: 0.0,
         start: 0.0,
         stop: None,
+        pending: false,
     };
     let mut cfgs = vec![fresh];
     let mut trace = Vec::new();
+    if early {
+        // the early-return sequences start in Step Mode, where the steps that may stop at an
+        // event are (a random walk there from Instantiated is rare)
+        let prefix = [
+            (
+                "fmi3EnterInitializationMode",
+                inst.enter_init(None, 0.0, None),
+            ),
+            (
+                "fmi3ExitInitializationMode",
+                inst.call(api.exit_initialization_mode),
+            ),
+            ("fmi3UpdateDiscreteStates", inst.update_discrete_states().0),
+            ("fmi3EnterStepMode", inst.call(api.enter_step_mode)),
+        ];
+        for (what, s) in prefix {
+            trace.push(format!("{what} -> {s}"));
+            if s != OK {
+                return Err((
+                    0,
+                    format!("{kind:?}: {what} returned {s} on the way to Step Mode"),
+                    trace,
+                ));
+            }
+        }
+        cfgs = vec![Cfg3 {
+            ls: Ls3::Step,
+            ..fresh
+        }];
+    }
     let mut saved: Option<(FmuState, Vec<Cfg3>)> = None;
     let mut last_x = vec![0.0; nx];
     let mut bad_flags: Option<String> = None;
@@ -184,6 +229,7 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                         t: start,
                         start,
                         stop,
+                        pending: false,
                     },
                     false
                 );
@@ -223,7 +269,16 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                 if s == OK && !flags_ok(&flags) {
                     bad_flags = Some(format!("{what} wrote flags {flags:?}"));
                 }
-                each!(Func3::UpdateDiscreteStates, always, same, true);
+                // the event a step stopped at is handled here
+                each!(
+                    Func3::UpdateDiscreteStates,
+                    always,
+                    |c: Cfg3| Cfg3 {
+                        pending: false,
+                        ..c
+                    },
+                    true
+                );
             }
             4 => {
                 what = "fmi3EnterContinuousTimeMode".into();
@@ -346,7 +401,13 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
             }
             14 if !f.inputs.is_empty() => {
                 let (vr, n) = f.inputs[rng.below(f.inputs.len() as u64) as usize];
-                let x = rng.real();
+                // the early-return sequences push inputs far half the time, so that a model
+                // meets its events (a clog pushed in, a limit crossed) inside their steps
+                let x = if early && rng.below(2) == 0 {
+                    rng.pick(&[21e6, -21e6, 1e3, -1e3, 3.0])
+                } else {
+                    rng.real()
+                };
                 what = format!("fmi3SetFloat64({vr} = {x} ×{n})");
                 status = inst.set_float64(&[vr], &vec![x; n]);
                 // range and finiteness: the description decides (nothing changes if refused)
@@ -376,17 +437,39 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                         "{what}: lastSuccessfulTime {last} after a full step"
                     ));
                 }
+                // eventHandlingNeeded only to a host with Event Mode, earlyReturn only to
+                // one that allows it, and an early return inside the step
+                if s == OK && ((flags[0] == 1 && !event_mode) || (flags[2] == 1 && !early)) {
+                    bad_flags = Some(format!(
+                        "{what} wrote flags {flags:?} to a host with event mode {event_mode}, early return {early}"
+                    ));
+                }
+                if s == OK && flags[2] == 1 && !(last >= cp - 1e-9 && last <= cp + h) {
+                    bad_flags = Some(format!(
+                        "{what}: returned early at {last}, outside the step"
+                    ));
+                }
+                let pending = s == OK && flags[0] == 1;
                 called = Func3::DoStep;
                 for &c in &cfgs {
                     let valid = h.is_finite()
                         && h > 0.0
                         && cp_matches(cp, c.t, h)
                         && c.stop.is_none_or(|stop| c.t + h <= stop + 1e-6 * h);
-                    if !allowed3(Func3::DoStep, c.ls, me, event_mode) || !valid {
+                    if !allowed3(Func3::DoStep, c.ls, me, event_mode) || !valid || c.pending {
                         predicted.push((ERROR, c));
                         continue;
                     }
-                    predicted.push((OK, Cfg3 { t: c.t + h, ..c }));
+                    // returned early: at the time it says; else the whole step
+                    let reached = if flags[2] == 1 { last } else { c.t + h };
+                    predicted.push((
+                        OK,
+                        Cfg3 {
+                            t: reached,
+                            pending,
+                            ..c
+                        },
+                    ));
                     // discarded: rolled back, still in Step Mode (FMI 3.0); refused by the
                     // model: nothing changed
                     predicted.push((DISCARD, c));

@@ -36,6 +36,8 @@ pub struct Description3 {
     pub cs_id: Option<String>,
     pub me_id: Option<String>,
     pub has_event_mode: bool,
+    /// `mightReturnEarlyFromDoStep="true"` on `<CoSimulation>`.
+    pub might_return_early: bool,
     pub floats: Vec<Float64>,
     /// `<ContinuousStateDerivative>` and `<EventIndicator>` entries of ModelStructure.
     pub states: usize,
@@ -93,6 +95,8 @@ impl Description3 {
                 "CoSimulation" => {
                     d.cs_id = attr("modelIdentifier");
                     d.has_event_mode = attr("hasEventMode").as_deref() == Some("true");
+                    d.might_return_early =
+                        attr("mightReturnEarlyFromDoStep").as_deref() == Some("true");
                 }
                 "ModelExchange" => d.me_id = attr("modelIdentifier"),
                 "DefaultExperiment" => {
@@ -333,8 +337,23 @@ unsafe extern "C" fn log3(
 /// Which interface an FMI 3.0 instance is made for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind3 {
-    CoSimulation { event_mode: bool },
+    CoSimulation {
+        event_mode: bool,
+    },
+    /// Co-Simulation with event mode and early return allowed (an FMU that may return early
+    /// stops its step at an event, with eventHandlingNeeded).
+    CoSimulationEarlyReturn,
     ModelExchange,
+}
+
+impl Kind3 {
+    /// The host handles events in Event Mode (Co-Simulation with eventModeUsed).
+    pub fn event_mode(self) -> bool {
+        matches!(
+            self,
+            Kind3::CoSimulation { event_mode: true } | Kind3::CoSimulationEarlyReturn
+        )
+    }
 }
 
 /// One live FMI 3.0 instance, freed on drop.
@@ -377,20 +396,22 @@ impl<'a> Inst3<'a> {
                     env,
                     Some(log3),
                 ),
-                Kind3::CoSimulation { event_mode } => (api.instantiate_cs)(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    res.as_ptr(),
-                    false,
-                    false,
-                    event_mode,
-                    false,
-                    null(),
-                    0,
-                    env,
-                    Some(log3),
-                    null(),
-                ),
+                Kind3::CoSimulation { .. } | Kind3::CoSimulationEarlyReturn => {
+                    (api.instantiate_cs)(
+                        name.as_ptr(),
+                        token.as_ptr(),
+                        res.as_ptr(),
+                        false,
+                        false,
+                        kind.event_mode(),
+                        kind == Kind3::CoSimulationEarlyReturn,
+                        null(),
+                        0,
+                        env,
+                        Some(log3),
+                        null(),
+                    )
+                }
             }
         };
         if c.is_null() {

@@ -101,9 +101,13 @@ fn random_fmi3_sequences_follow_the_reference() {
     let mut per_kind = std::collections::BTreeMap::new();
     for seed in 0..n {
         let f = &fmus[(seed % 2) as usize];
-        let kinds = f.kinds();
-        assert_eq!(kinds.len(), 3, "CS, CS with event mode, ME");
-        let kind = kinds[((seed / 2) % 3) as usize];
+        let kinds = f.fuzz_kinds();
+        assert_eq!(
+            kinds.len(),
+            4,
+            "CS, CS with event mode, ME, CS with event mode and early return"
+        );
+        let kind = kinds[((seed / 2) % 4) as usize];
         *per_kind.entry(format!("{kind:?}")).or_insert(0u64) += 1;
         if let Err((step, msg, trace)) = sequence3(f, kind, seed, CALLS) {
             panic!(
