@@ -814,8 +814,14 @@ pub unsafe fn do_step3<M: FmuModel>(
                     return st;
                 }
                 if stopped.is_some() {
+                    // the model stopped at an event: the step ends where the model is
                     early = true;
-                } else if hook.is_some() && (was_ending || !inst.terminate_requested) {
+                    landing = None;
+                } else if inst.terminate_requested && !was_ending {
+                    // the model ended the run in this piece: the step ends here
+                    early = true;
+                    landing = None;
+                } else if hook.is_some() {
                     // after every piece, the last too: the host may still ask for an earlier end
                     let t_now = inst.time();
                     let set = inst.intermediate_vrs.iter().any(|vr| {
@@ -892,8 +898,9 @@ pub unsafe fn do_step3<M: FmuModel>(
                 }
                 let t = inst.time();
                 if at > t + tol {
+                    landing = None;
                     let (st, stopped) = inst.advance(at - t, inst.returns_early());
-                    if st <= Status::Warning && stopped.is_none() {
+                    if st <= Status::Warning && stopped.is_none() && !inst.terminate_requested {
                         landing = Some(at);
                     }
                     return st;
@@ -920,15 +927,20 @@ pub unsafe fn do_step3<M: FmuModel>(
                 if hook.is_some() && inst.state() != FmiState::Fatal {
                     inst.sub_restore(start.1.take_checkpoint(), false);
                 }
+                *eventHandlingNeeded = false;
+                *earlyReturn = false;
+                *terminateSimulation = inst.terminate_requested;
+                *lastSuccessfulTime = inst.time();
                 return Status::Ok;
             }
-            match landing {
-                Some(t) => inst.land_at(t),
-                None if inst.reached(start.0.time + h, h) => inst.land_step(start.0, h),
-                None => {}
+            let tol = inst.clock().tolerance(h);
+            if inst.reached(start.0.time + h, h) {
+                inst.land_step(start.0, h);
+            } else if let Some(t) = landing.filter(|t| (inst.time() - t).abs() <= tol) {
+                inst.land_at(t);
             }
             *eventHandlingNeeded = early && inst.event_mode_used() && inst.model().event_pending();
-            *earlyReturn = early && !inst.reached(start.0.time + h, h);
+            *earlyReturn = early && may_return_early && !inst.reached(start.0.time + h, h);
             *terminateSimulation = inst.terminate_requested;
             *lastSuccessfulTime = inst.time();
             Status::Ok
