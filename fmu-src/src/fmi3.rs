@@ -5,11 +5,14 @@
 //!
 //! What FMI 3.0 adds and this front end answers "not supported" (with the matching flags):
 //! Scheduled Execution (`fmi3InstantiateScheduledExecution` returns NULL), clocks, structural
-//! parameters and configuration mode, output derivatives
-//! (`maxOutputDerivativeOrder="0"`), per-element dependencies
+//! parameters and configuration mode, per-element dependencies
 //! (`fmi3GetVariableDependencies`), `fmi3EvaluateDiscreteStates`
 //! (`providesEvaluateDiscreteStates="false"`). Types without variables here (Float32,
 //! the 8/16/64-bit integers, UInt32, Binary) are refused as for any unknown reference.
+//!
+//! Output derivatives follow the model: `maxOutputDerivativeOrder` is
+//! [`FmuModel::MAX_OUTPUT_DERIVATIVE_ORDER`] and fmi3GetOutputDerivatives answers what
+//! fmi2GetRealOutputDerivatives does, a value per element of an array.
 //!
 //! Early return and intermediate update follow the model: `mightReturnEarlyFromDoStep` with
 //! [`FmuModel::RETURNS_EARLY_AT_EVENTS`] (or intermediate update), `providesIntermediateUpdate`
@@ -211,7 +214,9 @@ mod m3 {
     pub const ME_TERMINATE3: u16 = EVENT | CONTINUOUS;
     pub const CS_STATE: u16 = INSTANTIATED | CS_GET;
     pub const ME_STATE3: u16 = INSTANTIATED | ME_GET3;
-    pub const CS_OUTPUT_DERIVATIVES: u16 = STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR;
+    /// Step Mode and Intermediate Update Mode (the registered outputs only).
+    pub const CS_OUTPUT_DERIVATIVES: u16 =
+        STEP_COMPLETE | STEP_FAILED | TERMINATED | ERROR | STEP_IN_PROGRESS;
     pub const ME_DERIVATIVES: u16 = INIT | EVENT | CONTINUOUS | TERMINATED | ERROR;
     pub const CONFIGURATION_CS: u16 = INSTANTIATED | STEP_COMPLETE;
     pub const CONFIGURATION_ME: u16 = INSTANTIATED | EVENT;
@@ -425,9 +430,10 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
     }
     let _ = writeln!(
         w,
-        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"{dd}\" providesAdjointDerivatives=\"{dd}\" maxOutputDerivativeOrder=\"0\" providesIntermediateUpdate=\"{iu}\" mightReturnEarlyFromDoStep=\"{early}\" canReturnEarlyAfterIntermediateUpdate=\"{iu}\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
+        "  <CoSimulation modelIdentifier=\"{}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" providesDirectionalDerivative=\"{dd}\" providesAdjointDerivatives=\"{dd}\" maxOutputDerivativeOrder=\"{order}\" providesIntermediateUpdate=\"{iu}\" mightReturnEarlyFromDoStep=\"{early}\" canReturnEarlyAfterIntermediateUpdate=\"{iu}\" hasEventMode=\"true\" providesEvaluateDiscreteStates=\"false\"/>",
         esc(info.model_identifier),
         iu = M::PROVIDES_INTERMEDIATE_UPDATE,
+        order = M::MAX_OUTPUT_DERIVATIVE_ORDER,
         early = M::RETURNS_EARLY_AT_EVENTS || M::PROVIDES_INTERMEDIATE_UPDATE,
     );
     if let Some(ud) = &md.unit_definitions {
@@ -819,6 +825,23 @@ impl<M: FmuModel> Instance<M> {
             };
         }
         Status::Ok
+    }
+
+    /// fmi3GetOutputDerivatives: one order per reference, a value per element (arrays
+    /// expanded), from [`Instance::output_derivatives`].
+    pub fn output_derivatives3(&mut self, vrs: &[u32], orders: &[i32], out: &mut [f64]) -> Status {
+        let scalars = match self.expand3(Fmi2Fn::GetRealOutputDerivatives, vrs, out.len(), false) {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        let lay = self.layout3();
+        let per_element: Vec<i32> = vrs
+            .iter()
+            .zip(orders)
+            .flat_map(|(vr, o)| std::iter::repeat_n(*o, lay.elements(*vr).map_or(0, |e| e.len())))
+            .collect();
+        let scalars: Vec<u32> = scalars.into_iter().flatten().collect();
+        self.output_derivatives(&scalars, &per_element, out)
     }
 
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {

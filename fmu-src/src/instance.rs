@@ -1300,6 +1300,9 @@ impl<M: FmuModel> Instance<M> {
                 Ok(v) => v,
                 Err(e) => return self.report(e),
             };
+            if let Err(m) = self.intermediate_ok(v, false) {
+                return self.report(GlueError::invalid(F, m));
+            }
             let r = if v.causality != Causality::Output {
                 Err(format!("'{}' is not an output", v.name))
             } else if order < 1 || order as u32 > M::MAX_OUTPUT_DERIVATIVE_ORDER {

@@ -200,3 +200,58 @@ def test_a_pending_break_restores_only_into_an_instance_with_event_mode():
     assert twin.fmu.getBoolean([twin.vr["broken"]])[0] and twin.get("breakthrough_time")[0] == t
     for f in (c, plain, twin):
         f.close()
+
+
+def test_fmi3_output_derivatives_are_the_fmi2_ones_with_arrays_expanded():
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from conftest import fmu_path
+    path2 = fmu_path("LeachateRobot")
+    md2 = read_model_description(path2)
+    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
+    r2 = FMU2Slave(guid=md2.guid, unzipDirectory=extract(path2),
+                   modelIdentifier=md2.coSimulation.modelIdentifier, instanceName="r2")
+    r2.instantiate()
+    r2.setupExperiment(startTime=0.0)
+    r2.enterInitializationMode()
+    r2.exitInitializationMode()
+    r3 = m3.Fmu3(ROBOT3, "r3")
+    r3.start({}, 2.0)
+    for k in range(20):
+        r2.setReal([vr2["F_tool.x"]], [-50.0])
+        r3.set({"F_tool.x": -50.0})
+        r2.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
+        r3.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
+    # fmpy's getOutputDerivatives sizes its values by the references (scalars only): the
+    # array q needs the call itself, with a value per element
+    from ctypes import c_double, c_int32, c_uint32
+    vrs = (c_uint32 * 2)(r3.vr["tcp.x"], r3.vr["q"])
+    values = (c_double * 6)()
+    r3.fmu.fmi3GetOutputDerivatives(r3.fmu.component, vrs, 2, (c_int32 * 2)(1, 1), values, 6)
+    d3 = list(values)
+    d2 = r2.getRealOutputDerivatives([vr2["tcp.x"]] + [vr2[f"q[{i}]"] for i in range(1, 6)], [1] * 6)
+    assert d3 == d2 and len(d3) == 6 and any(abs(x) > 0 for x in d3[1:])
+    with pytest.raises(FMICallException):
+        r3.fmu.getOutputDerivatives([r3.vr["tcp.x"]], [2])
+    r3.close()
+    r2.terminate()
+    r2.freeInstance()
+
+
+def test_output_derivatives_in_intermediate_update_mode_for_registered_outputs_only():
+    got = {"ok": 0, "refused": 0}
+
+    def cb(_env, t, _set, _get, _finished, _can, _req, _when):
+        f = holder["r"]
+        got["ok"] += len(f.fmu.getOutputDerivatives([f.vr["tcp.x"]], [1]))
+        try:
+            f.fmu.getOutputDerivatives([f.vr["tcp.z"]], [1])
+        except FMICallException:
+            got["refused"] += 1
+    holder = {}
+    holder["r"] = r = _robot(cb)
+    r.set({"F_tool.x": -50.0})
+    for k in range(3):
+        r.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
+    assert got["ok"] > 0 and got["refused"] == got["ok"]
+    r.close()

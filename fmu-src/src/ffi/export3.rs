@@ -89,7 +89,7 @@ macro_rules! export_fmi3 {
                 fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut usize) -> fmi3Status => get_number3::<$M>(c, $crate::fmi3::Fmi3Fn::GetNumberOfEventIndicators, n);
                 fmi3GetNumberOfContinuousStates(c: fmi3Instance, n: *mut usize) -> fmi3Status => get_number3::<$M>(c, $crate::fmi3::Fmi3Fn::GetNumberOfContinuousStates, n);
                 fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status => simple::<$M>(c, "fmi3EnterStepMode", |i| i.enter_step_mode());
-                fmi3GetOutputDerivatives(c: fmi3Instance, _vr: *const fmi3ValueReference, _nvr: usize, _o: *const i32, _v: *mut f64, _nv: usize) -> fmi3Status => unsupported3::<$M>(c, $crate::fmi3::Fmi3Fn::GetOutputDerivatives, "maxOutputDerivativeOrder=\"0\"");
+                fmi3GetOutputDerivatives(c: fmi3Instance, vr: *const fmi3ValueReference, nvr: usize, o: *const i32, v: *mut f64, nv: usize) -> fmi3Status => get_output_derivatives3::<$M>(c, vr, nvr, o, v, nv);
                 fmi3DoStep(c: fmi3Instance, t: f64, h: f64, nsp: bool, ev: *mut bool, term: *mut bool, early: *mut bool, last: *mut f64) -> fmi3Status => do_step3::<$M>(c, t, h, nsp, ev, term, early, last);
                 fmi3ActivateModelPartition(c: fmi3Instance, _clock: fmi3ValueReference, _t: f64) -> fmi3Status => unsupported3::<$M>(c, $crate::fmi3::Fmi3Fn::ActivateModelPartition, "Scheduled Execution is not supported");
             }

@@ -356,6 +356,53 @@ array_get3!(
 );
 
 /// # Safety
+/// FMI 3.0 contract: `vr` and `orders` hold `nvr` entries and `value` `n_values` values
+/// when those counts are non-zero.
+pub unsafe fn get_output_derivatives3<M: FmuModel>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    orders: *const i32,
+    value: *mut f64,
+    n_values: usize,
+) -> fmi3Status {
+    // SAFETY: forwarded contract; slices are built only for non-zero counts and non-NULL
+    // pointers.
+    unsafe {
+        guard::<M>(c, Fmi3Fn::GetOutputDerivatives.name(), |inst| {
+            let vrs = match args3(
+                inst,
+                Fmi2Fn::GetRealOutputDerivatives,
+                vr,
+                nvr,
+                value.is_null(),
+                n_values,
+            ) {
+                Ok(v) => v,
+                Err(s) => return s,
+            };
+            if nvr > 0 && orders.is_null() {
+                return inst.report(GlueError::invalid(
+                    Fmi3Fn::GetOutputDerivatives,
+                    format!("'orders' is NULL while nValueReferences is {nvr}"),
+                ));
+            }
+            let orders: &[i32] = if nvr > 0 {
+                std::slice::from_raw_parts(orders, nvr)
+            } else {
+                &[]
+            };
+            let mut tmp = vec![0.0; n_values];
+            let s = inst.output_derivatives3(vrs, orders, &mut tmp);
+            if s == Status::Ok && n_values > 0 {
+                std::slice::from_raw_parts_mut(value, n_values).copy_from_slice(&tmp);
+            }
+            s
+        })
+    }
+}
+
+/// # Safety
 /// FMI 3.0 contract; the returned strings stay valid until the next fmi3GetString.
 pub unsafe fn get_string_3<M: FmuModel>(
     c: fmi3Instance,
