@@ -255,3 +255,48 @@ def test_output_derivatives_in_intermediate_update_mode_for_registered_outputs_o
         r.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
     assert got["ok"] > 0 and got["refused"] == got["ok"]
     r.close()
+
+
+def test_a_step_discarded_after_intermediate_updates_goes_back_whole():
+    # GlueProbe (x' = u) calls back every 0.025 s; mode 6 discards a piece ending after
+    # 0.5 s, after changing itself. A step 0.4 -> 0.6 shows the host 0.425 ... 0.5, then fails:
+    # the FMU must be where it was at 0.4, not at 0.5 and not half-way into the failed piece.
+    from ctypes import byref
+    from fmpy.fmi3 import fmi3Boolean, fmi3Float64
+    from conftest import ROOT
+    probe = ROOT / "target" / "fmu-test" / "fmi3" / "GlueProbe.fmu"
+    seen = []
+
+    def cb(_env, t, _set, _get, _finished, _can, _req, _when):
+        seen.append((t, f.get("x")[0]))
+    f = m3.Fmu3(probe, "probe", intermediate=cb, required=("x",))
+    twin = m3.Fmu3(probe, "twin", intermediate=lambda *a: None, required=("x",))
+    f.start({"mode": 6, "fail_time": 0.5}, 1.0)
+    twin.start({}, 1.0)
+    for k in range(4):
+        for g in (f, twin):
+            g.fmu.doStep(currentCommunicationPoint=0.1 * k, communicationStepSize=0.1)
+    before = (f.get("x")[0], f.fmu.getInt32([f.vr["steps"]])[0])
+    seen.clear()
+    flags = [fmi3Boolean(True) for _ in range(3)]
+    last = fmi3Float64(-1.0)
+    with pytest.raises(FMICallException) as e:
+        f.fmu.fmi3DoStep(f.fmu.component, 0.4, 0.2, fmi3Boolean(True),
+                         *(byref(b) for b in flags), byref(last))
+    assert e.value.status == 2  # fmi3Discard
+    # the pieces the host saw, up to the failed one
+    assert [round(t, 9) for t, _ in seen] == [0.425, 0.45, 0.475, 0.5]
+    assert seen[-1][1] == pytest.approx(0.5, abs=1e-12)
+    assert last.value == pytest.approx(0.4, abs=1e-12)
+    assert [b.value for b in flags] == [False, False, False]
+    # back at 0.4, the step counter too
+    assert (f.get("x")[0], f.fmu.getInt32([f.vr["steps"]])[0]) == before
+    assert before[0] == pytest.approx(0.4, abs=1e-12)
+    # still in Step Mode: a shorter step from 0.4 is taken, and ends where a twin does
+    for g in (f, twin):
+        _, _, early, t = g.fmu.doStep(currentCommunicationPoint=0.4, communicationStepSize=0.1)
+        assert not early and t == pytest.approx(0.5, abs=1e-12)
+    assert f.get("x") == twin.get("x")
+    assert f.fmu.getInt32([f.vr["steps"]]) == twin.fmu.getInt32([twin.vr["steps"]])
+    for g in (f, twin):
+        g.close()

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{0f6b736c-2745-b9ad-d48c-cd6363cbc706}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
-  <CoSimulation modelIdentifier="GlueProbe" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
+<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{4c881832-41f5-0db8-46ea-2c3f6c4afe83}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="GlueProbe" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
     <Category name="logStatusWarning" description="Calls that returned fmi3Warning"/>
@@ -14,10 +14,11 @@
   <ModelVariables>
     <Float64 name="time" valueReference="4294967040" causality="independent" variability="continuous" description="Simulation time"/>
     <Float64 name="gain" valueReference="1" causality="parameter" variability="tunable" min="-10" max="10" start="1"/>
-    <Float64 name="u" valueReference="2" causality="input" variability="continuous" start="1"/>
-    <Int32 name="mode" valueReference="3" causality="input" variability="discrete" min="0" max="5" start="0"/>
-    <Float64 name="x" valueReference="4" causality="output" variability="continuous"/>
+    <Float64 name="u" valueReference="2" causality="input" variability="continuous" intermediateUpdate="true" start="1"/>
+    <Int32 name="mode" valueReference="3" causality="input" variability="discrete" min="0" max="6" start="0"/>
+    <Float64 name="x" valueReference="4" causality="output" variability="continuous" intermediateUpdate="true"/>
     <Int32 name="steps" valueReference="5" causality="output" variability="discrete"/>
+    <Float64 name="fail_time" valueReference="6" causality="parameter" variability="tunable" start="0.5"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="4" dependencies=""/>

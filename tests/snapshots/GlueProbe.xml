@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="GlueProbe" guid="{825c3aee-810c-95ab-3ade-58d9e039fcf8}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="GlueProbe" guid="{138a3491-b6f9-8489-c92e-0a9914d95e51}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="GlueProbe" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>
@@ -20,13 +20,16 @@
       <Real start="1"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="3" causality="input" variability="discrete">
-      <Integer min="0" max="5" start="0"/>
+      <Integer min="0" max="6" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="4" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="steps" valueReference="5" causality="output" variability="discrete">
       <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="fail_time" valueReference="6" causality="parameter" variability="tunable">
+      <Real start="0.5"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
