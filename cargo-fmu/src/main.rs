@@ -555,6 +555,7 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
                 ("Real", unit, range)
             }
             VariableKind::Integer(i) => ("Integer", String::new(), range_text(i.min, i.max)),
+            VariableKind::Enumeration(e) => ("Enum", String::new(), range_text(e.min, e.max)),
             VariableKind::Boolean(_) => ("Boolean", String::new(), String::new()),
             VariableKind::String(_) => ("String", String::new(), String::new()),
         };

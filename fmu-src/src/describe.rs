@@ -164,11 +164,12 @@ pub fn describe_unsigned<M: FmuModel>(
             .map(|(q, (u, du))| SimpleType {
                 name: q.to_string(),
                 description: None,
-                real: RealType {
+                real: Some(RealType {
                     quantity: Some(q.to_string()),
                     unit: u.map(str::to_string),
                     display_unit: du.map(str::to_string),
-                },
+                }),
+                ..SimpleType::default()
             })
             .collect(),
     });

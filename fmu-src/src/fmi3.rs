@@ -480,15 +480,20 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
     }
     if let Some(td) = &md.type_definitions {
         let _ = writeln!(w, "  <TypeDefinitions>");
-        for t in &td.simple_types {
+        // the glue's own description: Real types only
+        for (t, real) in td
+            .simple_types
+            .iter()
+            .filter_map(|t| t.real.as_ref().map(|r| (t, r)))
+        {
             let mut a = format!(" name=\"{}\"", esc(&t.name));
-            if let Some(q) = &t.real.quantity {
+            if let Some(q) = &real.quantity {
                 let _ = write!(a, " quantity=\"{}\"", esc(q));
             }
-            if let Some(u) = &t.real.unit {
+            if let Some(u) = &real.unit {
                 let _ = write!(a, " unit=\"{}\"", esc(u));
             }
-            if let Some(d) = &t.real.display_unit {
+            if let Some(d) = &real.display_unit {
                 let _ = write!(a, " displayUnit=\"{}\"", esc(d));
             }
             let _ = writeln!(w, "    <Float64Type{a}/>");
@@ -536,7 +541,9 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
         let elems: Vec<&ScalarVariable> = v3.elements.iter().map(|e| by_vr[e]).collect();
         let (tag, mut attrs) = match &first.kind {
             VariableKind::Real(_) => ("Float64", String::new()),
-            VariableKind::Integer(_) => ("Int32", String::new()),
+            // the glue makes no Enumeration variables; one read from elsewhere is written
+            // as the Int32 it is
+            VariableKind::Integer(_) | VariableKind::Enumeration(_) => ("Int32", String::new()),
             VariableKind::Boolean(_) => ("Boolean", String::new()),
             VariableKind::String(_) => ("String", String::new()),
         };
@@ -599,6 +606,17 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
                     let _ = write!(attrs, " min=\"{m}\"");
                 }
                 if let Some(m) = i.max {
+                    let _ = write!(attrs, " max=\"{m}\"");
+                }
+                if starts.len() == elems.len() && !starts.is_empty() {
+                    let _ = write!(attrs, " start=\"{}\"", starts.join(" "));
+                }
+            }
+            VariableKind::Enumeration(e) => {
+                if let Some(m) = e.min {
+                    let _ = write!(attrs, " min=\"{m}\"");
+                }
+                if let Some(m) = e.max {
                     let _ = write!(attrs, " max=\"{m}\"");
                 }
                 if starts.len() == elems.len() && !starts.is_empty() {

@@ -67,8 +67,9 @@ fn one_simple_type_per_quantity() {
     let types = md.type_definitions.clone().unwrap().simple_types;
     assert_eq!(types.len(), 1);
     assert_eq!(types[0].name, "Length");
-    assert_eq!(types[0].real.unit.as_deref(), Some("m"));
-    assert_eq!(types[0].real.display_unit.as_deref(), Some("mm"));
+    let real = types[0].real.as_ref().expect("a Real type");
+    assert_eq!(real.unit.as_deref(), Some("m"));
+    assert_eq!(real.display_unit.as_deref(), Some("mm"));
     let level = md.variable("level").unwrap().1;
     match &level.kind {
         fmu_src::model_description::VariableKind::Real(r) => {

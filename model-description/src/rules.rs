@@ -88,17 +88,40 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
         }
     }
     let mut types: HashMap<&str, &crate::xml::RealType> = HashMap::new();
+    let mut enumerations: HashMap<&str, &crate::xml::EnumerationType> = HashMap::new();
     if let Some(td) = &md.type_definitions {
+        let mut names = HashSet::new();
         for t in &td.simple_types {
-            if types.insert(t.name.as_str(), &t.real).is_some() {
+            if !names.insert(t.name.as_str()) {
                 errs.push(format!("type '{}' is defined twice", t.name));
             }
+            let bases = [
+                t.real.is_some(),
+                t.integer.is_some(),
+                t.boolean.is_some(),
+                t.string.is_some(),
+                t.enumeration.is_some(),
+            ];
+            if bases.iter().filter(|b| **b).count() != 1 {
+                errs.push(format!(
+                    "type '{}' must have exactly one base type (Real, Integer, Boolean, String or Enumeration)",
+                    t.name
+                ));
+            }
+            if let Some(e) = &t.enumeration {
+                enumerations.insert(t.name.as_str(), e);
+                if e.items.is_empty() {
+                    errs.push(format!("enumeration type '{}' has no items", t.name));
+                }
+            }
+            let Some(real) = &t.real else { continue };
+            types.insert(t.name.as_str(), real);
             check_unit(
                 &mut errs,
                 &units,
                 &format!("type '{}'", t.name),
-                t.real.unit.as_deref(),
-                t.real.display_unit.as_deref(),
+                real.unit.as_deref(),
+                real.display_unit.as_deref(),
             );
         }
     }
@@ -119,7 +142,7 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
         if structured && !is_structured_name(&v.name) {
             errs.push(format!("{who}: not a structured name"));
         }
-        check_variable(&mut errs, &who, v, &units, &types);
+        check_variable(&mut errs, &who, v, &units, &types, &enumerations);
     }
 
     // ModelStructure
@@ -330,6 +353,7 @@ fn check_variable(
     v: &ScalarVariable,
     units: &HashMap<&str, HashSet<&str>>,
     types: &HashMap<&str, &crate::xml::RealType>,
+    enumerations: &HashMap<&str, &crate::xml::EnumerationType>,
 ) {
     let c = v.causality();
     let var = v.variability();
@@ -405,6 +429,27 @@ fn check_variable(
             if let Some(s) = i.start {
                 if i.min.is_some_and(|lo| s < lo) || i.max.is_some_and(|hi| s > hi) {
                     errs.push(format!("{who}: start {s} outside [min, max]"));
+                }
+            }
+        }
+        VariableKind::Enumeration(e) => {
+            if matches!(var, crate::Variability::Continuous) {
+                errs.push(format!("{who}: an Enumeration cannot be continuous"));
+            }
+            match enumerations.get(e.declared_type.as_str()) {
+                None => errs.push(format!(
+                    "{who}: declaredType '{}' is not an Enumeration type",
+                    e.declared_type
+                )),
+                Some(t) => {
+                    if let Some(s) = e.start {
+                        if !t.items.iter().any(|it| it.value == s) {
+                            errs.push(format!(
+                                "{who}: start {s} is not an item of '{}'",
+                                e.declared_type
+                            ));
+                        }
+                    }
                 }
             }
         }

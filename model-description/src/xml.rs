@@ -245,7 +245,7 @@ pub struct TypeDefinitions {
     pub simple_types: Vec<SimpleType>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct SimpleType {
     #[serde(rename = "@name")]
     pub name: String,
@@ -255,8 +255,59 @@ pub struct SimpleType {
         skip_serializing_if = "Option::is_none"
     )]
     pub description: Option<String>,
-    #[serde(rename = "Real")]
-    pub real: RealType,
+    /// The type's base type: exactly one of these is present.
+    #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
+    pub real: Option<RealType>,
+    #[serde(rename = "Integer", default, skip_serializing_if = "Option::is_none")]
+    pub integer: Option<IntegerType>,
+    #[serde(rename = "Boolean", default, skip_serializing_if = "Option::is_none")]
+    pub boolean: Option<BareType>,
+    #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
+    pub string: Option<BareType>,
+    #[serde(
+        rename = "Enumeration",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub enumeration: Option<EnumerationType>,
+}
+
+/// An Integer simple type's attributes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct IntegerType {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+}
+
+/// A Boolean or String simple type (no attributes this crate reads).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct BareType {}
+
+/// An Enumeration simple type: its items.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct EnumerationType {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "Item", default)]
+    pub items: Vec<EnumerationItem>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EnumerationItem {
+    #[serde(rename = "@name")]
+    pub name: String,
+    #[serde(rename = "@value")]
+    pub value: i32,
+    #[serde(
+        rename = "@description",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub description: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -363,6 +414,7 @@ impl ScalarVariable {
             VariableKind::Integer(i) => i.start.map(|v| v.to_string()),
             VariableKind::Boolean(b) => b.start.map(|v| v.to_string()),
             VariableKind::String(s) => s.start.clone(),
+            VariableKind::Enumeration(e) => e.start.map(|v| v.to_string()),
         }
     }
 }
@@ -373,6 +425,9 @@ pub enum VariableKind {
     Integer(IntegerVariable),
     Boolean(BooleanVariable),
     String(StringVariable),
+    /// Read from descriptions of other tools (this crate's exporter writes none): an
+    /// Integer-valued variable of a declared Enumeration type.
+    Enumeration(EnumerationVariable),
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
@@ -412,6 +467,20 @@ pub struct RealVariable {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct IntegerVariable {
+    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
+    pub quantity: Option<String>,
+    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
+    pub min: Option<i32>,
+    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
+    pub max: Option<i32>,
+    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<i32>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+pub struct EnumerationVariable {
+    #[serde(rename = "@declaredType")]
+    pub declared_type: String,
     #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<String>,
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]

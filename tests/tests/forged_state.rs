@@ -159,7 +159,8 @@ fn forbidden_value(i: &Inst, vars: &[Var], outputs: bool) -> Result<bool, String
                     return Err(format!("{}: a String of {len} bytes", v.name));
                 }
             }
-            VariableKind::Boolean(_) => {}
+            // the shipped FMUs have none (the exporter writes no Enumeration)
+            VariableKind::Boolean(_) | VariableKind::Enumeration(_) => {}
         }
     }
     Ok(true)

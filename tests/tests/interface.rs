@@ -171,6 +171,7 @@ fn kind(k: &model_description::VariableKind) -> &'static str {
         model_description::VariableKind::Integer(_) => "Integer",
         model_description::VariableKind::Boolean(_) => "Boolean",
         model_description::VariableKind::String(_) => "String",
+        model_description::VariableKind::Enumeration(_) => "Enumeration",
     }
 }
 
