@@ -72,7 +72,7 @@ memcheck: fmu
 ## check-fmus: fmu-check on every shipped FMU of the registry (text report; JSON with --json)
 check-fmus: fmu
 	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
-	  [ "$$role" = shipped ] || continue; target/release/fmu-check target/fmu/$$id.fmu --sequences 2000 < /dev/null; \
+	  [ "$$role" = shipped ] || continue; target/release/fmu-check target/fmu/$$id.fmu --sequences 2000 --strict < /dev/null; \
 	done
 
 ## mutants: cargo-mutants on model-description and fmu-src (installs cargo-mutants 27.1.0 if missing), reports in target/mutants/<crate>

@@ -12,8 +12,81 @@ use std::path::Path;
 #[derive(Debug, Clone)]
 pub struct Finding {
     pub check: String,
+    /// The check passed (`class == Class::Pass`).
     pub passed: bool,
+    pub class: Class,
     pub detail: String,
+}
+
+/// How a check ended.
+///
+/// A *deviation* breaks a rule the standard sets for an FMU that is used as the standard
+/// says: a valid call refused, a wrong flag, a wrong or unrepeatable result, a crash. A
+/// *robustness* finding is the FMU's answer to a use the standard itself calls wrong and
+/// whose outcome it leaves open: a call accepted in a state the standard does not allow it
+/// in, a bad argument taken, an instance that stays in its error state after an error (FMI
+/// 2.0 §2.1.3 and FMI 3.0 §2.3.1 let it: the host must reset or free it), a refusal without
+/// a message. This project's own FMUs are held to both (`Report::problems`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Class {
+    Pass,
+    Deviation,
+    Robustness,
+    /// The FMU uses a feature fmu-check cannot exercise: nothing was checked.
+    NotChecked,
+}
+
+/// Marks a check's failure detail as a robustness finding ([`Class::Robustness`]).
+pub(crate) const ROBUSTNESS: &str = "[robustness] ";
+/// Marks a check's failure detail as [`Class::NotChecked`].
+pub(crate) const NOT_CHECKED: &str = "[not checked] ";
+
+/// `detail` marked as a robustness finding (once).
+pub(crate) fn robustness(detail: impl Into<String>) -> String {
+    let d = detail.into();
+    if d.starts_with(ROBUSTNESS) {
+        d
+    } else {
+        format!("{ROBUSTNESS}{d}")
+    }
+}
+
+/// The failures of several sequences as one detail: a robustness finding when every one
+/// of them is, else a deviation (each entry keeps its own mark).
+pub(crate) fn joined(failures: &[String]) -> String {
+    let all_robust = failures.iter().all(|f| f.starts_with(ROBUSTNESS));
+    let text = failures.join(" | ");
+    if all_robust {
+        robustness(text)
+    } else {
+        text
+    }
+}
+
+/// One failed sequence as a detail, its mark (if any) kept in front.
+pub(crate) fn at_seed(seed: u64, step: usize, msg: &str, trace: &[String]) -> String {
+    let (robust, rest) = match msg.strip_prefix(ROBUSTNESS) {
+        Some(r) => (true, r),
+        None => (false, msg),
+    };
+    let s = format!(
+        "seed {seed}, call {step}: {rest} (calls: {})",
+        trace.join(", ")
+    );
+    if robust {
+        robustness(s)
+    } else {
+        s
+    }
+}
+
+/// How a status the reference life cycle did not predict is classed: taking a call that
+/// is wrong in every state the instance may be in (`expected` holds only errors), or
+/// refusing one after an earlier call of the sequence failed (`errored`: the FMU may keep
+/// its error state), is the FMU's answer to wrong use; anything else is a deviation.
+pub(crate) fn unexpected_is_robustness(status: Status, expected: &[Status], errored: bool) -> bool {
+    let only_errors = !expected.is_empty() && expected.iter().all(|&s| s == ERROR || s == FATAL);
+    (only_errors && (status == OK || status == WARNING)) || (status == ERROR && errored)
 }
 
 /// What to run.
@@ -30,6 +103,9 @@ pub struct Options {
     pub isolate: Option<std::path::PathBuf>,
     /// Libraries the child must preload (see [`crate::host::preload`]).
     pub preload: Vec<std::path::PathBuf>,
+    /// Hold the FMU to this project's contract: a refused call leaves the instance as it
+    /// was (without: it may also enter its error state, as the standard allows).
+    pub strict: bool,
 }
 
 impl Default for Options {
@@ -40,6 +116,7 @@ impl Default for Options {
             steps: 50,
             isolate: None,
             preload: Vec::new(),
+            strict: false,
         }
     }
 }
@@ -54,7 +131,19 @@ pub struct Report {
 }
 
 impl Report {
+    fn count(&self, class: Class) -> usize {
+        self.findings.iter().filter(|f| f.class == class).count()
+    }
+    /// Findings of class [`Class::Deviation`].
     pub fn deviations(&self) -> usize {
+        self.count(Class::Deviation)
+    }
+    /// Findings of class [`Class::Robustness`].
+    pub fn robustness_findings(&self) -> usize {
+        self.count(Class::Robustness)
+    }
+    /// Checks that did not pass, whatever their class (the bar for this project's FMUs).
+    pub fn problems(&self) -> usize {
         self.findings.iter().filter(|f| !f.passed).count()
     }
 
@@ -66,15 +155,22 @@ impl Report {
         for f in &self.findings {
             s.push_str(&format!(
                 "{} {:<28} {}\n",
-                if f.passed { "PASS" } else { "FAIL" },
+                match f.class {
+                    Class::Pass => "PASS",
+                    Class::Deviation => "FAIL",
+                    Class::Robustness => "WARN",
+                    Class::NotChecked => "SKIP",
+                },
                 f.check,
                 f.detail
             ));
         }
         s.push_str(&format!(
-            "{} checks, {} deviations from the standard\n",
+            "{} checks, {} deviations from the standard, {} robustness findings (wrong use the standard leaves open), {} not checked\n",
             self.findings.len(),
-            self.deviations()
+            self.deviations(),
+            self.robustness_findings(),
+            self.count(Class::NotChecked)
         ));
         s
     }
@@ -83,13 +179,22 @@ impl Report {
         let findings: Vec<serde_json::Value> = self
             .findings
             .iter()
-            .map(|f| serde_json::json!({"check": f.check, "passed": f.passed, "detail": f.detail}))
+            .map(|f| {
+                let class = match f.class {
+                    Class::Pass => "pass",
+                    Class::Deviation => "deviation",
+                    Class::Robustness => "robustness",
+                    Class::NotChecked => "not checked",
+                };
+                serde_json::json!({"check": f.check, "passed": f.passed, "class": class, "detail": f.detail})
+            })
             .collect();
         serde_json::to_string_pretty(&serde_json::json!({
             "fmu": self.fmu,
             "modelName": self.model_name,
             "guid": self.guid,
             "deviations": self.deviations(),
+            "robustness": self.robustness_findings(),
             "findings": findings,
         }))
         .unwrap_or_default()
@@ -109,20 +214,38 @@ pub(crate) fn run(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> O
             .unwrap_or_else(|| "panic".into());
         Err(what)
     });
-    let (passed, detail) = match r {
-        Ok(d) => (true, d),
-        Err(d) => (false, d),
-    };
+    let finding = finding(name, r);
     // as it happens, so a crash of the FMU later still leaves these on record
     eprintln!(
-        "fmu-check: {} {name}: {detail}",
-        if passed { "PASS" } else { "FAIL" }
+        "fmu-check: {} {name}: {}",
+        if finding.passed { "PASS" } else { "FAIL" },
+        finding.detail
     );
-    findings.push(Finding {
+    findings.push(finding);
+}
+
+/// [`run`] for a check of wrong use (the standard leaves the FMU's answer open): its
+/// failures are robustness findings.
+pub(crate) fn run_robustness(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> Outcome) {
+    run(findings, name, || f().map_err(robustness))
+}
+
+/// A check's outcome as a finding, its class read from the detail's mark.
+pub(crate) fn finding(name: &str, r: Outcome) -> Finding {
+    let (class, detail) = match r {
+        Ok(d) => (Class::Pass, d),
+        Err(d) => match (d.strip_prefix(ROBUSTNESS), d.strip_prefix(NOT_CHECKED)) {
+            (Some(rest), _) => (Class::Robustness, rest.to_string()),
+            (_, Some(rest)) => (Class::NotChecked, rest.to_string()),
+            _ => (Class::Deviation, d),
+        },
+    };
+    Finding {
         check: name.to_string(),
-        passed,
+        passed: class == Class::Pass,
+        class,
         detail,
-    });
+    }
 }
 
 fn expect(what: &str, got: Status, want: Status, i: &Inst) -> Result<(), String> {
@@ -199,6 +322,22 @@ fn steps_from(
     Ok(bits)
 }
 
+/// The number of steps after which the FMU ends the run itself (fmi2DoStep returns
+/// fmi2Discard and fmi2GetBooleanStatus(fmi2Terminated) says true), if it does within `n`.
+/// Any other failure is left to the checks to report.
+fn ends_after(api: &Api, guid: &str, res: &str, e: &Experiment, n: usize) -> Option<usize> {
+    let i = Inst::new(api, "probe", guid, res, false).ok()?;
+    init(&i, e).ok()?;
+    for k in 0..n {
+        match i.step(e.start + k as f64 * e.h, e.h) {
+            OK | WARNING => {}
+            DISCARD => return (i.terminated() == (OK, 1)).then_some(k),
+            _ => return None,
+        }
+    }
+    None
+}
+
 /// Runs every check on the FMU at `path`.
 pub fn check(path: &Path, o: &Options) -> Report {
     let mut report = Report {
@@ -208,11 +347,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         findings: Vec::new(),
     };
     let fail = |report: &mut Report, check: &str, detail: String| {
-        report.findings.push(Finding {
-            check: check.into(),
-            passed: false,
-            detail,
-        })
+        report.findings.push(finding(check, Err(detail)))
     };
     if is_fmi3(path) {
         let (name, token) = crate::check3::check3(path, o, &mut report.findings);
@@ -234,7 +369,6 @@ pub fn check(path: &Path, o: &Options) -> Report {
     let res = u.resource_uri();
     let outs = outputs(&md);
     let e = experiment(&md);
-    let steps = o.steps;
     let findings = &mut report.findings;
 
     run(findings, "description rules", || {
@@ -257,6 +391,16 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     };
     let api = &api;
+    // an FMU that ends the run itself (fmi2Discard with fmi2Terminated) is run to its end
+    // only: every check that steps twice as far fits before it
+    let ends_after = ends_after(api, &guid, &res, &e, 2 * o.steps);
+    let steps = match ends_after {
+        Some(k) => o.steps.min(k / 2).max(1),
+        None => o.steps,
+    };
+    let ends = ends_after
+        .map(|k| format!(" (it ends the run itself after {k} steps)"))
+        .unwrap_or_default();
 
     run(findings, "version and platform", || {
         // SAFETY: both return static strings per the standard.
@@ -283,7 +427,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         // SAFETY: live component.
         expect("fmi2Terminate", unsafe { (api.terminate)(i.c) }, OK, &i)?;
         Ok(format!(
-            "instantiate, initialise, {steps} steps of {} s, terminate",
+            "instantiate, initialise, {steps} steps of {} s, terminate{ends}",
             e.h
         ))
     });
@@ -300,7 +444,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Err(log) => Ok(format!("NULL component: '{}'", log[0].3)),
         }
     });
-    run(findings, "illegal call sequence", || {
+    run_robustness(findings, "illegal call sequence", || {
         let i = Inst::new(api, "early", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         expect(
             "fmi2DoStep before initialisation",
@@ -316,7 +460,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         )?;
         Ok("doStep and exitInitializationMode before initialisation: fmi2Error".into())
     });
-    run(findings, "bad arguments", || {
+    run_robustness(findings, "bad arguments", || {
         let i = Inst::new(api, "bad", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
         init(&i, &e)?;
         let unknown = md
@@ -347,12 +491,12 @@ pub fn check(path: &Path, o: &Options) -> Report {
             let s = unsafe { (api.get_integer)(i.c, &y, 1, &mut n) };
             expect("fmi2GetInteger on a Real", s, ERROR, &i)?;
         }
-        expect(
-            "a valid step after the refusals",
-            i.step(e.start, e.h),
-            OK,
-            &i,
-        )?;
+        let s = i.step(e.start, e.h);
+        if s == ERROR && !o.strict {
+            // after fmi2Error the standard lets an instance keep its error state
+            return Ok("unknown and mistyped references, NULL arrays, negative and NaN steps, outputs set: fmi2Error; the instance then keeps its error state (the standard allows it; --strict does not)".into());
+        }
+        expect("a valid step after the refusals", s, OK, &i)?;
         Ok("unknown and mistyped references, NULL arrays, negative and NaN steps, outputs set: fmi2Error, and the instance steps on".into())
     });
     let reference = catch_unwind(AssertUnwindSafe(|| {
@@ -367,7 +511,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         .map(|v| (v.value_reference, v.name.clone()))
         .collect();
     if !real_inputs.is_empty() {
-        run(findings, "non-finite inputs", || {
+        run_robustness(findings, "non-finite inputs", || {
             let r = reference.clone()?;
             let i = Inst::new(api, "nan", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
             init(&i, &e)?;
@@ -398,8 +542,22 @@ pub fn check(path: &Path, o: &Options) -> Report {
                     refused += 1;
                 }
             }
-            // every refusal must have changed nothing: the run equals a fresh one
-            let after = steps_from(&i, &e, 0, 2 * steps, &outs)?;
+            // every refusal must have changed nothing: the run equals a fresh one (or, as
+            // the standard allows, the instance keeps its error state and refuses to step)
+            let after = match steps_from(&i, &e, 0, 2 * steps, &outs) {
+                Err(m)
+                    if !o.strict
+                        && m.starts_with(&format!(
+                            "fmi2DoStep at t = {} returned {ERROR}",
+                            e.start
+                        )) =>
+                {
+                    return Ok(format!(
+                        "{refused} non-finite input values refused with a message; the instance then keeps its error state (the standard allows it; --strict does not)"
+                    ));
+                }
+                r => r?,
+            };
             if after == r {
                 Ok(format!(
                     "{refused} non-finite input values refused with a message; the run after them equals a fresh one bit for bit"
@@ -528,16 +686,21 @@ pub fn check(path: &Path, o: &Options) -> Report {
             Some(exe) => fuzz_in_child(exe, path, o),
             None => fuzz_here(path, o),
         });
-        if let Some(me) = crate::fuzz_me::MeFmu::new(u) {
+        if let Some(mut me) = crate::fuzz_me::MeFmu::new(u) {
+            me.keeps_state_after_error = o.strict;
             run(findings, "Model Exchange random call sequences", || {
                 let calls = 40;
+                let mut failures = Vec::new();
                 for seed in o.seed..o.seed + o.sequences {
                     if let Err((step, msg, trace)) = crate::fuzz_me::sequence_me(&me, seed, calls) {
-                        return Err(format!(
-                            "seed {seed}, call {step}: {msg} (calls: {})",
-                            trace.join(", ")
-                        ));
+                        failures.push(at_seed(seed, step, &msg, &trace));
+                        if failures.len() >= 8 {
+                            break;
+                        }
                     }
+                }
+                if !failures.is_empty() {
+                    return Err(joined(&failures));
                 }
                 Ok(format!(
                     "{} sequences of {calls} calls, every status as the FMI 2.0 Model Exchange life cycle predicts",
@@ -586,6 +749,9 @@ pub(crate) fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
         for p in &o.preload {
             c.arg("--preload").arg(p);
         }
+        if o.strict {
+            c.arg("--strict");
+        }
         match trace {
             Some(seed) => c.args(["--seed", &seed.to_string(), "--sequences", "1"]),
             None => c.args([
@@ -632,19 +798,28 @@ pub(crate) fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
     let stderr = String::from_utf8_lossy(&traced.stderr);
     let calls: Vec<&str> = stderr.lines().filter(|l| l.starts_with("CALL ")).collect();
     let last = calls.last().copied().unwrap_or("(no call traced)");
-    Err(format!(
+    let m = format!(
         "the FMU crashed the process ({how}) in sequence seed {seed} at {last} (after {} calls: {})",
         calls.len().saturating_sub(1),
         calls.iter().rev().skip(1).take(6).rev().copied().collect::<Vec<_>>().join(", ")
-    ))
+    );
+    // a crash on a NULL the standard forbids is the FMU's answer to wrong use
+    if last.ends_with(fuzz::NULL_MARK) {
+        Err(robustness(m))
+    } else {
+        Err(m)
+    }
 }
 
 fn fuzz_here(path: &Path, o: &Options) -> Outcome {
     if is_fmi3(path) {
-        return crate::check3::fuzz3_here(&crate::fuzz3::Fmu3::open(path)?, o);
+        let mut f = crate::fuzz3::Fmu3::open(path)?;
+        f.keeps_state_after_error = o.strict;
+        return crate::check3::fuzz3_here(&f, o);
     }
     {
-        let f = Fmu::new(Unpacked::open(path)?);
+        let mut f = Fmu::new(Unpacked::open(path)?);
+        f.keeps_state_after_error = o.strict;
         {
             let mut failures: Vec<String> = Vec::new();
             let calls = 40;
@@ -679,7 +854,7 @@ fn fuzz_here(path: &Path, o: &Options) -> Outcome {
                     o.sequences
                 ))
             } else {
-                Err(failures.join(" | "))
+                Err(joined(&failures))
             }
         }
     }

@@ -35,21 +35,34 @@ fn outputs(f: &Fmu3) -> (Vec<u32>, usize) {
     )
 }
 
-/// The communication step of the Co-Simulation runs.
+/// The communication step of the Co-Simulation runs, unless the FMU declares a
+/// `fixedInternalStepSize` (then the smallest multiple of it that is at least this).
 const H: f64 = 1e-3;
+
+/// The communication step of the Co-Simulation runs of `f`.
+fn cs_step(f: &Fmu3) -> f64 {
+    match f.u.md.fixed_step {
+        Some(fixed) => fixed * (H / fixed - 1e-9).ceil().max(1.0),
+        None => H,
+    }
+}
 /// The Euler step of the Model Exchange runs: small, because explicit Euler on a stiff
 /// model (the robot's oil volumes) is only stable at small steps.
 const H_ME: f64 = 1e-5;
 
-fn event_iteration(i: &Inst3) -> Result<(), String> {
+/// The event iteration; whether the FMU asked to end the run (terminateSimulation).
+fn event_iteration(i: &Inst3) -> Result<bool, String> {
     for _ in 0..100 {
         let (s, flags, _) = i.update_discrete_states();
         expect("fmi3UpdateDiscreteStates", s, i)?;
         if flags.iter().any(|&b| b > 1) {
             return Err(format!("fmi3UpdateDiscreteStates wrote flags {flags:?}"));
         }
+        if flags[1] == 1 {
+            return Ok(true);
+        }
         if flags[0] == 0 {
-            return Ok(());
+            return Ok(false);
         }
     }
     Err("the event iteration did not converge in 100 calls".into())
@@ -90,10 +103,12 @@ fn start3(f: &Fmu3, kind: Kind3) -> Result<Inst3<'_>, String> {
 }
 
 /// Step `k` (from t = start + k·H to the next): a communication step, or in Model Exchange
-/// an explicit Euler step with the event handling a host does; the outputs' bits after it.
-fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<Vec<u64>, String> {
+/// an explicit Euler step with the event handling a host does; the outputs' bits after it,
+/// and whether the FMU asked to end the run there (a host stops: [`ends_after3`]).
+fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<(Vec<u64>, bool), String> {
+    let mut ended: bool;
     let me = kind == Kind3::ModelExchange;
-    let h = if me { H_ME } else { H };
+    let h = if me { H_ME } else { cs_step(f) };
     let t = f.u.md.start.unwrap_or(0.0) + k as f64 * h;
     let (nx, nz) = (f.u.md.states, f.u.md.event_indicators);
     if me {
@@ -114,14 +129,17 @@ fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<Vec<u64>, Strin
         if flags.iter().any(|&b| b > 1) {
             return Err(format!("fmi3CompletedIntegratorStep wrote flags {flags:?}"));
         }
-        if flags[0] == 1 {
+        ended = flags[1] == 1;
+        if flags[0] == 1 && !ended {
             expect("fmi3EnterEventMode", i.call(f.api.enter_event_mode), i)?;
-            event_iteration(i)?;
-            expect(
-                "fmi3EnterContinuousTimeMode",
-                i.call(f.api.enter_continuous_time_mode),
-                i,
-            )?;
+            ended = event_iteration(i)?;
+            if !ended {
+                expect(
+                    "fmi3EnterContinuousTimeMode",
+                    i.call(f.api.enter_continuous_time_mode),
+                    i,
+                )?;
+            }
         }
     } else {
         let (s, flags, last) = i.do_step(t, h);
@@ -135,10 +153,13 @@ fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<Vec<u64>, Strin
                 t + h
             ));
         }
-        if flags[0] == 1 && kind == (Kind3::CoSimulation { event_mode: true }) {
+        ended = flags[1] == 1;
+        if flags[0] == 1 && !ended && kind == (Kind3::CoSimulation { event_mode: true }) {
             expect("fmi3EnterEventMode", i.call(f.api.enter_event_mode), i)?;
-            event_iteration(i)?;
-            expect("fmi3EnterStepMode", i.call(f.api.enter_step_mode), i)?;
+            ended = event_iteration(i)?;
+            if !ended {
+                expect("fmi3EnterStepMode", i.call(f.api.enter_step_mode), i)?;
+            }
         }
     }
     let (outs, n_out) = outputs(f);
@@ -147,7 +168,19 @@ fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<Vec<u64>, Strin
     if let Some(bad) = v.iter().position(|x| !x.is_finite()) {
         return Err(format!("output value {bad} is {} at t = {}", v[bad], t + h));
     }
-    Ok(v.iter().map(|x| x.to_bits()).collect())
+    Ok((v.iter().map(|x| x.to_bits()).collect(), ended))
+}
+
+/// The number of steps after which the FMU of `kind` ends the run itself
+/// (terminateSimulation), if it does within `n`.
+fn ends_after3(f: &Fmu3, kind: Kind3, n: usize) -> Result<Option<usize>, String> {
+    let i = start3(f, kind)?;
+    for k in 0..n {
+        if advance(f, kind, &i, k)?.1 {
+            return Ok(Some(k + 1));
+        }
+    }
+    Ok(None)
 }
 
 /// The outputs' bits after each of steps `from..to` of `i`.
@@ -160,7 +193,7 @@ fn advance_range(
 ) -> Result<Vec<u64>, String> {
     let mut bits = Vec::new();
     for k in from..to {
-        bits.extend(advance(f, kind, i, k)?);
+        bits.extend(advance(f, kind, i, k)?.0);
     }
     Ok(bits)
 }
@@ -175,17 +208,14 @@ fn run3(f: &Fmu3, kind: Kind3, steps: usize) -> Result<Vec<u64>, String> {
 
 /// Every check on the FMI 3.0 FMU at `path`, into `findings`; the model name and token.
 pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String, String) {
-    let f = match Fmu3::open(path) {
+    let mut f = match Fmu3::open(path) {
         Ok(f) => f,
         Err(e) => {
-            findings.push(Finding {
-                check: "FMI 3.0 FMU loads".into(),
-                passed: false,
-                detail: e,
-            });
+            findings.push(crate::check::finding("FMI 3.0 FMU loads", Err(e)));
             return (String::new(), String::new());
         }
     };
+    f.keeps_state_after_error = o.strict;
     let md = &f.u.md;
     let kinds = f.kinds();
     run(findings, "FMI 3.0 description", || {
@@ -208,9 +238,11 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
         }
         Ok("NULL for a wrong instantiation token in every interface".into())
     });
-    let steps = o.steps.max(2);
     for &kind in &kinds {
         run(findings, &format!("FMI 3.0 run {kind:?}"), || {
+            // an FMU that ends the run itself is run to its end only
+            let ends = ends_after3(&f, kind, o.steps.max(2))?;
+            let steps = ends.unwrap_or(o.steps).min(o.steps).max(2);
             let a = run3(&f, kind, steps)?;
             let b = run3(&f, kind, steps)?;
             if a != b {
@@ -233,8 +265,10 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
                 );
             }
             Ok(format!(
-                "{steps} steps (CS 1 ms, ME Euler 10 µs), outputs finite, repeatable, and the same after a state restored at step {}",
-                steps / 2
+                "{steps} steps (CS {} s, ME Euler 10 µs), outputs finite, repeatable, and the same after a state restored at step {}{}",
+                cs_step(&f),
+                steps / 2,
+                ends.map(|k| format!(" (it ends the run itself after {k} steps)")).unwrap_or_default()
             ))
         });
     }
@@ -262,10 +296,7 @@ pub fn fuzz3_here(f: &Fmu3, o: &Options) -> Outcome {
             let _ = std::io::stdout().flush();
         }
         if let Err((step, msg, trace)) = sequence3(f, kind, seed, calls) {
-            failures.push(format!(
-                "seed {seed}, call {step}: {msg} (calls: {})",
-                trace.join(", ")
-            ));
+            failures.push(crate::check::at_seed(seed, step, &msg, &trace));
             if failures.len() >= 8 {
                 break;
             }
@@ -277,6 +308,6 @@ pub fn fuzz3_here(f: &Fmu3, o: &Options) -> Outcome {
             o.sequences
         ))
     } else {
-        Err(failures.join(" | "))
+        Err(crate::check::joined(&failures))
     }
 }

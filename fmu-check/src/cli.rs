@@ -9,7 +9,7 @@ pub fn run(args: Vec<String>) -> i32 {
     let mut json: Option<PathBuf> = None;
     let mut o = Options::default();
     let mut child = false;
-    let usage = "usage: fmu-check FMU [--sequences N] [--seed S] [--steps N] [--json FILE] [--preload LIB]\n  --preload LIB  load LIB globally first (a PythonFMU FMU needs libpython)";
+    let usage = "usage: fmu-check FMU [--sequences N] [--seed S] [--steps N] [--json FILE] [--preload LIB] [--strict]\n  --preload LIB  load LIB globally first (a PythonFMU FMU needs libpython)\n  --strict       fail on robustness findings too (wrong use answered badly), not only on deviations\nexit code: 0 no deviation (and with --strict no robustness finding), 1 otherwise, 2 bad arguments";
     while let Some(a) = args.next() {
         let mut num = |what: &str| -> Option<u64> {
             let n = args.next().and_then(|v| v.parse().ok());
@@ -41,6 +41,7 @@ pub fn run(args: Vec<String>) -> i32 {
                 o.preload.push(lib);
             }
             "--fuzz-child" => child = true,
+            "--strict" => o.strict = true,
             "-h" | "--help" => {
                 println!("{usage}");
                 return 0;
@@ -70,7 +71,17 @@ pub fn run(args: Vec<String>) -> i32 {
             return 2;
         }
     }
-    if report.deviations() == 0 {
+    let failing = if o.strict {
+        report.problems()
+            - report
+                .findings
+                .iter()
+                .filter(|f| f.class == crate::check::Class::NotChecked)
+                .count()
+    } else {
+        report.deviations()
+    };
+    if failing == 0 {
         0
     } else {
         1

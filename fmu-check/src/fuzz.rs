@@ -3,6 +3,7 @@
 //! NaN/Inf/denormal values, steps of every size, calls in every state, state round
 //! trips with corrupted blobs), each status checked against [`crate::oracle`]; a
 //! failing sequence is shrunk to a minimal reproducer.
+use crate::check::{robustness, unexpected_is_robustness};
 use crate::host::*;
 use crate::oracle::{Call, Cfg, Oracle};
 use std::ffi::{c_char, c_int, CString};
@@ -43,6 +44,11 @@ impl Rng {
         ])
     }
 }
+
+/// How a crash trace marks a call given NULL where the standard asks for a pointer (some
+/// of the kinds pass NULL arrays or out-pointers when told to; the status getters may
+/// still refuse a NULL for a kind they do not have).
+pub const NULL_MARK: &str = " (NULL for the pointers it takes)";
 
 /// What each call kind of [`sequence`] exercises (for crash traces).
 pub const KINDS: [&str; 24] = [
@@ -88,6 +94,10 @@ pub struct Fmu {
     /// canInterpolateInputs, and maxOutputDerivativeOrder ≥ 1.
     pub interpolates: bool,
     pub output_derivatives: bool,
+    /// A refused call leaves the instance as it was (this project's contract, the default
+    /// here). `false` lets the reference also move the instance to its error state after
+    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
+    pub keeps_state_after_error: bool,
 }
 
 impl Fmu {
@@ -104,6 +114,8 @@ impl Fmu {
                         (&v.kind, k),
                         (model_description::VariableKind::Real(_), "r")
                             | (model_description::VariableKind::Integer(_), "i")
+                            // an Enumeration is read and set as an Integer (FMI 2.0 §2.1.7)
+                            | (model_description::VariableKind::Enumeration(_), "i")
                             | (model_description::VariableKind::Boolean(_), "b")
                             | (model_description::VariableKind::String(_), "s")
                     )
@@ -131,6 +143,7 @@ impl Fmu {
             derivatives,
             interpolates,
             output_derivatives,
+            keeps_state_after_error: true,
         }
     }
 }
@@ -157,6 +170,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     let mut inst = Inst::new(&f.api, "fuzz %s", &guid, &res, seed.is_multiple_of(2)).unwrap();
     let mut trace: Vec<String> = Vec::new();
     let mut oracle = Oracle::new();
+    oracle.keeps_state_after_error = f.keeps_state_after_error;
     let mut states: Vec<(FmuState, Vec<Cfg>)> = vec![];
     let api = &f.api;
     let vr_of = |r: &mut Rng, own: &[u32], all: &[&[u32]]| -> u32 {
@@ -180,6 +194,8 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         }
     };
     let all: [&[u32]; 4] = [&f.reals, &f.ints, &f.bools, &f.strings];
+    // an earlier call of this sequence returned fmi2Error: the FMU may keep its error state
+    let mut errored = false;
     for (step, _) in skip.iter().enumerate().take(calls).filter(|(_, s)| !**s) {
         let mut r = Rng(seed ^ (step as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03));
         let before = inst.log.messages.all().len();
@@ -187,11 +203,22 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         if (17..=20).contains(&what) && !f.states || what == 20 && !f.serialize {
             what = 6; // no state calls to an FMU that does not declare them
         }
-        if std::env::var_os("FMU_CHECK_TRACE").is_some() {
-            eprintln!("CALL {step}: {}", KINDS[what as usize]);
-        }
         let n = r.pick(&[0usize, 1, 2, 3]);
         let null_arrays = r.below(8) == 0;
+        if std::env::var_os("FMU_CHECK_TRACE").is_some() {
+            // before the call, so a crash is reported with the call (and its NULLs: the
+            // kinds that pass NULL for an array or an out-pointer when told to)
+            let takes_null = matches!(what, 0 | 6..=9 | 17 | 22);
+            eprintln!(
+                "CALL {step}: {}{}",
+                KINDS[what as usize],
+                if null_arrays && takes_null {
+                    NULL_MARK
+                } else {
+                    ""
+                }
+            );
+        }
         // SAFETY: every pointer passed is NULL or valid for the count passed (or the
         // count is above the FMU's plausibility limit, which it refuses before reading).
         let t = oracle.time();
@@ -516,13 +543,18 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         if !(0..=5).contains(&status) {
             return Err(fail(format!("status {status}"), trace));
         }
-        if let Err(m) = oracle.observe(&call, status) {
+        if let Err((m, expected)) = oracle.observe(&call, status) {
             let m = format!("{m}; last message: {}", inst.log.messages.last());
-            return Err(fail(m, trace));
+            let robust = unexpected_is_robustness(status, &expected, errored);
+            return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
         if status >= WARNING && inst.log.messages.all().len() <= before {
-            return Err(fail(format!("status {status} without a log line"), trace));
+            return Err(fail(
+                robustness(format!("status {status} without a log line")),
+                trace,
+            ));
         }
+        errored |= status == ERROR;
     }
     // The instance stays usable after Reset (or, after a panic or fatal error, a new one is).
     // SAFETY: live component; states made by it.

@@ -9,6 +9,7 @@
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
 //! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
 //! name an FMI 2.0 function.
+use crate::check::{robustness, unexpected_is_robustness};
 use crate::fuzz::Rng;
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
@@ -33,6 +34,10 @@ pub struct Fmu3 {
     pub floats: Vec<(u32, usize)>,
     /// The same for the continuous Float64 inputs.
     pub inputs: Vec<(u32, usize)>,
+    /// A refused call leaves the instance as it was (this project's contract, the default
+    /// here). `false` lets the reference also move the instance to its Terminated state (FMI 3.0 §2.3.1) after
+    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
+    pub keeps_state_after_error: bool,
 }
 
 impl Fmu3 {
@@ -56,6 +61,7 @@ impl Fmu3 {
             api,
             floats,
             inputs,
+            keeps_state_after_error: true,
         })
     }
 
@@ -168,6 +174,8 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
     let mut bad_flags: Option<String> = None;
     let flags_ok = |b: &[u8]| b.iter().all(|&x| x <= 1);
     let tracing = std::env::var_os("FMU_CHECK_TRACE").is_some();
+    // an earlier call of this sequence returned fmi3Error: the FMU may keep its error state
+    let mut errored = false;
     for step in 0..calls {
         let logged = inst.log.len();
         let k = rng.below(20);
@@ -543,22 +551,36 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
             if !next.contains(c) {
                 next.push(*c);
             }
+            // FMI 3.0 §2.3.1: after a (predicted) fmi3Error the FMU enters Terminated
+            let e = Cfg3 {
+                ls: Ls3::Error,
+                ..*c
+            };
+            if status == ERROR
+                && !f.keeps_state_after_error
+                && !matches!(c.ls, Ls3::Error | Ls3::Fatal)
+                && !next.contains(&e)
+            {
+                next.push(e);
+            }
         }
         if next.is_empty() {
             let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
-            return Err((
-                step,
-                format!(
-                    "{kind:?}: {what} returned {status}; the reference allows {expected:?} from {:?}; log: {}",
-                    cfgs.iter().map(|c| c.ls).collect::<Vec<_>>(),
-                    inst.log.last()
-                ),
-                trace,
-            ));
+            let m = format!(
+                "{kind:?}: {what} returned {status}; the reference allows {expected:?} from {:?}; log: {}",
+                cfgs.iter().map(|c| c.ls).collect::<Vec<_>>(),
+                inst.log.last()
+            );
+            let robust = unexpected_is_robustness(status, &expected, errored);
+            return Err((step, if robust { robustness(m) } else { m }, trace));
         }
         cfgs = next;
         if status == ERROR && inst.log.len() == logged {
-            return Err((step, format!("{what}: fmi3Error without a message"), trace));
+            return Err((
+                step,
+                robustness(format!("{what}: fmi3Error without a message")),
+                trace,
+            ));
         }
         // a call FMI 3.0 allows in every state the instance may be in must not be refused
         // as out of sequence (the model may still refuse it for its own reasons)
@@ -567,12 +589,10 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
             let m = inst.log.last();
             let sequence = m.contains("Illegal call sequence") || m.contains("not supported in");
             if sequence && cfgs.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
-                return Err((
-                    step,
-                    format!("{what} refused as out of sequence: {m}"),
-                    trace,
-                ));
+                let m = format!("{what} refused as out of sequence: {m}");
+                return Err((step, if errored { robustness(m) } else { m }, trace));
             }
+            errored = true;
         }
         // an FMI 3.0 instance speaks FMI 3.0: no FMI 2.0 function names in its messages
         if let Some(m) = inst
@@ -581,7 +601,11 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
             .into_iter()
             .find(|m| m.contains("fmi2"))
         {
-            return Err((step, format!("{what} logged FMI 2.0 names: {m}"), trace));
+            return Err((
+                step,
+                robustness(format!("{what} logged FMI 2.0 names: {m}")),
+                trace,
+            ));
         }
     }
     if let Some((s, _)) = saved {

@@ -5,6 +5,7 @@
 //! table in [`crate::oracle::allowed_me`]) and docs/bad-input.md. Where the outcome depends
 //! on the model (a value out of range, an evaluation the model refuses) every documented
 //! outcome is allowed and the one observed is followed.
+use crate::check::{robustness, unexpected_is_robustness};
 use crate::fuzz::Rng;
 use crate::host::*;
 use crate::oracle::{allowed_me, MeFunc, MeLs};
@@ -26,6 +27,10 @@ pub struct MeFmu {
     pub nz: usize,
     pub reals: Vec<u32>,
     pub inputs: Vec<u32>,
+    /// A refused call leaves the instance as it was (this project's contract, the default
+    /// here). `false` lets the reference also move the instance to its error state after
+    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
+    pub keeps_state_after_error: bool,
 }
 
 impl MeFmu {
@@ -62,6 +67,7 @@ impl MeFmu {
             nz,
             reals,
             inputs,
+            keeps_state_after_error: true,
         })
     }
 }
@@ -106,6 +112,8 @@ pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, Str
     let mut trace = Vec::new();
     let mut saved: Option<(FmuState, Vec<MeCfg>)> = None;
     let mut last_x = vec![0.0; f.nx];
+    // an earlier call of this sequence returned fmi2Error: the FMU may keep its error state
+    let mut errored = false;
     for step in 0..calls {
         let logged = inst.log.messages.all().len();
         let k = rng.below(19);
@@ -375,21 +383,31 @@ pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, Str
             }
         }
         trace.push(format!("{what} -> {status}"));
-        let next: Vec<MeCfg> = predicted
+        let mut next: Vec<MeCfg> = predicted
             .iter()
             .filter(|(s, _)| *s == status)
             .map(|(_, c)| *c)
             .collect();
+        // a predicted refusal may also leave the instance in its error state (the standard)
+        if status == ERROR && !f.keeps_state_after_error {
+            let errs: Vec<MeCfg> = next
+                .iter()
+                .filter(|c| !matches!(c.ls, MeLs::Error | MeLs::Fatal))
+                .map(|c| MeCfg {
+                    ls: MeLs::Error,
+                    ..*c
+                })
+                .collect();
+            next.extend(errs);
+        }
         if next.is_empty() {
             let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
-            return Err((
-                step,
-                format!(
-                    "{what} returned {status}; the reference allows {expected:?} from {cfgs:?}; log: {}",
-                    inst.log.messages.last()
-                ),
-                trace,
-            ));
+            let m = format!(
+                "{what} returned {status}; the reference allows {expected:?} from {cfgs:?}; log: {}",
+                inst.log.messages.last()
+            );
+            let robust = unexpected_is_robustness(status, &expected, errored);
+            return Err((step, if robust { robustness(m) } else { m }, trace));
         }
         let mut dedup: Vec<MeCfg> = Vec::new();
         for c in next {
@@ -400,8 +418,13 @@ pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, Str
         cfgs = dedup;
         // a refusal must say why
         if status == ERROR && inst.log.messages.all().len() == logged {
-            return Err((step, format!("{what}: fmi2Error without a message"), trace));
+            return Err((
+                step,
+                robustness(format!("{what}: fmi2Error without a message")),
+                trace,
+            ));
         }
+        errored |= status == ERROR;
     }
     if let Some((s, _)) = saved {
         inst.free_state(s);

@@ -116,6 +116,10 @@ struct TestEnv {
 }
 
 unsafe extern "C" {
+    // the C library's allocator: FMI 2.0 hosts must hand the FMU allocateMemory and
+    // freeMemory (an FMU that does not set canNotUseMemoryManagementFunctions calls them)
+    fn calloc(n: usize, size: usize) -> *mut c_void;
+    fn free(p: *mut c_void);
     fn test_logger(
         env: *mut c_void,
         instance: *const c_char,
@@ -185,8 +189,8 @@ impl LogBox {
         });
         let callbacks = Box::new(CallbackFunctions {
             logger: test_logger as *const c_void,
-            allocate: std::ptr::null(),
-            free: std::ptr::null(),
+            allocate: calloc as *const c_void,
+            free: free as *const c_void,
             step_finished: std::ptr::null(),
             env: &mut *env as *mut TestEnv as *mut c_void,
         });

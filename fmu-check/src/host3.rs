@@ -38,6 +38,9 @@ pub struct Description3 {
     pub has_event_mode: bool,
     /// `mightReturnEarlyFromDoStep="true"` on `<CoSimulation>`.
     pub might_return_early: bool,
+    /// `fixedInternalStepSize` on `<CoSimulation>`: an FMU with one may only advance in
+    /// whole internal steps, so a host steps it in multiples of that.
+    pub fixed_step: Option<f64>,
     pub floats: Vec<Float64>,
     /// `<ContinuousStateDerivative>` and `<EventIndicator>` entries of ModelStructure.
     pub states: usize,
@@ -97,6 +100,9 @@ impl Description3 {
                     d.has_event_mode = attr("hasEventMode").as_deref() == Some("true");
                     d.might_return_early =
                         attr("mightReturnEarlyFromDoStep").as_deref() == Some("true");
+                    d.fixed_step = attr("fixedInternalStepSize")
+                        .and_then(|s| s.parse::<f64>().ok())
+                        .filter(|h| h.is_finite() && *h > 0.0);
                 }
                 "ModelExchange" => d.me_id = attr("modelIdentifier"),
                 "DefaultExperiment" => {
@@ -126,7 +132,13 @@ impl Description3 {
                     if let Some(f) = in_float.as_mut() {
                         let n: usize = attr("start")
                             .and_then(|s| s.parse().ok())
-                            .ok_or("only fixed dimensions (start) are supported")?;
+                            .ok_or_else(|| {
+                                format!(
+                                    "{}'{}' has a dimension set by a structural parameter: fmu-check supports only fixed dimensions (start)",
+                                    crate::check::NOT_CHECKED,
+                                    f.name
+                                )
+                            })?;
                         f.n *= n;
                     }
                 }

@@ -18,7 +18,11 @@
 //! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
 //!   arguments, state save/restore and serialisation round trips, reset and rerun, two
 //!   interleaved instances, one instance per thread, the fuzzer) and its report, as text
-//!   and JSON.
+//!   and JSON. Each finding has a [`check::Class`]: a deviation (a rule broken for correct
+//!   use), a robustness finding (a bad answer to wrong use, which the standard leaves
+//!   open), or not checked. By default the reference lets an instance enter its error state
+//!   after a refusal, as the standard does; `Options::strict` (`--strict`) holds it to this
+//!   project's contract that a refusal changes nothing.
 //!
 //! `cargo run --release -p fmu-check -- some.fmu [--sequences N] [--json report.json]`
 #![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]

@@ -358,6 +358,10 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
 /// The oracle: the set of configurations the instance may be in.
 pub struct Oracle {
     pub now: Vec<Cfg>,
+    /// A refused call leaves the instance as it was (this project's contract). Without it,
+    /// the instance may also enter the error state after any fmi2Error, as the standard
+    /// lets it (only the error state's calls are then allowed: reads, FMU states, Reset).
+    pub keeps_state_after_error: bool,
 }
 
 impl Default for Oracle {
@@ -369,6 +373,7 @@ impl Default for Oracle {
                 t: 0.0,
                 stop: None,
             }],
+            keeps_state_after_error: true,
         }
     }
 }
@@ -379,7 +384,9 @@ impl Oracle {
     }
 
     /// Takes the observed status of `call`; `Err` when no configuration allows it.
-    pub fn observe(&mut self, call: &Call, status: Status) -> Result<(), String> {
+    /// Moves the reference on by `call`'s `status`; if no configuration allows it, the
+    /// message and the statuses that were allowed.
+    pub fn observe(&mut self, call: &Call, status: Status) -> Result<(), (String, Vec<Status>)> {
         let mut next: Vec<Cfg> = Vec::new();
         let mut predicted: Vec<Status> = Vec::new();
         for c in &self.now {
@@ -390,12 +397,26 @@ impl Oracle {
                 if s == status && !next.contains(&n) {
                     next.push(n);
                 }
+                // a refusal the reference predicts may also put the instance in the error
+                // state (never one it does not predict)
+                let e = Cfg { ls: Ls::Error, ..n };
+                if s == status
+                    && s == ERROR
+                    && !self.keeps_state_after_error
+                    && !matches!(n.ls, Ls::Error | Ls::Fatal)
+                    && !next.contains(&e)
+                {
+                    next.push(e);
+                }
             }
         }
         if next.is_empty() {
-            return Err(format!(
-                "{call:?} returned {status}; the standard allows {predicted:?} from {:?}",
-                self.now
+            return Err((
+                format!(
+                    "{call:?} returned {status}; the standard allows {predicted:?} from {:?}",
+                    self.now
+                ),
+                predicted,
             ));
         }
         self.now = next;

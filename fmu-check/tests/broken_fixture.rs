@@ -37,19 +37,22 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         sequences: 300,
         ..Options::default()
     };
-    let cases: &[(&str, &str)] = &[
-        ("", ""),
-        ("guid", "wrong GUID refused"),
-        ("sequence", "illegal call sequence"),
-        ("negative-step", "bad arguments"),
-        ("state", "state save and restore"),
-        ("reset", "reset and rerun"),
-        ("global", "two interleaved instances"),
-        ("terminate", "random call sequences"),
-        ("nan-input", "non-finite inputs"),
-        ("dirty-refusal", "non-finite inputs"),
+    use fmu_check::check::Class::{Deviation, Robustness};
+    // the bug, the check that catches it, and its class: a rule broken for correct use is
+    // a deviation; a bad answer to wrong use (which the standard leaves open) is robustness
+    let cases: &[(&str, &str, fmu_check::check::Class)] = &[
+        ("", "", Deviation),
+        ("guid", "wrong GUID refused", Deviation),
+        ("sequence", "illegal call sequence", Robustness),
+        ("negative-step", "bad arguments", Robustness),
+        ("state", "state save and restore", Deviation),
+        ("reset", "reset and rerun", Deviation),
+        ("global", "two interleaved instances", Deviation),
+        ("terminate", "random call sequences", Robustness),
+        ("nan-input", "non-finite inputs", Robustness),
+        ("dirty-refusal", "non-finite inputs", Robustness),
     ];
-    for (bug, caught_by) in cases {
+    for (bug, caught_by, class) in cases {
         // SAFETY: this test is the only one in its binary; no other thread reads the
         // environment while it is changed (the fixture reads it in fmi2Instantiate).
         unsafe { std::env::set_var("BROKEN_BUG", bug) };
@@ -68,8 +71,37 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
                 "bug '{bug}' not caught by '{caught_by}':\n{}",
                 r.text()
             );
+            let got = r
+                .findings
+                .iter()
+                .find(|f| f.check == *caught_by)
+                .unwrap()
+                .class;
+            assert_eq!(got, *class, "bug '{bug}' classed as {got:?}:\n{}", r.text());
         }
         let json: serde_json::Value = serde_json::from_str(&r.json()).unwrap();
-        assert_eq!(json["deviations"], failed.len());
+        let counted = json["deviations"].as_u64().unwrap() + json["robustness"].as_u64().unwrap();
+        assert_eq!(counted as usize, failed.len());
     }
+    // Not a bug: an instance that keeps its error state after a refusal, as FMI 2.0 lets
+    // it. The standard's reading passes it whole; this project's contract (--strict: a
+    // refusal changes nothing) catches it, as robustness.
+    // SAFETY: as above.
+    unsafe { std::env::set_var("BROKEN_BUG", "error-state") };
+    let r = check(&fmu, &o);
+    assert_eq!(r.problems(), 0, "{}", r.text());
+    let strict = check(
+        &fmu,
+        &Options {
+            strict: true,
+            ..o.clone()
+        },
+    );
+    let bad = strict
+        .findings
+        .iter()
+        .find(|f| f.check == "bad arguments")
+        .unwrap();
+    assert_eq!(bad.class, Robustness, "{}", strict.text());
+    assert_eq!(strict.deviations(), 0, "{}", strict.text());
 }

@@ -85,7 +85,7 @@ fn fmu_check_finds_no_deviation() {
         ..Default::default()
     };
     let r = fmu_check::check::check(&path, &o);
-    assert_eq!(r.deviations(), 0, "{}", r.text());
+    assert_eq!(r.problems(), 0, "{}", r.text());
     let names: Vec<&str> = r.findings.iter().map(|f| f.check.as_str()).collect();
     for want in [
         "life-cycle",

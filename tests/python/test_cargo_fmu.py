@@ -42,7 +42,7 @@ def test_fmpy_validates_the_exported_cylinder(cylinder):
 def test_cargo_fmu_check_and_inspect_the_cylinder(cylinder):
     out = cargo_fmu(["check", cylinder, "--sequences", "300"], cwd=CYLINDER)
     assert out.returncode == 0, out.stdout + out.stderr
-    assert "0 deviations from the standard" in out.stdout
+    assert "0 deviations from the standard, 0 robustness findings" in out.stdout
     out = cargo_fmu(["inspect", cylinder], cwd=CYLINDER)
     assert out.returncode == 0, out.stderr
     lines = {ln.split()[1]: ln for ln in out.stdout.splitlines() if ln[:5].strip().isdigit()}

@@ -1,8 +1,9 @@
 """fmu-check on an FMU made by another exporter: PythonFMU (pinned in requirements.txt)
 builds a small integrator FMU here, and the checker runs on it end to end. The FMU's
 binary needs libpython in the process, which fmu-check preloads. The deviations it
-finds are listed in the project's notes; three that PythonFMU 0.7.0 shows are asserted, so
-the test fails if the checker stops seeing them."""
+finds are listed in the project's notes; three that PythonFMU 0.7.0 shows are asserted, with
+their class (deviation or robustness finding), so the test fails if the checker stops seeing
+them."""
 import json
 import pathlib
 import subprocess
@@ -49,4 +50,10 @@ def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
     # u = NaN is accepted and the next step returns fmi2OK with y = NaN
     assert not by["non-finite inputs"]["passed"], by["non-finite inputs"]
     assert "non-finite output" in by["non-finite inputs"]["detail"]
-    assert r["deviations"] == sum(not f["passed"] for f in r["findings"])
+    # a wrong GUID taken breaks a rule for correct use (deviation); a call out of sequence
+    # or a NaN taken is the answer to wrong use, which the standard leaves open (robustness)
+    assert by["wrong GUID refused"]["class"] == "deviation"
+    assert by["illegal call sequence"]["class"] == "robustness"
+    assert by["non-finite inputs"]["class"] == "robustness"
+    assert r["deviations"] + r["robustness"] == sum(not f["passed"] for f in r["findings"])
+    assert r["deviations"] == sum(f["class"] == "deviation" for f in r["findings"]) >= 1

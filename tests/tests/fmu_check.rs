@@ -9,7 +9,7 @@ fn clean(id: &str) {
         ..Options::default()
     };
     let r = check(&fmu_path(id), &o);
-    assert_eq!(r.deviations(), 0, "{}", r.text());
+    assert_eq!(r.problems(), 0, "{}", r.text());
     // every check ran, the state ones included (both FMUs declare them)
     for name in [
         "description rules",
@@ -52,7 +52,7 @@ fn clean3(id: &str) {
     assert!(fmu_check::check::is_fmi3(&path));
     assert!(!fmu_check::check::is_fmi3(&fmu_path(id)));
     let r = check(&path, &o);
-    assert_eq!(r.deviations(), 0, "{}", r.text());
+    assert_eq!(r.problems(), 0, "{}", r.text());
     for name in [
         "FMI 3.0 description",
         "FMI 3.0 wrong token refused",
