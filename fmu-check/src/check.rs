@@ -82,8 +82,9 @@ pub(crate) fn at_seed(seed: u64, step: usize, msg: &str, trace: &[String]) -> St
 
 /// How a status the reference life cycle did not predict is classed: taking a call that
 /// is wrong in every state the instance may be in (`expected` holds only errors), or
-/// refusing one after an earlier call of the sequence failed (`errored`: the FMU may keep
-/// its error state), is the FMU's answer to wrong use; anything else is a deviation.
+/// refusing one after an earlier call of the sequence failed (`errored`, passed only under
+/// this project's contract, where the reference does not model the error state the
+/// standard allows), is the FMU's answer to wrong use; anything else is a deviation.
 pub(crate) fn unexpected_is_robustness(status: Status, expected: &[Status], errored: bool) -> bool {
     let only_errors = !expected.is_empty() && expected.iter().all(|&s| s == ERROR || s == FATAL);
     (only_errors && (status == OK || status == WARNING)) || (status == ERROR && errored)
@@ -393,7 +394,13 @@ pub fn check(path: &Path, o: &Options) -> Report {
     let api = &api;
     // an FMU that ends the run itself (fmi2Discard with fmi2Terminated) is run to its end
     // only: every check that steps twice as far fits before it
-    let ends_after = ends_after(api, &guid, &res, &e, 2 * o.steps);
+    // (not under the project's contract: its own FMUs never end a run early, and one that
+    // started to would only shorten the checks)
+    let ends_after = if o.strict {
+        None
+    } else {
+        ends_after(api, &guid, &res, &e, 2 * o.steps)
+    };
     let steps = match ends_after {
         Some(k) => o.steps.min(k / 2).max(1),
         None => o.steps,

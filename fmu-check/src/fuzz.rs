@@ -206,9 +206,10 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         let n = r.pick(&[0usize, 1, 2, 3]);
         let null_arrays = r.below(8) == 0;
         if std::env::var_os("FMU_CHECK_TRACE").is_some() {
-            // before the call, so a crash is reported with the call (and its NULLs: the
-            // kinds that pass NULL for an array or an out-pointer when told to)
-            let takes_null = matches!(what, 0 | 6..=9 | 17 | 22);
+            // before the call, so a crash is reported with the call (and its NULLs)
+            // (only where a NULL is surely wrong: arrays with a count above 0, the FMU
+            // state's out-pointer; the kinds that decide later what they pass are not marked)
+            let takes_null = matches!(what, 6..=9) && n > 0 || what == 17;
             eprintln!(
                 "CALL {step}: {}{}",
                 KINDS[what as usize],
@@ -545,7 +546,8 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         }
         if let Err((m, expected)) = oracle.observe(&call, status) {
             let m = format!("{m}; last message: {}", inst.log.messages.last());
-            let robust = unexpected_is_robustness(status, &expected, errored);
+            let robust =
+                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
             return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
         if status >= WARNING && inst.log.messages.all().len() <= before {
@@ -557,6 +559,10 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         errored |= status == ERROR;
     }
     // The instance stays usable after Reset (or, after a panic or fatal error, a new one is).
+    if std::env::var_os("FMU_CHECK_TRACE").is_some() {
+        // a crash from here on is not the last call's
+        eprintln!("CALL end: fmi2FreeFMUstate of the states kept, fmi2Reset, a new run");
+    }
     // SAFETY: live component; states made by it.
     unsafe {
         for (mut s, _) in states.drain(..) {
@@ -584,17 +590,22 @@ pub fn shrink(f: &Fmu, seed: u64, calls: usize, first: &Failure) -> Failure {
     for s in skip.iter_mut().skip(first.step + 1) {
         *s = true;
     }
+    // a call is left out only if the rest still fails in the same class (a deviation must
+    // not shrink into a robustness finding the same sequence also shows)
+    let robust = |m: &str| m.starts_with(crate::check::ROBUSTNESS);
+    let same = |r: Result<(), Failure>| {
+        r.err()
+            .filter(|e| robust(&e.message) == robust(&first.message))
+    };
     for k in (0..first.step.min(calls)).rev() {
         skip[k] = true;
-        if sequence(f, seed, calls, &skip).is_ok() {
+        if same(sequence(f, seed, calls, &skip)).is_none() {
             skip[k] = false;
         }
     }
-    sequence(f, seed, calls, &skip)
-        .err()
-        .unwrap_or_else(|| Failure {
-            step: first.step,
-            message: first.message.clone(),
-            trace: first.trace.clone(),
-        })
+    same(sequence(f, seed, calls, &skip)).unwrap_or_else(|| Failure {
+        step: first.step,
+        message: first.message.clone(),
+        trace: first.trace.clone(),
+    })
 }

@@ -571,10 +571,11 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
                 cfgs.iter().map(|c| c.ls).collect::<Vec<_>>(),
                 inst.log.last()
             );
-            let robust = unexpected_is_robustness(status, &expected, errored);
+            let robust =
+                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
             return Err((step, if robust { robustness(m) } else { m }, trace));
         }
-        cfgs = next;
+        let before = std::mem::replace(&mut cfgs, next);
         if status == ERROR && inst.log.len() == logged {
             return Err((
                 step,
@@ -588,9 +589,12 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
             let f3 = called;
             let m = inst.log.last();
             let sequence = m.contains("Illegal call sequence") || m.contains("not supported in");
-            if sequence && cfgs.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
+            // (judged in the states before the call: the reference's error state after it
+            // allows less)
+            if sequence && before.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
                 let m = format!("{what} refused as out of sequence: {m}");
-                return Err((step, if errored { robustness(m) } else { m }, trace));
+                let robust = errored && f.keeps_state_after_error;
+                return Err((step, if robust { robustness(m) } else { m }, trace));
             }
             errored = true;
         }

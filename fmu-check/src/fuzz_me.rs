@@ -326,6 +326,13 @@ pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, Str
                     },
                     false
                 );
+                // after fmi2Error the standard's ways on are fmi2Reset, fmi2FreeInstance and
+                // fmi2SetFMUstate: an FMU may refuse fmi2Terminate there (the Reference FMUs do)
+                for &c in &cfgs {
+                    if c.ls == MeLs::Error {
+                        predicted.push((ERROR, c));
+                    }
+                }
             }
             16 => {
                 what = "fmi2Reset".into();
@@ -406,7 +413,8 @@ pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, Str
                 "{what} returned {status}; the reference allows {expected:?} from {cfgs:?}; log: {}",
                 inst.log.messages.last()
             );
-            let robust = unexpected_is_robustness(status, &expected, errored);
+            let robust =
+                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
             return Err((step, if robust { robustness(m) } else { m }, trace));
         }
         let mut dedup: Vec<MeCfg> = Vec::new();

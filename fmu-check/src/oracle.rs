@@ -262,6 +262,9 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
         Call::EnterInit => vec![with(OK, Ls::Init)],
         // the model may refuse its parameters (stays in initialisation mode)
         Call::ExitInit => vec![with(OK, Ls::StepComplete), same(ERROR)],
+        // after fmi2Error the standard's ways on are fmi2Reset, fmi2FreeInstance and
+        // fmi2SetFMUstate: an FMU may refuse fmi2Terminate there (the Reference FMUs do)
+        Call::Terminate if c.ls == Ls::Error => vec![with(OK, Ls::Terminated), same(ERROR)],
         Call::Terminate => vec![with(OK, Ls::Terminated)],
         Call::Reset => vec![(
             OK,

@@ -82,6 +82,8 @@ fn fmu_check_finds_no_deviation() {
         sequences: 300,
         seed: 7,
         steps: 10,
+        // this project's contract: a refusal changes nothing
+        strict: true,
         ..Default::default()
     };
     let r = fmu_check::check::check(&path, &o);

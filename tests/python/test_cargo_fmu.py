@@ -40,7 +40,7 @@ def test_fmpy_validates_the_exported_cylinder(cylinder):
 
 
 def test_cargo_fmu_check_and_inspect_the_cylinder(cylinder):
-    out = cargo_fmu(["check", cylinder, "--sequences", "300"], cwd=CYLINDER)
+    out = cargo_fmu(["check", cylinder, "--sequences", "300", "--strict"], cwd=CYLINDER)
     assert out.returncode == 0, out.stdout + out.stderr
     assert "0 deviations from the standard, 0 robustness findings" in out.stdout
     out = cargo_fmu(["inspect", cylinder], cwd=CYLINDER)

@@ -6,6 +6,8 @@ use integration_tests::fmu_path;
 fn clean(id: &str) {
     let o = Options {
         sequences: 500,
+        // this project's contract: a refusal changes nothing
+        strict: true,
         ..Options::default()
     };
     let r = check(&fmu_path(id), &o);
@@ -46,6 +48,8 @@ fn fmu_check_finds_nothing_wrong_with_clog_contact() {
 fn clean3(id: &str) {
     let o = Options {
         sequences: 300,
+        // this project's contract: a refusal changes nothing
+        strict: true,
         ..Options::default()
     };
     let path = integration_tests::root().join(format!("target/fmu/fmi3/{id}.fmu"));
