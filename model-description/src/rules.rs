@@ -89,10 +89,10 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
     }
     let mut types: HashMap<&str, &crate::xml::RealType> = HashMap::new();
     let mut enumerations: HashMap<&str, &crate::xml::EnumerationType> = HashMap::new();
+    let mut type_names: HashSet<&str> = HashSet::new();
     if let Some(td) = &md.type_definitions {
-        let mut names = HashSet::new();
         for t in &td.simple_types {
-            if !names.insert(t.name.as_str()) {
+            if !type_names.insert(t.name.as_str()) {
                 errs.push(format!("type '{}' is defined twice", t.name));
             }
             let bases = [
@@ -112,6 +112,22 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
                 enumerations.insert(t.name.as_str(), e);
                 if e.items.is_empty() {
                     errs.push(format!("enumeration type '{}' has no items", t.name));
+                }
+                let mut values = HashSet::new();
+                let mut item_names = HashSet::new();
+                for it in &e.items {
+                    if !values.insert(it.value) {
+                        errs.push(format!(
+                            "enumeration type '{}': the value {} is used twice",
+                            t.name, it.value
+                        ));
+                    }
+                    if !item_names.insert(it.name.as_str()) {
+                        errs.push(format!(
+                            "enumeration type '{}': the item name '{}' is used twice",
+                            t.name, it.name
+                        ));
+                    }
                 }
             }
             let Some(real) = &t.real else { continue };
@@ -142,7 +158,15 @@ pub fn check(md: &ModelDescription) -> Vec<String> {
         if structured && !is_structured_name(&v.name) {
             errs.push(format!("{who}: not a structured name"));
         }
-        check_variable(&mut errs, &who, v, &units, &types, &enumerations);
+        check_variable(
+            &mut errs,
+            &who,
+            v,
+            &units,
+            &types,
+            &enumerations,
+            &type_names,
+        );
     }
 
     // ModelStructure
@@ -354,6 +378,7 @@ fn check_variable(
     units: &HashMap<&str, HashSet<&str>>,
     types: &HashMap<&str, &crate::xml::RealType>,
     enumerations: &HashMap<&str, &crate::xml::EnumerationType>,
+    type_names: &HashSet<&str>,
 ) {
     let c = v.causality();
     let var = v.variability();
@@ -395,6 +420,9 @@ fn check_variable(
             let (mut unit, mut du) = (r.unit.as_deref(), r.display_unit.as_deref());
             if let Some(t) = &r.declared_type {
                 match types.get(t.as_str()) {
+                    None if type_names.contains(t.as_str()) => {
+                        errs.push(format!("{who}: declaredType '{t}' is not a Real type"))
+                    }
                     None => errs.push(format!("{who}: declaredType '{t}' is not defined")),
                     Some(rt) => {
                         unit = unit.or(rt.unit.as_deref());
@@ -442,7 +470,15 @@ fn check_variable(
                     e.declared_type
                 )),
                 Some(t) => {
+                    if let (Some(lo), Some(hi)) = (e.min, e.max) {
+                        if lo > hi {
+                            errs.push(format!("{who}: min {lo} > max {hi}"));
+                        }
+                    }
                     if let Some(s) = e.start {
+                        if e.min.is_some_and(|lo| s < lo) || e.max.is_some_and(|hi| s > hi) {
+                            errs.push(format!("{who}: start {s} outside [min, max]"));
+                        }
                         if !t.items.iter().any(|it| it.value == s) {
                             errs.push(format!(
                                 "{who}: start {s} is not an item of '{}'",

@@ -101,6 +101,30 @@ fn a_broken_enumeration_is_named() {
             "type 'Count' must have exactly one base type",
         ),
         (
+            "a value twice",
+            r#"<Item name="auto" value="5"/>"#,
+            r#"<Item name="auto" value="2"/>"#,
+            "enumeration type 'Mode': the value 2 is used twice",
+        ),
+        (
+            "an item name twice",
+            r#"<Item name="auto" value="5"/>"#,
+            r#"<Item name="on" value="5"/>"#,
+            "enumeration type 'Mode': the item name 'on' is used twice",
+        ),
+        (
+            "start above max",
+            r#"declaredType="Mode" start="5""#,
+            r#"declaredType="Mode" max="2" start="5""#,
+            "start 5 outside [min, max]",
+        ),
+        (
+            "min above max",
+            r#"declaredType="Mode" start="5""#,
+            r#"declaredType="Mode" min="5" max="2" start="5""#,
+            "min 5 > max 2",
+        ),
+        (
             "continuous enumeration",
             r#"causality="input" variability="discrete""#,
             r#"causality="input" variability="continuous""#,
@@ -115,4 +139,22 @@ fn a_broken_enumeration_is_named() {
             "{what}: {errs:?}"
         );
     }
+}
+
+#[test]
+fn a_real_variable_of_an_enumeration_type_is_named_as_such() {
+    let xml = DESCRIPTION.replace(
+        r#"<ScalarVariable name="chosen""#,
+        r#"<ScalarVariable name="gain" valueReference="3" causality="parameter" variability="fixed">
+      <Real declaredType="Mode" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="chosen""#,
+    );
+    let md = ModelDescription::from_xml(&xml).expect("parses");
+    let errs = rules::check(&md);
+    assert!(
+        errs.iter()
+            .any(|e| e.contains("declaredType 'Mode' is not a Real type")),
+        "{errs:?}"
+    );
 }
