@@ -554,8 +554,15 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
                 let range = range_text(r.min, r.max);
                 ("Real", unit, range)
             }
-            VariableKind::Integer(i) => ("Integer", String::new(), range_text(i.min, i.max)),
-            VariableKind::Enumeration(e) => ("Enum", String::new(), range_text(e.min, e.max)),
+            VariableKind::Integer(_) | VariableKind::Enumeration(_) => {
+                let (min, max, _) = v.kind.integer_range().unwrap_or_default();
+                let ty = if matches!(v.kind, VariableKind::Integer(_)) {
+                    "Integer"
+                } else {
+                    "Enum"
+                };
+                (ty, String::new(), range_text(min, max))
+            }
             VariableKind::Boolean(_) => ("Boolean", String::new(), String::new()),
             VariableKind::String(_) => ("String", String::new(), String::new()),
         };

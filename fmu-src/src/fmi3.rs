@@ -601,22 +601,12 @@ pub fn describe3_unsigned<M: FmuModel>(table: &VariableTable<M>) -> Result<Strin
                     let _ = write!(attrs, " start=\"{}\"", s.join(" "));
                 }
             }
-            VariableKind::Integer(i) => {
-                if let Some(m) = i.min {
+            VariableKind::Integer(_) | VariableKind::Enumeration(_) => {
+                let (min, max, _) = first.kind.integer_range().unwrap_or_default();
+                if let Some(m) = min {
                     let _ = write!(attrs, " min=\"{m}\"");
                 }
-                if let Some(m) = i.max {
-                    let _ = write!(attrs, " max=\"{m}\"");
-                }
-                if starts.len() == elems.len() && !starts.is_empty() {
-                    let _ = write!(attrs, " start=\"{}\"", starts.join(" "));
-                }
-            }
-            VariableKind::Enumeration(e) => {
-                if let Some(m) = e.min {
-                    let _ = write!(attrs, " min=\"{m}\"");
-                }
-                if let Some(m) = e.max {
+                if let Some(m) = max {
                     let _ = write!(attrs, " max=\"{m}\"");
                 }
                 if starts.len() == elems.len() && !starts.is_empty() {

@@ -371,6 +371,26 @@ fn check_unit(
     }
 }
 
+/// An Integer's or an Enumeration's min ≤ max and start within them.
+fn integer_range_rules(
+    errs: &mut Vec<String>,
+    who: &str,
+    min: Option<i32>,
+    max: Option<i32>,
+    start: Option<i32>,
+) {
+    if let (Some(lo), Some(hi)) = (min, max) {
+        if lo > hi {
+            errs.push(format!("{who}: min {lo} > max {hi}"));
+        }
+    }
+    if let Some(s) = start {
+        if min.is_some_and(|lo| s < lo) || max.is_some_and(|hi| s > hi) {
+            errs.push(format!("{who}: start {s} outside [min, max]"));
+        }
+    }
+}
+
 fn check_variable(
     errs: &mut Vec<String>,
     who: &str,
@@ -449,16 +469,7 @@ fn check_variable(
             if matches!(var, crate::Variability::Continuous) {
                 errs.push(format!("{who}: an Integer cannot be continuous"));
             }
-            if let (Some(lo), Some(hi)) = (i.min, i.max) {
-                if lo > hi {
-                    errs.push(format!("{who}: min {lo} > max {hi}"));
-                }
-            }
-            if let Some(s) = i.start {
-                if i.min.is_some_and(|lo| s < lo) || i.max.is_some_and(|hi| s > hi) {
-                    errs.push(format!("{who}: start {s} outside [min, max]"));
-                }
-            }
+            integer_range_rules(errs, who, i.min, i.max, i.start);
         }
         VariableKind::Enumeration(e) => {
             if matches!(var, crate::Variability::Continuous) {
@@ -470,15 +481,8 @@ fn check_variable(
                     e.declared_type
                 )),
                 Some(t) => {
-                    if let (Some(lo), Some(hi)) = (e.min, e.max) {
-                        if lo > hi {
-                            errs.push(format!("{who}: min {lo} > max {hi}"));
-                        }
-                    }
+                    integer_range_rules(errs, who, e.min, e.max, e.start);
                     if let Some(s) = e.start {
-                        if e.min.is_some_and(|lo| s < lo) || e.max.is_some_and(|hi| s > hi) {
-                            errs.push(format!("{who}: start {s} outside [min, max]"));
-                        }
                         if !t.items.iter().any(|it| it.value == s) {
                             errs.push(format!(
                                 "{who}: start {s} is not an item of '{}'",

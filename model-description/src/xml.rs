@@ -430,6 +430,17 @@ pub enum VariableKind {
     Enumeration(EnumerationVariable),
 }
 
+impl VariableKind {
+    /// An Integer's or an Enumeration's (min, max, start); `None` for the other kinds.
+    pub fn integer_range(&self) -> Option<(Option<i32>, Option<i32>, Option<i32>)> {
+        match self {
+            VariableKind::Integer(i) => Some((i.min, i.max, i.start)),
+            VariableKind::Enumeration(e) => Some((e.min, e.max, e.start)),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct RealVariable {
     #[serde(

@@ -195,32 +195,23 @@ def test_a_pending_break_restores_only_into_an_instance_with_event_mode():
     twin.fmu.setFMUState(twin.fmu.deserializeFMUState(blob))
     with pytest.raises(FMICallException):
         twin.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
-    twin.fmu.enterEventMode()
-    twin.handle_event()
+    twin.event()
     assert twin.fmu.getBoolean([twin.vr["broken"]])[0] and twin.get("breakthrough_time")[0] == t
     for f in (c, plain, twin):
         f.close()
 
 
 def test_fmi3_output_derivatives_are_the_fmi2_ones_with_arrays_expanded():
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
     from conftest import fmu_path
-    path2 = fmu_path("LeachateRobot")
-    md2 = read_model_description(path2)
-    vr2 = {v.name: v.valueReference for v in md2.modelVariables}
-    r2 = FMU2Slave(guid=md2.guid, unzipDirectory=extract(path2),
-                   modelIdentifier=md2.coSimulation.modelIdentifier, instanceName="r2")
-    r2.instantiate()
-    r2.setupExperiment(startTime=0.0)
-    r2.enterInitializationMode()
-    r2.exitInitializationMode()
+    from leachate_studies.runner import Runner
+    r2 = Runner(fmu_path("LeachateRobot"), "r2")
+    r2.start({}, 2.0)
     r3 = m3.Fmu3(ROBOT3, "r3")
     r3.start({}, 2.0)
     for k in range(20):
-        r2.setReal([vr2["F_tool.x"]], [-50.0])
+        r2.set({"F_tool.x": -50.0})
         r3.set({"F_tool.x": -50.0})
-        r2.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
+        r2.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
         r3.fmu.doStep(currentCommunicationPoint=0.01 * k, communicationStepSize=0.01)
     # fmpy's getOutputDerivatives sizes its values by the references (scalars only): the
     # array q needs the call itself, with a value per element
@@ -229,13 +220,12 @@ def test_fmi3_output_derivatives_are_the_fmi2_ones_with_arrays_expanded():
     values = (c_double * 6)()
     r3.fmu.fmi3GetOutputDerivatives(r3.fmu.component, vrs, 2, (c_int32 * 2)(1, 1), values, 6)
     d3 = list(values)
-    d2 = r2.getRealOutputDerivatives([vr2["tcp.x"]] + [vr2[f"q[{i}]"] for i in range(1, 6)], [1] * 6)
+    d2 = r2.fmu.getRealOutputDerivatives([r2.vr("tcp.x")] + [r2.vr(f"q[{i}]") for i in range(1, 6)], [1] * 6)
     assert d3 == d2 and len(d3) == 6 and any(abs(x) > 0 for x in d3[1:])
     with pytest.raises(FMICallException):
         r3.fmu.getOutputDerivatives([r3.vr["tcp.x"]], [2])
     r3.close()
-    r2.terminate()
-    r2.freeInstance()
+    r2.close()
 
 
 def test_output_derivatives_in_intermediate_update_mode_for_registered_outputs_only():

@@ -79,6 +79,26 @@ unsafe fn call_logger3(
     unsafe { logger(env, status as fmi3Status, cat.as_ptr(), text.as_ptr()) }
 }
 
+/// Logs `msg` to the host's logger, if it gave one, where no instance exists (a refused
+/// instantiation); a panic in the host's logger stays on this side.
+fn log_without_instance(
+    logger: fmi3LogMessageCallback,
+    env: fmi3InstanceEnvironment,
+    status: Status,
+    msg: &str,
+) {
+    let Some(l) = logger else { return };
+    let category = if status == Status::Fatal {
+        "logStatusFatal"
+    } else {
+        "logStatusError"
+    };
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the host's logger and environment, valid for the call.
+        unsafe { call_logger3(l, env, status, category, msg) }
+    }));
+}
+
 pub extern "C" fn get_version3() -> *const c_char {
     c"3.0".as_ptr()
 }
@@ -103,14 +123,8 @@ pub unsafe fn instantiate3<M: FmuModel>(
         Interface::ModelExchange => "fmi3InstantiateModelExchange",
     };
     let r = catch_unwind(AssertUnwindSafe(|| {
-        let say = |msg: &str| {
-            if let Some(l) = logMessage {
-                // SAFETY: the host's logger and environment, valid for the call.
-                unsafe {
-                    call_logger3(l, instanceEnvironment, Status::Error, "logStatusError", msg)
-                }
-            }
-        };
+        let say =
+            |msg: &str| log_without_instance(logMessage, instanceEnvironment, Status::Error, msg);
         if instanceName.is_null() {
             say(&format!("{func}: instanceName is NULL"));
             return std::ptr::null_mut();
@@ -175,17 +189,12 @@ pub unsafe fn instantiate3<M: FmuModel>(
         }
     }));
     r.unwrap_or_else(|p| {
-        let what = panic_text(&*p);
-        if let Some(l) = logMessage {
-            let msg = format!(
-                "{func}: {} could not be instantiated: the model panicked while building its variable table or start state ({what})",
-                M::info().model_identifier
-            );
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                // SAFETY: the host's logger and environment.
-                unsafe { call_logger3(l, instanceEnvironment, Status::Fatal, "logStatusFatal", &msg) }
-            }));
-        }
+        let msg = format!(
+            "{func}: {} could not be instantiated: the model panicked while building its variable table or start state ({})",
+            M::info().model_identifier,
+            panic_text(&*p)
+        );
+        log_without_instance(logMessage, instanceEnvironment, Status::Fatal, &msg);
         std::ptr::null_mut()
     })
 }
@@ -196,24 +205,11 @@ pub unsafe fn instantiate_scheduled_execution3<M: FmuModel>(
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
-    if let Some(l) = logMessage {
-        let msg = format!(
-            "fmi3InstantiateScheduledExecution: {} does not support Scheduled Execution (no <ScheduledExecution> in its description)",
-            M::info().model_identifier
-        );
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            // SAFETY: the host's logger and environment.
-            unsafe {
-                call_logger3(
-                    l,
-                    instanceEnvironment,
-                    Status::Error,
-                    "logStatusError",
-                    &msg,
-                )
-            }
-        }));
-    }
+    let msg = format!(
+        "fmi3InstantiateScheduledExecution: {} does not support Scheduled Execution (no <ScheduledExecution> in its description)",
+        M::info().model_identifier
+    );
+    log_without_instance(logMessage, instanceEnvironment, Status::Error, &msg);
     std::ptr::null_mut()
 }
 
@@ -800,6 +796,7 @@ pub unsafe fn do_step3<M: FmuModel>(
     let h = communicationStepSize;
     // what the sub-steps need to know, from the checks
     let mut plan = None;
+    let mut sets_inputs = false;
     // SAFETY: forwarded contract; every pointer is checked before it is written, and each
     // `guard` borrows the instance only for its own closure.
     unsafe {
@@ -824,6 +821,12 @@ pub unsafe fn do_step3<M: FmuModel>(
                 return s;
             }
             let checkpoint = inst.intermediate_hook.map(|_| inst.sub_checkpoint().0);
+            // whether the host may set anything in the callbacks (an input registered)
+            sets_inputs = inst.intermediate_vrs.iter().any(|vr| {
+                inst.table
+                    .get(*vr)
+                    .is_some_and(|v| v.causality == model_description::Causality::Input)
+            });
             plan = Some((
                 (inst.clock(), StartCheckpoint(checkpoint, inst.clock())),
                 inst.intermediate_hook,
@@ -871,14 +874,9 @@ pub unsafe fn do_step3<M: FmuModel>(
                 } else if hook.is_some() {
                     // after every piece, the last too: the host may still ask for an earlier end
                     let t_now = inst.time();
-                    let set = inst.intermediate_vrs.iter().any(|vr| {
-                        inst.table
-                            .get(*vr)
-                            .is_some_and(|v| v.causality == model_description::Causality::Input)
-                    });
-                    inst.intermediate_access = (true, set);
+                    inst.intermediate_access = (true, sets_inputs);
                     inst.state = FmiState::StepInProgress;
-                    pause = Some((t_now, set));
+                    pause = Some((t_now, sets_inputs));
                 }
                 st
             });
@@ -1038,19 +1036,8 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
     let required = if n_required == 0 {
         Vec::new()
     } else if required.is_null() || n_required > MAX_COUNT {
-        if let Some(l) = logMessage {
-            let msg = format!("fmi3InstantiateCoSimulation: requiredIntermediateVariables is NULL or implausibly long while nRequiredIntermediateVariables is {n_required}");
-            // SAFETY: the host's logger and environment, valid for the call.
-            unsafe {
-                call_logger3(
-                    l,
-                    instanceEnvironment,
-                    Status::Error,
-                    "logStatusError",
-                    &msg,
-                )
-            }
-        }
+        let msg = format!("fmi3InstantiateCoSimulation: requiredIntermediateVariables is NULL or implausibly long while nRequiredIntermediateVariables is {n_required}");
+        log_without_instance(logMessage, instanceEnvironment, Status::Error, &msg);
         return std::ptr::null_mut();
     } else {
         // SAFETY: the contract: `n_required` references, checked non-NULL.

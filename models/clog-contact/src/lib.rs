@@ -259,6 +259,19 @@ impl ClogContact {
         }
     }
 
+    /// A step that stops at the break, at `time` with the force `f`: in Event Mode the break
+    /// waits for [`FmuModel::event_update`] (the left limit), else it is made here. The time
+    /// the step stopped at.
+    fn stop_at_break(&mut self, time: f64, f: f64, event_mode: bool, log: &mut Log) -> f64 {
+        self.time = time;
+        if event_mode {
+            self.break_pending = true;
+        } else {
+            self.break_through(time, f, log);
+        }
+        time
+    }
+
     fn break_through(&mut self, time: f64, f: f64, log: &mut Log) {
         self.broken = true;
         self.breakthroughs += 1;
@@ -349,13 +362,7 @@ impl ClogContact {
                 if b < h {
                     if let Some(event_mode) = stop {
                         // early return at the break: the inputs as they are there
-                        self.time = t + b;
-                        if event_mode {
-                            self.break_pending = true;
-                        } else {
-                            self.break_through(t + b, f_break, log);
-                        }
-                        return Some(t + b);
+                        return Some(self.stop_at_break(t + b, f_break, event_mode, log));
                     }
                 }
                 self.break_through(t + b, f_break, log);
@@ -489,13 +496,7 @@ impl ClogContact {
                     } else {
                         c - 2.0 * z * u
                     };
-                    self.time = t + s;
-                    if event_mode {
-                        self.break_pending = true;
-                    } else {
-                        self.break_through(t + s, f1.abs(), log);
-                    }
-                    return Ok(Some(t + s));
+                    return Ok(Some(self.stop_at_break(t + s, f1.abs(), event_mode, log)));
                 }
                 self.break_through(t + s, f1.abs(), log);
             }
@@ -535,13 +536,7 @@ impl ClogContact {
             let f = self.contact_force().abs();
             if !self.broken && f >= self.breakthrough_force {
                 self.peak_force = self.peak_force.max(f);
-                self.time = t;
-                if event_mode {
-                    self.break_pending = true;
-                } else {
-                    self.break_through(t, f, log);
-                }
-                return Ok(Some(t));
+                return Ok(Some(self.stop_at_break(t, f, event_mode, log)));
             }
         }
         // the force for the inputs the host holds over the step, times the tip's travel

@@ -62,6 +62,11 @@ class Fmu3:
             pass
         self.fmu.enterStepMode()
 
+    def event(self):
+        """After an early return with eventHandlingNeeded: into Event Mode, and through it."""
+        self.fmu.enterEventMode()
+        self.handle_event()
+
     def get(self, *names):
         return self.fmu.getFloat64([self.vr[n] for n in names])
 
@@ -78,6 +83,16 @@ def _grid_step(t, h, stop):
     between two), never past the stop time."""
     k = np.floor(t / h + 1e-9) + 1
     return min(k * h, stop) - t
+
+
+def _finish(robot, clog, rows, t0):
+    """The end of a coupled run: its wall time, the clog's peak force and breakthrough
+    time, both instances closed, the rows as an array."""
+    wall = _time.perf_counter() - t0
+    peak, bt = clog.get("peak_force", "breakthrough_time")
+    robot.close()
+    clog.close()
+    return wall, peak, bt, np.asarray(rows)
 
 
 def events_run(stop=10.0, h=0.01):
@@ -109,14 +124,9 @@ def events_run(stop=10.0, h=0.01):
         t = reached if early else t + step
         if event:
             events += 1
-            clog.fmu.enterEventMode()
-            clog.handle_event()
+            clog.event()
         record(t)
-    wall = _time.perf_counter() - t0
-    peak, bt = clog.get("peak_force", "breakthrough_time")
-    robot.close()
-    clog.close()
-    rows = np.asarray(rows)
+    wall, peak, bt, rows = _finish(robot, clog, rows, t0)
     # the robot's wave in flight at each point carries what the robot put into it over the
     # step that ended there (a shorter step after it takes up less: the coupling's loss)
     lengths = np.diff(rows[:, 0], prepend=rows[0, 0] - h)
@@ -190,16 +200,11 @@ def intermediate_run(stop=10.0, h=0.01):
         if at["event"] is not None:
             # the clog stopped at its breakthrough, and the robot with it
             events += 1
-            clog.fmu.enterEventMode()
-            clog.handle_event()
+            clog.event()
             at["event"] = None
         exchange()
         record(t)
-    wall = _time.perf_counter() - t0
-    peak, bt = clog.get("peak_force", "breakthrough_time")
-    robot.close()
-    clog.close()
-    rows = np.asarray(rows)
+    wall, peak, bt, rows = _finish(robot, clog, rows, t0)
     out = judge(rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], peak, bt, h)
     out.update(wall_s=wall, events=events, points=len(rows), intermediate_updates=at["updates"])
     return out, rows
