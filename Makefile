@@ -14,18 +14,47 @@ PYTHON ?= python3
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
-.PHONY: all fmu demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
+.PHONY: all fmu fmu-host cross-tools demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
-## fmu: every FMU of the registry: shipped ones into target/fmu/<modelIdentifier>.fmu (linux64, glibc >= 2.17, with cross-check folders), test fixtures into target/fmu-test, example crates into their own target/fmu
-fmu: venv
+# The shipped FMUs and the GlueProbe fixture carry three binaries: linux64 (the host, linked
+# with zig for glibc 2.17), win64 (x86_64-pc-windows-gnu, linked by mingw-w64) and aarch64 Linux
+# (linked by Debian's aarch64 gcc; in the FMI 3.0 FMU and in a separate FMI 2.0 FMU for ARM
+# hosts, <out>/aarch64-linux/<id>.fmu). The cross targets build with tools/cross-cargo (Debian's
+# rustc 1.96, std compiled from its sources); `make cross-tools` installs the Debian packages
+# they and the emulators that run them in the tests (wine, qemu-user) need. docs/platforms.md.
+CROSS_TARGETS := x86_64-pc-windows-gnu aarch64-unknown-linux-gnu
+CROSS_PACKAGES := rustc-web cargo-web rust-web-src rust-web-llvm gcc-mingw-w64-x86-64 wine64 \
+  gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user-static
+
+## fmu: every FMU of the registry: shipped ones into target/fmu/<modelIdentifier>.fmu (linux64 + win64; target/fmu/fmi3/: x86_64-linux, x86_64-windows, aarch64-linux; target/fmu/aarch64-linux/: FMI 2.0 for ARM hosts; with cross-check folders), test fixtures into target/fmu-test, example crates into their own target/fmu
+fmu: venv cross-tools
+	$(CARGO) build --release $(HOST_CRATES)
+	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
+	  targets=(); case "$$role" in shipped|fixture) targets=(--target host $(foreach t,$(CROSS_TARGETS),--target $(t)));; esac; \
+	  case "$$role" in shipped) out=(--out target/fmu);; fixture) out=(--out target/fmu-test);; *) out=();; esac; \
+	  PATH="$(CURDIR)/target/release:$(CURDIR)/$(VENV)/bin:$$PATH" CARGO_FMU_TARGET_CARGO="$(CURDIR)/tools/cross-cargo" \
+	    $(CARGO) fmu build --manifest-path "$$manifest" --release --portable "$${targets[@]}" "$${out[@]}" < /dev/null; \
+	done
+
+## fmu-host: the same FMUs with the host's binary only (linux64; what make demo needs)
+fmu-host: venv
 	$(CARGO) build --release $(HOST_CRATES)
 	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
 	  case "$$role" in shipped) out=(--out target/fmu);; fixture) out=(--out target/fmu-test);; *) out=();; esac; \
 	  PATH="$(CURDIR)/target/release:$(CURDIR)/$(VENV)/bin:$$PATH" \
 	    $(CARGO) fmu build --manifest-path "$$manifest" --release --portable "$${out[@]}" < /dev/null; \
 	done
+
+## cross-tools: the Debian packages of the cross builds and their emulators, installed when missing (apt-get; root or sudo)
+cross-tools:
+	@missing=$$(for p in $(CROSS_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing from Debian: "$$missing; \
+	  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
+	  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
+	fi
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -36,8 +65,8 @@ $(VENV)/.ready: requirements.txt studies/pyproject.toml
 ## venv: the Python virtual environment with pinned fmpy and the study package (editable)
 venv: $(VENV)/.ready
 
-## demo: the paper's scenario through fmpy
-demo: fmu venv
+## demo: the paper's scenario through fmpy (the host's binary is all it needs)
+demo: fmu-host venv
 	$(PY) examples/paper_scenario.py
 
 ## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv

@@ -3,8 +3,12 @@
 //! ```text
 //! cargo fmu new NAME                       a crate that builds, packages and passes the checks
 //! cargo fmu build [--manifest-path P] [--release] [--portable] [--out DIR]
-//!                                          → DIR (default target/fmu)/<id>.fmu and DIR/cross-check/…
-//!                [--bin PLATFORM=LIBRARY]...  (other platforms' binaries, built elsewhere)
+//!                [--target TRIPLE]...      one FMU holding the binary of each target (default:
+//!                                          the host); → DIR (default target/fmu)/<id>.fmu (FMI
+//!                                          2.0), DIR/fmi3/<id>.fmu, DIR/aarch64-linux/<id>.fmu
+//!                                          (with an aarch64 Linux target) and DIR/cross-check/…
+//!                [--bin PLATFORM=LIBRARY]...  (other platforms' binaries, built elsewhere;
+//!                                          checked like the built ones)
 //! cargo fmu inspect X.fmu                  the interface, with units
 //! cargo fmu check X.fmu [fmu-check options]
 //! cargo fmu list [--manifest-path P]       the workspace's FMU registry: id, role, manifest
@@ -20,6 +24,14 @@
 //! the same dependency versions); nothing is loaded across compiler versions, and the FMU's
 //! binary exports the FMI functions only. The helper is a workspace of its own; it takes the
 //! model workspace's `[profile]` sections, but not its `[patch]` ones.
+//!
+//! `--target` builds with the cargo that runs `cargo fmu` (so `rustup target add` and a linker
+//! in `.cargo/config.toml` are all a target needs); for the targets other than the host's, the
+//! program in `CARGO_FMU_TARGET_CARGO` is run instead when it is set (this repository points it
+//! at `tools/cross-cargo`, which compiles the standard library from Debian's sources). Every
+//! binary, built or given, is checked before it is packaged: a shared library of its platform
+//! (ELF / PE / Mach-O header and processor) exporting the FMI functions of the model's
+//! interfaces (crate `fmu-platform`).
 //!
 //! A workspace lists its FMUs in `[[workspace.metadata.fmus]]` (`id`, `crate`: the folder of
 //! the crate with `[package.metadata.fmu]`, `role`: free text, e.g. shipped or fixture);
@@ -38,13 +50,9 @@ fn repo() -> PathBuf {
         .to_path_buf()
 }
 
-/// `--portable`: linux64 binaries for glibc 2.17 and later.
-const PORTABLE_TARGET: &str = "x86_64-unknown-linux-gnu.2.17";
-const PORTABLE_TRIPLE: &str = "x86_64-unknown-linux-gnu";
-
 const USAGE: &str = "usage: cargo fmu new NAME
        cargo fmu build [--manifest-path Cargo.toml] [--release] [--portable] [--out DIR]
-                       [--bin PLATFORM=LIBRARY]...
+                       [--target TRIPLE|host]... [--bin PLATFORM=LIBRARY]...
        cargo fmu inspect X.fmu
        cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]
        cargo fmu list [--manifest-path Cargo.toml]";
@@ -300,12 +308,101 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
     })
 }
 
+/// The host's target triple, as `rustc -vV` tells it.
+fn host_triple() -> Result<String, String> {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let out = Command::new(&rustc)
+        .arg("-vV")
+        .output()
+        .map_err(|e| format!("cannot run {rustc} -vV: {e}"))?;
+    String::from_utf8_lossy(&out.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .map(str::to_string)
+        .ok_or_else(|| format!("{rustc} -vV names no host"))
+}
+
+/// The cdylib `lib_name` that a `cargo build --message-format=json` run wrote, from its
+/// compiler-artifact messages.
+fn built_cdylib(json: &[u8], lib_name: &str) -> Option<PathBuf> {
+    let mut found = None;
+    for line in json.split(|&b| b == b'\n') {
+        let Ok(m) = serde_json::from_slice::<serde_json::Value>(line) else {
+            continue;
+        };
+        let cdylib = m["target"]["kind"]
+            .as_array()
+            .is_some_and(|k| k.iter().any(|k| k == "cdylib"));
+        if m["reason"] != "compiler-artifact" || !cdylib || m["target"]["name"] != lib_name {
+            continue;
+        }
+        found = m["filenames"].as_array().and_then(|fs| {
+            fs.iter().filter_map(|f| f.as_str()).find_map(|f| {
+                [".so", ".dll", ".dylib"]
+                    .iter()
+                    .any(|e| f.ends_with(e))
+                    .then(|| PathBuf::from(f))
+            })
+        });
+    }
+    found
+}
+
+/// Builds the model crate's cdylib for `target` (`None`: the host, without `--target`);
+/// returns the platform it is for and the library.
+fn build_library(
+    c: &Crate,
+    manifest: &Path,
+    target: Option<&str>,
+    host: &str,
+    release: bool,
+    portable: bool,
+) -> Result<(&'static fmu_platform::Platform, PathBuf), String> {
+    let triple = target.unwrap_or(host);
+    let platform = fmu_platform::Platform::of_triple(triple)?;
+    let is_host = triple == host;
+    // --portable: Linux binaries linked with zig against glibc 2.17 (docs/platforms.md;
+    // cargo-zigbuild and zig on PATH)
+    let zig = portable && platform.os == fmu_platform::Os::Linux;
+    let mut b = match std::env::var_os("CARGO_FMU_TARGET_CARGO") {
+        Some(p) if !is_host => Command::new(p),
+        _ => cargo(),
+    };
+    if zig {
+        b.args(["zigbuild", "--target", &format!("{triple}.2.17")]);
+    } else {
+        b.arg("build");
+        if let Some(t) = target {
+            b.args(["--target", t]);
+        }
+    }
+    b.args([
+        "--lib",
+        "--message-format=json-render-diagnostics",
+        "--manifest-path",
+    ])
+    .arg(manifest);
+    if release {
+        b.arg("--release");
+    }
+    let what = format!("{b:?}");
+    b.stderr(std::process::Stdio::inherit());
+    let out = b.output().map_err(|e| format!("cannot run {what}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!("{what} failed ({})", out.status));
+    }
+    let lib = built_cdylib(&out.stdout, &c.lib_name)
+        .ok_or_else(|| format!("{what} reported no {} library for {triple}", c.lib_name))?;
+    Ok((platform, lib))
+}
+
 fn build(args: &[String]) -> Result<(), String> {
     let mut manifest = PathBuf::from("Cargo.toml");
     let mut release = false;
     let mut portable = false;
     let mut out: Option<PathBuf> = None;
-    let mut extra: Vec<String> = Vec::new();
+    let mut given: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
+    let mut targets: Vec<String> = Vec::new();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -316,18 +413,23 @@ fn build(args: &[String]) -> Result<(), String> {
                     .ok_or("--manifest-path needs a path")?
             }
             "--out" => out = Some(it.next().map(PathBuf::from).ok_or("--out needs a folder")?),
+            "--target" => targets.push(it.next().ok_or("--target needs a triple")?.clone()),
             "--bin" => {
                 let b = it.next().ok_or("--bin needs PLATFORM=LIBRARY")?;
                 let (plat, lib) = b
                     .split_once('=')
                     .ok_or_else(|| format!("--bin {b}: expected PLATFORM=LIBRARY"))?;
-                if plat == "linux64" {
-                    return Err(
-                        "--bin linux64=…: the linux64 binary is the one this build makes".into(),
-                    );
-                }
+                let plat =
+                    fmu_platform::Platform::by_name(plat).map_err(|e| format!("--bin {b}: {e}"))?;
                 let lib = std::fs::canonicalize(lib).map_err(|e| format!("--bin {b}: {e}"))?;
-                extra.push(format!("{plat}={}", lib.display()));
+                // the header and the functions every model exports, before a long build (the
+                // packager checks the model's own interfaces again)
+                let bytes = std::fs::read(&lib).map_err(|e| format!("--bin {b}: {e}"))?;
+                let mut common = fmu_platform::FMI2_COMMON.to_vec();
+                common.extend(fmu_platform::FMI3_COMMON);
+                fmu_platform::check_library(&bytes, plat, &common)
+                    .map_err(|e| format!("--bin {b}: {e}"))?;
+                given.push((plat, lib));
             }
             "--release" => release = true,
             "--portable" => portable = true,
@@ -335,29 +437,39 @@ fn build(args: &[String]) -> Result<(), String> {
         }
     }
     let c = metadata(&manifest)?;
-    let profile = if release { "release" } else { "debug" };
-    // 1. the model crate: its cdylib is the FMU's binary (--portable: linked with zig against
-    //    glibc 2.17, see docs/platforms.md; needs cargo-zigbuild and zig on PATH)
-    let mut b = cargo();
-    if portable {
-        b.args(["zigbuild", "--target", PORTABLE_TARGET]);
+    let host = host_triple()?;
+    // 1. the model crate: its cdylib is the FMU's binary, once per target
+    let mut binaries: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
+    let builds: Vec<Option<&str>> = if targets.is_empty() {
+        vec![None]
     } else {
-        b.arg("build");
-    }
-    b.args(["--lib", "--manifest-path"]).arg(&manifest);
-    if release {
-        b.arg("--release");
-    }
-    run(&mut b)?;
-    let lib_dir = if portable {
-        c.target_dir.join(PORTABLE_TRIPLE).join(profile)
-    } else {
-        c.target_dir.join(profile)
+        targets
+            .iter()
+            .map(|t| {
+                Some(if t == "host" {
+                    host.as_str()
+                } else {
+                    t.as_str()
+                })
+            })
+            .collect()
     };
-    let lib = lib_dir.join(format!("lib{}.so", c.lib_name));
-    if !lib.exists() {
-        return Err(format!("the build wrote no {}", lib.display()));
+    for t in &builds {
+        let triple = t.unwrap_or(&host);
+        let plat = fmu_platform::Platform::of_triple(triple)?;
+        if binaries.iter().chain(&given).any(|(p, _)| *p == plat) {
+            return Err(format!(
+                "two binaries for {} (target {triple} and another --target or --bin)",
+                plat.name
+            ));
+        }
+        // the host without --target keeps the plain target/<profile> folder of the crate
+        let target = t.filter(|&t| t != host.as_str() || portable);
+        binaries.push(build_library(
+            &c, &manifest, target, &host, release, portable,
+        )?);
     }
+    binaries.extend(given);
     // 2. the helper that describes and packages it, in the crate's target folder
     let helper = c.target_dir.join("cargo-fmu").join(&c.package);
     std::fs::create_dir_all(&helper).map_err(|e| format!("{}: {e}", helper.display()))?;
@@ -408,7 +520,10 @@ fn build(args: &[String]) -> Result<(), String> {
     if release {
         h.arg("--release");
     }
-    h.arg("--").arg("package").arg(&lib).arg(&out).args(&extra);
+    h.arg("--").arg("package").arg(&out);
+    for (p, lib) in &binaries {
+        h.arg(format!("{}={}", p.name, lib.display()));
+    }
     run(&mut h)
 }
 

@@ -8,6 +8,7 @@
 //! timestamp (1980-01-01) and fixed permissions, so the zip depends only on content.
 #![forbid(unsafe_code)]
 
+pub use fmu_platform::{Interfaces, Platform};
 use fmu_src::describe::{
     check_initialisation, describe, documentation_html, reference_results, ReferenceResults,
     LS_REF_DIR,
@@ -25,6 +26,8 @@ pub struct Entry {
     pub html: fn() -> String,
     /// The model's reference results (FMI-LS-REF), if it declares a reference experiment.
     pub references: fn() -> Result<Option<ReferenceResults>, String>,
+    /// The interfaces its descriptions declare: the functions every binary must export.
+    pub interfaces: Interfaces,
 }
 
 fn references_of<M: FmuModel>() -> Result<Option<ReferenceResults>, String> {
@@ -45,99 +48,163 @@ pub fn entry<M: FmuModel>() -> Entry {
         xml3: fmu_src::fmi3::describe3::<M>,
         html: documentation_html::<M>,
         references: references_of::<M>,
+        interfaces: Interfaces {
+            co_simulation: true,
+            model_exchange: M::MODEL_EXCHANGE,
+        },
     }
 }
 
-/// The FMI 2.0 platform folders (`binaries/<platform>/`; FMI 2.0 §2.4) and the name of a
-/// model's shared library in each, and in the folder a Rust build writes it to.
-pub const PLATFORMS: [(&str, &str, &str); 6] = [
-    ("linux64", "{id}.so", "lib{id}.so"),
-    ("linux32", "{id}.so", "lib{id}.so"),
-    ("win64", "{id}.dll", "{id}.dll"),
-    ("win32", "{id}.dll", "{id}.dll"),
-    ("darwin64", "{id}.dylib", "lib{id}.dylib"),
-    ("darwin32", "{id}.dylib", "lib{id}.dylib"),
-];
-
-/// The FMI 3.0 platform tuple of an FMI 2.0 platform folder (FMI 3.0 §2.5.1.1); `None` for
-/// darwin32, which FMI 3.0 has no tuple for.
-pub fn platform3(fmi2: &str) -> Option<&'static str> {
-    match fmi2 {
-        "linux64" => Some("x86_64-linux"),
-        "linux32" => Some("x86-linux"),
-        "win64" => Some("x86_64-windows"),
-        "win32" => Some("x86-windows"),
-        "darwin64" => Some("x86_64-darwin"),
-        _ => None,
-    }
+/// Where `cargo build` puts the shared library of model `id` for `platform` (a folder name
+/// or tuple, see [`Platform::by_name`]), in `dir`.
+pub fn built_library(dir: &Path, platform: &str, id: &str) -> Result<PathBuf, String> {
+    Ok(dir.join(Platform::by_name(platform)?.built_name(id)))
 }
 
-fn platform(name: &str) -> Result<(&'static str, &'static str), String> {
-    PLATFORMS
-        .iter()
-        .find(|p| p.0 == name)
-        .map(|p| (p.1, p.2))
-        .ok_or_else(|| {
-            let known: Vec<_> = PLATFORMS.iter().map(|p| p.0).collect();
-            format!(
-                "unknown FMI 2.0 platform '{name}' (known: {}; FMI 2.0 names no ARM platform: \
-                 an aarch64 binary goes into linux64 of an FMU of its own, see docs/platforms.md)",
-                known.join(", ")
-            )
-        })
+/// The FMI functions (2.0 and 3.0) every binary of `entry` must export: one binary serves the
+/// FMI 2.0 and the FMI 3.0 FMU.
+pub fn required_functions(entry: &Entry) -> Vec<&'static str> {
+    let mut f = fmu_platform::fmi2_functions(entry.interfaces);
+    f.extend(fmu_platform::fmi3_functions(entry.interfaces));
+    f
 }
 
-/// Where `cargo build` puts the shared library of model `id` for `platform`, in `dir`.
-pub fn built_library(dir: &Path, platform_name: &str, id: &str) -> Result<PathBuf, String> {
-    let (_, built) = platform(platform_name)?;
-    Ok(dir.join(built.replace("{id}", id)))
+/// Reads `lib` and checks that it is a shared library of `platform` exporting the model's FMI
+/// functions ([`fmu_platform::check_library`]); returns its bytes.
+pub fn checked_library(entry: &Entry, platform: &Platform, lib: &Path) -> Result<Vec<u8>, String> {
+    let bytes = std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
+    fmu_platform::check_library(&bytes, platform, &required_functions(entry)).map_err(|m| {
+        format!(
+            "{} cannot be the {} binary of {}: {m}",
+            lib.display(),
+            platform.name,
+            entry.identifier
+        )
+    })?;
+    Ok(bytes)
+}
+
+/// What [`package_platforms`] wrote.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Packaged {
+    /// `<out>/<id>.fmu`, FMI 2.0: the binaries of the platforms FMI 2.0 has a folder for.
+    pub fmi2: Option<PathBuf>,
+    /// `<out>/fmi3/<id>.fmu`, FMI 3.0: every binary, under its platform tuple.
+    pub fmi3: Option<PathBuf>,
+    /// `<out>/aarch64-linux/<id>.fmu`, FMI 2.0 for aarch64 Linux hosts: FMI 2.0 names no ARM
+    /// folder, and FMI 2.0 hosts on aarch64 Linux (fmpy among them) load `binaries/linux64`,
+    /// so this FMU holds the aarch64 library there, and only it.
+    pub fmi2_aarch64: Option<PathBuf>,
 }
 
 /// Writes `<out>/<id>.fmu` from the shared library `lib` (linux64); returns its path.
 pub fn package(entry: &Entry, lib: &Path, out: &Path) -> Result<PathBuf, String> {
-    package_platforms(entry, &[("linux64", lib.to_path_buf())], out)
+    package_platforms(entry, &[("linux64", lib.to_path_buf())], out)?
+        .fmi2
+        .ok_or_else(|| "no FMI 2.0 FMU written".to_string())
 }
 
-/// Writes `<out>/<id>.fmu` with one shared library per platform: `(platform folder, library
-/// file)`, e.g. `("win64", "LeachateRobot.dll")`; returns its path.
+/// Writes the FMUs of one model with one shared library per platform: `(platform, library
+/// file)`, the platform an FMI 2.0 folder or an FMI 3.0 tuple (`("win64",
+/// "LeachateRobot.dll")`, `("aarch64-linux", "libLeachateRobot.so")`). Every library is checked
+/// first ([`checked_library`]): a file that is not a shared library of its platform exporting
+/// the FMI functions is refused, and nothing is written.
 pub fn package_platforms(
     entry: &Entry,
     binaries: &[(&str, PathBuf)],
     out: &Path,
-) -> Result<PathBuf, String> {
+) -> Result<Packaged, String> {
     if binaries.is_empty() {
         return Err("no binaries to package".into());
     }
-    let mut libs = Vec::new();
-    for (i, (plat, lib)) in binaries.iter().enumerate() {
-        if binaries[..i].iter().any(|(p, _)| p == plat) {
-            return Err(format!("platform {plat} is given twice"));
+    let mut libs: Vec<(&'static Platform, Vec<u8>)> = Vec::new();
+    for (name, lib) in binaries {
+        let plat = Platform::by_name(name)?;
+        if libs.iter().any(|(p, _)| *p == plat) {
+            return Err(format!("platform {} is given twice", plat.name));
         }
-        let (name, _) = platform(plat)?;
-        let bytes =
-            std::fs::read(lib).map_err(|e| format!("cannot read {}: {e}", lib.display()))?;
-        libs.push((*plat, name.replace("{id}", entry.identifier), bytes));
+        libs.push((plat, checked_library(entry, plat, lib)?));
     }
-    libs.sort_by(|a, b| a.0.cmp(b.0)); // the archive depends on the set, not the order given
+    // the archives depend on the set, not the order given
+    libs.sort_by(|a, b| a.0.name.cmp(b.0.name));
     let xml = (entry.xml)()?;
     let html = (entry.html)();
     let refs = (entry.references)()?;
-    let path = write_zip(entry.identifier, &xml, &libs, &html, refs.as_ref(), out)?;
-    // the same binary as an FMI 3.0 FMU, in `<out>/fmi3/`
-    let xml3 = (entry.xml3)()?;
-    let libs3: Vec<(&str, String, Vec<u8>)> = libs
-        .iter()
-        .filter_map(|(p, n, b)| platform3(p).map(|t| (t, n.clone(), b.clone())))
-        .collect();
-    write_zip(
-        entry.identifier,
-        &xml3,
-        &libs3,
-        &html,
-        refs.as_ref(),
-        &out.join("fmi3"),
-    )?;
-    Ok(path)
+    let id = entry.identifier;
+    let folder = |f: fn(&Platform) -> Option<&'static str>| -> Vec<(&'static str, &'static Platform, String, &[u8])> {
+        libs.iter()
+            .filter_map(|(p, b)| f(p).map(|dir| (dir, *p, p.file_name(id), &b[..])))
+            .collect()
+    };
+    let libs2 = folder(|p| p.fmi2);
+    let libs3 = folder(|p| p.fmi3);
+    let mut done = Packaged {
+        fmi2: None,
+        fmi3: None,
+        fmi2_aarch64: None,
+    };
+    if !libs2.is_empty() {
+        let page = with_platforms(&html, "FMI 2.0", &libs2, None);
+        done.fmi2 = Some(write_zip(id, &xml, &libs2, &page, refs.as_ref(), out)?);
+    }
+    if !libs3.is_empty() {
+        let xml3 = (entry.xml3)()?;
+        let page = with_platforms(&html, "FMI 3.0", &libs3, None);
+        done.fmi3 = Some(write_zip(
+            id,
+            &xml3,
+            &libs3,
+            &page,
+            refs.as_ref(),
+            &out.join("fmi3"),
+        )?);
+    }
+    if let Some((p, b)) = libs.iter().find(|(p, _)| p.name == "aarch64-linux") {
+        let one = [("linux64", *p, p.file_name(id), &b[..])];
+        let note = "This FMU is for FMI 2.0 hosts on aarch64 Linux: FMI 2.0 names no folder for                     ARM, and those hosts (fmpy among them) load <code>binaries/linux64</code>,                     so that folder holds the aarch64 library here. Everywhere else use the                     FMU that carries the x86_64 and Windows binaries, or the FMI 3.0 FMU,                     which holds this library under <code>aarch64-linux</code>.";
+        let page = with_platforms(&html, "FMI 2.0", &one, Some(note));
+        done.fmi2_aarch64 = Some(write_zip(
+            id,
+            &xml,
+            &one,
+            &page,
+            refs.as_ref(),
+            &out.join("aarch64-linux"),
+        )?);
+    }
+    if done.fmi2.is_none() && done.fmi3.is_none() {
+        return Err("no binary for a platform FMI 2.0 or 3.0 has a folder for".into());
+    }
+    Ok(done)
+}
+
+/// The documentation page with a section naming the FMU's platforms.
+fn with_platforms(
+    html: &str,
+    standard: &str,
+    libs: &[(&str, &Platform, String, &[u8])],
+    note: Option<&str>,
+) -> String {
+    let mut rows = String::new();
+    for (dir, p, name, _) in libs {
+        let os = match p.os {
+            fmu_platform::Os::Linux => "Linux",
+            fmu_platform::Os::Windows => "Windows",
+            fmu_platform::Os::Darwin => "macOS",
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>binaries/{dir}/{name}</code></td><td>{os}</td><td>{}</td></tr>\n",
+            p.arch.as_str()
+        ));
+    }
+    let section = format!(
+        "<h2>Platforms</h2>\n<p>This {standard} FMU carries a binary for each platform below;          a host loads the one of its own platform.{}</p>\n<table><tr><th>binary</th><th>operating          system</th><th>processor</th></tr>\n{rows}</table>\n",
+        note.map(|n| format!(" {n}")).unwrap_or_default()
+    );
+    match html.rfind("</body>") {
+        Some(i) => format!("{}{section}{}", &html[..i], &html[i..]),
+        None => format!("{html}{section}"),
+    }
 }
 
 /// Writes `<out>/<id>.fmu`: the description, the binaries `(platform folder, file name,
@@ -145,7 +212,7 @@ pub fn package_platforms(
 fn write_zip(
     id: &str,
     xml: &str,
-    libs: &[(&str, String, Vec<u8>)],
+    libs: &[(&str, &Platform, String, &[u8])],
     html: &str,
     refs: Option<&ReferenceResults>,
     out: &Path,
@@ -172,7 +239,7 @@ fn write_zip(
     zip.start_file("modelDescription.xml", opts).map_err(err)?;
     zip.write_all(xml.as_bytes()).map_err(ioerr)?;
     zip.add_directory("binaries/", dir_opts).map_err(err)?;
-    for (plat, name, bytes) in libs {
+    for (plat, _, name, bytes) in libs {
         zip.add_directory(format!("binaries/{plat}/"), dir_opts)
             .map_err(err)?;
         zip.start_file(
@@ -273,16 +340,15 @@ pub fn write_cross_check(
 
 /// The command line of the helper `cargo fmu build` generates for a model crate (a `main` of
 /// one line: `fmu_package::helper_main(fmu_package::entry::<the_crate::Model>())`):
-/// `package <library> <out-dir>` writes `<out-dir>/<id>.fmu` (linux64) and its FMI
-/// cross-check folder under `<out-dir>/cross-check` when the model has reference results;
-/// `xml` prints the description. Returns the exit code.
+/// `package <out-dir> PLATFORM=LIBRARY...` writes the FMUs of [`package_platforms`] and, when
+/// the model has reference results, the FMI cross-check folder of each FMI 2.0 platform under
+/// `<out-dir>/cross-check`; `xml` prints the description. Returns the exit code.
 pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
-        ["package", lib, out, others @ ..] => {
-            // the linux64 library, then PLATFORM=LIBRARY for the other platforms' binaries
-            let mut binaries = vec![("linux64", PathBuf::from(lib))];
-            for o in others {
+        ["package", out, given @ ..] if !given.is_empty() => {
+            let mut binaries = Vec::new();
+            for o in given {
                 match o.split_once('=') {
                     Some((plat, file)) => binaries.push((plat, PathBuf::from(file))),
                     None => {
@@ -292,26 +358,34 @@ pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
                 }
             }
             let out = Path::new(out);
-            match package_platforms(&entry, &binaries, out) {
-                Ok(fmu) => {
-                    println!("wrote {}", fmu.display());
-                    match write_cross_check(&entry, &fmu, "linux64", &out.join("cross-check")) {
-                        Ok(Some(d)) => {
-                            println!("wrote {}", d.display());
-                            0
-                        }
-                        Ok(None) => 0,
-                        Err(m) => {
-                            eprintln!("{}: {m}", entry.identifier);
-                            1
-                        }
-                    }
-                }
+            let done = match package_platforms(&entry, &binaries, out) {
+                Ok(d) => d,
                 Err(m) => {
                     eprintln!("{}: {m}", entry.identifier);
-                    1
+                    return 1;
+                }
+            };
+            for f in [&done.fmi2, &done.fmi3, &done.fmi2_aarch64]
+                .into_iter()
+                .flatten()
+            {
+                println!("wrote {}", f.display());
+            }
+            let Some(fmu) = &done.fmi2 else { return 0 };
+            for (plat, _) in &binaries {
+                let Some(folder) = Platform::by_name(plat).ok().and_then(|p| p.fmi2) else {
+                    continue;
+                };
+                match write_cross_check(&entry, fmu, folder, &out.join("cross-check")) {
+                    Ok(Some(d)) => println!("wrote {}", d.display()),
+                    Ok(None) => {}
+                    Err(m) => {
+                        eprintln!("{}: {m}", entry.identifier);
+                        return 1;
+                    }
                 }
             }
+            0
         }
         ["xml"] => match (entry.xml)() {
             Ok(x) => {
@@ -324,9 +398,7 @@ pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
             }
         },
         _ => {
-            eprintln!(
-                "usage: <helper> package <linux64 library> <out-dir> [PLATFORM=LIBRARY]... | <helper> xml"
-            );
+            eprintln!("usage: <helper> package <out-dir> PLATFORM=LIBRARY... | <helper> xml");
             2
         }
     }

@@ -319,7 +319,7 @@ pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64
     if coulomb == 0.0 && breakaway == 0.0 {
         return (0.0, 0.0);
     }
-    let decay = (-(v / v_st).powi(2)).exp();
+    let decay = libm::exp(-(v / v_st).powi(2));
     let level = coulomb + (breakaway - coulomb) * decay;
     let dlevel = -(breakaway - coulomb) * decay * 2.0 * v / (v_st * v_st);
     let root = (v * v + v_s * v_s).sqrt();

@@ -27,15 +27,15 @@ pub const EXPANSION: f64 = 6.5e-4;
 pub const BULK_MODULUS_COEFFICIENT: f64 = 0.005;
 
 fn walther(nu: f64) -> f64 {
-    (nu + 0.7).log10().log10()
+    libm::log10(libm::log10(nu + 0.7))
 }
 
 /// Kinematic viscosity at `t` kelvin (mm²/s), ASTM D341 through the ISO VG 46 points.
 pub fn kinematic_viscosity(t: f64) -> f64 {
     let (t40, t100) = (REFERENCE_TEMPERATURE, REFERENCE_TEMPERATURE + 60.0);
-    let b = (walther(NU_40) - walther(NU_100)) / (t100.log10() - t40.log10());
-    let a = walther(NU_40) + b * t40.log10();
-    10f64.powf(10f64.powf(a - b * t.log10())) - 0.7
+    let b = (walther(NU_40) - walther(NU_100)) / (libm::log10(t100) - libm::log10(t40));
+    let a = walther(NU_40) + b * libm::log10(t40);
+    libm::pow(10.0, libm::pow(10.0, a - b * libm::log10(t))) - 0.7
 }
 
 /// Dynamic viscosity relative to 40 °C, μ(T)/μ₄₀.
@@ -46,7 +46,7 @@ pub fn viscosity_ratio(t: f64) -> f64 {
 
 /// Bulk modulus relative to 40 °C, β(T)/β₄₀.
 pub fn bulk_modulus_ratio(t: f64) -> f64 {
-    (-BULK_MODULUS_COEFFICIENT * (t - REFERENCE_TEMPERATURE)).exp()
+    libm::exp(-BULK_MODULUS_COEFFICIENT * (t - REFERENCE_TEMPERATURE))
 }
 
 /// The actuator parameters (given at 40 °C) at oil temperature `t` (K): leakage, viscous

@@ -421,10 +421,8 @@ impl Integrator {
                 *y = y1;
                 t = t_new;
                 st.record_accept(hs);
-                let mut fac = SAFETY
-                    * err
-                        .max(1e-10)
-                        .powf(-1.0 / (tab.embedded_order as f64 + 1.0));
+                let mut fac =
+                    SAFETY * libm::pow(err.max(1e-10), -1.0 / (tab.embedded_order as f64 + 1.0));
                 fac = fac.clamp(FAC_MIN, if just_rejected { 1.0 } else { FAC_MAX });
                 let proposal = quantize(hs * fac);
                 // Inside an interval, growth below 20 % is not taken (the even division
@@ -450,7 +448,7 @@ impl Integrator {
                 st.rejected += 1;
                 last_failed_err = err;
                 let fac = if err.is_finite() {
-                    (SAFETY * err.powf(-1.0 / (tab.embedded_order as f64 + 1.0)))
+                    (SAFETY * libm::pow(err, -1.0 / (tab.embedded_order as f64 + 1.0)))
                         .clamp(FAC_MIN, 0.9)
                 } else {
                     0.25
@@ -476,8 +474,8 @@ pub fn quantize(h: f64) -> f64 {
     if !(h.is_finite() && h > 0.0) {
         return h;
     }
-    let k = (4.0 * h.log2() + 1e-9).floor();
-    (k / 4.0).exp2()
+    let k = (4.0 * libm::log2(h) + 1e-9).floor();
+    libm::exp2(k / 4.0)
 }
 
 /// Weighted RMS norm with the error scale of `y0` and `y1`.
@@ -585,7 +583,7 @@ fn initial_step<const N: usize, P: Problem<N>>(
     } else if dm <= 1e-15 {
         (h0 * 1e-3).max(1e-6)
     } else {
-        (0.01 / dm).powf(1.0 / (order as f64 + 1.0))
+        libm::pow(0.01 / dm, 1.0 / (order as f64 + 1.0))
     };
     Ok((100.0 * h0).min(h1).min(span).min(s.max_step).max(1e-12))
 }

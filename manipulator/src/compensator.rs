@@ -89,8 +89,11 @@ pub fn lumped_gravity(m: &Model, q: &Vec5) -> Vec5 {
     let k = forward(m, q);
     let r = &m.robot;
     let g = r.gravity;
-    let radial = Vec3::new(q[0].cos(), q[0].sin(), 0.0);
-    let (c2, c3) = (q[1].cos(), (q[1] + q[2] - std::f64::consts::PI).cos());
+    let radial = Vec3::new(libm::cos(q[0]), libm::sin(q[0]), 0.0);
+    let (c2, c3) = (
+        libm::cos(q[1]),
+        libm::cos(q[1] + q[2] - std::f64::consts::PI),
+    );
     // horizontal distance from J2 of each lumped mass
     let mut tau2 = 0.0;
     let mut tau3 = 0.0;

@@ -32,15 +32,15 @@ pub struct Kinematics {
 }
 
 fn rot_x(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
+    let (s, c) = libm::sincos(a);
     Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 fn rot_y(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
+    let (s, c) = libm::sincos(a);
     Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 fn rot_z(a: f64) -> Mat3 {
-    let (s, c) = a.sin_cos();
+    let (s, c) = libm::sincos(a);
     Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -155,7 +155,7 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
         return Err(IkError::NonFinite { target });
     }
     let w = tcp - Vec3::x() * r.l5;
-    let th1 = w.y.atan2(w.x);
+    let th1 = libm::atan2(w.y, w.x);
     // lengths in metres: no overflow for sqrt to guard against (hypot costs three times more)
     let rxy = (w.x * w.x + w.y * w.y).sqrt();
     let rad = rxy - r.a1;
@@ -172,9 +172,9 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     }
     let (l2, l3) = (r.l2, r.l3);
     let c3 = ((l2 * l2 + l3 * l3 - d * d) / (2.0 * l2 * l3)).clamp(-1.0, 1.0);
-    let th3 = c3.acos();
+    let th3 = libm::acos(c3);
     let cb = ((l2 * l2 + d * d - l3 * l3) / (2.0 * l2 * d)).clamp(-1.0, 1.0);
-    let th2 = z.atan2(rad) + cb.acos();
+    let th2 = libm::atan2(z, rad) + libm::acos(cb);
     // The sines and cosines below come from the triangle's sides, not from sin_cos of
     // the angles just found (three calls saved): acos lies in [0, π], so its sine is the
     // positive root; θ2 = α + β with α = atan2(z, rad), β = acos(cb); φ3 = θ2 + θ3 − π.
@@ -186,17 +186,17 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     let (s1, c1) = if rxy > 0.0 {
         (w.y / rxy, w.x / rxy)
     } else {
-        th1.sin_cos()
+        libm::sincos(th1)
     };
     let v = Vec3::new(c1 * cp, -s1, -c1 * sp);
     let vx = v.x.clamp(-1.0, 1.0);
-    let th5 = -vx.acos();
+    let th5 = -libm::acos(vx);
     // sin θ5 = −sqrt(1 − vx²) ≤ 0: dividing (v.y, −v.z) by it only flips both signs
     let s5 = -(1.0 - vx * vx).sqrt();
     let th4 = if s5.abs() < 1e-12 {
         0.0
     } else {
-        (-v.y).atan2(v.z)
+        libm::atan2(-v.y, v.z)
     };
     let q = Vec5::new(th1, th2, th3, th4, th5);
     for i in 0..5 {

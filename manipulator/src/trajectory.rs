@@ -82,7 +82,7 @@ impl PaperLine {
             self.length()
         } else if tr > 0.0 && t < tr {
             // ∫ v (1 − cos(π τ/T_r))/2 dτ
-            v * 0.5 * (t - tr / PI * (PI * t / tr).sin())
+            v * 0.5 * (t - tr / PI * libm::sin(PI * t / tr))
         } else if tr > 0.0 && t > tt - tr {
             self.length() - self.distance(tt - t)
         } else {
@@ -97,7 +97,7 @@ impl PaperLine {
         if t <= 0.0 || t >= tt {
             0.0
         } else if tr > 0.0 && t < tr {
-            v * 0.5 * (1.0 - (PI * t / tr).cos())
+            v * 0.5 * (1.0 - libm::cos(PI * t / tr))
         } else if tr > 0.0 && t > tt - tr {
             self.speed(tt - t)
         } else {
@@ -132,7 +132,7 @@ impl PaperLine {
         if self.ripple_amplitude == 0.0 || self.ripple_frequency <= 0.0 || t <= 0.0 {
             return 0.0;
         }
-        self.ripple_amplitude * (2.0 * PI * self.ripple_frequency * t).sin()
+        self.ripple_amplitude * libm::sin(2.0 * PI * self.ripple_frequency * t)
     }
 
     /// The ripple's angle added to the ripple joint: ∫ A·sin(2πf t) dt (rad).
@@ -141,7 +141,7 @@ impl PaperLine {
             return 0.0;
         }
         let w = 2.0 * PI * self.ripple_frequency;
-        self.ripple_amplitude / w * (1.0 - (w * t).cos())
+        self.ripple_amplitude / w * (1.0 - libm::cos(w * t))
     }
 }
 

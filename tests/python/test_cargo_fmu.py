@@ -126,20 +126,38 @@ def test_the_registry_lists_every_fmu_and_make_fmu_exported_each(tmp_path):
 
 
 def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
+    """--bin takes a library built elsewhere, after checking that it is a shared library of that
+    platform exporting the FMI functions (the check cannot tell which model a library is: the
+    ClogContact DLL stands in for the cylinder's here); anything else is refused before the build."""
     import zipfile
+    with zipfile.ZipFile(ROOT / "target" / "fmu" / "ClogContact.fmu") as z:
+        dll_bytes = z.read("binaries/win64/ClogContact.dll")
+        so_bytes = z.read("binaries/linux64/ClogContact.so")
     dll = tmp_path / "HydraulicCylinder.dll"
-    dll.write_bytes(b"a win64 library")
+    dll.write_bytes(dll_bytes)
+    so = tmp_path / "libHydraulicCylinder.so"
+    so.write_bytes(so_bytes)
+    text = tmp_path / "hostname"
+    text.write_text("a-machine\n")
     out = cargo_fmu(["build", "--manifest-path", str(CYLINDER / "Cargo.toml"), "--release", "--out",
                      str(tmp_path / "out"), "--bin", f"win64={dll}"], cwd=CYLINDER)
     assert out.returncode == 0, out.stdout + out.stderr
     with zipfile.ZipFile(tmp_path / "out" / "HydraulicCylinder.fmu") as z:
-        assert z.read("binaries/win64/HydraulicCylinder.dll") == b"a win64 library"
+        assert z.read("binaries/win64/HydraulicCylinder.dll") == dll_bytes
         assert "binaries/linux64/HydraulicCylinder.so" in z.namelist()
-    for bad, says in [(f"linux64={dll}", "the linux64 binary is the one this build makes"),
-                      (f"win64={tmp_path / 'nowhere.dll'}", "nowhere.dll"),
-                      (f"win65={dll}", "unknown FMI 2.0 platform 'win65'"),
-                      ("win64", "expected PLATFORM=LIBRARY")]:
+    with zipfile.ZipFile(tmp_path / "out" / "fmi3" / "HydraulicCylinder.fmu") as z:
+        assert z.read("binaries/x86_64-windows/HydraulicCylinder.dll") == dll_bytes
+    for args, says in [(["--bin", f"win64={text}"], "not an object file"),
+                       (["--bin", f"win64={so}"], "found ELF x86_64 shared library; win64 needs PE"),
+                       (["--bin", f"aarch64-linux={so}"], "aarch64-linux needs ELF aarch64 shared library"),
+                       (["--bin", f"linux64={so}"], "two binaries for linux64"),
+                       (["--bin", f"win64={tmp_path / 'nowhere.dll'}"], "nowhere.dll"),
+                       (["--bin", f"win65={dll}"], "unknown platform 'win65'"),
+                       (["--bin", "win64"], "expected PLATFORM=LIBRARY"),
+                       (["--target", "riscv64gc-unknown-linux-gnu"], "no FMI platform for processor 'riscv64gc'"),
+                       (["--target", "x86_64-pc-windows-gnu", "--bin", f"win64={dll}"], "two binaries for win64")]:
         out = cargo_fmu(["build", "--manifest-path", str(CYLINDER / "Cargo.toml"), "--release", "--out",
-                         str(tmp_path / "bad"), "--bin", bad], cwd=CYLINDER)
-        assert out.returncode != 0 and says in out.stderr, (bad, out.stderr)
+                         str(tmp_path / "bad"), *args], cwd=CYLINDER, timeout=60)
+        assert out.returncode != 0 and says in out.stderr, (args, out.stderr)
+        assert "Compiling" not in out.stderr and "Finished" not in out.stderr, (args, "refused before building")
     assert not (tmp_path / "bad" / "HydraulicCylinder.fmu").exists()

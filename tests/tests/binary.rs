@@ -1,5 +1,6 @@
 //! What the shared libraries inside the FMUs export and need: the FMI 2.0 and 3.0 functions only, glibc's
-//! libraries only, and no glibc symbol newer than 2.17 (docs/platforms.md).
+//! libraries only (Windows' own DLLs only for win64), and no glibc symbol newer than 2.17
+//! (docs/platforms.md).
 use integration_tests::*;
 use std::path::Path;
 
@@ -217,7 +218,11 @@ fn the_fmu_archives_hold_what_fmi_requires() {
 
 /// The newest `GLIBC_x.y` symbol version `lib` needs, from `objdump -T`.
 fn newest_glibc(lib: &Path) -> (u32, u32) {
-    tool("objdump", &["-T"], lib)
+    newest_glibc_by("objdump", lib)
+}
+
+fn newest_glibc_by(objdump: &str, lib: &Path) -> (u32, u32) {
+    tool(objdump, &["-T"], lib)
         .split("GLIBC_")
         .skip(1)
         .filter_map(|rest| {
@@ -279,4 +284,117 @@ fn the_binaries_need_nothing_newer_than_glibc_2_17() {
         v > (2, 17) && v <= (host[0], host[1]),
         "native {v:?}, host {host:?}"
     );
+}
+
+/// The exports and the imported libraries (the PE import table; ELF's imports name no library,
+/// readelf's NEEDED entries do) of a binary, read with the object crate directly, not through
+/// the packager's check (fmu-platform).
+fn exports_and_imports(bytes: &[u8]) -> (Vec<String>, Vec<String>) {
+    use object::Object;
+    let f = object::File::parse(bytes).expect("an object file");
+    let mut exports: Vec<String> = f
+        .exports()
+        .unwrap()
+        .iter()
+        .map(|e| String::from_utf8_lossy(e.name()).into_owned())
+        .collect();
+    exports.sort_unstable();
+    let mut imports: Vec<String> = f
+        .imports()
+        .unwrap()
+        .iter()
+        .map(|i| String::from_utf8_lossy(i.library()).into_owned())
+        .filter(|l| !l.is_empty())
+        .collect();
+    imports.sort_unstable();
+    imports.dedup();
+    (exports, imports)
+}
+
+fn member(fmu: &Path, name: &str) -> Vec<u8> {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut f = z
+        .by_name(name)
+        .unwrap_or_else(|_| panic!("{} has no {name}", fmu.display()));
+    let mut b = Vec::new();
+    f.read_to_end(&mut b).unwrap();
+    b
+}
+
+/// The win64 and aarch64 binaries export exactly the FMI functions too; the DLL needs only
+/// libraries every Windows 10 and later has (no mingw runtime DLL: libgcc and winpthreads
+/// are linked in), the aarch64 library only glibc's; the FMI 3.0 FMU and the aarch64 FMI 2.0
+/// FMU carry the very same bytes as the FMI 2.0 FMU.
+#[test]
+fn the_other_platforms_binaries_export_the_fmi_functions_and_need_only_system_libraries() {
+    let mut want = FMI2_CS.to_vec();
+    want.extend(FMI2_ME);
+    want.extend(FMI3);
+    want.sort_unstable();
+    for id in &integration_tests::shipped() {
+        let fmu2 = fmu_path(id);
+        let dir = fmu2.parent().unwrap();
+        let dll = member(&fmu2, &format!("binaries/win64/{id}.dll"));
+        let (exports, imports) = exports_and_imports(&dll);
+        assert_eq!(exports, want, "{id}.dll: exported symbols");
+        for lib in &imports {
+            let l = lib.to_ascii_lowercase();
+            assert!(
+                [
+                    "kernel32.dll",
+                    "ntdll.dll",
+                    "msvcrt.dll",
+                    "userenv.dll",
+                    "ws2_32.dll",
+                    "bcryptprimitives.dll",
+                    "advapi32.dll",
+                ]
+                .contains(&l.as_str())
+                    || l.starts_with("api-ms-win-core-"),
+                "{id}.dll imports {lib}"
+            );
+        }
+        assert!(imports
+            .iter()
+            .any(|l| l.eq_ignore_ascii_case("kernel32.dll")));
+        let fmi3 = dir.join("fmi3").join(format!("{id}.fmu"));
+        assert_eq!(
+            member(&fmi3, &format!("binaries/x86_64-windows/{id}.dll")),
+            dll
+        );
+        assert_eq!(
+            member(&fmi3, &format!("binaries/x86_64-linux/{id}.so")),
+            member(&fmu2, &format!("binaries/linux64/{id}.so"))
+        );
+        let arm = member(&fmi3, &format!("binaries/aarch64-linux/{id}.so"));
+        let f = object::File::parse(&*arm).unwrap();
+        use object::Object;
+        assert_eq!(f.architecture(), object::Architecture::Aarch64);
+        let (exports, _) = exports_and_imports(&arm);
+        assert_eq!(exports, want, "aarch64 {id}.so: exported symbols");
+        let arm2 = dir.join("aarch64-linux").join(format!("{id}.fmu"));
+        assert_eq!(member(&arm2, &format!("binaries/linux64/{id}.so")), arm);
+        let tmp = tempfile::tempdir().unwrap();
+        let so = tmp.path().join("arm.so");
+        std::fs::write(&so, &arm).unwrap();
+        // linked by zig against glibc 2.17 like linux64 (--portable)
+        let v = newest_glibc_by("aarch64-linux-gnu-objdump", &so);
+        assert!(v <= (2, 17), "aarch64 {id} needs GLIBC_{}.{}", v.0, v.1);
+        let dynamic = tool("aarch64-linux-gnu-readelf", &["-d"], &so);
+        for line in dynamic.lines().filter(|l| l.contains("(NEEDED)")) {
+            assert!(
+                [
+                    "[libc.so.6]",
+                    "[libm.so.6]",
+                    "[libpthread.so.0]",
+                    "[libdl.so.2]",
+                    "[ld-linux-aarch64.so.1]"
+                ]
+                .iter()
+                .any(|l| line.contains(l)),
+                "aarch64 {id}: unexpected runtime dependency: {line}"
+            );
+        }
+    }
 }

@@ -145,7 +145,7 @@ impl ClogContact {
     /// in u, between (c − F_s)/Z_c and (c + F_s)/Z_c (bisection to the last bit).
     fn slide_velocity(&self, c: f64) -> f64 {
         let (z, fs, vs) = (self.impedance, self.friction_force, self.friction_velocity);
-        let g = |u: f64| z * u + fs * (u / vs).tanh() - c;
+        let g = |u: f64| z * u + fs * libm::tanh(u / vs) - c;
         let (mut lo, mut hi) = ((c - fs) / z, (c + fs) / z);
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
@@ -189,7 +189,7 @@ impl ClogContact {
         if !self.broken {
             -(self.stiffness * d + self.damping * self.v).max(0.0)
         } else if d < self.length {
-            -self.friction_force * (self.v / self.friction_velocity).tanh()
+            -self.friction_force * libm::tanh(self.v / self.friction_velocity)
         } else {
             0.0
         }
@@ -205,7 +205,7 @@ impl ClogContact {
             Phase::Slide => {
                 // F = c − Z_c·u(c), u'(c) = 1/(Z_c + F_s/v_s·sech²(u/v_s))
                 let u = self.slide_velocity(self.wave_in);
-                let th = (u / self.friction_velocity).tanh();
+                let th = libm::tanh(u / self.friction_velocity);
                 let slope = self.friction_force / self.friction_velocity * (1.0 - th * th);
                 -(1.0 - z / (z + slope))
             }
@@ -228,7 +228,7 @@ impl ClogContact {
                 (0.0, 0.0)
             }
         } else if d < self.length {
-            let th = (self.v / self.friction_velocity).tanh();
+            let th = libm::tanh(self.v / self.friction_velocity);
             (
                 0.0,
                 -self.friction_force / self.friction_velocity * (1.0 - th * th),
@@ -464,13 +464,15 @@ impl ClogContact {
                         None
                     };
                     let hit = target
-                        .map(|(b, br)| (b, br, (tau * ((d - d_inf) / (b - d_inf)).ln()).max(0.0)))
+                        .map(|(b, br)| {
+                            (b, br, (tau * libm::log((d - d_inf) / (b - d_inf))).max(0.0))
+                        })
                         .filter(|(_, _, st)| *st < rest);
                     match hit {
                         Some((b, br, st)) => (st, b, br, !br),
                         None => (
                             rest,
-                            d_inf + (d - d_inf) * (-rest / tau).exp(),
+                            d_inf + (d - d_inf) * libm::exp(-rest / tau),
                             false,
                             false,
                         ),

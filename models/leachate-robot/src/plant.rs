@@ -509,7 +509,7 @@ impl Plant {
         }
         Vec5::from_fn(|j, _| {
             let tau = comp[j] * self.belief.stiffness[j];
-            comp[j] + 0.5 * self.lash_belief[j] * (tau / LASH_TORQUE).tanh()
+            comp[j] + 0.5 * self.lash_belief[j] * libm::tanh(tau / LASH_TORQUE)
         })
     }
 
