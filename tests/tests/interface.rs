@@ -5,7 +5,7 @@
 //! After an intended interface change: `make fmu`, then
 //! `UPDATE_SNAPSHOTS=1 cargo test --release -p integration-tests --test interface`, and review
 //! the diff of `tests/snapshots/`.
-use integration_tests::{registry, Registered};
+use integration_tests::{registry, Registered, Unpacked, UnpackedExt};
 use model_description::ModelDescription;
 use std::io::Read;
 use std::path::PathBuf;
@@ -197,9 +197,11 @@ fn descriptions_read_back_equal_and_pass_the_rules() {
 #[test]
 fn packaging_is_deterministic() {
     let dir = std::env::temp_dir().join(format!("pack-{}", std::process::id()));
-    let lib = dir.join("fake.so");
+    let lib = dir.join("libClogContact.so");
     std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(&lib, b"\x7fELF not really a library").unwrap();
+    // the packager checks the library: the real one, out of the FMU make fmu wrote
+    let u = Unpacked::new("ClogContact");
+    std::fs::copy(u.library(), &lib).unwrap();
     let e = fmu_package::entry::<clog_contact::ClogContact>();
     let a = std::fs::read(fmu_package::package(&e, &lib, &dir.join("a")).unwrap()).unwrap();
     std::thread::sleep(std::time::Duration::from_millis(1100));
