@@ -20,7 +20,7 @@ all: fmu
 
 # The shipped FMUs and the GlueProbe fixture carry three binaries: linux64 (the host, linked
 # with zig for glibc 2.17), win64 (x86_64-pc-windows-gnu, linked by mingw-w64) and aarch64 Linux
-# (linked by Debian's aarch64 gcc; in the FMI 3.0 FMU and in a separate FMI 2.0 FMU for ARM
+# (linked with zig for glibc 2.17 too; in the FMI 3.0 FMU and in a separate FMI 2.0 FMU for ARM
 # hosts, <out>/aarch64-linux/<id>.fmu). The cross targets build with tools/cross-cargo (Debian's
 # rustc 1.96, std compiled from its sources); `make cross-tools` installs the Debian packages
 # they and the emulators that run them in the tests (wine, qemu-user) need. docs/platforms.md.
@@ -70,11 +70,11 @@ demo: fmu-host venv
 	$(PY) examples/paper_scenario.py
 
 ## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv
-studies-quick: fmu venv
+studies-quick: fmu-host venv
 	$(VENV)/bin/leachate-studies table7 --workers 2 --no-progress
 
 ## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8 in both presets, the error budget, clog coupling + SSP)
-studies: fmu venv
+studies: fmu-host venv
 	$(VENV)/bin/leachate-studies table7 --workers 2
 	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000
 	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000 --hydraulics --out target/studies/hydraulic
@@ -95,11 +95,11 @@ rust-test: fmu
 	$(CARGO) run --release -q -p manipulator --example paper_statics target/paper
 
 ## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)
-memcheck: fmu
+memcheck: fmu-host
 	MEMCHECK_CYCLES=1000 $(CARGO) test --release -p integration-tests --test conformance valgrind
 
 ## check-fmus: fmu-check on every shipped FMU of the registry (text report; JSON with --json)
-check-fmus: fmu
+check-fmus: fmu-host
 	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
 	  [ "$$role" = shipped ] || continue; target/release/fmu-check target/fmu/$$id.fmu --sequences 2000 --strict < /dev/null; \
 	done
@@ -112,15 +112,15 @@ mutants:
 	b=$$?; test $$a -le 3 -a $$b -le 3  # 2: missed, 3: timeouts (both reported); 4: the tests fail unmutated
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
-conformance-full: fmu
+conformance-full: fmu-host
 	CONFORMANCE_SEQUENCES=100000 $(CARGO) test --release -p integration-tests --test conformance random_call -- --nocapture
 
 ## forged-states: 20 000 forged FMU states per FMU (payload damaged, SHA-256 recomputed), ~20 s
-forged-states: fmu
+forged-states: fmu-host
 	FORGED_MUTANTS=20000 $(CARGO) test --release -p integration-tests --test forged_state -- --nocapture
 
 ## bench: criterion benches and the speed/footprint examples
-bench: fmu venv
+bench: fmu-host venv
 	$(CARGO) bench -p manipulator --bench mechanics
 	$(CARGO) bench -p hydraulics --bench actuator
 	$(CARGO) bench -p leachate-robot --bench scenario

@@ -348,52 +348,84 @@ fn built_cdylib(json: &[u8], lib_name: &str) -> Option<PathBuf> {
     found
 }
 
-/// Builds the model crate's cdylib for `target` (`None`: the host, without `--target`);
-/// returns the platform it is for and the library.
+/// One library to build: the target triple given (`None`: the host, built without
+/// `--target`), its platform, and the glibc version zig links a Linux target against.
+struct Build<'a> {
+    target: Option<&'a str>,
+    platform: &'static fmu_platform::Platform,
+    glibc: Option<&'a str>,
+}
+
+/// Builds the model crate's cdylib; returns the platform it is for and the library.
 fn build_library(
     c: &Crate,
     manifest: &Path,
-    target: Option<&str>,
+    b: &Build,
     host: &str,
     release: bool,
-    portable: bool,
 ) -> Result<(&'static fmu_platform::Platform, PathBuf), String> {
-    let triple = target.unwrap_or(host);
-    let platform = fmu_platform::Platform::of_triple(triple)?;
+    let triple = b.target.unwrap_or(host);
     let is_host = triple == host;
-    // --portable: Linux binaries linked with zig against glibc 2.17 (docs/platforms.md;
-    // cargo-zigbuild and zig on PATH)
-    let zig = portable && platform.os == fmu_platform::Os::Linux;
-    let mut b = match std::env::var_os("CARGO_FMU_TARGET_CARGO") {
+    let mut cmd = match std::env::var_os("CARGO_FMU_TARGET_CARGO") {
         Some(p) if !is_host => Command::new(p),
         _ => cargo(),
     };
-    if zig {
-        b.args(["zigbuild", "--target", &format!("{triple}.2.17")]);
+    if let Some(glibc) = b.glibc {
+        cmd.args(["zigbuild", "--target", &format!("{triple}.{glibc}")]);
     } else {
-        b.arg("build");
-        if let Some(t) = target {
-            b.args(["--target", t]);
+        cmd.arg("build");
+        if let Some(t) = b.target {
+            cmd.args(["--target", t]);
         }
     }
-    b.args([
+    cmd.args([
         "--lib",
         "--message-format=json-render-diagnostics",
         "--manifest-path",
     ])
     .arg(manifest);
     if release {
-        b.arg("--release");
+        cmd.arg("--release");
     }
-    let what = format!("{b:?}");
-    b.stderr(std::process::Stdio::inherit());
-    let out = b.output().map_err(|e| format!("cannot run {what}: {e}"))?;
+    let what = format!("{cmd:?}");
+    cmd.stderr(std::process::Stdio::inherit());
+    let out = cmd
+        .output()
+        .map_err(|e| format!("cannot run {what}: {e}"))?;
     if !out.status.success() {
         return Err(format!("{what} failed ({})", out.status));
     }
     let lib = built_cdylib(&out.stdout, &c.lib_name)
         .ok_or_else(|| format!("{what} reported no {} library for {triple}", c.lib_name))?;
-    Ok((platform, lib))
+    Ok((b.platform, lib))
+}
+
+/// What `--target` asks for, checked before anything is built: its platform, and the glibc
+/// version of a Linux target under `--portable` (2.17, or the suffix of
+/// `x86_64-unknown-linux-gnu.2.28`).
+fn plan<'a>(target: Option<&'a str>, host: &'a str, portable: bool) -> Result<Build<'a>, String> {
+    let given = target.unwrap_or(host);
+    let (triple, suffix) = match given.split_once('.') {
+        Some((t, v)) => (t, Some(v)),
+        None => (given, None),
+    };
+    let platform = fmu_platform::Platform::of_triple(triple)?;
+    let linux = platform.os == fmu_platform::Os::Linux;
+    if suffix.is_some() && !(portable && linux) {
+        return Err(format!(
+            "--target {given}: a glibc version after the triple is for --portable Linux builds (zig)"
+        ));
+    }
+    // --portable: Linux binaries linked with zig against glibc 2.17 (docs/platforms.md;
+    // cargo-zigbuild and zig on PATH); the host without --target keeps the plain
+    // target/<profile> folder of the crate
+    let glibc = (portable && linux).then(|| suffix.unwrap_or("2.17"));
+    let target = (target.is_some() && triple != host || glibc.is_some()).then_some(triple);
+    Ok(Build {
+        target,
+        platform,
+        glibc,
+    })
 }
 
 fn build(args: &[String]) -> Result<(), String> {
@@ -438,9 +470,8 @@ fn build(args: &[String]) -> Result<(), String> {
     }
     let c = metadata(&manifest)?;
     let host = host_triple()?;
-    // 1. the model crate: its cdylib is the FMU's binary, once per target
-    let mut binaries: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
-    let builds: Vec<Option<&str>> = if targets.is_empty() {
+    // every target resolved and every platform counted once, before anything is built
+    let wanted: Vec<Option<&str>> = if targets.is_empty() {
         vec![None]
     } else {
         targets
@@ -454,20 +485,28 @@ fn build(args: &[String]) -> Result<(), String> {
             })
             .collect()
     };
-    for t in &builds {
-        let triple = t.unwrap_or(&host);
-        let plat = fmu_platform::Platform::of_triple(triple)?;
-        if binaries.iter().chain(&given).any(|(p, _)| *p == plat) {
+    let builds = wanted
+        .iter()
+        .map(|t| plan(*t, &host, portable))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut seen: Vec<&fmu_platform::Platform> = Vec::new();
+    for p in builds
+        .iter()
+        .map(|b| b.platform)
+        .chain(given.iter().map(|g| g.0))
+    {
+        if seen.contains(&p) {
             return Err(format!(
-                "two binaries for {} (target {triple} and another --target or --bin)",
-                plat.name
+                "two binaries for {} (from --target or --bin): give each platform once",
+                p.name
             ));
         }
-        // the host without --target keeps the plain target/<profile> folder of the crate
-        let target = t.filter(|&t| t != host.as_str() || portable);
-        binaries.push(build_library(
-            &c, &manifest, target, &host, release, portable,
-        )?);
+        seen.push(p);
+    }
+    // 1. the model crate: its cdylib is the FMU's binary, once per target
+    let mut binaries: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
+    for b in &builds {
+        binaries.push(build_library(&c, &manifest, b, &host, release)?);
     }
     binaries.extend(given);
     // 2. the helper that describes and packages it, in the crate's target folder

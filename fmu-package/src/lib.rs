@@ -175,6 +175,19 @@ pub fn package_platforms(
     if done.fmi2.is_none() && done.fmi3.is_none() {
         return Err("no binary for a platform FMI 2.0 or 3.0 has a folder for".into());
     }
+    // an FMU an earlier packaging wrote and this one does not (a platform dropped) would be
+    // stale beside the new ones
+    let name = format!("{id}.fmu");
+    for (written, path) in [
+        (&done.fmi2, out.join(&name)),
+        (&done.fmi3, out.join("fmi3").join(&name)),
+        (&done.fmi2_aarch64, out.join("aarch64-linux").join(&name)),
+    ] {
+        if written.is_none() && path.exists() {
+            std::fs::remove_file(&path)
+                .map_err(|e| format!("cannot remove the stale {}: {e}", path.display()))?;
+        }
+    }
     Ok(done)
 }
 
@@ -285,6 +298,15 @@ fn reference_files(id: &str, r: &ReferenceResults) -> Vec<(String, String)> {
     files
 }
 
+/// `<out>/fmus/2.0/cs/<platform>/fmu-src/<version>/<id>/`.
+fn cross_check_dir(entry: &Entry, platform: &str, out: &Path) -> PathBuf {
+    out.join("fmus/2.0/cs")
+        .join(platform)
+        .join("fmu-src")
+        .join(env!("CARGO_PKG_VERSION"))
+        .join(entry.identifier)
+}
+
 /// The FMI cross-check folder of a packaged FMU (`fmus/2.0/cs/<platform>/<tool>/<version>/<id>/`
 /// under `out`, the layout of github.com/modelica/fmi-cross-check): the FMU, its `_ref.csv`,
 /// `_in.csv` (if the experiment sets inputs), `_ref.opt` and a ReadMe.md. Returns the folder;
@@ -298,12 +320,7 @@ pub fn write_cross_check(
     let Some(r) = (entry.references)()? else {
         return Ok(None);
     };
-    let dir = out
-        .join("fmus/2.0/cs")
-        .join(platform)
-        .join("fmu-src")
-        .join(env!("CARGO_PKG_VERSION"))
-        .join(entry.identifier);
+    let dir = cross_check_dir(entry, platform, out);
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let copy = dir.join(format!("{}.fmu", entry.identifier));
     std::fs::copy(fmu, &copy).map_err(|e| format!("cannot copy {}: {e}", fmu.display()))?;
@@ -370,6 +387,24 @@ pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
                 .flatten()
             {
                 println!("wrote {}", f.display());
+            }
+            // the cross-check folders of the FMI 2.0 platforms this FMU carries, and no others
+            let carried: Vec<&str> = binaries
+                .iter()
+                .filter_map(|(p, _)| Platform::by_name(p).ok().and_then(|p| p.fmi2))
+                .collect();
+            for folder in fmu_platform::PLATFORMS.iter().filter_map(|p| p.fmi2) {
+                let stale = cross_check_dir(&entry, folder, &out.join("cross-check"));
+                if !carried.contains(&folder) && stale.exists() {
+                    if let Err(e) = std::fs::remove_dir_all(&stale) {
+                        eprintln!(
+                            "{}: cannot remove {}: {e}",
+                            entry.identifier,
+                            stale.display()
+                        );
+                        return 1;
+                    }
+                }
             }
             let Some(fmu) = &done.fmi2 else { return 0 };
             for (plat, _) in &binaries {

@@ -516,12 +516,22 @@ pub fn check_library(bytes: &[u8], platform: &Platform, required: &[&str]) -> Re
     check_one(&f, bytes, platform.os, arch, required)
 }
 
-/// A position-independent executable is an ELF shared object too; it names its program
-/// interpreter, a library does not.
+/// A position-independent executable is an ELF shared object too; it has a program
+/// interpreter (a PT_INTERP program header, which stripping the sections leaves), a library
+/// has none.
 fn is_pie(f: &object::File) -> bool {
-    use object::ObjectSection;
-    f.format() == object::BinaryFormat::Elf
-        && f.section_by_name(".interp").is_some_and(|s| s.size() > 0)
+    use object::read::elf::{FileHeader, ProgramHeader};
+    fn interp<E: FileHeader>(f: &object::read::elf::ElfFile<E>) -> bool {
+        let e = f.endian();
+        f.elf_program_headers()
+            .iter()
+            .any(|p| p.p_type(e) == object::elf::PT_INTERP)
+    }
+    match f {
+        object::File::Elf32(f) => interp(f),
+        object::File::Elf64(f) => interp(f),
+        _ => false,
+    }
 }
 
 fn format_matches(f: &object::File, os: Os) -> bool {
@@ -540,11 +550,17 @@ fn check_one(
     arch: Option<Arch>,
     required: &[&str],
 ) -> Result<(), String> {
-    if !format_matches(f, os) || arch.is_none() {
+    if !format_matches(f, os) {
         return Err(format!(
             "found {} in it, not a {} library",
             describe(bytes),
             os.format()
+        ));
+    }
+    if arch.is_none() {
+        return Err(format!(
+            "found {}: a processor no FMI platform names",
+            describe(bytes)
         ));
     }
     if f.kind() != ObjectKind::Dynamic || is_pie(f) {

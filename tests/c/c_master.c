@@ -75,6 +75,17 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     }
 }
 
+/* The value references of a comma-separated list, in a buffer of their own (any number);
+ * *n receives the count. */
+static fmi2ValueReference *parse_vrs(char *list, size_t *n) {
+    size_t cap = 1;
+    for (const char *p = list; *p; p++) cap += *p == ',';
+    fmi2ValueReference *vr = calloc(cap, sizeof *vr);
+    *n = 0;
+    for (char *t = strtok(list, ","); t && *n < cap; t = strtok(NULL, ",")) vr[(*n)++] = (fmi2ValueReference)atoi(t);
+    return vr;
+}
+
 #define RESOLVE(T, f) T *f = (T *)lib_sym(lib, #f); if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
 #define CHECK(x) do { fmi2Status s_ = (x); if (s_ > fmi2Warning) { fprintf(stderr, "%s failed: %d\n", #x, s_); return 3; } } while (0)
 
@@ -97,9 +108,8 @@ static int run_me(lib_t lib, char **argv, const fmi2CallbackFunctions *cb) {
     RESOLVE(fmi2GetDerivativesTYPE, fmi2GetDerivatives)
     double stop = atof(argv[5]), interval = atof(argv[6]), h = atof(argv[7]);
     size_t nx = (size_t)atoi(argv[8]);
-    fmi2ValueReference vr[64];
     size_t n = 0;
-    for (char *t = strtok(argv[9], ","); t && n < 64; t = strtok(NULL, ",")) vr[n++] = (fmi2ValueReference)atoi(t);
+    fmi2ValueReference *vr = parse_vrs(argv[9], &n);
     char resources[4200];
     snprintf(resources, sizeof resources, "file://%s/resources", argv[1]);
     fmi2Component c = fmi2Instantiate("c_master_me", fmi2ModelExchange, argv[3], resources, cb, fmi2False, fmi2False);
@@ -111,7 +121,7 @@ static int run_me(lib_t lib, char **argv, const fmi2CallbackFunctions *cb) {
     while (ev.newDiscreteStatesNeeded) CHECK(fmi2NewDiscreteStates(c, &ev));
     CHECK(fmi2EnterContinuousTimeMode(c));
     double *x = calloc(nx + 1, sizeof *x), *dx = calloc(nx + 1, sizeof *dx);
-    fmi2Real out[64];
+    fmi2Real *out = calloc(n + 1, sizeof *out);
     double t = 0.0;
     long rows = (long)(stop / interval + 0.5), per = (long)(interval / h + 0.5);
     CHECK(fmi2GetReal(c, vr, n, out));
@@ -181,9 +191,8 @@ int main(int argc, char **argv) {
 
     if (strcmp(argv[4], "run") == 0 && argc >= 8) {
         double stop = atof(argv[5]), h = atof(argv[6]);
-        fmi2ValueReference vr[64];
         size_t n = 0;
-        for (char *t = strtok(argv[7], ","); t && n < 64; t = strtok(NULL, ",")) vr[n++] = (fmi2ValueReference)atoi(t);
+        fmi2ValueReference *vr = parse_vrs(argv[7], &n);
         fmi2Component c = fmi2Instantiate("c_master", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
         if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
         for (int i = 8; i < argc; i++) {
@@ -196,7 +205,7 @@ int main(int argc, char **argv) {
         CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, stop));
         CHECK(fmi2EnterInitializationMode(c));
         CHECK(fmi2ExitInitializationMode(c));
-        fmi2Real out[64];
+        fmi2Real *out = calloc(n + 1, sizeof *out);
         long steps = (long)(stop / h + 0.5);
         CHECK(fmi2GetReal(c, vr, n, out));
         printf("%.17g", 0.0);
@@ -214,9 +223,8 @@ int main(int argc, char **argv) {
         fmi2FreeInstance(c);
     } else if (strcmp(argv[4], "state") == 0 && argc >= 8) {
         double stop = atof(argv[5]), h = atof(argv[6]);
-        fmi2ValueReference vr[64];
         size_t n = 0;
-        for (char *t = strtok(argv[7], ","); t && n < 64; t = strtok(NULL, ",")) vr[n++] = (fmi2ValueReference)atoi(t);
+        fmi2ValueReference *vr = parse_vrs(argv[7], &n);
         long steps = (long)(stop / h + 0.5), half = steps / 2;
         fmi2Component c = fmi2Instantiate("c_master", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
         if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
@@ -232,7 +240,7 @@ int main(int argc, char **argv) {
         CHECK(fmi2ExitInitializationMode(c));
         /* outputs of the second half: the first run, after the restore, after the deserialised restore */
         fmi2Real *runs = calloc((size_t)(steps - half + 1) * n * 3 + 1, sizeof *runs);
-        fmi2Real out[64];
+        fmi2Real *out = calloc(n + 1, sizeof *out);
         fmi2FMUstate saved = NULL, thawed = NULL;
         fmi2Byte *blob = NULL;
         size_t size = 0;
@@ -253,7 +261,8 @@ int main(int argc, char **argv) {
                     blob = malloc(size);
                     CHECK(fmi2SerializeFMUstate(c, saved, blob, size));
                 }
-                CHECK(fmi2DoStep(c, k * h, h, fmi2True));
+                /* noSetFMUStatePriorToCurrentPoint = false: this mode goes back */
+                CHECK(fmi2DoStep(c, k * h, h, fmi2False));
                 CHECK(fmi2GetReal(c, vr, n, out));
                 if (k >= half) memcpy(runs + ((size_t)pass * (steps - half + 1) + (size_t)(k - half)) * n, out, n * sizeof *out);
                 if (pass == 0) {

@@ -155,7 +155,12 @@ def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
                        (["--bin", f"win65={dll}"], "unknown platform 'win65'"),
                        (["--bin", "win64"], "expected PLATFORM=LIBRARY"),
                        (["--target", "riscv64gc-unknown-linux-gnu"], "no FMI platform for processor 'riscv64gc'"),
-                       (["--target", "x86_64-pc-windows-gnu", "--bin", f"win64={dll}"], "two binaries for win64")]:
+                       (["--target", "x86_64-pc-windows-gnu", "--bin", f"win64={dll}"], "two binaries for win64"),
+                       (["--target", "host", "--target", "riscv64gc-unknown-linux-gnu"], "no FMI platform for processor"),
+                       (["--target", "host", "--target", "x86_64-pc-windows-gnu", "--target", "x86_64-pc-windows-msvc"],
+                        "two binaries for win64"),
+                       (["--bin", f"win64={dll}", "--bin", f"x86_64-windows={dll}"], "two binaries for win64"),
+                       (["--target", "x86_64-pc-windows-gnu.2.17"], "is for --portable Linux builds")]:
         out = cargo_fmu(["build", "--manifest-path", str(CYLINDER / "Cargo.toml"), "--release", "--out",
                          str(tmp_path / "bad"), *args], cwd=CYLINDER, timeout=60)
         assert out.returncode != 0 and says in out.stderr, (args, out.stderr)

@@ -300,6 +300,7 @@ fn runs_and_agrees(p: Emulated) {
             p.name
         );
         assert!(want.len() > 10, "{id}: {} rows", want.len());
+        assert_eq!(want[0].len(), names.len(), "{id}: every output is printed");
         let (worst, at) = largest_difference(&want, &got, &names);
         report(&format!(
             "{id} on {}: {} rows × {} outputs, largest relative difference to linux64 {worst:.1e} ({at}); state restore and deserialisation repeat the run bit for bit; {wall:.1} s",
