@@ -1,11 +1,14 @@
 //! Packaging any `FmuModel` into a `.fmu`, deterministic (same inputs, same bytes): what the
 //! `cargo fmu build` runs through its generated helper, for this repository's FMUs too.
 //!
-//! Archive layout: `modelDescription.xml`, `binaries/<platform>/<id>.<so|dll|dylib>` (linux64 by
-//! default; any FMI 2.0 platform folders with [`package_platforms`]),
-//! `documentation/index.html`. Beside `<out>/<id>.fmu` (FMI 2.0) the same binaries go into
-//! `<out>/fmi3/<id>.fmu` with the FMI 3.0 description and platform tuples. Entries are written in a fixed order with a fixed
-//! timestamp (1980-01-01) and fixed permissions, so the zip depends only on content.
+//! Archive layout: `modelDescription.xml`, `binaries/<platform>/<id>.<so|dll|dylib>`,
+//! `documentation/index.html` (with a table of the FMU's platforms), the reference results.
+//! [`package_platforms`] writes, from one library per platform (each checked by
+//! `fmu_platform::check_library` first): `<out>/<id>.fmu` (FMI 2.0, the platforms with an FMI
+//! 2.0 folder), `<out>/fmi3/<id>.fmu` (FMI 3.0, every platform under its tuple) and, with an
+//! aarch64 Linux library, `<out>/aarch64-linux/<id>.fmu` (FMI 2.0 for ARM hosts, the aarch64
+//! library in `linux64`). Entries are written in a fixed order with a fixed timestamp
+//! (1980-01-01) and fixed permissions, so the zip depends only on content.
 #![forbid(unsafe_code)]
 
 pub use fmu_platform::{Interfaces, Platform};
