@@ -31,7 +31,9 @@
 //! at `tools/cross-cargo`, which compiles the standard library from Debian's sources). Every
 //! binary, built or given, is checked before it is packaged: a shared library of its platform
 //! (ELF / PE / Mach-O header and processor) exporting the FMI functions of the model's
-//! interfaces (crate `fmu-platform`).
+//! interfaces (crate `fmu-platform`). `--portable` links Linux targets with zig against glibc
+//! 2.17 (`cargo zigbuild`; `x86_64-unknown-linux-gnu.2.28` picks another version) and macOS
+//! targets with zig's macOS stubs.
 //!
 //! A workspace lists its FMUs in `[[workspace.metadata.fmus]]` (`id`, `crate`: the folder of
 //! the crate with `[package.metadata.fmu]`, `role`: free text, e.g. shipped or fixture);
@@ -349,11 +351,12 @@ fn built_cdylib(json: &[u8], lib_name: &str) -> Option<PathBuf> {
 }
 
 /// One library to build: the target triple given (`None`: the host, built without
-/// `--target`), its platform, and the glibc version zig links a Linux target against.
+/// `--target`), its platform, and what `cargo zigbuild --target` is given when zig links it
+/// (`--portable`: a Linux triple with its glibc version, a macOS triple as it is).
 struct Build<'a> {
     target: Option<&'a str>,
     platform: &'static fmu_platform::Platform,
-    glibc: Option<&'a str>,
+    zig: Option<String>,
 }
 
 /// Builds the model crate's cdylib; returns the platform it is for and the library.
@@ -370,8 +373,8 @@ fn build_library(
         Some(p) if !is_host => Command::new(p),
         _ => cargo(),
     };
-    if let Some(glibc) = b.glibc {
-        cmd.args(["zigbuild", "--target", &format!("{triple}.{glibc}")]);
+    if let Some(z) = &b.zig {
+        cmd.args(["zigbuild", "--target", z]);
     } else {
         cmd.arg("build");
         if let Some(t) = b.target {
@@ -400,9 +403,9 @@ fn build_library(
     Ok((b.platform, lib))
 }
 
-/// What `--target` asks for, checked before anything is built: its platform, and the glibc
-/// version of a Linux target under `--portable` (2.17, or the suffix of
-/// `x86_64-unknown-linux-gnu.2.28`).
+/// What `--target` asks for, checked before anything is built: its platform, and under
+/// `--portable` the zig target of a Linux triple (glibc 2.17, or the suffix of
+/// `x86_64-unknown-linux-gnu.2.28`) or a macOS one (zig's macOS stubs: no SDK needed).
 fn plan<'a>(target: Option<&'a str>, host: &'a str, portable: bool) -> Result<Build<'a>, String> {
     let given = target.unwrap_or(host);
     let (triple, suffix) = match given.split_once('.') {
@@ -411,20 +414,23 @@ fn plan<'a>(target: Option<&'a str>, host: &'a str, portable: bool) -> Result<Bu
     };
     let platform = fmu_platform::Platform::of_triple(triple)?;
     let linux = platform.os == fmu_platform::Os::Linux;
+    let mac = platform.os == fmu_platform::Os::Darwin;
     if suffix.is_some() && !(portable && linux) {
         return Err(format!(
             "--target {given}: a glibc version after the triple is for --portable Linux builds (zig)"
         ));
     }
-    // --portable: Linux binaries linked with zig against glibc 2.17 (docs/platforms.md;
-    // cargo-zigbuild and zig on PATH); the host without --target keeps the plain
-    // target/<profile> folder of the crate
-    let glibc = (portable && linux).then(|| suffix.unwrap_or("2.17"));
-    let target = (target.is_some() && triple != host || glibc.is_some()).then_some(triple);
+    let zig = match (portable, linux, mac) {
+        (true, true, _) => Some(format!("{triple}.{}", suffix.unwrap_or("2.17"))),
+        (true, _, true) => Some(triple.to_string()),
+        _ => None,
+    };
+    // the host without --target keeps the plain target/<profile> folder of the crate
+    let target = (target.is_some() && triple != host || zig.is_some()).then_some(triple);
     Ok(Build {
         target,
         platform,
-        glibc,
+        zig,
     })
 }
 

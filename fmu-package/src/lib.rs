@@ -139,7 +139,20 @@ pub fn package_platforms(
             .filter_map(|(p, b)| f(p).map(|dir| (dir, *p, p.file_name(id), &b[..])))
             .collect()
     };
-    let libs2 = folder(|p| p.fmi2);
+    // FMI 2.0 has one macOS folder: with both Mac builds it holds one universal library of the two
+    let mac = |n: &str| libs.iter().find(|(p, _)| p.name == n).map(|(_, b)| &b[..]);
+    let merged = match (mac("darwin64"), mac("aarch64-darwin")) {
+        (Some(intel), Some(arm)) if intel.starts_with(&0xfeed_facf_u32.to_le_bytes()) => {
+            Some(fmu_platform::universal(&[intel, arm])?)
+        }
+        _ => None,
+    };
+    let mut libs2 = folder(|p| p.fmi2);
+    if let Some(m) = &merged {
+        for l in libs2.iter_mut().filter(|l| l.1.name == "darwin64") {
+            l.3 = &m[..];
+        }
+    }
     let libs3 = folder(|p| p.fmi3);
     let mut done = Packaged {
         fmi2: None,

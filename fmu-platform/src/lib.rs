@@ -603,6 +603,122 @@ fn check_one(
     Ok(())
 }
 
+/// The processor types of Mach-O headers (`CPU_TYPE_X86_64`, `CPU_TYPE_ARM64`).
+pub const MACHO_X86_64: u32 = 0x0100_0007;
+pub const MACHO_ARM64: u32 = 0x0100_000c;
+
+/// A universal (fat) Mach-O of thin 64-bit Mach-O libraries, each slice at a 16 KiB boundary
+/// (what `lipo -create` writes): the `darwin64` library of an FMI 2.0 FMU that serves Intel and
+/// Apple-silicon Macs from the `x86_64-darwin` and `aarch64-darwin` builds.
+pub fn universal(slices: &[&[u8]]) -> Result<Vec<u8>, String> {
+    const ALIGN: u32 = 14;
+    let mut v = Vec::new();
+    v.extend_from_slice(&0xcafe_babe_u32.to_be_bytes());
+    v.extend_from_slice(&(slices.len() as u32).to_be_bytes());
+    let mut at = 1usize << ALIGN;
+    let mut body = Vec::new();
+    for b in slices {
+        if b.len() < 12 || b[..4] != 0xfeed_facf_u32.to_le_bytes() {
+            return Err(format!(
+                "a universal Mach-O is made of thin 64-bit Mach-O files, not of {}",
+                describe(b)
+            ));
+        }
+        let word = |o: usize| u32::from_le_bytes([b[o], b[o + 1], b[o + 2], b[o + 3]]);
+        let (Ok(offset), Ok(size)) = (u32::try_from(at), u32::try_from(b.len())) else {
+            return Err("a universal Mach-O of 32-bit offsets holds at most 4 GiB".into());
+        };
+        for x in [word(4), word(8), offset, size, ALIGN] {
+            v.extend_from_slice(&x.to_be_bytes());
+        }
+        let padded = b.len().div_ceil(1 << ALIGN) << ALIGN;
+        body.extend_from_slice(b);
+        body.resize(body.len() + padded - b.len(), 0);
+        at += padded;
+    }
+    v.resize(1 << ALIGN, 0);
+    v.extend_from_slice(&body);
+    Ok(v)
+}
+
+/// Minimal binaries for tests of the checks and the packaging (no platform's toolchain makes
+/// them here).
+#[doc(hidden)]
+pub mod synthetic {
+    /// A minimal Mach-O 64 file: one __TEXT segment with one section, a symbol table whose
+    /// external definitions (LC_DYSYMTAB) are `names` with the underscore C symbols get, of
+    /// the file type `filetype` (6: a dylib, 2: an executable).
+    pub fn macho(cpu: u32, filetype: u32, names: &[&str]) -> Vec<u8> {
+        let w = |v: &mut Vec<u8>, x: u32| v.extend_from_slice(&x.to_le_bytes());
+        let w64 = |v: &mut Vec<u8>, x: u64| v.extend_from_slice(&x.to_le_bytes());
+        let name16 = |v: &mut Vec<u8>, n: &str| {
+            let mut b = [0u8; 16];
+            b[..n.len()].copy_from_slice(n.as_bytes());
+            v.extend_from_slice(&b);
+        };
+        let cmds = 152 + 24 + 80;
+        let text = 32 + cmds;
+        let symoff = text + 16;
+        let mut strtab = vec![0u8];
+        let mut strx = Vec::new();
+        for n in names {
+            strx.push(strtab.len() as u32);
+            strtab.extend_from_slice(format!("_{n}\0").as_bytes());
+        }
+        let stroff = symoff + 16 * names.len() as u32;
+        let total = stroff as u64 + strtab.len() as u64;
+        let mut v = Vec::new();
+        for x in [0xfeed_facf, cpu, 3, filetype, 3, cmds, 0, 0] {
+            w(&mut v, x);
+        }
+        // LC_SEGMENT_64 __TEXT with one section __text
+        w(&mut v, 0x19);
+        w(&mut v, 152);
+        name16(&mut v, "__TEXT");
+        for x in [0, total, 0, total] {
+            w64(&mut v, x);
+        }
+        for x in [5, 5, 1, 0] {
+            w(&mut v, x);
+        }
+        name16(&mut v, "__text");
+        name16(&mut v, "__TEXT");
+        w64(&mut v, text as u64);
+        w64(&mut v, 16);
+        for x in [text, 0, 0, 0, 0x8000_0400, 0, 0, 0] {
+            w(&mut v, x);
+        }
+        // LC_SYMTAB, LC_DYSYMTAB: every symbol an external definition
+        for x in [
+            0x2,
+            24,
+            symoff,
+            names.len() as u32,
+            stroff,
+            strtab.len() as u32,
+        ] {
+            w(&mut v, x);
+        }
+        w(&mut v, 0xb);
+        w(&mut v, 80);
+        for x in [0, 0, 0, names.len() as u32, names.len() as u32, 0] {
+            w(&mut v, x);
+        }
+        for _ in 0..12 {
+            w(&mut v, 0);
+        }
+        v.extend_from_slice(&[0u8; 16]); // the section's bytes
+        for x in strx {
+            w(&mut v, x);
+            v.extend_from_slice(&[0x0f, 1, 0, 0]); // N_SECT | N_EXT, section 1
+            w64(&mut v, text as u64);
+        }
+        v.extend_from_slice(&strtab);
+        assert_eq!(v.len() as u64, total);
+        v
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -708,5 +824,59 @@ mod tests {
         assert!(e.contains("ELF x86_64") && e.contains("PE"), "{e}");
         let e = check_library(&exe, Platform::by_name("aarch64-linux").unwrap(), &[]).unwrap_err();
         assert!(e.contains("aarch64"), "{e}");
+    }
+
+    use super::synthetic::macho;
+    const X86_64: u32 = MACHO_X86_64;
+    const ARM64: u32 = MACHO_ARM64;
+    fn fat(slices: &[(u32, &[u8])]) -> Vec<u8> {
+        universal(&slices.iter().map(|s| s.1).collect::<Vec<_>>()).unwrap()
+    }
+
+    #[test]
+    fn mach_o_libraries_are_read_with_their_underscores_and_slices() {
+        let by = |n| Platform::by_name(n).unwrap();
+        let want = ["fmi2GetVersion", "fmi3GetVersion", "fmi2DoStep"];
+        let intel = macho(X86_64, 6, &want);
+        let arm = macho(ARM64, 6, &want);
+        assert_eq!(describe(&intel), "Mach-O x86_64 shared library");
+        assert_eq!(check_library(&intel, by("darwin64"), &want), Ok(()));
+        assert_eq!(check_library(&arm, by("aarch64-darwin"), &want), Ok(()));
+        // the bytes at an odd address (a file's bytes may sit anywhere: zig's dylibs did not
+        // parse until the reader stopped asking for aligned headers)
+        let mut odd = vec![0u8];
+        odd.extend_from_slice(&intel);
+        assert_eq!(check_library(&odd[1..], by("darwin64"), &want), Ok(()));
+        let mut odd = vec![0u8];
+        odd.extend_from_slice(&std::fs::read(std::env::current_exe().unwrap()).unwrap());
+        assert!(
+            !describe(&odd[1..]).starts_with("unreadable"),
+            "{}",
+            describe(&odd[1..])
+        );
+        let e = check_library(&intel, by("aarch64-darwin"), &want).unwrap_err();
+        assert!(e.contains("found Mach-O x86_64 shared library"), "{e}");
+        let e = check_library(&intel, by("linux64"), &want).unwrap_err();
+        assert!(e.contains("Mach-O") && e.contains("ELF"), "{e}");
+        let e = check_library(&macho(X86_64, 6, &want[..2]), by("darwin64"), &want).unwrap_err();
+        assert!(
+            e.contains("does not export 1 of the 3") && e.contains("fmi2DoStep"),
+            "{e}"
+        );
+        let e = check_library(&macho(X86_64, 2, &want), by("darwin64"), &want).unwrap_err();
+        assert!(e.contains("executable"), "{e}");
+        // universal: both processors serve darwin64 (x86_64) and aarch64-darwin
+        let both = fat(&[(X86_64, &intel), (ARM64, &arm)]);
+        assert!(describe(&both).starts_with("universal Mach-O"));
+        assert_eq!(check_library(&both, by("darwin64"), &want), Ok(()));
+        assert_eq!(check_library(&both, by("aarch64-darwin"), &want), Ok(()));
+        let e = check_library(&fat(&[(ARM64, &arm)]), by("darwin64"), &want).unwrap_err();
+        assert!(e.contains("no x86_64 slice"), "{e}");
+        // every slice must pass, not only the platform's own
+        let half = fat(&[(X86_64, &intel), (ARM64, &macho(ARM64, 6, &want[..1]))]);
+        let e = check_library(&half, by("darwin64"), &want).unwrap_err();
+        assert!(e.contains("does not export 2 of the 3"), "{e}");
+        let e = check_library(&both, by("win64"), &want).unwrap_err();
+        assert!(e.contains("universal Mach-O") && e.contains("PE"), "{e}");
     }
 }

@@ -234,3 +234,55 @@ fn what_is_not_a_library_of_its_platform_is_refused_and_nothing_written() {
     );
     assert!(built_library(tmp.path(), "win65", "X").is_err());
 }
+
+/// macOS, which nothing here can build a real library for or run: Mach-O files made by
+/// `fmu_platform::synthetic` with every FMI function. With both Mac builds the FMI 2.0 FMU's one
+/// macOS folder holds a universal library of the two; the FMI 3.0 FMU keeps each under its tuple.
+#[test]
+fn both_mac_builds_become_one_universal_darwin64_library() {
+    use fmu_platform::{describe, synthetic::macho, MACHO_ARM64, MACHO_X86_64};
+    let tmp = tempfile::tempdir().unwrap();
+    let clog = entry::<ClogContact>();
+    let names = fmu_package::required_functions(&clog);
+    let intel = macho(MACHO_X86_64, 6, &names);
+    let arm = macho(MACHO_ARM64, 6, &names);
+    let (a, b) = (tmp.path().join("intel.dylib"), tmp.path().join("arm.dylib"));
+    std::fs::write(&a, &intel).unwrap();
+    std::fs::write(&b, &arm).unwrap();
+    let done = package_platforms(
+        &clog,
+        &[("aarch64-darwin", b.clone()), ("x86_64-darwin", a.clone())],
+        &tmp.path().join("out"),
+    )
+    .unwrap();
+    let fmi2 = binaries(done.fmi2.as_ref().unwrap());
+    assert_eq!(fmi2.len(), 1);
+    assert_eq!(fmi2[0].0, "binaries/darwin64/ClogContact.dylib");
+    assert_eq!(
+        describe(&fmi2[0].2),
+        "universal Mach-O [Mach-O x86_64 shared library; Mach-O aarch64 shared library]"
+    );
+    let fmi3 = binaries(done.fmi3.as_ref().unwrap());
+    let names3: Vec<&str> = fmi3.iter().map(|f| f.0.as_str()).collect();
+    assert_eq!(
+        names3,
+        [
+            "binaries/aarch64-darwin/ClogContact.dylib",
+            "binaries/x86_64-darwin/ClogContact.dylib"
+        ]
+    );
+    assert_eq!((&fmi3[0].2, &fmi3[1].2), (&arm, &intel));
+    assert!(done.fmi2_aarch64.is_none());
+    // the Intel build alone: darwin64 holds it as it is
+    let done = package_platforms(&clog, &[("darwin64", a)], &tmp.path().join("one")).unwrap();
+    assert_eq!(binaries(done.fmi2.as_ref().unwrap())[0].2, intel);
+    // a Mac library without one FMI function is refused like any other
+    let short = tmp.path().join("short.dylib");
+    std::fs::write(&short, macho(MACHO_ARM64, 6, &names[1..])).unwrap();
+    let e =
+        package_platforms(&clog, &[("aarch64-darwin", short)], &tmp.path().join("x")).unwrap_err();
+    assert!(
+        e.contains("does not export 1 of") && e.contains(names[0]),
+        "{e}"
+    );
+}
