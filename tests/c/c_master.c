@@ -86,6 +86,20 @@ static fmi2ValueReference *parse_vrs(char *list, size_t *n) {
     return vr;
 }
 
+/* Sets the "vr=value" arguments argv[from..] as Reals; returns the first status worse than
+ * fmi2Warning, else fmi2OK. */
+static fmi2Status set_inputs(fmi2SetRealTYPE *set, fmi2Component c, int argc, char **argv, int from) {
+    for (int i = from; i < argc; i++) {
+        fmi2ValueReference r = (fmi2ValueReference)atoi(argv[i]);
+        char *eq = strchr(argv[i], '=');
+        if (!eq) continue;
+        fmi2Real v = atof(eq + 1);
+        fmi2Status s = set(c, &r, 1, &v);
+        if (s > fmi2Warning) return s;
+    }
+    return fmi2OK;
+}
+
 #define RESOLVE(T, f) T *f = (T *)lib_sym(lib, #f); if (!f) { fprintf(stderr, "missing %s\n", #f); return 2; }
 #define CHECK(x) do { fmi2Status s_ = (x); if (s_ > fmi2Warning) { fprintf(stderr, "%s failed: %d\n", #x, s_); return 3; } } while (0)
 
@@ -195,13 +209,7 @@ int main(int argc, char **argv) {
         fmi2ValueReference *vr = parse_vrs(argv[7], &n);
         fmi2Component c = fmi2Instantiate("c_master", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
         if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
-        for (int i = 8; i < argc; i++) {
-            fmi2ValueReference r = (fmi2ValueReference)atoi(argv[i]);
-            char *eq = strchr(argv[i], '=');
-            if (!eq) continue;
-            fmi2Real v = atof(eq + 1);
-            CHECK(fmi2SetReal(c, &r, 1, &v));
-        }
+        CHECK(set_inputs(fmi2SetReal, c, argc, argv, 8));
         CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, stop));
         CHECK(fmi2EnterInitializationMode(c));
         CHECK(fmi2ExitInitializationMode(c));
@@ -228,13 +236,7 @@ int main(int argc, char **argv) {
         long steps = (long)(stop / h + 0.5), half = steps / 2;
         fmi2Component c = fmi2Instantiate("c_master", fmi2CoSimulation, argv[3], resources, &cb, fmi2False, fmi2False);
         if (!c) { fprintf(stderr, "instantiate failed\n"); return 3; }
-        for (int i = 8; i < argc; i++) {
-            fmi2ValueReference r = (fmi2ValueReference)atoi(argv[i]);
-            char *eq = strchr(argv[i], '=');
-            if (!eq) continue;
-            fmi2Real v = atof(eq + 1);
-            CHECK(fmi2SetReal(c, &r, 1, &v));
-        }
+        CHECK(set_inputs(fmi2SetReal, c, argc, argv, 8));
         CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, stop));
         CHECK(fmi2EnterInitializationMode(c));
         CHECK(fmi2ExitInitializationMode(c));
