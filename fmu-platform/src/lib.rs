@@ -373,24 +373,26 @@ pub const FMI3_ME: [&str; 11] = [
 
 /// The FMI 2.0 functions a binary of an FMU with these interfaces must export.
 pub fn fmi2_functions(i: Interfaces) -> Vec<&'static str> {
-    let mut f = FMI2_COMMON.to_vec();
-    if i.co_simulation {
-        f.extend(FMI2_CS);
-    }
-    if i.model_exchange {
-        f.extend(FMI2_ME);
-    }
-    f
+    select(i, &FMI2_COMMON, &FMI2_CS, &FMI2_ME)
 }
 
 /// The FMI 3.0 functions a binary of an FMU with these interfaces must export.
 pub fn fmi3_functions(i: Interfaces) -> Vec<&'static str> {
-    let mut f = FMI3_COMMON.to_vec();
+    select(i, &FMI3_COMMON, &FMI3_CS, &FMI3_ME)
+}
+
+fn select(
+    i: Interfaces,
+    common: &[&'static str],
+    cs: &[&'static str],
+    me: &[&'static str],
+) -> Vec<&'static str> {
+    let mut f = common.to_vec();
     if i.co_simulation {
-        f.extend(FMI3_CS);
+        f.extend(cs);
     }
     if i.model_exchange {
-        f.extend(FMI3_ME);
+        f.extend(me);
     }
     f
 }

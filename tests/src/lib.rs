@@ -96,6 +96,18 @@ impl UnpackedExt for Unpacked {
     }
 }
 
+/// The bytes of the member `name` of the FMU (a zip) at `fmu`.
+pub fn fmu_member(fmu: &Path, name: &str) -> Vec<u8> {
+    use std::io::Read;
+    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut f = z
+        .by_name(name)
+        .unwrap_or_else(|_| panic!("{} has no {name}", fmu.display()));
+    let mut b = Vec::new();
+    f.read_to_end(&mut b).unwrap();
+    b
+}
+
 /// `target/fmu-test/<id>.fmu` (test fixtures).
 pub fn test_fmu_path(id: &str) -> PathBuf {
     let p = root().join("target/fmu-test").join(format!("{id}.fmu"));

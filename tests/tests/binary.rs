@@ -4,58 +4,50 @@
 use integration_tests::*;
 use std::path::Path;
 
-const FMI2_CS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+/// The functions `fmi2Functions.h` (the FMI 2.0 standard's header, shipped with the fmi-rs
+/// crate) declares, in its order: the common ones, Model Exchange's, Co-Simulation's.
+fn fmi2_header_functions() -> Vec<String> {
+    let h = std::fs::read_to_string(fmi2_headers().join("fmi2Functions.h")).unwrap();
+    let names: Vec<String> = h
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("FMI2_Export fmi2"))
+        .filter_map(|rest| rest.split_whitespace().nth(1))
+        .map(|n| n.trim_end_matches(';').to_string())
+        .collect();
+    assert_eq!(names.len(), 44, "{names:?}");
+    names
+}
 
-/// Model Exchange's own functions, which every FMU of this exporter exports too (one
-/// binary serves both interfaces; a model without a continuous-time form refuses
-/// fmi2ModelExchange at fmi2Instantiate).
-const FMI2_ME: [&str; 10] = [
-    "fmi2EnterEventMode",
-    "fmi2NewDiscreteStates",
-    "fmi2EnterContinuousTimeMode",
-    "fmi2CompletedIntegratorStep",
-    "fmi2SetTime",
-    "fmi2SetContinuousStates",
-    "fmi2GetEventIndicators",
-    "fmi2GetContinuousStates",
-    "fmi2GetDerivatives",
-    "fmi2GetNominalsOfContinuousStates",
-];
+/// The packager's lists of the functions every binary must export (fmu-platform) are the
+/// standard's: FMI 2.0's from its header, FMI 3.0's from the list below.
+#[test]
+fn the_packagers_function_lists_are_the_standards() {
+    use fmu_platform::*;
+    let h = fmi2_header_functions();
+    let sorted = |v: &[&str]| {
+        let mut v: Vec<String> = v.iter().map(|s| s.to_string()).collect();
+        v.sort_unstable();
+        v
+    };
+    let part = |r: std::ops::Range<usize>| {
+        let mut v = h[r].to_vec();
+        v.sort_unstable();
+        v
+    };
+    assert_eq!(sorted(&FMI2_COMMON), part(0..25));
+    assert_eq!(sorted(&FMI2_ME), part(25..35));
+    assert_eq!(sorted(&FMI2_CS), part(35..44));
+    let mut all3: Vec<&str> = fmi3_functions(Interfaces {
+        co_simulation: true,
+        model_exchange: true,
+    });
+    all3.extend([
+        "fmi3InstantiateScheduledExecution",
+        "fmi3ActivateModelPartition",
+    ]);
+    all3.sort_unstable();
+    assert_eq!(all3, FMI3.to_vec());
+}
 
 /// FMI 3.0's functions (the fmi3FunctionTypes.h of FMI 3.0): every FMU of this exporter
 /// exports them too, the same binary serving the FMI 3.0 FMU (target/fmu/fmi3/).
@@ -160,9 +152,8 @@ fn only_the_fmi_functions_are_exported_and_only_libc_is_needed() {
             })
             .collect();
         exported.sort_unstable();
-        let mut want = FMI2_CS.to_vec();
-        want.extend(FMI2_ME);
-        want.extend(FMI3);
+        let mut want = fmi2_header_functions();
+        want.extend(FMI3.iter().map(|s| s.to_string()));
         want.sort_unstable();
         assert_eq!(exported, want, "{id}: exported symbols");
         let dynamic = tool("readelf", &["-d"], &u.library());
@@ -311,31 +302,19 @@ fn exports_and_imports(bytes: &[u8]) -> (Vec<String>, Vec<String>) {
     (exports, imports)
 }
 
-fn member(fmu: &Path, name: &str) -> Vec<u8> {
-    use std::io::Read;
-    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
-    let mut f = z
-        .by_name(name)
-        .unwrap_or_else(|_| panic!("{} has no {name}", fmu.display()));
-    let mut b = Vec::new();
-    f.read_to_end(&mut b).unwrap();
-    b
-}
-
 /// The win64 and aarch64 binaries export exactly the FMI functions too; the DLL needs only
 /// libraries every Windows 10 and later has (no mingw runtime DLL: libgcc and winpthreads
 /// are linked in), the aarch64 library only glibc's; the FMI 3.0 FMU and the aarch64 FMI 2.0
 /// FMU carry the very same bytes as the FMI 2.0 FMU.
 #[test]
 fn the_other_platforms_binaries_export_the_fmi_functions_and_need_only_system_libraries() {
-    let mut want = FMI2_CS.to_vec();
-    want.extend(FMI2_ME);
-    want.extend(FMI3);
+    let mut want = fmi2_header_functions();
+    want.extend(FMI3.iter().map(|s| s.to_string()));
     want.sort_unstable();
     for id in &integration_tests::shipped() {
         let fmu2 = fmu_path(id);
         let dir = fmu2.parent().unwrap();
-        let dll = member(&fmu2, &format!("binaries/win64/{id}.dll"));
+        let dll = fmu_member(&fmu2, &format!("binaries/win64/{id}.dll"));
         let (exports, imports) = exports_and_imports(&dll);
         assert_eq!(exports, want, "{id}.dll: exported symbols");
         for lib in &imports {
@@ -360,21 +339,21 @@ fn the_other_platforms_binaries_export_the_fmi_functions_and_need_only_system_li
             .any(|l| l.eq_ignore_ascii_case("kernel32.dll")));
         let fmi3 = dir.join("fmi3").join(format!("{id}.fmu"));
         assert_eq!(
-            member(&fmi3, &format!("binaries/x86_64-windows/{id}.dll")),
+            fmu_member(&fmi3, &format!("binaries/x86_64-windows/{id}.dll")),
             dll
         );
         assert_eq!(
-            member(&fmi3, &format!("binaries/x86_64-linux/{id}.so")),
-            member(&fmu2, &format!("binaries/linux64/{id}.so"))
+            fmu_member(&fmi3, &format!("binaries/x86_64-linux/{id}.so")),
+            fmu_member(&fmu2, &format!("binaries/linux64/{id}.so"))
         );
-        let arm = member(&fmi3, &format!("binaries/aarch64-linux/{id}.so"));
+        let arm = fmu_member(&fmi3, &format!("binaries/aarch64-linux/{id}.so"));
         let f = object::File::parse(&*arm).unwrap();
         use object::Object;
         assert_eq!(f.architecture(), object::Architecture::Aarch64);
         let (exports, _) = exports_and_imports(&arm);
         assert_eq!(exports, want, "aarch64 {id}.so: exported symbols");
         let arm2 = dir.join("aarch64-linux").join(format!("{id}.fmu"));
-        assert_eq!(member(&arm2, &format!("binaries/linux64/{id}.so")), arm);
+        assert_eq!(fmu_member(&arm2, &format!("binaries/linux64/{id}.so")), arm);
         let tmp = tempfile::tempdir().unwrap();
         let so = tmp.path().join("arm.so");
         std::fs::write(&so, &arm).unwrap();

@@ -28,20 +28,10 @@ fn real_libraries(dir: &Path) -> Vec<(&'static str, PathBuf)> {
         let d = dir.join(plat);
         std::fs::create_dir_all(&d).unwrap();
         let lib = built_library(&d, plat, "ClogContact").unwrap();
-        std::fs::write(&lib, member_of(fmu, member)).unwrap();
+        std::fs::write(&lib, fmu_member(fmu, member)).unwrap();
         out.push((plat, lib));
     }
     out
-}
-
-fn member_of(fmu: &Path, name: &str) -> Vec<u8> {
-    let mut z = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
-    let mut f = z
-        .by_name(name)
-        .unwrap_or_else(|_| panic!("{} has no {name}", fmu.display()));
-    let mut bytes = Vec::new();
-    f.read_to_end(&mut bytes).unwrap();
-    bytes
 }
 
 fn binaries(fmu: &Path) -> Vec<(String, Option<u32>, Vec<u8>)> {
@@ -106,7 +96,7 @@ fn each_platform_gets_its_folder_tuple_and_library_name() {
         .unwrap()
         .ends_with("aarch64-linux/ClogContact.fmu"));
     // the documentation page names the platforms of its own FMU
-    let page = String::from_utf8(member_of(
+    let page = String::from_utf8(fmu_member(
         done.fmi2.as_ref().unwrap(),
         "documentation/index.html",
     ))
@@ -118,7 +108,7 @@ fn each_platform_gets_its_folder_tuple_and_library_name() {
         !page.contains("aarch64"),
         "the FMI 2.0 FMU carries no ARM binary"
     );
-    let page3 = String::from_utf8(member_of(
+    let page3 = String::from_utf8(fmu_member(
         done.fmi3.as_ref().unwrap(),
         "documentation/index.html",
     ))
@@ -285,4 +275,29 @@ fn both_mac_builds_become_one_universal_darwin64_library() {
         e.contains("does not export 1 of") && e.contains(names[0]),
         "{e}"
     );
+}
+
+/// A platform dropped from one packaging to the next takes its FMUs with it: no FMU of an
+/// earlier build stays beside the new ones.
+#[test]
+fn the_fmus_of_a_dropped_platform_are_removed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let libs = real_libraries(tmp.path());
+    let clog = entry::<ClogContact>();
+    let out = tmp.path().join("out");
+    let all = package_platforms(&clog, &libs, &out).unwrap();
+    let arm = all.fmi2_aarch64.unwrap();
+    assert!(arm.exists());
+    let linux_only = package_platforms(&clog, &libs[..1], &out).unwrap();
+    assert!(linux_only.fmi2_aarch64.is_none());
+    assert!(
+        !arm.exists(),
+        "{} was left from the earlier build",
+        arm.display()
+    );
+    // aarch64 alone: no FMI 2.0 FMU for x86_64 hosts any more
+    let arm_only = package_platforms(&clog, &libs[2..], &out).unwrap();
+    assert!(arm_only.fmi2.is_none());
+    assert!(!out.join("ClogContact.fmu").exists());
+    assert!(out.join("fmi3/ClogContact.fmu").exists() && arm.exists());
 }
