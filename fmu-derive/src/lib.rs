@@ -1,5 +1,6 @@
-//! `#[derive(Parameters)]`: the fields of a struct as FMI variables of `fmu-src`. The
-//! attributes are documented on `fmu_src::params`; what can be checked at compile time is
+//! `#[derive(Parameters)]`: the fields of a struct as the fields of a `fmu-params` block
+//! (which the FMI glue, `fmu-src`, turns into FMU variables). The attributes are documented
+//! on the `fmu_params` crate; what can be checked at compile time is
 //! checked here (every field annotated or skipped, a value reference and a description for
 //! each, value references distinct within the struct, known attribute names, a unit before a
 //! display unit, units only on Reals, literal ranges with min ≤ max, `usize` fields with a
@@ -171,8 +172,32 @@ fn array_of(ty: &Type) -> Option<(&Type, usize)> {
     Some((&a.elem, n.base10_parse().ok()?))
 }
 
+/// The path of the crate that holds `Parameters`, `Block` and `Field`: `fmu-params` when the
+/// deriving crate depends on it (physics crates), else `fmu-src`'s re-export of it (models
+/// that depend on the glue alone).
+fn params_crate() -> Tokens {
+    use proc_macro_crate::{crate_name, FoundCrate};
+    let named = |n: &str| {
+        let id = syn::Ident::new(n, Span::call_site());
+        quote!(::#id)
+    };
+    match crate_name("fmu-params") {
+        Ok(FoundCrate::Name(n)) => named(&n),
+        // the crate's own doctests and tests reach it by name
+        Ok(FoundCrate::Itself) => quote!(::fmu_params),
+        Err(_) => match crate_name("fmu-src") {
+            Ok(FoundCrate::Name(n)) => {
+                let p = named(&n);
+                quote!(#p::params)
+            }
+            _ => quote!(::fmu_params),
+        },
+    }
+}
+
 fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let ident = &input.ident;
+    let krate = params_crate();
     let Data::Struct(data) = &input.data else {
         return Err(Error::new_spanned(
             ident,
@@ -282,18 +307,18 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             let ty = elem_ty;
             body.push(match len {
                 None => quote_spanned! {f.span()=>
-                    v.extend(<#ty as ::fmu_src::Parameters>::variables(&block.nest(
+                    v.extend(<#ty as #krate::Parameters>::fields(&block.nest(
                         #prefix, #vr, |s: &Self| &s.#fname, |s: &mut Self| &mut s.#fname)));
                 },
                 Some(n) => quote_spanned! {f.span()=>
                     for i in 0..#n {
                         let b = block.nest(
-                            &::fmu_src::element_name(#prefix, i),
+                            &#krate::element_name(#prefix, i),
                             #vr + #stride * i as u32,
                             move |s: &Self| &s.#fname[i],
                             move |s: &mut Self| &mut s.#fname[i],
                         );
-                        v.extend(<#ty as ::fmu_src::Parameters>::variables(&b));
+                        v.extend(<#ty as #krate::Parameters>::fields(&b));
                     }
                 },
             });
@@ -383,10 +408,10 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         let role = a.role.map(|r| r.0).unwrap_or(Role::Fixed);
         let mut chain = Vec::new();
         chain.push(match role {
-            Role::Fixed => quote!(.fixed()),
-            Role::Tunable => quote!(.tunable()),
-            Role::Input => quote!(.input()),
-            Role::Output => quote!(.output()),
+            Role::Fixed => quote!(.role(#krate::Role::Fixed)),
+            Role::Tunable => quote!(.role(#krate::Role::Tunable)),
+            Role::Input => quote!(.role(#krate::Role::Input)),
+            Role::Output => quote!(.role(#krate::Role::Output)),
         });
         match (&a.unit, &a.display) {
             (Some(u), Some(d)) => chain.push(quote!(.units(#u, #d))),
@@ -397,10 +422,10 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             chain.push(quote!(.quantity(#q)));
         }
         if let Some(m) = &a.min {
-            chain.push(quote!(.min(::fmu_src::params::to_f64(#m))));
+            chain.push(quote!(.min(#krate::to_f64(#m))));
         }
         if let Some(m) = &a.max {
-            chain.push(quote!(.max(::fmu_src::params::to_f64(#m))));
+            chain.push(quote!(.max(#krate::to_f64(#m))));
         }
         chain.push(quote!(.describe(#doc)));
         let ctor = match (kind, role == Role::Output) {
@@ -436,7 +461,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 let set = (!output).then(|| quote!(, move |s: &mut Self, x| s.#fname[i] = #write));
                 quote_spanned! {f.span()=>
                     for i in 0..#n {
-                        v.push(block.#ctor(#vr + #stride * i as u32, &::fmu_src::element_name(#name, i),
+                        v.push(block.#ctor(#vr + #stride * i as u32, &#krate::element_name(#name, i),
                             move |s: &Self| #get #set) #(#chain)*);
                     }
                 }
@@ -446,8 +471,8 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let (imp, ty, wh) = input.generics.split_for_impl();
     Ok(quote! {
         #[automatically_derived]
-        impl #imp ::fmu_src::Parameters for #ident #ty #wh {
-            fn variables<M: 'static>(block: &::fmu_src::Block<M, Self>) -> ::std::vec::Vec<::fmu_src::Variable<M>> {
+        impl #imp #krate::Parameters for #ident #ty #wh {
+            fn fields<M: 'static>(block: &#krate::Block<M, Self>) -> ::std::vec::Vec<#krate::Field<M>> {
                 let mut v = ::std::vec::Vec::new();
                 #(#body)*
                 v

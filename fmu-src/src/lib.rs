@@ -90,7 +90,8 @@ pub mod state;
 pub mod variables;
 
 pub use finite::{first_non_finite, first_non_finite_skipping};
-/// `#[derive(Parameters)]`: see [`params`].
+/// `#[derive(Parameters)]` (from `fmu-params`) and, under the same name, the trait that gives
+/// a derived block its FMU variables ([`params::BlockVariables`]).
 pub use fmu_derive::Parameters;
 pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
 pub use model::{
@@ -98,5 +99,5 @@ pub use model::{
     ReferenceExperiment, Status, StepEnd,
 };
 pub use model_description;
-pub use params::{element_name, Block, Parameters};
+pub use params::{element_name, Block, BlockVariables as Parameters, Field, Role};
 pub use variables::{Access, BaseType, Deps, TableCache, TableHandle, Variable, VariableTable};

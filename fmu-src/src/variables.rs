@@ -7,68 +7,7 @@
 use model_description::{Causality, Initial, Variability};
 use std::sync::{Arc, Mutex};
 
-type Get<M, T> = Box<dyn Fn(&M) -> T + Send + Sync>;
-type Set<M, T> = Box<dyn Fn(&mut M, T) + Send + Sync>;
-
-/// How a variable's value is read from and written to the model.
-pub enum Access<M> {
-    Real(Get<M, f64>, Option<Set<M, f64>>),
-    Integer(Get<M, i32>, Option<Set<M, i32>>),
-    Boolean(Get<M, bool>, Option<Set<M, bool>>),
-    String(Get<M, String>, Option<Set<M, String>>),
-}
-
-impl<M> Access<M> {
-    /// The value in `m` as text (a Real in its shortest exact form: two Reals give the
-    /// same text only if they are the same number).
-    pub fn text(&self, m: &M) -> String {
-        match self {
-            Access::Real(g, _) => g(m).to_string(),
-            Access::Integer(g, _) => g(m).to_string(),
-            Access::Boolean(g, _) => g(m).to_string(),
-            Access::String(g, _) => g(m),
-        }
-    }
-}
-
-/// The FMI base type of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BaseType {
-    Real,
-    Integer,
-    Boolean,
-    String,
-}
-
-impl BaseType {
-    pub fn name(self) -> &'static str {
-        match self {
-            BaseType::Real => "Real",
-            BaseType::Integer => "Integer",
-            BaseType::Boolean => "Boolean",
-            BaseType::String => "String",
-        }
-    }
-}
-
-impl<M> Access<M> {
-    pub fn base_type(&self) -> BaseType {
-        match self {
-            Access::Real(..) => BaseType::Real,
-            Access::Integer(..) => BaseType::Integer,
-            Access::Boolean(..) => BaseType::Boolean,
-            Access::String(..) => BaseType::String,
-        }
-    }
-    pub fn is_settable(&self) -> bool {
-        match self {
-            Access::Real(_, s) => s.is_some(),
-            Access::Integer(_, s) => s.is_some(),
-            Access::Boolean(_, s) => s.is_some(),
-            Access::String(_, s) => s.is_some(),
-        }
-    }
-}
+pub use fmu_params::{Access, BaseType};
 
 /// Which knowns an output or calculated variable depends on (ModelStructure).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -107,6 +46,16 @@ pub struct Variable<M> {
 }
 
 impl<M> Variable<M> {
+    /// A variable reached through `access`: continuous if a Real, discrete otherwise.
+    pub fn from_access(vr: u32, name: &str, access: Access<M>) -> Self {
+        let discrete = access.base_type() != BaseType::Real;
+        let mut v = Self::new(vr, name, access);
+        if discrete {
+            v.variability = Variability::Discrete;
+        }
+        v
+    }
+
     fn new(vr: u32, name: &str, access: Access<M>) -> Self {
         Variable {
             vr,

@@ -68,7 +68,7 @@ use std::fmt;
 
 /// One joint's valve, motor and reducer. As an FMU parameter block (value references are
 /// offsets from the block's base; all fixed parameters):
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_params::Parameters)]
 pub struct ActuatorParams {
     /// Spool time constant
     #[fmu(vr = 0, name = "tau_v", unit = "s", display = "ms", min = 1e-6)]

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 // K_v: loop velocity gain (1/s); T_i: integral time (s), 0 = proportional only;
 // feedforward: fraction of the nominal flow gain (1 = nominal); velocity_damping: fraction
 // of kp per (rad/s) × 1 s; encoder_resolution: rad, link-referred, 0 = ideal.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_params::Parameters)]
 pub struct ServoParams {
     /// Position-loop velocity gain
     #[fmu(vr = 0, name = "K_v", tunable, unit = "1/s", min = 0.0, max = 1000.0)]

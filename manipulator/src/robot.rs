@@ -6,7 +6,7 @@ use std::fmt;
 
 /// One joint's stiffness (N·m/rad) and admissible range (rad). As an FMU parameter block
 /// (value references are offsets from the block's base):
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, fmu_params::Parameters)]
 pub struct Joint {
     /// Torsional stiffness at 20 °C
     #[fmu(vr = 0, unit = "N.m/rad", display = "N.m/deg", min = 1.0)]
@@ -104,7 +104,7 @@ pub struct MassElement {
 /// The robot: everything the mechanics need, SI units (lengths m). As an FMU parameter
 /// block: `robot.*` and `joint[i].*` at the value references given (absolute when the
 /// block's base is 0); the masses are a list, which a model's table adds by hand.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_params::Parameters)]
 pub struct Robot {
     /// Gravitational acceleration along −Z
     #[fmu(vr = 20, name = "robot.gravity", unit = "m/s2", min = 0.0, max = 30.0)]

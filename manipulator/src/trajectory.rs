@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 /// The paper's straight line B → C with raised-cosine velocity ramps, and Scenario A's
 /// velocity ripple. As an FMU parameter block (value references absolute when the block's
 /// base is 0):
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_src::Parameters)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, fmu_params::Parameters)]
 pub struct PaperLine {
     /// Scenario A: velocity ripple amplitude A added to the ripple joint, ω + A·sin(2πft)
     #[fmu(
