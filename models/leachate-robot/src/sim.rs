@@ -16,6 +16,17 @@ use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
+mod linearisation;
+mod sampling;
+
+pub use linearisation::{
+    unstable_step_limit, Anchor, ANALYSIS_EVERY, SCHUR_ITERATIONS, UNSTABLE_RATE,
+};
+use linearisation::{LuCache, StoredCache};
+pub use sampling::Ahead;
+use sampling::Sampler;
+pub use sampling::MAX_ERROR_SAMPLES;
+
 pub const NY: usize = crate::plant::NY;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -119,206 +130,6 @@ impl std::fmt::Display for StepError {
         match self {
             StepError::TooLong(m) | StepError::Discard(m) | StepError::Failed(m) => f.write_str(m),
         }
-    }
-}
-
-/// An internal step that ends after the current communication point: the values at
-/// points inside it are interpolated (cubic Hermite from the values and derivatives at
-/// both ends, third order like the method).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Ahead {
-    pub t0: f64,
-    pub y0: Y,
-    pub f0: Y,
-    pub t1: f64,
-    pub y1: Y,
-    pub f1: Y,
-    /// The command at t1 (the next step starts there).
-    pub cmd1: Command,
-}
-
-impl Ahead {
-    /// The state at t in [t0, t1].
-    pub fn at(&self, t: f64) -> Y {
-        hermite(
-            (self.t0, &self.y0, &self.f0),
-            (self.t1, &self.y1, &self.f1),
-            t,
-        )
-    }
-}
-
-/// The cubic Hermite interpolant of a step from (t0, y0, f0) to (t1, y1, f1) at t
-/// (clamped to the step).
-fn hermite(a: (f64, &Y, &Y), b: (f64, &Y, &Y), t: f64) -> Y {
-    let ((t0, y0, f0), (t1, y1, f1)) = (a, b);
-    if t >= t1 {
-        return *y1;
-    }
-    let h = t1 - t0;
-    let s = ((t - t0) / h).clamp(0.0, 1.0);
-    let (s2, s3) = (s * s, s * s * s);
-    y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
-        + f0 * (h * (s3 - 2.0 * s2 + s))
-        + y1 * (3.0 * s2 - 2.0 * s3)
-        + f1 * (h * (s3 - s2))
-}
-
-/// Error samples one doStep may take ([`Config::error_sample_period`]); a longer
-/// doStep is refused before anything changes (about 4 s of compute).
-///
-/// [`Config::error_sample_period`]: crate::config::Config::error_sample_period
-pub const MAX_ERROR_SAMPLES: f64 = 1e7;
-
-/// The error samples of one doStep from t to t1: the instants k·period strictly inside
-/// (t, t1) (the communication points at either end are tracked when they are reached;
-/// a margin of 1e-9 relative keeps an instant that is the host's next time in its last
-/// bits from being taken twice), and the running maximum of |tcp − tcp_ref| over them.
-#[derive(Debug, Clone, Copy)]
-struct Sampler {
-    period: f64,
-    lo: f64,
-    hi: f64,
-    max: Vec3,
-}
-
-impl Sampler {
-    fn new(period: f64, t: f64, t1: f64) -> Option<Sampler> {
-        (period > 0.0).then(|| {
-            let eps = 1e-9 * t1.abs().max(1.0);
-            Sampler {
-                period,
-                lo: t + eps,
-                hi: t1 - eps,
-                max: Vec3::zeros(),
-            }
-        })
-    }
-
-    /// The sample instants in (a, b] inside the window.
-    fn instants(&self, a: f64, b: f64) -> impl Iterator<Item = f64> {
-        let (from, to, hi, period) = (a.max(self.lo), b, self.hi, self.period);
-        let k0 = (from / period).floor();
-        (0u64..)
-            .map(move |i| (k0 + i as f64) * period)
-            .skip_while(move |ts| *ts <= from)
-            .take_while(move |ts| *ts <= to && *ts < hi)
-    }
-
-    /// Samples a step from (t0, y0, f0) to (t1, y1, f1); `f` gives f0 and f1 when the
-    /// step holds a sample (they cost two right-hand sides).
-    fn sample(
-        &mut self,
-        plant: &Plant,
-        held: &Vec5,
-        (t0, y0): (f64, &Y),
-        (t1, y1): (f64, &Y),
-        f: impl FnOnce() -> Result<(Y, Y), String>,
-    ) -> Result<(), String> {
-        let mut it = self.instants(t0, t1).peekable();
-        if it.peek().is_none() {
-            return Ok(());
-        }
-        let (f0, f1) = f()?;
-        for ts in it {
-            let y = hermite((t0, y0, &f0), (t1, y1, &f1), ts);
-            self.max = self.max.sup(&plant.tcp_error(ts, &y, held)?);
-        }
-        Ok(())
-    }
-}
-
-/// The point where the Jacobian was evaluated, and the step limit of the last
-/// eigen-analysis (part of the state, so a restored run takes the same steps).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Anchor {
-    pub y: Y,
-    pub cmd: Command,
-    pub inputs: Inputs,
-    /// The step limit unstable eigenvalues set (s); `None`: no unstable mode.
-    pub step_limit: Option<f64>,
-    /// Jacobians evaluated since the eigen-analysis (0: this anchor's own).
-    pub since_analysis: u32,
-}
-
-/// The eigen-analysis of the Jacobian (a 40×40 Schur decomposition, about ten times
-/// the cost of the Jacobian and its factorisation together) runs on the first Jacobian
-/// after a restart or an input change and on every `ANALYSIS_EVERY`-th after it; in
-/// between, the last step limit holds. A servo loop that turns unstable under fixed
-/// inputs and parameters (only the arm's configuration and pressures move) is found
-/// within that many Jacobians; until then the error control alone limits the step.
-pub const ANALYSIS_EVERY: u32 = 8;
-
-/// The Jacobian and its factorisation, shared between clones (a cache: not part of the
-/// serialised state, rebuilt from the anchor when missing).
-#[derive(Clone, Default)]
-struct LuCache {
-    jac: Option<Arc<Jmat>>,
-    lu: Option<(f64, Arc<Factored>)>,
-}
-
-/// Growth rates below this (1/s) are not treated as unstable (integrators and slow
-/// drifts have eigenvalues at or near zero).
-pub const UNSTABLE_RATE: f64 = 0.05;
-
-/// QR iterations the eigenvalue computation may take (about 30 per eigenvalue of
-/// the 35-state Jacobian).
-pub const SCHUR_ITERATIONS: usize = 1000;
-
-/// The step limit for a Jacobian: 0.5/|λ| for its fastest eigenvalue λ with
-/// Re λ > [`UNSTABLE_RATE`] (an unstable servo loop), none if the linearisation is
-/// stable. Resolving the growing mode keeps the L-stable method from damping it.
-///
-/// The eigenvalues come from a Schur decomposition capped at [`SCHUR_ITERATIONS`]: a
-/// Jacobian the QR iteration cannot reduce (nalgebra's uncapped one would loop for
-/// ever) gives no limit, and the step stays under error control alone.
-pub fn unstable_step_limit(jac: &Jmat) -> f64 {
-    // the dynamics only: the energy integrals' rows and columns are zero
-    let dynamic = jac.fixed_view::<EN, EN>(0, 0).into_owned();
-    let Some(schur) = nalgebra::Schur::try_new(dynamic, f64::EPSILON, SCHUR_ITERATIONS) else {
-        return f64::INFINITY;
-    };
-    let ev = schur.complex_eigenvalues();
-    ev.iter()
-        .filter(|l| l.re > UNSTABLE_RATE && l.norm().is_finite())
-        .map(|l| 0.5 / l.norm())
-        .fold(f64::INFINITY, f64::min)
-}
-
-impl std::fmt::Debug for LuCache {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "LuCache(jacobian: {}, factorised: {})",
-            self.jac.is_some(),
-            self.lu.is_some()
-        )
-    }
-}
-
-impl PartialEq for LuCache {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
-/// The stored energy of the last state it was asked for, keyed by everything
-/// [`Plant::stored`] reads from the simulator (the state, the motor-side command, the
-/// stiffnesses), so that the energy outputs read at one communication point make one forward
-/// pass and mass matrix, not four. A cache: not part of the serialised state or of equality;
-/// emptied when the plant is replaced.
-#[derive(Clone, Default)]
-struct StoredCache(std::cell::Cell<Option<(Y, Vec5, Vec5, Stored)>>);
-
-impl std::fmt::Debug for StoredCache {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "StoredCache(filled: {})", self.0.get().is_some())
-    }
-}
-
-impl PartialEq for StoredCache {
-    fn eq(&self, _: &Self) -> bool {
-        true
     }
 }
 
