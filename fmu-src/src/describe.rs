@@ -1,6 +1,6 @@
 //! `modelDescription.xml`, the GUID and `documentation/index.html`, all generated from
 //! the model's variable table and [`ModelInfo`](crate::ModelInfo).
-use crate::instance::categories;
+use crate::logging::categories;
 use crate::model::FmuModel;
 use crate::variables::{Access, Deps, Variable, VariableTable};
 use model_description::kinds::{initial_rules, needs_start};

@@ -3,14 +3,15 @@
 //! turns one into its status and its message, naming the function as the instance's
 //! standard does (fmi2DoStep or fmi3DoStep, "state StepComplete" or "Step Mode").
 use crate::fmi3::{state_name, Fmi3Fn};
-use crate::instance::{Fmi2Fn, FmiState, Interface, Standard};
+use crate::lifecycle::{FmiState, Interface, Standard};
 use crate::model::{ModelError, Status};
+use crate::ops::Op;
 
 /// The function a refusal is about: one of the core's operations (named per standard), or
 /// a function only FMI 3.0 has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Func {
-    Core(Fmi2Fn),
+    Core(Op),
     Fmi3(Fmi3Fn),
 }
 
@@ -18,13 +19,13 @@ impl Func {
     /// Its C name in `standard`.
     pub fn name(self, standard: Standard) -> &'static str {
         match (self, standard) {
-            (Func::Core(f), Standard::Fmi2) => f.name(),
+            (Func::Core(f), Standard::Fmi2) => f.fmi2_name(),
             (Func::Core(f), Standard::Fmi3) => match Fmi3Fn::of(f) {
                 Some(f3) => f3.name(),
                 // no FMI 3.0 instance reaches the FMI 2.0-only functions
                 None => {
-                    debug_assert!(false, "{} has no FMI 3.0 counterpart", f.name());
-                    f.name()
+                    debug_assert!(false, "{} has no FMI 3.0 counterpart", f.fmi2_name());
+                    f.fmi2_name()
                 }
             },
             (Func::Fmi3(f), _) => f.name(),
@@ -32,8 +33,8 @@ impl Func {
     }
 }
 
-impl From<Fmi2Fn> for Func {
-    fn from(f: Fmi2Fn) -> Func {
+impl From<Op> for Func {
+    fn from(f: Op) -> Func {
         Func::Core(f)
     }
 }
@@ -134,6 +135,15 @@ impl GlueError {
     }
 }
 
+/// The C name in `standard` of the function FMI 2.0 calls `c_name` (other names as they
+/// are).
+pub fn name_in(c_name: &'static str, standard: Standard) -> &'static str {
+    match (standard, Op::by_fmi2_name(c_name)) {
+        (Standard::Fmi3, Some(f)) => Func::from(f).name(standard),
+        _ => c_name,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,7 +151,7 @@ mod tests {
     #[test]
     fn messages_name_the_function_as_the_standard_does() {
         let e = GlueError::IllegalCall {
-            func: Fmi2Fn::DoStep.into(),
+            func: Op::DoStep.into(),
             state: FmiState::EventMode,
         };
         assert_eq!(e.status(), Status::Error);
@@ -153,15 +163,15 @@ mod tests {
             e.message(Standard::Fmi3),
             "fmi3DoStep: Illegal call sequence (not allowed in Event Mode)."
         );
-        let e = GlueError::invalid(Fmi2Fn::GetReal, "unknown value reference 7");
+        let e = GlueError::invalid(Op::GetReal, "unknown value reference 7");
         assert_eq!(
             e.message(Standard::Fmi3),
             "fmi3GetFloat64: unknown value reference 7"
         );
-        let e = GlueError::model(Fmi2Fn::DoStep, ModelError::Discard("too far".into()));
+        let e = GlueError::model(Op::DoStep, ModelError::Discard("too far".into()));
         assert_eq!(e.status(), Status::Discard);
         let e = GlueError::NoStatus {
-            func: Fmi2Fn::GetRealStatus.into(),
+            func: Op::GetRealStatus.into(),
             why: "no value".into(),
         };
         assert_eq!(e.status(), Status::Discard);

@@ -82,9 +82,13 @@ pub mod error;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod finite;
+pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
+pub mod lifecycle;
+pub mod logging;
 pub mod model;
+pub mod ops;
 pub mod params;
 pub mod state;
 pub mod variables;
@@ -93,7 +97,8 @@ pub use finite::{first_non_finite, first_non_finite_skipping};
 /// `#[derive(Parameters)]` (from `fmu-params`) and, under the same name, the trait that gives
 /// a derived block its FMU variables ([`params::BlockVariables`]).
 pub use fmu_derive::Parameters;
-pub use instance::{FmiState, Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
+pub use instance::{Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
+pub use lifecycle::FmiState;
 pub use model::{
     DefaultExperiment, EarlyStep, EventUpdate, FmuModel, Log, ModelError, ModelInfo,
     ReferenceExperiment, Status, StepEnd,

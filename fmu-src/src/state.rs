@@ -10,7 +10,7 @@
 //! The digest proves integrity, not authenticity: anyone can recompute it for a forged
 //! payload. What protects an instance from a forged state is the validation that every
 //! decoded state passes before it replaces anything ([`crate::Instance::check_snapshot`]).
-use crate::instance::{Clock, FmiState};
+use crate::lifecycle::{Clock, FmiState};
 use crate::model::FmuModel;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};

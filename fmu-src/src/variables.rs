@@ -78,7 +78,7 @@ impl<M> Variable<M> {
         }
     }
 
-    /// A Real read by `get`; make it settable with [`Variable::set`].
+    /// A Real read by `get`; make it settable with [`Variable::set_real`].
     pub fn real(vr: u32, name: &str, get: impl Fn(&M) -> f64 + Send + Sync + 'static) -> Self {
         Self::new(vr, name, Access::Real(Box::new(get), None))
     }

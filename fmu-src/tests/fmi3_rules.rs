@@ -6,7 +6,7 @@
 #[path = "common/probe.rs"]
 mod probe;
 
-use fmu_src::instance::Interface;
+use fmu_src::lifecycle::Interface;
 use fmu_src::{describe, FmiState, Instance, Status};
 use probe::*;
 

@@ -3,7 +3,7 @@
 //! integrated by a host loop written here, against the closed-form bounce times; and the
 //! life cycle's refusals, each of which must leave the instance as it was.
 use fmu_src::describe::describe;
-use fmu_src::instance::{FmiState, Interface};
+use fmu_src::lifecycle::{FmiState, Interface};
 use fmu_src::{
     DefaultExperiment, EventUpdate, FmuModel, Instance, Log, ModelError, ModelInfo, Status,
     StepEnd, TableCache, Variable, VariableTable,

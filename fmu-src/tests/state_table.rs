@@ -1,11 +1,12 @@
-//! The glue's one table of allowed states per FMI 2.0 function (`Fmi2Fn::states`) against
+//! The glue's one table of allowed states per FMI 2.0 function (`Op::states`) against
 //! the conformance oracle's, which fmu-check wrote from the standard sharing no code with the
 //! glue: the same answer for every function in every state a synchronous FMU can be in.
 use fmu_check::oracle::{allowed, allowed_me, Func, Ls, MeFunc, MeLs};
-use fmu_src::instance::{Fmi2Fn, FmiState, Interface};
+use fmu_src::lifecycle::{FmiState, Interface};
+use fmu_src::ops::Op;
 
-fn oracle_row(f: Fmi2Fn) -> Func {
-    use Fmi2Fn::*;
+fn oracle_row(f: Op) -> Func {
+    use Op::*;
     match f {
         SetDebugLogging => Func::SetDebugLogging,
         SetupExperiment => Func::SetupExperiment,
@@ -44,8 +45,8 @@ fn oracle_row(f: Fmi2Fn) -> Func {
     }
 }
 
-fn oracle_me_row(f: Fmi2Fn) -> MeFunc {
-    use Fmi2Fn::*;
+fn oracle_me_row(f: Op) -> MeFunc {
+    use Op::*;
     match f {
         SetDebugLogging => MeFunc::SetDebugLogging,
         SetupExperiment => MeFunc::SetupExperiment,
@@ -95,13 +96,13 @@ fn the_glue_and_the_oracle_allow_the_same_model_exchange_calls() {
         (FmiState::Error, MeLs::Error),
         (FmiState::Fatal, MeLs::Fatal),
     ];
-    for &f in Fmi2Fn::ALL {
+    for &f in Op::ALL {
         for (glue, oracle) in states {
             assert_eq!(
-                f.states_in(Interface::ModelExchange) & glue as u16 != 0,
+                f.fmi2_states_in(Interface::ModelExchange) & glue as u16 != 0,
                 allowed_me(oracle_me_row(f), oracle),
                 "{} in {glue:?}",
-                f.name()
+                f.fmi2_name()
             );
         }
     }
@@ -119,17 +120,17 @@ fn the_glue_and_the_oracle_allow_the_same_calls() {
         (FmiState::Fatal, Ls::Fatal),
     ];
     let mut names = std::collections::HashSet::new();
-    for &f in Fmi2Fn::ALL {
+    for &f in Op::ALL {
         assert!(
-            f.name().starts_with("fmi2") && names.insert(f.name()),
+            f.fmi2_name().starts_with("fmi2") && names.insert(f.fmi2_name()),
             "{f:?}"
         );
         for (glue, oracle) in states {
             assert_eq!(
-                f.states() & glue as u16 != 0,
+                f.fmi2_states() & glue as u16 != 0,
                 allowed(oracle_row(f), oracle),
                 "{} in {glue:?}",
-                f.name()
+                f.fmi2_name()
             );
         }
     }

@@ -306,7 +306,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
                 // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
-                unsafe { get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetStatus, k) }
+                unsafe { get_status_unsupported::<$M>(c, $crate::ops::Op::GetStatus, k) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealStatus(
@@ -326,9 +326,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
                 // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
-                unsafe {
-                    get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetIntegerStatus, k)
-                }
+                unsafe { get_status_unsupported::<$M>(c, $crate::ops::Op::GetIntegerStatus, k) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetBooleanStatus(
@@ -348,9 +346,7 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 // SAFETY: the host calls under the FMI 2.0 contract, which the `# Safety` section of
                 // the fmu_src::ffi function called here states; it checks NULLs and counts itself.
-                unsafe {
-                    get_status_unsupported::<$M>(c, $crate::instance::Fmi2Fn::GetStringStatus, k)
-                }
+                unsafe { get_status_unsupported::<$M>(c, $crate::ops::Op::GetStringStatus, k) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {

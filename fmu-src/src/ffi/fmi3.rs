@@ -4,7 +4,7 @@
 use super::*;
 use crate::error::GlueError;
 use crate::fmi3::Fmi3Fn;
-use crate::instance::{FmiState, Interface};
+use crate::lifecycle::{FmiState, Interface};
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -34,10 +34,10 @@ pub type fmi3IntermediateUpdateFn = unsafe extern "C" fn(
 );
 
 /// The model and clock at a step's start, kept when the step runs in pieces.
-pub struct StartCheckpoint(Option<Box<dyn std::any::Any>>, crate::instance::Clock);
+pub struct StartCheckpoint(Option<Box<dyn std::any::Any>>, crate::lifecycle::Clock);
 
 impl StartCheckpoint {
-    fn take_checkpoint(self) -> (Box<dyn std::any::Any>, crate::instance::Clock) {
+    fn take_checkpoint(self) -> (Box<dyn std::any::Any>, crate::lifecycle::Clock) {
         (
             self.0.expect("kept whenever the step runs in pieces"),
             self.1,
@@ -159,7 +159,7 @@ pub unsafe fn instantiate3<M: FmuModel>(
             }
         };
         let env = instanceEnvironment;
-        let sink: crate::instance::LogSink = match logMessage {
+        let sink: crate::logging::LogSink = match logMessage {
             Some(l) => Box::new(move |st: Status, cat: &str, msg: &str| {
                 // SAFETY: the host keeps its logger and environment valid while the instance lives.
                 unsafe { call_logger3(l, env, st, cat, msg) }
@@ -257,7 +257,7 @@ pub unsafe fn enter_initialization_mode3<M: FmuModel>(
 /// `vr` holds `nvr` references when `nvr > 0` and is non-NULL.
 unsafe fn args3<'a, M: FmuModel>(
     inst: &mut Instance<M>,
-    f2: Fmi2Fn,
+    f2: Op,
     vr: *const fmi3ValueReference,
     nvr: usize,
     values_null: bool,
@@ -301,7 +301,7 @@ macro_rules! array_get3 {
             // non-NULL pointers.
             unsafe {
                 guard::<M>(c, Fmi3Fn::$f.name(), |inst| {
-                    let vrs = match args3(inst, Fmi2Fn::$f2, vr, nvr, value.is_null(), n_values) {
+                    let vrs = match args3(inst, Op::$f2, vr, nvr, value.is_null(), n_values) {
                         Ok(v) => v,
                         Err(s) => return s,
                     };
@@ -368,7 +368,7 @@ pub unsafe fn get_output_derivatives3<M: FmuModel>(
         guard::<M>(c, Fmi3Fn::GetOutputDerivatives.name(), |inst| {
             let vrs = match args3(
                 inst,
-                Fmi2Fn::GetRealOutputDerivatives,
+                Op::GetRealOutputDerivatives,
                 vr,
                 nvr,
                 value.is_null(),
@@ -410,7 +410,7 @@ pub unsafe fn get_string_3<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi3GetString", |inst| {
-            let vrs = match args3(inst, Fmi2Fn::GetString, vr, nvr, value.is_null(), n_values) {
+            let vrs = match args3(inst, Op::GetString, vr, nvr, value.is_null(), n_values) {
                 Ok(v) => v,
                 Err(s) => return s,
             };
@@ -441,7 +441,7 @@ macro_rules! array_set3 {
             // non-NULL pointers.
             unsafe {
                 guard::<M>(c, Fmi3Fn::$f.name(), |inst| {
-                    let vrs = match args3(inst, Fmi2Fn::$f2, vr, nvr, value.is_null(), n_values) {
+                    let vrs = match args3(inst, Op::$f2, vr, nvr, value.is_null(), n_values) {
                         Ok(v) => v,
                         Err(s) => return s,
                     };
@@ -499,13 +499,13 @@ pub unsafe fn set_string_3<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi3SetString", |inst| {
-            let vrs = match args3(inst, Fmi2Fn::SetString, vr, nvr, value.is_null(), n_values) {
+            let vrs = match args3(inst, Op::SetString, vr, nvr, value.is_null(), n_values) {
                 Ok(v) => v,
                 Err(s) => return s,
             };
             match read_host_strings(value, n_values) {
                 Ok(vals) => inst.set_string3(vrs, &vals),
-                Err(why) => inst.report(GlueError::invalid(Fmi2Fn::SetString, why)),
+                Err(why) => inst.report(GlueError::invalid(Op::SetString, why)),
             }
         })
     }

@@ -8,11 +8,11 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2GetFMUstate", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::GetFmuState) {
+            if let Err(s) = inst.allowed(Op::GetFmuState) {
                 return s;
             }
             if state.is_null() {
-                return inst.report(GlueError::invalid(Fmi2Fn::GetFmuState, "FMUstate is NULL"));
+                return inst.report(GlueError::invalid(Op::GetFmuState, "FMUstate is NULL"));
             }
             let snap = inst.snapshot();
             if (*state).is_null() {
@@ -21,7 +21,7 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
                 let existing = &mut *(*state as *mut Snapshot<M>);
                 if existing.tag != inst.tag() {
                     return inst.report(GlueError::invalid(
-                        Fmi2Fn::GetFmuState,
+                        Op::GetFmuState,
                         "*FMUstate is a state of another FMU",
                     ));
                 }
@@ -64,7 +64,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SetFMUstate", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::SetFmuState) {
+            if let Err(s) = inst.allowed(Op::SetFmuState) {
                 return s;
             }
             match borrow_state::<M>(inst, "fmi2SetFMUstate", state) {
@@ -74,7 +74,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
                     match inst.restore(&snap) {
                         Ok(()) => Status::Ok,
                         Err(m) => inst.report(GlueError::invalid(
-                            Fmi2Fn::SetFmuState,
+                            Op::SetFmuState,
                             format!("the state is refused and the instance is unchanged: {m}"),
                         )),
                     }
@@ -93,7 +93,7 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2FreeFMUstate", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::FreeFmuState) {
+            if let Err(s) = inst.allowed(Op::FreeFmuState) {
                 return s;
             }
             if state.is_null() || (*state).is_null() {
@@ -119,12 +119,12 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::SerializedFmuStateSize) {
+            if let Err(s) = inst.allowed(Op::SerializedFmuStateSize) {
                 return s;
             }
             if size.is_null() {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::SerializedFmuStateSize,
+                    Op::SerializedFmuStateSize,
                     "size is NULL",
                 ));
             }
@@ -137,7 +137,7 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
                     *size = b.len();
                     Status::Ok
                 }
-                Err(m) => inst.report(GlueError::invalid(Fmi2Fn::SerializedFmuStateSize, m)),
+                Err(m) => inst.report(GlueError::invalid(Op::SerializedFmuStateSize, m)),
             }
         })
     }
@@ -154,7 +154,7 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2SerializeFMUstate", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::SerializeFmuState) {
+            if let Err(s) = inst.allowed(Op::SerializeFmuState) {
                 return s;
             }
             let snap = match borrow_state::<M>(inst, "fmi2SerializeFMUstate", state) {
@@ -163,17 +163,17 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
             };
             let blob = match state::serialize(snap, inst.guid()) {
                 Ok(b) => b,
-                Err(m) => return inst.report(GlueError::invalid(Fmi2Fn::SerializeFmuState, m)),
+                Err(m) => return inst.report(GlueError::invalid(Op::SerializeFmuState, m)),
             };
             if bytes.is_null() {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::SerializeFmuState,
+                    Op::SerializeFmuState,
                     "serializedState is NULL",
                 ));
             }
             if size < blob.len() {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::SerializeFmuState,
+                    Op::SerializeFmuState,
                     format!("buffer of {size} bytes, the state needs {}", blob.len()),
                 ));
             }
@@ -195,29 +195,29 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
     // SAFETY: forwarded contract.
     unsafe {
         guard::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::DeSerializeFmuState) {
+            if let Err(s) = inst.allowed(Op::DeSerializeFmuState) {
                 return s;
             }
             if state.is_null() {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::DeSerializeFmuState,
+                    Op::DeSerializeFmuState,
                     "FMUstate is NULL",
                 ));
             }
             if bytes.is_null() || size == 0 {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::DeSerializeFmuState,
+                    Op::DeSerializeFmuState,
                     "serializedState is NULL or empty",
                 ));
             }
             let blob = std::slice::from_raw_parts(bytes as *const u8, size);
             let snap = match state::deserialize::<M>(blob, inst.guid()) {
                 Ok(s) => s,
-                Err(m) => return inst.report(GlueError::invalid(Fmi2Fn::DeSerializeFmuState, m)),
+                Err(m) => return inst.report(GlueError::invalid(Op::DeSerializeFmuState, m)),
             };
             if let Err(m) = inst.check_snapshot(&snap) {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::DeSerializeFmuState,
+                    Op::DeSerializeFmuState,
                     format!("the state is refused: {m}"),
                 ));
             }

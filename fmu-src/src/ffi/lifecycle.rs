@@ -137,7 +137,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
         guard::<M>(c, "fmi2SetDebugLogging", |inst| {
             match array_args(
                 inst,
-                Fmi2Fn::SetDebugLogging,
+                Op::SetDebugLogging,
                 n,
                 &[("categories", categories.is_null())],
             ) {
@@ -151,7 +151,7 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
                 match opt_str(p) {
                     None => {
                         return inst.report(GlueError::invalid(
-                            Fmi2Fn::SetDebugLogging,
+                            Op::SetDebugLogging,
                             format!("category {i} is NULL"),
                         ))
                     }

@@ -15,10 +15,10 @@
     clippy::missing_safety_doc
 )]
 
-use crate::instance::{
-    name_in, Fmi2Fn, Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES,
-};
+use crate::error::name_in;
+use crate::instance::{Instance, MAX_NAME_BYTES, MAX_RESOURCE_LOCATION_BYTES, MAX_STRING_BYTES};
 use crate::model::{FmuModel, Status};
+use crate::ops::Op;
 use crate::state::{self, Snapshot};
 use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -254,7 +254,7 @@ unsafe fn guard<M: FmuModel>(
 /// Checks state, count and pointers of an array call; `Ok(None)` for a zero count.
 fn array_args<M: FmuModel>(
     inst: &mut Instance<M>,
-    f: Fmi2Fn,
+    f: Op,
     n: usize,
     ptrs: &[(&str, bool)],
 ) -> Result<bool, Status> {

@@ -1,7 +1,7 @@
 //! Model Exchange: the modes, time and states, derivatives, event indicators, nominals.
 use super::*;
 use crate::error::GlueError;
-use crate::instance::Standard;
+use crate::lifecycle::Standard;
 
 fn flag(b: bool) -> fmi2Boolean {
     if b {
@@ -20,12 +20,12 @@ pub unsafe fn new_discrete_states<M: FmuModel>(
     // SAFETY: forwarded contract; the struct is written only when non-NULL.
     unsafe {
         guard::<M>(c, "fmi2NewDiscreteStates", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::NewDiscreteStates) {
+            if let Err(s) = inst.allowed(Op::NewDiscreteStates) {
                 return s;
             }
             if eventInfo.is_null() {
                 return inst.report(GlueError::invalid(
-                    Fmi2Fn::NewDiscreteStates,
+                    Op::NewDiscreteStates,
                     "'eventInfo' is NULL",
                 ));
             }
@@ -58,7 +58,7 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
     // SAFETY: forwarded contract; the flags are written only when non-NULL.
     unsafe {
         guard::<M>(c, "fmi2CompletedIntegratorStep", |inst| {
-            if let Err(s) = inst.allowed(Fmi2Fn::CompletedIntegratorStep) {
+            if let Err(s) = inst.allowed(Op::CompletedIntegratorStep) {
                 return s;
             }
             for (name, null) in [
@@ -67,7 +67,7 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
             ] {
                 if null {
                     return inst.report(GlueError::invalid(
-                        Fmi2Fn::CompletedIntegratorStep,
+                        Op::CompletedIntegratorStep,
                         format!("'{name}' is NULL"),
                     ));
                 }
@@ -105,7 +105,7 @@ pub unsafe fn set_continuous_states<M: FmuModel>(
                 Standard::Fmi2 => "x",
                 Standard::Fmi3 => "continuousStates",
             };
-            match array_args(inst, Fmi2Fn::SetContinuousStates, nx, &[(arg, x.is_null())]) {
+            match array_args(inst, Op::SetContinuousStates, nx, &[(arg, x.is_null())]) {
                 Err(s) => s,
                 Ok(false) => inst.set_continuous_states(&[]),
                 Ok(true) => inst.set_continuous_states(std::slice::from_raw_parts(x, nx)),
@@ -128,13 +128,13 @@ macro_rules! me_getter {
             // SAFETY: forwarded contract; the slice is built only for n > 0 and a non-NULL
             // pointer.
             unsafe {
-                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
+                guard::<M>(c, Op::$f.fmi2_name(), |inst| {
                     // the argument as the instance's standard names it
                     let arg = match inst.standard() {
                         Standard::Fmi2 => $arg,
                         Standard::Fmi3 => $arg3,
                     };
-                    let any = match array_args(inst, Fmi2Fn::$f, n, &[(arg, out.is_null())]) {
+                    let any = match array_args(inst, Op::$f, n, &[(arg, out.is_null())]) {
                         Err(s) => return s,
                         Ok(any) => any,
                     };

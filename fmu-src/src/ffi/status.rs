@@ -15,7 +15,7 @@ pub unsafe fn get_real_status<M: FmuModel>(
             match inst.get_real_status(kind) {
                 Err(s) => s,
                 Ok(_) if value.is_null() => {
-                    inst.report(GlueError::invalid(Fmi2Fn::GetRealStatus, "value is NULL"))
+                    inst.report(GlueError::invalid(Op::GetRealStatus, "value is NULL"))
                 }
                 Ok(v) => {
                     *value = v;
@@ -38,10 +38,9 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
         guard::<M>(c, "fmi2GetBooleanStatus", |inst| {
             match inst.get_boolean_status(kind) {
                 Err(s) => s,
-                Ok(_) if value.is_null() => inst.report(GlueError::invalid(
-                    Fmi2Fn::GetBooleanStatus,
-                    "value is NULL",
-                )),
+                Ok(_) if value.is_null() => {
+                    inst.report(GlueError::invalid(Op::GetBooleanStatus, "value is NULL"))
+                }
                 Ok(v) => {
                     *value = v as fmi2Boolean;
                     Status::Ok
@@ -55,9 +54,13 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
 /// `c` as in [`guard`].
 pub unsafe fn get_status_unsupported<M: FmuModel>(
     c: fmi2Component,
-    f: Fmi2Fn,
+    f: Op,
     kind: fmi2StatusKind,
 ) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { guard::<M>(c, f.name(), |inst| inst.get_status_unsupported(f, kind)) }
+    unsafe {
+        guard::<M>(c, f.fmi2_name(), |inst| {
+            inst.get_status_unsupported(f, kind)
+        })
+    }
 }

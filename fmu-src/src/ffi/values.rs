@@ -15,10 +15,10 @@ macro_rules! getter {
         ) -> fmi2Status {
             // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
             unsafe {
-                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
+                guard::<M>(c, Op::$f.fmi2_name(), |inst| {
                     match array_args(
                         inst,
-                        Fmi2Fn::$f,
+                        Op::$f,
                         nvr,
                         &[("vr", vr.is_null()), ("value", value.is_null())],
                     ) {
@@ -75,7 +75,7 @@ pub unsafe fn get_string<M: FmuModel>(
         guard::<M>(c, "fmi2GetString", |inst| {
             match array_args(
                 inst,
-                Fmi2Fn::GetString,
+                Op::GetString,
                 nvr,
                 &[("vr", vr.is_null()), ("value", value.is_null())],
             ) {
@@ -106,10 +106,10 @@ macro_rules! setter {
         ) -> fmi2Status {
             // SAFETY: forwarded contract; slices are built only for nvr > 0 and non-NULL pointers.
             unsafe {
-                guard::<M>(c, Fmi2Fn::$f.name(), |inst| {
+                guard::<M>(c, Op::$f.fmi2_name(), |inst| {
                     match array_args(
                         inst,
-                        Fmi2Fn::$f,
+                        Op::$f,
                         nvr,
                         &[("vr", vr.is_null()), ("value", value.is_null())],
                     ) {
@@ -158,7 +158,7 @@ pub unsafe fn set_string<M: FmuModel>(
         guard::<M>(c, "fmi2SetString", |inst| {
             match array_args(
                 inst,
-                Fmi2Fn::SetString,
+                Op::SetString,
                 nvr,
                 &[("vr", vr.is_null()), ("value", value.is_null())],
             ) {
@@ -169,7 +169,7 @@ pub unsafe fn set_string<M: FmuModel>(
             let vrs = std::slice::from_raw_parts(vr, nvr);
             match read_host_strings(value, nvr) {
                 Ok(vals) => inst.set_string(vrs, &vals),
-                Err(why) => inst.report(GlueError::invalid(Fmi2Fn::SetString, why)),
+                Err(why) => inst.report(GlueError::invalid(Op::SetString, why)),
             }
         })
     }
@@ -177,13 +177,9 @@ pub unsafe fn set_string<M: FmuModel>(
 
 /// # Safety
 /// `c` as in [`guard`].
-pub unsafe fn unsupported<M: FmuModel>(
-    c: fmi2Component,
-    f: Fmi2Fn,
-    why: &'static str,
-) -> fmi2Status {
+pub unsafe fn unsupported<M: FmuModel>(c: fmi2Component, f: Op, why: &'static str) -> fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { guard::<M>(c, f.name(), |inst| inst.unsupported(f, why)) }
+    unsafe { guard::<M>(c, f.fmi2_name(), |inst| inst.unsupported(f, why)) }
 }
 
 /// The `vr` and `order` arrays of fmi2Set/GetReal…Derivatives, checked as every array
@@ -193,7 +189,7 @@ pub unsafe fn unsupported<M: FmuModel>(
 /// FMI 2.0 contract: `vr` and `order` hold `n` elements when `n` > 0.
 unsafe fn derivative_args<'a, M: FmuModel>(
     inst: &mut Instance<M>,
-    f: Fmi2Fn,
+    f: Op,
     n: usize,
     vr: *const fmi2ValueReference,
     order: *const fmi2Integer,
@@ -226,11 +222,11 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    const F: Fmi2Fn = Fmi2Fn::SetRealInputDerivatives;
+    const F: Op = Op::SetRealInputDerivatives;
     // SAFETY: forwarded contract; the values are read only for a non-zero count and
     // non-NULL pointers (derivative_args).
     unsafe {
-        guard::<M>(c, F.name(), |inst| {
+        guard::<M>(c, F.fmi2_name(), |inst| {
             match derivative_args(inst, F, n, vr, order, value.is_null()) {
                 Err(s) => s,
                 Ok((v, o)) => {
@@ -255,11 +251,11 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    const F: Fmi2Fn = Fmi2Fn::GetRealOutputDerivatives;
+    const F: Op = Op::GetRealOutputDerivatives;
     // SAFETY: forwarded contract; the values are written only for a non-zero count and
     // non-NULL pointers (derivative_args).
     unsafe {
-        guard::<M>(c, F.name(), |inst| {
+        guard::<M>(c, F.fmi2_name(), |inst| {
             match derivative_args(inst, F, n, vr, order, value.is_null()) {
                 Err(s) => s,
                 Ok((v, o)) => {
@@ -292,7 +288,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
         guard::<M>(c, F, |inst| {
             if !inst.provides_directional_derivative() {
                 return inst.unsupported(
-                    Fmi2Fn::GetDirectionalDerivative,
+                    Op::GetDirectionalDerivative,
                     &format!(
                         "providesDirectionalDerivative=\"false\" for this model in {}",
                         inst.interface().name()
@@ -301,7 +297,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
             }
             let unk = match array_args(
                 inst,
-                Fmi2Fn::GetDirectionalDerivative,
+                Op::GetDirectionalDerivative,
                 nu,
                 &[
                     ("vUnknown_ref", unknowns.is_null()),
@@ -314,7 +310,7 @@ pub unsafe fn get_directional_derivative<M: FmuModel>(
             };
             let (kn, dk): (&[u32], &[f64]) = match array_args(
                 inst,
-                Fmi2Fn::GetDirectionalDerivative,
+                Op::GetDirectionalDerivative,
                 nk,
                 &[
                     ("vKnown_ref", knowns.is_null()),
