@@ -3,8 +3,9 @@
 //! its table of allowed states and its names in every message ([`crate::fmi3`]).
 use super::*;
 use crate::error::GlueError;
-use crate::fmi3::Fmi3Fn;
+use crate::fmi3::{Fmi3Fn, IntermediateCall, IntermediateUpdate};
 use crate::lifecycle::{FmiState, Interface};
+use std::rc::Rc;
 
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
@@ -33,34 +34,14 @@ pub type fmi3IntermediateUpdateFn = unsafe extern "C" fn(
     *mut f64,
 );
 
-/// The model and clock at a step's start, kept when the step runs in pieces.
-pub struct StartCheckpoint(Option<Box<dyn std::any::Any>>, crate::lifecycle::Clock);
-
-impl StartCheckpoint {
-    fn take_checkpoint(self) -> (Box<dyn std::any::Any>, crate::lifecycle::Clock) {
-        (
-            self.0.expect("kept whenever the step runs in pieces"),
-            self.1,
-        )
-    }
-}
 pub type fmi3IntermediateUpdateCallback = Option<fmi3IntermediateUpdateFn>;
-
-/// The host's intermediate-update callback and its environment, kept by the instance and
-/// called only by [`do_step3`], with no borrow of the instance alive (the host calls the
-/// instance back from inside it).
-#[derive(Clone, Copy)]
-pub struct IntermediateHook {
-    callback: fmi3IntermediateUpdateFn,
-    env: fmi3InstanceEnvironment,
-}
 
 /// The Co-Simulation arguments of fmi3InstantiateCoSimulation, read and checked by
 /// [`instantiate_cs3`] before the instance exists.
 pub struct CsArguments {
     event_mode_used: bool,
     early_return_allowed: bool,
-    hook: Option<IntermediateHook>,
+    hook: Option<IntermediateUpdate>,
     required: Vec<u32>,
 }
 
@@ -770,17 +751,8 @@ pub unsafe fn get_number3<M: FmuModel>(c: fmi3Instance, f: Fmi3Fn, n: *mut usize
 }
 
 /// # Safety
-/// FMI 3.0 contract: the output flags and the time point to writable values; the
-/// intermediate-update callback given at instantiation, if any, is callable.
-///
-/// With early return allowed, the model may stop at an event inside the step
-/// ([`FmuModel::do_step_early`]). With an intermediate-update callback (and a model that
-/// provides it), the step runs from one of the model's internal steps to the next
-/// ([`FmuModel::next_intermediate_point`]) and calls the host back after each, the last too, in
-/// Intermediate Update Mode, with no borrow of the instance alive: the host calls
-/// fmi3GetFloat64 and fmi3SetFloat64 on this instance from inside the callback. An early
-/// return the host asks for there stops the step at the time it asks (before the last
-/// intermediate point: the last piece is taken again, from its start, to that time).
+/// FMI 3.0 fmi3DoStep contract: `c` is NULL or a live instance; the four output pointers
+/// are NULL (refused) or writable.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn do_step3<M: FmuModel>(
     c: fmi3Instance,
@@ -793,205 +765,78 @@ pub unsafe fn do_step3<M: FmuModel>(
     lastSuccessfulTime: *mut f64,
 ) -> fmi3Status {
     const NAME: &str = "fmi3DoStep";
-    let h = communicationStepSize;
-    // what the sub-steps need to know, from the checks
-    let mut plan = None;
-    let mut sets_inputs = false;
-    // SAFETY: forwarded contract; every pointer is checked before it is written, and each
-    // `guard` borrows the instance only for its own closure.
-    unsafe {
-        let s = guard::<M>(c, NAME, |inst| {
-            if let Err(s) = inst.allowed3(Fmi3Fn::DoStep) {
-                return s;
-            }
-            for (name, null) in [
-                ("eventHandlingNeeded", eventHandlingNeeded.is_null()),
-                ("terminateSimulation", terminateSimulation.is_null()),
-                ("earlyReturn", earlyReturn.is_null()),
-                ("lastSuccessfulTime", lastSuccessfulTime.is_null()),
-            ] {
-                if null {
-                    return inst.report(GlueError::invalid(
-                        crate::fmi3::Fmi3Fn::DoStep,
-                        format!("'{name}' is NULL"),
-                    ));
+    let nulls = [
+        ("eventHandlingNeeded", eventHandlingNeeded.is_null()),
+        ("terminateSimulation", terminateSimulation.is_null()),
+        ("earlyReturn", earlyReturn.is_null()),
+        ("lastSuccessfulTime", lastSuccessfulTime.is_null()),
+    ];
+    let mut step = None;
+    // SAFETY: forwarded contract; each `guard` borrows the instance only for its own
+    // closure, so the host's callback, called between them, may call the instance.
+    let s = unsafe {
+        guard::<M>(c, NAME, |inst| {
+            match inst.begin_step3(currentCommunicationPoint, communicationStepSize, &nulls) {
+                Ok(d) => {
+                    step = Some(d);
+                    Status::Ok
                 }
+                Err(s) => s,
             }
-            if let Err(s) = inst.check_step(currentCommunicationPoint, h) {
-                return s;
-            }
-            let checkpoint = inst.intermediate_hook.map(|_| inst.sub_checkpoint().0);
-            // whether the host may set anything in the callbacks (an input registered)
-            sets_inputs = inst.intermediate_vrs.iter().any(|vr| {
-                inst.table
-                    .get(*vr)
-                    .is_some_and(|v| v.causality == model_description::Causality::Input)
-            });
-            plan = Some((
-                (inst.clock(), StartCheckpoint(checkpoint, inst.clock())),
-                inst.intermediate_hook,
-                inst.early_return_allowed,
-                inst.terminate_requested,
-            ));
-            Status::Ok
-        });
-        let Some((start, hook, may_return_early, was_ending)) = plan else {
-            return s;
+        })
+    };
+    let Some(mut d) = step else {
+        return s;
+    };
+    loop {
+        let mut due = None;
+        // SAFETY: as above.
+        let s = unsafe {
+            guard::<M>(c, NAME, |inst| {
+                let (s, call) = inst.step_piece(&mut d);
+                due = call;
+                s
+            })
         };
-        // the step's end: the whole step, or the time the host asked to return at
-        let mut t_end = start.0.time + h;
-        let mut landing = None;
-        let mut worst = Status::Ok;
-        let mut early = false;
-        loop {
-            // one piece: to the model's next intermediate point, or to the step's end
-            let mut pause = None;
-            let mut back = None;
-            let s = guard::<M>(c, NAME, |inst| {
-                let t = inst.time();
-                let mut piece = t_end - t;
-                if hook.is_some() {
-                    let p = inst.model().next_intermediate_point(t, t_end);
-                    if p.is_finite() && p > t && p < t_end - inst.clock().tolerance(h) {
-                        piece = p - t;
-                    }
-                    if may_return_early {
-                        back = Some(inst.sub_checkpoint());
-                    }
-                }
-                let (st, stopped) = inst.advance(piece, inst.returns_early());
-                if st > Status::Warning {
-                    return st;
-                }
-                if stopped.is_some() {
-                    // the model stopped at an event: the step ends where the model is
-                    early = true;
-                    landing = None;
-                } else if inst.terminate_requested && !was_ending {
-                    // the model ended the run in this piece: the step ends here
-                    early = true;
-                    landing = None;
-                } else if hook.is_some() {
-                    // after every piece, the last too: the host may still ask for an earlier end
-                    let t_now = inst.time();
-                    inst.intermediate_access = (true, sets_inputs);
-                    inst.state = FmiState::StepInProgress;
-                    pause = Some((t_now, sets_inputs));
-                }
-                st
-            });
-            worst = worst.max(Status::from_c(s));
-            if worst > Status::Warning {
-                break;
-            }
-            let Some((t_now, set)) = pause else {
-                break;
-            };
-            let Some(hook) = hook else { break };
-            // the host writes its booleans as C bytes: read as bytes, never as a Rust bool
-            let (mut requested, mut at) = (0u8, t_now);
-            // the host's code, with no borrow of the instance alive
-            (hook.callback)(
-                hook.env,
-                t_now,
-                set,
-                true,
-                true,
-                may_return_early,
-                &mut requested,
-                &mut at,
-            );
-            let mut stop = false;
-            let s = guard::<M>(c, NAME, |inst| {
-                match inst.state() {
-                    FmiState::StepInProgress => {}
-                    // a panic in a call the host made from the callback
-                    FmiState::Fatal => return Status::Fatal,
-                    _ => {
-                        return inst.fail(
-                            Status::Error,
-                            &format!("{NAME}: the instance failed during the intermediate update at {t_now} s"),
-                        )
-                    }
-                }
-                inst.state = FmiState::StepComplete;
-                inst.intermediate_access = (false, false);
-                if !(requested != 0 && may_return_early) {
-                    stop = inst.reached(t_end, h);
-                    return Status::Ok;
-                }
-                early = true;
-                if !at.is_finite() || at > t_now {
-                    // later than here: compute up to it (no later than the step's end)
-                    if at.is_finite() && at < t_end {
-                        t_end = at;
-                        landing = Some(at);
-                    }
-                    stop = inst.reached(t_end, h);
-                    return Status::Ok;
-                }
-                stop = true;
-                let tol = inst.clock().tolerance(h);
-                if at >= t_now - tol {
-                    landing = Some(t_now);
-                    return Status::Ok;
-                }
-                // before here: take the last piece again, from its start to that time, the
-                // inputs the host set last kept
-                if let Some(b) = back.take() {
-                    inst.sub_restore(b, true);
-                }
-                let t = inst.time();
-                if at > t + tol {
-                    landing = None;
-                    let (st, stopped) = inst.advance(at - t, inst.returns_early());
-                    if st <= Status::Warning && stopped.is_none() && !inst.terminate_requested {
-                        landing = Some(at);
-                    }
-                    return st;
-                }
-                landing = Some(t);
-                if at < t - tol {
-                    let msg = format!(
-                        "{NAME}: earlyReturnTime {at} s lies before the intermediate update at {t} s, which the host accepted: the step returns there"
-                    );
-                    inst.log(Status::Warning, "logStatusWarning", &msg);
-                    return Status::Warning;
-                }
-                Status::Ok
-            });
-            worst = worst.max(Status::from_c(s));
-            if worst > Status::Warning || stop {
-                break;
-            }
+        if !d.note(Status::from_c(s)) {
+            break;
         }
-        let s = guard::<M>(c, NAME, |inst| {
-            if worst > Status::Warning {
-                // a failed piece after others: the whole step goes back (a discarded step
-                // leaves the FMU as it was before the call)
-                if hook.is_some() && inst.state() != FmiState::Fatal {
-                    inst.sub_restore(start.1.take_checkpoint(), false);
-                }
-                *eventHandlingNeeded = false;
-                *earlyReturn = false;
-                *terminateSimulation = inst.terminate_requested;
-                *lastSuccessfulTime = inst.time();
-                return Status::Ok;
-            }
-            let tol = inst.clock().tolerance(h);
-            if inst.reached(start.0.time + h, h) {
-                inst.land_step(start.0, h);
-            } else if let Some(t) = landing.filter(|t| (inst.time() - t).abs() <= tol) {
-                inst.land_at(t);
-            }
-            *eventHandlingNeeded = early && inst.event_mode_used() && inst.model().event_pending();
-            *earlyReturn = early && may_return_early && !inst.reached(start.0.time + h, h);
-            *terminateSimulation = inst.terminate_requested;
-            *lastSuccessfulTime = inst.time();
-            Status::Ok
-        });
-        worst.max(Status::from_c(s)) as fmi3Status
+        let Some((hook, call)) = due else { break };
+        // the host's code, with no borrow of the instance alive
+        let (requested, at) = hook(call);
+        let mut over = false;
+        // SAFETY: as above.
+        let s = unsafe {
+            guard::<M>(c, NAME, |inst| {
+                let (s, stop) = inst.after_callback(&mut d, requested, at);
+                over = stop;
+                s
+            })
+        };
+        if !d.note(Status::from_c(s)) || over {
+            break;
+        }
     }
+    let worst = d.worst();
+    let mut outcome = None;
+    // SAFETY: as above.
+    let s = unsafe {
+        guard::<M>(c, NAME, |inst| {
+            outcome = Some(inst.finish_step3(d));
+            Status::Ok
+        })
+    };
+    if let Some(o) = outcome {
+        // SAFETY: each pointer was checked non-NULL by begin_step3 (the step would not
+        // have begun otherwise) and is writable by the contract.
+        unsafe {
+            *eventHandlingNeeded = o.event_handling_needed;
+            *earlyReturn = o.early_return;
+            *terminateSimulation = o.terminate_simulation;
+            *lastSuccessfulTime = o.last_successful_time;
+        }
+    }
+    worst.max(Status::from_c(s)) as fmi3Status
 }
 
 /// # Safety
@@ -1046,9 +891,27 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
     let cs = CsArguments {
         event_mode_used: eventModeUsed,
         early_return_allowed: earlyReturnAllowed,
-        hook: intermediateUpdate.map(|callback| IntermediateHook {
-            callback,
-            env: instanceEnvironment,
+        hook: intermediateUpdate.map(|callback| {
+            let env = instanceEnvironment;
+            Rc::new(move |call: IntermediateCall| {
+                // the host writes its booleans as C bytes: read as bytes, never as a Rust bool
+                let (mut requested, mut at) = (0u8, call.time);
+                // SAFETY: the host keeps its callback and environment valid while the
+                // instance lives; the two results point to locals of this frame.
+                unsafe {
+                    callback(
+                        env,
+                        call.time,
+                        call.may_set_inputs,
+                        true,
+                        true,
+                        call.may_return_early,
+                        &mut requested,
+                        &mut at,
+                    )
+                };
+                (requested != 0, at)
+            }) as IntermediateUpdate
         }),
         required,
     };

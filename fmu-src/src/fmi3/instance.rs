@@ -2,6 +2,7 @@
 //! intermediate update and early return, Event and Step Mode.
 use super::functions::Fmi3Fn;
 use super::layout::{layout, Layout, TIME_VR};
+use super::step::IntermediateUpdate;
 use crate::error::GlueError;
 use crate::model::FmuModel;
 use crate::ops::Op;
@@ -17,7 +18,7 @@ impl<M: FmuModel> Instance<M> {
     pub(crate) fn take_cs_arguments(
         &mut self,
         early_return_allowed: bool,
-        hook: Option<crate::ffi::fmi3::IntermediateHook>,
+        hook: Option<IntermediateUpdate>,
         required: &[u32],
     ) -> Result<(), String> {
         let lay = self.layout3();
@@ -42,9 +43,12 @@ impl<M: FmuModel> Instance<M> {
                 }
             }
         }
-        self.early_return_allowed = early_return_allowed;
-        self.intermediate_hook = hook.filter(|_| M::PROVIDES_INTERMEDIATE_UPDATE);
-        self.intermediate_vrs = scalars;
+        let Some(cs) = self.cs3.as_mut() else {
+            return Err("fmi3InstantiateCoSimulation: not a Co-Simulation instance".into());
+        };
+        cs.early_return_allowed = early_return_allowed;
+        cs.hook = hook.filter(|_| M::PROVIDES_INTERMEDIATE_UPDATE);
+        cs.intermediate_vrs = scalars;
         Ok(())
     }
 

@@ -25,7 +25,9 @@ mod describe;
 mod functions;
 mod instance;
 mod layout;
+mod step;
 
 pub use describe::{describe3, describe3_unsigned, token_with};
 pub use functions::{state_name, Fmi3Fn};
 pub use layout::{layout, Layout, Var3, ARRAY_VR_BASE, TIME_VR};
+pub use step::{Cs3, IntermediateCall, IntermediateUpdate, Step3, StepOutcome};

@@ -7,6 +7,7 @@
 //! loses nothing), and reports through the instance's logger.
 use crate::describe::guid_with;
 use crate::error::{name_in, Func, GlueError};
+use crate::fmi3::Cs3;
 use crate::lifecycle::{Clock, FmiState, Interface, Standard};
 use crate::logging::{categories, LogSink};
 use crate::model::{EarlyStep, EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
@@ -56,22 +57,10 @@ pub struct Instance<M: FmuModel> {
     pub(crate) layout: Option<std::sync::Arc<crate::fmi3::Layout>>,
     /// Co-Simulation or Model Exchange, fixed at instantiation.
     pub(crate) interface: Interface,
-    /// FMI 3.0 Co-Simulation: the host handles events (`eventModeUsed`), so initialisation
-    /// ends in Event Mode and fmi3EnterStepMode leads to Step Mode.
-    event_mode_used: bool,
     /// Model Exchange: time, states or inputs changed since the model last evaluated.
     pub(crate) me_dirty: bool,
-    /// FMI 3.0 Co-Simulation: the host allows early return (`earlyReturnAllowed`).
-    pub(crate) early_return_allowed: bool,
-    /// FMI 3.0 Co-Simulation: the host's intermediate-update callback, if it gave one and
-    /// the model provides intermediate updates.
-    pub(crate) intermediate_hook: Option<crate::ffi::fmi3::IntermediateHook>,
-    /// The variables the host registered for Intermediate Update Mode
-    /// (`requiredIntermediateVariables`), each an intermediate variable of the table.
-    pub(crate) intermediate_vrs: Vec<u32>,
-    /// In Intermediate Update Mode: (`intermediateVariableGetAllowed`,
-    /// `intermediateVariableSetRequested`) of the callback in progress.
-    pub(crate) intermediate_access: (bool, bool),
+    /// FMI 3.0 Co-Simulation's part: event mode, early return, intermediate update.
+    pub(crate) cs3: Option<Cs3>,
 }
 
 /// The outcome of a call: its status (messages already logged).
@@ -147,12 +136,8 @@ impl<M: FmuModel> Instance<M> {
             standard: Standard::Fmi2,
             layout: None,
             interface,
-            event_mode_used: false,
             me_dirty: true,
-            early_return_allowed: false,
-            intermediate_hook: None,
-            intermediate_vrs: Vec::new(),
-            intermediate_access: (false, false),
+            cs3: None,
         })
     }
 
@@ -197,7 +182,9 @@ impl<M: FmuModel> Instance<M> {
         )
         .map_err(|m| m.replace("fmi2Instantiate", func))?;
         i.standard = Standard::Fmi3;
-        i.event_mode_used = event_mode_used && interface == Interface::CoSimulation;
+        if interface == Interface::CoSimulation {
+            i.cs3 = Some(Cs3::new(event_mode_used));
+        }
         i.tag = state::tag_of(&expected);
         i.guid = expected;
         i.layout = Some(std::sync::Arc::new(crate::fmi3::layout(&i.table)));
@@ -509,7 +496,7 @@ impl<M: FmuModel> Instance<M> {
             return self.report(GlueError::invalid(Op::ExitInitializationMode, bad));
         }
         self.state = match self.interface {
-            Interface::CoSimulation if self.event_mode_used => FmiState::EventMode,
+            Interface::CoSimulation if self.event_mode_used() => FmiState::EventMode,
             Interface::CoSimulation => FmiState::StepComplete,
             Interface::ModelExchange => FmiState::EventMode,
         };

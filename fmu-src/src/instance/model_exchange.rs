@@ -30,7 +30,7 @@ impl<M: FmuModel> Instance<M> {
         if let Err(s) = self.allowed(Op::EnterEventMode) {
             return s;
         }
-        if self.interface == Interface::CoSimulation && !self.event_mode_used {
+        if self.interface == Interface::CoSimulation && !self.event_mode_used() {
             return self.report(GlueError::invalid(
                 Op::EnterEventMode,
                 "the importer instantiated this FMU with eventModeUsed = false",

@@ -59,7 +59,7 @@ impl<M: FmuModel> Instance<M> {
                 ))
             }
             FmiState::EventMode
-                if self.interface == Interface::CoSimulation && !self.event_mode_used =>
+                if self.interface == Interface::CoSimulation && !self.event_mode_used() =>
             {
                 return Err(format!(
                     "life-cycle state {:?} is Model Exchange's; this instance is Co-Simulation",
@@ -101,7 +101,7 @@ impl<M: FmuModel> Instance<M> {
         check_clock(&s.clock, s.state, self.interface)?;
         // an event a step stopped at waits for Event Mode: only an instance with Event Mode
         // can go on from it (another could neither step nor enter Event Mode)
-        if s.model.event_pending() && !(cs && self.event_mode_used) {
+        if s.model.event_pending() && !(cs && self.event_mode_used()) {
             return Err(
                 "the state holds an event waiting for Event Mode, and this instance was instantiated without eventModeUsed"
                     .into(),

@@ -68,7 +68,7 @@ impl<M: FmuModel> Instance<M> {
         let mut log = self.new_log();
         let r = if early {
             self.model
-                .do_step_early(t, h, self.event_mode_used, &mut log)
+                .do_step_early(t, h, self.event_mode_used(), &mut log)
                 .and_then(|e| match e.stopped_at {
                     Some(s) if !(s.is_finite() && s >= t && s <= t + h + tol) => {
                         Err(ModelError::Failed(format!(
@@ -154,7 +154,7 @@ impl<M: FmuModel> Instance<M> {
     ) {
         let table = self.table.shared();
         let inputs: Vec<(&Variable<M>, f64)> = if keep_inputs {
-            self.intermediate_vrs
+            self.intermediate_vrs()
                 .iter()
                 .filter_map(|vr| table.get(*vr))
                 .filter(|v| v.causality == Causality::Input)
@@ -196,12 +196,17 @@ impl<M: FmuModel> Instance<M> {
 
     /// The host handles events in Event Mode (FMI 3.0 Co-Simulation `eventModeUsed`).
     pub(crate) fn event_mode_used(&self) -> bool {
-        self.event_mode_used
+        self.cs3.as_ref().is_some_and(|c| c.event_mode_used)
+    }
+
+    /// The variables the host registered for Intermediate Update Mode.
+    pub(crate) fn intermediate_vrs(&self) -> &[u32] {
+        self.cs3.as_ref().map_or(&[], |c| &c.intermediate_vrs)
     }
 
     /// Whether the host asked for early return and the model can stop at events.
     pub(crate) fn returns_early(&self) -> bool {
-        self.early_return_allowed && M::RETURNS_EARLY_AT_EVENTS
+        self.cs3.as_ref().is_some_and(|c| c.early_return_allowed) && M::RETURNS_EARLY_AT_EVENTS
     }
 
     /// fmi2SetRealInputDerivatives: first derivatives of Real inputs, every element checked

@@ -81,8 +81,11 @@ impl<M: FmuModel> Instance<M> {
         if self.state != FmiState::StepInProgress {
             return Ok(());
         }
-        let (get_allowed, set_requested) = self.intermediate_access;
-        if !self.intermediate_vrs.contains(&v.vr) {
+        let (get_allowed, set_requested) = self
+            .cs3
+            .as_ref()
+            .map_or((false, false), |c| c.intermediate_access);
+        if !self.intermediate_vrs().contains(&v.vr) {
             return Err(format!(
                 "'{}' is not one of the requiredIntermediateVariables given at instantiation, so it cannot be {} in Intermediate Update Mode",
                 v.name,
