@@ -77,26 +77,11 @@ impl<M: FmuModel> Instance<M> {
         logging_on: bool,
         sink: LogSink,
     ) -> Result<Self, String> {
-        if name.is_empty() {
-            return Err("fmi2Instantiate: instanceName is empty".into());
-        }
-        if name.len() > MAX_NAME_BYTES {
-            return Err(format!(
-                "fmi2Instantiate: instanceName of {} bytes is longer than the {MAX_NAME_BYTES} bytes accepted",
-                name.len()
-            ));
-        }
-        if let Some(r) = &resource_location {
-            if r.len() > MAX_RESOURCE_LOCATION_BYTES {
-                return Err(format!(
-                    "fmi2Instantiate: fmuResourceLocation of {} bytes is longer than the {MAX_RESOURCE_LOCATION_BYTES} bytes accepted",
-                    r.len()
-                ));
-            }
-        }
+        const FUNC: &str = "fmi2Instantiate";
+        check_names(FUNC, name, resource_location.as_deref())?;
         if !is_cosimulation && !M::MODEL_EXCHANGE {
             return Err(format!(
-                "fmi2Instantiate: {} supports Co-Simulation only (fmuType = fmi2CoSimulation)",
+                "{FUNC}: {} supports Co-Simulation only (fmuType = fmi2CoSimulation)",
                 M::info().model_identifier
             ));
         }
@@ -109,36 +94,16 @@ impl<M: FmuModel> Instance<M> {
         let expected = guid_with::<M>(&table);
         if guid_given != expected {
             return Err(format!(
-                "fmi2Instantiate: GUID {guid_given} does not match this binary's {expected}; the modelDescription.xml is from another build"
+                "{FUNC}: GUID {guid_given} does not match this binary's {expected}; the modelDescription.xml is from another build"
             ));
         }
-        let cats = categories::<M>();
-        Ok(Instance {
-            name: name.to_string(),
-            resource_location,
-            sink,
-            logging_on,
-            // Everything but the call trace, which a host asks for by name (or with logAll).
-            enabled: cats
-                .iter()
-                .map(|c| c.0 != "logCalls" && c.0 != "logAll")
-                .collect(),
-            category_names: cats.iter().map(|c| c.0).collect(),
-            state: FmiState::Instantiated,
-            model: M::new(),
-            clock: Clock::new(),
-            init_dirty: true,
-            terminate_requested: false,
-            string_buffer: Vec::new(),
-            tag: state::tag_of(&expected),
-            guid: expected,
+        Ok(Self::build(
+            (name, resource_location, logging_on, sink),
             table,
-            standard: Standard::Fmi2,
-            layout: None,
+            expected,
+            Standard::Fmi2,
             interface,
-            me_dirty: true,
-            cs3: None,
-        })
+        ))
     }
 
     /// An FMI 3.0 instance: `token` must be this build's instantiation token (the
@@ -156,7 +121,6 @@ impl<M: FmuModel> Instance<M> {
     ) -> Result<Self, String> {
         let table = TableHandle::acquire(M::table_cache(), M::build_table);
         let expected = crate::fmi3::token_with::<M>(&table);
-        let guid2 = guid_with::<M>(&table);
         let func = match interface {
             Interface::CoSimulation => "fmi3InstantiateCoSimulation",
             Interface::ModelExchange => "fmi3InstantiateModelExchange",
@@ -172,23 +136,57 @@ impl<M: FmuModel> Instance<M> {
                 "{func}: instantiationToken {token} does not match this binary's {expected}; the modelDescription.xml is from another build"
             ));
         }
-        let mut i = Self::new(
-            name,
-            &guid2,
-            interface == Interface::CoSimulation,
-            resource_location,
-            logging_on,
-            sink,
-        )
-        .map_err(|m| m.replace("fmi2Instantiate", func))?;
-        i.standard = Standard::Fmi3;
+        check_names(func, name, resource_location.as_deref())?;
+        let mut i = Self::build(
+            (name, resource_location, logging_on, sink),
+            table,
+            expected,
+            Standard::Fmi3,
+            interface,
+        );
         if interface == Interface::CoSimulation {
             i.cs3 = Some(Cs3::new(event_mode_used));
         }
-        i.tag = state::tag_of(&expected);
-        i.guid = expected;
         i.layout = Some(std::sync::Arc::new(crate::fmi3::layout(&i.table)));
         Ok(i)
+    }
+
+    /// The instance, its arguments checked: (name, resource location, logging, sink) from
+    /// the host, `id` the GUID or instantiation token its snapshots are tagged with.
+    fn build(
+        (name, resource_location, logging_on, sink): (&str, Option<String>, bool, LogSink),
+        table: TableHandle<M>,
+        id: String,
+        standard: Standard,
+        interface: Interface,
+    ) -> Self {
+        let cats = categories::<M>();
+        Instance {
+            name: name.to_string(),
+            resource_location,
+            sink,
+            logging_on,
+            // Everything but the call trace, which a host asks for by name (or with logAll).
+            enabled: cats
+                .iter()
+                .map(|c| c.0 != "logCalls" && c.0 != "logAll")
+                .collect(),
+            category_names: cats.iter().map(|c| c.0).collect(),
+            state: FmiState::Instantiated,
+            model: M::new(),
+            clock: Clock::new(),
+            init_dirty: true,
+            terminate_requested: false,
+            string_buffer: Vec::new(),
+            tag: state::tag_of(&id),
+            guid: id,
+            table,
+            standard,
+            layout: None,
+            interface,
+            me_dirty: true,
+            cs3: None,
+        }
     }
 
     /// The standard this instance serves.
@@ -554,4 +552,27 @@ impl<M: FmuModel> Instance<M> {
         let msg = format!("{func}: internal error (panic: {what}); the instance can only be freed");
         self.log(Status::Fatal, "logStatusFatal", &msg);
     }
+}
+
+/// The instance name and resource location a host gives `func`: a name, neither longer
+/// than accepted.
+fn check_names(func: &str, name: &str, resource_location: Option<&str>) -> Result<(), String> {
+    if name.is_empty() {
+        return Err(format!("{func}: instanceName is empty"));
+    }
+    if name.len() > MAX_NAME_BYTES {
+        return Err(format!(
+            "{func}: instanceName of {} bytes is longer than the {MAX_NAME_BYTES} bytes accepted",
+            name.len()
+        ));
+    }
+    if let Some(r) = resource_location {
+        if r.len() > MAX_RESOURCE_LOCATION_BYTES {
+            return Err(format!(
+                "{func}: fmuResourceLocation of {} bytes is longer than the {MAX_RESOURCE_LOCATION_BYTES} bytes accepted",
+                r.len()
+            ));
+        }
+    }
+    Ok(())
 }
