@@ -1,7 +1,7 @@
 //! `export_fmi3!`: the FMI 3.0 symbols of a `cdylib` (Model Exchange and Co-Simulation;
 //! Scheduled Execution is refused at instantiation): a table of one line per function, its
 //! C signature and the generic function of [`crate::ffi::fmi3`] (or, where FMI 3.0's
-//! arguments are FMI 2.0's, of the FMI 2.0 ABI) it calls; `__fmi3_shells!` makes each line a
+//! arguments are FMI 2.0's, of the FMI 2.0 ABI) it calls; [`crate::__fmi_shells!`] makes each line a
 //! `#[no_mangle]` shell.
 /// Exports the FMI 3.0 C API for model type `$M`; [`crate::export_fmu!`] calls it.
 #[doc(hidden)]
@@ -17,7 +17,7 @@ macro_rules! export_fmi3 {
             pub extern "C" fn fmi3GetVersion() -> *const c_char {
                 get_version3()
             }
-            $crate::__fmi3_shells! {
+            $crate::__fmi_shells! {
                 fmi3SetDebugLogging(c: fmi3Instance, on: bool, n: usize, cats: *const fmi3String) -> fmi3Status => set_debug_logging3::<$M>(c, on, n, cats);
                 fmi3InstantiateModelExchange(name: fmi3String, token: fmi3String, res: fmi3String, _visible: bool, logging: bool, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback) -> fmi3Instance => instantiate3::<$M>(name, token, res, logging, env, log, $crate::lifecycle::Interface::ModelExchange, None);
                 fmi3InstantiateCoSimulation(name: fmi3String, token: fmi3String, res: fmi3String, _visible: bool, logging: bool, event_mode_used: bool, early_return_allowed: bool, required: *const fmi3ValueReference, n_required: usize, env: fmi3InstanceEnvironment, log: fmi3LogMessageCallback, intermediate: fmi3IntermediateUpdateCallback) -> fmi3Instance => instantiate_cs3::<$M>(name, token, res, logging, event_mode_used, early_return_allowed, required, n_required, env, log, intermediate);
@@ -98,19 +98,20 @@ macro_rules! export_fmi3 {
     };
 }
 
-/// One `#[no_mangle]` FMI 3.0 shell per entry, `fmi3Name(arguments) -> type => call;`: each
-/// calls an `unsafe fn` of [`crate::ffi`] whose `# Safety` section is the FMI 3.0 contract
-/// the host calls under, and which checks NULLs and counts itself.
+/// One `#[no_mangle]` shell per entry, `fmiName(arguments) -> type => call;` (both standards'
+/// tables use it): each calls an `unsafe fn` of [`crate::ffi`] whose `# Safety` section is
+/// the contract of the standard the host calls under, and which checks NULLs and counts
+/// itself.
 #[doc(hidden)]
 #[macro_export]
-macro_rules! __fmi3_shells {
+macro_rules! __fmi_shells {
     ($($name:ident($($a:ident: $t:ty),* $(,)?) $(-> $r:ty)? => $call:expr;)*) => {
         $(
             #[no_mangle]
             pub unsafe extern "C" fn $name($($a: $t),*) $(-> $r)? {
-                // SAFETY: the host calls under the FMI 3.0 contract, which the `# Safety`
-                // section of the fmu_src::ffi function called here states; it checks NULLs
-                // and counts itself.
+                // SAFETY: the host calls under its standard's contract (FMI 2.0 or 3.0, by
+                // the function's name), which the `# Safety` section of the fmu_src::ffi
+                // function called here states; that function checks NULLs and counts itself.
                 unsafe { $call }
             }
         )*
