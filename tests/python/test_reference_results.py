@@ -94,7 +94,7 @@ def test_the_cross_check_rule_rejects_a_wrong_reference():
 def test_the_robot_reference_agrees_with_the_independent_rk4_solution():
     """The reference is the FMU's own run; the RK4 solution of the same run (explicit, 1e-5 s,
     no code path of the production integrator, models/leachate-robot/tests/reference) says it is
-    within the accuracy the README claims (1 µm)."""
+    within the accuracy the model README claims (1 µm)."""
     ref = read_csv(str(bundle("LeachateRobot") / "LeachateRobot_ref.csv"))
     rk4 = np.loadtxt(ROOT / "models" / "leachate-robot" / "tests" / "reference" / "paper_line.csv",
                      delimiter=",", comments="#")

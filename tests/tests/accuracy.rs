@@ -128,7 +128,7 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
     for (n, c, d) in &table {
         // Known gap: with an unstable servo loop (kv50_j3, kv30_j1) the limit cycle has the
         // reference's amplitude (next test) but not its phase, which follows errors far
-        // below the tolerance (see README "Accuracy"). Every other scenario is held at
+        // below the tolerance (see models/leachate-robot/README.md, "Accuracy"). Every other scenario is held at
         // every step.
         if n.starts_with("kv") {
             continue;
