@@ -5,9 +5,9 @@
 //! outputs from a second fresh instance, an FMU state restored half-way continuing like
 //! the original, and the oracle-checked random FMI 3.0 sequences ([`crate::fuzz3`]).
 //! Limits: binaries for x86_64-linux, Float64 variables with fixed array sizes.
-use crate::check::{run, Finding, Options, Outcome};
-use crate::fuzz3::{sequence3, Fmu3};
+use crate::fuzz3::Fmu3;
 use crate::host3::*;
+use crate::report::{run, Finding, Options};
 use std::path::Path;
 
 fn expect(what: &str, got: Status, i: &Inst3) -> Result<(), String> {
@@ -211,7 +211,7 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
     let mut f = match Fmu3::open(path) {
         Ok(f) => f,
         Err(e) => {
-            findings.push(crate::check::finding("FMI 3.0 FMU loads", Err(e)));
+            findings.push(crate::report::finding("FMI 3.0 FMU loads", Err(e)));
             return (String::new(), String::new());
         }
     };
@@ -275,39 +275,10 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
     if o.sequences > 0 {
         run(findings, "FMI 3.0 random call sequences", || {
             match &o.isolate {
-                Some(exe) => crate::check::fuzz_in_child(exe, path, o),
-                None => fuzz3_here(&f, o),
+                Some(exe) => crate::child::fuzz_in_child(exe, path, o),
+                None => crate::fuzz3::fuzz3_here(&f, o),
             }
         });
     }
     (md.model_name.clone(), md.token.clone())
-}
-
-/// The oracle-checked FMI 3.0 sequences of `o`, spread over the interfaces.
-pub fn fuzz3_here(f: &Fmu3, o: &Options) -> Outcome {
-    let kinds = f.fuzz_kinds();
-    let calls = 40;
-    let mut failures = Vec::new();
-    for seed in o.seed..o.seed + o.sequences {
-        let kind = kinds[(seed % kinds.len() as u64) as usize];
-        if std::env::var_os("FMU_CHECK_CHILD").is_some() {
-            use std::io::Write;
-            println!("SEQ {seed}");
-            let _ = std::io::stdout().flush();
-        }
-        if let Err((step, msg, trace)) = sequence3(f, kind, seed, calls) {
-            failures.push(crate::check::at_seed(seed, step, &msg, &trace));
-            if failures.len() >= 8 {
-                break;
-            }
-        }
-    }
-    if failures.is_empty() {
-        Ok(format!(
-            "{} sequences of {calls} calls over {kinds:?}, every status as FMI 3.0's life cycle predicts",
-            o.sequences
-        ))
-    } else {
-        Err(crate::check::joined(&failures))
-    }
 }

@@ -60,7 +60,7 @@ pub fn run(args: Vec<String>) -> i32 {
     if child {
         // SAFETY: set before any thread is started.
         std::env::set_var("FMU_CHECK_CHILD", "1");
-        return crate::check::fuzz_child(&fmu, &o);
+        return crate::child::fuzz_child(&fmu, &o);
     }
     o.isolate = std::env::current_exe().ok();
     let report = check(&fmu, &o);

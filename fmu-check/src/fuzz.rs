@@ -3,9 +3,9 @@
 //! NaN/Inf/denormal values, steps of every size, calls in every state, state round
 //! trips with corrupted blobs), each status checked against [`crate::oracle`]; a
 //! failing sequence is shrunk to a minimal reproducer.
-use crate::check::{robustness, unexpected_is_robustness};
 use crate::host::*;
 use crate::oracle::{Call, Cfg, Oracle};
+use crate::report::{robustness, unexpected_is_robustness};
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::{null, null_mut};
 
@@ -592,7 +592,7 @@ pub fn shrink(f: &Fmu, seed: u64, calls: usize, first: &Failure) -> Failure {
     }
     // a call is left out only if the rest still fails in the same class (a deviation must
     // not shrink into a robustness finding the same sequence also shows)
-    let robust = |m: &str| m.starts_with(crate::check::ROBUSTNESS);
+    let robust = |m: &str| m.starts_with(crate::report::ROBUSTNESS);
     let same = |r: Result<(), Failure>| {
         r.err()
             .filter(|e| robust(&e.message) == robust(&first.message))

@@ -9,10 +9,10 @@
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
 //! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
 //! name an FMI 2.0 function.
-use crate::check::{robustness, unexpected_is_robustness};
 use crate::fuzz::Rng;
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
+use crate::report::{robustness, unexpected_is_robustness};
 
 /// One configuration of the FMI 3.0 life cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -616,4 +616,33 @@ pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), F
         inst.free_state(s);
     }
     Ok(())
+}
+
+/// The oracle-checked FMI 3.0 sequences of `o`, spread over the interfaces.
+pub fn fuzz3_here(f: &Fmu3, o: &crate::report::Options) -> crate::report::Outcome {
+    let kinds = f.fuzz_kinds();
+    let calls = 40;
+    let mut failures = Vec::new();
+    for seed in o.seed..o.seed + o.sequences {
+        let kind = kinds[(seed % kinds.len() as u64) as usize];
+        if std::env::var_os("FMU_CHECK_CHILD").is_some() {
+            use std::io::Write;
+            println!("SEQ {seed}");
+            let _ = std::io::stdout().flush();
+        }
+        if let Err((step, msg, trace)) = sequence3(f, kind, seed, calls) {
+            failures.push(crate::report::at_seed(seed, step, &msg, &trace));
+            if failures.len() >= 8 {
+                break;
+            }
+        }
+    }
+    if failures.is_empty() {
+        Ok(format!(
+            "{} sequences of {calls} calls over {kinds:?}, every status as FMI 3.0's life cycle predicts",
+            o.sequences
+        ))
+    } else {
+        Err(crate::report::joined(&failures))
+    }
 }

@@ -5,10 +5,10 @@
 //! table in [`crate::oracle::allowed_me`]) and docs/bad-input.md. Where the outcome depends
 //! on the model (a value out of range, an evaluation the model refuses) every documented
 //! outcome is allowed and the one observed is followed.
-use crate::check::{robustness, unexpected_is_robustness};
 use crate::fuzz::Rng;
 use crate::host::*;
 use crate::oracle::{allowed_me, MeFunc, MeLs};
+use crate::report::{robustness, unexpected_is_robustness};
 use std::ptr::{null, null_mut};
 
 /// One configuration of the ME life cycle: state, time, start time.

@@ -135,7 +135,7 @@ impl Description3 {
                             .ok_or_else(|| {
                                 format!(
                                     "{}'{}' has a dimension set by a structural parameter: fmu-check supports only fixed dimensions (start)",
-                                    crate::check::NOT_CHECKED,
+                                    crate::report::NOT_CHECKED,
                                     f.name
                                 )
                             })?;

@@ -17,8 +17,10 @@
 //!   table of allowed calls ([`oracle::allowed3`]); [`check3`] the FMI 3.0 battery;
 //! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
 //!   arguments, state save/restore and serialisation round trips, reset and rerun, two
-//!   interleaved instances, one instance per thread, the fuzzer) and its report, as text
-//!   and JSON. Each finding has a [`check::Class`]: a deviation (a rule broken for correct
+//!   interleaved instances, one instance per thread, the fuzzer); [`child`] runs the
+//!   sequences in a child process;
+//! * [`report`]: the findings and the report, as text and JSON. Each finding has a
+//!   [`report::Class`]: a deviation (a rule broken for correct
 //!   use), a robustness finding (a bad answer to wrong use, which the standard leaves
 //!   open), or not checked. By default the reference lets an instance enter its error state
 //!   after a refusal, as the standard does; `Options::strict` (`--strict`) holds it to this
@@ -29,6 +31,7 @@
 
 pub mod check;
 pub mod check3;
+pub mod child;
 pub mod cli;
 pub mod fuzz;
 pub mod fuzz3;
@@ -36,3 +39,4 @@ pub mod fuzz_me;
 pub mod host;
 pub mod host3;
 pub mod oracle;
+pub mod report;

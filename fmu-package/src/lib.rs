@@ -12,11 +12,13 @@
 #![forbid(unsafe_code)]
 
 pub use fmu_platform::{Interfaces, Platform};
-use fmu_src::describe::{
-    check_initialisation, describe, documentation_html, reference_results, ReferenceResults,
-    LS_REF_DIR,
-};
+mod prepare;
+
+use fmu_src::describe::describe;
 use fmu_src::FmuModel;
+pub use prepare::{
+    check_initialisation, documentation_html, reference_results, ReferenceResults, LS_REF_DIR,
+};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 

@@ -2,9 +2,9 @@
 //! status and a log line. The core builds these; [`crate::instance::Instance::report`]
 //! turns one into its status and its message, naming the function as the instance's
 //! standard does (fmi2DoStep or fmi3DoStep, "state StepComplete" or "Step Mode").
-use crate::fmi3::{state_name, Fmi3Fn};
 use crate::lifecycle::{FmiState, Interface, Standard};
 use crate::model::{ModelError, Status};
+use crate::ops::fmi3::{state_name, Fmi3Fn};
 use crate::ops::Op;
 
 /// The function a refusal is about: one of the core's operations (named per standard), or

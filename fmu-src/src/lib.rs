@@ -13,8 +13,8 @@
 //!   failed, as data; the instance turns it into its status and a message that names the
 //!   function as its standard does;
 //! * [`fmi3`]: FMI 3.0's table of allowed states, its arrays and its `modelDescription.xml`;
-//! * [`describe`]: `modelDescription.xml`, the GUID (the SHA-256 of its XML bytes) and the
-//!   HTML documentation, all from the one table;
+//! * [`describe`]: `modelDescription.xml` and the GUID (the SHA-256 of its XML bytes), from
+//!   the one table;
 //! * [`state`]: FMU state snapshots and their versioned, SHA-256-checked serialisation;
 //!   every restored state is validated like a set before it replaces anything;
 //! * [`ffi`]: the C ABIs of both standards, exported with [`export_fmu!`] from a `cdylib`;
@@ -82,7 +82,6 @@ pub mod error;
 #[allow(unsafe_code)]
 pub mod ffi;
 pub mod finite;
-pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
 pub mod lifecycle;

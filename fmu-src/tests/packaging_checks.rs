@@ -1,4 +1,4 @@
-//! `describe::check_initialisation`, which the packager runs before it writes an FMU:
+//! `fmu_package::check_initialisation`, which the packager runs before it writes an FMU:
 //! a value declared `exact` that initialisation changes, or a model that does not
 //! initialise from its own start values, is a packaging error naming the variable.
 #[path = "common/probe.rs"]
@@ -6,7 +6,8 @@ mod probe;
 #[path = "common/test_model.rs"]
 mod test_model;
 
-use fmu_src::describe::{check_initialisation, describe};
+use fmu_package::check_initialisation;
+use fmu_src::describe::describe;
 use fmu_src::model_description::Initial;
 use fmu_src::{FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable, VariableTable};
 use serde::{Deserialize, Serialize};

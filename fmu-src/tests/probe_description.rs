@@ -5,7 +5,8 @@
 #[path = "common/probe.rs"]
 mod probe;
 
-use fmu_src::describe::{describe, documentation_html, guid};
+use fmu_package::documentation_html;
+use fmu_src::describe::{describe, guid};
 use fmu_src::model_description::units::CATALOGUE;
 use probe::*;
 use sha2::{Digest, Sha256};

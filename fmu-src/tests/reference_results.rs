@@ -1,4 +1,4 @@
-//! `describe::reference_results`, the run the packager records inside an FMU (FMI-LS-REF) and
+//! `fmu_package::reference_results`, the run the packager records inside an FMU (FMI-LS-REF) and
 //! as the FMI cross-check's files: the probe's tank level and feed-through output against the
 //! recurrence its step is (explicit Euler of level' = u/volume, y = gain·u), recorded in fmpy's
 //! order; and the clean errors for experiments that cannot be recorded.
@@ -7,7 +7,8 @@ mod probe;
 #[path = "common/test_model.rs"]
 mod test_model;
 
-use fmu_src::describe::{describe, reference_results};
+use fmu_package::reference_results;
+use fmu_src::describe::describe;
 use fmu_src::{
     FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, StepEnd, TableCache, Variable,
     VariableTable,

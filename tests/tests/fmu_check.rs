@@ -53,8 +53,8 @@ fn clean3(id: &str) {
         ..Options::default()
     };
     let path = integration_tests::root().join(format!("target/fmu/fmi3/{id}.fmu"));
-    assert!(fmu_check::check::is_fmi3(&path));
-    assert!(!fmu_check::check::is_fmi3(&fmu_path(id)));
+    assert!(fmu_check::child::is_fmi3(&path));
+    assert!(!fmu_check::child::is_fmi3(&fmu_path(id)));
     let r = check(&path, &o);
     assert_eq!(r.problems(), 0, "{}", r.text());
     for name in [

@@ -1,7 +1,7 @@
 //! `modelDescription.xml` for FMI 3.0 and its instantiation token, from the one table.
-use super::layout::{layout, TIME_VR};
 use crate::describe::{describe_unsigned, guid_of_text};
 use crate::model::FmuModel;
+use crate::variables::arrays::{layout, TIME_VR};
 use crate::variables::VariableTable;
 use model_description::*;
 use std::collections::BTreeMap;

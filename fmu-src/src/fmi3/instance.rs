@@ -1,16 +1,65 @@
 //! The core's operations with FMI 3.0's arguments: arrays, clocks answered "none",
 //! intermediate update and early return, Event and Step Mode.
-use super::functions::Fmi3Fn;
-use super::layout::{layout, Layout, TIME_VR};
-use super::step::IntermediateUpdate;
 use crate::error::GlueError;
+use crate::instance::cs3::IntermediateUpdate;
 use crate::model::FmuModel;
+use crate::ops::fmi3::Fmi3Fn;
 use crate::ops::Op;
+use crate::variables::arrays::{layout, Layout, TIME_VR};
 
-use crate::instance::Instance;
+use crate::instance::cs3::Cs3;
+use crate::instance::{check_names, Instance};
+use crate::lifecycle::{Interface, Standard};
+use crate::logging::LogSink;
 use crate::model::Status;
+use crate::variables::TableHandle;
 
 impl<M: FmuModel> Instance<M> {
+    /// An FMI 3.0 instance: `token` must be this build's instantiation token (the
+    /// SHA-256 of its FMI 3.0 description); `event_mode_used`: a Co-Simulation host that
+    /// handles events (initialisation ends in Event Mode). `Err` carries the message for
+    /// the host.
+    pub fn new3(
+        name: &str,
+        token: &str,
+        interface: Interface,
+        event_mode_used: bool,
+        resource_location: Option<String>,
+        logging_on: bool,
+        sink: LogSink,
+    ) -> Result<Self, String> {
+        let table = TableHandle::acquire(M::table_cache(), M::build_table);
+        let expected = super::token_with::<M>(&table);
+        let func = match interface {
+            Interface::CoSimulation => "fmi3InstantiateCoSimulation",
+            Interface::ModelExchange => "fmi3InstantiateModelExchange",
+        };
+        if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
+            return Err(format!(
+                "{func}: {} supports Co-Simulation only",
+                M::info().model_identifier
+            ));
+        }
+        if token != expected {
+            return Err(format!(
+                "{func}: instantiationToken {token} does not match this binary's {expected}; the modelDescription.xml is from another build"
+            ));
+        }
+        check_names(func, name, resource_location.as_deref())?;
+        let mut i = Self::build(
+            (name, resource_location, logging_on, sink),
+            table,
+            expected,
+            Standard::Fmi3,
+            interface,
+        );
+        if interface == Interface::CoSimulation {
+            i.cs3 = Some(Cs3::new(event_mode_used));
+        }
+        i.layout = Some(std::sync::Arc::new(layout(&i.table)));
+        Ok(i)
+    }
+
     /// Takes fmi3InstantiateCoSimulation's early-return and intermediate-update arguments:
     /// each of `required` (FMI 3.0 references) must be a variable with
     /// `intermediateUpdate="true"`; `Err` names the first that is not. A callback from a host

@@ -22,12 +22,11 @@
 //! fmi3SetFloat64 are allowed, on the variables the host registered.
 
 mod describe;
-mod functions;
 mod instance;
-mod layout;
 mod step;
 
+pub use crate::instance::cs3::{Cs3, IntermediateCall, IntermediateUpdate};
+pub use crate::ops::fmi3::{state_name, Fmi3Fn};
+pub use crate::variables::arrays::{layout, Layout, Var3, ARRAY_VR_BASE, TIME_VR};
 pub use describe::{describe3, describe3_unsigned, token_with};
-pub use functions::{state_name, Fmi3Fn};
-pub use layout::{layout, Layout, Var3, ARRAY_VR_BASE, TIME_VR};
-pub use step::{Cs3, IntermediateCall, IntermediateUpdate, Step3, StepOutcome};
+pub use step::{Step3, StepOutcome};

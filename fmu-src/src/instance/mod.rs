@@ -7,7 +7,6 @@
 //! loses nothing), and reports through the instance's logger.
 use crate::describe::guid_with;
 use crate::error::{name_in, Func, GlueError};
-use crate::fmi3::Cs3;
 use crate::lifecycle::{Clock, FmiState, Interface, Standard};
 use crate::logging::{categories, LogSink};
 use crate::model::{EarlyStep, EventUpdate, FmuModel, Log, ModelError, Status, StepEnd};
@@ -16,11 +15,14 @@ use crate::state::{self, Snapshot};
 use crate::variables::{Access, BaseType, Deps, TableHandle, Variable, VariableTable};
 use model_description::{Causality, Variability};
 
+pub mod cs3;
 mod derivatives;
 mod model_exchange;
 mod snapshot;
 mod step;
 mod values;
+
+use cs3::Cs3;
 
 use step::first_non_finite_output;
 
@@ -54,7 +56,7 @@ pub struct Instance<M: FmuModel> {
     /// FMI 2.0 or FMI 3.0, fixed at instantiation.
     pub(crate) standard: Standard,
     /// FMI 3.0: the arrays and scalars the host addresses (computed once).
-    pub(crate) layout: Option<std::sync::Arc<crate::fmi3::Layout>>,
+    pub(crate) layout: Option<std::sync::Arc<crate::variables::arrays::Layout>>,
     /// Co-Simulation or Model Exchange, fixed at instantiation.
     pub(crate) interface: Interface,
     /// Model Exchange: time, states or inputs changed since the model last evaluated.
@@ -106,54 +108,9 @@ impl<M: FmuModel> Instance<M> {
         ))
     }
 
-    /// An FMI 3.0 instance: `token` must be this build's instantiation token (the
-    /// SHA-256 of its FMI 3.0 description); `event_mode_used`: a Co-Simulation host that
-    /// handles events (initialisation ends in Event Mode). `Err` carries the message for
-    /// the host.
-    pub fn new3(
-        name: &str,
-        token: &str,
-        interface: Interface,
-        event_mode_used: bool,
-        resource_location: Option<String>,
-        logging_on: bool,
-        sink: LogSink,
-    ) -> Result<Self, String> {
-        let table = TableHandle::acquire(M::table_cache(), M::build_table);
-        let expected = crate::fmi3::token_with::<M>(&table);
-        let func = match interface {
-            Interface::CoSimulation => "fmi3InstantiateCoSimulation",
-            Interface::ModelExchange => "fmi3InstantiateModelExchange",
-        };
-        if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
-            return Err(format!(
-                "{func}: {} supports Co-Simulation only",
-                M::info().model_identifier
-            ));
-        }
-        if token != expected {
-            return Err(format!(
-                "{func}: instantiationToken {token} does not match this binary's {expected}; the modelDescription.xml is from another build"
-            ));
-        }
-        check_names(func, name, resource_location.as_deref())?;
-        let mut i = Self::build(
-            (name, resource_location, logging_on, sink),
-            table,
-            expected,
-            Standard::Fmi3,
-            interface,
-        );
-        if interface == Interface::CoSimulation {
-            i.cs3 = Some(Cs3::new(event_mode_used));
-        }
-        i.layout = Some(std::sync::Arc::new(crate::fmi3::layout(&i.table)));
-        Ok(i)
-    }
-
     /// The instance, its arguments checked: (name, resource location, logging, sink) from
     /// the host, `id` the GUID or instantiation token its snapshots are tagged with.
-    fn build(
+    pub(crate) fn build(
         (name, resource_location, logging_on, sink): (&str, Option<String>, bool, LogSink),
         table: TableHandle<M>,
         id: String,
@@ -308,7 +265,7 @@ impl<M: FmuModel> Instance<M> {
     /// `Err(status)` when `func` is not allowed now ([`Op::fmi2_states_in`]; an FMI 3.0
     /// instance checks FMI 3.0's table for the FMI 3.0 function that reaches it).
     pub fn allowed(&mut self, func: Op) -> Result<(), Res> {
-        let states = match (self.standard, crate::fmi3::Fmi3Fn::of(func)) {
+        let states = match (self.standard, crate::ops::fmi3::Fmi3Fn::of(func)) {
             (Standard::Fmi3, Some(f3)) => f3.states_in(self.interface),
             (Standard::Fmi3, None) => 0,
             (Standard::Fmi2, _) => func.fmi2_states_in(self.interface),
@@ -317,8 +274,8 @@ impl<M: FmuModel> Instance<M> {
     }
 
     /// `Err(status)` when the FMI 3.0 function `func` is not allowed now (FMI 3.0's table,
-    /// [`crate::fmi3::Fmi3Fn::states_in`]).
-    pub fn allowed3(&mut self, func: crate::fmi3::Fmi3Fn) -> Result<(), Res> {
+    /// [`crate::ops::fmi3::Fmi3Fn::states_in`]).
+    pub fn allowed3(&mut self, func: crate::ops::fmi3::Fmi3Fn) -> Result<(), Res> {
         let states = func.states_in(self.interface);
         self.allowed_in(func.into(), states)
     }
@@ -556,7 +513,11 @@ impl<M: FmuModel> Instance<M> {
 
 /// The instance name and resource location a host gives `func`: a name, neither longer
 /// than accepted.
-fn check_names(func: &str, name: &str, resource_location: Option<&str>) -> Result<(), String> {
+pub(crate) fn check_names(
+    func: &str,
+    name: &str,
+    resource_location: Option<&str>,
+) -> Result<(), String> {
     if name.is_empty() {
         return Err(format!("{func}: instanceName is empty"));
     }

@@ -44,7 +44,7 @@ impl<M: FmuModel> Instance<M> {
     /// Step Mode (the table allows it in Event Mode only, which an instance without event
     /// mode never reaches).
     pub fn enter_step_mode(&mut self) -> Res {
-        if let Err(s) = self.allowed3(crate::fmi3::Fmi3Fn::EnterStepMode) {
+        if let Err(s) = self.allowed3(crate::ops::fmi3::Fmi3Fn::EnterStepMode) {
             return s;
         }
         self.state = FmiState::StepComplete;

@@ -50,6 +50,12 @@ pub const DEFAULT_ATOL_SPOOL: f64 = 1e-7;
 /// follows the host's tolerance, so a loose run is not held back by its books.
 pub const DEFAULT_ENERGY_SCALE: f64 = 10.0;
 
+/// The smallest relative tolerance accepted (about 4500 ulps of 1).
+pub const MIN_TOLERANCE: f64 = 1e-12;
+
+/// The largest relative tolerance accepted (also the top of `solver.tolerance`'s range).
+pub const MAX_TOLERANCE: f64 = 0.1;
+
 /// Every parameter, with its FMU variable declared on the field (`#[derive(Parameters)]`:
 /// the doc comment is the description, the value references absolute); the robot, the line,
 /// the actuators and the servos declare theirs where they are defined.
@@ -105,7 +111,7 @@ pub struct Config {
     pub max_step: f64,
     /// Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none
     // (DEFAULT_TOLERANCE)
-    #[fmu(vr = 25, name = "solver.tolerance", tunable, min = 0.0, max = crate::sim::MAX_TOLERANCE)]
+    #[fmu(vr = 25, name = "solver.tolerance", tunable, min = 0.0, max = MAX_TOLERANCE)]
     pub tolerance: f64,
     /// Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)
     #[fmu(

@@ -91,11 +91,7 @@ pub struct Simulator {
 /// doStep never runs unbounded, whatever step size a host sends.
 pub const MAX_STEPS: u64 = 100_000;
 
-/// The smallest relative tolerance accepted (about 4500 ulps of 1).
-pub const MIN_TOLERANCE: f64 = 1e-12;
-
-/// The largest relative tolerance accepted (also the top of `solver.tolerance`'s range).
-pub const MAX_TOLERANCE: f64 = 0.1;
+pub use crate::config::{MAX_TOLERANCE, MIN_TOLERANCE};
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 1.0;

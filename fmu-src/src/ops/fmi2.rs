@@ -2,8 +2,8 @@
 //! in, per interface (FMI 2.0 §4.2.4 for Co-Simulation, §3.2.3 for Model Exchange; `NONE`:
 //! not a function of that interface). The glue's checks (`Instance::allowed`) and the C ABI
 //! read it from here.
+use super::Op;
 use crate::lifecycle::{mask, Interface};
-use crate::ops::Op;
 
 macro_rules! fmi2_functions {
     ($($variant:ident $name:literal $cs:ident $me:ident,)*) => {

@@ -1,6 +1,6 @@
 //! How the model's table appears in FMI 3.0: scalars, and arrays for the families
 //! `name[1]…name[n]`, each with its FMI 3.0 value reference.
-use crate::variables::{Variable, VariableTable};
+use super::{Variable, VariableTable};
 use std::collections::BTreeMap;
 
 pub const TIME_VR: u32 = 0xFFFF_FF00;

@@ -7,6 +7,8 @@
 use model_description::{Causality, Initial, Variability};
 use std::sync::{Arc, Mutex};
 
+pub mod arrays;
+
 pub use fmu_params::{Access, BaseType};
 
 /// Which knowns an output or calculated variable depends on (ModelStructure).

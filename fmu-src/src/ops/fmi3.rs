@@ -1,7 +1,7 @@
 //! FMI 3.0's functions, its one table of the states each is allowed in, the core operation
 //! each reaches, and its names for the core's states.
+use super::Op;
 use crate::lifecycle::{FmiState, Interface};
-use crate::ops::Op;
 
 /// One cell is wider than the standard's lists on purpose: the counts
 /// (fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators; Model Exchange only)

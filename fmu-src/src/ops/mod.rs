@@ -1,6 +1,9 @@
 //! The operations of the core that the life cycle restricts, named by neither standard:
-//! [`crate::fmi2`] gives each its FMI 2.0 name and allowed states, [`crate::fmi3`] the FMI
-//! 3.0 function that reaches it. A leaf: it imports nothing of the crate.
+//! [`fmi2`] gives each its FMI 2.0 name and allowed states, [`fmi3`] the FMI
+//! 3.0 function that reaches it and its table. A leaf but for the life cycle.
+
+pub mod fmi2;
+pub mod fmi3;
 
 macro_rules! operations {
     ($($variant:ident,)*) => {

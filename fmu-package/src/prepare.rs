@@ -1,0 +1,330 @@
+//! What packaging computes by running the model itself, through the glue's safe instance
+//! API (the code the C functions call): the check of what the description promises about
+//! initialisation, the HTML documentation of the variable table, and the reference results
+//! of the default experiment (FMI-LS-REF).
+use fmu_src::model_description::kinds::{initial_rules, needs_start};
+use fmu_src::model_description::*;
+use fmu_src::{Access, FmuModel, Instance};
+
+/// The last warning or error message an instance logged (what a packaging failure quotes).
+#[derive(Clone, Default)]
+struct LastMessage(std::sync::Arc<std::sync::Mutex<String>>);
+
+impl LastMessage {
+    fn last(&self) -> String {
+        self.0.lock().unwrap_or_else(|p| p.into_inner()).clone()
+    }
+}
+
+/// An instance the packaging runs the model in (the glue the C functions call), with the
+/// last message it logged.
+fn packaging_instance<M: FmuModel>(
+    md: &ModelDescription,
+    name: &str,
+) -> Result<(Instance<M>, LastMessage), String> {
+    use fmu_src::Status;
+    let said = LastMessage::default();
+    let sink_said = said.clone();
+    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
+        if st >= Status::Warning {
+            *sink_said.0.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
+        }
+    });
+    let i = Instance::<M>::new(name, &md.guid, true, None, false, sink)?;
+    Ok((i, said))
+}
+
+/// Checks, before an FMU is packaged, what its description promises about
+/// initialisation (the packager runs it; a failure is a packaging error naming the
+/// variable): the model initialises from its own start values over its default
+/// experiment, and every value the description states as `exact` (parameters, exact
+/// outputs and locals) and every input keeps its start value through
+/// fmi2ExitInitializationMode. A value that initialisation computes must be declared
+/// `calculated` (or `approx`), or a host that trusts the start value is misled.
+pub fn check_initialisation<M: FmuModel>(md: &ModelDescription) -> Result<(), String> {
+    use fmu_src::Status;
+    let id = M::info().model_identifier;
+    let (mut i, said) = packaging_instance::<M>(md, "packaging check")?;
+    let (start, stop) = M::info()
+        .default_experiment
+        .map_or((0.0, None), |d| (d.start_time, Some(d.stop_time)));
+    let ok = i.setup_experiment(None, start, stop) == Status::Ok
+        && i.enter_initialization_mode() == Status::Ok
+        && i.exit_initialization_mode() == Status::Ok;
+    if !ok {
+        return Err(format!(
+            "{id} does not initialise from its own start values: {}",
+            said.last()
+        ));
+    }
+    let fresh = M::new();
+    let table = M::build_table();
+    for v in table.iter() {
+        let Some((default_initial, _)) = initial_rules(v.causality, v.variability) else {
+            continue;
+        };
+        let initial = v.initial.or(default_initial);
+        let kept = initial == Some(Initial::Exact) || v.causality == Causality::Input;
+        if !(kept && needs_start(v.causality, initial)) {
+            continue;
+        }
+        let (before, after) = (v.access.text(&fresh), v.access.text(i.model()));
+        if before == after {
+            continue;
+        }
+        let what = if v.causality == Causality::Input {
+            "an input"
+        } else {
+            "declared initial=\"exact\""
+        };
+        return Err(format!(
+            "{id}: '{}' is {what} with start {before}, but initialisation makes it {after}; \
+             declare it calculated (or approx), or leave it unchanged",
+            v.name
+        ));
+    }
+    Ok(())
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// `documentation/index.html`: what the model is, its variables with units, how to use it.
+pub fn documentation_html<M: FmuModel>() -> String {
+    let info = M::info();
+    let fresh = M::new();
+    let mut rows = String::new();
+    for v in M::build_table().iter() {
+        let start = v.access.text(&fresh);
+        let range = match (v.min, v.max) {
+            (None, None) => String::new(),
+            (a, b) => format!(
+                "[{}, {}]",
+                a.map_or("-∞".into(), |x| x.to_string()),
+                b.map_or("∞".into(), |x| x.to_string())
+            ),
+        };
+        rows.push_str(&format!(
+            "<tr><td>{}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            v.vr,
+            esc(&v.name),
+            v.base_type().name(),
+            v.causality.as_str(),
+            v.variability.as_str(),
+            esc(v.unit.unwrap_or("")),
+            esc(v.display_unit.unwrap_or("")),
+            esc(&start),
+            esc(&format!("{range} {}", v.description)),
+        ));
+    }
+    let de = info
+        .default_experiment
+        .map(|d| {
+            format!(
+                "<p>Default experiment: {} s to {} s, communication step {} s.</p>",
+                d.start_time, d.stop_time, d.step_size
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\n<style>body{{font-family:sans-serif;max-width:70em;margin:auto}}td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}table{{border-collapse:collapse}}</style></head><body>\n<h1>{name}</h1>\n<p>{desc}</p>\n<p>FMI 2.0 Co-Simulation, model identifier <code>{id}</code>, version {ver}. Generated by fmu-src from the model's variable table: this page, modelDescription.xml and the binary's get/set dispatch share one declaration. Values are SI; display units are what a tool shows.</p>\n{de}\n{extra}\n<h2>Use from fmpy</h2>\n<pre>from fmpy import simulate_fmu\nresult = simulate_fmu('{id}.fmu')\nprint(result.dtype.names)</pre>\n<h2>Variables</h2>\n<table><tr><th>vr</th><th>name</th><th>type</th><th>causality</th><th>variability</th><th>unit</th><th>display</th><th>start</th><th>range, description</th></tr>\n{rows}</table>\n</body></html>\n",
+        name = esc(info.model_name),
+        desc = esc(info.description),
+        id = esc(info.model_identifier),
+        ver = esc(info.version),
+        extra = M::documentation(),
+    )
+}
+
+/// A model's reference results ([`FmuModel::reference_experiment`]): the files the packager
+/// puts into `extra/org.fmi-standard.fmi-ls-ref/` and into an FMI cross-check folder.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferenceResults {
+    /// `<id>_ref.csv`: `"time"` and the outputs at every communication point.
+    pub ref_csv: String,
+    /// `<id>_in.csv`: the inputs at every communication point, if the experiment sets any.
+    pub in_csv: Option<String>,
+    /// `<id>_ref.opt`: start, stop, step and relative tolerance (FMI cross-check rules).
+    pub ref_opt: String,
+    /// `fmi-ls-manifest.xml` of FMI-LS-REF, listing the CSV files.
+    pub manifest: String,
+}
+
+/// The FMI-LS-REF folder inside an FMU.
+pub const LS_REF_DIR: &str = "extra/org.fmi-standard.fmi-ls-ref";
+
+/// A time for the CSV files: 13 significant digits, so 0.03 is not 0.030000000000000002.
+fn csv_time(t: f64) -> String {
+    format!("{}", format!("{t:.12e}").parse::<f64>().unwrap_or(t))
+}
+
+fn push_row(csv: &mut String, t: f64, values: &[f64]) {
+    csv.push_str(&csv_time(t));
+    for x in values {
+        csv.push_str(&format!(",{x:?}")); // shortest round-trip form, with an exponent when shorter
+    }
+    csv.push('\n');
+}
+
+fn csv_header(names: &[&str]) -> String {
+    std::iter::once("time")
+        .chain(names.iter().copied())
+        .map(|n| format!("\"{n}\""))
+        .collect::<Vec<_>>()
+        .join(",")
+        + "\n"
+}
+
+/// Runs the model's reference experiment through the glue ([`fmu_src::Instance`], the code
+/// the C ABI calls) and writes its reference results; `Ok(None)` for a model without one.
+/// Errors: no default experiment, outputs or inputs that are not Real outputs or inputs
+/// (or more than 10 outputs), and a run that fails (with the model's message).
+pub fn reference_results<M: FmuModel>(
+    md: &ModelDescription,
+) -> Result<Option<ReferenceResults>, String> {
+    use fmu_src::Status;
+    let Some(spec) = M::reference_experiment() else {
+        return Ok(None);
+    };
+    let id = M::info().model_identifier;
+    let de = M::info()
+        .default_experiment
+        .ok_or_else(|| format!("{id}: a reference experiment needs a DefaultExperiment"))?;
+    if spec.outputs.is_empty() || spec.outputs.len() > 10 {
+        return Err(format!(
+            "{id}: a reference experiment records 1 to 10 outputs, not {}",
+            spec.outputs.len()
+        ));
+    }
+    if !(de.step_size > 0.0 && de.stop_time > de.start_time) {
+        return Err(format!(
+            "{id}: the DefaultExperiment needs stopTime > startTime and a stepSize"
+        ));
+    }
+    let table = M::build_table();
+    let find = |name: &str, want: Causality| -> Result<u32, String> {
+        match table.by_name(name) {
+            Some(v) if v.causality == want && matches!(v.access, Access::Real(..)) => Ok(v.vr),
+            Some(_) => Err(format!(
+                "{id}: reference variable '{name}' is not a Real {}",
+                want.as_str()
+            )),
+            None => Err(format!("{id}: reference variable '{name}' does not exist")),
+        }
+    };
+    let outs = spec
+        .outputs
+        .iter()
+        .map(|n| find(n, Causality::Output))
+        .collect::<Result<Vec<_>, _>>()?;
+    let ins = spec
+        .inputs
+        .iter()
+        .map(|n| find(n, Causality::Input))
+        .collect::<Result<Vec<_>, _>>()?;
+    let (mut inst, said) = packaging_instance::<M>(md, "reference results")?;
+    let why = |what: &str| {
+        format!(
+            "{id}: the reference experiment failed at {what}: {}",
+            said.last()
+        )
+    };
+    let ok = |s: Status| s <= Status::Warning;
+    if !(ok(inst.setup_experiment(de.tolerance, de.start_time, Some(de.stop_time)))
+        && ok(inst.enter_initialization_mode()))
+    {
+        return Err(why("initialisation"));
+    }
+    let n = ((de.stop_time - de.start_time) / de.step_size).round() as usize;
+    let mut ref_csv = csv_header(spec.outputs);
+    let mut in_csv = (!ins.is_empty()).then(|| csv_header(spec.inputs));
+    let mut y = vec![0.0; outs.len()];
+    // The order of fmpy's co-simulation loop: inputs at t_k, outputs at t_k, step to t_k+1;
+    // so an output fed through from an input is recorded at t_k+1 with the input of t_k.
+    for k in 0..=n {
+        let t = de.start_time + k as f64 * de.step_size;
+        if k > 0 {
+            if !ok(inst.get_real(&outs, &mut y)) {
+                return Err(why(&format!("reading the outputs at t = {}", csv_time(t))));
+            }
+            push_row(&mut ref_csv, t, &y);
+        }
+        if k == n {
+            break;
+        }
+        if let Some(csv) = in_csv.as_mut() {
+            let u = (spec.input_values)(t);
+            if u.len() != ins.len() {
+                return Err(format!(
+                    "{id}: input_values gives {} values for {} inputs",
+                    u.len(),
+                    ins.len()
+                ));
+            }
+            if !ok(inst.set_real(&ins, &u)) {
+                return Err(why(&format!("setting the inputs at t = {}", csv_time(t))));
+            }
+            push_row(csv, t, &u);
+        }
+        if k == 0 {
+            if !ok(inst.exit_initialization_mode()) {
+                return Err(why("initialisation"));
+            }
+            if !ok(inst.get_real(&outs, &mut y)) {
+                return Err(why(&format!("reading the outputs at t = {}", csv_time(t))));
+            }
+            push_row(&mut ref_csv, t, &y);
+        }
+        if !ok(inst.do_step(t, de.step_size)) {
+            return Err(why(&format!("the step from t = {}", csv_time(t))));
+        }
+    }
+    if let Some(csv) = in_csv.as_mut() {
+        // the inputs at the stop time too, so a host interpolates over the whole run
+        let t = de.start_time + n as f64 * de.step_size;
+        push_row(csv, t, &(spec.input_values)(t));
+    }
+    let ref_opt = format!(
+        "StartTime,{}\nStopTime,{}\nStepSize,{}\nRelTol,{}\n",
+        de.start_time,
+        de.stop_time,
+        de.step_size,
+        de.tolerance.unwrap_or(1e-4)
+    );
+    let mut related = format!(
+        "  <Related type=\"text/csv\" source=\"{id}_ref.csv\" role=\"result\" \
+         description=\"Outputs of the default experiment ({} s to {} s, communication step {} s{}) \
+         at every communication point, read after each step (before the next inputs are set)\"/>\n",
+        de.start_time,
+        de.stop_time,
+        de.step_size,
+        if ins.is_empty() {
+            ""
+        } else {
+            ", inputs from the _in.csv"
+        }
+    );
+    if !ins.is_empty() {
+        related.push_str(&format!(
+            "  <Related type=\"text/csv\" source=\"{id}_in.csv\" role=\"input\" \
+             description=\"Inputs of the default experiment, set at every communication point\"/>\n"
+        ));
+    }
+    let manifest = format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+         <fmiReferences xmlns:fmi-ls=\"http://fmi-standard.org/fmi-ls-manifest\" \
+         fmi-ls:fmi-ls-name=\"org.fmi-standard.fmi-ls-ref\" fmi-ls:fmi-ls-version=\"1.0.0-alpha.1\" \
+         fmi-ls:fmi-ls-description=\"Reference results of {id}, written by the packager from a run of the model\">\n\
+         {related}</fmiReferences>\n"
+    );
+    Ok(Some(ReferenceResults {
+        ref_csv,
+        in_csv,
+        ref_opt,
+        manifest,
+    }))
+}
