@@ -211,6 +211,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         ));
     };
     let mut body = Vec::new();
+    let mut consts = Vec::new();
     // (first vr, count, stride, span, field) of the scalar variables, for the overlap check
     let mut used: Vec<(u32, u32, u32, Span, String)> = Vec::new();
     for f in &fields.named {
@@ -235,6 +236,16 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
         if stride == 0 {
             return Err(Error::new(vr_span, "stride must be at least 1"));
         }
+        // the field's value reference as a constant, so no other code repeats the number
+        let konst = syn::Ident::new(&format!("VR_{}", fstr.to_uppercase()), fname.span());
+        let doc = format!(
+            "Value reference of `{fstr}` (its first element, for an array or a group), from the \
+             base of the block that holds the struct."
+        );
+        consts.push(quote_spanned! {f.span()=>
+            #[doc = #doc]
+            pub const #konst: u32 = #vr;
+        });
         let array = array_of(&f.ty);
         let (elem_ty, len) = match (array, a.len) {
             (Some((t, n)), None) => (t, Some(n)),
@@ -470,6 +481,10 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     }
     let (imp, ty, wh) = input.generics.split_for_impl();
     Ok(quote! {
+        #[automatically_derived]
+        impl #imp #ident #ty #wh {
+            #(#consts)*
+        }
         #[automatically_derived]
         impl #imp #krate::Parameters for #ident #ty #wh {
             fn fields<M: 'static>(block: &#krate::Block<M, Self>) -> ::std::vec::Vec<#krate::Field<M>> {

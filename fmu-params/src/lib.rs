@@ -33,6 +33,8 @@
 //! assert_eq!(fields[3].vr, 111);
 //! assert_eq!(fields[3].role, Role::Tunable);
 //! assert_eq!(fields[3].description, "Rated flow at the rated pressure drop");
+//! // each field's value reference is a constant of the struct: no other code repeats it
+//! assert_eq!(Valve::VR_RATED_FLOW, 1);
 //! ```
 //!
 //! The attributes of a field (`#[fmu(skip)]` leaves one out; a field with neither is a
@@ -50,6 +52,10 @@
 //! * `group` — the field is itself a `Parameters` block (or an array of them): `vr` is its
 //!   base, `prefix = "…"` its name prefix (default: `field.`, or `field[{}].` for an
 //!   array).
+//!
+//! The derive also gives the struct a constant `VR_<FIELD>` per declared field (its value
+//! reference within the block; the first element's for an array or a group), for code that
+//! must name a variable by reference (dependencies, feedthrough, input derivatives).
 //!
 //! The doc comment of a field is its description (required). Field types: `f64` (Real),
 //! `i32` and `usize` (Integer; a `usize` needs `min` ≥ 0), `bool` (Boolean), `String`

@@ -226,3 +226,47 @@ fn the_circle_check_sees_a_circle() {
     assert!(fmu_src["fmi3"].contains("instance"));
     assert!(!fmu_src["instance"].contains("fmi3"));
 }
+
+/// In the models' sources, the variable table's builders and the dependency lists name
+/// value references by their declared constants (`vr::TCP`, `Inputs::VR_PORT_C`,
+/// `VR_X_CLOG`), never by number: renumbering a declaration cannot leave a stale copy.
+#[test]
+fn the_models_name_value_references_by_their_constants() {
+    let builders = [
+        "V::real(",
+        "V::integer(",
+        "V::boolean(",
+        "V::string(",
+        "feedthrough(&[",
+        "depends_on(&[",
+    ];
+    let mut files = Vec::new();
+    for dir in ["models/leachate-robot/src", "models/clog-contact/src"] {
+        rust_files(&root().join(dir), &mut files);
+    }
+    let mut numeric = Vec::new();
+    let mut named = 0;
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            for b in builders {
+                let mut rest = line;
+                while let Some(i) = rest.find(b) {
+                    rest = &rest[i + b.len()..];
+                    match rest.trim_start().chars().next() {
+                        Some(c) if c.is_ascii_digit() => {
+                            numeric.push(format!("{}:{}: {}", f.display(), n + 1, line.trim()))
+                        }
+                        Some(c) if c.is_ascii_alphabetic() => named += 1,
+                        _ => {}
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        numeric.is_empty(),
+        "numbers where a constant belongs: {numeric:#?}"
+    );
+    assert!(named > 30, "the scan found the table's builders ({named})");
+}

@@ -1,6 +1,6 @@
 //! The FMU adapter: the clog's model information and its `FmuModel` implementation.
 use crate::physics::Phase;
-use crate::variables::{table, VR_C, VR_V, VR_X};
+use crate::variables::*;
 use crate::ClogContact;
 use fmu_src::{
     DefaultExperiment, FmuModel, Log, ModelError, ModelInfo, ReferenceExperiment, StepEnd,
@@ -134,14 +134,14 @@ impl FmuModel for ClogContact {
 
     fn directional_derivative(&self, unknown: u32, known: u32) -> Option<f64> {
         match (unknown, known) {
-            (20, VR_C) => Some(if self.port() {
+            (VR_F_CONTACT, VR_C) => Some(if self.port() {
                 self.contact_force_wave_partial()
             } else {
                 0.0
             }),
-            (20, VR_X) => Some(self.contact_force_partials().0),
-            (20, VR_V) => Some(self.contact_force_partials().1),
-            (21, VR_X) => Some(1.0),
+            (VR_F_CONTACT, VR_X) => Some(self.contact_force_partials().0),
+            (VR_F_CONTACT, VR_V) => Some(self.contact_force_partials().1),
+            (VR_PENETRATION, VR_X) => Some(1.0),
             _ => None,
         }
     }
@@ -221,11 +221,11 @@ impl FmuModel for ClogContact {
             )
         };
         match vr {
-            20 => Ok(df),
-            21 => Ok(dpen),
-            27 => Ok(0.0),
-            28 => Ok(dend),
-            29 => Ok(dwork),
+            VR_F_CONTACT => Ok(df),
+            VR_PENETRATION => Ok(dpen),
+            VR_TLM_ZC => Ok(0.0),
+            VR_X_END => Ok(dend),
+            VR_WORK => Ok(dwork),
             _ => Err("a latch, a running maximum or a step's value: no time derivative".into()),
         }
     }

@@ -32,9 +32,64 @@ pub struct LeachateRobot {
     pub rates: crate::plant::InputRates,
 }
 
-/// Value references of the continuous states `x.…` (Model Exchange) and their derivatives.
-pub const VR_STATES: u32 = 3000;
-pub const VR_DERIVATIVES: u32 = 3100;
+/// The value references of the variables this file declares (the parameters and inputs
+/// declared on their structs carry theirs as `VR_…` constants of those structs): the one
+/// place each number is written. A vector or joint family takes consecutive references from
+/// its constant (the joint families from constant + 1, for joint 1).
+pub mod vr {
+    /// `robot.mass.<element>` and `robot.mass_position.<element>`, per mass element.
+    pub const MASS: u32 = 40;
+    pub const MASS_POSITION: u32 = 50;
+    pub const TCP: u32 = 300;
+    pub const TCP_REF: u32 = 303;
+    pub const TCP_ERROR: u32 = 306;
+    pub const TCP_ERROR_MAX: u32 = 309;
+    pub const TCP_VELOCITY: u32 = 312;
+    pub const TLM_F: u32 = 316;
+    pub const TLM_WAVE: u32 = 317;
+    pub const Q: u32 = 320;
+    pub const THETA: u32 = 330;
+    pub const DEFLECTION: u32 = 340;
+    pub const TAU_GRAVITY: u32 = 350;
+    pub const COMP_ANGLE: u32 = 360;
+    pub const SPOOL: u32 = 370;
+    pub const P_LOAD: u32 = 380;
+    pub const Q_SUPPLY: u32 = 390;
+    pub const COMMAND_VALID: u32 = 391;
+    pub const Q_RETURN: u32 = 392;
+    pub const THETA_CMD: u32 = 400;
+    pub const THETA_D: u32 = 410;
+    pub const SOLVER_STEPS: u32 = 420;
+    pub const SOLVER_REJECTED: u32 = 421;
+    pub const SOLVER_MIN_STEP: u32 = 422;
+    pub const SOLVER_STEP_SIZE: u32 = 423;
+    pub const SOLVER_TOTAL_STEPS: u32 = 424;
+    pub const P_A: u32 = 440;
+    pub const P_B: u32 = 450;
+    pub const ENERGY_SUPPLIED: u32 = 460;
+    pub const ENERGY_EXTERNAL: u32 = 461;
+    pub const ENERGY_INPUT_STEPS: u32 = 462;
+    pub const ENERGY_THROTTLING: u32 = 463;
+    pub const ENERGY_LEAKAGE: u32 = 464;
+    pub const ENERGY_RELIEF: u32 = 465;
+    pub const ENERGY_MAKEUP: u32 = 466;
+    pub const ENERGY_REDUCER_FRICTION: u32 = 467;
+    pub const ENERGY_MOTOR_VISCOUS: u32 = 468;
+    pub const ENERGY_JOINT_DAMPING: u32 = 469;
+    pub const ENERGY_END_STOPS: u32 = 470;
+    pub const ENERGY_KINETIC: u32 = 471;
+    pub const ENERGY_POTENTIAL: u32 = 472;
+    pub const ENERGY_ELASTIC: u32 = 473;
+    pub const ENERGY_OIL: u32 = 474;
+    pub const ENERGY_BALANCE: u32 = 475;
+    pub const ENERGY_FRICTION: u32 = 476;
+    /// The continuous states `x.…` of Model Exchange, in state-vector order, and their
+    /// derivatives.
+    pub const STATES: u32 = 3000;
+    pub const DERIVATIVES: u32 = 3100;
+}
+
+pub use vr::{DERIVATIVES as VR_DERIVATIVES, STATES as VR_STATES};
 
 /// The continuous states: name, unit and display unit, in state-vector order.
 pub fn state_names() -> Vec<(String, Option<&'static str>, Option<&'static str>)> {
@@ -71,10 +126,15 @@ pub fn state_names() -> Vec<(String, Option<&'static str>, Option<&'static str>)
     v
 }
 
-/// The inputs' value references (every one a known of Model Exchange).
-const INPUT_VRS: [u32; 15] = [
-    200, 201, 202, 210, 211, 212, 213, 214, 220, 221, 222, 230, 231, 240, 241,
-];
+/// The inputs' value references (every one a known of Model Exchange), from their
+/// declarations on [`Inputs`].
+fn input_vrs() -> Vec<u32> {
+    Inputs::variables(&Block::new("", 0, |m: &Inputs| m, |m: &mut Inputs| m))
+        .iter()
+        .filter(|v| v.causality == fmu_src::model_description::Causality::Input)
+        .map(|v| v.vr)
+        .collect()
+}
 
 /// Which states and inputs derivative `i` depends on (ModelStructure/Derivatives): a
 /// joint's actuator block on itself, its joint's angle and rate and the inputs (the
@@ -103,7 +163,7 @@ pub fn derivative_dependencies(i: usize) -> Vec<u32> {
         (0..EN).map(x).collect()
     };
     if i >= 5 {
-        d.extend(INPUT_VRS);
+        d.extend(input_vrs());
     }
     d
 }
@@ -200,6 +260,25 @@ fn quantity_of(unit: &str) -> &'static str {
         _ => "Fraction",
     }
 }
+/// What an output depends on in Model Exchange (its ModelStructure dependencies there).
+#[derive(Clone, Copy)]
+enum MeDeps {
+    /// Nothing that changes in Model Exchange (the solver's statistics).
+    Nothing,
+    /// Time and the inputs: the command, the target and what follows from them.
+    Inputs,
+    /// The state alone, without the energy integrals: the arm's pose and rates, gravity,
+    /// the valves and chambers, the stored energies (the coupling outputs among them, so a
+    /// host sees no algebraic loop through the tool force).
+    State,
+    /// The state without the energy integrals, and the inputs.
+    StateAndInputs,
+    /// Every state and input (the energy balance).
+    Everything,
+    /// One energy integral's own state (index into [`crate::plant::energy`]).
+    Integral(usize),
+}
+
 type Vec3Of = fn(&LeachateRobot) -> Vec3;
 type Vec5Of = fn(&LeachateRobot) -> Vec5;
 
@@ -228,9 +307,11 @@ fn table() -> VariableTable<LeachateRobot> {
     ];
     for (e, name) in names.iter().enumerate() {
         v.push(
-            V::real(40 + e as u32, &format!("robot.mass.{name}"), move |m| {
-                m.config.robot.masses.get(e).map_or(0.0, |x| x.mass)
-            })
+            V::real(
+                vr::MASS + e as u32,
+                &format!("robot.mass.{name}"),
+                move |m| m.config.robot.masses.get(e).map_or(0.0, |x| x.mass),
+            )
             .set_real(move |m, x| {
                 if let Some(el) = m.config.robot.masses.get_mut(e) {
                     el.mass = x
@@ -243,7 +324,7 @@ fn table() -> VariableTable<LeachateRobot> {
         );
         v.push(
             V::real(
-                50 + e as u32,
+                vr::MASS_POSITION + e as u32,
                 &format!("robot.mass_position.{name}"),
                 move |m| m.config.robot.masses.get(e).map_or(0.0, |x| x.position[0]),
             )
@@ -263,149 +344,187 @@ fn table() -> VariableTable<LeachateRobot> {
         |m: &LeachateRobot| &m.inputs,
         |m: &mut LeachateRobot| &mut m.inputs,
     )));
-    // outputs
-    let outs: [(&str, u32, Vec3Of, &str); 4] = [
-        ("tcp", 300, |m| m.out().tcp, "Actual TCP position"),
+    // outputs, each with what it depends on in Model Exchange (beyond its Co-Simulation
+    // feedthrough, none)
+    let inputs = input_vrs();
+    let non_energy: Vec<u32> = (0..crate::plant::EN)
+        .map(|k| VR_STATES + k as u32)
+        .collect();
+    let me = |d: MeDeps| -> Vec<u32> {
+        match d {
+            MeDeps::Nothing => vec![],
+            MeDeps::Inputs => inputs.clone(),
+            MeDeps::State => non_energy.clone(),
+            MeDeps::StateAndInputs => non_energy.iter().chain(&inputs).copied().collect(),
+            MeDeps::Everything => (0..crate::plant::NY as u32)
+                .map(|k| VR_STATES + k)
+                .chain(inputs.iter().copied())
+                .collect(),
+            MeDeps::Integral(e) => vec![VR_STATES + (crate::plant::EN + e) as u32],
+        }
+    };
+    use MeDeps::{Everything, Integral, Nothing, State, StateAndInputs};
+    let outs: [(&str, u32, Vec3Of, &str, MeDeps); 4] = [
+        ("tcp", vr::TCP, |m| m.out().tcp, "Actual TCP position", State),
         (
             "tcp_ref",
-            303,
+            vr::TCP_REF,
             |m| m.out().tcp_ref,
             "TCP of an ideal rigid robot at the desired joint angles",
+            StateAndInputs,
         ),
         (
             "tcp_error",
-            306,
+            vr::TCP_ERROR,
             |m| m.out().tcp - m.out().tcp_ref,
             "tcp − tcp_ref",
+            StateAndInputs,
         ),
         (
             "tcp_error_max",
-            309,
+            vr::TCP_ERROR_MAX,
             |m| m.max_error(),
             "Running maximum of |tcp_error| per axis since the start: at the communication points and at the instants k·tcp_error.sample_period between them",
+            StateAndInputs,
         ),
     ];
     for (k, xyz) in XYZ.iter().enumerate() {
         v.push(
-            V::real(312 + k as u32, &format!("tcp_velocity.{xyz}"), move |m| {
-                m.out().tcp_velocity[k]
-            })
+            V::real(
+                vr::TCP_VELOCITY + k as u32,
+                &format!("tcp_velocity.{xyz}"),
+                move |m| m.out().tcp_velocity[k],
+            )
             .output()
+            .depends_on(&me(State))
             .units("m/s", "mm/s")
             .describe("TCP velocity J(q)·q̇"),
         );
     }
     v.push(
-        V::real(316, "tlm.F", |m| {
+        V::real(vr::TLM_F, "tlm.F", |m| {
             m.inputs.port_force(m.out().tcp_velocity.x)
         })
         .output()
+        .depends_on(&me(StateAndInputs))
         .unit("N")
-        .feedthrough(&[240, 241])
+        .feedthrough(&[Inputs::VR_PORT_C, Inputs::VR_PORT_ZC])
         .describe("Force of the TLM port on the tool, c + Z_c·tcp_velocity.x, pushing along −X (at the communication point)"),
     );
     v.push(
-        V::real(317, "tlm.wave", |m| m.port_wave())
+        V::real(vr::TLM_WAVE, "tlm.wave", |m| m.port_wave())
             .output()
+            .depends_on(&me(StateAndInputs))
             .unit("N")
-            .feedthrough(&[241])
+            .feedthrough(&[Inputs::VR_PORT_ZC])
             .describe("Wave variable the TLM port sends to the line's other end (its tlm.c there): c + 2·Z_c·v with v the tool's mean velocity along X over the last step; before the first step and in Model Exchange Z_c·tcp_velocity.x, the wave of an unloaded line (couple TLM in Co-Simulation)"),
     );
-    for (name, base, f, desc) in outs {
+    for (name, base, f, desc, deps) in outs {
         for (k, xyz) in XYZ.iter().enumerate() {
             v.push(
                 V::real(base + k as u32, &format!("{name}.{xyz}"), move |m| f(m)[k])
                     .output()
+                    .depends_on(&me(deps))
                     .units("m", "mm")
                     .quantity("Length")
                     .describe(desc),
             );
         }
     }
-    let per_joint: [(&str, u32, Vec5Of, &str, &str, &str); 11] = [
-        ("q", 320, |m| m.out().q, "rad", "deg", "Link angle"),
+    let per_joint: [(&str, u32, Vec5Of, &str, &str, &str, MeDeps); 11] = [
+        ("q", vr::Q, |m| m.out().q, "rad", "deg", "Link angle", State),
         (
             "theta",
-            330,
+            vr::THETA,
             |m| m.out().theta,
             "rad",
             "deg",
             "Motor-side angle, link-referred",
+            StateAndInputs,
         ),
         (
             "deflection",
-            340,
+            vr::DEFLECTION,
             |m| m.out().theta - m.out().q,
             "rad",
             "deg",
             "Joint deflection θ − q",
+            StateAndInputs,
         ),
         (
             "tau_gravity",
-            350,
+            vr::TAU_GRAVITY,
             |m| m.out().tau_gravity,
             "N.m",
             "kN.m",
             "Gravity torque g(q) at the joint",
+            State,
         ),
         (
             "comp_angle",
-            360,
+            vr::COMP_ANGLE,
             |m| m.cmd_comp(),
             "rad",
             "deg",
             "Compensation angle added to the command",
+            MeDeps::Inputs,
         ),
         (
             "spool",
-            370,
+            vr::SPOOL,
             |m| m.out().spool,
             "1",
             "%",
             "Valve spool position (0 with ideal actuators)",
+            State,
         ),
         (
             "p_load",
-            380,
+            vr::P_LOAD,
             |m| m.out().p_load,
             "Pa",
             "MPa",
             "Load pressure p_A − p_B (0 with ideal actuators)",
+            State,
         ),
         (
             "p_A",
-            440,
+            vr::P_A,
             |m| m.out().p_a,
             "Pa",
             "MPa",
             "Chamber A pressure, absolute (0 with ideal actuators)",
+            State,
         ),
         (
             "p_B",
-            450,
+            vr::P_B,
             |m| m.out().p_b,
             "Pa",
             "MPa",
             "Chamber B pressure, absolute (0 with ideal actuators)",
+            State,
         ),
         (
             "theta_cmd",
-            400,
+            vr::THETA_CMD,
             |m| m.cmd_theta(),
             "rad",
             "deg",
             "Motor-side set-point",
+            MeDeps::Inputs,
         ),
         (
             "theta_d",
-            410,
+            vr::THETA_D,
             |m| m.sim.as_ref().map(|s| s.cmd.theta_d).unwrap_or_default(),
             "rad",
             "deg",
             "Desired link angle",
+            MeDeps::Inputs,
         ),
     ];
-    for (name, base, f, unit, disp, desc) in per_joint {
+    for (name, base, f, unit, disp, desc, deps) in per_joint {
         for i in 0..5 {
             v.push(
                 V::real(
@@ -414,6 +533,7 @@ fn table() -> VariableTable<LeachateRobot> {
                     move |m| f(m)[i],
                 )
                 .output()
+                .depends_on(&me(deps))
                 .units(unit, disp)
                 .quantity(quantity_of(unit))
                 .describe(desc),
@@ -421,14 +541,16 @@ fn table() -> VariableTable<LeachateRobot> {
         }
     }
     v.push(
-        V::real(390, "Q_supply", |m| m.out().q_supply)
+        V::real(vr::Q_SUPPLY, "Q_supply", |m| m.out().q_supply)
             .output()
+            .depends_on(&me(StateAndInputs))
             .units("m3/s", "L/min")
             .describe("Flow drawn from the supply (negative: pushed back into it)"),
     );
     v.push(
-        V::real(392, "Q_return", |m| m.out().q_return)
+        V::real(vr::Q_RETURN, "Q_return", |m| m.out().q_return)
             .output()
+            .depends_on(&me(StateAndInputs))
             .units("m3/s", "L/min")
             .describe("Flow returned to the tank (negative: drawn from it by the make-up valves)"),
     );
@@ -436,31 +558,32 @@ fn table() -> VariableTable<LeachateRobot> {
     // and the balance are computed from the state when read
     type EnergyOf = fn(&Simulator) -> f64;
     use crate::plant::energy as e;
-    let books: [(u32, &str, EnergyOf, &str); 17] = [
-        (460, "supplied", |s| s.energy_integral(e::SUPPLIED), "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)"),
-        (461, "external", |s| s.energy_integral(e::EXTERNAL), "Work of the tool force on the arm"),
-        (462, "input_steps", |s| s.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)"),
-        (463, "throttling", |s| s.energy_integral(e::THROTTLING), "Loss across the valve lands"),
-        (464, "leakage", |s| s.energy_integral(e::LEAKAGE), "Loss by the motors' cross-port leakage"),
-        (465, "relief", |s| s.energy_integral(e::RELIEF), "Loss in the cross-port relief valves"),
-        (466, "makeup", |s| s.energy_integral(e::MAKEUP), "Loss in the make-up check valves"),
-        (467, "reducer_friction", |s| s.energy_integral(e::REDUCER), "Loss by the reducers' mesh friction"),
-        (468, "motor_viscous", |s| s.energy_integral(e::MOTOR_VISCOUS), "Loss by the motors' viscous friction"),
-        (469, "joint_damping", |s| s.energy_integral(e::JOINT_DAMPING), "Loss in the joint dampers (in contact only, with backlash)"),
-        (470, "end_stops", |s| s.energy_integral(e::END_STOPS), "Loss in the end stops"),
-        (476, "friction", |s| s.energy_integral(e::FRICTION), "Loss by dry friction: the motors' Coulomb, Stribeck and seal friction and the joints' bearing friction"),
-        (471, "kinetic", |s| s.stored_now().kinetic, "Kinetic energy of the arm and the motors"),
-        (472, "potential", |s| s.stored_now().potential, "Potential energy of the arm in gravity"),
-        (473, "elastic", |s| s.plant.elastic(&s.y, &s.cmd, &s.k_used), "Energy in the joint springs and end stops"),
-        (474, "oil", |s| s.stored_now().oil, "Compression energy of the oil"),
-        (475, "balance", |s| s.balance_with(&s.stored_now()), "supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy"),
+    let books: [(u32, &str, EnergyOf, &str, MeDeps); 17] = [
+        (vr::ENERGY_SUPPLIED, "supplied", |s| s.energy_integral(e::SUPPLIED), "Energy drawn from the supply, p_s·Q_supply − p_t·Q_return (with ideal actuators: their drive)", Integral(e::SUPPLIED)),
+        (vr::ENERGY_EXTERNAL, "external", |s| s.energy_integral(e::EXTERNAL), "Work of the tool force on the arm", Integral(e::EXTERNAL)),
+        (vr::ENERGY_INPUT_STEPS, "input_steps", |s| s.input_work, "Work of input steps on the joint springs (stiffness change with temperature; jumps of the ideal actuators' command)", StateAndInputs),
+        (vr::ENERGY_THROTTLING, "throttling", |s| s.energy_integral(e::THROTTLING), "Loss across the valve lands", Integral(e::THROTTLING)),
+        (vr::ENERGY_LEAKAGE, "leakage", |s| s.energy_integral(e::LEAKAGE), "Loss by the motors' cross-port leakage", Integral(e::LEAKAGE)),
+        (vr::ENERGY_RELIEF, "relief", |s| s.energy_integral(e::RELIEF), "Loss in the cross-port relief valves", Integral(e::RELIEF)),
+        (vr::ENERGY_MAKEUP, "makeup", |s| s.energy_integral(e::MAKEUP), "Loss in the make-up check valves", Integral(e::MAKEUP)),
+        (vr::ENERGY_REDUCER_FRICTION, "reducer_friction", |s| s.energy_integral(e::REDUCER), "Loss by the reducers' mesh friction", Integral(e::REDUCER)),
+        (vr::ENERGY_MOTOR_VISCOUS, "motor_viscous", |s| s.energy_integral(e::MOTOR_VISCOUS), "Loss by the motors' viscous friction", Integral(e::MOTOR_VISCOUS)),
+        (vr::ENERGY_JOINT_DAMPING, "joint_damping", |s| s.energy_integral(e::JOINT_DAMPING), "Loss in the joint dampers (in contact only, with backlash)", Integral(e::JOINT_DAMPING)),
+        (vr::ENERGY_END_STOPS, "end_stops", |s| s.energy_integral(e::END_STOPS), "Loss in the end stops", Integral(e::END_STOPS)),
+        (vr::ENERGY_FRICTION, "friction", |s| s.energy_integral(e::FRICTION), "Loss by dry friction: the motors' Coulomb, Stribeck and seal friction and the joints' bearing friction", Integral(e::FRICTION)),
+        (vr::ENERGY_KINETIC, "kinetic", |s| s.stored_now().kinetic, "Kinetic energy of the arm and the motors", StateAndInputs),
+        (vr::ENERGY_POTENTIAL, "potential", |s| s.stored_now().potential, "Potential energy of the arm in gravity", State),
+        (vr::ENERGY_ELASTIC, "elastic", |s| s.plant.elastic(&s.y, &s.cmd, &s.k_used), "Energy in the joint springs and end stops", StateAndInputs),
+        (vr::ENERGY_OIL, "oil", |s| s.stored_now().oil, "Compression energy of the oil", State),
+        (vr::ENERGY_BALANCE, "balance", |s| s.balance_with(&s.stored_now()), "supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy", Everything),
     ];
-    for (vr, name, f, desc) in books {
+    for (vr, name, f, desc, deps) in books {
         v.push(
             V::real(vr, &format!("energy.{name}"), move |m| {
                 m.sim.as_ref().map(f).unwrap_or(0.0)
             })
             .output()
+            .depends_on(&me(deps))
             .units("J", "kJ")
             .quantity("Energy")
             .describe(desc),
@@ -468,93 +591,60 @@ fn table() -> VariableTable<LeachateRobot> {
     }
     let last = |m: &LeachateRobot| m.sim.as_ref().map(|s| s.last).unwrap_or_default();
     v.push(
-        V::integer(420, "solver.steps", move |m| {
+        V::integer(vr::SOLVER_STEPS, "solver.steps", move |m| {
             last(m).accepted.min(i32::MAX as u64) as i32
         })
         .output()
+        .depends_on(&me(Nothing))
         .describe("Integration steps accepted in the last doStep"),
     );
     v.push(
-        V::integer(421, "solver.rejected", move |m| {
+        V::integer(vr::SOLVER_REJECTED, "solver.rejected", move |m| {
             last(m).rejected.min(i32::MAX as u64) as i32
         })
         .output()
+        .depends_on(&me(Nothing))
         .describe("Integration steps rejected by the error control in the last doStep"),
     );
     v.push(
-        V::real(422, "solver.min_step", move |m| last(m).h_min)
-            .output()
-            .units("s", "ms")
-            .describe("Smallest accepted integration step in the last doStep (0 before the first)"),
+        V::real(vr::SOLVER_MIN_STEP, "solver.min_step", move |m| {
+            last(m).h_min
+        })
+        .output()
+        .depends_on(&me(Nothing))
+        .units("s", "ms")
+        .describe("Smallest accepted integration step in the last doStep (0 before the first)"),
     );
     v.push(
-        V::real(423, "solver.step_size", |m| {
+        V::real(vr::SOLVER_STEP_SIZE, "solver.step_size", |m| {
             m.sim.as_ref().and_then(|s| s.integrator.h_next).unwrap_or(0.0)
         })
         .output()
+        .depends_on(&me(Nothing))
         .units("s", "ms")
         .describe("The step the error control proposes next (carried into the next doStep; 0 = estimated anew)"),
     );
     v.push(
-        V::integer(424, "solver.total_steps", |m| {
+        V::integer(vr::SOLVER_TOTAL_STEPS, "solver.total_steps", |m| {
             m.sim
                 .as_ref()
                 .map_or(0, |s| s.steps.min(i32::MAX as u64) as i32)
         })
         .output()
+        .depends_on(&me(Nothing))
         .describe("Integration steps accepted since the start"),
     );
     v.push(
-        V::boolean(391, "command_valid", |m| {
+        V::boolean(vr::COMMAND_VALID, "command_valid", |m| {
             m.sim.as_ref().is_none_or(|s| s.target_valid)
         })
         .output()
+        .depends_on(&me(MeDeps::Inputs))
         .describe(
             "False while an external target is unreachable and the last valid command is held",
         ),
     );
-    // Model Exchange: the continuous states and their derivatives, and what each output
-    // depends on there (beyond its Co-Simulation feedthrough, none)
-    let non_energy: Vec<u32> = (0..crate::plant::EN)
-        .map(|k| VR_STATES + k as u32)
-        .collect();
-    let states_and_inputs: Vec<u32> = non_energy.iter().chain(&INPUT_VRS).copied().collect();
-    for var in v.iter_mut() {
-        if var.causality != fmu_src::model_description::Causality::Output {
-            continue;
-        }
-        let deps: Vec<u32> = match var.vr {
-            // the energy integrals: their own state
-            460 | 461 | 463..=470 | 476 => {
-                let e = energy_state_of(var.vr);
-                vec![VR_STATES + (crate::plant::EN + e) as u32]
-            }
-            // the solver's statistics do not change in Model Exchange
-            420..=424 => vec![],
-            // the command, the target and what follows from them: time and inputs
-            361..=365 | 401..=405 | 411..=415 | 391 => INPUT_VRS.to_vec(),
-            // functions of the state alone (the coupling outputs tcp and its velocity among
-            // them, so that a host sees no algebraic loop through the tool force): the arm's
-            // pose and rates, gravity, the valves and chambers, the stored energies
-            300..=302
-            | 312..=314
-            | 321..=325
-            | 351..=355
-            | 371..=375
-            | 381..=385
-            | 441..=445
-            | 451..=455
-            | 472
-            | 474 => non_energy.clone(),
-            // the balance: everything
-            475 => (0..crate::plant::NY as u32)
-                .map(|k| VR_STATES + k)
-                .chain(INPUT_VRS)
-                .collect(),
-            _ => states_and_inputs.clone(),
-        };
-        var.state_deps = Some(fmu_src::Deps::Only(deps));
-    }
+    // Model Exchange: the continuous states and their derivatives
     let y_of = |m: &LeachateRobot, i: usize| m.sim.as_ref().map_or(0.0, |s| s.y[i]);
     let names = state_names();
     for (i, (name, unit, display)) in names.iter().enumerate() {
@@ -583,24 +673,6 @@ fn table() -> VariableTable<LeachateRobot> {
         v.push(der);
     }
     VariableTable::new(v).expect("LeachateRobot variable table")
-}
-
-/// The energy integral (index into [`crate::plant::energy`]) behind an `energy.…` output.
-fn energy_state_of(vr: u32) -> usize {
-    use crate::plant::energy as e;
-    match vr {
-        460 => e::SUPPLIED,
-        461 => e::EXTERNAL,
-        463 => e::THROTTLING,
-        464 => e::LEAKAGE,
-        465 => e::RELIEF,
-        466 => e::MAKEUP,
-        467 => e::REDUCER,
-        468 => e::MOTOR_VISCOUS,
-        469 => e::JOINT_DAMPING,
-        470 => e::END_STOPS,
-        _ => e::FRICTION,
-    }
 }
 
 /// The unit of a state's time derivative.
@@ -823,8 +895,9 @@ impl FmuModel for LeachateRobot {
     const INTERPOLATES_INPUTS: bool = true;
 
     fn input_derivative_refused(&self, vr: u32, _value: f64) -> Option<String> {
+        let force = Inputs::VR_FORCE..Inputs::VR_FORCE + 3;
         match vr {
-            200..=202 | 230 => None,
+            _ if force.contains(&vr) || vr == Inputs::VR_P_SUPPLY => None,
             _ => Some(
                 "only F_tool.x/y/z and p_supply interpolate: the targets and the temperature are held over a step, and so is the TLM port (its wave is the line's delayed value by design)"
                     .into(),
@@ -833,10 +906,11 @@ impl FmuModel for LeachateRobot {
     }
 
     fn set_input_derivative(&mut self, vr: u32, value: f64) {
-        match vr {
-            200..=202 => self.rates.force[(vr - 200) as usize] = value,
-            230 => self.rates.p_supply = value,
-            _ => {}
+        let force = Inputs::VR_FORCE..Inputs::VR_FORCE + 3;
+        if force.contains(&vr) {
+            self.rates.force[(vr - Inputs::VR_FORCE) as usize] = value;
+        } else if vr == Inputs::VR_P_SUPPLY {
+            self.rates.p_supply = value;
         }
     }
 
