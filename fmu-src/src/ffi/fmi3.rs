@@ -122,7 +122,8 @@ pub unsafe fn instantiate3<M: FmuModel>(
             say(&format!("{func}: instanceName is empty"));
             return std::ptr::null_mut();
         }
-        // SAFETY: as above.
+        // SAFETY: opt_str dereferences `instantiationToken` only when non-NULL; the fmi3Instantiate
+        // contract (# Safety) makes it NULL or a NUL-terminated string, as opt_str requires.
         let Some(token) = (unsafe { opt_str(instantiationToken) }) else {
             say(&format!("{func}: instantiationToken is NULL"));
             return std::ptr::null_mut();
@@ -130,7 +131,9 @@ pub unsafe fn instantiate3<M: FmuModel>(
         let resources = if resourcePath.is_null() {
             None
         } else {
-            // SAFETY: as above.
+            // SAFETY: `resourcePath` is non-NULL (tested just above) and NUL-terminated
+            // by the FMI 3.0 contract, as bounded_str requires, which reads at most
+            // MAX_RESOURCE_LOCATION_BYTES + 1 bytes of it.
             match unsafe { bounded_str(resourcePath, MAX_RESOURCE_LOCATION_BYTES) } {
                 Ok(r) => Some(r.to_string_lossy().into_owned()),
                 Err(()) => {
@@ -216,7 +219,8 @@ pub unsafe fn enter_initialization_mode3<M: FmuModel>(
     stopTimeDefined: fmi3Boolean,
     stopTime: f64,
 ) -> fmi3Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: only guard's NULL check and dereference of `c`, which # Safety requires to be NULL or
+    // a live instance; `tolerance`, `startTime` and `stopTime` are plain values.
     unsafe {
         guard::<M>(c, "fmi3EnterInitializationMode", |inst| {
             let s = inst.setup_experiment(
@@ -388,7 +392,9 @@ pub unsafe fn get_string_3<M: FmuModel>(
     value: *mut fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; args3 refuses NULL `vr` for
+    // nvr > 0 and NULL `value` for n_values > 0, so lend_strings writes n_values pointers to
+    // `value` only when the contract gives it room for them (none for n_values == 0).
     unsafe {
         guard::<M>(c, "fmi3GetString", |inst| {
             let vrs = match args3(inst, Op::GetString, vr, nvr, value.is_null(), n_values) {
@@ -477,7 +483,9 @@ pub unsafe fn set_string_3<M: FmuModel>(
     value: *const fmi3String,
     n_values: usize,
 ) -> fmi3Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; args3 refuses NULL `vr`/`value`
+    // for non-zero nvr/n_values, so read_host_strings reads n_values pointers from `value` only
+    // where the contract promises them, and refuses NULL or overlong strings among them.
     unsafe {
         guard::<M>(c, "fmi3SetString", |inst| {
             let vrs = match args3(inst, Op::SetString, vr, nvr, value.is_null(), n_values) {
@@ -542,7 +550,8 @@ pub unsafe fn unsupported3<M: FmuModel>(
     f: Fmi3Fn,
     why: &'static str,
 ) -> fmi3Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c`, NULL or a live FMI 3.0 instance by # Safety; the
+    // closure only checks the state and reports, touching no host pointer.
     unsafe {
         guard::<M>(c, f.name(), |inst| {
             if let Err(s) = inst.allowed3(f) {
@@ -790,7 +799,8 @@ pub unsafe fn do_step3<M: FmuModel>(
     };
     loop {
         let mut due = None;
-        // SAFETY: as above.
+        // SAFETY: as for the first guard: `c` stays live (the host can free it only inside
+        // `hook`, where free_instance3 refuses in StepInProgress); no earlier borrow survives.
         let s = unsafe {
             guard::<M>(c, NAME, |inst| {
                 let (s, call) = inst.step_piece(&mut d);
@@ -805,7 +815,8 @@ pub unsafe fn do_step3<M: FmuModel>(
         // the host's code, with no borrow of the instance alive
         let (requested, at) = hook(call);
         let mut over = false;
-        // SAFETY: as above.
+        // SAFETY: as for the first guard; `hook` has returned, any call the host made on `c`
+        // inside it had its own guard, now ended, and free_instance3 refused to free `c` meanwhile.
         let s = unsafe {
             guard::<M>(c, NAME, |inst| {
                 let (s, stop) = inst.after_callback(&mut d, requested, at);
@@ -819,7 +830,8 @@ pub unsafe fn do_step3<M: FmuModel>(
     }
     let worst = d.worst();
     let mut outcome = None;
-    // SAFETY: as above.
+    // SAFETY: as for the first guard: the step's last borrow of `c`, taken after the loop's guards
+    // ended; the closure only hands the local `d` to finish_step3 and stores its outcome.
     let s = unsafe {
         guard::<M>(c, NAME, |inst| {
             outcome = Some(inst.finish_step3(d));
@@ -915,7 +927,9 @@ pub unsafe fn instantiate_cs3<M: FmuModel>(
         }),
         required,
     };
-    // SAFETY: forwarded contract.
+    // SAFETY: instantiate3's # Safety is the fmi3InstantiateCoSimulation contract we run
+    // under: `instanceName`, `instantiationToken`, `resourcePath` NULL or NUL-terminated, and
+    // `logMessage`/`instanceEnvironment` the host's; `required` is already copied above.
     unsafe {
         instantiate3::<M>(
             instanceName,

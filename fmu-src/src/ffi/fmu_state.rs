@@ -5,7 +5,9 @@ use crate::error::GlueError;
 /// # Safety
 /// `state` is NULL, or points to NULL or to a state this library made.
 pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract. `state` is dereferenced only after its
+    // is_null test; `*state` is NULL (a new Box is stored) or, by # Safety, a state this library
+    // made: its 16-byte tag is read as bytes and compared before it is taken as a Snapshot<M>.
     unsafe {
         guard::<M>(c, "fmi2GetFMUstate", |inst| {
             if let Err(s) = inst.allowed(Op::GetFmuState) {
@@ -18,14 +20,16 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             if (*state).is_null() {
                 *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
             } else {
-                let existing = &mut *(*state as *mut Snapshot<M>);
-                if existing.tag != inst.tag() {
+                // the tag first, read as bytes (the first field of every exporter's repr(C)
+                // Snapshot): a state of another FMU is never taken as one of this model
+                let tag = *(*state as *const [u8; 16]);
+                if tag != inst.tag() {
                     return inst.report(GlueError::invalid(
                         Op::GetFmuState,
                         "*FMUstate is a state of another FMU",
                     ));
                 }
-                *existing = snap;
+                *(*state as *mut Snapshot<M>) = snap;
             }
             Status::Ok
         })
@@ -61,7 +65,8 @@ unsafe fn borrow_state<'a, M: FmuModel>(
 /// # Safety
 /// See [`borrow_state`].
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `state` is read only through
+    // borrow_state, which refuses NULL, checks the tag, and shares this function's # Safety.
     unsafe {
         guard::<M>(c, "fmi2SetFMUstate", |inst| {
             if let Err(s) = inst.allowed(Op::SetFmuState) {
@@ -90,7 +95,9 @@ pub unsafe fn free_fmu_state<M: FmuModel>(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `state`, `*state` are NULL-tested
+    // first, borrow_state checks the tag, and by # Safety `*state` is a Box this library leaked,
+    // freed here once and set to NULL, so a second fmi2FreeFMUstate is a no-op.
     unsafe {
         guard::<M>(c, "fmi2FreeFMUstate", |inst| {
             if let Err(s) = inst.allowed(Op::FreeFmuState) {
@@ -116,7 +123,9 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `state` goes through borrow_state (NULL
+    // and tag checked), and `*size` is written only after the `size.is_null()` test (# Safety: NULL
+    // or writable).
     unsafe {
         guard::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
             if let Err(s) = inst.allowed(Op::SerializedFmuStateSize) {
@@ -151,7 +160,9 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `state` goes through borrow_state;
+    // blob.len() bytes are copied to `bytes` only after its NULL test and the `size < blob.len()`
+    // refusal, and # Safety says `bytes` holds `size` writable bytes.
     unsafe {
         guard::<M>(c, "fmi2SerializeFMUstate", |inst| {
             if let Err(s) = inst.allowed(Op::SerializeFmuState) {
@@ -192,7 +203,9 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `bytes` is read as the `size` bytes of
+    // # Safety only after the NULL/zero test; `state` is NULL-tested before `*state` is read, and a
+    // non-NULL `*state` is tag-checked by borrow_state before the new snapshot is written over it.
     unsafe {
         guard::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
             if let Err(s) = inst.allowed(Op::DeSerializeFmuState) {

@@ -36,7 +36,9 @@ pub unsafe fn instantiate<M: FmuModel>(
         }
         // SAFETY: FMI strings are NUL-terminated; the read stops after MAX_NAME_BYTES.
         let Ok(name) = (unsafe { bounded_str(instanceName, MAX_NAME_BYTES) }) else {
-            // SAFETY: as above.
+            // SAFETY: call_logger needs the host's logger and environment: `logger`
+            // and `env` come from `functions` via host_logger, the fmi2CallbackFunctions that the
+            // fmi2Instantiate contract makes valid.
             unsafe {
                 call_logger(logger, env, c"", Status::Error, "logStatusError", &format!("fmi2Instantiate: instanceName is longer than the {MAX_NAME_BYTES} bytes accepted"))
             };
@@ -52,7 +54,8 @@ pub unsafe fn instantiate<M: FmuModel>(
             log_now("", "fmi2Instantiate: instanceName is NULL or empty");
             return std::ptr::null_mut();
         };
-        // SAFETY: as above.
+        // SAFETY: opt_str dereferences `fmuGUID` only when non-NULL, and the
+        // fmi2Instantiate contract makes it NULL or a NUL-terminated string (NULL refused below).
         let Some(guid) = (unsafe { opt_str(fmuGUID) }) else {
             log_now(&name, "fmi2Instantiate: fmuGUID is NULL");
             return std::ptr::null_mut();
@@ -132,7 +135,9 @@ pub unsafe fn set_debug_logging<M: FmuModel>(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; array_args returns unless n > 0 and
+    // `categories` is non-NULL, so `categories` is read as the n strings # Safety promises, each
+    // given to opt_str, which refuses NULL and relies on the others being NUL-terminated.
     unsafe {
         guard::<M>(c, "fmi2SetDebugLogging", |inst| {
             match array_args(
@@ -174,7 +179,8 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard's NULL check and dereference of `c` is the only unsafe step; # Safety demands
+    // `c` be NULL or a live instance, and `tolerance`, `startTime`, `stopTime` are passed by value.
     unsafe {
         guard::<M>(c, "fmi2SetupExperiment", |inst| {
             inst.setup_experiment(
@@ -193,7 +199,8 @@ pub unsafe fn simple<M: FmuModel>(
     func: &'static str,
     f: fn(&mut Instance<M>) -> Status,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c` (NULL or a live instance per # Safety) and runs the
+    // safe fn `f` on it; no other pointer is involved.
     unsafe { guard::<M>(c, func, f) }
 }
 
@@ -205,6 +212,7 @@ pub unsafe fn do_step<M: FmuModel>(
     h: fmi2Real,
     _no_set_prior: fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c` (NULL or a live instance per # Safety); `cp` and
+    // `h` are plain values and the closure reads no host pointer.
     unsafe { guard::<M>(c, "fmi2DoStep", |inst| inst.do_step(cp, h)) }
 }

@@ -221,7 +221,8 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
 /// Runs `f` on the instance behind `c` inside the panic firewall.
 ///
 /// # Safety
-/// `c` is NULL or a component returned by this library's fmi2Instantiate and not freed.
+/// `c` is NULL or an instance returned by this library's fmi2Instantiate or fmi3Instantiate… of
+/// model `M` and not freed.
 unsafe fn guard<M: FmuModel>(
     c: fmi2Component,
     func: &'static str,

@@ -87,7 +87,8 @@ pub unsafe fn completed_integrator_step<M: FmuModel>(
 /// # Safety
 /// `c` as in [`guard`].
 pub unsafe fn set_time<M: FmuModel>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks `c` and derefs it as the live instance # Safety requires; `time` is
+    // a plain value and the closure reads no pointer.
     unsafe { guard::<M>(c, "fmi2SetTime", |inst| inst.set_time(time)) }
 }
 

@@ -9,7 +9,8 @@ pub unsafe fn get_real_status<M: FmuModel>(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard derefs `c`, live by the FMI contract; `*value` is written only in the arm after
+    // the `value.is_null()` refusal, and # Safety makes a non-NULL `value` writable.
     unsafe {
         guard::<M>(c, "fmi2GetRealStatus", |inst| {
             match inst.get_real_status(kind) {
@@ -33,7 +34,8 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: as for get_real_status: guard derefs `c`, and the fmi2Boolean `*value`
+    // is written only after the `value.is_null()` arm refused NULL (# Safety: NULL or writable).
     unsafe {
         guard::<M>(c, "fmi2GetBooleanStatus", |inst| {
             match inst.get_boolean_status(kind) {
@@ -57,7 +59,8 @@ pub unsafe fn get_status_unsupported<M: FmuModel>(
     f: Op,
     kind: fmi2StatusKind,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c` (# Safety: as in guard); `kind` is an integer and
+    // the closure only reports that status kind as unsupported.
     unsafe {
         guard::<M>(c, f.fmi2_name(), |inst| {
             inst.get_status_unsupported(f, kind)

@@ -70,7 +70,9 @@ pub unsafe fn get_string<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c`, live by the FMI contract; array_args returns unless
+    // nvr > 0 and `vr`, `value` are non-NULL, so the read of `vr` and lend_strings' write of nvr
+    // pointers to `value` use only the nvr elements the host's arrays hold.
     unsafe {
         guard::<M>(c, "fmi2GetString", |inst| {
             match array_args(
@@ -153,7 +155,9 @@ pub unsafe fn set_string<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: guard NULL-checks and derefs `c`, live by the FMI contract; array_args returns unless
+    // nvr > 0 and `vr`, `value` are non-NULL, so `vr` and read_host_strings' read of `value` stay
+    // within the nvr elements # Safety promises (each string NULL-tested and length-bounded).
     unsafe {
         guard::<M>(c, "fmi2SetString", |inst| {
             match array_args(
@@ -178,7 +182,8 @@ pub unsafe fn set_string<M: FmuModel>(
 /// # Safety
 /// `c` as in [`guard`].
 pub unsafe fn unsupported<M: FmuModel>(c: fmi2Component, f: Op, why: &'static str) -> fmi2Status {
-    // SAFETY: forwarded contract.
+    // SAFETY: the only unsafe step is guard's NULL check and dereference of `c`, which # Safety
+    // requires to be NULL or a live instance; the closure reads no host pointer.
     unsafe { guard::<M>(c, f.fmi2_name(), |inst| inst.unsupported(f, why)) }
 }
 
