@@ -1,4 +1,5 @@
-//! `cargo fmu`: export any Rust crate's `fmu-src` model as an FMI 2.0 Co-Simulation FMU.
+//! `cargo fmu`: export any Rust crate's `fmu-src` model as FMI 2.0 and FMI 3.0 FMUs
+//! (Co-Simulation, and Model Exchange where the model has a continuous-time form).
 //!
 //! ```text
 //! cargo fmu new NAME                       a crate that builds, packages and passes the checks

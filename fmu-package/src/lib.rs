@@ -348,7 +348,7 @@ pub fn write_cross_check(
         "ReadMe.md".into(),
         format!(
             "# {id}\n\n\
-             Exported by fmu-src {v} (Rust FMI 2.0 Co-Simulation exporter).\n\n\
+             Exported by fmu-src {v} (a Rust exporter of FMI 2.0 and FMI 3.0 FMUs).\n\n\
              `{id}_ref.csv` holds the outputs of the default experiment at every communication \
              point, recorded by the packager from a run of the model through the same code the \
              FMU's C functions call{inputs}; outputs are read after each step, before the next \

@@ -6,13 +6,17 @@
 //! (states, derivatives, event indicators: [`FmuModel::MODEL_EXCHANGE`]). This crate supplies
 //! the rest, in layers:
 //!
-//! * [`instance`]: the version-neutral core: life cycle (allowed states per function, one
-//!   table per standard), argument checks, logging, time keeping, rollback of failed steps,
-//!   Model Exchange's evaluation on demand, directional derivatives;
+//! * [`lifecycle`], [`ops`], [`logging`]: the states and masks every instance shares, the
+//!   core's operations with each standard's names and allowed-state table ([`ops::fmi2`],
+//!   [`ops::fmi3`]), the log categories;
+//! * [`instance`]: the version-neutral core: life cycle checks, argument checks, logging,
+//!   time keeping, rollback of failed steps, Model Exchange's evaluation on demand,
+//!   directional derivatives, snapshots (one file per concern);
 //! * [`error`]: the glue's error type, [`error::GlueError`]: why a call was refused or
 //!   failed, as data; the instance turns it into its status and a message that names the
 //!   function as its standard does;
-//! * [`fmi3`]: FMI 3.0's table of allowed states, its arrays and its `modelDescription.xml`;
+//! * [`fmi3`]: FMI 3.0's front end: its `modelDescription.xml`, instantiation, arrays and
+//!   the step driver of early return and intermediate update ([`fmi3::Step3`]);
 //! * [`describe`]: `modelDescription.xml` and the GUID (the SHA-256 of its XML bytes), from
 //!   the one table;
 //! * [`state`]: FMU state snapshots and their versioned, SHA-256-checked serialisation;

@@ -183,7 +183,7 @@ pub struct EventUpdate {
     pub next_event_time: Option<f64>,
 }
 
-/// A model that the glue can export as an FMI 2.0 Co-Simulation FMU, and also as Model
+/// A model that the glue can export as FMI 2.0 and FMI 3.0 Co-Simulation FMUs, and also as Model
 /// Exchange when it provides its continuous-time form (see [`FmuModel::MODEL_EXCHANGE`]).
 pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn info() -> &'static ModelInfo;
