@@ -460,7 +460,12 @@ pub fn check(path: &Path, o: &Options) -> Report {
                 let calls = 40;
                 let mut failures = Vec::new();
                 for seed in o.seed..o.seed + o.sequences {
-                    if let Err((step, msg, trace)) = crate::fuzz_me::sequence_me(&me, seed, calls) {
+                    if let Err(crate::fuzz::Failure {
+                        step,
+                        message: msg,
+                        trace,
+                    }) = crate::fuzz_me::sequence_me(&me, seed, calls)
+                    {
                         failures.push(at_seed(seed, step, &msg, &trace));
                         if failures.len() >= 8 {
                             break;

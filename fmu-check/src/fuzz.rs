@@ -148,11 +148,23 @@ impl Fmu {
     }
 }
 
-/// Where a sequence left the standard: the call, what went wrong, and the calls made.
+/// Where a sequence left the standard: the call, what went wrong, and the calls made. The
+/// one failure type of the three fuzzers (FMI 2.0 Co-Simulation, Model Exchange, FMI 3.0).
+#[derive(Debug, Clone, PartialEq)]
 pub struct Failure {
     pub step: usize,
     pub message: String,
     pub trace: Vec<String>,
+}
+
+impl From<(usize, String, Vec<String>)> for Failure {
+    fn from((step, message, trace): (usize, String, Vec<String>)) -> Failure {
+        Failure {
+            step,
+            message,
+            trace,
+        }
+    }
 }
 
 /// One random sequence of `calls` calls, leaving out those marked in `skip` (each call

@@ -9,7 +9,7 @@
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
 //! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
 //! name an FMI 2.0 function.
-use crate::fuzz::Rng;
+use crate::fuzz::{Failure, Rng};
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
 use crate::report::{robustness, unexpected_is_robustness};
@@ -116,11 +116,18 @@ const CALL_NAMES: [&str; 20] = [
     "fmi3GetFMUState or fmi3SetFMUState",
 ];
 
-/// A failed sequence: the call index, what went wrong, and the calls made so far.
-pub type Failure3 = (usize, String, Vec<String>);
-
 /// Runs one sequence of `calls` random calls on a new instance of `kind`.
-pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure3> {
+pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure> {
+    run3(f, kind, seed, calls).map_err(Failure::from)
+}
+
+/// [`sequence3`], its failure as (call index, message, calls made).
+fn run3(
+    f: &Fmu3,
+    kind: Kind3,
+    seed: u64,
+    calls: usize,
+) -> Result<(), (usize, String, Vec<String>)> {
     let mut rng = Rng(seed ^ 0xF3F3_0003);
     let me = kind == Kind3::ModelExchange;
     let event_mode = kind.event_mode();
@@ -630,8 +637,8 @@ pub fn fuzz3_here(f: &Fmu3, o: &crate::report::Options) -> crate::report::Outcom
             println!("SEQ {seed}");
             let _ = std::io::stdout().flush();
         }
-        if let Err((step, msg, trace)) = sequence3(f, kind, seed, calls) {
-            failures.push(crate::report::at_seed(seed, step, &msg, &trace));
+        if let Err(e) = sequence3(f, kind, seed, calls) {
+            failures.push(crate::report::at_seed(seed, e.step, &e.message, &e.trace));
             if failures.len() >= 8 {
                 break;
             }

@@ -5,7 +5,7 @@
 //! table in [`crate::oracle::allowed_me`]) and docs/bad-input.md. Where the outcome depends
 //! on the model (a value out of range, an evaluation the model refuses) every documented
 //! outcome is allowed and the one observed is followed.
-use crate::fuzz::Rng;
+use crate::fuzz::{Failure, Rng};
 use crate::host::*;
 use crate::oracle::{allowed_me, MeFunc, MeLs};
 use crate::report::{robustness, unexpected_is_robustness};
@@ -96,9 +96,14 @@ fn outcomes(c: MeCfg, f: MeFunc, valid: bool, ok: MeCfg, model: bool) -> Vec<(St
     v
 }
 
-/// Runs one sequence of `calls` random calls; `Err((call index, message, trace))` when a
+/// Runs one sequence of `calls` random calls; a [`Failure`] when a
 /// status is not one the reference model allows, or the FMU crashed the call's contract.
-pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, String, Vec<String>)> {
+pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), Failure> {
+    run_me(f, seed, calls).map_err(Failure::from)
+}
+
+/// [`sequence_me`], its failure as (call index, message, calls made).
+fn run_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, String, Vec<String>)> {
     let mut rng = Rng(seed ^ 0x5EED_0F4E);
     let guid = f.u.guid();
     let inst = Inst::new_me(&f.api, "fuzz-me", &guid, "", false)

@@ -68,7 +68,12 @@ fn random_model_exchange_sequences_follow_the_reference() {
     const CALLS: usize = 40;
     for seed in 0..n {
         let f = &fmus[(seed % 2) as usize];
-        if let Err((step, msg, trace)) = sequence_me(f, seed, CALLS) {
+        if let Err(fmu_check::fuzz::Failure {
+            step,
+            message: msg,
+            trace,
+        }) = sequence_me(f, seed, CALLS)
+        {
             panic!(
                 "{} seed {seed}, call {step}: {msg}\n  {}",
                 f.u.description().model_name,
@@ -109,7 +114,12 @@ fn random_fmi3_sequences_follow_the_reference() {
         );
         let kind = kinds[((seed / 2) % 4) as usize];
         *per_kind.entry(format!("{kind:?}")).or_insert(0u64) += 1;
-        if let Err((step, msg, trace)) = sequence3(f, kind, seed, CALLS) {
+        if let Err(fmu_check::fuzz::Failure {
+            step,
+            message: msg,
+            trace,
+        }) = sequence3(f, kind, seed, CALLS)
+        {
             panic!(
                 "{} seed {seed}, call {step}: {msg}\n  {}",
                 f.u.md.model_name,
