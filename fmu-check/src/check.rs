@@ -460,13 +460,11 @@ pub fn check(path: &Path, o: &Options) -> Report {
                 let calls = 40;
                 let mut failures = Vec::new();
                 for seed in o.seed..o.seed + o.sequences {
-                    if let Err(crate::fuzz::Failure {
-                        step,
-                        message: msg,
-                        trace,
-                    }) = crate::fuzz_me::sequence_me(&me, seed, calls)
-                    {
-                        failures.push(at_seed(seed, step, &msg, &trace));
+                    if let Err(e) = crate::fuzz_me::sequence_me(&me, seed, calls) {
+                        let min = crate::fuzz::shrink_with(calls, &e, |skip| {
+                            crate::fuzz_me::sequence_me_skipping(&me, seed, calls, skip)
+                        });
+                        failures.push(at_seed(seed, e.step, &e.message, &min.trace));
                         if failures.len() >= 8 {
                             break;
                         }

@@ -209,7 +209,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     // an earlier call of this sequence returned fmi2Error: the FMU may keep its error state
     let mut errored = false;
     for (step, _) in skip.iter().enumerate().take(calls).filter(|(_, s)| !**s) {
-        let mut r = Rng(seed ^ (step as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03));
+        let mut r = call_rng(seed, 0, step);
         let before = inst.log.messages.all().len();
         let mut what = r.below(24);
         if (17..=20).contains(&what) && !f.states || what == 20 && !f.serialize {
@@ -595,15 +595,26 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     Ok(())
 }
 
-/// The smallest subsequence of a failing sequence that still fails: the calls after
-/// the failing one dropped, then each earlier call left out when the rest still fails.
+/// The smallest subsequence of a failing FMI 2.0 Co-Simulation sequence that still fails
+/// ([`shrink_with`] over [`sequence`]).
 pub fn shrink(f: &Fmu, seed: u64, calls: usize, first: &Failure) -> Failure {
+    shrink_with(calls, first, |skip| sequence(f, seed, calls, skip))
+}
+
+/// The smallest subsequence of a failing sequence that still fails, for any of the fuzzers:
+/// `run(skip)` replays the sequence with the calls marked in `skip` left out (each call draws
+/// from its own generator, so leaving one out changes no other). The calls after the failing
+/// one are dropped, then each earlier call is left out when the rest still fails in the same
+/// class (a deviation must not shrink into a robustness finding the same sequence also shows).
+pub fn shrink_with(
+    calls: usize,
+    first: &Failure,
+    run: impl Fn(&[bool]) -> Result<(), Failure>,
+) -> Failure {
     let mut skip = vec![false; calls];
     for s in skip.iter_mut().skip(first.step + 1) {
         *s = true;
     }
-    // a call is left out only if the rest still fails in the same class (a deviation must
-    // not shrink into a robustness finding the same sequence also shows)
     let robust = |m: &str| m.starts_with(crate::report::ROBUSTNESS);
     let same = |r: Result<(), Failure>| {
         r.err()
@@ -611,13 +622,40 @@ pub fn shrink(f: &Fmu, seed: u64, calls: usize, first: &Failure) -> Failure {
     };
     for k in (0..first.step.min(calls)).rev() {
         skip[k] = true;
-        if same(sequence(f, seed, calls, &skip)).is_none() {
+        if same(run(&skip)).is_none() {
             skip[k] = false;
         }
     }
-    same(sequence(f, seed, calls, &skip)).unwrap_or_else(|| Failure {
-        step: first.step,
-        message: first.message.clone(),
-        trace: first.trace.clone(),
-    })
+    same(run(&skip)).unwrap_or_else(|| first.clone())
+}
+
+/// The generator of call `step` of the sequence of `seed` (`salt` tells the fuzzers apart).
+pub fn call_rng(seed: u64, salt: u64, step: usize) -> Rng {
+    Rng(seed ^ salt ^ (step as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03))
+}
+
+#[cfg(test)]
+mod shrink_tests {
+    use super::*;
+
+    #[test]
+    fn shrinking_keeps_exactly_the_calls_the_failure_needs() {
+        // fails at its last call when calls 3 and 7 both ran (and 9 is where it shows)
+        let run = |skip: &[bool]| -> Result<(), Failure> {
+            let ran = |k: usize| !skip[k];
+            if ran(3) && ran(7) && ran(9) {
+                let trace = (0..10).filter(|&k| ran(k)).map(|k| k.to_string()).collect();
+                Err(Failure {
+                    step: 9,
+                    message: "deviation".into(),
+                    trace,
+                })
+            } else {
+                Ok(())
+            }
+        };
+        let first = run(&[false; 12]).unwrap_err();
+        let min = shrink_with(12, &first, run);
+        assert_eq!(min.trace, ["3", "7", "9"]);
+    }
 }

@@ -9,7 +9,7 @@
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
 //! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
 //! name an FMI 2.0 function.
-use crate::fuzz::{Failure, Rng};
+use crate::fuzz::{call_rng, shrink_with, Failure};
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
 use crate::report::{robustness, unexpected_is_robustness};
@@ -118,7 +118,18 @@ const CALL_NAMES: [&str; 20] = [
 
 /// Runs one sequence of `calls` random calls on a new instance of `kind`.
 pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure> {
-    run3(f, kind, seed, calls).map_err(Failure::from)
+    sequence3_skipping(f, kind, seed, calls, &[])
+}
+
+/// [`sequence3`] with the calls marked in `skip` left out (for shrinking).
+pub fn sequence3_skipping(
+    f: &Fmu3,
+    kind: Kind3,
+    seed: u64,
+    calls: usize,
+    skip: &[bool],
+) -> Result<(), Failure> {
+    run3(f, kind, seed, calls, skip).map_err(Failure::from)
 }
 
 /// [`sequence3`], its failure as (call index, message, calls made).
@@ -127,8 +138,8 @@ fn run3(
     kind: Kind3,
     seed: u64,
     calls: usize,
+    skip: &[bool],
 ) -> Result<(), (usize, String, Vec<String>)> {
-    let mut rng = Rng(seed ^ 0xF3F3_0003);
     let me = kind == Kind3::ModelExchange;
     let event_mode = kind.event_mode();
     let early = kind == Kind3::CoSimulationEarlyReturn;
@@ -184,6 +195,11 @@ fn run3(
     // an earlier call of this sequence returned fmi3Error: the FMU may keep its error state
     let mut errored = false;
     for step in 0..calls {
+        if skip.get(step) == Some(&true) {
+            continue;
+        }
+        // each call its own generator, so leaving one out changes no other
+        let mut rng = call_rng(seed, 0xF3F3_0003, step);
         let logged = inst.log.len();
         let k = rng.below(20);
         if tracing {
@@ -638,7 +654,10 @@ pub fn fuzz3_here(f: &Fmu3, o: &crate::report::Options) -> crate::report::Outcom
             let _ = std::io::stdout().flush();
         }
         if let Err(e) = sequence3(f, kind, seed, calls) {
-            failures.push(crate::report::at_seed(seed, e.step, &e.message, &e.trace));
+            let min = shrink_with(calls, &e, |skip| {
+                sequence3_skipping(f, kind, seed, calls, skip)
+            });
+            failures.push(crate::report::at_seed(seed, e.step, &e.message, &min.trace));
             if failures.len() >= 8 {
                 break;
             }

@@ -5,7 +5,7 @@
 //! table in [`crate::oracle::allowed_me`]) and docs/bad-input.md. Where the outcome depends
 //! on the model (a value out of range, an evaluation the model refuses) every documented
 //! outcome is allowed and the one observed is followed.
-use crate::fuzz::{Failure, Rng};
+use crate::fuzz::{call_rng, Failure};
 use crate::host::*;
 use crate::oracle::{allowed_me, MeFunc, MeLs};
 use crate::report::{robustness, unexpected_is_robustness};
@@ -99,12 +99,26 @@ fn outcomes(c: MeCfg, f: MeFunc, valid: bool, ok: MeCfg, model: bool) -> Vec<(St
 /// Runs one sequence of `calls` random calls; a [`Failure`] when a
 /// status is not one the reference model allows, or the FMU crashed the call's contract.
 pub fn sequence_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), Failure> {
-    run_me(f, seed, calls).map_err(Failure::from)
+    sequence_me_skipping(f, seed, calls, &[])
+}
+
+/// [`sequence_me`] with the calls marked in `skip` left out (for shrinking).
+pub fn sequence_me_skipping(
+    f: &MeFmu,
+    seed: u64,
+    calls: usize,
+    skip: &[bool],
+) -> Result<(), Failure> {
+    run_me(f, seed, calls, skip).map_err(Failure::from)
 }
 
 /// [`sequence_me`], its failure as (call index, message, calls made).
-fn run_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, String, Vec<String>)> {
-    let mut rng = Rng(seed ^ 0x5EED_0F4E);
+fn run_me(
+    f: &MeFmu,
+    seed: u64,
+    calls: usize,
+    skip: &[bool],
+) -> Result<(), (usize, String, Vec<String>)> {
     let guid = f.u.guid();
     let inst = Inst::new_me(&f.api, "fuzz-me", &guid, "", false)
         .map_err(|m| (0, format!("instantiation failed: {m:?}"), vec![]))?;
@@ -120,6 +134,11 @@ fn run_me(f: &MeFmu, seed: u64, calls: usize) -> Result<(), (usize, String, Vec<
     // an earlier call of this sequence returned fmi2Error: the FMU may keep its error state
     let mut errored = false;
     for step in 0..calls {
+        if skip.get(step) == Some(&true) {
+            continue;
+        }
+        // each call its own generator, so leaving one out changes no other
+        let mut rng = call_rng(seed, 0x5EED_0F4E, step);
         let logged = inst.log.messages.all().len();
         let k = rng.below(19);
         let mut predicted: Vec<(Status, MeCfg)> = Vec::new();

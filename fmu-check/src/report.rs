@@ -59,14 +59,14 @@ pub(crate) fn joined(failures: &[String]) -> String {
     }
 }
 
-/// One failed sequence as a detail, its mark (if any) kept in front.
+/// One failed sequence as a detail (with its shrunk calls), its mark (if any) kept in front.
 pub(crate) fn at_seed(seed: u64, step: usize, msg: &str, trace: &[String]) -> String {
     let (robust, rest) = match msg.strip_prefix(ROBUSTNESS) {
         Some(r) => (true, r),
         None => (false, msg),
     };
     let s = format!(
-        "seed {seed}, call {step}: {rest} (calls: {})",
+        "seed {seed}, call {step}: {rest} (minimal reproducer: {})",
         trace.join(", ")
     );
     if robust {
