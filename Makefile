@@ -129,6 +129,7 @@ bench: fmu-host venv
 	$(CARGO) run --release -p integration-tests --example step_cost
 	$(PY) examples/speed_fmpy.py
 	$(PY) examples/speed_coupling.py
+	$(PY) examples/speed_moving_inputs.py
 
 py-test: fmu venv
 	$(PY) -m pytest tests/python -q
