@@ -58,7 +58,9 @@ const USAGE: &str = "usage: cargo fmu new NAME
                        [--target TRIPLE|host]... [--bin PLATFORM=LIBRARY]...
        cargo fmu inspect X.fmu
        cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]
-       cargo fmu list [--manifest-path Cargo.toml]";
+       cargo fmu list [--manifest-path Cargo.toml]
+       cargo fmu --version
+(`--help` after any subcommand prints this and does nothing else)";
 
 fn main() -> ExitCode {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
@@ -77,7 +79,18 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // `--help` anywhere after a subcommand (but `check`, which has its own) asks for the usage,
+    // and creates or builds nothing
+    let asks_help = |r: &[String]| r.iter().any(|a| a == "-h" || a == "--help");
+    if matches!(cmd, "new" | "build" | "inspect" | "list") && asks_help(&rest) {
+        println!("{USAGE}");
+        return ExitCode::SUCCESS;
+    }
     let result = match cmd {
+        "-V" | "--version" | "version" => {
+            println!("cargo-fmu {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
         "new" => new(&rest),
         "build" => build(&rest),
         "inspect" => inspect(&rest),

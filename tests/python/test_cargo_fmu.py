@@ -94,6 +94,15 @@ def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
     assert abs(y[k] - 2.0 * (1 - np.exp(-(3.0 - 1.0) / 0.5))) < 1e-12
 
 
+def test_help_and_version_create_nothing(tmp_path):
+    for args in (["new", "--help"], ["build", "--help"], ["new", "mymodel", "-h"], ["list", "--help"]):
+        out = cargo_fmu(args, cwd=tmp_path)
+        assert out.returncode == 0 and "usage: cargo fmu new NAME" in out.stdout, (args, out)
+    assert list(tmp_path.iterdir()) == [], "a --help created something"
+    out = cargo_fmu(["--version"], cwd=tmp_path)
+    assert out.returncode == 0 and out.stdout.startswith("cargo-fmu 0."), out
+
+
 def test_cargo_fmu_refuses_what_it_cannot_build(tmp_path):
     out = cargo_fmu(["new", "9lives"], cwd=tmp_path)
     assert out.returncode != 0 and "not a crate name" in out.stderr
