@@ -129,7 +129,10 @@ bench: fmu-host venv
 	$(CARGO) run --release -p integration-tests --example step_cost
 	$(PY) examples/speed_fmpy.py
 	$(PY) examples/speed_coupling.py
+	$(CARGO) run --release -p leachate-robot --example moving_inputs
 	$(PY) examples/speed_moving_inputs.py
+	$(PY) examples/speed_power_unit.py
+	$(PY) examples/speed_1khz.py
 
 py-test: fmu venv
 	$(PY) -m pytest tests/python -q

@@ -20,7 +20,8 @@
 //!   (call it at a discontinuity: the next call starts with a step estimated from the
 //!   derivatives, Hairer & Wanner §II.4) and asks for a fresh Jacobian.
 //! * The Jacobian is refreshed at a restart, after a rejected step taken with an older
-//!   one, and when it is older than [`Settings::jacobian_max_age`] of simulated time.
+//!   one, and when it is older than [`Settings::jacobian_max_age`] of simulated time or
+//!   [`Settings::jacobian_max_steps`] accepted steps.
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -105,6 +106,10 @@ impl Method {
     }
 }
 
+fn no_step_limit() -> u64 {
+    u64::MAX
+}
+
 /// Accuracy and limits.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Settings<const N: usize> {
@@ -115,6 +120,11 @@ pub struct Settings<const N: usize> {
     pub max_step: f64,
     /// Simulated time after which the Jacobian is re-evaluated.
     pub jacobian_max_age: f64,
+    /// Accepted steps after which the Jacobian is re-evaluated (a W-method keeps its
+    /// order with an old one, but its error grows with the Jacobian's, and without a
+    /// rejection to refresh it the steps shrink instead).
+    #[serde(default = "no_step_limit")]
+    pub jacobian_max_steps: u64,
     /// Steps (accepted + rejected) one [`Integrator::advance`] may take.
     pub max_steps: u64,
 }
@@ -127,6 +137,7 @@ impl<const N: usize> Settings<N> {
             atol,
             max_step: f64::INFINITY,
             jacobian_max_age: f64::INFINITY,
+            jacobian_max_steps: u64::MAX,
             max_steps: 1_000_000,
         }
     }
@@ -252,6 +263,9 @@ pub struct Integrator {
     pub h_next: Option<f64>,
     /// Time at which the Jacobian in use was evaluated; `None` = refresh it.
     pub jacobian_time: Option<f64>,
+    /// Steps accepted with the Jacobian in use.
+    #[serde(default)]
+    pub jacobian_steps: u64,
 }
 
 impl Integrator {
@@ -263,6 +277,7 @@ impl Integrator {
     pub fn restart(&mut self) {
         self.h_next = None;
         self.jacobian_time = None;
+        self.jacobian_steps = 0;
     }
 
     /// Advances `y` from `t0` to exactly `t1` (t1 > t0) with error control.
@@ -391,7 +406,9 @@ impl Integrator {
             }
             let stale = match self.jacobian_time {
                 None => true,
-                Some(tj) => t - tj > s.jacobian_max_age,
+                Some(tj) => {
+                    t - tj > s.jacobian_max_age || self.jacobian_steps >= s.jacobian_max_steps
+                }
             };
             let fresh = refresh || stale;
             let factored = p
@@ -399,6 +416,7 @@ impl Integrator {
                 .map_err(|m| (Failure::Problem { t, message: m }, st))?;
             if fresh {
                 self.jacobian_time = Some(t);
+                self.jacobian_steps = 0;
                 st.jacobians += 1;
             }
             if factored {
@@ -420,6 +438,7 @@ impl Integrator {
                 *last_start = (t, *y);
                 *y = y1;
                 t = t_new;
+                self.jacobian_steps += 1;
                 st.record_accept(hs);
                 let mut fac =
                     SAFETY * libm::pow(err.max(1e-10), -1.0 / (tab.embedded_order as f64 + 1.0));

@@ -338,3 +338,20 @@ fn every_accepted_step_is_reported_once_in_order_and_a_refusal_stops() {
         }
     }
 }
+
+#[test]
+fn the_jacobian_is_refreshed_after_its_step_budget() {
+    // no rejection and no age limit: only the step budget refreshes it
+    let run = |budget: u64| {
+        let mut p = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+        let mut s = Settings::new(1e-8, V1::new(1e-8));
+        s.jacobian_max_steps = budget;
+        let mut it = Integrator::new();
+        let mut y = V1::new(1.0);
+        it.advance(&mut p, &s, 0.0, 2.0, &mut y).unwrap()
+    };
+    let (once, every3) = (run(u64::MAX), run(3));
+    assert!(once.accepted > 9, "{once:?}");
+    assert_eq!(once.jacobians, 1 + once.rejected, "{once:?}");
+    assert!(every3.jacobians >= every3.accepted / 3, "{every3:?}");
+}

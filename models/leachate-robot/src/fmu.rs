@@ -30,6 +30,10 @@ pub struct LeachateRobot {
     /// until set again.
     #[serde(default)]
     pub rates: crate::plant::InputRates,
+    /// The host asked where the next internal step ends (FMI 3.0 intermediate update): it
+    /// steps in pieces ([`Simulator::pieces`]).
+    #[serde(skip)]
+    pub pieces: std::cell::Cell<bool>,
 }
 
 /// The value references of the variables this file declares (the parameters and inputs
@@ -728,6 +732,7 @@ impl FmuModel for LeachateRobot {
             derivative: None,
             port_wave: None,
             rates: Default::default(),
+            pieces: Default::default(),
         }
     }
 
@@ -828,6 +833,7 @@ impl FmuModel for LeachateRobot {
         if let Some(w) = sim.update_target(&inputs) {
             log.warn(w);
         }
+        sim.pieces = self.pieces.get();
         let r = sim.step_interpolated(t, h, &inputs, &self.rates);
         let st = sim.last;
         if log.wants("logSolver") {
@@ -887,6 +893,7 @@ impl FmuModel for LeachateRobot {
     const PROVIDES_INTERMEDIATE_UPDATE: bool = true;
 
     fn next_intermediate_point(&self, t: f64, t_end: f64) -> f64 {
+        self.pieces.set(true);
         self.sim
             .as_ref()
             .map_or(t_end, |s| s.next_internal_point(t, t_end))

@@ -4,9 +4,11 @@
 //! Inside a communication step the inputs are held; the plant is integrated by the
 //! `integrator` crate (ROS34PW2 by default) with the analytic Jacobian of
 //! [`Plant::jacobian`] factorised by [`Factored`]. The step size carries over from one
-//! doStep to the next; every communication point where an input, the held target or
-//! a parameter changed is a restart (fresh Jacobian, step estimated anew), because
-//! inputs set between steps are steps in time.
+//! doStep to the next. Inputs set between steps are steps in time: at a communication
+//! point where an input or the held target changed, the integration starts again from the
+//! current state and ends its steps at the next point; the step size, the Jacobian and
+//! its eigen-analysis carry over unless the change is large ([`Simulator::carries_over`]).
+//! A parameter change restarts fully (fresh Jacobian, step estimated anew).
 use crate::config::{Config, TrajectoryMode};
 use crate::plant::{Command, InputRates, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
 use crate::solver::Factored;
@@ -72,6 +74,16 @@ pub struct Simulator {
     /// The last step interpolated its inputs.
     #[serde(default)]
     pub ramped: bool,
+    /// The host drives the step in pieces that end at the internal steps (FMI 3.0
+    /// intermediate update): a changed input's integration then runs its own step, as
+    /// the piece asks, rather than ending at the communication point.
+    #[serde(default)]
+    pub pieces: bool,
+    /// Input changes at communication points that restarted the integration fully
+    /// (the others carried the step size and the Jacobian over; see
+    /// [`Simulator::carries_over`]).
+    #[serde(default)]
+    pub full_restarts: u64,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
     /// Internal steps may run past communication points (see [`Config::interpolate`]).
@@ -95,6 +107,17 @@ pub use crate::config::{MAX_TOLERANCE, MIN_TOLERANCE};
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 1.0;
+
+/// The largest jump of the state derivative an input change may make, as a fraction of
+/// the error tolerance over one carried step, for the step size and the Jacobian to carry
+/// over it (see [`Simulator::carries_over`]).
+pub const CARRY_OVER: f64 = 1e3;
+
+/// Accepted steps after which the integration Jacobian is re-evaluated. Without it, steps
+/// that end at every communication point (an input moving at each) saw no rejection for a
+/// whole second through the start of the paper line and shrank to 0.77 ms under a stale
+/// Jacobian; with it they stay at the 10 ms communication step (moving_inputs example).
+pub const JACOBIAN_REFRESH_STEPS: u64 = 20;
 
 /// A step size below this (s) is reported as a collapse warning.
 pub const STEP_WARNING: f64 = 1e-7;
@@ -193,6 +216,7 @@ pub fn settings_of(config: &Config, experiment: Option<f64>) -> Result<Settings<
         f64::INFINITY
     };
     s.jacobian_max_age = JACOBIAN_REFRESH;
+    s.jacobian_max_steps = JACOBIAN_REFRESH_STEPS;
     s.max_steps = MAX_STEPS;
     s.validate()?;
     Ok(s)
@@ -264,11 +288,13 @@ impl Problem<NY> for Stepper<'_> {
     fn prepare(&mut self, t: f64, y: &Y, hg: f64, refresh: bool) -> Result<bool, String> {
         let mut analyse = false;
         if refresh || self.anchor.is_none() {
-            // the last analysis carries over while the inputs stay and it is recent
+            // the last analysis carries over while it is recent: across the state's motion
+            // and the input changes small enough to carry the step over (a larger one
+            // restarts fully and drops the anchor)
             let carried = self
                 .anchor
                 .as_ref()
-                .filter(|a| a.inputs == *self.inp && a.since_analysis + 1 < ANALYSIS_EVERY)
+                .filter(|a| a.since_analysis + 1 < ANALYSIS_EVERY)
                 .map(|a| (a.step_limit, a.since_analysis + 1));
             analyse = carried.is_none();
             let (step_limit, since_analysis) = carried.unwrap_or((None, 0));
@@ -414,6 +440,8 @@ impl Simulator {
             integrator: Integrator::new(),
             last_inputs: None,
             ramped: false,
+            full_restarts: 0,
+            pieces: false,
             anchor: None,
             interpolate: config.interpolate,
             ahead: None,
@@ -548,6 +576,50 @@ impl Simulator {
             self.interpolate = on;
             self.restart();
         }
+    }
+
+    /// Whether the step size, the Jacobian and its eigen-analysis carry over an input
+    /// change at the communication point `t` (a discontinuity of the right-hand side
+    /// there): when the jump Δf it makes in the state derivative moves the state by no
+    /// more than the error tolerance over one step of the carried size,
+    /// ‖h·Δf‖ ≤ [`CARRY_OVER`] in the integrator's weighted RMS norm. A larger change
+    /// (a 300 N step on the tool, a jump of the target) restarts fully: a step estimated
+    /// anew, a fresh Jacobian, a new eigen-analysis. docs/coupling.md has the measurement.
+    /// `ramped`: this step or the last one interpolates its inputs (no carry-over). Also
+    /// returns the command at `t` under the new inputs, when it was made.
+    fn carries_over(&self, t: f64, inp: &Inputs, ramped: bool) -> (bool, Option<Command>) {
+        let (Some(h), Some((before, held))) = (self.integrator.h_next, self.last_inputs) else {
+            return (false, None);
+        };
+        if ramped || self.anchor.is_none() {
+            return (false, None);
+        }
+        let p = &self.plant;
+        let Ok(c1) = p.command(t, &self.held, inp) else {
+            return (false, None);
+        };
+        // the last step ended at t with a full command unless it ran past it (`ahead`:
+        // the command kept is the reported one, without the set-point's rate)
+        let at_t = self.ahead.is_none() && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0);
+        let c0 = if at_t {
+            self.cmd
+        } else {
+            match p.command(t, &held, &before) {
+                Ok(c) => c,
+                Err(_) => return (false, Some(c1)),
+            }
+        };
+        let f0 = p.rhs(&self.y, &c0, &before, &self.k_used);
+        let f1 = p.rhs(&self.y, &c1, inp, &p.stiffness(inp.temperature));
+        let s = &self.settings;
+        let mut sum = 0.0;
+        // the dynamics only: the energy books are not error-controlled states of the plant
+        for i in 0..EN {
+            let w = s.atol[i] + s.rtol * self.y[i].abs();
+            sum += (h * (f1[i] - f0[i]) / w).powi(2);
+        }
+        let d = (sum / EN as f64).sqrt();
+        (d.is_finite() && d <= CARRY_OVER, Some(c1))
     }
 
     /// Forgets the step size, the Jacobian and any step past the current time (a
@@ -827,16 +899,25 @@ impl Simulator {
             && self
                 .last_inputs
                 .is_some_and(|(before, held)| held == self.held && before.same_but_wave(inp));
+        let ramped = self.ramped || !rates.is_zero();
         self.ramped = !rates.is_zero();
         // the command at t under the new inputs, when the restart had to make it
         let mut restart_cmd = None;
         if !continuing {
-            // inputs set between steps are steps in time: restart from the current state
-            // (the step taken past the last point ran on the old inputs)
-            self.ahead = None;
+            // inputs set between steps are steps in time: the integration restarts from the
+            // current state (the step taken past the last point ran on the old inputs), with
+            // the step size and the Jacobian carried over a small change
             if !wave_only {
-                self.integrator.restart();
+                let (carry, cmd) = self.carries_over(t, inp, ramped);
+                restart_cmd = cmd;
+                if !carry {
+                    self.integrator.restart();
+                    self.anchor = None;
+                    self.lu = LuCache::default();
+                    self.full_restarts += 1;
+                }
             }
+            self.ahead = None;
             // what the step did to the springs' energy is work of the input (the state is
             // continuous; the stiffness, and without hydraulics the motor side, may jump)
             let k_new = self.plant.stiffness(inp.temperature);
@@ -848,7 +929,10 @@ impl Simulator {
                 let after = if p.hydraulics {
                     p.elastic(&self.y, &self.cmd, &k_new)
                 } else {
-                    let cmd = p.command(t, &self.held, inp).map_err(StepError::Failed)?;
+                    let cmd = match restart_cmd {
+                        Some(c) => c,
+                        None => p.command(t, &self.held, inp).map_err(StepError::Failed)?,
+                    };
                     restart_cmd = Some(cmd);
                     p.elastic(&self.y, &cmd, &k_new)
                 };
@@ -939,7 +1023,10 @@ impl Simulator {
                 }
             }
         };
-        if self.interpolate {
+        // an input that changed at this point will likely change at the next one: end
+        // the steps there (a step past it would be thrown away, and the next would start
+        // from an interpolated state)
+        if self.interpolate && (continuing || self.pieces) {
             let r = self
                 .integrator
                 .advance_past(&mut stepper, &self.settings, t_start, t1, &mut y);

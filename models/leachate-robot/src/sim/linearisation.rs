@@ -21,10 +21,11 @@ pub struct Anchor {
 
 /// The eigen-analysis of the Jacobian (a 40×40 Schur decomposition, about ten times
 /// the cost of the Jacobian and its factorisation together) runs on the first Jacobian
-/// after a restart or an input change and on every `ANALYSIS_EVERY`-th after it; in
-/// between, the last step limit holds. A servo loop that turns unstable under fixed
-/// inputs and parameters (only the arm's configuration and pressures move) is found
-/// within that many Jacobians; until then the error control alone limits the step.
+/// after a full restart (a parameter change, an input change too large to carry the step
+/// over) and on every `ANALYSIS_EVERY`-th after it; in between, the last step limit
+/// holds. A servo loop that turns unstable as the arm's configuration, its pressures and
+/// small input changes move it is found within that many Jacobians; until then the error
+/// control alone limits the step.
 pub const ANALYSIS_EVERY: u32 = 8;
 
 /// The Jacobian and its factorisation, shared between clones (a cache: not part of the
