@@ -3,8 +3,8 @@
 (examples/power_unit/PowerUnit.py: pump, accumulator line, relief valve) by a
 Gauss–Seidel loop through fmpy at 0.01 s steps, 40 s — the power unit's p_supply into the
 robot, the robot's Q_supply back. Prints the median wall time of 5 runs, the robot's share
-(its setReal, doStep and getReal calls), the robot alone with the supply held, the range
-of the supply and the robot's internal steps."""
+(its setReal, doStep and getReal calls), the robot alone making the same calls with the
+supply held, the range of the supply and the robot's internal steps."""
 import pathlib
 import statistics
 import subprocess
@@ -43,22 +43,24 @@ def main():
     steps_vr, q_vr, p_vr = r.vr("solver.total_steps"), r.vr("Q_supply"), r.vr("p_supply")
     n = int(round(STOP / H))
     alone, coupled, share = [], [], []
+    lo, hi = float("inf"), 0.0
     for _ in range(5):
+        # interleaved: the robot alone, making the same calls with the supply held
         r.start(PARAMS, STOP)
         t0 = time.perf_counter()
         for k in range(n):
+            r.fmu.setReal([p_vr], [21e6])
             r.fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            r.fmu.getReal([q_vr])
         alone.append(time.perf_counter() - t0)
-    held_steps = r.fmu.getInteger([steps_vr])[0]
-    lo, hi = float("inf"), 0.0
-    for _ in range(5):
+        held_steps = r.fmu.getInteger([steps_vr])[0]
+        # and coupled
         r.start(PARAMS, STOP)
         pu.reset()
         pu.setupExperiment(startTime=0.0, stopTime=STOP)
         pu.enterInitializationMode()
         pu.exitInitializationMode()
         in_robot = 0.0
-        lo, hi = float("inf"), 0.0
         t0 = time.perf_counter()
         q = 0.0
         for k in range(n):
@@ -76,10 +78,10 @@ def main():
         share.append(in_robot)
     steps = r.fmu.getInteger([steps_vr])[0]
     a, c, s = statistics.median(alone), statistics.median(coupled), statistics.median(share)
-    print(f"robot alone (supply held): median {a:.3f} s of 5, {held_steps} internal steps")
+    print(f"robot alone (the same calls, supply held at 21 MPa): median {a:.3f} s of 5, {held_steps} internal steps")
     print(f"robot + PythonFMU power unit, Gauss–Seidel through fmpy: median {c:.3f} s of 5, "
           f"of it in the robot's calls {s:.3f} s (×{s / a:.1f} the robot alone), "
-          f"{steps} internal steps; p_supply {lo / 1e6:.4f}…{hi / 1e6:.4f} MPa")
+          f"{steps} internal steps; p_supply {lo:.1f}…{hi:.1f} Pa")
     pu.terminate()
     pu.freeInstance()
     r.close()

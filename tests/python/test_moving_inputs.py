@@ -1,9 +1,11 @@
 """Inputs that move at every communication point (issue 36): a seeded random walk on
 `p_supply` (within ±1 MPa of 21 MPa), on `F_tool` (all three axes, within ±200 N) or on
 `temperature` (within ±5 K), held over each step (zero-order hold). The FMU carries its
-step size and Jacobian over such changes instead of restarting; the TCP of the default
-run must stay within 1.5 µm of a tight run (tolerance 1e-10) of the same FMU with the
-same inputs, at communication steps of 1 ms, 10 ms and 100 ms, through fmpy."""
+step size and Jacobian over such changes instead of restarting, and takes a change too
+small to matter before its next internal step there; the TCP of the default run must stay
+within 1.5 µm of a tight run (tolerance 1e-10, every step ending at a communication point,
+so every change taken where it is made) of the same FMU with the same inputs, at
+communication steps of 1 ms, 10 ms and 100 ms, through fmpy."""
 import random
 
 import numpy as np
@@ -38,7 +40,10 @@ def walk(name, h, seed=11):
 def run(r, name, h, values, tight):
     params = {"hydraulics": True, "compensation": 2}
     if tight:
+        # every input at its communication point: steps end there (none runs past one,
+        # so no change is taken at the next internal step)
         params["solver.tolerance"] = 1e-10
+        params["solver.interpolate"] = False
     r.start(params, DURATION)
     vrs = [r.vr(f"F_tool.{a}") for a in "xyz"] if name == "F_tool" else [r.vr(name)]
     tcp = []
@@ -65,6 +70,10 @@ def test_a_moving_input_is_integrated_as_accurately_as_a_tight_run(runner, name,
     ref, tight_steps = run(runner, name, h, values, tight=True)
     dev = np.abs(got - ref).max()
     assert dev <= 1.5e-6, f"{name} at {h} s: {dev * 1e6:.3f} µm ({steps} steps, tight {tight_steps})"
+    # and no more than the default tolerance's own accuracy on this path (at most 0.21 µm
+    # measured, at 1 ms on p_supply): taking changes 1000 times the tolerance at the next
+    # internal step gives 1.0–1.4 µm (tried)
+    assert dev <= 0.5e-6, f"{name} at {h} s: {dev * 1e6:.3f} µm"
     # the inputs did move the arm (a flat comparison would prove nothing)
     held, _ = run(runner, name, h, [values[0]] * len(values), tight=False)
     assert np.abs(held - got).max() > 10 * dev, f"{name}: the inputs did not move the TCP"

@@ -38,7 +38,7 @@ fn main() {
             continue;
         }
         let mut times = vec![];
-        let mut last = (0, 0, 0);
+        let mut last = (0, 0, 0, 0);
         let mut tcp = Default::default();
         for _ in 0..5 {
             let m = LeachateRobot::new();
@@ -60,13 +60,13 @@ fn main() {
                 sim.step(k as f64 * comm, comm, &inp).unwrap();
             }
             times.push(t0.elapsed().as_secs_f64());
-            last = (sim.steps, sim.rejected, sim.full_restarts);
+            last = (sim.steps, sim.rejected, sim.full_restarts, sim.absorbed);
             tcp = sim.out.tcp;
         }
         times.sort_by(f64::total_cmp);
         println!(
-            "{name:>22}: median {:.4} s of 5, {} steps, {} rejected, {} full restarts, tcp {:?}",
-            times[2], last.0, last.1, last.2, tcp
+            "{name:>24}: median {:.4} s of 5, {} steps, {} rejected, {} full restarts, {} absorbed, tcp {:.6?} m",
+            times[2], last.0, last.1, last.2, last.3, tcp.as_slice()
         );
     }
 }

@@ -18,9 +18,12 @@ use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 
+mod changes;
 mod linearisation;
 mod sampling;
 
+use changes::Change;
+pub use changes::{ABSORB, CARRY_OVER};
 pub use linearisation::{
     unstable_step_limit, Anchor, ANALYSIS_EVERY, SCHUR_ITERATIONS, UNSTABLE_RATE,
 };
@@ -84,6 +87,9 @@ pub struct Simulator {
     /// [`Simulator::carries_over`]).
     #[serde(default)]
     pub full_restarts: u64,
+    /// Input changes taken at the next internal step ([`Simulator::input_change`]).
+    #[serde(default)]
+    pub absorbed: u64,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).
     pub anchor: Option<Anchor>,
     /// Internal steps may run past communication points (see [`Config::interpolate`]).
@@ -107,11 +113,6 @@ pub use crate::config::{MAX_TOLERANCE, MIN_TOLERANCE};
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 1.0;
-
-/// The largest jump of the state derivative an input change may make, as a fraction of
-/// the error tolerance over one carried step, for the step size and the Jacobian to carry
-/// over it (see [`Simulator::carries_over`]).
-pub const CARRY_OVER: f64 = 1e3;
 
 /// Accepted steps after which the integration Jacobian is re-evaluated. Without it, steps
 /// that end at every communication point (an input moving at each) saw no rejection for a
@@ -441,6 +442,7 @@ impl Simulator {
             last_inputs: None,
             ramped: false,
             full_restarts: 0,
+            absorbed: 0,
             pieces: false,
             anchor: None,
             interpolate: config.interpolate,
@@ -576,50 +578,6 @@ impl Simulator {
             self.interpolate = on;
             self.restart();
         }
-    }
-
-    /// Whether the step size, the Jacobian and its eigen-analysis carry over an input
-    /// change at the communication point `t` (a discontinuity of the right-hand side
-    /// there): when the jump Δf it makes in the state derivative moves the state by no
-    /// more than the error tolerance over one step of the carried size,
-    /// ‖h·Δf‖ ≤ [`CARRY_OVER`] in the integrator's weighted RMS norm. A larger change
-    /// (a 300 N step on the tool, a jump of the target) restarts fully: a step estimated
-    /// anew, a fresh Jacobian, a new eigen-analysis. docs/coupling.md has the measurement.
-    /// `ramped`: this step or the last one interpolates its inputs (no carry-over). Also
-    /// returns the command at `t` under the new inputs, when it was made.
-    fn carries_over(&self, t: f64, inp: &Inputs, ramped: bool) -> (bool, Option<Command>) {
-        let (Some(h), Some((before, held))) = (self.integrator.h_next, self.last_inputs) else {
-            return (false, None);
-        };
-        if ramped || self.anchor.is_none() {
-            return (false, None);
-        }
-        let p = &self.plant;
-        let Ok(c1) = p.command(t, &self.held, inp) else {
-            return (false, None);
-        };
-        // the last step ended at t with a full command unless it ran past it (`ahead`:
-        // the command kept is the reported one, without the set-point's rate)
-        let at_t = self.ahead.is_none() && (self.time - t).abs() <= 1e-12 * t.abs().max(1.0);
-        let c0 = if at_t {
-            self.cmd
-        } else {
-            match p.command(t, &held, &before) {
-                Ok(c) => c,
-                Err(_) => return (false, Some(c1)),
-            }
-        };
-        let f0 = p.rhs(&self.y, &c0, &before, &self.k_used);
-        let f1 = p.rhs(&self.y, &c1, inp, &p.stiffness(inp.temperature));
-        let s = &self.settings;
-        let mut sum = 0.0;
-        // the dynamics only: the energy books are not error-controlled states of the plant
-        for i in 0..EN {
-            let w = s.atol[i] + s.rtol * self.y[i].abs();
-            sum += (h * (f1[i] - f0[i]) / w).powi(2);
-        }
-        let d = (sum / EN as f64).sqrt();
-        (d.is_finite() && d <= CARRY_OVER, Some(c1))
     }
 
     /// Forgets the step size, the Jacobian and any step past the current time (a
@@ -903,19 +861,36 @@ impl Simulator {
         self.ramped = !rates.is_zero();
         // the command at t under the new inputs, when the restart had to make it
         let mut restart_cmd = None;
-        if !continuing {
+        // steps may run past the next communication point (as while the inputs stay)
+        let mut past = continuing;
+        let change = if continuing || wave_only {
+            None
+        } else {
+            Some(self.input_change(t, inp, ramped))
+        };
+        // taken at the next internal step: the step already taken stands
+        let absorbed = matches!(change, Some(Change::Absorb));
+        if absorbed {
+            self.absorbed += 1;
+            past = true;
+        }
+        if !continuing && !absorbed {
             // inputs set between steps are steps in time: the integration restarts from the
             // current state (the step taken past the last point ran on the old inputs), with
             // the step size and the Jacobian carried over a small change
-            if !wave_only {
-                let (carry, cmd) = self.carries_over(t, inp, ramped);
-                restart_cmd = cmd;
-                if !carry {
+            match change {
+                Some(Change::Carry { cmd, past: p }) => {
+                    restart_cmd = cmd;
+                    past = p;
+                }
+                Some(Change::Restart(cmd)) => {
+                    restart_cmd = cmd;
                     self.integrator.restart();
                     self.anchor = None;
                     self.lu = LuCache::default();
                     self.full_restarts += 1;
                 }
+                _ => {}
             }
             self.ahead = None;
             // what the step did to the springs' energy is work of the input (the state is
@@ -963,7 +938,10 @@ impl Simulator {
                     let (cmd, tcp_ref) = plant
                         .reported_command(t1, &self.held, inp_end)
                         .map_err(StepError::Failed)?;
-                    self.last_inputs = Some((*inp, self.held));
+                    // an absorbed change is judged against the inputs the step ran with
+                    if !absorbed {
+                        self.last_inputs = Some((*inp, self.held));
+                    }
                     let sampled = sampler.map(|s| s.max);
                     return self.finish(
                         y,
@@ -980,7 +958,14 @@ impl Simulator {
         // from the end of the step already taken, or from the current state
         let (t_start, mut y) = match (&self.ahead, self.interpolate) {
             (Some(a), true) => {
-                cmds[0] = (a.t1.to_bits(), a.cmd1);
+                // its end's command, unless an absorbed change moved the force the
+                // compensator feeds forward (the next step runs with the inputs now)
+                let same = self
+                    .last_inputs
+                    .is_some_and(|(b, _)| b.command_force() == inp.command_force());
+                if same {
+                    cmds[0] = (a.t1.to_bits(), a.cmd1);
+                }
                 (a.t1, a.y1)
             }
             _ => {
@@ -1023,10 +1008,10 @@ impl Simulator {
                 }
             }
         };
-        // an input that changed at this point will likely change at the next one: end
-        // the steps there (a step past it would be thrown away, and the next would start
-        // from an interpolated state)
-        if self.interpolate && (continuing || self.pieces) {
+        // an input that changed at this point by more than it can absorb will likely change
+        // at the next one too: end the steps there (a step past it would be thrown away,
+        // and the next would start from an interpolated state)
+        if self.interpolate && (past || self.pieces) {
             let r = self
                 .integrator
                 .advance_past(&mut stepper, &self.settings, t_start, t1, &mut y);
