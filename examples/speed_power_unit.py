@@ -38,7 +38,8 @@ def power_unit():
 
 
 def main():
-    r = Runner(name="robot")
+    # an optional argument: another build of LeachateRobot.fmu (to compare releases)
+    r = Runner(sys.argv[1], name="robot") if len(sys.argv) > 1 else Runner(name="robot")
     pu, pv = power_unit()
     steps_vr, q_vr, p_vr = r.vr("solver.total_steps"), r.vr("Q_supply"), r.vr("p_supply")
     n = int(round(STOP / H))

@@ -4,11 +4,12 @@
 //! Inside a communication step the inputs are held; the plant is integrated by the
 //! `integrator` crate (ROS34PW2 by default) with the analytic Jacobian of
 //! [`Plant::jacobian`] factorised by [`Factored`]. The step size carries over from one
-//! doStep to the next. Inputs set between steps are steps in time: at a communication
-//! point where an input or the held target changed, the integration starts again from the
-//! current state and ends its steps at the next point; the step size, the Jacobian and
-//! its eigen-analysis carry over unless the change is large ([`Simulator::carries_over`]).
-//! A parameter change restarts fully (fresh Jacobian, step estimated anew).
+//! doStep to the next. Inputs set between steps are steps in time: a change too small to
+//! matter before the next internal step is taken there; otherwise the integration starts
+//! again at the communication point from the current state and ends its steps at the
+//! next point, with the step size, the Jacobian and its eigen-analysis carried over unless
+//! the change is large ([`Simulator::input_change`]). A parameter change restarts fully
+//! (fresh Jacobian, step estimated anew).
 use crate::config::{Config, TrajectoryMode};
 use crate::plant::{Command, InputRates, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
 use crate::solver::Factored;
@@ -84,7 +85,7 @@ pub struct Simulator {
     pub pieces: bool,
     /// Input changes at communication points that restarted the integration fully
     /// (the others carried the step size and the Jacobian over; see
-    /// [`Simulator::carries_over`]).
+    /// [`Simulator::input_change`]).
     #[serde(default)]
     pub full_restarts: u64,
     /// Input changes taken at the next internal step ([`Simulator::input_change`]).
