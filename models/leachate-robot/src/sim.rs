@@ -8,7 +8,7 @@
 //! matter before the next internal step is taken there; otherwise the integration starts
 //! again at the communication point from the current state and ends its steps at the
 //! next point, with the step size, the Jacobian and its eigen-analysis carried over unless
-//! the change is large ([`Simulator::input_change`]). A parameter change restarts fully
+//! the change is large (`Simulator::input_change`). A parameter change restarts fully
 //! (fresh Jacobian, step estimated anew).
 use crate::config::{Config, TrajectoryMode};
 use crate::plant::{Command, InputRates, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
@@ -85,10 +85,10 @@ pub struct Simulator {
     pub pieces: bool,
     /// Input changes at communication points that restarted the integration fully
     /// (the others carried the step size and the Jacobian over; see
-    /// [`Simulator::input_change`]).
+    /// `Simulator::input_change`).
     #[serde(default)]
     pub full_restarts: u64,
-    /// Input changes taken at the next internal step ([`Simulator::input_change`]).
+    /// Input changes taken at the next internal step (`Simulator::input_change`).
     #[serde(default)]
     pub absorbed: u64,
     /// Where the Jacobian in use was evaluated (rebuilt from here after a restore).

@@ -3,11 +3,11 @@
 use super::{Simulator, NY};
 use crate::plant::{Command, Inputs};
 
-/// The largest d of [`Simulator::input_change`] over which the step size and the
+/// The largest d of `Simulator::input_change` over which the step size and the
 /// Jacobian carry.
 pub const CARRY_OVER: f64 = 1e3;
 
-/// The largest d of [`Simulator::input_change`] (the input change's effect over the rest
+/// The largest d of `Simulator::input_change` (the input change's effect over the rest
 /// of the step, as a multiple of the error tolerance) taken at the next internal step
 /// rather than at the communication point.
 pub const ABSORB: f64 = 1.0;
