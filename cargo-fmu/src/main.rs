@@ -60,7 +60,8 @@ const USAGE: &str = "usage: cargo fmu new NAME
        cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]
        cargo fmu list [--manifest-path Cargo.toml]
        cargo fmu --version
-(`--help` after any subcommand prints this and does nothing else)";
+(`--help` after any subcommand prints this and does nothing else; `--verbose` with new,
+build, inspect or list names the internal command a failure ran)";
 
 fn main() -> ExitCode {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
@@ -72,7 +73,7 @@ fn main() -> ExitCode {
     if args.first().map(String::as_str) == Some("--fuzz-child") {
         return code(fmu_check::cli::run(args));
     }
-    let (cmd, rest) = match args.split_first() {
+    let (cmd, mut rest) = match args.split_first() {
         Some((c, r)) => (c.as_str(), r.to_vec()),
         None => {
             eprintln!("{USAGE}");
@@ -85,6 +86,11 @@ fn main() -> ExitCode {
     if matches!(cmd, "new" | "build" | "inspect" | "list") && asks_help(&rest) {
         println!("{USAGE}");
         return ExitCode::SUCCESS;
+    }
+    if cmd != "check" {
+        let before = rest.len();
+        rest.retain(|a| a != "--verbose" && a != "-v");
+        VERBOSE.store(rest.len() != before, std::sync::atomic::Ordering::Relaxed);
     }
     let result = match cmd {
         "-V" | "--version" | "version" => {
@@ -115,15 +121,26 @@ fn code(c: i32) -> ExitCode {
     ExitCode::from(u8::try_from(c).unwrap_or(1))
 }
 
-fn run(cmd: &mut Command) -> Result<(), String> {
-    let what = format!("{cmd:?}");
+/// `--verbose`: failures name the internal command they ran.
+static VERBOSE: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// What a failed step says: `label` (what it was doing), and with `--verbose` the command.
+fn failed(label: &str, cmd: &Command, why: &str) -> String {
+    if VERBOSE.load(std::sync::atomic::Ordering::Relaxed) {
+        format!("{label} failed ({why}): {cmd:?}")
+    } else {
+        format!("{label} failed ({why}); the messages above say why (--verbose shows the command)")
+    }
+}
+
+fn run(cmd: &mut Command, label: &str) -> Result<(), String> {
     let status = cmd
         .status()
-        .map_err(|e| format!("cannot run {what}: {e}"))?;
+        .map_err(|e| failed(label, cmd, &format!("cannot start it: {e}")))?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!("{what} failed ({status})"))
+        Err(failed(label, cmd, &status.to_string()))
     }
 }
 
@@ -404,16 +421,21 @@ fn build_library(
     if release {
         cmd.arg("--release");
     }
-    let what = format!("{cmd:?}");
+    let label = format!("building {} for {triple}", c.lib_name);
     cmd.stderr(std::process::Stdio::inherit());
     let out = cmd
         .output()
-        .map_err(|e| format!("cannot run {what}: {e}"))?;
+        .map_err(|e| failed(&label, &cmd, &format!("cannot start it: {e}")))?;
     if !out.status.success() {
-        return Err(format!("{what} failed ({})", out.status));
+        return Err(failed(&label, &cmd, &out.status.to_string()));
     }
-    let lib = built_cdylib(&out.stdout, &c.lib_name)
-        .ok_or_else(|| format!("{what} reported no {} library for {triple}", c.lib_name))?;
+    let lib = built_cdylib(&out.stdout, &c.lib_name).ok_or_else(|| {
+        failed(
+            &label,
+            &cmd,
+            &format!("cargo reported no {} library", c.lib_name),
+        )
+    })?;
     Ok((b.platform, lib))
 }
 
@@ -523,6 +545,24 @@ fn build(args: &[String]) -> Result<(), String> {
         }
         seen.push(p);
     }
+    // zig links the portable builds through cargo-zigbuild (which finds zig itself, or says
+    // it cannot): its absence said before a long build, with where to get it
+    if builds.iter().any(|b| b.zig.is_some()) {
+        let zigbuild = cargo()
+            .args(["zigbuild", "--help"])
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .status()
+            .is_ok_and(|s| s.success());
+        if !zigbuild {
+            return Err(
+                "--portable links with zig through cargo-zigbuild, which is not installed: \
+                 `pip install ziglang cargo-zigbuild` (or `cargo install cargo-zigbuild` and zig \
+                 from ziglang.org), or build without --portable"
+                    .into(),
+            );
+        }
+    }
     // 1. the model crate: its cdylib is the FMU's binary, once per target
     let mut binaries: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
     for b in &builds {
@@ -583,7 +623,7 @@ fn build(args: &[String]) -> Result<(), String> {
     for (p, lib) in &binaries {
         h.arg(format!("{}={}", p.name, lib.display()));
     }
-    run(&mut h)
+    run(&mut h, "packaging the FMU")
 }
 
 // -- list -----------------------------------------------------------------------------------
@@ -664,10 +704,9 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
     use model_description::VariableKind;
     use std::fmt::Write;
     // fmu-check's unpacking: it refuses what is not a zip or has no readable description
-    let u = fmu_check::host::Unpacked::open(fmu)?;
-    let md = u.description();
+    let (dir, xml) = fmu_check::host::unpack(fmu)?;
     let entries = |sub: &str| -> Vec<String> {
-        let mut v: Vec<String> = std::fs::read_dir(u.dir.path().join(sub))
+        let mut v: Vec<String> = std::fs::read_dir(dir.path().join(sub))
             .into_iter()
             .flatten()
             .flatten()
@@ -676,6 +715,17 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
         v.sort_unstable();
         v
     };
+    // a platform folder counts when it holds a file
+    let platforms: Vec<String> = entries("binaries")
+        .into_iter()
+        .filter(|p| !entries(&format!("binaries/{p}")).is_empty())
+        .collect();
+    let refs = entries("extra/org.fmi-standard.fmi-ls-ref");
+    if fmu_check::host3::Description3::is_fmi3(&xml) {
+        return inspect3_text(&xml, &platforms, &refs);
+    }
+    let md = model_description::ModelDescription::from_xml(&xml)
+        .map_err(|e| format!("modelDescription.xml does not parse: {e:?}"))?;
     let mut o = String::new();
     let _ = writeln!(
         o,
@@ -683,9 +733,14 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
         md.model_name,
         md.description.clone().unwrap_or_default()
     );
+    let interfaces = if md.model_exchange.is_some() {
+        "Co-Simulation and Model Exchange"
+    } else {
+        "Co-Simulation"
+    };
     let _ = writeln!(
         o,
-        "FMI {} Co-Simulation, model identifier {}, GUID {}",
+        "FMI {} {interfaces}, model identifier {}, GUID {}",
         md.fmi_version, md.co_simulation.model_identifier, md.guid
     );
     if let Some(t) = &md.generation_tool {
@@ -702,13 +757,7 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
             show(d.tolerance)
         );
     }
-    // a platform folder counts when it holds a file
-    let platforms: Vec<String> = entries("binaries")
-        .into_iter()
-        .filter(|p| !entries(&format!("binaries/{p}")).is_empty())
-        .collect();
     let _ = writeln!(o, "binaries: {}", platforms.join(", "));
-    let refs = entries("extra/org.fmi-standard.fmi-ls-ref");
     if !refs.is_empty() {
         let _ = writeln!(o, "reference results (FMI-LS-REF): {}", refs.join(", "));
     }
@@ -754,6 +803,178 @@ fn inspect_text(fmu: &Path) -> Result<String, String> {
             ty,
             unit,
             v.start_text().unwrap_or_default(),
+            range,
+            desc
+        );
+    }
+    Ok(o)
+}
+
+/// The attributes of an XML element, unescaped.
+fn attributes(e: &quick_xml::events::BytesStart) -> Result<Vec<(String, String)>, String> {
+    e.attributes()
+        .map(|a| {
+            let a = a.map_err(|e| e.to_string())?;
+            let raw = a.value.to_string();
+            let v = quick_xml::escape::unescape(&raw)
+                .map_err(|e| e.to_string())?
+                .into_owned();
+            Ok((a.key.into_inner().to_string(), v))
+        })
+        .collect()
+}
+
+/// `inspect` of an FMI 3.0 FMU: its header, interfaces, default experiment, binaries and
+/// variables, read from the description's XML directly.
+fn inspect3_text(xml: &str, platforms: &[String], refs: &[String]) -> Result<String, String> {
+    use quick_xml::events::Event;
+    use std::fmt::Write;
+    let mut r = quick_xml::Reader::from_str(xml);
+    let (mut root, mut de) = (Vec::new(), Vec::new());
+    let mut interfaces: Vec<(String, String)> = Vec::new();
+    let mut vars: Vec<(String, Vec<(String, String)>)> = Vec::new();
+    let mut path: Vec<String> = Vec::new();
+    loop {
+        let ev = r
+            .read_event()
+            .map_err(|e| format!("modelDescription.xml does not parse: {e}"))?;
+        let (e, empty) = match &ev {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(_) => {
+                path.pop();
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let name = e.name().into_inner().to_string();
+        let parent = path.last().map(String::as_str);
+        match (parent, name.as_str()) {
+            (None, "fmiModelDescription") => root = attributes(e)?,
+            (
+                Some("fmiModelDescription"),
+                "CoSimulation" | "ModelExchange" | "ScheduledExecution",
+            ) => {
+                let id = attributes(e)?
+                    .into_iter()
+                    .find(|(k, _)| k == "modelIdentifier")
+                    .map_or(String::new(), |(_, v)| v);
+                interfaces.push((name.clone(), id));
+            }
+            (Some("fmiModelDescription"), "DefaultExperiment") => de = attributes(e)?,
+            (Some("ModelVariables"), _) => vars.push((name.clone(), attributes(e)?)),
+            // a String's or Binary's start is an element of its own
+            (Some(_), "Start") if path.len() >= 2 && path[path.len() - 2] == "ModelVariables" => {
+                if let (Some(v), Some((_, x))) = (
+                    vars.last_mut(),
+                    attributes(e)?.into_iter().find(|(k, _)| k == "value"),
+                ) {
+                    v.1.push(("start".into(), x));
+                }
+            }
+            _ => {}
+        }
+        if !empty {
+            path.push(name);
+        }
+    }
+    let get = |a: &[(String, String)], k: &str| -> String {
+        a.iter()
+            .find(|(n, _)| n == k)
+            .map_or(String::new(), |(_, v)| v.clone())
+    };
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "{} — {}",
+        get(&root, "modelName"),
+        get(&root, "description")
+    );
+    let names: Vec<String> = interfaces
+        .iter()
+        .map(|(i, _)| match i.as_str() {
+            "CoSimulation" => "Co-Simulation".to_string(),
+            "ModelExchange" => "Model Exchange".to_string(),
+            _ => "Scheduled Execution".to_string(),
+        })
+        .collect();
+    let ids: Vec<&str> = interfaces.iter().map(|(_, id)| id.as_str()).collect();
+    let mut ids_unique = ids.clone();
+    ids_unique.dedup();
+    let _ = writeln!(
+        o,
+        "FMI {} {}, model identifier {}, instantiation token {}",
+        get(&root, "fmiVersion"),
+        names.join(" and "),
+        ids_unique.join(" / "),
+        get(&root, "instantiationToken")
+    );
+    let tool = get(&root, "generationTool");
+    if !tool.is_empty() {
+        let _ = writeln!(o, "generated by {tool}");
+    }
+    if !de.is_empty() {
+        let show = |k: &str| {
+            let v = get(&de, k);
+            if v.is_empty() {
+                "-".to_string()
+            } else {
+                v
+            }
+        };
+        let _ = writeln!(
+            o,
+            "default experiment: {} s to {} s, step {} s, tolerance {}",
+            show("startTime"),
+            show("stopTime"),
+            show("stepSize"),
+            show("tolerance")
+        );
+    }
+    let _ = writeln!(o, "binaries: {}", platforms.join(", "));
+    if !refs.is_empty() {
+        let _ = writeln!(o, "reference results (FMI-LS-REF): {}", refs.join(", "));
+    }
+    let _ = writeln!(
+        o,
+        "\n{:>5}  {:<28} {:<11} {:<10} {:<11} {:<14} {:>14}  {:<22} description",
+        "vr", "name", "causality", "variab.", "type", "unit [display]", "start", "range"
+    );
+    for (ty, a) in &vars {
+        let unit = match (get(a, "unit"), get(a, "displayUnit")) {
+            (u, d) if !u.is_empty() && !d.is_empty() && d != u => format!("{u} [{d}]"),
+            (u, _) => u,
+        };
+        let (min, max) = (get(a, "min"), get(a, "max"));
+        let range = if min.is_empty() && max.is_empty() {
+            String::new()
+        } else {
+            let or = |v: String, d: &str| if v.is_empty() { d.to_string() } else { v };
+            format!("{} … {}", or(min, "-inf"), or(max, "inf"))
+        };
+        let or_default = |k: &str, d: &str| {
+            let v = get(a, k);
+            if v.is_empty() {
+                d.to_string()
+            } else {
+                v
+            }
+        };
+        let mut desc = get(a, "description");
+        if desc.chars().count() > 60 {
+            desc = desc.chars().take(59).collect::<String>() + "…";
+        }
+        let _ = writeln!(
+            o,
+            "{:>5}  {:<28} {:<11} {:<10} {:<11} {:<14} {:>14}  {:<22} {}",
+            get(a, "valueReference"),
+            get(a, "name"),
+            or_default("causality", "local"),
+            or_default("variability", "continuous"),
+            ty,
+            unit,
+            get(a, "start"),
             range,
             desc
         );

@@ -349,12 +349,31 @@ pub fn preload(path: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// Why a binary does not load, in the loader's own words (dlerror's text, which
+/// libloading keeps as the error's source), with the hint a missing symbol calls for.
+pub fn load_error(e: &libloading::Error) -> String {
+    let mut why = e.to_string();
+    let mut src = std::error::Error::source(e);
+    while let Some(s) = src {
+        why = format!("{why}: {s}");
+        src = s.source();
+    }
+    let hint = if why.contains("undefined symbol") {
+        " (the binary expects a library the host process already holds, as PythonFMU's expects \
+         libpython: load it first with --preload LIBRARY)"
+    } else {
+        ""
+    };
+    // dlerror's text names the file
+    format!("the binary does not load: {why}{hint}")
+}
+
 impl Api {
     /// [`Api::load`], with a failure to load or a missing function as a message.
     pub fn try_load(path: &Path) -> Result<Api, String> {
         // SAFETY: as in `load`.
         if let Err(e) = unsafe { Library::new(path) } {
-            return Err(format!("the binary does not load: {e}"));
+            return Err(load_error(&e));
         }
         std::panic::catch_unwind(|| Api::load(path)).map_err(|p| {
             p.downcast_ref::<String>()

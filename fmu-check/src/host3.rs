@@ -260,7 +260,7 @@ impl Api3 {
     pub fn load(path: &Path) -> Result<Api3, String> {
         // SAFETY: loading the FMU's shared library runs its initialisers, which is what
         // every host does.
-        let lib = unsafe { Library::new(path) }.map_err(|e| format!("{}: {e}", path.display()))?;
+        let lib = unsafe { Library::new(path) }.map_err(|e| crate::host::load_error(&e))?;
         macro_rules! sym {
             ($name:literal) => {
                 // SAFETY: the symbol is typed with the FMI 3.0 signature of its name.

@@ -17,7 +17,8 @@ mod prepare;
 use fmu_src::describe::describe;
 use fmu_src::FmuModel;
 pub use prepare::{
-    check_initialisation, documentation_html, reference_results, ReferenceResults, LS_REF_DIR,
+    check_initialisation, check_trial_run, documentation_html, reference_results, ReferenceResults,
+    LS_REF_DIR,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -42,6 +43,7 @@ fn references_of<M: FmuModel>() -> Result<Option<ReferenceResults>, String> {
 fn xml_of<M: FmuModel>() -> Result<String, String> {
     let md = describe::<M>()?;
     check_initialisation::<M>(&md)?;
+    check_trial_run::<M>(&md)?;
     md.to_xml().map_err(|e| e.to_string())
 }
 

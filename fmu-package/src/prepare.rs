@@ -86,6 +86,167 @@ pub fn check_initialisation<M: FmuModel>(md: &ModelDescription) -> Result<(), St
     Ok(())
 }
 
+/// A trial run before an FMU is packaged, so that no interface it declares is packaged
+/// without having worked once: Co-Simulation initialises and takes three steps of the
+/// default experiment's step size; Model Exchange (when declared) initialises and takes
+/// three explicit Euler steps through fmi2GetDerivatives, fmi2SetContinuousStates and
+/// fmi2CompletedIntegratorStep with finite derivatives, and a model whose Co-Simulation
+/// outputs move over those steps must declare something that moves them in Model
+/// Exchange (a continuous state, an event indicator or a time event). A model that panics
+/// fails with the call it panicked in.
+pub fn check_trial_run<M: FmuModel>(md: &ModelDescription) -> Result<(), String> {
+    use fmu_src::Status;
+    let id = M::info().model_identifier;
+    let de = M::info().default_experiment;
+    let start = de.map_or(0.0, |d| d.start_time);
+    let h = de
+        .and_then(|d| {
+            if d.step_size > 0.0 {
+                Some(d.step_size)
+            } else {
+                (d.stop_time > d.start_time).then(|| (d.stop_time - d.start_time) / 100.0)
+            }
+        })
+        .unwrap_or(0.01);
+    let ok = |s: Status| s <= Status::Warning;
+    // a panic is caught here (in an FMU the export layer turns it into fmi2Fatal)
+    fn guarded<T>(call: &str, f: impl FnOnce() -> T) -> Result<T, String> {
+        std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).map_err(|p| {
+            let m = p
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            format!("the model panicked in {call}: {m}")
+        })
+    }
+    let fail = |what: String| format!("{id}: the trial run before packaging failed: {what}");
+    // Co-Simulation
+    let (mut i, said) = packaging_instance::<M>(md, "trial run")?;
+    let init = guarded("initialisation", || {
+        ok(i.setup_experiment(None, start, None))
+            && ok(i.enter_initialization_mode())
+            && ok(i.exit_initialization_mode())
+    })
+    .map_err(fail)?;
+    if !init {
+        return Err(fail(format!("initialisation: {}", said.last())));
+    }
+    // the outputs' values, to see whether the model moves by itself
+    let outputs = |i: &Instance<M>| -> Vec<String> {
+        M::build_table()
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .map(|v| v.access.text(i.model()))
+            .collect()
+    };
+    let before = outputs(&i);
+    for k in 0..3 {
+        let t = start + k as f64 * h;
+        let st = guarded("fmi2DoStep", || i.do_step(t, h)).map_err(fail)?;
+        if !ok(st) {
+            return Err(fail(format!(
+                "fmi2DoStep from t = {t} s over {h} s: {}",
+                said.last()
+            )));
+        }
+    }
+    if !M::MODEL_EXCHANGE {
+        return Ok(());
+    }
+    let moved = outputs(&i) != before;
+    // Model Exchange
+    let said = LastMessage::default();
+    let sink_said = said.clone();
+    let sink = Box::new(move |st: Status, _: &str, msg: &str| {
+        if st >= Status::Warning {
+            *sink_said.0.lock().unwrap_or_else(|p| p.into_inner()) = msg.to_string();
+        }
+    });
+    let mut i = Instance::<M>::new("trial run (ME)", &md.guid, false, None, false, sink)?;
+    let n = i.state_count();
+    let me = |s: Status, call: &str| {
+        if ok(s) {
+            Ok(())
+        } else {
+            Err(fail(format!("{call}: {}", said.last())))
+        }
+    };
+    let st = guarded("initialisation", || {
+        ok(i.setup_experiment(None, start, None))
+            && ok(i.enter_initialization_mode())
+            && ok(i.exit_initialization_mode())
+    })
+    .map_err(fail)?;
+    me(
+        if st { Status::Ok } else { Status::Error },
+        "initialisation (Model Exchange)",
+    )?;
+    let upd = guarded("fmi2NewDiscreteStates", || i.new_discrete_states())
+        .map_err(fail)?
+        .map_err(|_| fail(format!("fmi2NewDiscreteStates: {}", said.last())))?;
+    if n == 0 && M::EVENT_INDICATORS == 0 && upd.next_event_time.is_none() && moved {
+        return Err(fail(
+            "its outputs move over time in Co-Simulation, but for Model Exchange \
+             (MODEL_EXCHANGE = true) it declares no continuous state, event indicator or time \
+             event that could move them, so a Model Exchange host would see them frozen: \
+             declare its states and their derivatives, or set MODEL_EXCHANGE = false"
+                .into(),
+        ));
+    }
+    me(
+        guarded("fmi2EnterContinuousTimeMode", || {
+            i.enter_continuous_time_mode()
+        })
+        .map_err(fail)?,
+        "fmi2EnterContinuousTimeMode",
+    )?;
+    let (mut x, mut dx) = (vec![0.0; n], vec![0.0; n]);
+    me(
+        guarded("fmi2GetContinuousStates", || {
+            i.get_continuous_states(&mut x)
+        })
+        .map_err(fail)?,
+        "fmi2GetContinuousStates",
+    )?;
+    for k in 0..3 {
+        let t = start + k as f64 * h;
+        me(
+            guarded("fmi2GetDerivatives", || i.get_derivatives(&mut dx)).map_err(fail)?,
+            "fmi2GetDerivatives",
+        )?;
+        if let Some(j) = dx.iter().position(|d| !d.is_finite()) {
+            return Err(fail(format!(
+                "fmi2GetDerivatives at t = {t} s: derivative {j} of {n} is {}",
+                dx[j]
+            )));
+        }
+        for (xi, di) in x.iter_mut().zip(&dx) {
+            *xi += h * di;
+        }
+        me(
+            guarded("fmi2SetTime", || i.set_time(t + h)).map_err(fail)?,
+            "fmi2SetTime",
+        )?;
+        me(
+            guarded("fmi2SetContinuousStates", || i.set_continuous_states(&x)).map_err(fail)?,
+            "fmi2SetContinuousStates",
+        )?;
+        let done = guarded("fmi2CompletedIntegratorStep", || {
+            i.completed_integrator_step()
+        })
+        .map_err(fail)?;
+        if done.is_err() {
+            return Err(fail(format!(
+                "fmi2CompletedIntegratorStep at t = {} s: {}",
+                t + h,
+                said.last()
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")

@@ -4,6 +4,7 @@ with `cargo fmu build`, validated by fmpy, checked by `cargo fmu check`, inspect
 simulated in fmpy against its own reference results and its steady state; and `cargo fmu new`
 → `cargo fmu build` → `cargo fmu check` in a fresh folder."""
 import os
+import shutil
 import subprocess
 
 import numpy as np
@@ -50,6 +51,23 @@ def test_cargo_fmu_check_and_inspect_the_cylinder(cylinder):
     assert "Pa/s" in lines["dp_L"]  # the model's own unit
     assert "m [mm]" in lines["stroke"] and "Integer" in lines["substeps"] and "String" in lines["label"]
     assert "reference results (FMI-LS-REF)" in out.stdout
+    assert "FMI 2.0 Co-Simulation," in out.stdout  # the cylinder has no Model Exchange
+    # its FMI 3.0 twin: the same variables (and FMI 3.0's independent time), its own types
+    out = cargo_fmu(["inspect", str(FMU.parent / "fmi3" / FMU.name)], cwd=CYLINDER)
+    assert out.returncode == 0, out.stderr
+    assert "FMI 3.0 Co-Simulation, model identifier HydraulicCylinder" in out.stdout
+    lines3 = {ln.split()[1]: ln for ln in out.stdout.splitlines() if ln[:5].strip().isdigit()}
+    assert set(lines3) - set(lines) == {"time"}, set(lines3) ^ set(lines)
+    assert "Pa/s" in lines3["dp_L"] and "m [mm]" in lines3["stroke"]
+    assert "Int32" in lines3["substeps"] and "String" in lines3["label"]
+    assert lines3["label"].split()[5] == lines["label"].split()[5]  # the start, an element in 3.0
+
+
+def test_inspect_names_every_interface():
+    out = cargo_fmu(["inspect", str(ROOT / "target" / "fmu" / "ClogContact.fmu")], cwd=ROOT)
+    assert "FMI 2.0 Co-Simulation and Model Exchange," in out.stdout, out.stdout + out.stderr
+    out = cargo_fmu(["inspect", str(ROOT / "target" / "fmu" / "fmi3" / "ClogContact.fmu")], cwd=ROOT)
+    assert "FMI 3.0 Model Exchange and Co-Simulation," in out.stdout, out.stdout + out.stderr
 
 
 def test_fmpy_simulates_the_cylinder_as_its_reference_and_its_physics_say(cylinder):
@@ -175,3 +193,40 @@ def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
         assert out.returncode != 0 and says in out.stderr, (args, out.stderr)
         assert "Compiling" not in out.stderr and "Finished" not in out.stderr, (args, "refused before building")
     assert not (tmp_path / "bad" / "HydraulicCylinder.fmu").exists()
+
+
+def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
+    # the template's lag, started away from its target so that its output moves, declared
+    # Model Exchange without a state: fmpy would "simulate" it frozen at its start value
+    out = cargo_fmu(["new", "frozen"], cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    lib = tmp_path / "frozen" / "src" / "lib.rs"
+    src = lib.read_text()
+    assert "            y: 0.0," in src
+    src = src.replace("            y: 0.0,", "            y: 1.0,")
+    assert "impl FmuModel for Frozen {" in src
+    src = src.replace("impl FmuModel for Frozen {", "impl FmuModel for Frozen {\n    const MODEL_EXCHANGE: bool = true;\n")
+    lib.write_text(src)
+    out = cargo_fmu(["build"], cwd=tmp_path / "frozen")
+    assert out.returncode != 0, out.stdout
+    said = out.stdout + out.stderr
+    assert "the trial run before packaging failed" in said and "frozen" in said, said
+    # the failure in one line, the internal command only with --verbose
+    assert "packaging the FMU failed" in said and "CARGO_TARGET_DIR" not in said, said
+    out = cargo_fmu(["build", "--verbose"], cwd=tmp_path / "frozen")
+    assert out.returncode != 0 and "CARGO_TARGET_DIR" in out.stderr, out.stderr
+    assert not (tmp_path / "frozen" / "target" / "fmu" / "frozen.fmu").exists()
+
+
+def test_portable_without_zig_says_how_to_get_it(tmp_path):
+    out = cargo_fmu(["new", "nozig"], cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    # a PATH with cargo but without the virtual environment's cargo-zigbuild
+    cargo_dir = os.path.dirname(shutil.which("cargo"))
+    env = dict(os.environ, PATH=os.pathsep.join([str(ROOT / "target" / "release"), cargo_dir, "/usr/bin", "/bin"]))
+    env.pop("CARGO_TARGET_DIR", None)
+    out = subprocess.run(["cargo", "fmu", "build", "--portable"], cwd=tmp_path / "nozig", env=env,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode != 0
+    assert "pip install ziglang cargo-zigbuild" in out.stderr, out.stderr
+    assert "no such command" not in out.stderr, out.stderr

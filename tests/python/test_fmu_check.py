@@ -57,3 +57,19 @@ def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
     assert by["non-finite inputs"]["class"] == "robustness"
     assert r["deviations"] + r["robustness"] == sum(not f["passed"] for f in r["findings"])
     assert r["deviations"] == sum(f["class"] == "deviation" for f in r["findings"]) >= 1
+
+
+def test_a_binary_that_does_not_load_is_said_with_the_loaders_words(tmp_path):
+    # PythonFMU's binary expects libpython in the process: without --preload it cannot load
+    src = tmp_path / "Integrator.py"
+    src.write_text(SLAVE)
+    venv_bin = pathlib.Path(ROOT) / ".venv" / "bin"
+    subprocess.run([str(venv_bin / "pythonfmu"), "build", "-f", str(src), "-d", str(tmp_path)],
+                   check=True, capture_output=True)
+    out = subprocess.run([str(pathlib.Path(ROOT) / "target" / "release" / "fmu-check"),
+                          str(tmp_path / "Integrator.fmu"), "--sequences", "10"],
+                         capture_output=True, text=True, timeout=600)
+    said = out.stdout + out.stderr
+    assert out.returncode != 0, said
+    assert "does not load" in said and "undefined symbol" in said, said
+    assert "--preload" in said, said
