@@ -9,6 +9,8 @@ import pathlib
 import subprocess
 import sysconfig
 
+import pytest
+
 from conftest import ROOT
 
 SLAVE = '''
@@ -29,13 +31,20 @@ class Integrator(Fmi2Slave):
 '''
 
 
-def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
-    src = tmp_path / "Integrator.py"
+@pytest.fixture(scope="module")
+def pythonfmu_fmu(tmp_path_factory):
+    """The integrator above, built by PythonFMU once for the module's tests."""
+    d = tmp_path_factory.mktemp("pythonfmu")
+    src = d / "Integrator.py"
     src.write_text(SLAVE)
     venv_bin = pathlib.Path(ROOT) / ".venv" / "bin"
-    subprocess.run([str(venv_bin / "pythonfmu"), "build", "-f", str(src), "-d", str(tmp_path)],
+    subprocess.run([str(venv_bin / "pythonfmu"), "build", "-f", str(src), "-d", str(d)],
                    check=True, capture_output=True)
-    fmu = tmp_path / "Integrator.fmu"
+    return d / "Integrator.fmu"
+
+
+def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path, pythonfmu_fmu):
+    fmu = pythonfmu_fmu
     libpython = pathlib.Path(sysconfig.get_config_var("LIBDIR")) / sysconfig.get_config_var("INSTSONAME")
     report = tmp_path / "report.json"
     out = subprocess.run([str(pathlib.Path(ROOT) / "target" / "release" / "fmu-check"), str(fmu),
@@ -59,15 +68,10 @@ def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path):
     assert r["deviations"] == sum(f["class"] == "deviation" for f in r["findings"]) >= 1
 
 
-def test_a_binary_that_does_not_load_is_said_with_the_loaders_words(tmp_path):
+def test_a_binary_that_does_not_load_is_said_with_the_loaders_words(pythonfmu_fmu):
     # PythonFMU's binary expects libpython in the process: without --preload it cannot load
-    src = tmp_path / "Integrator.py"
-    src.write_text(SLAVE)
-    venv_bin = pathlib.Path(ROOT) / ".venv" / "bin"
-    subprocess.run([str(venv_bin / "pythonfmu"), "build", "-f", str(src), "-d", str(tmp_path)],
-                   check=True, capture_output=True)
     out = subprocess.run([str(pathlib.Path(ROOT) / "target" / "release" / "fmu-check"),
-                          str(tmp_path / "Integrator.fmu"), "--sequences", "10"],
+                          str(pythonfmu_fmu), "--sequences", "10"],
                          capture_output=True, text=True, timeout=600)
     said = out.stdout + out.stderr
     assert out.returncode != 0, said
