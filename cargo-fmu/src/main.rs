@@ -44,18 +44,14 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-/// Where this repository's crates are (cargo-fmu is installed from it with `cargo install
-/// --path cargo-fmu`; the helper and new crates depend on them by path).
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("cargo-fmu lives in the repository")
-        .to_path_buf()
-}
+/// The release of the exporter's crates this cargo-fmu belongs to: `cargo fmu new` depends on
+/// it (they are released together at one version, CHANGELOG.md).
+const RELEASE: &str = env!("CARGO_PKG_VERSION");
 
-const USAGE: &str = "usage: cargo fmu new NAME
+const USAGE: &str = "usage: cargo fmu new NAME [--fmu-src PATH]
        cargo fmu build [--manifest-path Cargo.toml] [--release] [--portable] [--out DIR]
                        [--target TRIPLE|host]... [--bin PLATFORM=LIBRARY]...
+                       [--fmu-package PATH]
        cargo fmu inspect X.fmu
        cargo fmu check X.fmu [--sequences N] [--seed S] [--steps N] [--json FILE]
        cargo fmu list [--manifest-path Cargo.toml]
@@ -164,7 +160,27 @@ fn ident_of(name: &str) -> String {
 }
 
 fn new(args: &[String]) -> Result<(), String> {
-    let [name] = args else {
+    // the released fmu-src, or one in a folder (a checkout of the exporter) when asked
+    let mut name = None;
+    let mut fmu_src = format!("\"{RELEASE}\"");
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--fmu-src" => {
+                let dir = it.next().ok_or("--fmu-src needs the folder of fmu-src")?;
+                let dir =
+                    std::fs::canonicalize(dir).map_err(|e| format!("--fmu-src {dir}: {e}"))?;
+                if !dir.join("Cargo.toml").exists() {
+                    return Err(format!("--fmu-src {}: no Cargo.toml there", dir.display()));
+                }
+                fmu_src = format!("{{ path = {:?} }}", dir.display().to_string());
+            }
+            o if o.starts_with('-') => return Err(format!("new: unknown option '{o}'\n{USAGE}")),
+            n if name.is_none() => name = Some(n),
+            _ => return Err(format!("new takes one NAME\n{USAGE}")),
+        }
+    }
+    let Some(name) = name else {
         return Err(format!("new takes one NAME\n{USAGE}"));
     };
     let base = Path::new(name)
@@ -214,7 +230,7 @@ fn new(args: &[String]) -> Result<(), String> {
         t.replace("{name}", base)
             .replace("{ident}", &ident)
             .replace("{id}", &id)
-            .replace("{fmu_src}", &repo().join("fmu-src").display().to_string())
+            .replace("{fmu_src}", &fmu_src)
     };
     std::fs::create_dir_all(dir.join("src")).map_err(|e| format!("{}: {e}", dir.display()))?;
     let files = [
@@ -339,6 +355,119 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
         model,
         target_dir: PathBuf::from(m["target_directory"].as_str().unwrap_or("target")),
     })
+}
+
+/// The helper's dependency on fmu-package, as TOML: the release of the model's own fmu-src
+/// (they are released together at one version), from where that fmu-src comes from — a
+/// registry (crates.io, or what a source replacement serves in its place), a git repository,
+/// or a folder, whose `fmu-package` beside it is taken (a checkout of the exporter, or a
+/// `[patch]` pointing into one). Anything else is said, with `--fmu-package PATH`.
+fn fmu_package_dependency(manifest: &Path) -> Result<String, String> {
+    let out = cargo()
+        .args(["metadata", "--format-version", "1", "--manifest-path"])
+        .arg(manifest)
+        .output()
+        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "cargo metadata failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        ));
+    }
+    let m: serde_json::Value =
+        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    let srcs: Vec<&serde_json::Value> = m["packages"]
+        .as_array()
+        .map(|ps| ps.iter().filter(|p| p["name"] == "fmu-src").collect())
+        .unwrap_or_default();
+    let src = match srcs[..] {
+        [s] => s,
+        [] => {
+            return Err(format!(
+                "{} does not depend on fmu-src, the glue cargo fmu packages (add fmu-src = \"{RELEASE}\" to [dependencies])",
+                manifest.display()
+            ))
+        }
+        _ => {
+            let versions: Vec<String> = srcs.iter().map(|s| s["id"].to_string()).collect();
+            return Err(format!(
+                "the model's dependency graph holds fmu-src more than once ({}): one version only",
+                versions.join(", ")
+            ));
+        }
+    };
+    let version = src["version"].as_str().unwrap_or_default();
+    let source = src["source"].as_str();
+    match source {
+        // a folder: the fmu-package of the same checkout, at the same version
+        None => {
+            let dir = Path::new(src["manifest_path"].as_str().unwrap_or_default())
+                .parent()
+                .and_then(Path::parent)
+                .map(|d| d.join("fmu-package"))
+                .unwrap_or_default();
+            let found = std::fs::read_to_string(dir.join("Cargo.toml"))
+                .ok()
+                .and_then(|t| t.parse::<toml::Table>().ok())
+                .and_then(|t| package_version(&t, &dir));
+            match found {
+                Some(v) if v == version => path_dependency(&dir),
+                Some(v) => Err(format!(
+                    "the model takes fmu-src {version} from a folder, but the fmu-package beside it ({}) is {v}: give the matching one with --fmu-package PATH",
+                    dir.display()
+                )),
+                None => Err(format!(
+                    "the model takes fmu-src from a folder with no fmu-package beside it ({}): give it with --fmu-package PATH",
+                    dir.display()
+                )),
+            }
+        }
+        Some(s) if s.starts_with("registry+") || s.starts_with("sparse+") => {
+            if s != "registry+https://github.com/rust-lang/crates.io-index" {
+                return Err(format!(
+                    "the model takes fmu-src from the registry {s}; the helper takes fmu-package from crates.io: give it with --fmu-package PATH"
+                ));
+            }
+            Ok(format!("\"={version}\""))
+        }
+        Some(s) if s.starts_with("git+") => {
+            // git+URL?query#commit
+            let (url, commit) = s["git+".len()..].split_once('#').unwrap_or((s, ""));
+            let url = url.split('?').next().unwrap_or(url);
+            Ok(format!("{{ git = {url:?}, rev = {commit:?} }}"))
+        }
+        Some(s) => Err(format!(
+            "the model takes fmu-src from {s}: give the matching fmu-package with --fmu-package PATH"
+        )),
+    }
+}
+
+/// A crate's version from its manifest, `version.workspace = true` followed to the workspace
+/// above it.
+fn package_version(manifest: &toml::Table, dir: &Path) -> Option<String> {
+    let v = manifest.get("package")?.get("version")?;
+    if let Some(v) = v.as_str() {
+        return Some(v.to_string());
+    }
+    dir.ancestors().skip(1).find_map(|d| {
+        let t: toml::Table = std::fs::read_to_string(d.join("Cargo.toml"))
+            .ok()?
+            .parse()
+            .ok()?;
+        t.get("workspace")?
+            .get("package")?
+            .get("version")?
+            .as_str()
+            .map(str::to_string)
+    })
+}
+
+/// A path dependency on the crate in `dir`, as TOML.
+fn path_dependency(dir: &Path) -> Result<String, String> {
+    if !dir.join("Cargo.toml").exists() {
+        return Err(format!("{}: no Cargo.toml there", dir.display()));
+    }
+    Ok(format!("{{ path = {:?} }}", dir.display().to_string()))
 }
 
 /// The host's target triple, as `rustc -vV` tells it.
@@ -477,6 +606,7 @@ fn build(args: &[String]) -> Result<(), String> {
     let mut out: Option<PathBuf> = None;
     let mut given: Vec<(&'static fmu_platform::Platform, PathBuf)> = Vec::new();
     let mut targets: Vec<String> = Vec::new();
+    let mut fmu_package: Option<PathBuf> = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -507,6 +637,14 @@ fn build(args: &[String]) -> Result<(), String> {
             }
             "--release" => release = true,
             "--portable" => portable = true,
+            "--fmu-package" => {
+                let dir = it
+                    .next()
+                    .ok_or("--fmu-package needs the folder of fmu-package")?;
+                fmu_package = Some(
+                    std::fs::canonicalize(dir).map_err(|e| format!("--fmu-package {dir}: {e}"))?,
+                );
+            }
             other => return Err(format!("build: unknown option '{other}'\n{USAGE}")),
         }
     }
@@ -569,17 +707,22 @@ fn build(args: &[String]) -> Result<(), String> {
         binaries.push(build_library(&c, &manifest, b, &host, release)?);
     }
     binaries.extend(given);
-    // 2. the helper that describes and packages it, in the crate's target folder
+    // 2. the helper that describes and packages it, in the crate's target folder, with the
+    // fmu-package that matches the model's fmu-src
+    let package_dep = match fmu_package {
+        Some(dir) => path_dependency(&dir)?,
+        None => fmu_package_dependency(&manifest)?,
+    };
     let helper = c.target_dir.join("cargo-fmu").join(&c.package);
     std::fs::create_dir_all(&helper).map_err(|e| format!("{}: {e}", helper.display()))?;
     let toml = format!(
         "[package]\nname = \"cargo-fmu-helper\"\nversion = \"0.0.0\"\nedition = \"2021\"\npublish = false\n\n\
          [[bin]]\nname = \"cargo-fmu-helper\"\npath = \"main.rs\"\n\n\
-         [dependencies]\nmodel = {{ package = \"{}\", path = {:?} }}\nfmu-package = {{ path = {:?} }}\n\n\
+         [dependencies]\nmodel = {{ package = \"{}\", path = {:?} }}\nfmu-package = {}\n\n\
          [workspace]\n{}",
         c.package,
         c.manifest_dir.display().to_string(),
-        repo().join("fmu-package").display().to_string(),
+        package_dep,
         c.profiles
     );
     let main = format!(

@@ -18,6 +18,9 @@ from conftest import ROOT
 
 CYLINDER = ROOT / "tests" / "cargo-fmu" / "cylinder"
 FMU = CYLINDER / "target" / "fmu" / "HydraulicCylinder.fmu"
+# inside this repository a new crate takes fmu-src from this checkout (a user gets the release;
+# test_local_registry.py builds that way, from the packaged crates)
+FMU_SRC = ["--fmu-src", str(ROOT / "fmu-src")]
 REFS = CYLINDER / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "fmu-src"
 
 
@@ -91,7 +94,7 @@ def test_fmpy_simulates_the_cylinder_as_its_reference_and_its_physics_say(cylind
 
 
 def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
-    out = cargo_fmu(["new", "demo"], cwd=tmp_path)
+    out = cargo_fmu(["new", "demo", *FMU_SRC], cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     demo = tmp_path / "demo"
     out = cargo_fmu(["build"], cwd=demo)
@@ -103,8 +106,8 @@ def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
     assert validate_fmu(str(fmu)) == []
     # the template's lag: y follows K·u with time constant T after the step of u at 1 s
     r = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01,
-                     input=read_csv(str(demo / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" /
-                                        "linux64" / "fmu-src" / "0.1.0" / "demo" / "demo_in.csv")))
+                     input=read_csv(str(next((demo / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" /
+                                         "linux64" / "fmu-src").glob("*/demo/demo_in.csv")))))
     t, y = r["time"], r["y"]
     k = np.searchsorted(t, 3.0 - 1e-9)
     # the step from t_k sees u(t_k) (fmpy's order): u = 1 from the step that starts at 1 s, so
@@ -122,7 +125,7 @@ def test_help_and_version_create_nothing(tmp_path):
 
 
 def test_cargo_fmu_refuses_what_it_cannot_build(tmp_path):
-    out = cargo_fmu(["new", "9lives"], cwd=tmp_path)
+    out = cargo_fmu(["new", "9lives", *FMU_SRC], cwd=tmp_path)
     assert out.returncode != 0 and "not a crate name" in out.stderr
     (tmp_path / "plain").mkdir()
     (tmp_path / "plain" / "Cargo.toml").write_text('[package]\nname = "plain"\nversion = "0.1.0"\nedition = "2021"\n[lib]\npath = "lib.rs"\n[workspace]\n')
@@ -198,7 +201,7 @@ def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
 def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
     # the template's lag, started away from its target so that its output moves, declared
     # Model Exchange without a state: fmpy would "simulate" it frozen at its start value
-    out = cargo_fmu(["new", "frozen"], cwd=tmp_path)
+    out = cargo_fmu(["new", "frozen", *FMU_SRC], cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     lib = tmp_path / "frozen" / "src" / "lib.rs"
     src = lib.read_text()
@@ -219,7 +222,7 @@ def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
 
 
 def test_portable_without_zig_says_how_to_get_it(tmp_path):
-    out = cargo_fmu(["new", "nozig"], cwd=tmp_path)
+    out = cargo_fmu(["new", "nozig", *FMU_SRC], cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     # a PATH with cargo but without the virtual environment's cargo-zigbuild
     cargo_dir = os.path.dirname(shutil.which("cargo"))
