@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{4c881832-41f5-0db8-46ea-2c3f6c4afe83}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="GlueProbe" instantiationToken="{1e685c1f-1e1c-534c-7952-917510967313}" description="Test fixture: x' = gain*u, misbehaving on command" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="GlueProbe" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <LogCategories>
     <Category name="logEvents" description="Events and informational messages"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="HydraulicCylinder" instantiationToken="{942fd983-465b-8873-5808-26eb54b65d5a}" description="Valve-controlled double-acting hydraulic cylinder with end stops" author="fmu-src tests" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.1.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="HydraulicCylinder" instantiationToken="{2aa6fae5-5c86-af9b-b2a5-bdc846497abb}" description="Valve-controlled double-acting hydraulic cylinder with end stops" author="fmu-src tests" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="HydraulicCylinder" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
