@@ -4,7 +4,8 @@
 //! checked here (every field annotated or skipped, a value reference and a description for
 //! each, value references distinct within the struct, known attribute names, a unit before a
 //! display unit, units only on Reals, literal ranges with min ≤ max, `usize` fields with a
-//! minimum ≥ 0).
+//! minimum ≥ 0, a literal unit that the unit grammar reads and a display unit of the same
+//! dimension, every unit error of a struct at once).
 use proc_macro::TokenStream;
 use proc_macro2::{Span, TokenStream as Tokens};
 use quote::{quote, quote_spanned};
@@ -110,6 +111,25 @@ fn parse_attrs(attrs: &[Attribute]) -> syn::Result<Option<Attrs>> {
 }
 
 /// The field's documentation: its `///` lines, joined.
+/// A literal unit and display unit, read by the unit grammar the packager runs (fmu-units):
+/// an expression that does not read, or a display unit of another dimension, is a compile
+/// error. A bare name the grammar does not know (`furlong`) may be one of the model's own
+/// units (`FmuModel::units`), which the packager checks.
+fn check_units(unit: &LitStr, display: Option<&LitStr>) -> syn::Result<()> {
+    let u = unit.value();
+    let mut resolved = match fmu_units::resolve(&u) {
+        Ok(r) => r,
+        Err(_) if !u.is_empty() && u.chars().all(char::is_alphabetic) => return Ok(()),
+        Err(e) => return Err(Error::new_spanned(unit, e.to_string())),
+    };
+    if let Some(d) = display {
+        resolved
+            .add_display(&d.value())
+            .map_err(|e| Error::new_spanned(d, e))?;
+    }
+    Ok(())
+}
+
 fn doc_of(attrs: &[Attribute]) -> String {
     let mut lines = Vec::new();
     for a in attrs.iter().filter(|a| a.path().is_ident("doc")) {
@@ -214,6 +234,8 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let mut consts = Vec::new();
     // (first vr, count, stride, span, field) of the scalar variables, for the overlap check
     let mut used: Vec<(u32, u32, u32, Span, String)> = Vec::new();
+    // the unit errors of every field, said together
+    let mut unit_errors: Vec<Error> = Vec::new();
     for f in &fields.named {
         let fname = f.ident.as_ref().expect("named");
         let fstr = fname.to_string();
@@ -391,6 +413,11 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 ));
             }
         }
+        if let Some(u) = &a.unit {
+            if let Err(e) = check_units(u, a.display.as_ref()) {
+                unit_errors.push(e);
+            }
+        }
         if kind == Kind::Index && !a.min.as_ref().and_then(literal).is_some_and(|m| m >= 0.0) {
             return Err(Error::new_spanned(
                 f,
@@ -478,6 +505,12 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 }
             }
         });
+    }
+    if let Some(mut e) = unit_errors.first().cloned() {
+        for o in &unit_errors[1..] {
+            e.combine(o.clone());
+        }
+        return Err(e);
     }
     let (imp, ty, wh) = input.generics.split_for_impl();
     Ok(quote! {

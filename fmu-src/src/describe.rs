@@ -76,51 +76,66 @@ pub fn describe_unsigned<M: FmuModel>(
         }
     };
 
-    // Units: every unit used, the catalogue's in catalogue order, then the model's own
-    // in their order, each with all its display units.
+    // Units: every unit used — the catalogue's in catalogue order, then the model's own in
+    // their order, then those read by the unit grammar in the order of first use — each with
+    // its display units (all of a catalogue or own unit's, and those the variables name).
+    // Every unit error of the table is said at once.
     let own = M::units();
     check_own_units(own)?;
-    let lookup = |u: &str| {
-        own.iter()
-            .position(|d| d.name == u)
-            .map(|i| (units::CATALOGUE.len() + i, &own[i]))
-            .or_else(|| {
-                units::CATALOGUE
-                    .iter()
-                    .position(|d| d.name == u)
-                    .map(|i| (i, &units::CATALOGUE[i]))
-            })
-    };
-    let mut used_units: Vec<(usize, &'static units::UnitDef)> = Vec::new();
+    let mut used: Vec<(usize, units::Resolved)> = Vec::new();
+    let mut errors: Vec<String> = Vec::new();
     for v in table.iter() {
-        if let Some(u) = v.unit {
-            let (rank, def) = lookup(u).ok_or_else(|| {
-                format!(
-                    "'{}': unit '{u}' is neither the model's own (FmuModel::units) nor in the unit catalogue",
-                    v.name
-                )
-            })?;
-            if let Some(du) = v.display_unit {
-                if !def.display.iter().any(|d| d.name == du) {
-                    return Err(format!(
-                        "'{}': display unit '{du}' is not defined for '{u}'",
-                        v.name
-                    ));
+        let Some(u) = v.unit else {
+            if v.display_unit.is_some() {
+                errors.push(format!("'{}': a display unit needs a unit", v.name));
+            }
+            continue;
+        };
+        let k = match used.iter().position(|r| r.1.name == u) {
+            Some(k) => k,
+            None => {
+                let found = match own.iter().position(|d| d.name == u) {
+                    Some(i) => Ok((units::CATALOGUE.len() + i, units::Resolved::of(&own[i]))),
+                    None => units::resolve(u).map(|r| {
+                        let rank = match units::CATALOGUE.iter().position(|d| d.name == u) {
+                            Some(i) => i,
+                            None => units::CATALOGUE.len() + own.len() + used.len(),
+                        };
+                        (rank, r)
+                    }),
+                };
+                match found {
+                    Ok(r) => {
+                        used.push(r);
+                        used.len() - 1
+                    }
+                    Err(e) => {
+                        errors.push(format!(
+                            "'{}': {e} (nor one of the model's own, FmuModel::units)",
+                            v.name
+                        ));
+                        continue;
+                    }
                 }
             }
-            if !used_units.iter().any(|d| d.1.name == u) {
-                used_units.push((rank, def));
+        };
+        if let Some(du) = v.display_unit {
+            if let Err(e) = used[k].1.add_display(du) {
+                errors.push(format!("'{}': {e}", v.name));
             }
-        } else if v.display_unit.is_some() {
-            return Err(format!("'{}': a display unit needs a unit", v.name));
         }
     }
-    used_units.sort_by_key(|u| u.0);
-    let unit_definitions = (!used_units.is_empty()).then(|| UnitDefinitions {
-        units: used_units
+    match errors.len() {
+        0 => {}
+        1 => return Err(errors.remove(0)),
+        n => return Err(format!("{n} unit errors:\n  {}", errors.join("\n  "))),
+    }
+    used.sort_by_key(|u| u.0);
+    let unit_definitions = (!used.is_empty()).then(|| UnitDefinitions {
+        units: used
             .iter()
             .map(|(_, u)| Unit {
-                name: u.name.to_string(),
+                name: u.name.clone(),
                 base_unit: Some(BaseUnitXml {
                     kg: u.base.kg,
                     m: u.base.m,
@@ -136,10 +151,10 @@ pub fn describe_unsigned<M: FmuModel>(
                 display_units: u
                     .display
                     .iter()
-                    .map(|d| DisplayUnit {
-                        name: d.name.to_string(),
-                        factor: Some(XsDouble(d.factor)),
-                        offset: (d.offset != 0.0).then_some(XsDouble(d.offset)),
+                    .map(|(name, factor, offset)| DisplayUnit {
+                        name: name.clone(),
+                        factor: Some(XsDouble(*factor)),
+                        offset: (*offset != 0.0).then_some(XsDouble(*offset)),
                     })
                     .collect(),
             })

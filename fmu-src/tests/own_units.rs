@@ -1,7 +1,8 @@
 //! A model's own units (`FmuModel::units`) beside the catalogue: ampere, volt and watt
 //! for a small DC motor, and a non-SI unit with a factor. They reach the description
 //! with their exponents, factors and display units, in a stable order after the
-//! catalogue's; malformed ones and unknown names are packaging errors.
+//! catalogue's; malformed ones are packaging errors, and without them the unit grammar
+//! reads the same names to the same definitions.
 #[path = "common/test_model.rs"]
 mod test_model;
 use fmu_src::describe::describe;
@@ -171,14 +172,36 @@ fn the_models_units_reach_the_description_after_the_catalogues() {
 }
 
 #[test]
-fn without_its_units_the_same_table_is_a_packaging_error() {
-    let e = describe::<Motor<1>>().unwrap_err();
-    assert!(
-        e.contains(
-            "'i': unit 'A' is neither the model's own (FmuModel::units) nor in the unit catalogue"
-        ),
-        "{e}"
-    );
+fn without_its_own_units_the_grammar_reads_them_alike() {
+    // A, mA, V, W, kW and bar are unit expressions: without FmuModel::units the grammar
+    // defines them, to the same exponents and factors as the hand-written definitions
+    let own = describe::<Motor<0>>()
+        .unwrap()
+        .unit_definitions
+        .unwrap()
+        .units;
+    let read = describe::<Motor<1>>()
+        .unwrap()
+        .unit_definitions
+        .unwrap()
+        .units;
+    assert_eq!(read.len(), own.len());
+    for u in &own {
+        let r = read.iter().find(|r| r.name == u.name).unwrap();
+        let (a, b) = (u.base_unit.clone().unwrap(), r.base_unit.clone().unwrap());
+        assert_eq!(
+            (a.kg, a.m, a.s, a.a, a.k, a.rad),
+            (b.kg, b.m, b.s, b.a, b.k, b.rad),
+            "{}",
+            u.name
+        );
+        assert_eq!(a.factor.map(|f| f.0), b.factor.map(|f| f.0), "{}", u.name);
+        for d in &u.display_units {
+            let rd = r.display_units.iter().find(|x| x.name == d.name).unwrap();
+            let (f, g) = (d.factor.unwrap().0, rd.factor.unwrap().0);
+            assert!((f - g).abs() <= 1e-15 * f.abs(), "{}: {f} vs {g}", d.name);
+        }
+    }
 }
 
 #[test]

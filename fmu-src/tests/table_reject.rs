@@ -45,12 +45,30 @@ fn describe_cases() -> Vec<(&'static str, Vec<V>, &'static str)> {
         (
             "unknown unit",
             vec![a().unit("furlong"), b(), y()],
-            "'a': unit 'furlong' is neither the model's own (FmuModel::units) nor in the unit catalogue",
+            "'a': 'furlong' is not a unit: unknown unit symbol 'furlong' (nor one of the model's own, FmuModel::units)",
         ),
         (
             "unknown display unit",
             vec![a().units("m", "furlong"), b(), y()],
-            "'a': display unit 'furlong' is not defined for 'm'",
+            "'a': display unit 'furlong' of 'm': 'furlong' is not a unit: unknown unit symbol 'furlong'; valid are 'mm', 'um', or any unit of dimension m",
+        ),
+        (
+            "a unit expression that does not read",
+            vec![a().unit("W/m2/K"), b(), y()],
+            "'a': 'W/m2/K' is not a unit (at '/K'): a second '/': put the denominator in parentheses (J/(kg.K))",
+        ),
+        (
+            "a display unit of another dimension",
+            vec![a().units("W/(m2.K)", "kW/K"), b(), y()],
+            "'a': display unit 'kW/K' of 'W/(m2.K)': its dimension is kg.m2.s-3.K-1, not kg.s-3.K-1; valid are any unit of dimension kg.s-3.K-1",
+        ),
+        (
+            "every unit error at once",
+            vec![a().unit("N m"), b().units("s", "kg"), y().unit("kg/hr")],
+            "3 unit errors:\n  \
+             'a': 'N m' is not a unit (at ' m'): a space: a product is written with '.' (N.m), a quotient with '/' (nor one of the model's own, FmuModel::units)\n  \
+             'b': display unit 'kg' of 's': its dimension is kg, not s; valid are 'ms', or any unit of dimension s\n  \
+             'y': 'kg/hr' is not a unit (at 'hr'): unknown unit symbol 'hr' (nor one of the model's own, FmuModel::units)",
         ),
         (
             "display unit without unit",

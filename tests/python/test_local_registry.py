@@ -1,4 +1,4 @@
-"""A user without this checkout: the exporter's eight crates packaged with `cargo package`,
+"""A user without this checkout: the exporter's nine crates packaged with `cargo package`,
 served with the third-party crates they need from a directory source that replaces crates.io
 (no network, nothing else reachable), `cargo install cargo-fmu` from it, and a model made
 with `cargo fmu new` in a folder outside the repository exported, checked and simulated.
@@ -19,7 +19,7 @@ from fmpy.validation import validate_fmu
 
 from conftest import ROOT
 
-CRATES = ["model-description", "fmu-derive", "fmu-params", "fmu-src", "fmu-platform",
+CRATES = ["fmu-units", "model-description", "fmu-derive", "fmu-params", "fmu-src", "fmu-platform",
           "fmu-package", "fmu-check", "cargo-fmu"]
 
 
