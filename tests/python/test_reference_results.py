@@ -4,6 +4,7 @@ its `_ref.opt` (and `_in.csv`) and the cross-check rule passes (and rejects a da
 the re-simulation matches the reference to rounding, and the robot's reference agrees with the
 independent RK4 solution of the same run."""
 import pathlib
+import tomllib
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -22,11 +23,12 @@ LS = "{http://fmi-standard.org/fmi-ls-manifest}"
 
 
 def bundle(name) -> pathlib.Path:
-    dirs = sorted(CROSS_CHECK.glob(f"*/{name}"))
-    if not dirs:
-        pytest.fail(f"no cross-check folder for {name} under {CROSS_CHECK}: run `make fmu` first")
-    assert len(dirs) == 1, dirs
-    return dirs[0]
+    """The cross-check folder of this release (a target folder may keep older releases')."""
+    version = tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]["version"]
+    d = CROSS_CHECK / version / name
+    if not d.is_dir():
+        pytest.fail(f"no cross-check folder {d}: run `make fmu` first")
+    return d
 
 
 def replay(name):
