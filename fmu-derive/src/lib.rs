@@ -40,6 +40,7 @@ enum Role {
     Tunable,
     Input,
     Output,
+    Local,
 }
 
 #[derive(Default)]
@@ -57,6 +58,11 @@ struct Attrs {
     max: Option<Expr>,
     stride: Option<u32>,
     len: Option<usize>,
+    /// Model Exchange: a continuous state, the field whose derivative this is, and the
+    /// fields a derivative or output depends on.
+    state: bool,
+    derivative_of: Option<syn::Ident>,
+    depends_on: Option<(Vec<syn::Ident>, Span)>,
 }
 
 fn parse_attrs(attrs: &[Attribute]) -> syn::Result<Option<Attrs>> {
@@ -97,10 +103,30 @@ fn parse_attrs(attrs: &[Attribute]) -> syn::Result<Option<Attrs>> {
                 "quantity" => a.quantity = Some(meta.value()?.parse()?),
                 "min" => a.min = Some(meta.value()?.parse()?),
                 "max" => a.max = Some(meta.value()?.parse()?),
+                "state" => a.state = true,
+                "derivative_of" => a.derivative_of = Some(meta.value()?.parse()?),
+                "depends_on" => {
+                    let list: syn::ExprArray = meta.value()?.parse()?;
+                    let mut names = Vec::new();
+                    for e in &list.elems {
+                        match e {
+                            Expr::Path(p) if p.path.get_ident().is_some() => {
+                                names.push(p.path.get_ident().expect("an ident").clone())
+                            }
+                            _ => {
+                                return Err(Error::new_spanned(
+                                    e,
+                                    "depends_on lists fields of this struct: depends_on = [x, u]",
+                                ))
+                            }
+                        }
+                    }
+                    a.depends_on = Some((names, list.bracket_token.span.join()));
+                }
                 _ => {
                     return Err(meta.error(format!(
                         "unknown fmu attribute '{key}' (known: vr, name, fixed, tunable, input, output, unit, display, \
-                         quantity, min, max, stride, len, group, prefix, skip)"
+                         quantity, min, max, stride, len, group, prefix, skip, state, derivative_of, depends_on)"
                     )))
                 }
             }
@@ -236,6 +262,18 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
     let mut used: Vec<(u32, u32, u32, Span, String)> = Vec::new();
     // the unit errors of every field, said together
     let mut unit_errors: Vec<Error> = Vec::new();
+    // (name, vr, element count, stride, is a state) of every variable field, for the
+    // symbolic derivative_of and depends_on
+    let mut declared: Vec<(String, u32, u32, u32, bool)> = Vec::new();
+    for f in &fields.named {
+        if let (Some(id), Ok(Some(a))) = (&f.ident, parse_attrs(&f.attrs)) {
+            if let (false, false, Some((vr, _))) = (a.skip, a.group, a.vr) {
+                let count = array_of(&f.ty).map(|(_, n)| n).or(a.len).unwrap_or(1) as u32;
+                declared.push((id.to_string(), vr, count, a.stride.unwrap_or(1), a.state));
+            }
+        }
+    }
+    let find = |id: &syn::Ident| declared.iter().find(|d| id == d.0.as_str());
     for f in &fields.named {
         let fname = f.ident.as_ref().expect("named");
         let fstr = fname.to_string();
@@ -311,6 +349,9 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 (a.max.is_some(), "max"),
                 (a.role.is_some(), "fixed/tunable/input/output"),
                 (a.name.is_some(), "name (a group takes prefix)"),
+                (a.state, "state"),
+                (a.derivative_of.is_some(), "derivative_of"),
+                (a.depends_on.is_some(), "depends_on"),
             ] {
                 if bad {
                     return Err(Error::new_spanned(
@@ -443,14 +484,88 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
                 fstr.clone()
             }
         });
-        let role = a.role.map(|r| r.0).unwrap_or(Role::Fixed);
+        let me_role = a.state || a.derivative_of.is_some();
+        let role = match a.role {
+            Some((Role::Fixed | Role::Tunable | Role::Input, span)) if me_role => {
+                return Err(Error::new(
+                    span,
+                    format!(
+                        "'{fstr}' is a state or a derivative: a local (the default) or an output"
+                    ),
+                ));
+            }
+            Some((r, _)) => r,
+            None if me_role => Role::Local,
+            None => Role::Fixed,
+        };
+        if me_role && kind != Kind::Real {
+            return Err(Error::new_spanned(
+                f,
+                format!("'{fstr}' is a state or a derivative: it must be a Real (f64)"),
+            ));
+        }
         let mut chain = Vec::new();
         chain.push(match role {
             Role::Fixed => quote!(.role(#krate::Role::Fixed)),
             Role::Tunable => quote!(.role(#krate::Role::Tunable)),
             Role::Input => quote!(.role(#krate::Role::Input)),
             Role::Output => quote!(.role(#krate::Role::Output)),
+            Role::Local => quote!(.role(#krate::Role::Local)),
         });
+        if let Some(s) = &a.derivative_of {
+            if a.state {
+                return Err(Error::new_spanned(
+                    s,
+                    format!("'{fstr}' is a state and a derivative: a second derivative is a state of its own"),
+                ));
+            }
+            let Some(&(_, svr, scount, sstride, is_state)) = find(s) else {
+                return Err(Error::new_spanned(
+                    s,
+                    format!(
+                        "derivative_of = {s}: no field '{s}' with a value reference in this struct"
+                    ),
+                ));
+            };
+            if !is_state {
+                return Err(Error::new_spanned(
+                    s,
+                    format!("derivative_of = {s}: '{s}' is not a state (mark it #[fmu(state)])"),
+                ));
+            }
+            if scount != len.unwrap_or(1) as u32 {
+                return Err(Error::new_spanned(
+                    s,
+                    format!(
+                        "'{fstr}' has {} elements, its state '{s}' {scount}",
+                        len.unwrap_or(1)
+                    ),
+                ));
+            }
+            chain.push(match len {
+                None => quote!(.derivative_of(block.vr + #svr)),
+                Some(_) => quote!(.derivative_of(block.vr + #svr + #sstride * i as u32)),
+            });
+        }
+        if let Some((names, span)) = &a.depends_on {
+            if role != Role::Output && a.derivative_of.is_none() {
+                return Err(Error::new(
+                    *span,
+                    format!("'{fstr}': depends_on is for derivatives and outputs"),
+                ));
+            }
+            let mut offsets = Vec::new();
+            for n in names {
+                let Some(&(_, v0, c0, s0, _)) = find(n) else {
+                    return Err(Error::new_spanned(
+                        n,
+                        format!("depends_on: no field '{n}' with a value reference in this struct"),
+                    ));
+                };
+                offsets.extend((0..c0).map(|i| v0 + s0 * i));
+            }
+            chain.push(quote!(.depends_on(::std::vec![#(block.vr + #offsets),*])));
+        }
         match (&a.unit, &a.display) {
             (Some(u), Some(d)) => chain.push(quote!(.units(#u, #d))),
             (Some(u), None) => chain.push(quote!(.unit(#u))),
@@ -466,7 +581,7 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             chain.push(quote!(.max(#krate::to_f64(#m))));
         }
         chain.push(quote!(.describe(#doc)));
-        let ctor = match (kind, role == Role::Output) {
+        let ctor = match (kind, matches!(role, Role::Output | Role::Local) && !a.state) {
             (Kind::Real, false) => quote!(real),
             (Kind::Integer | Kind::Index, false) => quote!(integer),
             (Kind::Boolean, false) => quote!(boolean),
@@ -485,7 +600,8 @@ fn expand(input: &DeriveInput) -> syn::Result<Tokens> {
             Kind::Index => quote!(x as usize),
             _ => quote!(x),
         };
-        let output = role == Role::Output;
+        // no setter on outputs and locals, but on a state (set_continuous_states uses it)
+        let output = matches!(role, Role::Output | Role::Local) && !a.state;
         body.push(match len {
             None => {
                 let get = read(quote!(s.#fname));

@@ -137,6 +137,8 @@ pub enum Role {
     Input,
     /// Read by the environment; nothing sets it (and no input reaches it within a step).
     Output,
+    /// Internal, visible for plotting: a continuous state or a derivative that is no output.
+    Local,
 }
 
 /// One declared field: where it is, what it is and how to reach it.
@@ -151,6 +153,12 @@ pub struct Field<M> {
     pub quantity: Option<&'static str>,
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// For the time derivative of a continuous state (Model Exchange): the state's value
+    /// reference. A state is a Real field with a setter that some derivative names.
+    pub derivative_of: Option<u32>,
+    /// For a derivative or output in Model Exchange: the states and inputs it depends on
+    /// (`None`: all of them).
+    pub depends_on: Option<Vec<u32>>,
     pub access: Access<M>,
 }
 
@@ -166,6 +174,8 @@ impl<M> Field<M> {
             quantity: None,
             min: None,
             max: None,
+            derivative_of: None,
+            depends_on: None,
             access,
         }
     }
@@ -193,6 +203,16 @@ impl<M> Field<M> {
     }
     pub fn max(mut self, max: f64) -> Self {
         self.max = Some(max);
+        self
+    }
+    /// The time derivative of the state at value reference `state`.
+    pub fn derivative_of(mut self, state: u32) -> Self {
+        self.derivative_of = Some(state);
+        self
+    }
+    /// In Model Exchange, depends on exactly these states and inputs.
+    pub fn depends_on(mut self, vrs: Vec<u32>) -> Self {
+        self.depends_on = Some(vrs);
         self
     }
     pub fn describe(mut self, d: &str) -> Self {

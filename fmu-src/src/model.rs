@@ -3,7 +3,7 @@
 //! The model owns physics only: it never sees the FMI state machine, pointers or the
 //! host's logger. Its whole state is the value of the type (`Clone` + serde), which is
 //! what FMU state save/restore and serialisation store.
-use crate::variables::{TableCache, VariableTable};
+use crate::variables::{Access, TableCache, TableHandle, VariableTable};
 use serde::{de::DeserializeOwned, Serialize};
 use std::fmt;
 
@@ -381,19 +381,41 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// `providesDirectionalDerivative` follows it).
     const PROVIDES_STATE_JACOBIAN: bool = false;
 
-    /// The continuous states, in the order of the table's derivatives.
-    fn continuous_states(&self, _x: &mut [f64]) {}
+    /// The continuous states, in the order of the table's derivatives. By default read
+    /// through the table (each state's getter): a model declared with `#[fmu(state)]` and
+    /// `#[fmu(derivative_of = …)]` needs none of these four methods.
+    fn continuous_states(&self, x: &mut [f64]) {
+        let table = TableHandle::acquire(Self::table_cache(), Self::build_table);
+        for ((s, _), x) in table.states().zip(x) {
+            if let Access::Real(get, _) = &s.access {
+                *x = get(self);
+            }
+        }
+    }
 
     /// The host set a new time (fmi2SetTime): a model that keeps its own clock follows
     /// it here, so that an FMU state saved before the next evaluation is consistent.
     fn set_time(&mut self, _t: f64) {}
 
-    /// Replaces the continuous states (the glue has checked that they are finite).
-    fn set_continuous_states(&mut self, _x: &[f64]) {}
+    /// Replaces the continuous states (the glue has checked that they are finite). By
+    /// default through the table: each state's setter.
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        let table = TableHandle::acquire(Self::table_cache(), Self::build_table);
+        for ((s, _), x) in table.states().zip(x) {
+            if let Access::Real(_, Some(set)) = &s.access {
+                set(self, *x);
+            }
+        }
+    }
 
-    /// Nominal magnitudes of the states, for the host's error control.
+    /// Nominal magnitudes of the states, for the host's error control: by default each
+    /// state's `nominal` in the table, else 1.
     fn nominals_of_continuous_states(&self, x: &mut [f64]) {
+        let table = TableHandle::acquire(Self::table_cache(), Self::build_table);
         x.fill(1.0);
+        for ((s, _), x) in table.states().zip(x) {
+            *x = s.nominal.unwrap_or(1.0);
+        }
     }
 
     /// Brings outputs, derivatives and event indicators up to date at time `t` with the
@@ -405,8 +427,16 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         ))
     }
 
-    /// The state derivatives at the last [`FmuModel::evaluate`].
-    fn derivatives(&self, _dx: &mut [f64]) {}
+    /// The state derivatives at the last [`FmuModel::evaluate`]; by default read through
+    /// the table (each derivative's getter).
+    fn derivatives(&self, dx: &mut [f64]) {
+        let table = TableHandle::acquire(Self::table_cache(), Self::build_table);
+        for ((_, d), dx) in table.states().zip(dx) {
+            if let Access::Real(get, _) = &d.access {
+                *dx = get(self);
+            }
+        }
+    }
 
     /// The event indicators at the last [`FmuModel::evaluate`].
     fn event_indicators(&self, _z: &mut [f64]) {}

@@ -33,8 +33,15 @@ impl<M> From<Field<M>> for Variable<M> {
             Role::Tunable => v.tunable(),
             Role::Input => v.input(),
             Role::Output => v.output(),
+            Role::Local => v.local(),
         }
         .describe(&f.description);
+        if let Some(s) = f.derivative_of {
+            v = v.derivative_of(s);
+        }
+        if let Some(d) = &f.depends_on {
+            v = v.depends_on(d);
+        }
         v.unit = f.unit;
         v.display_unit = f.display_unit;
         v.quantity = f.quantity;

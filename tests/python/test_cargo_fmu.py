@@ -113,6 +113,14 @@ def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
     # the step from t_k sees u(t_k) (fmpy's order): u = 1 from the step that starts at 1 s, so
     # y(3 s) = K(1 − e^{−(3 − 1)/T}), exactly (the template integrates the lag exactly)
     assert abs(y[k] - 2.0 * (1 - np.exp(-(3.0 - 1.0) / 0.5))) < 1e-12
+    # Model Exchange from the template's #[fmu(state)] / #[fmu(derivative_of = y)] alone:
+    # fmpy's CVode integrates y' = (K·u − y)/T; the unit step of u at 1 s (an event for fmpy)
+    ins = np.array([(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (5.0, 1.0)], dtype=[("time", float), ("u", float)])
+    r = simulate_fmu(str(fmu), fmi_type="ModelExchange", stop_time=5.0, output_interval=0.01,
+                     input=ins, relative_tolerance=1e-8)
+    exact = np.where(r["time"] < 1.0, 0.0, 2.0 * (1 - np.exp(-(r["time"] - 1.0) / 0.5)))
+    assert abs(r["y"] - exact).max() < 1e-6, abs(r["y"] - exact).max()
+    assert abs(r["y"][-1] - 2.0) < 1e-3  # it moved: not frozen at its start value
 
 
 def test_help_and_version_create_nothing(tmp_path):

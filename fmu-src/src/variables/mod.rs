@@ -271,22 +271,6 @@ impl<M> VariableTable<M> {
                 return Err(format!("variable name '{}' is used twice", w[0]));
             }
         }
-        for v in &vars {
-            let needs_setter = matches!(v.causality, Causality::Parameter | Causality::Input);
-            if needs_setter != v.access.is_settable() {
-                let c = v.causality.as_str();
-                let article = if c.starts_with(['a', 'e', 'i', 'o', 'u']) {
-                    "an"
-                } else {
-                    "a"
-                };
-                return Err(format!(
-                    "'{}': {article} {c} must {}have a setter",
-                    v.name,
-                    if needs_setter { "" } else { "not " }
-                ));
-            }
-        }
         let computed_reals = vars
             .iter()
             .enumerate()
@@ -336,6 +320,25 @@ impl<M> VariableTable<M> {
                 return Err(format!("state '{}' has two derivatives", sv.name));
             }
             states.push((s, d));
+        }
+        // parameters and inputs are set through their setters; a continuous state may have
+        // one too (FmuModel::set_continuous_states uses it by default), nothing else
+        for (i, v) in vars.iter().enumerate() {
+            let needs_setter = matches!(v.causality, Causality::Parameter | Causality::Input);
+            let is_state = states.iter().any(|&(s, _)| s == i);
+            if needs_setter != v.access.is_settable() && !(is_state && v.access.is_settable()) {
+                let c = v.causality.as_str();
+                let article = if c.starts_with(['a', 'e', 'i', 'o', 'u']) {
+                    "an"
+                } else {
+                    "a"
+                };
+                return Err(format!(
+                    "'{}': {article} {c} must {}have a setter",
+                    v.name,
+                    if needs_setter { "" } else { "not " }
+                ));
+            }
         }
         Ok(VariableTable {
             vars,
