@@ -14,7 +14,7 @@ PYTHON ?= python3
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
-.PHONY: all fmu fmu-host cross-tools demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
+.PHONY: all fmu fmu-host cross-tools doc-tools demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
@@ -54,6 +54,16 @@ cross-tools:
 	  echo "installing from Debian: "$$missing; \
 	  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
 	  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
+	fi
+
+## doc-tools: headless Chromium, which renders the FMUs' documentation pages in the tests (Debian's chromium; root or sudo)
+DOC_PACKAGES := chromium
+doc-tools:
+	@missing=$$(for p in $(DOC_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing from Debian: "$$missing; \
+	  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
+	  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q --no-install-recommends $$missing; \
 	fi
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
@@ -134,7 +144,7 @@ bench: fmu-host venv
 	$(PY) examples/speed_power_unit.py
 	$(PY) examples/speed_1khz.py
 
-py-test: fmu venv
+py-test: fmu venv doc-tools
 	$(PY) -m pytest tests/python -q
 
 ## test: everything CI runs

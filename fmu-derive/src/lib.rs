@@ -20,7 +20,47 @@ pub fn derive_parameters(input: TokenStream) -> TokenStream {
     let input = parse_macro_input!(input as DeriveInput);
     match expand(&input) {
         Ok(t) => t.into(),
-        Err(e) => e.to_compile_error().into(),
+        Err(e) => {
+            // the error, and an empty implementation with the value-reference constants, so
+            // the compiler says only the error (not also "no function `variables`" at every use)
+            let errors = e.to_compile_error();
+            let fallback = fallback(&input);
+            quote!(#errors #fallback).into()
+        }
+    }
+}
+
+/// What a struct whose derive failed still gets: `Parameters` with no fields, and the
+/// `VR_*` constants of the fields whose value reference can be read.
+fn fallback(input: &DeriveInput) -> Tokens {
+    let ident = &input.ident;
+    let krate = params_crate();
+    let (imp, ty, wh) = input.generics.split_for_impl();
+    let mut consts = Vec::new();
+    if let Data::Struct(data) = &input.data {
+        for f in &data.fields {
+            if let (Some(name), Ok(Some(a))) = (&f.ident, parse_attrs(&f.attrs)) {
+                if let (false, Some((vr, _))) = (a.skip, a.vr) {
+                    let konst = syn::Ident::new(
+                        &format!("VR_{}", name.to_string().to_uppercase()),
+                        name.span(),
+                    );
+                    consts.push(quote!(#[allow(dead_code)] pub const #konst: u32 = #vr;));
+                }
+            }
+        }
+    }
+    quote! {
+        #[automatically_derived]
+        impl #imp #ident #ty #wh {
+            #(#consts)*
+        }
+        #[automatically_derived]
+        impl #imp #krate::Parameters for #ident #ty #wh {
+            fn fields<M: 'static>(_: &#krate::Block<M, Self>) -> ::std::vec::Vec<#krate::Field<M>> {
+                ::std::vec::Vec::new()
+            }
+        }
     }
 }
 

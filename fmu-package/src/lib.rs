@@ -12,13 +12,13 @@
 #![forbid(unsafe_code)]
 
 pub use fmu_platform::{Interfaces, Platform};
+pub mod docpage;
 mod prepare;
 
 use fmu_src::describe::describe;
 use fmu_src::FmuModel;
 pub use prepare::{
-    check_initialisation, check_trial_run, documentation_html, reference_results, ReferenceResults,
-    LS_REF_DIR,
+    check_initialisation, check_trial_run, reference_results, ReferenceResults, LS_REF_DIR,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -53,7 +53,7 @@ pub fn entry<M: FmuModel>() -> Entry {
         identifier: M::info().model_identifier,
         xml: xml_of::<M>,
         xml3: fmu_src::fmi3::describe3::<M>,
-        html: documentation_html::<M>,
+        html: docpage::documentation_html::<M>,
         references: references_of::<M>,
         interfaces: Interfaces {
             co_simulation: true,
@@ -135,8 +135,8 @@ pub fn package_platforms(
     // the archives depend on the set, not the order given
     libs.sort_by(|a, b| a.0.name.cmp(b.0.name));
     let xml = (entry.xml)()?;
-    let html = (entry.html)();
     let refs = (entry.references)()?;
+    let html = with_plot(&(entry.html)(), refs.as_ref(), &xml);
     let id = entry.identifier;
     let folder = |f: fn(&Platform) -> Option<&'static str>| -> Vec<(&'static str, &'static Platform, String, &[u8])> {
         libs.iter()
@@ -234,10 +234,38 @@ fn with_platforms(
         "<h2>Platforms</h2>\n<p>This {standard} FMU carries a binary for each platform below;          a host loads the one of its own platform.{}</p>\n<table><tr><th>binary</th><th>operating          system</th><th>processor</th></tr>\n{rows}</table>\n",
         note.map(|n| format!(" {n}")).unwrap_or_default()
     );
+    let html = html.replace(docpage::STANDARD_MARK, standard);
     match html.rfind("</body>") {
         Some(i) => format!("{}{section}{}", &html[..i], &html[i..]),
         None => format!("{html}{section}"),
     }
+}
+
+/// The page with the plot of the reference experiment (from its `_ref.csv`, units from the
+/// description) where the page marks it.
+fn with_plot(html: &str, refs: Option<&ReferenceResults>, xml: &str) -> String {
+    let plot = refs
+        .map(|r| {
+            let md = fmu_src::model_description::ModelDescription::from_xml(xml).ok();
+            let unit = |name: &str| {
+                let md = md.as_ref()?;
+                let v = md.model_variables.variables.iter().find(|v| v.name == name)?;
+                match &v.kind {
+                    fmu_src::model_description::VariableKind::Real(r) => r.unit.clone(),
+                    _ => None,
+                }
+            };
+            let svg = docpage::reference_plot(&r.ref_csv, &unit);
+            if svg.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "<h2>Reference experiment</h2>\n<p>The outputs of the reference results this FMU carries (<code>extra/org.fmi-standard.fmi-ls-ref/</code>), recorded over the default experiment when it was packaged.</p>\n{svg}"
+                )
+            }
+        })
+        .unwrap_or_default();
+    html.replace(docpage::PLOT_MARK, &plot)
 }
 
 /// Writes `<out>/<id>.fmu`: the description, the binaries `(platform folder, file name,
@@ -379,8 +407,39 @@ pub fn write_cross_check(
 /// one line: `fmu_package::helper_main(fmu_package::entry::<the_crate::Model>())`):
 /// `package <out-dir> PLATFORM=LIBRARY...` writes the FMUs of [`package_platforms`] and, when
 /// the model has reference results, the FMI cross-check folder of each FMI 2.0 platform under
-/// `<out-dir>/cross-check`; `xml` prints the description. Returns the exit code.
+/// `<out-dir>/cross-check`; `xml` prints the description. Returns the exit code. A panic of
+/// the model's code (a `build_table` whose `VariableTable::new(…).expect(…)` fails) is said in
+/// one line with where it happened, not as a backtrace.
 pub fn helper_main(entry: Entry, args: &[String]) -> i32 {
+    let id = entry.identifier;
+    let said = std::sync::Arc::new(std::sync::Mutex::new(None::<String>));
+    let keep = said.clone();
+    std::panic::set_hook(Box::new(move |info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "(no message)".into());
+        let at = info
+            .location()
+            .map(|l| format!(" (at {}:{})", l.file(), l.line()))
+            .unwrap_or_default();
+        *keep.lock().unwrap_or_else(|p| p.into_inner()) = Some(format!("{msg}{at}"));
+    }));
+    let run = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| helper(entry, args)));
+    let _ = std::panic::take_hook();
+    run.unwrap_or_else(|_| {
+        let msg = said.lock().unwrap_or_else(|p| p.into_inner()).take();
+        eprintln!(
+            "{id}: the model panicked while it was described or packaged: {}",
+            msg.unwrap_or_else(|| "(no message)".into())
+        );
+        1
+    })
+}
+
+fn helper(entry: Entry, args: &[String]) -> i32 {
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     match args.as_slice() {
         ["package", out, given @ ..] if !given.is_empty() => {

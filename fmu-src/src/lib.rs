@@ -90,6 +90,7 @@ pub mod fmi3;
 pub mod instance;
 pub mod lifecycle;
 pub mod logging;
+pub mod markdown;
 pub mod model;
 pub mod ops;
 pub mod params;
@@ -102,6 +103,7 @@ pub use finite::{first_non_finite, first_non_finite_skipping};
 pub use fmu_derive::Parameters;
 pub use instance::{Instance, MAX_NAME_BYTES, MAX_STRING_BYTES};
 pub use lifecycle::FmiState;
+pub use markdown::markdown_html;
 pub use model::{
     DefaultExperiment, EarlyStep, EventUpdate, FmuModel, Log, ModelError, ModelInfo,
     ReferenceExperiment, Status, StepEnd,

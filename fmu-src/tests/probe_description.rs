@@ -5,7 +5,7 @@
 #[path = "common/probe.rs"]
 mod probe;
 
-use fmu_package::documentation_html;
+use fmu_package::docpage::documentation_html;
 use fmu_src::describe::{describe, guid};
 use fmu_src::model_description::units::CATALOGUE;
 use probe::*;
@@ -164,10 +164,26 @@ fn descriptions_starts_and_the_documentation_page_follow_the_table() {
         "escaped"
     );
     assert!(!html.contains("(<1 damps"), "not raw");
-    assert!(html.contains("<td><code>t_oil</code></td><td>Real</td><td>parameter</td><td>fixed</td><td>K</td><td>degC</td><td>313.15</td><td>[250, 400] </td>"), "{html}");
-    assert!(html.contains("Default experiment: 0 s to 2 s, communication step 0.1 s."));
-    // the model adds no text of its own (FmuModel::documentation's default is empty)
-    assert!(html.contains("communication step 0.1 s.</p>\n\n<h2>Use from fmpy</h2>"));
+    // a parameter row: name, type, variability, unit [display], start, range, description, vr
+    assert!(html.contains(&format!("<tr><td><code>t_oil</code></td><td>Real</td><td>fixed</td><td>K [degC]</td><td class=\"num\">313.15</td><td>[250, 400]</td><td></td><td class=\"num\">{T_OIL}</td></tr>")), "{html}");
+    assert!(html.contains(
+        "<tr><th>Default experiment</th><td>0 s to 2 s, communication step 0.1 s</td></tr>"
+    ));
+    // grouped by what a variable is to the host, each group collapsible
+    for group in [
+        "<summary>Inputs (",
+        "<summary>Outputs (",
+        "<summary>Parameters (",
+    ] {
+        assert!(html.contains(group), "{group}: {html}");
+    }
+    // a calculated local states no start: its row's start cell is empty
+    let rate = html.split("<code>rate</code>").nth(1).unwrap();
+    assert!(rate.contains("</td><td class=\"num\"></td><td>"), "{rate}");
+    // the marks the packager fills, and no text of the model's own (the default is empty)
+    assert!(html.contains(fmu_package::docpage::STANDARD_MARK));
+    assert!(html.contains(fmu_package::docpage::PLOT_MARK));
+    assert!(!html.contains("About the model"));
 }
 
 #[test]

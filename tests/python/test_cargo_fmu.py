@@ -207,16 +207,19 @@ def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
 
 
 def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
-    # the template's lag, started away from its target so that its output moves, declared
-    # Model Exchange without a state: fmpy would "simulate" it frozen at its start value
+    # the template's lag, started away from its target so that its output moves, still
+    # declared Model Exchange but with its state attributes taken away: fmpy would
+    # "simulate" it frozen at its start value
     out = cargo_fmu(["new", "frozen", *FMU_SRC], cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     lib = tmp_path / "frozen" / "src" / "lib.rs"
     src = lib.read_text()
-    assert "            y: 0.0," in src
-    src = src.replace("            y: 0.0,", "            y: 1.0,")
-    assert "impl FmuModel for Frozen {" in src
-    src = src.replace("impl FmuModel for Frozen {", "impl FmuModel for Frozen {\n    const MODEL_EXCHANGE: bool = true;\n")
+    for old, new in [("            y: 0.0,", "            y: 1.0,"),
+                     ("#[fmu(vr = 4, output, state)]", "#[fmu(vr = 4, output)]"),
+                     ("derivative_of = y, depends_on = [y, u]", "output"),
+                     ("const MODEL_EXCHANGE: bool = true;", "const MODEL_EXCHANGE: bool = true;")]:
+        assert old in src, old
+        src = src.replace(old, new)
     lib.write_text(src)
     out = cargo_fmu(["build"], cwd=tmp_path / "frozen")
     assert out.returncode != 0, out.stdout
@@ -227,6 +230,18 @@ def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
     out = cargo_fmu(["build", "--verbose"], cwd=tmp_path / "frozen")
     assert out.returncode != 0 and "CARGO_TARGET_DIR" in out.stderr, out.stderr
     assert not (tmp_path / "frozen" / "target" / "fmu" / "frozen.fmu").exists()
+    # a table that cannot be built (a name used twice): the panic in one line, where it was
+    src = src.replace("VariableTable::new(Frozen::variables(&Block::new(\"\", 0, |m| m, |m| m)))",
+                      "VariableTable::new({ let mut v = Frozen::variables(&Block::new(\"\", 0, |m| m, |m| m)); "
+                      "v.push(fmu_src::Variable::real(9, \"y\", |m: &Frozen| m.y).output()); v })")
+    assert "v.push(" in src
+    lib.write_text(src)
+    out = cargo_fmu(["build"], cwd=tmp_path / "frozen")
+    assert out.returncode != 0, out.stdout
+    assert ("frozen: the model panicked while it was described or packaged: a consistent table: "
+            "\"variable name 'y' is used twice\" (at ") in out.stderr, out.stderr
+    assert "frozen/src/lib.rs:" in out.stderr, out.stderr
+    assert "backtrace" not in out.stderr and "panicked at" not in out.stderr, out.stderr
 
 
 def test_portable_without_zig_says_how_to_get_it(tmp_path):

@@ -1127,9 +1127,6 @@ impl FmuModel for LeachateRobot {
     }
 
     fn documentation() -> String {
-        include_str!("../README.md")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-            .replace('\n', "<br>\n")
+        fmu_src::markdown_html(include_str!("../README.md"))
     }
 }
