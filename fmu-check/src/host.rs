@@ -523,11 +523,22 @@ impl<'a> Inst<'a> {
         // SAFETY: live component.
         unsafe { (self.api.exit_initialization_mode)(self.c) }
     }
-    /// setup + enter + exit, asserting OK.
+    /// The FMU answered `got` to a call the standard lets a host make here and expects
+    /// fmi2OK from: a finding that names the call and the clause, and what the FMU logged.
+    fn require_ok(&self, call: &str, got: Status, clause: &str) {
+        if got != OK {
+            panic!(
+                "{call} returned {got} where it must succeed ({clause}); the FMU's last message: '{}'",
+                self.log.messages.last()
+            );
+        }
+    }
+    /// setup + enter + exit, each required to succeed.
     pub fn init(&self, start: f64, stop: Option<f64>) {
-        assert_eq!(self.setup(start, stop), OK, "{:?}", self.log.messages.all());
-        assert_eq!(self.enter_init(), OK, "{:?}", self.log.messages.all());
-        assert_eq!(self.exit_init(), OK, "{:?}", self.log.messages.all());
+        const INIT: &str = "FMI 2.0 §2.1.6, initialisation from the default experiment";
+        self.require_ok("fmi2SetupExperiment", self.setup(start, stop), INIT);
+        self.require_ok("fmi2EnterInitializationMode", self.enter_init(), INIT);
+        self.require_ok("fmi2ExitInitializationMode", self.exit_init(), INIT);
     }
     pub fn step(&self, t: f64, h: f64) -> Status {
         // SAFETY: live component.
@@ -541,7 +552,11 @@ impl<'a> Inst<'a> {
     }
     pub fn get_real(&self, vr: u32) -> f64 {
         let (s, v) = self.get_reals(&[vr]);
-        assert_eq!(s, OK, "{:?}", self.log.messages.all());
+        self.require_ok(
+            &format!("fmi2GetReal(vr {vr})"),
+            s,
+            "FMI 2.0 §2.1.7, a variable of the description read in a state that allows it",
+        );
         v[0]
     }
     pub fn set_real(&self, vr: u32, x: f64) -> Status {
@@ -641,7 +656,13 @@ impl<'a> Inst<'a> {
     pub fn get_state(&self) -> FmuState {
         let mut s: FmuState = std::ptr::null_mut();
         // SAFETY: live component, writable pointer.
-        assert_eq!(unsafe { (self.api.get_fmu_state)(self.c, &mut s) }, OK);
+        let st = unsafe { (self.api.get_fmu_state)(self.c, &mut s) };
+        self.require_ok("fmi2GetFMUstate", st, STATE_CLAUSE);
+        if s.is_null() {
+            panic!(
+                "fmi2GetFMUstate returned fmi2OK but no FMUstate (a NULL pointer; {STATE_CLAUSE})"
+            );
+        }
         s
     }
     pub fn set_state(&self, s: FmuState) -> Status {
@@ -650,21 +671,26 @@ impl<'a> Inst<'a> {
     }
     pub fn free_state(&self, mut s: FmuState) {
         // SAFETY: s from this library.
-        assert_eq!(unsafe { (self.api.free_fmu_state)(self.c, &mut s) }, OK);
-        assert!(s.is_null());
+        let st = unsafe { (self.api.free_fmu_state)(self.c, &mut s) };
+        self.require_ok("fmi2FreeFMUstate", st, STATE_CLAUSE);
+        if !s.is_null() {
+            panic!(
+                "fmi2FreeFMUstate left the FMUstate pointer set: FMI 2.0 §2.1.8 says it returns a null pointer in its argument, so a host cannot tell a freed state from a live one"
+            );
+        }
     }
     pub fn serialize(&self, s: FmuState) -> Vec<u8> {
         let mut n = 0usize;
         // SAFETY: live component, s from this library, buffer of the reported size.
-        unsafe {
-            assert_eq!((self.api.serialized_fmu_state_size)(self.c, s, &mut n), OK);
-            let mut buf = vec![0u8; n];
-            assert_eq!(
-                (self.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n),
-                OK
-            );
-            buf
-        }
+        let st = unsafe { (self.api.serialized_fmu_state_size)(self.c, s, &mut n) };
+        self.require_ok("fmi2SerializedFMUstateSize", st, STATE_CLAUSE);
+        let mut buf = vec![0u8; n];
+        // SAFETY: as above, the buffer of the size the FMU reported.
+        let st = unsafe {
+            (self.api.serialize_fmu_state)(self.c, s, buf.as_mut_ptr() as *mut c_char, n)
+        };
+        self.require_ok("fmi2SerializeFMUstate", st, STATE_CLAUSE);
+        buf
     }
     pub fn deserialize(&self, blob: &[u8]) -> (Status, FmuState) {
         let mut s: FmuState = std::ptr::null_mut();
@@ -680,6 +706,10 @@ impl<'a> Inst<'a> {
         (st, s)
     }
 }
+
+/// What FMI 2.0 says of FMU states, for the findings of the state calls.
+const STATE_CLAUSE: &str =
+    "FMI 2.0 §2.1.8, an FMU with canGetAndSetFMUstate and canSerializeFMUstate";
 
 /// Model Exchange calls (the library must export them: [`Api::me`]).
 impl Inst<'_> {
@@ -740,8 +770,13 @@ impl Inst<'_> {
     pub fn init_me(&self, start: f64) -> EventInfo {
         self.init(start, None);
         let (s, e) = self.new_discrete_states();
-        assert_eq!(s, OK, "{:?}", self.log.messages.all());
-        assert_eq!(self.enter_continuous_time_mode(), OK);
+        const ME: &str = "FMI 2.0 §3.2, the first event iteration after initialisation";
+        self.require_ok("fmi2NewDiscreteStates", s, ME);
+        self.require_ok(
+            "fmi2EnterContinuousTimeMode",
+            self.enter_continuous_time_mode(),
+            ME,
+        );
         e
     }
 }

@@ -152,14 +152,9 @@ impl Report {
         for f in &self.findings {
             s.push_str(&format!(
                 "{} {:<28} {}\n",
-                match f.class {
-                    Class::Pass => "PASS",
-                    Class::Deviation => "FAIL",
-                    Class::Robustness => "WARN",
-                    Class::NotChecked => "SKIP",
-                },
+                f.class.label(),
                 f.check,
-                f.detail
+                short(&f.detail)
             ));
         }
         s.push_str(&format!(
@@ -198,6 +193,33 @@ impl Report {
     }
 }
 
+/// The text report's longest detail (a model's panic can carry kilobytes): the rest is in
+/// `--json`.
+const SHORT: usize = 400;
+
+fn short(detail: &str) -> String {
+    if detail.chars().count() <= SHORT {
+        return detail.to_string();
+    }
+    let head: String = detail.chars().take(SHORT).collect();
+    format!(
+        "{head}… ({} more characters: --json FILE has the whole finding)",
+        detail.chars().count() - SHORT
+    )
+}
+
+impl Class {
+    /// The mark of the text report, the same in the progress lines and the summary.
+    pub fn label(self) -> &'static str {
+        match self {
+            Class::Pass => "PASS",
+            Class::Deviation => "FAIL",
+            Class::Robustness => "WARN",
+            Class::NotChecked => "SKIP",
+        }
+    }
+}
+
 /// A check's outcome: `Ok(detail)` passed, `Err(detail)` a deviation.
 pub(crate) type Outcome = Result<String, String>;
 
@@ -215,8 +237,8 @@ pub(crate) fn run(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> O
     // as it happens, so a crash of the FMU later still leaves these on record
     eprintln!(
         "fmu-check: {} {name}: {}",
-        if finding.passed { "PASS" } else { "FAIL" },
-        finding.detail
+        finding.class.label(),
+        short(&finding.detail)
     );
     findings.push(finding);
 }

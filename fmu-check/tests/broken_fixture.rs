@@ -51,6 +51,7 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         ("terminate", "random call sequences", Robustness),
         ("nan-input", "non-finite inputs", Robustness),
         ("dirty-refusal", "non-finite inputs", Robustness),
+        ("free-state", "state save and restore", Deviation),
     ];
     for (bug, caught_by, class) in cases {
         // SAFETY: this test is the only one in its binary; no other thread reads the
@@ -78,6 +79,21 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
                 .unwrap()
                 .class;
             assert_eq!(got, *class, "bug '{bug}' classed as {got:?}:\n{}", r.text());
+            // the finding names the FMU's fault, never an assertion of the checker's own
+            let detail = &r
+                .findings
+                .iter()
+                .find(|f| f.check == *caught_by)
+                .unwrap()
+                .detail;
+            assert!(!detail.contains("assertion"), "bug '{bug}': {detail}");
+            if *bug == "free-state" {
+                assert!(
+                    detail
+                        .contains("fmi2FreeFMUstate left the FMUstate pointer set: FMI 2.0 §2.1.8"),
+                    "{detail}"
+                );
+            }
         }
         let json: serde_json::Value = serde_json::from_str(&r.json()).unwrap();
         let counted = json["deviations"].as_u64().unwrap() + json["robustness"].as_u64().unwrap();

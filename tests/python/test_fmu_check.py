@@ -66,6 +66,12 @@ def test_fmu_check_runs_on_a_pythonfmu_fmu_and_reports_its_deviations(tmp_path, 
     assert by["non-finite inputs"]["class"] == "robustness"
     assert r["deviations"] + r["robustness"] == sum(not f["passed"] for f in r["findings"])
     assert r["deviations"] == sum(f["class"] == "deviation" for f in r["findings"]) >= 1
+    # the progress lines say what the summary says: WARN for a robustness finding, not FAIL
+    label = {"pass": "PASS", "deviation": "FAIL", "robustness": "WARN", "not checked": "SKIP"}
+    for f in r["findings"]:
+        assert f"fmu-check: {label[f['class']]} {f['check']}:" in out.stderr, (f, out.stderr[-3000:])
+    # and no finding is the checker's own assertion
+    assert not any("assertion" in f["detail"] for f in r["findings"]), r["findings"]
 
 
 def test_a_binary_that_does_not_load_is_said_with_the_loaders_words(pythonfmu_fmu):
