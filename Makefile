@@ -14,7 +14,7 @@ PYTHON ?= python3
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
-.PHONY: all fmu fmu-host cross-tools doc-tools demo test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
+.PHONY: all fmu fmu-host cross-tools doc-tools demo demo-fmu test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
 
 all: fmu
 
@@ -38,7 +38,7 @@ fmu: venv cross-tools
 	    $(CARGO) fmu build --manifest-path "$$manifest" --release --portable "$${targets[@]}" "$${out[@]}" < /dev/null; \
 	done
 
-## fmu-host: the same FMUs with the host's binary only (linux64; what make demo needs)
+## fmu-host: the same FMUs with the host's binary only (linux64; what the studies, benches and memcheck need)
 fmu-host: venv
 	$(CARGO) build --release $(HOST_CRATES)
 	set -eo pipefail; target/release/cargo-fmu fmu list | while IFS=$$'\t' read -r id role manifest; do \
@@ -75,9 +75,15 @@ $(VENV)/.ready: requirements.txt studies/pyproject.toml
 ## venv: the Python virtual environment with pinned fmpy and the study package (editable)
 venv: $(VENV)/.ready
 
-## demo: the paper's scenario through fmpy (the host's binary is all it needs)
-demo: fmu-host venv
+## demo: the paper's scenario through fmpy: builds only what it needs (cargo-fmu and LeachateRobot.fmu with the host's binary) while the virtual environment installs
+demo:
+	$(MAKE) --no-print-directory -j2 demo-fmu venv
 	$(PY) examples/paper_scenario.py
+
+## demo-fmu: target/fmu/LeachateRobot.fmu with the host's binary, linked by the host's linker (make fmu links it with zig for glibc 2.17 and adds win64 and aarch64)
+demo-fmu:
+	$(CARGO) build --release -p cargo-fmu
+	PATH="$(CURDIR)/target/release:$$PATH" $(CARGO) fmu build --manifest-path fmus/leachate-robot/Cargo.toml --release --out target/fmu < /dev/null
 
 ## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv
 studies-quick: fmu-host venv

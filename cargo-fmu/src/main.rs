@@ -758,7 +758,11 @@ fn build(args: &[String]) -> Result<(), String> {
         .env(
             "CARGO_TARGET_DIR",
             c.target_dir.join("cargo-fmu").join("target"),
-        );
+        )
+        // a build tool run once: no debug info (most of its folder's size, and link time);
+        // the code it runs, and so the description and reference results, is the same
+        .env("CARGO_PROFILE_DEV_DEBUG", "0")
+        .env("CARGO_PROFILE_RELEASE_DEBUG", "0");
     if release {
         h.arg("--release");
     }
