@@ -75,15 +75,15 @@ $(VENV)/.ready: requirements.txt studies/pyproject.toml
 ## venv: the Python virtual environment with pinned fmpy and the study package (editable)
 venv: $(VENV)/.ready
 
-## demo: the paper's scenario through fmpy: builds only what it needs (cargo-fmu and LeachateRobot.fmu with the host's binary) while the virtual environment installs
+## demo: the paper's scenario through fmpy: builds only what it needs (LeachateRobot.fmu with the host's binary) while the virtual environment installs
 demo:
 	$(MAKE) --no-print-directory -j2 demo-fmu venv
 	$(PY) examples/paper_scenario.py
 
-## demo-fmu: target/fmu/LeachateRobot.fmu with the host's binary, linked by the host's linker (make fmu links it with zig for glibc 2.17 and adds win64 and aarch64)
+## demo-fmu: target/fmu/LeachateRobot.fmu with the host's binary, linked by the host's linker, packaged by fmu-package as cargo fmu build's helper does, in one build (make fmu runs cargo fmu build: zig for glibc 2.17, win64 and aarch64 beside)
 demo-fmu:
-	$(CARGO) build --release -p cargo-fmu
-	PATH="$(CURDIR)/target/release:$$PATH" $(CARGO) fmu build --manifest-path fmus/leachate-robot/Cargo.toml --release --out target/fmu < /dev/null
+	$(CARGO) build --release -p leachate-robot-fmu --lib --example package
+	target/release/examples/package package target/fmu linux64=target/release/libLeachateRobot.so < /dev/null
 
 ## studies-quick: the Table 7 grid on a 2-worker LocalCluster → target/studies/sensitivity.csv
 studies-quick: fmu-host venv
