@@ -47,24 +47,24 @@ fmu-host: venv
 	    $(CARGO) fmu build --manifest-path "$$manifest" --release --portable "$${out[@]}" < /dev/null; \
 	done
 
+# $(call apt-install,PACKAGES,OPTIONS): installs those of the Debian PACKAGES that are missing (apt-get; root or sudo)
+define apt-install
+@missing=$$(for p in $(1); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "ok installed" || echo $$p; done); \
+if [ -n "$$missing" ]; then \
+  echo "installing from Debian: "$$missing; \
+  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
+  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $(2) $$missing; \
+fi
+endef
+
 ## cross-tools: the Debian packages of the cross builds and their emulators, installed when missing (apt-get; root or sudo)
 cross-tools:
-	@missing=$$(for p in $(CROSS_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "ok installed" || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  echo "installing from Debian: "$$missing; \
-	  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
-	  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q $$missing; \
-	fi
+	$(call apt-install,$(CROSS_PACKAGES),)
 
 ## doc-tools: headless Chromium, which renders the FMUs' documentation pages in the tests (Debian's chromium; root or sudo)
 DOC_PACKAGES := chromium
 doc-tools:
-	@missing=$$(for p in $(DOC_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "ok installed" || echo $$p; done); \
-	if [ -n "$$missing" ]; then \
-	  echo "installing from Debian: "$$missing; \
-	  if [ "$$(id -u)" = 0 ]; then sudo=; else sudo=sudo; fi; \
-	  $$sudo apt-get update -q && DEBIAN_FRONTEND=noninteractive $$sudo apt-get install -y -q --no-install-recommends $$missing; \
-	fi
+	$(call apt-install,$(DOC_PACKAGES),--no-install-recommends)
 
 $(VENV)/.ready: requirements.txt studies/pyproject.toml
 	$(PYTHON) -m venv $(VENV)

@@ -265,15 +265,16 @@ struct Crate {
     target_dir: PathBuf,
 }
 
-fn cargo_metadata(manifest: &Path) -> Result<serde_json::Value, String> {
-    let out = cargo()
-        .args([
-            "metadata",
-            "--no-deps",
-            "--format-version",
-            "1",
-            "--manifest-path",
-        ])
+/// `cargo metadata` of `manifest`: the workspace's packages alone, or with `deps` the
+/// resolved graph too.
+fn cargo_metadata(manifest: &Path, deps: bool) -> Result<serde_json::Value, String> {
+    let mut cmd = cargo();
+    cmd.args(["metadata", "--format-version", "1"]);
+    if !deps {
+        cmd.arg("--no-deps");
+    }
+    let out = cmd
+        .arg("--manifest-path")
         .arg(manifest)
         .output()
         .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
@@ -304,7 +305,7 @@ fn profiles(workspace_root: &Path) -> Result<String, String> {
 }
 
 fn metadata(manifest: &Path) -> Result<Crate, String> {
-    let m = cargo_metadata(manifest)?;
+    let m = cargo_metadata(manifest, false)?;
     let manifest =
         std::fs::canonicalize(manifest).map_err(|e| format!("{}: {e}", manifest.display()))?;
     let pkg = m["packages"]
@@ -363,19 +364,7 @@ fn metadata(manifest: &Path) -> Result<Crate, String> {
 /// or a folder, whose `fmu-package` beside it is taken (a checkout of the exporter, or a
 /// `[patch]` pointing into one). Anything else is said, with `--fmu-package PATH`.
 fn fmu_package_dependency(manifest: &Path) -> Result<String, String> {
-    let out = cargo()
-        .args(["metadata", "--format-version", "1", "--manifest-path"])
-        .arg(manifest)
-        .output()
-        .map_err(|e| format!("cannot run cargo metadata: {e}"))?;
-    if !out.status.success() {
-        return Err(format!(
-            "cargo metadata failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    }
-    let m: serde_json::Value =
-        serde_json::from_slice(&out.stdout).map_err(|e| format!("cargo metadata: {e}"))?;
+    let m = cargo_metadata(manifest, true)?;
     let srcs: Vec<&serde_json::Value> = m["packages"]
         .as_array()
         .map(|ps| ps.iter().filter(|p| p["name"] == "fmu-src").collect())
@@ -784,7 +773,7 @@ struct Registered {
 }
 
 fn registry(manifest: &Path) -> Result<Vec<Registered>, String> {
-    let m = cargo_metadata(manifest)?;
+    let m = cargo_metadata(manifest, false)?;
     let root = PathBuf::from(m["workspace_root"].as_str().unwrap_or("."));
     let Some(list) = m["metadata"]["fmus"].as_array() else {
         return Err(format!(

@@ -15,12 +15,7 @@ pub const STANDARD_MARK: &str = "<!--fmi-standard-->";
 /// Where the packager puts the reference experiment's plot.
 pub const PLOT_MARK: &str = "<!--reference-plot-->";
 
-pub(crate) fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
+use fmu_src::markdown::escape_html as esc;
 
 const STYLE: &str =
     "body{font-family:sans-serif;max-width:72em;margin:auto;padding:0 1em;line-height:1.4}\
@@ -150,21 +145,14 @@ pub fn documentation_html<M: FmuModel>() -> String {
         t
     };
     let mut vars = String::new();
-    let n_in = count(Group::Input);
-    if n_in > 0 {
-        vars.push_str(&details(
-            &format!("Inputs ({n_in})"),
-            true,
-            &plain(Group::Input, false),
-        ));
-    }
-    let n_out = count(Group::Output);
-    if n_out > 0 {
-        vars.push_str(&details(
-            &format!("Outputs ({n_out})"),
-            true,
-            &plain(Group::Output, false),
-        ));
+    let (n_in, n_out) = (count(Group::Input), count(Group::Output));
+    for (g, n, label) in [
+        (Group::Input, n_in, "Inputs"),
+        (Group::Output, n_out, "Outputs"),
+    ] {
+        if n > 0 {
+            vars.push_str(&details(&format!("{label} ({n})"), true, &plain(g, false)));
+        }
     }
     let n_states = table.state_count();
     if n_states > 0 {

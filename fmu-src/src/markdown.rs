@@ -3,7 +3,8 @@
 //! down two levels (`#` → `<h3>`), under the page's own; links to files that are not in the
 //! FMU (relative ones) keep their text only.
 
-fn esc(s: &str) -> String {
+/// Text as HTML: `&`, `<`, `>` and `"` escaped.
+pub fn escape_html(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -17,7 +18,7 @@ fn inline(s: &str) -> String {
     while !rest.is_empty() {
         if let Some(r) = rest.strip_prefix('`') {
             if let Some(end) = r.find('`') {
-                out.push_str(&format!("<code>{}</code>", esc(&r[..end])));
+                out.push_str(&format!("<code>{}</code>", escape_html(&r[..end])));
                 rest = &r[end + 1..];
                 continue;
             }
@@ -34,7 +35,11 @@ fn inline(s: &str) -> String {
                 if let Some(end) = after.find(')') {
                     let url = &after[..end];
                     if url.starts_with("http://") || url.starts_with("https://") {
-                        out.push_str(&format!("<a href=\"{}\">{}</a>", esc(url), inline(text)));
+                        out.push_str(&format!(
+                            "<a href=\"{}\">{}</a>",
+                            escape_html(url),
+                            inline(text)
+                        ));
                     } else {
                         out.push_str(&inline(text));
                     }
@@ -54,7 +59,7 @@ fn inline(s: &str) -> String {
             }
         }
         let c = rest.chars().next().expect("not empty");
-        out.push_str(&esc(&c.to_string()));
+        out.push_str(&escape_html(&c.to_string()));
         rest = &rest[c.len_utf8()..];
     }
     out
@@ -92,7 +97,7 @@ pub fn markdown_html(text: &str) -> String {
                 code.push(lines[i]);
                 i += 1;
             }
-            out.push_str(&format!("<pre>{}</pre>\n", esc(&code.join("\n"))));
+            out.push_str(&format!("<pre>{}</pre>\n", escape_html(&code.join("\n"))));
             i += 1;
             continue;
         }

@@ -111,7 +111,8 @@ def test_a_user_without_the_checkout_installs_cargo_fmu_and_exports_a_model(regi
     env.pop("CARGO_FMU_TARGET_CARGO", None)
     env["CARGO_HOME"] = str(registry / "home")
     root = registry / "root"
-    run(["cargo", "install", "cargo-fmu", "--root", str(root), "--quiet"], cwd=registry, env=env)
+    # --locked: the dependency versions of the Cargo.lock packaged with cargo-fmu, the tested ones
+    run(["cargo", "install", "cargo-fmu", "--locked", "--root", str(root), "--quiet"], cwd=registry, env=env)
     binary = root / "bin" / "cargo-fmu"
     assert str(ROOT).encode() not in binary.read_bytes(), "the installed cargo-fmu names the checkout"
     env["PATH"] = f"{root / 'bin'}{os.pathsep}{env['PATH']}"
