@@ -420,8 +420,13 @@ fn fmu_package_dependency(manifest: &Path) -> Result<String, String> {
             Ok(format!("\"={version}\""))
         }
         Some(s) if s.starts_with("git+") => {
-            // git+URL?query#commit
-            let (url, commit) = s["git+".len()..].split_once('#').unwrap_or((s, ""));
+            // git+URL?query#commit: the same commit
+            let rest = &s["git+".len()..];
+            let Some((url, commit)) = rest.split_once('#') else {
+                return Err(format!(
+                    "the model takes fmu-src from {s}, with no commit: give the matching fmu-package with --fmu-package PATH"
+                ));
+            };
             let url = url.split('?').next().unwrap_or(url);
             Ok(format!("{{ git = {url:?}, rev = {commit:?} }}"))
         }
