@@ -249,10 +249,11 @@ pub trait FmuModel: Clone + Send + Serialize + DeserializeOwned + 'static {
         *self = *before;
     }
 
-    /// The model's own units, beside the catalogue of `model_description::units` (which
-    /// stays the default): name, SI base-unit exponents with factor and offset, display
-    /// units. A name the catalogue also has is taken from here. A variable naming a unit
-    /// in neither is a packaging error.
+    /// The model's own units, for names that are no unit expression (`furlong`; crate
+    /// `fmu-units` reads expressions such as `J/(kg.K)` without this): name, SI base-unit
+    /// exponents with factor and offset, display units. A name the catalogue also has is
+    /// taken from here. A variable naming a unit that is neither an own unit, in the
+    /// catalogue, nor an expression the grammar reads is a packaging error.
     fn units() -> &'static [model_description::units::UnitDef] {
         &[]
     }
