@@ -3,6 +3,8 @@
 //! written: an oscillator x'' = −ω²x whose state is an array, integrated by a host loop
 //! here (classical Runge–Kutta through the glue's Model Exchange calls) against its closed
 //! form.
+#[path = "common/test_model.rs"]
+mod test_model;
 use fmu_src::describe::describe;
 use fmu_src::lifecycle::FmiState;
 use fmu_src::{
@@ -24,16 +26,7 @@ struct Osc {
     dx: [f64; 2],
 }
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Osc",
-    model_identifier: "Osc",
-    description: "an oscillator",
-    author: "fmu-src tests",
-    version: "1.0",
-    license: "MIT",
-    default_experiment: None,
-    log_categories: &[],
-};
+static INFO: ModelInfo = test_model::info("Osc", "an oscillator");
 
 impl FmuModel for Osc {
     fn info() -> &'static ModelInfo {

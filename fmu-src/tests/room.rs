@@ -3,10 +3,12 @@
 //! grammar, and a Model Exchange interface declared on the struct. Its description carries
 //! the units' SI definitions, and its Model Exchange run (explicit Euler through the glue's
 //! calls at 1 s) meets the closed form of C·T' = P − G·(T − T_out).
+#[path = "common/test_model.rs"]
+mod test_model;
 use fmu_src::describe::describe;
 use fmu_src::{
-    Block, DefaultExperiment, FmuModel, Instance, Log, ModelError, ModelInfo, Parameters, Status,
-    StepEnd, TableCache, VariableTable,
+    Block, FmuModel, Instance, Log, ModelError, ModelInfo, Parameters, Status, StepEnd, TableCache,
+    VariableTable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -34,21 +36,7 @@ pub struct Room {
 }
 // docs:end
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Room",
-    model_identifier: "Room",
-    description: "a heated room",
-    author: "fmu-src tests",
-    version: "1.0",
-    license: "MIT",
-    default_experiment: Some(DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 3600.0,
-        tolerance: None,
-        step_size: 10.0,
-    }),
-    log_categories: &[],
-};
+static INFO: ModelInfo = test_model::info("Room", "a heated room");
 
 impl Room {
     fn rate(&self) -> f64 {
