@@ -2,9 +2,9 @@
 //! expectation (or a Rust-side panic it causes) becomes a finding, not an abort. A
 //! crash inside the FMU's own code still ends the process: that is a finding too, and
 //! the last check named on stderr is the one that caused it.
-use crate::child::{fuzz_here, fuzz_in_child, is_fmi3};
+use crate::child::{fuzz, is_fmi3, Fuzzer};
 use crate::host::*;
-use crate::report::{at_seed, finding, joined, run, run_robustness};
+use crate::report::{finding, run, run_robustness};
 pub use crate::report::{Class, Finding, Options, Report};
 use model_description::{Causality, ModelDescription, VariableKind};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -15,10 +15,21 @@ fn expect(what: &str, got: Status, want: Status, i: &Inst) -> Result<(), String>
         Ok(())
     } else {
         Err(format!(
-            "{what} returned {got}, expected {want} (last message: '{}')",
+            "{what} returned {}, expected {} (the FMU's last message: '{}')",
+            crate::report::status_name(got, false),
+            crate::report::status_name(want, false),
             i.log.messages.last()
         ))
     }
+}
+
+/// A NULL instance as a finding, with what the FMU logged.
+fn null_instance(said: Vec<Line>) -> String {
+    let said: Vec<String> = said.into_iter().map(|l| l.3).collect();
+    format!(
+        "fmi2Instantiate returned NULL for a valid call (FMI 2.0.4 §2.1.5); the FMU said {}",
+        crate::fuzz3::said_text(&said)
+    )
 }
 
 /// The Real outputs' value references.
@@ -55,7 +66,7 @@ fn trajectory(
     outs: &[u32],
     steps: usize,
 ) -> Result<Vec<u64>, String> {
-    let i = Inst::new(api, "run", guid, res, false).map_err(|m| format!("{m:?}"))?;
+    let i = Inst::new(api, "run", guid, res, false).map_err(null_instance)?;
     init(&i, e)?;
     steps_from(&i, e, 0, steps, outs)
 }
@@ -153,15 +164,10 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     };
     let api = &api;
-    // an FMU that ends the run itself (fmi2Discard with fmi2Terminated) is run to its end
-    // only: every check that steps twice as far fits before it
-    // (not under the project's contract: its own FMUs never end a run early, and one that
-    // started to would only shorten the checks)
-    let ends_after = if o.strict {
-        None
-    } else {
-        ends_after(api, &guid, &res, &e, 2 * o.steps)
-    };
+    // an FMU that ends the run itself (fmi2Discard with fmi2Terminated, FMI 2.0.4 §4.2.3)
+    // is run to its end only: every check that steps twice as far fits before it (under
+    // --strict too: ending a run is correct use, not a refusal)
+    let ends_after = ends_after(api, &guid, &res, &e, 2 * o.steps);
     let steps = match ends_after {
         Some(k) => o.steps.min(k / 2).max(1),
         None => o.steps,
@@ -189,7 +195,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     });
     run(findings, "life-cycle", || {
-        let i = Inst::new(api, "life", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+        let i = Inst::new(api, "life", &guid, &res, false).map_err(null_instance)?;
         init(&i, &e)?;
         steps_from(&i, &e, 0, steps, &outs)?;
         // SAFETY: live component.
@@ -198,6 +204,30 @@ pub fn check(path: &Path, o: &Options) -> Report {
             "instantiate, initialise, {steps} steps of {} s, terminate{ends}",
             e.h
         ))
+    });
+    run_robustness(findings, "debug logging off", || {
+        let i = Inst::new(api, "quiet", &guid, &res, false).map_err(null_instance)?;
+        init(&i, &e)?;
+        steps_from(&i, &e, 0, steps.min(10), &outs)?;
+        let said = i.log.messages.all();
+        // messages with a status above fmi2OK may be shown by the host (FMI 2.0.4 §2.1.3)
+        let info: Vec<String> = said
+            .iter()
+            .filter(|l| l.1 == OK)
+            .map(|l| l.3.clone())
+            .collect();
+        if info.is_empty() {
+            Ok(format!(
+                "instantiated with loggingOn = fmi2False, initialised and stepped {} times: no information message",
+                steps.min(10)
+            ))
+        } else {
+            Err(format!(
+                "with loggingOn = fmi2False the FMU logged {} information messages, the first '{}' (FMI 2.0.4 §2.1.5: the logger should only be called for the categories enabled)",
+                info.len(),
+                info[0]
+            ))
+        }
     });
     run(findings, "wrong GUID refused", || {
         match Inst::new(
@@ -213,7 +243,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         }
     });
     run_robustness(findings, "illegal call sequence", || {
-        let i = Inst::new(api, "early", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+        let i = Inst::new(api, "early", &guid, &res, false).map_err(null_instance)?;
         expect(
             "fmi2DoStep before initialisation",
             i.step(e.start, e.h),
@@ -229,7 +259,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
         Ok("doStep and exitInitializationMode before initialisation: fmi2Error".into())
     });
     run_robustness(findings, "bad arguments", || {
-        let i = Inst::new(api, "bad", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+        let i = Inst::new(api, "bad", &guid, &res, false).map_err(null_instance)?;
         init(&i, &e)?;
         let unknown = md
             .model_variables
@@ -278,27 +308,52 @@ pub fn check(path: &Path, o: &Options) -> Report {
         .filter(|v| v.causality() == Causality::Input && matches!(v.kind, VariableKind::Real(_)))
         .map(|v| (v.value_reference, v.name.clone()))
         .collect();
+    // an input's start value (0 without one)
+    let start_of = |vr: u32| -> f64 {
+        md.model_variables
+            .variables
+            .iter()
+            .find(|v| v.value_reference == vr)
+            .and_then(|v| match &v.kind {
+                VariableKind::Real(r) => r.start.map(|x| x.0),
+                _ => None,
+            })
+            .unwrap_or(0.0)
+    };
     if !real_inputs.is_empty() {
         run_robustness(findings, "non-finite inputs", || {
             let r = reference.clone()?;
-            let i = Inst::new(api, "nan", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+            let i = Inst::new(api, "nan", &guid, &res, true).map_err(null_instance)?;
             init(&i, &e)?;
             let mut refused = 0;
-            for (vr, name) in real_inputs.iter().take(50) {
+            for (vr_in, name) in real_inputs.iter().take(50) {
                 for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
                     i.log.messages.clear();
-                    let s = i.set_real(*vr, x);
+                    let s = i.set_real(*vr_in, x);
                     if s == OK {
                         // accepted: the FMU must then not step on silently with NaN outputs
                         let st = i.step(e.start, e.h);
                         let (_, y) = i.get_reals(&outs);
-                        return if st == OK && y.iter().any(|y| !y.is_finite()) {
+                        if !(st == OK && y.iter().any(|y| !y.is_finite())) {
+                            return Ok(format!(
+                                "fmi2SetReal({name} = {x}) is accepted; the next fmi2DoStep returned {} and no non-finite output",
+                                crate::report::status_name(st, false)
+                            ));
+                        }
+                        // a non-finite output may be the input itself (y = u is a model):
+                        // with the input finite again, the outputs must be too, else the
+                        // value went on silently into the model's state
+                        let back = start_of(*vr_in);
+                        let s2 = i.set_real(*vr_in, back);
+                        let st2 = i.step(e.start + e.h, e.h);
+                        let (_, y2) = i.get_reals(&outs);
+                        return if s2 == OK && st2 == OK && y2.iter().any(|y| !y.is_finite()) {
                             Err(format!(
-                                "fmi2SetReal({name} = {x}) returned fmi2OK, and so did the next fmi2DoStep, with a non-finite output"
+                                "fmi2SetReal({name} = {x}) returned fmi2OK, and so did the next fmi2DoStep, with a non-finite output; with {name} = {back} again the outputs stay non-finite: the value went into the model's state unchecked"
                             ))
                         } else {
                             Ok(format!(
-                                "fmi2SetReal({name} = {x}) is accepted; the next fmi2DoStep returned {st} and no non-finite output"
+                                "fmi2SetReal({name} = {x}) is accepted and passed to an output, which is finite again once {name} is"
                             ))
                         };
                     }
@@ -316,7 +371,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
                 Err(m)
                     if !o.strict
                         && m.starts_with(&format!(
-                            "fmi2DoStep at t = {} returned {ERROR}",
+                            "fmi2DoStep at t = {} returned fmi2Error",
                             e.start
                         )) =>
                 {
@@ -340,7 +395,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
     }
     run(findings, "reset and rerun", || {
         let r = reference.clone()?;
-        let i = Inst::new(api, "reset", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+        let i = Inst::new(api, "reset", &guid, &res, false).map_err(null_instance)?;
         init(&i, &e)?;
         steps_from(&i, &e, 0, steps, &outs)?;
         // SAFETY: live component.
@@ -359,7 +414,7 @@ pub fn check(path: &Path, o: &Options) -> Report {
     if md.co_simulation.can_get_and_set_fmu_state {
         run(findings, "state save and restore", || {
             let r = reference.clone()?;
-            let i = Inst::new(api, "state", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+            let i = Inst::new(api, "state", &guid, &res, false).map_err(null_instance)?;
             init(&i, &e)?;
             steps_from(&i, &e, 0, steps, &outs)?;
             let s = i.get_state();
@@ -378,13 +433,13 @@ pub fn check(path: &Path, o: &Options) -> Report {
     if md.co_simulation.can_serialize_fmu_state {
         run(findings, "state serialisation", || {
             let r = reference.clone()?;
-            let i = Inst::new(api, "ser", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+            let i = Inst::new(api, "ser", &guid, &res, false).map_err(null_instance)?;
             init(&i, &e)?;
             steps_from(&i, &e, 0, steps, &outs)?;
             let s = i.get_state();
             let blob = i.serialize(s);
             i.free_state(s);
-            let j = Inst::new(api, "fresh", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+            let j = Inst::new(api, "fresh", &guid, &res, false).map_err(null_instance)?;
             init(&j, &e)?;
             let (st, s2) = j.deserialize(&blob);
             expect("fmi2DeSerializeFMUstate", st, OK, &j)?;
@@ -415,8 +470,8 @@ pub fn check(path: &Path, o: &Options) -> Report {
     }
     run(findings, "two interleaved instances", || {
         let r = reference.clone()?;
-        let a = Inst::new(api, "a", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
-        let b = Inst::new(api, "b", &guid, &res, false).map_err(|m| format!("{m:?}"))?;
+        let a = Inst::new(api, "a", &guid, &res, false).map_err(null_instance)?;
+        let b = Inst::new(api, "b", &guid, &res, false).map_err(null_instance)?;
         init(&a, &e)?;
         init(&b, &e)?;
         let (mut ra, mut rb) = (Vec::new(), Vec::new());
@@ -450,33 +505,13 @@ pub fn check(path: &Path, o: &Options) -> Report {
         });
     }
     if o.sequences > 0 {
-        run(findings, "random call sequences", || match &o.isolate {
-            Some(exe) => fuzz_in_child(exe, path, o),
-            None => fuzz_here(path, o),
+        let dir = u.dir.path();
+        run(findings, "random call sequences", || {
+            fuzz(path, dir, o, Fuzzer::Cs)
         });
-        if let Some(mut me) = crate::fuzz_me::MeFmu::new(u) {
-            me.keeps_state_after_error = o.strict;
+        if md.model_exchange.is_some() && api.me.is_some() {
             run(findings, "Model Exchange random call sequences", || {
-                let calls = 40;
-                let mut failures = Vec::new();
-                for seed in o.seed..o.seed + o.sequences {
-                    if let Err(e) = crate::fuzz_me::sequence_me(&me, seed, calls) {
-                        let min = crate::fuzz::shrink_with(calls, &e, |skip| {
-                            crate::fuzz_me::sequence_me_skipping(&me, seed, calls, skip)
-                        });
-                        failures.push(at_seed(seed, e.step, &e.message, &min.trace));
-                        if failures.len() >= 8 {
-                            break;
-                        }
-                    }
-                }
-                if !failures.is_empty() {
-                    return Err(joined(&failures));
-                }
-                Ok(format!(
-                    "{} sequences of {calls} calls, every status as the FMI 2.0 Model Exchange life cycle predicts",
-                    o.sequences
-                ))
+                fuzz(path, dir, o, Fuzzer::Me)
             });
         }
     }

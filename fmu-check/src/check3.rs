@@ -15,7 +15,8 @@ fn expect(what: &str, got: Status, i: &Inst3) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "{what} returned {got}, expected fmi3OK (last message: '{}')",
+            "{what} returned {}, expected fmi3OK (the FMU's last message: '{}')",
+            crate::report::status_name(got, true),
             i.log.last()
         ))
     }
@@ -71,8 +72,18 @@ fn event_iteration(i: &Inst3) -> Result<bool, String> {
 /// A new instance of `kind`, initialised at the default start time and, after the event
 /// iteration where there is one, in Step Mode or Continuous-Time Mode.
 fn start3(f: &Fmu3, kind: Kind3) -> Result<Inst3<'_>, String> {
-    let i = Inst3::new(&f.api, &f.u, kind, &f.u.md.token)
-        .ok_or_else(|| format!("{kind:?}: instantiation returned NULL"))?;
+    start3_logging(f, kind, true)
+}
+
+/// [`start3`] with `loggingOn` as given.
+fn start3_logging(f: &Fmu3, kind: Kind3, logging_on: bool) -> Result<Inst3<'_>, String> {
+    let i = Inst3::with_logging(&f.api, &f.u, kind, &f.u.md.token, logging_on).map_err(|said| {
+        format!(
+            "{}: instantiation returned NULL, though the description has this interface (FMI 3.0 §2.3.1); the FMU said {}",
+            kind.name(),
+            crate::fuzz3::said_text(&said)
+        )
+    })?;
     let start = f.u.md.start.unwrap_or(0.0);
     expect(
         "fmi3EnterInitializationMode",
@@ -147,10 +158,11 @@ fn advance(f: &Fmu3, kind: Kind3, i: &Inst3, k: usize) -> Result<(Vec<u64>, bool
         if flags.iter().any(|&b| b > 1) {
             return Err(format!("fmi3DoStep wrote flags {flags:?}"));
         }
-        if (last - (t + h)).abs() > 1e-9 * (1.0 + t.abs()) {
+        // lastSuccessfulTime may differ from t + h after a full step (FMI 3.0 §4.2.1: a
+        // fixed-step integrator need not land on it); it is the FMU's time in the step
+        if !(last.is_finite() && last >= t - 1e-9 * (1.0 + t.abs())) {
             return Err(format!(
-                "fmi3DoStep: lastSuccessfulTime {last}, expected {}",
-                t + h
+                "fmi3DoStep at t = {t}: lastSuccessfulTime {last} (FMI 3.0 §4.2.1: the FMU's internal time when fmi3DoStep returns)"
             ));
         }
         ended = flags[1] == 1;
@@ -223,23 +235,58 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
             return Err("no instantiationToken".into());
         }
         Ok(format!(
-            "{} Float64 variables ({} values), {} states, {} event indicators; interfaces {kinds:?}",
+            "{} Float64 variables ({} values), {} states, {} event indicators; interfaces: {}",
             md.floats.len(),
             md.floats.iter().map(|v| v.n).sum::<usize>(),
             md.states,
-            md.event_indicators
+            md.event_indicators,
+            kinds
+                .iter()
+                .map(|k| k.name())
+                .collect::<Vec<_>>()
+                .join(", ")
         ))
     });
     run(findings, "FMI 3.0 wrong token refused", || {
         for &kind in &kinds {
             if Inst3::new(&f.api, &f.u, kind, "{00000000-0000-0000-0000-000000000000}").is_some() {
-                return Err(format!("{kind:?}: an instance with a wrong token was made"));
+                return Err(format!(
+                    "{}: an instance with a wrong token was made",
+                    kind.name()
+                ));
             }
         }
         Ok("NULL for a wrong instantiation token in every interface".into())
     });
     for &kind in &kinds {
-        run(findings, &format!("FMI 3.0 run {kind:?}"), || {
+        run(
+            findings,
+            &format!("FMI 3.0 debug logging off, {}", kind.name()),
+            || {
+                // FMI 3.0 §2.3.1: loggingOn = fmi3False, no logMessage (3.0.2: but for errors)
+                let i = start3_logging(&f, kind, false)?;
+                let steps = o.steps.clamp(2, 10);
+                for k in 0..steps {
+                    if advance(&f, kind, &i, k)?.1 {
+                        break;
+                    }
+                }
+                expect("fmi3Terminate", i.call(f.api.terminate), &i)?;
+                let said = i.log.since(0);
+                if said.is_empty() {
+                    Ok(format!(
+                    "instantiated with loggingOn = fmi3False, initialised, {steps} steps, terminated: logMessage never called"
+                ))
+                } else {
+                    Err(format!(
+                    "with loggingOn = fmi3False the FMU called logMessage {} times on calls that succeeded, the first '{}' (FMI 3.0 §2.3.1: logging is off, logMessage must not be called)",
+                    said.len(),
+                    said[0]
+                ))
+                }
+            },
+        );
+        run(findings, &format!("FMI 3.0 run {}", kind.name()), || {
             // an FMU that ends the run itself is run to its end only
             let ends = ends_after3(&f, kind, o.steps.max(2))?;
             let steps = ends.unwrap_or(o.steps).min(o.steps).max(2);
@@ -273,11 +320,9 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
         });
     }
     if o.sequences > 0 {
+        let dir = f.u.dir.path();
         run(findings, "FMI 3.0 random call sequences", || {
-            match &o.isolate {
-                Some(exe) => crate::child::fuzz_in_child(exe, path, o),
-                None => crate::fuzz3::fuzz3_here(&f, o),
-            }
+            crate::child::fuzz(path, dir, o, crate::child::Fuzzer::Fmi3)
         });
     }
     (md.model_name.clone(), md.token.clone())

@@ -1,9 +1,14 @@
-//! The random call sequences in a child process: a crash inside the FMU ends the child, not
-//! the checker, and the sequence it crashed in is named from the child's last words.
-use crate::fuzz::{self, Fmu};
+//! The random call sequences, of every kind (FMI 2.0 Co-Simulation, FMI 2.0 Model Exchange,
+//! FMI 3.0), in child processes: a crash inside the FMU ends a child, not the checker. The
+//! parent names the sequence that crashed from the child's last words, replays it traced
+//! to name the call, and starts a new child at the next sequence, so every sequence asked
+//! for runs. Failures are grouped by kind ([`Failures`]); each kind is shrunk once.
+use crate::fuzz::{self, Failure, Fmu};
+use crate::fuzz3::Fmu3;
+use crate::fuzz_me::MeFmu;
 use crate::host::*;
-use crate::report::{joined, robustness, Options, Outcome};
-use std::panic::{catch_unwind, AssertUnwindSafe};
+use crate::report::{at_seed, failure_key, Failures, Options, Outcome};
+use std::io::Write;
 use std::path::Path;
 
 /// Whether the FMU at `path` is an FMI 3.0 FMU (read from its modelDescription.xml only).
@@ -19,137 +24,270 @@ pub fn is_fmi3(path: &Path) -> bool {
     read().is_some_and(|xml| crate::host3::Description3::is_fmi3(&xml))
 }
 
-/// The child's side: the sequences of `o`, each announced on stdout before it runs (and
-/// each call on stderr with `FMU_CHECK_TRACE`), the outcome on the last line.
+/// Which random sequences to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fuzzer {
+    /// FMI 2.0 Co-Simulation ([`crate::fuzz`]).
+    Cs,
+    /// FMI 2.0 Model Exchange ([`crate::fuzz_me`]).
+    Me,
+    /// FMI 3.0, over the interfaces the FMU has ([`crate::fuzz3`]).
+    Fmi3,
+}
+
+impl Fuzzer {
+    pub fn arg(self) -> &'static str {
+        match self {
+            Fuzzer::Cs => "cs",
+            Fuzzer::Me => "me",
+            Fuzzer::Fmi3 => "fmi3",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Fuzzer> {
+        [Fuzzer::Cs, Fuzzer::Me, Fuzzer::Fmi3]
+            .into_iter()
+            .find(|f| f.arg() == s)
+    }
+    fn pass(self, n: u64) -> String {
+        match self {
+            Fuzzer::Cs => format!(
+                "{n} sequences of {CALLS} calls, every status as the FMI 2.0 Co-Simulation life cycle predicts"
+            ),
+            Fuzzer::Me => format!(
+                "{n} sequences of {CALLS} calls, every status as the FMI 2.0 Model Exchange life cycle predicts"
+            ),
+            Fuzzer::Fmi3 => format!(
+                "{n} sequences of {CALLS} calls over the FMU's interfaces, every status as FMI 3.0's life cycle predicts"
+            ),
+        }
+    }
+}
+
+/// Calls per random sequence.
+pub const CALLS: usize = 40;
+
+/// An FMU loaded for one kind of sequences.
+enum Loaded {
+    Cs(Fmu),
+    Me(MeFmu),
+    Fmi3(Fmu3),
+}
+
+impl Loaded {
+    /// Loads the FMU at `path` (or the one already unpacked in `at`) for `fuzzer`.
+    fn open(
+        fuzzer: Fuzzer,
+        path: &Path,
+        at: Option<&Path>,
+        strict: bool,
+    ) -> Result<Loaded, String> {
+        let u2 = || match at {
+            Some(dir) => Unpacked::at(dir),
+            None => Unpacked::open(path),
+        };
+        Ok(match fuzzer {
+            Fuzzer::Cs => {
+                let mut f = Fmu::new(u2()?);
+                f.keeps_state_after_error = strict;
+                Loaded::Cs(f)
+            }
+            Fuzzer::Me => {
+                let mut f = MeFmu::new(u2()?).ok_or("the FMU has no Model Exchange interface")?;
+                f.keeps_state_after_error = strict;
+                Loaded::Me(f)
+            }
+            Fuzzer::Fmi3 => {
+                let u = match at {
+                    Some(dir) => crate::host3::Unpacked3::at(dir)?,
+                    None => crate::host3::Unpacked3::open(path)?,
+                };
+                let mut f = Fmu3::from_unpacked(u)?;
+                f.keeps_state_after_error = strict;
+                Loaded::Fmi3(f)
+            }
+        })
+    }
+
+    fn run(&self, seed: u64, skip: &[bool]) -> Result<(), Failure> {
+        match self {
+            Loaded::Cs(f) => fuzz::sequence(f, seed, CALLS, skip),
+            Loaded::Me(f) => crate::fuzz_me::sequence_me_skipping(f, seed, CALLS, skip),
+            Loaded::Fmi3(f) => {
+                let kinds = f.fuzz_kinds();
+                let kind = kinds[(seed % kinds.len() as u64) as usize];
+                crate::fuzz3::sequence3_skipping(f, kind, seed, CALLS, skip)
+            }
+        }
+    }
+
+    /// Runs the sequences `from .. from + n` into `failures` (a new kind of failure shrunk
+    /// to a minimal reproducer); in a child, each is announced before it runs and each
+    /// failure printed as it happens.
+    fn sequences(&self, from: u64, n: u64, failures: &mut Failures, child: bool) {
+        let mut out = std::io::stdout();
+        for seed in from..from + n {
+            if child {
+                let _ = writeln!(out, "SEQ {seed}");
+                let _ = out.flush();
+            }
+            if let Err(e) = self.run(seed, &[false; CALLS]) {
+                let key = failure_key(&e.message);
+                let mut detail = None;
+                failures.add(seed, &key, || {
+                    let min = fuzz::shrink_with(CALLS, &e, |skip| self.run(seed, skip));
+                    let d = at_seed(seed, min.step, &min.message, &min.trace);
+                    detail = Some(d.clone());
+                    d
+                });
+                if child {
+                    // one line per failure: the parent regroups them
+                    let d = detail.unwrap_or_default().replace('\n', " ");
+                    let _ = writeln!(out, "FAIL {seed}\t{key}\t{d}");
+                    let _ = out.flush();
+                }
+            }
+        }
+    }
+}
+
+/// The child's side (`fmu-check --fuzz-child KIND`): the sequences of `o`, each announced on
+/// stdout before it runs (and each call on stderr with `FMU_CHECK_TRACE`), every failure on
+/// a line of its own, and `DONE` at the end.
 pub fn fuzz_child(path: &Path, o: &Options) -> i32 {
-    let r = catch_unwind(AssertUnwindSafe(|| fuzz_here(path, o)))
-        .unwrap_or_else(|_| Err("panic in the checker".into()));
+    let fuzzer = o.fuzzer.unwrap_or(Fuzzer::Cs);
+    let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let loaded = Loaded::open(fuzzer, path, o.unpacked.as_deref(), o.strict)?;
+        let mut failures = Failures::default();
+        loaded.sequences(o.seed, o.sequences, &mut failures, true);
+        Ok::<(), String>(())
+    }));
     match r {
-        Ok(d) => {
-            println!("RESULT PASS {d}");
+        Ok(Ok(())) => {
+            println!("DONE");
             0
         }
-        Err(d) => {
-            println!("RESULT FAIL {d}");
+        Ok(Err(e)) => {
+            println!("ERROR {}", e.replace('\n', " "));
+            1
+        }
+        Err(_) => {
+            println!("ERROR a panic in the checker");
             1
         }
     }
 }
 
-pub(crate) fn fuzz_in_child(exe: &Path, path: &Path, o: &Options) -> Outcome {
-    let child = |trace: Option<u64>| {
+/// The sequences of `fuzzer` in child processes of `exe`, the FMU unpacked in `dir`.
+pub(crate) fn fuzz_in_child(
+    exe: &Path,
+    path: &Path,
+    dir: &Path,
+    o: &Options,
+    fuzzer: Fuzzer,
+) -> Outcome {
+    let child = |from: u64, n: u64, trace: bool| {
         let mut c = std::process::Command::new(exe);
-        c.arg("--fuzz-child").arg(path);
+        c.arg("--fuzz-child")
+            .arg(fuzzer.arg())
+            .arg(path)
+            .arg("--unpacked")
+            .arg(dir);
         for p in &o.preload {
             c.arg("--preload").arg(p);
         }
         if o.strict {
             c.arg("--strict");
         }
-        match trace {
-            Some(seed) => c.args(["--seed", &seed.to_string(), "--sequences", "1"]),
-            None => c.args([
-                "--seed",
-                &o.seed.to_string(),
-                "--sequences",
-                &o.sequences.to_string(),
-            ]),
-        };
-        if trace.is_some() {
+        c.args(["--seed", &from.to_string(), "--sequences", &n.to_string()]);
+        if trace {
             c.env("FMU_CHECK_TRACE", "1");
         }
         c.output()
             .map_err(|e| format!("cannot run {}: {e}", exe.display()))
     };
-    let out = child(None)?;
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    if let Some(line) = stdout.lines().find_map(|l| l.strip_prefix("RESULT ")) {
-        return match line.split_once(' ') {
-            Some(("PASS", d)) => Ok(d.to_string()),
-            Some((_, d)) => Err(d.to_string()),
-            None => Err(line.to_string()),
-        };
-    }
-    // no result: the FMU took the process down; find the sequence and the call
-    let seed = stdout
-        .lines()
-        .rev()
-        .find_map(|l| l.strip_prefix("SEQ "))
-        .and_then(|s| s.trim().parse::<u64>().ok());
-    let how = match out.status.code() {
-        Some(c) => format!("exit code {c}"),
-        None => {
-            use std::os::unix::process::ExitStatusExt;
-            format!("signal {}", out.status.signal().unwrap_or(0))
+    let mut failures = Failures::default();
+    let (mut next, end) = (o.seed, o.seed + o.sequences);
+    let mut ran = 0u64;
+    while next < end {
+        let out = child(next, end - next, false)?;
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let mut last_seq = None;
+        let mut done = false;
+        for line in stdout.lines() {
+            if let Some(s) = line.strip_prefix("SEQ ") {
+                last_seq = s.trim().parse::<u64>().ok();
+                ran += 1;
+            } else if let Some(rest) = line.strip_prefix("FAIL ") {
+                let mut parts = rest.splitn(3, '\t');
+                let (seed, key, detail) = (parts.next(), parts.next(), parts.next());
+                if let (Some(seed), Some(key), Some(detail)) = (seed, key, detail) {
+                    let seed = seed.parse().unwrap_or(0);
+                    failures.add(seed, key, || detail.to_string());
+                }
+            } else if line == "DONE" {
+                done = true;
+            } else if let Some(e) = line.strip_prefix("ERROR ") {
+                return Err(format!("the sequences could not start: {e}"));
+            }
         }
-    };
-    let Some(seed) = seed else {
-        return Err(format!(
-            "the FMU crashed the checking process ({how}) before a sequence ran"
-        ));
-    };
-    let traced = child(Some(seed))?;
-    let stderr = String::from_utf8_lossy(&traced.stderr);
-    let calls: Vec<&str> = stderr.lines().filter(|l| l.starts_with("CALL ")).collect();
-    let last = calls.last().copied().unwrap_or("(no call traced)");
-    let m = format!(
-        "the FMU crashed the process ({how}) in sequence seed {seed} at {last} (after {} calls: {})",
-        calls.len().saturating_sub(1),
-        calls.iter().rev().skip(1).take(6).rev().copied().collect::<Vec<_>>().join(", ")
-    );
-    // a crash on a NULL the standard forbids is the FMU's answer to wrong use
-    if last.ends_with(fuzz::NULL_MARK) {
-        Err(robustness(m))
-    } else {
-        Err(m)
+        if done {
+            break;
+        }
+        // no DONE: the FMU took the child down in sequence `last_seq`
+        let how = match out.status.code() {
+            Some(c) => format!("exit code {c}"),
+            None => {
+                use std::os::unix::process::ExitStatusExt;
+                format!("signal {}", out.status.signal().unwrap_or(0))
+            }
+        };
+        let Some(seed) = last_seq else {
+            return Err(format!(
+                "the FMU crashed the checking process ({how}) before a sequence ran"
+            ));
+        };
+        let traced = child(seed, 1, true)?;
+        let stderr = String::from_utf8_lossy(&traced.stderr);
+        let calls: Vec<&str> = stderr
+            .lines()
+            .filter_map(|l| l.strip_prefix("CALL "))
+            .collect();
+        let last = calls.last().copied().unwrap_or("(no call traced)");
+        let before: Vec<&str> = calls.iter().rev().skip(1).take(6).rev().copied().collect();
+        let m = format!(
+            "the FMU crashed the process ({how}) at {last} (the calls before it: {})",
+            if before.is_empty() {
+                "none".to_string()
+            } else {
+                before.join(", ")
+            }
+        );
+        // a crash on a NULL the standard forbids is the FMU's answer to wrong use
+        let mark = if last.ends_with(fuzz::NULL_MARK) {
+            crate::report::ROBUSTNESS
+        } else {
+            ""
+        };
+        let name = last.split_once(": ").map_or(last, |(_, n)| n);
+        let key = failure_key(&format!("{mark}crash at {name}"));
+        failures.add(seed, &key, || format!("{mark}seed {seed}: {m}"));
+        next = seed + 1;
     }
+    failures.outcome(ran, o.sequences, fuzzer.pass(o.sequences))
 }
 
-pub(crate) fn fuzz_here(path: &Path, o: &Options) -> Outcome {
-    if is_fmi3(path) {
-        let mut f = crate::fuzz3::Fmu3::open(path)?;
-        f.keeps_state_after_error = o.strict;
-        return crate::fuzz3::fuzz3_here(&f, o);
-    }
-    {
-        let mut f = Fmu::new(Unpacked::open(path)?);
-        f.keeps_state_after_error = o.strict;
-        {
-            let mut failures: Vec<String> = Vec::new();
-            let calls = 40;
-            for seed in o.seed..o.seed + o.sequences {
-                if o.isolate.is_none() && std::env::var_os("FMU_CHECK_CHILD").is_some() {
-                    use std::io::Write;
-                    println!("SEQ {seed}");
-                    let _ = std::io::stdout().flush();
-                }
-                if let Err(e) = fuzz::sequence(&f, seed, calls, &vec![false; calls]) {
-                    let min = fuzz::shrink(&f, seed, calls, &e);
-                    let key = min
-                        .message
-                        .split("; last message")
-                        .next()
-                        .unwrap_or("")
-                        .to_string();
-                    if !failures.iter().any(|x| x.starts_with(&key)) {
-                        failures.push(format!(
-                            "{key} (seed {seed}; minimal reproducer: {})",
-                            min.trace.join(", ")
-                        ));
-                    }
-                    if failures.len() >= 8 {
-                        break;
-                    }
-                }
-            }
-            if failures.is_empty() {
-                Ok(format!(
-                    "{} sequences of {calls} calls, every status as the FMI 2.0 life-cycle predicts",
-                    o.sequences
-                ))
-            } else {
-                Err(joined(&failures))
-            }
-        }
+/// The sequences of `fuzzer` in this process (a crash of the FMU ends it).
+pub(crate) fn fuzz_here(path: &Path, dir: Option<&Path>, o: &Options, fuzzer: Fuzzer) -> Outcome {
+    let loaded = Loaded::open(fuzzer, path, dir, o.strict)?;
+    let mut failures = Failures::default();
+    loaded.sequences(o.seed, o.sequences, &mut failures, false);
+    failures.outcome(o.sequences, o.sequences, fuzzer.pass(o.sequences))
+}
+
+/// The sequences of `fuzzer`, in child processes when `o.isolate` names the checker.
+pub(crate) fn fuzz(path: &Path, dir: &Path, o: &Options, fuzzer: Fuzzer) -> Outcome {
+    match &o.isolate {
+        Some(exe) => fuzz_in_child(exe, path, dir, o, fuzzer),
+        None => fuzz_here(path, Some(dir), o, fuzzer),
     }
 }

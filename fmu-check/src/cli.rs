@@ -40,7 +40,17 @@ pub fn run(args: Vec<String>) -> i32 {
                 }
                 o.preload.push(lib);
             }
-            "--fuzz-child" => child = true,
+            "--fuzz-child" => {
+                child = true;
+                match args.next().as_deref().and_then(crate::child::Fuzzer::parse) {
+                    Some(f) => o.fuzzer = Some(f),
+                    None => {
+                        eprintln!("--fuzz-child needs cs, me or fmi3");
+                        return 2;
+                    }
+                }
+            }
+            "--unpacked" => o.unpacked = args.next().map(PathBuf::from),
             "--strict" => o.strict = true,
             "-h" | "--help" => {
                 println!("{usage}");
@@ -58,8 +68,6 @@ pub fn run(args: Vec<String>) -> i32 {
         return 2;
     };
     if child {
-        // SAFETY: set before any thread is started.
-        std::env::set_var("FMU_CHECK_CHILD", "1");
         return crate::child::fuzz_child(&fmu, &o);
     }
     o.isolate = std::env::current_exe().ok();

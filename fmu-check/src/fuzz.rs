@@ -94,6 +94,8 @@ pub struct Fmu {
     /// canInterpolateInputs, and maxOutputDerivativeOrder ≥ 1.
     pub interpolates: bool,
     pub output_derivatives: bool,
+    /// The names of `<LogCategories>` (fmi2SetDebugLogging accepts those only: FMI 2.0.4 §2.1.5).
+    pub categories: Vec<String>,
     /// A refused call leaves the instance as it was (this project's contract, the default
     /// here). `false` lets the reference also move the instance to its error state after
     /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
@@ -131,7 +133,13 @@ impl Fmu {
             cs.can_interpolate_inputs,
             cs.max_output_derivative_order >= 1,
         );
+        let categories = md
+            .log_categories
+            .as_ref()
+            .map(|l| l.categories.iter().map(|c| c.name.clone()).collect())
+            .unwrap_or_default();
         Fmu {
+            categories,
             u,
             api,
             reals,
@@ -180,6 +188,9 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     }
     let res = f.u.resource_uri();
     let mut inst = Inst::new(&f.api, "fuzz %s", &guid, &res, seed.is_multiple_of(2)).unwrap();
+    // debug logging as the host set it: on or off for every category, or (after a call
+    // that named some categories only) not known
+    let mut logging: Option<bool> = Some(seed.is_multiple_of(2));
     let mut trace: Vec<String> = Vec::new();
     let mut oracle = Oracle::new();
     oracle.keeps_state_after_error = f.keeps_state_after_error;
@@ -208,6 +219,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     let all: [&[u32]; 4] = [&f.reals, &f.ints, &f.bools, &f.strings];
     // an earlier call of this sequence returned fmi2Error: the FMU may keep its error state
     let mut errored = false;
+    let tracing = std::env::var_os("FMU_CHECK_TRACE").is_some();
     for (step, _) in skip.iter().enumerate().take(calls).filter(|(_, s)| !**s) {
         let mut r = call_rng(seed, 0, step);
         let before = inst.log.messages.all().len();
@@ -222,15 +234,18 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
             // (only where a NULL is surely wrong: arrays with a count above 0, the FMU
             // state's out-pointer; the kinds that decide later what they pass are not marked)
             let takes_null = matches!(what, 6..=9) && n > 0 || what == 17;
-            eprintln!(
-                "CALL {step}: {}{}",
-                KINDS[what as usize],
-                if null_arrays && takes_null {
-                    NULL_MARK
-                } else {
-                    ""
-                }
-            );
+            // (the status getters and the strings say it themselves, once they know)
+            if !matches!(what, 12 | 22) {
+                eprintln!(
+                    "CALL {step}: {}{}",
+                    KINDS[what as usize],
+                    if null_arrays && takes_null {
+                        NULL_MARK
+                    } else {
+                        ""
+                    }
+                );
+            }
         }
         // SAFETY: every pointer passed is NULL or valid for the count passed (or the
         // count is above the FMU's plausibility limit, which it refuses before reading).
@@ -239,17 +254,19 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         let (status, call): (c_int, Call) = unsafe {
             match what {
                 0 => {
-                    let cats =
-                        [
-                            CString::new(r.pick(&["logAll", "logCalls", "logEvents", "bogus"]))
-                                .unwrap(),
-                        ];
+                    // a category of the description's, or one it does not have
+                    let mut names: Vec<&str> = f.categories.iter().map(|c| c.as_str()).collect();
+                    names.push("bogus category");
+                    let cat = r.pick(&names);
+                    let cats = [CString::new(cat).unwrap()];
                     let ptrs: Vec<*const c_char> = cats.iter().map(|c| c.as_ptr()).collect();
                     let k = r.below(2) as usize;
-                    let valid = k == 0 || (!null_arrays && cats[0].to_bytes() != b"bogus");
+                    let known = f.categories.iter().any(|c| c == cat);
+                    let valid = k == 0 || (!null_arrays && known);
+                    let on = r.below(2) as c_int;
                     let s = (api.set_debug_logging)(
                         inst.c,
-                        r.below(2) as c_int,
+                        on,
                         k,
                         if null_arrays && k > 0 {
                             null()
@@ -257,6 +274,9 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                             ptrs.as_ptr()
                         },
                     );
+                    if s == OK {
+                        logging = if k == 0 { Some(on == 1) } else { None };
+                    }
                     (s, Call::SetDebugLogging { valid })
                 }
                 1 => {
@@ -348,6 +368,10 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                     let null_text = n > 0 && r.below(4) == 0;
                     if null_text {
                         ptrs[0] = null();
+                    }
+                    if tracing {
+                        let mark = if null_text { NULL_MARK } else { "" };
+                        eprintln!("CALL {step}: {}{mark}", KINDS[12]);
                     }
                     let args_ok = valid_vrs(&vrs, &f.strings);
                     if r.below(2) == 0 {
@@ -448,8 +472,13 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                                 buf.len(),
                                 &mut s2,
                             );
-                            if st2 == OK {
+                            // a state read back from a damaged blob is not kept: the
+                            // standard asks no integrity check of an FMU, so what it holds
+                            // is undefined (restoring it would judge the FMU on garbage)
+                            if st2 == OK && full && !flipped {
                                 states.push((s2, cfgs));
+                            } else if st2 == OK {
+                                (api.free_fmu_state)(inst.c, &mut s2);
                             }
                             (
                                 st.max(st2),
@@ -516,6 +545,14 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                     let mut iv = 0;
                     let mut sv: *const c_char = null();
                     let which = r.below(5) as u8;
+                    if tracing {
+                        let mark = if null_arrays && matches!(which, 0 | 1 | 3) {
+                            NULL_MARK
+                        } else {
+                            ""
+                        };
+                        eprintln!("CALL {step}: {}{mark}", KINDS[22]);
+                    }
                     let s = match which {
                         0 => (api.get_status)(
                             inst.c,
@@ -547,24 +584,61 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                 }
             }
         };
-        trace.push(format!("call {step}: {call:?} -> {status}"));
+        let name = KINDS[what as usize];
+        trace.push(format!(
+            "{name}{} -> {}",
+            call.args(),
+            crate::report::status_name(status, false)
+        ));
+        let said: Vec<String> = inst.log.messages.all()[before..]
+            .iter()
+            .map(|l| l.3.clone())
+            .collect();
+        let said = if said.is_empty() {
+            "nothing".to_string()
+        } else {
+            format!("'{}'", said.join("' / '"))
+        };
         let fail = |message: String, trace: Vec<String>| Failure {
             step,
             message,
             trace,
         };
         if !(0..=5).contains(&status) {
-            return Err(fail(format!("status {status}"), trace));
+            return Err(fail(
+                format!(
+                    "{name}{} returned {status}, which is none of fmi2Status's values",
+                    call.args()
+                ),
+                trace,
+            ));
         }
+        let logged = inst.log.messages.all().len() > before;
         if let Err((m, expected)) = oracle.observe(&call, status) {
-            let m = format!("{m}; last message: {}", inst.log.messages.last());
+            let m = format!("{name}{} {m}; the FMU said {said}", call.args());
             let robust =
                 unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
             return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
-        if status >= WARNING && inst.log.messages.all().len() <= before {
+        if status >= WARNING && !logged && logging == Some(true) {
             return Err(fail(
-                robustness(format!("status {status} without a log line")),
+                robustness(format!(
+                    "{name}{} returned {} without a message, with debug logging on (FMI 2.0.4 §2.1.3: the logger should say why)",
+                    call.args(),
+                    crate::report::status_name(status, false)
+                )),
+                trace,
+            ));
+        }
+        // with debug logging off, an FMU should not log information (messages of status
+        // fmi2OK: warnings and worse the host may still show, FMI 2.0.4 §2.1.3)
+        let informed = inst.log.messages.all()[before..].iter().any(|l| l.1 == OK);
+        if status == OK && informed && logging == Some(false) && what != 0 {
+            return Err(fail(
+                robustness(format!(
+                    "{name}{} returned fmi2OK and logged {said} with debug logging off (FMI 2.0.4 §2.1.5: the logger should only be called for the categories enabled)",
+                    call.args()
+                )),
                 trace,
             ));
         }

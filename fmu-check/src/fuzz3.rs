@@ -9,10 +9,10 @@
 //! documented outcome is allowed and the one observed is followed. Every fmi3Boolean the
 //! FMU writes must be 0 or 1, every fmi3Error must come with a message, and no message may
 //! name an FMI 2.0 function.
-use crate::fuzz::{call_rng, shrink_with, Failure};
+use crate::fuzz::{call_rng, Failure};
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
-use crate::report::{robustness, unexpected_is_robustness};
+use crate::report::{robustness, status_name, status_names, unexpected_is_robustness};
 
 /// One configuration of the FMI 3.0 life cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,12 +42,24 @@ pub struct Fmu3 {
 
 impl Fmu3 {
     pub fn open(path: &std::path::Path) -> Result<Fmu3, String> {
-        let u = Unpacked3::open(path)?;
-        let id =
-            u.md.cs_id
-                .clone()
-                .or_else(|| u.md.me_id.clone())
-                .ok_or("neither <CoSimulation> nor <ModelExchange> in the description")?;
+        Self::from_unpacked(Unpacked3::open(path)?)
+    }
+
+    /// Loads the library of an FMU already unpacked. A Scheduled-Execution-only FMU is
+    /// legal (FMI 3.0 §2.4.1 asks for one of the three interfaces) but not checked here.
+    pub fn from_unpacked(u: Unpacked3) -> Result<Fmu3, String> {
+        let id = match (u.md.cs_id.clone().or_else(|| u.md.me_id.clone()), &u.md.se_id) {
+            (Some(id), _) => id,
+            (None, Some(_)) => {
+                return Err(format!(
+                    "{}the FMU has only the Scheduled Execution interface (legal: FMI 3.0 §2.4.1 asks for at least one of <ModelExchange>, <CoSimulation> and <ScheduledExecution>); fmu-check exercises Co-Simulation and Model Exchange only",
+                    crate::report::NOT_CHECKED
+                ))
+            }
+            (None, None) => {
+                return Err("the description has none of <ModelExchange>, <CoSimulation> and <ScheduledExecution> (FMI 3.0 §2.4.1: at least one must be present)".into())
+            }
+        };
         let api = Api3::load(&u.library(&id))?;
         let floats = u.md.floats.iter().map(|f| (f.vr, f.n)).collect();
         let inputs =
@@ -116,6 +128,15 @@ const CALL_NAMES: [&str; 20] = [
     "fmi3GetFMUState or fmi3SetFMUState",
 ];
 
+/// What an FMU logged, quoted, or "nothing".
+pub(crate) fn said_text(said: &[String]) -> String {
+    if said.is_empty() {
+        "nothing".into()
+    } else {
+        format!("'{}'", said.join("' / '"))
+    }
+}
+
 /// Runs one sequence of `calls` random calls on a new instance of `kind`.
 pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure> {
     sequence3_skipping(f, kind, seed, calls, &[])
@@ -145,8 +166,23 @@ fn run3(
     let early = kind == Kind3::CoSimulationEarlyReturn;
     let nx = if me { f.u.md.states } else { 0 };
     let nz = if me { f.u.md.event_indicators } else { 0 };
-    let inst = Inst3::new(&f.api, &f.u, kind, &f.u.md.token)
-        .ok_or_else(|| (0, format!("{kind:?}: instantiation returned NULL"), vec![]))?;
+    // debug logging on or off from the start (half the sequences each), as the host set it
+    let mut logging: Option<bool> = Some(seed % 4 < 2);
+    let inst = Inst3::with_logging(&f.api, &f.u, kind, &f.u.md.token, logging == Some(true))
+        .map_err(|said| {
+            let n = kind.name();
+            (
+                0,
+                format!(
+                    "{n}: instantiation returned NULL, though the description has this interface; the FMU said {}",
+                    said_text(&said)
+                ),
+                vec![],
+            )
+        })?;
+    // the call whose acceptance made the reference drop the possibility that an earlier
+    // refusal had put the instance in Terminated (for the finding if it had)
+    let mut narrowed: Option<String> = None;
     let api = &f.api;
     let fresh = Cfg3 {
         ls: Ls3::Instantiated,
@@ -173,11 +209,16 @@ fn run3(
             ("fmi3EnterStepMode", inst.call(api.enter_step_mode)),
         ];
         for (what, s) in prefix {
-            trace.push(format!("{what} -> {s}"));
+            trace.push(format!("{what} -> {}", status_name(s, true)));
             if s != OK {
                 return Err((
                     0,
-                    format!("{kind:?}: {what} returned {s} on the way to Step Mode"),
+                    format!(
+                        "{}: {what} returned {} on the way to Step Mode; the FMU said {}",
+                        kind.name(),
+                        status_name(s, true),
+                        said_text(&inst.log.since(0))
+                    ),
                     trace,
                 ));
             }
@@ -460,12 +501,14 @@ fn run3(
                 if (s == OK || s == DISCARD) && !flags_ok(&flags) {
                     bad_flags = Some(format!("{what} wrote flags {flags:?}"));
                 }
+                // after a full step lastSuccessfulTime may differ from cp + h (FMI 3.0 §4.2.1:
+                // a fixed-step integrator need not land on it), but it is a time of the step
                 if s == OK
                     && flags[2] == 0
-                    && !(last - (cp + h)).abs().le(&(1e-9 * (1.0 + cp.abs())))
+                    && !(last.is_finite() && last >= cp - 1e-9 * (1.0 + cp.abs()))
                 {
                     bad_flags = Some(format!(
-                        "{what}: lastSuccessfulTime {last} after a full step"
+                        "{what}: lastSuccessfulTime {last} after a full step (FMI 3.0 §4.2.1: the FMU's internal time when fmi3DoStep returns)"
                     ));
                 }
                 // eventHandlingNeeded only to a host with Event Mode, earlyReturn only to
@@ -533,11 +576,13 @@ fn run3(
                 each!(Func3::Reset, always, |_c: Cfg3| fresh, false);
             }
             18 => {
-                what = "fmi3SetDebugLogging(true, 0 categories)".into();
+                let on = rng.below(2) == 0;
+                what = format!("fmi3SetDebugLogging(loggingOn = {on}, every category)");
                 // SAFETY: a live instance; no categories.
-                status = unsafe {
-                    (api.set_debug_logging)(inst.c, rng.below(2) == 0, 0, std::ptr::null())
-                };
+                status = unsafe { (api.set_debug_logging)(inst.c, on, 0, std::ptr::null()) };
+                if status == OK {
+                    logging = Some(on);
+                }
                 each!(Func3::SetDebugLogging, always, same, false);
             }
             _ => match saved.take() {
@@ -565,10 +610,8 @@ fn run3(
                 }
             },
         }
-        trace.push(format!("{what} -> {status}"));
-        if let Some(b) = bad_flags.take() {
-            return Err((step, b, trace));
-        }
+        trace.push(format!("{what} -> {}", status_name(status, true)));
+        let said = said_text(&inst.log.since(logged));
         let mut next: Vec<Cfg3> = Vec::new();
         for (_, c) in predicted.iter().filter(|(s, _)| *s == status) {
             if !next.contains(c) {
@@ -587,22 +630,81 @@ fn run3(
                 next.push(e);
             }
         }
+        let states = |cs: &[Cfg3]| {
+            let mut names: Vec<&str> = Vec::new();
+            for c in cs {
+                if !names.contains(&c.ls.name()) {
+                    names.push(c.ls.name());
+                }
+            }
+            names.join(" or ")
+        };
+        // the FMU refuses the call as out of sequence after the reference ruled out, on an
+        // earlier call it accepted, that the FMU had gone to Terminated after an error: it
+        // had, and that earlier call was accepted in Terminated
+        let out_of_sequence = {
+            let m = inst.log.since(logged).join(" / ");
+            m.contains("Illegal call sequence") || m.contains("not supported in")
+        };
+        if status == ERROR && out_of_sequence && next.iter().all(|c| c.ls != Ls3::Error) {
+            if let Some(n) = &narrowed {
+                let m = format!(
+                    "{}: {n} returned fmi3OK, but the FMU was in Terminated after an earlier fmi3Error (its later answer to {what}: {said}) (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)",
+                    kind.name()
+                );
+                return Err((step, m, trace));
+            }
+        }
         if next.is_empty() {
             let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
             let m = format!(
-                "{kind:?}: {what} returned {status}; the reference allows {expected:?} from {:?}; log: {}",
-                cfgs.iter().map(|c| c.ls).collect::<Vec<_>>(),
-                inst.log.last()
+                "{}: {what} returned {} in {}, where the reference allows {}; the FMU said {said}",
+                kind.name(),
+                status_name(status, true),
+                states(&cfgs),
+                status_names(&expected, true)
             );
+            // a call in a state that does not allow it must be refused (FMI 3.0.1 §2.2.4:
+            // "the FMU must return fmi3Error"): a deviation; an illegal argument taken is
+            // the FMU's answer to wrong use
+            let wrong_state = cfgs.iter().all(|c| !allowed3(called, c.ls, me, event_mode));
+            if wrong_state && status != ERROR && status != FATAL {
+                let m = format!("{m} (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)");
+                return Err((step, m, trace));
+            }
             let robust =
                 unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
             return Err((step, if robust { robustness(m) } else { m }, trace));
         }
-        let before = std::mem::replace(&mut cfgs, next);
-        if status == ERROR && inst.log.len() == logged {
+        if let Some(b) = bad_flags.take() {
+            return Err((step, b, trace));
+        }
+        // with debug logging off, FMI 3.0 lets the FMU log errors only (§2.3.1, as 3.0.2
+        // words it; 3.0.1 allows no message at all)
+        if logging == Some(false) && status != ERROR && status != FATAL && inst.log.len() > logged {
             return Err((
                 step,
-                robustness(format!("{what}: fmi3Error without a message")),
+                format!(
+                    "{what} returned {} and called logMessage with debug logging off: {said} (FMI 3.0 §2.3.1: with loggingOn = fmi3False the FMU must not call logMessage, except for fmi3Error and fmi3Fatal)",
+                    status_name(status, true)
+                ),
+                trace,
+            ));
+        }
+        // an accepted call that rules out the Terminated an earlier refusal may have led to
+        if !f.keeps_state_after_error
+            && cfgs.iter().any(|c| c.ls == Ls3::Error)
+            && !next.iter().any(|c| c.ls == Ls3::Error)
+        {
+            narrowed = Some(format!("{what} (call {step})"));
+        }
+        let before = std::mem::replace(&mut cfgs, next);
+        if status == ERROR && inst.log.len() == logged && logging == Some(true) {
+            return Err((
+                step,
+                robustness(format!(
+                    "{what}: fmi3Error without a message, with debug logging on (FMI 3.0.1 §2.2.4: logMessage should say why)"
+                )),
                 trace,
             ));
         }
@@ -610,12 +712,19 @@ fn run3(
         // as out of sequence (the model may still refuse it for its own reasons)
         if status == ERROR {
             let f3 = called;
-            let m = inst.log.last();
+            let m = inst.log.since(logged).join(" / ");
             let sequence = m.contains("Illegal call sequence") || m.contains("not supported in");
             // (judged in the states before the call: the reference's error state after it
             // allows less)
             if sequence && before.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
-                let m = format!("{what} refused as out of sequence: {m}");
+                let m = match &narrowed {
+                    // the FMU is in Terminated after all: the call that said otherwise was
+                    // taken in a state that does not allow it
+                    Some(n) => format!(
+                        "{n} returned fmi3OK, but the FMU was in Terminated after an earlier fmi3Error (its later answer to {what}: {said}) (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)"
+                    ),
+                    None => format!("{what} refused as out of sequence in {}, which allows it: {said}", states(&before)),
+                };
                 let robust = errored && f.keeps_state_after_error;
                 return Err((step, if robust { robustness(m) } else { m }, trace));
             }
@@ -639,36 +748,4 @@ fn run3(
         inst.free_state(s);
     }
     Ok(())
-}
-
-/// The oracle-checked FMI 3.0 sequences of `o`, spread over the interfaces.
-pub fn fuzz3_here(f: &Fmu3, o: &crate::report::Options) -> crate::report::Outcome {
-    let kinds = f.fuzz_kinds();
-    let calls = 40;
-    let mut failures = Vec::new();
-    for seed in o.seed..o.seed + o.sequences {
-        let kind = kinds[(seed % kinds.len() as u64) as usize];
-        if std::env::var_os("FMU_CHECK_CHILD").is_some() {
-            use std::io::Write;
-            println!("SEQ {seed}");
-            let _ = std::io::stdout().flush();
-        }
-        if let Err(e) = sequence3(f, kind, seed, calls) {
-            let min = shrink_with(calls, &e, |skip| {
-                sequence3_skipping(f, kind, seed, calls, skip)
-            });
-            failures.push(crate::report::at_seed(seed, e.step, &e.message, &min.trace));
-            if failures.len() >= 8 {
-                break;
-            }
-        }
-    }
-    if failures.is_empty() {
-        Ok(format!(
-            "{} sequences of {calls} calls over {kinds:?}, every status as FMI 3.0's life cycle predicts",
-            o.sequences
-        ))
-    } else {
-        Err(crate::report::joined(&failures))
-    }
 }

@@ -8,7 +8,7 @@
 use crate::fuzz::{call_rng, Failure};
 use crate::host::*;
 use crate::oracle::{allowed_me, MeFunc, MeLs};
-use crate::report::{robustness, unexpected_is_robustness};
+use crate::report::{robustness, status_name, status_names, unexpected_is_robustness};
 use std::ptr::{null, null_mut};
 
 /// One configuration of the ME life cycle: state, time, start time.
@@ -72,6 +72,29 @@ impl MeFmu {
     }
 }
 
+/// The function each random draw calls (for the crash trace).
+const ME_CALLS: [&str; 19] = [
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetContinuousStates",
+    "fmi2GetEventIndicators",
+    "fmi2GetNominalsOfContinuousStates",
+    "fmi2GetReal",
+    "fmi2SetReal",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2DoStep (a Co-Simulation function)",
+    "fmi2GetFMUstate or fmi2SetFMUstate",
+];
+
 /// Every (status, next configuration) allowed for a call of row `f` in `c`; `ok` is what a
 /// valid call leads to, and `model` whether the model may also refuse (an error that
 /// changes nothing) or fail its evaluation (the error state).
@@ -120,8 +143,19 @@ fn run_me(
     skip: &[bool],
 ) -> Result<(), (usize, String, Vec<String>)> {
     let guid = f.u.guid();
-    let inst = Inst::new_me(&f.api, "fuzz-me", &guid, "", false)
-        .map_err(|m| (0, format!("instantiation failed: {m:?}"), vec![]))?;
+    // debug logging on for half the sequences
+    let logging_on = seed.is_multiple_of(2);
+    let inst = Inst::new_me(&f.api, "fuzz-me", &guid, "", logging_on).map_err(|m| {
+        let said: Vec<String> = m.iter().map(|l| l.3.clone()).collect();
+        (
+            0,
+            format!(
+                "fmi2Instantiate(fmi2ModelExchange) returned NULL, though the description has <ModelExchange>; the FMU said {}",
+                crate::fuzz3::said_text(&said)
+            ),
+            vec![],
+        )
+    })?;
     let me = inst.me();
     let mut cfgs = vec![MeCfg {
         ls: MeLs::Instantiated,
@@ -141,6 +175,12 @@ fn run_me(
         let mut rng = call_rng(seed, 0x5EED_0F4E, step);
         let logged = inst.log.messages.all().len();
         let k = rng.below(19);
+        // before the call, so a crash is reported with the call that caused it (the two
+        // kinds that may pass a NULL say so themselves)
+        let tracing = std::env::var_os("FMU_CHECK_TRACE").is_some();
+        if tracing && !matches!(k, 4 | 8) {
+            eprintln!("CALL {step}: {}", ME_CALLS[k as usize]);
+        }
         let mut predicted: Vec<(Status, MeCfg)> = Vec::new();
         let status: Status;
         let what: String;
@@ -210,6 +250,14 @@ fn run_me(
             }
             4 => {
                 let null_info = rng.below(5) == 0;
+                if tracing {
+                    let null = if null_info {
+                        crate::fuzz::NULL_MARK
+                    } else {
+                        ""
+                    };
+                    eprintln!("CALL {step}: fmi2NewDiscreteStates{null}");
+                }
                 what = format!(
                     "fmi2NewDiscreteStates(eventInfo {})",
                     if null_info { "NULL" } else { "valid" }
@@ -253,6 +301,14 @@ fn run_me(
             }
             8 => {
                 let kind = rng.below(5);
+                if tracing {
+                    let null = if kind == 1 && f.nx > 0 {
+                        crate::fuzz::NULL_MARK
+                    } else {
+                        ""
+                    };
+                    eprintln!("CALL {step}: fmi2SetContinuousStates{null}");
+                }
                 // the last states read by a checked call (no untracked call is made)
                 let mut x = last_x.clone();
                 let (valid, s) = match kind {
@@ -413,7 +469,12 @@ fn run_me(
                 }
             }
         }
-        trace.push(format!("{what} -> {status}"));
+        trace.push(format!("{what} -> {}", status_name(status, false)));
+        let said: Vec<String> = inst.log.messages.all()[logged..]
+            .iter()
+            .map(|l| l.3.clone())
+            .collect();
+        let said = crate::fuzz3::said_text(&said);
         let mut next: Vec<MeCfg> = predicted
             .iter()
             .filter(|(s, _)| *s == status)
@@ -433,9 +494,17 @@ fn run_me(
         }
         if next.is_empty() {
             let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
+            let mut names: Vec<&str> = Vec::new();
+            for c in &cfgs {
+                if !names.contains(&c.ls.name()) {
+                    names.push(c.ls.name());
+                }
+            }
             let m = format!(
-                "{what} returned {status}; the reference allows {expected:?} from {cfgs:?}; log: {}",
-                inst.log.messages.last()
+                "{what} returned {} in state {}, where the reference allows {}; the FMU said {said}",
+                status_name(status, false),
+                names.join(" or "),
+                status_names(&expected, false)
             );
             let robust =
                 unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
@@ -449,10 +518,12 @@ fn run_me(
         }
         cfgs = dedup;
         // a refusal must say why
-        if status == ERROR && inst.log.messages.all().len() == logged {
+        if status == ERROR && inst.log.messages.all().len() == logged && logging_on {
             return Err((
                 step,
-                robustness(format!("{what}: fmi2Error without a message")),
+                robustness(format!(
+                    "{what}: fmi2Error without a message, with debug logging on (FMI 2.0.4 §2.1.3: the logger should say why)"
+                )),
                 trace,
             ));
         }

@@ -29,7 +29,7 @@ pub fn unpack(fmu: &Path) -> Result<(tempfile::TempDir, String), String> {
     let mut z = zip::ZipArchive::new(f)
         .map_err(|e| format!("{}: not a zip archive: {e}", fmu.display()))?;
     let dir = tempfile::Builder::new()
-        .prefix("fmu-check ")
+        .prefix("fmu-check-")
         .tempdir()
         .map_err(|e| e.to_string())?;
     z.extract(dir.path())
@@ -39,9 +39,26 @@ pub fn unpack(fmu: &Path) -> Result<(tempfile::TempDir, String), String> {
     Ok((dir, xml))
 }
 
+/// Where an FMU is unpacked: a temporary directory of its own (removed with it), or a
+/// directory another process unpacked it into (fmu-check's child processes use their
+/// parent's, so that a child the FMU crashes leaves nothing behind).
+pub enum Dir {
+    Temp(tempfile::TempDir),
+    At(PathBuf),
+}
+
+impl Dir {
+    pub fn path(&self) -> &Path {
+        match self {
+            Dir::Temp(t) => t.path(),
+            Dir::At(p) => p,
+        }
+    }
+}
+
 /// An FMU unpacked into a temporary directory.
 pub struct Unpacked {
-    pub dir: tempfile::TempDir,
+    pub dir: Dir,
     pub id: String,
 }
 
@@ -49,7 +66,18 @@ impl Unpacked {
     /// Unpacks `fmu` and takes its Co-Simulation model identifier from its description.
     pub fn open(fmu: &Path) -> Result<Self, String> {
         let (dir, xml) = unpack(fmu)?;
-        let md = model_description::ModelDescription::from_xml(&xml)
+        Self::with(Dir::Temp(dir), &xml)
+    }
+
+    /// The FMU already unpacked in `dir` (by another process, which removes it).
+    pub fn at(dir: &Path) -> Result<Self, String> {
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+            .map_err(|e| format!("modelDescription.xml: {e}"))?;
+        Self::with(Dir::At(dir.to_path_buf()), &xml)
+    }
+
+    fn with(dir: Dir, xml: &str) -> Result<Self, String> {
+        let md = model_description::ModelDescription::from_xml(xml)
             .map_err(|e| format!("modelDescription.xml does not parse: {e:?}"))?;
         Ok(Unpacked {
             dir,
@@ -67,7 +95,7 @@ impl Unpacked {
             .extract(dir.path())
             .expect("extract");
         Unpacked {
-            dir,
+            dir: Dir::Temp(dir),
             id: id.to_string(),
         }
     }

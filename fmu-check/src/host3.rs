@@ -35,6 +35,8 @@ pub struct Description3 {
     pub token: String,
     pub cs_id: Option<String>,
     pub me_id: Option<String>,
+    /// `<ScheduledExecution>`: an interface fmu-check does not exercise.
+    pub se_id: Option<String>,
     pub has_event_mode: bool,
     /// `mightReturnEarlyFromDoStep="true"` on `<CoSimulation>`.
     pub might_return_early: bool,
@@ -105,6 +107,7 @@ impl Description3 {
                         .filter(|h| h.is_finite() && *h > 0.0);
                 }
                 "ModelExchange" => d.me_id = attr("modelIdentifier"),
+                "ScheduledExecution" => d.se_id = attr("modelIdentifier"),
                 "DefaultExperiment" => {
                     d.start = attr("startTime").and_then(|s| s.parse().ok());
                     d.stop = attr("stopTime").and_then(|s| s.parse().ok());
@@ -151,17 +154,28 @@ impl Description3 {
 
 /// An FMI 3.0 FMU unpacked into a temporary directory, with its description.
 pub struct Unpacked3 {
-    pub dir: tempfile::TempDir,
+    pub dir: crate::host::Dir,
     pub md: Description3,
 }
 
 impl Unpacked3 {
     pub fn open(fmu: &Path) -> Result<Unpacked3, String> {
         let (dir, xml) = crate::host::unpack(fmu)?;
-        if !Description3::is_fmi3(&xml) {
+        Self::with(crate::host::Dir::Temp(dir), &xml)
+    }
+
+    /// The FMU already unpacked in `dir` (by another process, which removes it).
+    pub fn at(dir: &Path) -> Result<Unpacked3, String> {
+        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+            .map_err(|e| format!("modelDescription.xml: {e}"))?;
+        Self::with(crate::host::Dir::At(dir.to_path_buf()), &xml)
+    }
+
+    fn with(dir: crate::host::Dir, xml: &str) -> Result<Unpacked3, String> {
+        if !Description3::is_fmi3(xml) {
             return Err("not an FMI 3.0 FMU (fmiVersion is not 3.x)".into());
         }
-        let md = Description3::parse(&xml)?;
+        let md = Description3::parse(xml)?;
         Ok(Unpacked3 { dir, md })
     }
 
@@ -359,6 +373,15 @@ pub enum Kind3 {
 }
 
 impl Kind3 {
+    /// The interface's name as a host would say it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind3::CoSimulation { event_mode: false } => "Co-Simulation",
+            Kind3::CoSimulation { event_mode: true } => "Co-Simulation with event mode",
+            Kind3::CoSimulationEarlyReturn => "Co-Simulation with event mode and early return",
+            Kind3::ModelExchange => "Model Exchange",
+        }
+    }
     /// The host handles events in Event Mode (Co-Simulation with eventModeUsed).
     pub fn event_mode(self) -> bool {
         matches!(
@@ -389,6 +412,17 @@ impl<'a> Inst3<'a> {
         kind: Kind3,
         token: &str,
     ) -> Result<Inst3<'a>, Vec<String>> {
+        Self::with_logging(api, u, kind, token, false)
+    }
+
+    /// [`Inst3::instantiate`] with `loggingOn` as given.
+    pub fn with_logging(
+        api: &'a Api3,
+        u: &Unpacked3,
+        kind: Kind3,
+        token: &str,
+        logging_on: bool,
+    ) -> Result<Inst3<'a>, Vec<String>> {
         let log = Log3::default();
         let env = Arc::as_ptr(&log.0) as *mut c_void;
         let cstr = |s: &str| CString::new(s).map_err(|_| vec![format!("{s:?} holds a NUL")]);
@@ -404,7 +438,7 @@ impl<'a> Inst3<'a> {
                     token.as_ptr(),
                     res.as_ptr(),
                     false,
-                    false,
+                    logging_on,
                     env,
                     Some(log3),
                 ),
@@ -414,7 +448,7 @@ impl<'a> Inst3<'a> {
                         token.as_ptr(),
                         res.as_ptr(),
                         false,
-                        false,
+                        logging_on,
                         kind.event_mode(),
                         kind == Kind3::CoSimulationEarlyReturn,
                         null(),

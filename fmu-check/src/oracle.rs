@@ -72,6 +72,21 @@ pub enum MeLs {
     Fatal,
 }
 
+impl MeLs {
+    /// The state's name in FMI 2.0.4 §3.2.3.
+    pub fn name(self) -> &'static str {
+        match self {
+            MeLs::Instantiated => "instantiated",
+            MeLs::Init => "initializationMode",
+            MeLs::Event => "eventMode",
+            MeLs::Continuous => "continuousTimeMode",
+            MeLs::Terminated => "terminated",
+            MeLs::Error => "error",
+            MeLs::Fatal => "fatal",
+        }
+    }
+}
+
 /// The functions of the Model Exchange table, grouped by row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum MeFunc {
@@ -345,15 +360,95 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
                 vec![same(ERROR)]
             }
         }
+        // "If a status is required which cannot be retrieved by the slave it returns
+        // fmi2Discard" (FMI 2.0.4 §4.2.3): any status may be unavailable; a kind that is
+        // none of fmi2StatusKind's may also be refused
         Call::Status { which, kind, null } => {
             let supported = matches!((which, kind), (1, 2) | (3, 3));
-            if !supported {
+            let invalid = !(0..=3).contains(kind);
+            if invalid {
+                vec![same(DISCARD), same(ERROR)]
+            } else if !supported {
                 vec![same(DISCARD)]
             } else if *null {
-                vec![same(ERROR)]
+                vec![same(ERROR), same(DISCARD)]
             } else {
-                vec![same(OK)]
+                vec![same(OK), same(DISCARD)]
             }
+        }
+    }
+}
+
+impl Ls {
+    /// The state's name in FMI 2.0.4 §4.2.4.
+    pub fn name(self) -> &'static str {
+        match self {
+            Ls::Instantiated => "instantiated",
+            Ls::Init => "initializationMode",
+            Ls::StepComplete => "stepComplete",
+            Ls::StepFailed => "stepFailed",
+            Ls::Terminated => "terminated",
+            Ls::Error => "error",
+            Ls::Fatal => "fatal",
+        }
+    }
+}
+
+/// The states the configurations `cfgs` may be in, by name ("instantiated or error").
+pub fn states(cfgs: &[Cfg]) -> String {
+    let mut names: Vec<&str> = Vec::new();
+    for c in cfgs {
+        if !names.contains(&c.ls.name()) {
+            names.push(c.ls.name());
+        }
+    }
+    format!("state {}", names.join(" or "))
+}
+
+impl Call {
+    /// The call's arguments as the reference classes them, in words.
+    pub fn args(&self) -> String {
+        let opt = |x: &Option<f64>| x.map_or("undefined".to_string(), |v| v.to_string());
+        match self {
+            Call::SetDebugLogging { valid: true } => "(no category, or known ones)".into(),
+            Call::SetDebugLogging { valid: false } => {
+                "(a category not in <LogCategories>, or a NULL array)".into()
+            }
+            Call::Setup {
+                tolerance,
+                start,
+                stop,
+            } => format!(
+                "(tolerance {}, start {start}, stop {})",
+                opt(tolerance),
+                opt(stop)
+            ),
+            Call::Get { n, args_ok } | Call::Set { n, args_ok } => format!(
+                "({n} values{})",
+                if *args_ok || *n == 0 {
+                    ""
+                } else {
+                    ", an unknown or mistyped reference or a NULL array"
+                }
+            ),
+            Call::DoStep { cp, h } => format!("(currentCommunicationPoint {cp}, step {h})"),
+            Call::GetState { null: true } => "(a NULL FMUstate pointer)".into(),
+            Call::SetState { from: None } => "(a NULL FMUstate)".into(),
+            Call::SetState { from: Some(_) } => "(a state saved before)".into(),
+            Call::SerialRoundTrip { intact: false } => {
+                "(no state, a short buffer or a flipped byte)".into()
+            }
+            Call::DirectionalDerivative { args_ok: false }
+            | Call::SetInputDerivatives { supported: false }
+            | Call::GetOutputDerivatives { supported: false } => {
+                "(not provided by the FMU, or an unknown reference)".into()
+            }
+            Call::Status { kind, null, .. } => format!(
+                "(status kind {kind}{})",
+                if *null { ", a NULL value pointer" } else { "" }
+            ),
+            Call::HugeCount => "(2^30 values)".into(),
+            _ => String::new(),
         }
     }
 }
@@ -416,8 +511,10 @@ impl Oracle {
         if next.is_empty() {
             return Err((
                 format!(
-                    "{call:?} returned {status}; the standard allows {predicted:?} from {:?}",
-                    self.now
+                    "returned {} in {}, where the reference allows {}",
+                    crate::report::status_name(status, false),
+                    states(&self.now),
+                    crate::report::status_names(&predicted, false)
                 ),
                 predicted,
             ));
@@ -447,6 +544,22 @@ pub enum Ls3 {
     Terminated,
     Error,
     Fatal,
+}
+
+impl Ls3 {
+    /// The state's name in FMI 3.0 §2.3 ("Error" is the Terminated an error leads to).
+    pub fn name(self) -> &'static str {
+        match self {
+            Ls3::Instantiated => "Instantiated",
+            Ls3::Init => "Initialization Mode",
+            Ls3::Event => "Event Mode",
+            Ls3::Step => "Step Mode",
+            Ls3::Continuous => "Continuous-Time Mode",
+            Ls3::Terminated => "Terminated",
+            Ls3::Error => "Terminated (after an fmi3Error)",
+            Ls3::Fatal => "the fatal state",
+        }
+    }
 }
 
 /// The FMI 3.0 functions the FMI 3.0 sequences call, grouped where the standard's lists

@@ -1,7 +1,7 @@
 //! The report's vocabulary: a finding and its class, the options of a run, the report as
 //! text and JSON, and how a check's outcome becomes a finding (each check inside
 //! `catch_unwind`). A leaf but for the host's status type.
-use crate::host::{Status, ERROR, FATAL, OK, WARNING};
+use crate::host::{Status, ERROR, FATAL};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// One result: which check, whether the FMU behaved as the standard asks, and what it did.
@@ -12,6 +12,47 @@ pub struct Finding {
     pub passed: bool,
     pub class: Class,
     pub detail: String,
+    /// The clauses of the standard the check holds the FMU to.
+    pub clause: &'static str,
+}
+
+/// The clauses of the standard a check holds the FMU to, by the check's name.
+pub fn clause_of(check: &str) -> &'static str {
+    let fmi3 = check.starts_with("FMI 3.0");
+    let after = |p: &str| check.strip_prefix(p).is_some();
+    match check {
+        "description rules" => "FMI 2.0.4 §2.2, the description schema",
+        "unpack" | "binary" => "FMI 2.0.4 §2.3, the FMU archive and its binaries",
+        "version and platform" => "FMI 2.0.4 §2.1.4",
+        "life-cycle" => "FMI 2.0.4 §4.2.2 and §4.2.4, the Co-Simulation state machine",
+        "debug logging off" => "FMI 2.0.4 §2.1.5, loggingOn and the logger",
+        "wrong GUID refused" => "FMI 2.0.4 §2.1.5, fmi2Instantiate",
+        "illegal call sequence" => "FMI 2.0.4 §4.2.4, the table of allowed calls",
+        "bad arguments" => "FMI 2.0.4 §2.1.3, §2.1.7 and §4.2.2",
+        "non-finite inputs" => "FMI 2.0.4 §2.1.7",
+        "reset and rerun" => "FMI 2.0.4 §2.1.6, fmi2Reset",
+        "state save and restore" | "state serialisation" => "FMI 2.0.4 §2.1.8",
+        "two interleaved instances" | "one instance per thread" => {
+            "FMI 2.0.4 §2.1.5 and §4.3.1, canBeInstantiatedOnlyOncePerProcess"
+        }
+        "random call sequences" => {
+            "FMI 2.0.4 §4.2.4, the table of allowed calls; §2.1.3, the statuses"
+        }
+        "Model Exchange random call sequences" => {
+            "FMI 2.0.4 §3.2.3, the Model Exchange table of allowed calls; §2.1.3"
+        }
+        "FMI 3.0 FMU loads" => "FMI 3.0.1 §2.4.1 and §2.5, the description and the archive",
+        "FMI 3.0 description" => "FMI 3.0.1 §2.4",
+        "FMI 3.0 wrong token refused" => "FMI 3.0.1 §2.3.1, fmi3Instantiate*",
+        "FMI 3.0 random call sequences" => {
+            "FMI 3.0.1 §2.2.4 (a call not allowed in the state must return fmi3Error), the allowed calls of §2.3, §3.2.1 and §4.2.1"
+        }
+        _ if fmi3 && after("FMI 3.0 debug logging off") => "FMI 3.0.1 §2.3.1, loggingOn",
+        _ if fmi3 && after("FMI 3.0 run") => {
+            "FMI 3.0.1 §2.3, §3.2 and §4.2, the state machines; §4.2.1, fmi3DoStep"
+        }
+        _ => "",
+    }
 }
 
 /// How a check ended.
@@ -36,6 +77,9 @@ pub enum Class {
 pub(crate) const ROBUSTNESS: &str = "[robustness] ";
 /// Marks a check's failure detail as [`Class::NotChecked`].
 pub(crate) const NOT_CHECKED: &str = "[not checked] ";
+/// Marks a check's failure detail as a deviation (the default for an unmarked detail; a
+/// list of failures says it, so that its first item's own mark is not read as the list's).
+pub(crate) const DEVIATION: &str = "[deviation] ";
 
 /// `detail` marked as a robustness finding (once).
 pub(crate) fn robustness(detail: impl Into<String>) -> String {
@@ -47,32 +91,185 @@ pub(crate) fn robustness(detail: impl Into<String>) -> String {
     }
 }
 
-/// The failures of several sequences as one detail: a robustness finding when every one
-/// of them is, else a deviation (each entry keeps its own mark).
-pub(crate) fn joined(failures: &[String]) -> String {
-    let all_robust = failures.iter().all(|f| f.starts_with(ROBUSTNESS));
-    let text = failures.join(" | ");
-    if all_robust {
-        robustness(text)
-    } else {
-        text
+/// A status's name in FMI 2.0 (`v3` false) or FMI 3.0.
+pub fn status_name(s: Status, v3: bool) -> String {
+    let name = match s {
+        0 => "OK",
+        1 => "Warning",
+        2 => "Discard",
+        3 => "Error",
+        4 => "Fatal",
+        5 if !v3 => "Pending",
+        _ => return format!("the status {s}, which is none of the standard's"),
+    };
+    format!("{}{name}", if v3 { "fmi3" } else { "fmi2" })
+}
+
+/// Several statuses' names, each once, joined by "or".
+pub fn status_names(ss: &[Status], v3: bool) -> String {
+    let mut seen: Vec<Status> = Vec::new();
+    for &s in ss {
+        if !seen.contains(&s) {
+            seen.push(s);
+        }
     }
+    seen.sort();
+    let names: Vec<String> = seen.iter().map(|&s| status_name(s, v3)).collect();
+    if names.is_empty() {
+        "nothing".into()
+    } else {
+        names.join(" or ")
+    }
+}
+
+/// The class of one failure's detail, read from its mark.
+fn class_of(detail: &str) -> Class {
+    if detail.starts_with(ROBUSTNESS) {
+        Class::Robustness
+    } else if detail.starts_with(NOT_CHECKED) {
+        Class::NotChecked
+    } else {
+        Class::Deviation
+    }
+}
+
+/// The detail without its class mark.
+fn unmarked(detail: &str) -> &str {
+    [ROBUSTNESS, NOT_CHECKED, DEVIATION]
+        .iter()
+        .find_map(|m| detail.strip_prefix(m))
+        .unwrap_or(detail)
+}
+
+/// The failures of random sequences, grouped: the sequences whose failure has the same key
+/// (the call, the status and the state, not the arguments or the seed) are one group, shown
+/// once with its first reproducer and the number of sequences that showed it.
+#[derive(Default)]
+pub(crate) struct Failures {
+    groups: Vec<(String, String, Vec<u64>)>,
+}
+
+impl Failures {
+    /// Records the failure of sequence `seed` with group `key`; `detail` (marked with its
+    /// class) is kept for the first of its group only.
+    pub fn add(&mut self, seed: u64, key: &str, detail: impl FnOnce() -> String) {
+        match self.groups.iter_mut().find(|g| g.0 == key) {
+            Some(g) => g.2.push(seed),
+            None => self.groups.push((key.to_string(), detail(), vec![seed])),
+        }
+    }
+    /// Every group as one detail: each item with its class and how many sequences showed
+    /// it; the detail's class is the worst of its items' (a deviation if any is one).
+    pub fn outcome(&self, ran: u64, asked: u64, pass: String) -> Outcome {
+        if self.groups.is_empty() {
+            return Ok(pass);
+        }
+        let items: Vec<String> = self
+            .groups
+            .iter()
+            .map(|(_, d, seeds)| {
+                let times = if seeds.len() == 1 {
+                    String::new()
+                } else {
+                    let more: Vec<String> = seeds
+                        .iter()
+                        .skip(1)
+                        .take(5)
+                        .map(|s| s.to_string())
+                        .collect();
+                    format!(
+                        " [in {} sequences: seed {}{}{}]",
+                        seeds.len(),
+                        seeds[0],
+                        if more.is_empty() {
+                            String::new()
+                        } else {
+                            format!(", {}", more.join(", "))
+                        },
+                        if seeds.len() > 6 { ", …" } else { "" }
+                    )
+                };
+                format!("{}: {}{times}", class_of(d).word(), unmarked(d))
+            })
+            .collect();
+        let failing: usize = self.groups.iter().map(|g| g.2.len()).sum();
+        let worst = if self
+            .groups
+            .iter()
+            .any(|g| class_of(&g.1) == Class::Deviation)
+        {
+            DEVIATION
+        } else {
+            ROBUSTNESS
+        };
+        Err(format!(
+            "{worst}{failing} of {ran} sequences failed{}, {} kinds of failure: {}",
+            if ran < asked {
+                format!(" ({asked} asked)")
+            } else {
+                String::new()
+            },
+            self.groups.len(),
+            items.join(" | ")
+        ))
+    }
+}
+
+/// The key that groups a failure: its message up to the FMU's quoted words, without the
+/// call's arguments and with every number left out (they differ from sequence to sequence).
+pub(crate) fn failure_key(message: &str) -> String {
+    let m = unmarked(message);
+    let m = m.split("; the FMU said").next().unwrap_or(m);
+    let mut key = String::new();
+    let mut in_number = false;
+    let mut depth = 0usize;
+    for ch in m.chars() {
+        // the arguments (in parentheses) are left out: one kind of failure per function
+        match ch {
+            '(' => depth += 1,
+            ')' => depth = depth.saturating_sub(1),
+            _ if depth > 0 => {}
+            _ => {}
+        }
+        if depth > 0 || ch == ')' {
+            continue;
+        }
+        if ch.is_ascii_digit() {
+            if !in_number {
+                key.push('#');
+            }
+            in_number = true;
+        } else {
+            in_number = false;
+            key.push(ch);
+        }
+    }
+    format!(
+        "{}{key}",
+        if message.starts_with(ROBUSTNESS) {
+            "r "
+        } else {
+            "d "
+        }
+    )
 }
 
 /// One failed sequence as a detail (with its shrunk calls), its mark (if any) kept in front.
 pub(crate) fn at_seed(seed: u64, step: usize, msg: &str, trace: &[String]) -> String {
-    let (robust, rest) = match msg.strip_prefix(ROBUSTNESS) {
-        Some(r) => (true, r),
-        None => (false, msg),
-    };
+    let class = class_of(msg);
     let s = format!(
-        "seed {seed}, call {step}: {rest} (minimal reproducer: {})",
-        trace.join(", ")
+        "seed {seed}, call {step}: {} (minimal reproducer: {})",
+        unmarked(msg),
+        if trace.is_empty() {
+            "instantiation alone".to_string()
+        } else {
+            trace.join(", ")
+        }
     );
-    if robust {
-        robustness(s)
-    } else {
-        s
+    match class {
+        Class::Robustness => robustness(s),
+        Class::NotChecked => format!("{NOT_CHECKED}{s}"),
+        _ => s,
     }
 }
 
@@ -83,7 +280,7 @@ pub(crate) fn at_seed(seed: u64, step: usize, msg: &str, trace: &[String]) -> St
 /// standard allows), is the FMU's answer to wrong use; anything else is a deviation.
 pub(crate) fn unexpected_is_robustness(status: Status, expected: &[Status], errored: bool) -> bool {
     let only_errors = !expected.is_empty() && expected.iter().all(|&s| s == ERROR || s == FATAL);
-    (only_errors && (status == OK || status == WARNING)) || (status == ERROR && errored)
+    (only_errors && status != ERROR && status != FATAL) || (status == ERROR && errored)
 }
 
 /// What to run.
@@ -103,6 +300,9 @@ pub struct Options {
     /// Hold the FMU to this project's contract: a refused call leaves the instance as it
     /// was (without: it may also enter its error state, as the standard allows).
     pub strict: bool,
+    /// In a child process: which sequences it runs, and where its parent unpacked the FMU.
+    pub fuzzer: Option<crate::child::Fuzzer>,
+    pub unpacked: Option<std::path::PathBuf>,
 }
 
 impl Default for Options {
@@ -114,6 +314,8 @@ impl Default for Options {
             isolate: None,
             preload: Vec::new(),
             strict: false,
+            fuzzer: None,
+            unpacked: None,
         }
     }
 }
@@ -150,8 +352,13 @@ impl Report {
             self.fmu, self.model_name, self.guid
         );
         for f in &self.findings {
+            let clause = if f.passed || f.clause.is_empty() {
+                String::new()
+            } else {
+                format!(" [{}]", f.clause)
+            };
             s.push_str(&format!(
-                "{} {:<28} {}\n",
+                "{} {:<28} {}{clause}\n",
                 f.class.label(),
                 f.check,
                 short(&f.detail)
@@ -178,7 +385,7 @@ impl Report {
                     Class::Robustness => "robustness",
                     Class::NotChecked => "not checked",
                 };
-                serde_json::json!({"check": f.check, "passed": f.passed, "class": class, "detail": f.detail})
+                serde_json::json!({"check": f.check, "passed": f.passed, "class": class, "detail": f.detail, "clause": f.clause})
             })
             .collect();
         serde_json::to_string_pretty(&serde_json::json!({
@@ -209,6 +416,15 @@ fn short(detail: &str) -> String {
 }
 
 impl Class {
+    /// The class in a word, for the items of a list of failures.
+    pub fn word(self) -> &'static str {
+        match self {
+            Class::Pass => "pass",
+            Class::Deviation => "deviation",
+            Class::Robustness => "robustness",
+            Class::NotChecked => "not checked",
+        }
+    }
     /// The mark of the text report, the same in the progress lines and the summary.
     pub fn label(self) -> &'static str {
         match self {
@@ -240,6 +456,10 @@ pub(crate) fn run(findings: &mut Vec<Finding>, name: &str, f: impl FnOnce() -> O
         finding.class.label(),
         short(&finding.detail)
     );
+    debug_assert!(
+        !finding.clause.is_empty(),
+        "the check '{name}' has no clause"
+    );
     findings.push(finding);
 }
 
@@ -253,16 +473,13 @@ pub(crate) fn run_robustness(findings: &mut Vec<Finding>, name: &str, f: impl Fn
 pub(crate) fn finding(name: &str, r: Outcome) -> Finding {
     let (class, detail) = match r {
         Ok(d) => (Class::Pass, d),
-        Err(d) => match (d.strip_prefix(ROBUSTNESS), d.strip_prefix(NOT_CHECKED)) {
-            (Some(rest), _) => (Class::Robustness, rest.to_string()),
-            (_, Some(rest)) => (Class::NotChecked, rest.to_string()),
-            _ => (Class::Deviation, d),
-        },
+        Err(d) => (class_of(&d), unmarked(&d).to_string()),
     };
     Finding {
         check: name.to_string(),
         passed: class == Class::Pass,
         class,
         detail,
+        clause: clause_of(name),
     }
 }

@@ -5,32 +5,73 @@ use fmu_check::check::{check, Options};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// Compiles the fixture and packs it as an FMU in `dir`.
-fn build(dir: &Path) -> PathBuf {
+/// Compiles the fixture `c` and packs it with the description `xml` as the FMU `id` in `dir`,
+/// its binary in the platform folder `platform`.
+fn build_fmu(dir: &Path, c: &str, xml: &str, id: &str, platform: &str) -> PathBuf {
     let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixture");
-    let so = dir.join("Broken.so");
+    let so = dir.join(format!("{id}.so"));
     let status = std::process::Command::new("cc")
         .args(["-shared", "-fPIC", "-O1", "-Wall", "-o"])
         .arg(&so)
-        .arg(here.join("broken.c"))
+        .arg(here.join(c))
         .arg("-lm")
         .status()
         .expect("run cc");
-    assert!(status.success(), "compiling broken.c failed");
-    let fmu = dir.join("Broken.fmu");
+    assert!(status.success(), "compiling {c} failed");
+    let fmu = dir.join(format!("{id}.fmu"));
     let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
     let opts = zip::write::SimpleFileOptions::default();
     z.start_file("modelDescription.xml", opts).unwrap();
-    z.write_all(&std::fs::read(here.join("modelDescription.xml")).unwrap())
+    z.write_all(xml.as_bytes()).unwrap();
+    z.start_file(format!("binaries/{platform}/{id}.so"), opts)
         .unwrap();
-    z.start_file("binaries/linux64/Broken.so", opts).unwrap();
     z.write_all(&std::fs::read(&so).unwrap()).unwrap();
     z.finish().unwrap();
     fmu
 }
 
+fn fixture_xml(name: &str) -> String {
+    let here = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixture");
+    std::fs::read_to_string(here.join(name)).unwrap()
+}
+
+/// The FMI 2.0 fixture with its own description.
+fn build(dir: &Path) -> PathBuf {
+    build_fmu(
+        dir,
+        "broken.c",
+        &fixture_xml("modelDescription.xml"),
+        "Broken",
+        "linux64",
+    )
+}
+
+/// Options that run the sequences in child processes of the fmu-check binary, as the
+/// command line does (an FMU that crashes takes a child down, not the test).
+fn isolated(sequences: u64) -> Options {
+    Options {
+        sequences,
+        isolate: Some(PathBuf::from(env!("CARGO_BIN_EXE_fmu-check"))),
+        ..Options::default()
+    }
+}
+
+/// The findings that did not pass, as "check: class: detail" lines (and every finding
+/// names the clauses of the standard it holds the FMU to).
+fn problems(r: &fmu_check::check::Report) -> Vec<String> {
+    for f in &r.findings {
+        assert!(!f.clause.is_empty(), "'{}' cites no clause", f.check);
+    }
+    r.findings
+        .iter()
+        .filter(|f| !f.passed)
+        .map(|f| format!("{}: {:?}: {}", f.check, f.class, f.detail))
+        .collect()
+}
+
 #[test]
 fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
+    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
     let o = Options {
@@ -52,10 +93,12 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         ("nan-input", "non-finite inputs", Robustness),
         ("dirty-refusal", "non-finite inputs", Robustness),
         ("free-state", "state save and restore", Deviation),
+        ("loud", "debug logging off", Robustness),
+        ("null-state-ok", "random call sequences", Robustness),
     ];
     for (bug, caught_by, class) in cases {
-        // SAFETY: this test is the only one in its binary; no other thread reads the
-        // environment while it is changed (the fixture reads it in fmi2Instantiate).
+        // SAFETY: the tests of this binary that change the environment hold ENV; the
+        // fixture reads it in fmi2Instantiate.
         unsafe { std::env::set_var("BROKEN_BUG", bug) };
         let r = check(&fmu, &o);
         let failed: Vec<&str> = r
@@ -120,4 +163,182 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         .unwrap();
     assert_eq!(bad.class, Robustness, "{}", strict.text());
     assert_eq!(strict.deviations(), 0, "{}", strict.text());
+}
+
+/// Readings of FMI 2.0.4 that a checker must accept (each once a false finding of this one,
+/// on the Reference FMUs): the run ended by the FMU (Stair), status getters that answer
+/// fmi2Discard, an output that is its input (Feedthrough, NaN included), only the
+/// description's log categories, silence with logging off. Each passes clean, in both modes.
+#[test]
+fn legal_readings_of_fmi2_pass_clean() {
+    let dir = tempfile::tempdir().unwrap();
+    let plain = fixture_xml("modelDescription.xml");
+    let feedthrough = plain.replace(r#"dependencies="""#, r#"dependencies="1""#);
+    let categories = plain.replace(
+        "  <DefaultExperiment",
+        "  <LogCategories>\n    <Category name=\"logEvents\"/>\n    <Category name=\"logStatusError\"/>\n  </LogCategories>\n  <DefaultExperiment",
+    );
+    assert_ne!(feedthrough, plain);
+    assert_ne!(categories, plain);
+    let cases = [
+        ("ends", &plain),
+        ("discard-status", &plain),
+        ("feedthrough", &feedthrough),
+        ("own-categories", &categories),
+        ("quiet", &plain),
+    ];
+    for (reading, xml) in cases {
+        let fmu = build_fmu(dir.path(), "broken.c", xml, "Broken", "linux64");
+        // SAFETY: the tests of this binary that change the environment run one at a time
+        // (ENV); the fixture reads it in fmi2Instantiate, in this process or a child.
+        let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+        unsafe { std::env::set_var("BROKEN_BUG", reading) };
+        for strict in [false, true] {
+            let r = check(
+                &fmu,
+                &Options {
+                    strict,
+                    ..isolated(300)
+                },
+            );
+            assert!(
+                problems(&r).is_empty(),
+                "'{reading}' (strict {strict}) is legal, yet:\n{}",
+                r.text()
+            );
+        }
+    }
+}
+
+/// One test at a time changes the fixture's environment variables.
+static ENV: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// An FMU that crashes the process on a NULL the standard forbids: the checker reports it
+/// with the call, as robustness, and runs every sequence asked (a new child after each
+/// crash), never crashing itself; no unpacked folder is left behind.
+#[test]
+fn a_crashing_fmu_is_a_finding_and_every_sequence_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = build(dir.path());
+    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    // SAFETY: as above.
+    unsafe { std::env::set_var("BROKEN_BUG", "crash-null") };
+    let r = check(&fmu, &isolated(200));
+    let f = r
+        .findings
+        .iter()
+        .find(|f| f.check == "random call sequences")
+        .unwrap();
+    assert_eq!(f.class, fmu_check::check::Class::Robustness, "{}", r.text());
+    assert!(
+        f.detail.contains("crashed the process (signal 11) at")
+            && f.detail
+                .contains("fmi2GetFMUstate (NULL for the pointers it takes)"),
+        "{}",
+        f.detail
+    );
+    // every one of the 200 ran: the failures are counted out of 200
+    assert!(
+        f.detail.contains(" of 200 sequences failed"),
+        "{}",
+        f.detail
+    );
+    assert!(!f.detail.contains("asked"), "{}", f.detail);
+    let leftovers: Vec<_> = std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with("fmu-check-"))
+        .filter(|e| {
+            // only folders of this FMU (other tests run beside this one)
+            std::fs::read_to_string(e.path().join("modelDescription.xml"))
+                .is_ok_and(|x| x.contains("8c4e810f") && x.contains("Broken"))
+        })
+        .collect();
+    // (the check's own folder is removed when the check returns)
+    assert!(leftovers.is_empty(), "left behind: {leftovers:?}");
+}
+
+/// The FMI 3.0 fixture: legal readings pass clean, each bug is found in its class.
+#[test]
+fn fmi3_fixture_legal_readings_pass_and_bugs_are_found() {
+    use fmu_check::check::Class::{Deviation, NotChecked};
+    let dir = tempfile::tempdir().unwrap();
+    let xml = fixture_xml("modelDescription3.xml");
+    let fmu = build_fmu(dir.path(), "broken3.c", &xml, "Broken3", "x86_64-linux");
+    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    for reading in ["", "late-time", "quiet", "terminate-on-error"] {
+        // SAFETY: as above.
+        unsafe { std::env::set_var("BROKEN3", reading) };
+        let r = check(&fmu, &isolated(300));
+        assert!(
+            problems(&r).is_empty(),
+            "'{reading}' is legal, yet:\n{}",
+            r.text()
+        );
+    }
+    let bugs: &[(&str, &str, &str)] = &[
+        (
+            "update-anywhere",
+            "FMI 3.0 random call sequences",
+            "fmi3UpdateDiscreteStates returned fmi3OK in",
+        ),
+        (
+            "me-in-cs",
+            "FMI 3.0 random call sequences",
+            "Co-Simulation: fmi3Get",
+        ),
+        (
+            "loud",
+            "FMI 3.0 debug logging off, Co-Simulation",
+            "must not be called",
+        ),
+        (
+            "set-terminated",
+            "FMI 3.0 random call sequences",
+            "fmi3SetFloat64",
+        ),
+        (
+            "crash",
+            "FMI 3.0 random call sequences",
+            "crashed the process (signal 11) at fmi3SetTime",
+        ),
+    ];
+    for (bug, caught_by, says) in bugs {
+        // SAFETY: as above.
+        unsafe { std::env::set_var("BROKEN3", bug) };
+        let r = check(&fmu, &isolated(300));
+        let f = r
+            .findings
+            .iter()
+            .find(|f| f.check == *caught_by)
+            .unwrap_or_else(|| panic!("no check '{caught_by}':\n{}", r.text()));
+        assert_eq!(f.class, Deviation, "bug '{bug}':\n{}", r.text());
+        assert!(f.detail.contains(says), "bug '{bug}': {}", f.detail);
+        if *bug != "crash" {
+            assert!(
+                f.detail.contains("FMI 3.0"),
+                "bug '{bug}' cites no clause: {}",
+                f.detail
+            );
+        }
+    }
+    // a Scheduled-Execution-only description is legal and not checked
+    let se = xml
+        .replace(
+            r#"<ModelExchange modelIdentifier="Broken3" canGetAndSetFMUState="true"/>"#,
+            "",
+        )
+        .replace(
+            r#"<CoSimulation modelIdentifier="Broken3" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" hasEventMode="true"/>"#,
+            r#"<ScheduledExecution modelIdentifier="Broken3"/>"#,
+        );
+    assert!(se.contains("ScheduledExecution") && !se.contains("CoSimulation"));
+    let fmu = build_fmu(dir.path(), "broken3.c", &se, "Broken3", "x86_64-linux");
+    let r = check(&fmu, &isolated(10));
+    assert_eq!(r.deviations(), 0, "{}", r.text());
+    assert!(
+        r.findings.iter().any(|f| f.class == NotChecked),
+        "{}",
+        r.text()
+    );
 }

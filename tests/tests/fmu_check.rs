@@ -16,6 +16,7 @@ fn clean(id: &str) {
     for name in [
         "description rules",
         "life-cycle",
+        "debug logging off",
         "wrong GUID refused",
         "bad arguments",
         "reset and rerun",
@@ -60,9 +61,11 @@ fn clean3(id: &str) {
     for name in [
         "FMI 3.0 description",
         "FMI 3.0 wrong token refused",
-        "FMI 3.0 run CoSimulation { event_mode: false }",
-        "FMI 3.0 run CoSimulation { event_mode: true }",
-        "FMI 3.0 run ModelExchange",
+        "FMI 3.0 run Co-Simulation",
+        "FMI 3.0 run Co-Simulation with event mode",
+        "FMI 3.0 run Model Exchange",
+        "FMI 3.0 debug logging off, Co-Simulation",
+        "FMI 3.0 debug logging off, Model Exchange",
         "FMI 3.0 random call sequences",
     ] {
         assert!(

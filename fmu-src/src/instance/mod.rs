@@ -215,12 +215,17 @@ impl<M: FmuModel> Instance<M> {
             .unwrap_or(false)
     }
 
-    /// Logs `msg`. Warnings and worse always reach the host; the rest only with
-    /// debug logging on and the category enabled.
+    /// Logs `msg`. With debug logging on and the category enabled, everything reaches the
+    /// host. With it off, FMI 2.0's warnings and worse still do (FMI 2.0.4 §2.1.3: the
+    /// FMU calls the logger, the host decides what to show), but FMI 3.0's errors only
+    /// (FMI 3.0 §2.3.1: with loggingOn = fmi3False logMessage must not be called, except,
+    /// in 3.0.2's words, for fmi3Error and fmi3Fatal).
     pub fn log(&mut self, status: Status, category: &str, msg: &str) {
-        if status >= Status::Warning && status != Status::Pending
-            || (self.logging_on && self.category_on(category))
-        {
+        let always = match self.standard {
+            Standard::Fmi3 => status == Status::Error || status == Status::Fatal,
+            _ => status >= Status::Warning && status != Status::Pending,
+        };
+        if always || (self.logging_on && self.category_on(category)) {
             (self.sink)(status, category, msg);
         }
     }
