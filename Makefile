@@ -105,8 +105,13 @@ lint:
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
+# The unit, integration and doc tests. The examples are not all built here: clippy
+# --all-targets has compiled them in lint; the one a test loads (probe_fmu) is built first,
+# and two more are built and run after the tests
 rust-test: fmu
-	$(CARGO) test --workspace --release --no-fail-fast
+	$(CARGO) build --release -q -p fmu-src --example probe_fmu
+	$(CARGO) test --workspace --release --no-fail-fast --lib --bins --tests
+	$(CARGO) test --workspace --release --no-fail-fast --doc
 	$(CARGO) run --release -q -p integration-tests --example long_run
 	$(CARGO) run --release -q -p manipulator --example paper_statics target/paper
 

@@ -28,7 +28,7 @@ fn null_instance(said: Vec<Line>) -> String {
     let said: Vec<String> = said.into_iter().map(|l| l.3).collect();
     format!(
         "fmi2Instantiate returned NULL for a valid call (FMI 2.0.4 §2.1.5); the FMU said {}",
-        crate::fuzz3::said_text(&said)
+        crate::report::said_text(&said)
     )
 }
 

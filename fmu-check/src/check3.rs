@@ -81,7 +81,7 @@ fn start3_logging(f: &Fmu3, kind: Kind3, logging_on: bool) -> Result<Inst3<'_>, 
         format!(
             "{}: instantiation returned NULL, though the description has this interface (FMI 3.0 §2.3.1); the FMU said {}",
             kind.name(),
-            crate::fuzz3::said_text(&said)
+            crate::report::said_text(&said)
         )
     })?;
     let start = f.u.md.start.unwrap_or(0.0);

@@ -24,47 +24,9 @@ pub fn is_fmi3(path: &Path) -> bool {
     read().is_some_and(|xml| crate::host3::Description3::is_fmi3(&xml))
 }
 
-/// Which random sequences to run.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fuzzer {
-    /// FMI 2.0 Co-Simulation ([`crate::fuzz`]).
-    Cs,
-    /// FMI 2.0 Model Exchange ([`crate::fuzz_me`]).
-    Me,
-    /// FMI 3.0, over the interfaces the FMU has ([`crate::fuzz3`]).
-    Fmi3,
-}
+pub use crate::report::Fuzzer;
 
-impl Fuzzer {
-    pub fn arg(self) -> &'static str {
-        match self {
-            Fuzzer::Cs => "cs",
-            Fuzzer::Me => "me",
-            Fuzzer::Fmi3 => "fmi3",
-        }
-    }
-    pub fn parse(s: &str) -> Option<Fuzzer> {
-        [Fuzzer::Cs, Fuzzer::Me, Fuzzer::Fmi3]
-            .into_iter()
-            .find(|f| f.arg() == s)
-    }
-    fn pass(self, n: u64) -> String {
-        match self {
-            Fuzzer::Cs => format!(
-                "{n} sequences of {CALLS} calls, every status as the FMI 2.0 Co-Simulation life cycle predicts"
-            ),
-            Fuzzer::Me => format!(
-                "{n} sequences of {CALLS} calls, every status as the FMI 2.0 Model Exchange life cycle predicts"
-            ),
-            Fuzzer::Fmi3 => format!(
-                "{n} sequences of {CALLS} calls over the FMU's interfaces, every status as FMI 3.0's life cycle predicts"
-            ),
-        }
-    }
-}
-
-/// Calls per random sequence.
-pub const CALLS: usize = 40;
+pub use crate::report::CALLS;
 
 /// An FMU loaded for one kind of sequences.
 enum Loaded {
@@ -254,12 +216,23 @@ pub(crate) fn fuzz_in_child(
             .collect();
         let last = calls.last().copied().unwrap_or("(no call traced)");
         let before: Vec<&str> = calls.iter().rev().skip(1).take(6).rev().copied().collect();
+        // the trace's lines are "STEP: CALL" (FMI 2.0) or "CALL" (FMI 3.0)
+        let call = |l: &str| match l.split_once(": ") {
+            Some((step, name)) if step.parse::<usize>().is_ok() => format!("call {step}, {name}"),
+            Some((_, name)) => name.to_string(),
+            None => l.to_string(),
+        };
         let m = format!(
-            "the FMU crashed the process ({how}) at {last} (the calls before it: {})",
+            "the FMU crashed the process ({how}) at {} (the calls before it: {})",
+            call(last),
             if before.is_empty() {
                 "none".to_string()
             } else {
-                before.join(", ")
+                before
+                    .iter()
+                    .map(|l| call(l))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             }
         );
         // a crash on a NULL the standard forbids is the FMU's answer to wrong use

@@ -12,7 +12,7 @@
 use crate::fuzz::{call_rng, Failure};
 use crate::host3::*;
 use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
-use crate::report::{robustness, status_name, status_names, unexpected_is_robustness};
+use crate::report::{robustness, said_text, status_name, status_names, unexpected_is_robustness};
 
 /// One configuration of the FMI 3.0 life cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -127,15 +127,6 @@ const CALL_NAMES: [&str; 20] = [
     "fmi3SetDebugLogging",
     "fmi3GetFMUState or fmi3SetFMUState",
 ];
-
-/// What an FMU logged, quoted, or "nothing".
-pub(crate) fn said_text(said: &[String]) -> String {
-    if said.is_empty() {
-        "nothing".into()
-    } else {
-        format!("'{}'", said.join("' / '"))
-    }
-}
 
 /// Runs one sequence of `calls` random calls on a new instance of `kind`.
 pub fn sequence3(f: &Fmu3, kind: Kind3, seed: u64, calls: usize) -> Result<(), Failure> {

@@ -151,7 +151,7 @@ fn run_me(
             0,
             format!(
                 "fmi2Instantiate(fmi2ModelExchange) returned NULL, though the description has <ModelExchange>; the FMU said {}",
-                crate::fuzz3::said_text(&said)
+                crate::report::said_text(&said)
             ),
             vec![],
         )
@@ -474,7 +474,7 @@ fn run_me(
             .iter()
             .map(|l| l.3.clone())
             .collect();
-        let said = crate::fuzz3::said_text(&said);
+        let said = crate::report::said_text(&said);
         let mut next: Vec<MeCfg> = predicted
             .iter()
             .filter(|(s, _)| *s == status)

@@ -283,6 +283,60 @@ pub(crate) fn unexpected_is_robustness(status: Status, expected: &[Status], erro
     (only_errors && status != ERROR && status != FATAL) || (status == ERROR && errored)
 }
 
+/// Which random sequences to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fuzzer {
+    /// FMI 2.0 Co-Simulation ([`crate::fuzz`]).
+    Cs,
+    /// FMI 2.0 Model Exchange ([`crate::fuzz_me`]).
+    Me,
+    /// FMI 3.0, over the interfaces the FMU has ([`crate::fuzz3`]).
+    Fmi3,
+}
+
+impl Fuzzer {
+    pub fn arg(self) -> &'static str {
+        match self {
+            Fuzzer::Cs => "cs",
+            Fuzzer::Me => "me",
+            Fuzzer::Fmi3 => "fmi3",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Fuzzer> {
+        [Fuzzer::Cs, Fuzzer::Me, Fuzzer::Fmi3]
+            .into_iter()
+            .find(|f| f.arg() == s)
+    }
+    pub(crate) fn pass(self, n: u64) -> String {
+        match self {
+            Fuzzer::Cs => format!(
+                "{n} sequences of {} calls, every status as the FMI 2.0 Co-Simulation life cycle predicts",
+                crate::report::CALLS
+            ),
+            Fuzzer::Me => format!(
+                "{n} sequences of {} calls, every status as the FMI 2.0 Model Exchange life cycle predicts",
+                crate::report::CALLS
+            ),
+            Fuzzer::Fmi3 => format!(
+                "{n} sequences of {} calls over the FMU's interfaces, every status as FMI 3.0's life cycle predicts",
+                crate::report::CALLS
+            ),
+        }
+    }
+}
+
+/// Calls per random sequence.
+pub const CALLS: usize = 40;
+
+/// What an FMU logged, quoted, or "nothing".
+pub(crate) fn said_text(said: &[String]) -> String {
+    if said.is_empty() {
+        "nothing".into()
+    } else {
+        format!("'{}'", said.join("' / '"))
+    }
+}
+
 /// What to run.
 #[derive(Debug, Clone)]
 pub struct Options {
@@ -301,7 +355,7 @@ pub struct Options {
     /// was (without: it may also enter its error state, as the standard allows).
     pub strict: bool,
     /// In a child process: which sequences it runs, and where its parent unpacked the FMU.
-    pub fuzzer: Option<crate::child::Fuzzer>,
+    pub fuzzer: Option<Fuzzer>,
     pub unpacked: Option<std::path::PathBuf>,
 }
 

@@ -18,6 +18,14 @@ def fmu_path(name: str) -> str:
     return str(p)
 
 
+@pytest.fixture(scope="session")
+def cargo_target(tmp_path_factory):
+    """One CARGO_TARGET_DIR for the crates the tests create in fresh folders, outside the
+    checkout: a later build reuses what an earlier one compiled (the dependencies, the glue,
+    cargo fmu's helper), as a user's own target directory would."""
+    return tmp_path_factory.mktemp("cargo-target")
+
+
 @pytest.fixture(params=SHIPPED)
 def any_fmu(request):
     return fmu_path(request.param)

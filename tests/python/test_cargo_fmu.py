@@ -24,10 +24,13 @@ FMU_SRC = ["--fmu-src", str(ROOT / "fmu-src")]
 REFS = CYLINDER / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" / "linux64" / "fmu-src"
 
 
-def cargo_fmu(args, cwd, timeout=900):
-    """`cargo fmu …` through cargo's subcommand lookup, cargo-fmu found on PATH."""
+def cargo_fmu(args, cwd, timeout=900, target=None):
+    """`cargo fmu …` through cargo's subcommand lookup, cargo-fmu found on PATH; `target`, if
+    given, is the CARGO_TARGET_DIR (else the crate's own target folder)."""
     env = dict(os.environ, PATH=f"{ROOT / 'target' / 'release'}{os.pathsep}{os.environ['PATH']}")
     env.pop("CARGO_TARGET_DIR", None)
+    if target is not None:
+        env["CARGO_TARGET_DIR"] = str(target)
     return subprocess.run(["cargo", "fmu", *args], cwd=cwd, env=env, capture_output=True, text=True,
                           timeout=timeout)
 
@@ -93,20 +96,20 @@ def test_fmpy_simulates_the_cylinder_as_its_reference_and_its_physics_say(cylind
     assert -2e-3 < res["x"][-1] < 0.0
 
 
-def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path):
+def test_cargo_fmu_new_builds_and_checks_in_a_fresh_folder(tmp_path, cargo_target):
     out = cargo_fmu(["new", "demo", *FMU_SRC], cwd=tmp_path)
     assert out.returncode == 0, out.stderr
     demo = tmp_path / "demo"
-    out = cargo_fmu(["build"], cwd=demo)
+    out = cargo_fmu(["build"], cwd=demo, target=cargo_target)
     assert out.returncode == 0, out.stdout + out.stderr
-    fmu = demo / "target" / "fmu" / "demo.fmu"
+    fmu = cargo_target / "fmu" / "demo.fmu"
     assert fmu.exists(), out.stdout
-    out = cargo_fmu(["check", "target/fmu/demo.fmu", "--sequences", "200"], cwd=demo)
+    out = cargo_fmu(["check", str(fmu), "--sequences", "200"], cwd=demo)
     assert out.returncode == 0, out.stdout + out.stderr
     assert validate_fmu(str(fmu)) == []
     # the template's lag: y follows K·u with time constant T after the step of u at 1 s
     r = simulate_fmu(str(fmu), stop_time=5.0, output_interval=0.01,
-                     input=read_csv(str(next((demo / "target" / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" /
+                     input=read_csv(str(next((cargo_target / "fmu" / "cross-check" / "fmus" / "2.0" / "cs" /
                                          "linux64" / "fmu-src").glob("*/demo/demo_in.csv")))))
     t, y = r["time"], r["y"]
     k = np.searchsorted(t, 3.0 - 1e-9)
@@ -206,7 +209,7 @@ def test_other_platforms_binaries_join_the_fmu_with_bin(tmp_path):
     assert not (tmp_path / "bad" / "HydraulicCylinder.fmu").exists()
 
 
-def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
+def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path, cargo_target):
     # the template's lag, started away from its target so that its output moves, still
     # declared Model Exchange but with its state attributes taken away: fmpy would
     # "simulate" it frozen at its start value
@@ -221,22 +224,22 @@ def test_a_model_exchange_fmu_that_would_be_frozen_is_not_packaged(tmp_path):
         assert old in src, old
         src = src.replace(old, new)
     lib.write_text(src)
-    out = cargo_fmu(["build"], cwd=tmp_path / "frozen")
+    out = cargo_fmu(["build"], cwd=tmp_path / "frozen", target=cargo_target)
     assert out.returncode != 0, out.stdout
     said = out.stdout + out.stderr
     assert "the trial run before packaging failed" in said and "frozen" in said, said
     # the failure in one line, the internal command only with --verbose
     assert "packaging the FMU failed" in said and "CARGO_TARGET_DIR" not in said, said
-    out = cargo_fmu(["build", "--verbose"], cwd=tmp_path / "frozen")
+    out = cargo_fmu(["build", "--verbose"], cwd=tmp_path / "frozen", target=cargo_target)
     assert out.returncode != 0 and "CARGO_TARGET_DIR" in out.stderr, out.stderr
-    assert not (tmp_path / "frozen" / "target" / "fmu" / "frozen.fmu").exists()
+    assert not (cargo_target / "fmu" / "frozen.fmu").exists()
     # a table that cannot be built (a name used twice): the panic in one line, where it was
     src = src.replace("VariableTable::new(Frozen::variables(&Block::new(\"\", 0, |m| m, |m| m)))",
                       "VariableTable::new({ let mut v = Frozen::variables(&Block::new(\"\", 0, |m| m, |m| m)); "
                       "v.push(fmu_src::Variable::real(9, \"y\", |m: &Frozen| m.y).output()); v })")
     assert "v.push(" in src
     lib.write_text(src)
-    out = cargo_fmu(["build"], cwd=tmp_path / "frozen")
+    out = cargo_fmu(["build"], cwd=tmp_path / "frozen", target=cargo_target)
     assert out.returncode != 0, out.stdout
     assert ("frozen: the model panicked while it was described or packaged: a consistent table: "
             "\"variable name 'y' is used twice\" (at ") in out.stderr, out.stderr

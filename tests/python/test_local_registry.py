@@ -105,9 +105,11 @@ def toml_inline(spec):
     return "{ " + ", ".join(f"{k} = {val(v)}" for k, v in spec.items()) + " }"
 
 
-def test_a_user_without_the_checkout_installs_cargo_fmu_and_exports_a_model(registry):
+def test_a_user_without_the_checkout_installs_cargo_fmu_and_exports_a_model(registry, cargo_target):
     env = dict(os.environ)
-    env.pop("CARGO_TARGET_DIR", None)
+    # the target folder the other fresh-folder builds filled (outside the checkout): what they
+    # compiled from crates.io is reused; the packaged crates are the registry's, built anew
+    env["CARGO_TARGET_DIR"] = str(cargo_target)
     env.pop("CARGO_FMU_TARGET_CARGO", None)
     env["CARGO_HOME"] = str(registry / "home")
     root = registry / "root"
@@ -122,12 +124,12 @@ def test_a_user_without_the_checkout_installs_cargo_fmu_and_exports_a_model(regi
     manifest = (work / "room" / "Cargo.toml").read_text()
     assert f'fmu-src = "{workspace_version()}"' in manifest, manifest
     out = run(["cargo", "fmu", "build"], cwd=work / "room", env=env)
-    helper = (work / "room" / "target" / "cargo-fmu" / "room" / "Cargo.toml").read_text()
+    helper = (cargo_target / "cargo-fmu" / "room" / "Cargo.toml").read_text()
     assert f'fmu-package = "={workspace_version()}"' in helper, helper
     for f in (manifest, helper, (work / "room" / "Cargo.lock").read_text()):
         assert str(ROOT) not in f
-    fmu2 = work / "room" / "target" / "fmu" / "room.fmu"
-    fmu3 = work / "room" / "target" / "fmu" / "fmi3" / "room.fmu"
+    fmu2 = cargo_target / "fmu" / "room.fmu"
+    fmu3 = cargo_target / "fmu" / "fmi3" / "room.fmu"
     assert fmu2.exists() and fmu3.exists(), out.stdout
     assert validate_fmu(str(fmu2)) == []
     run(["cargo", "fmu", "check", str(fmu3), "--sequences", "100"], cwd=work / "room", env=env)
