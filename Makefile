@@ -159,7 +159,10 @@ py-test: fmu venv doc-tools
 	$(PY) -m pytest tests/python -q
 
 ## test: everything CI runs
-test: lint rust-test py-test
+# -k: a stage that fails does not hide the others' results (lint, the Rust tests, the fmpy
+# tests each run to their end; make test fails if any did)
+test:
+	$(MAKE) --no-print-directory -k lint rust-test py-test
 
 clean:
 	rm -rf target/fmu target/fmu-test $(VENV)

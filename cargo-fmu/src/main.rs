@@ -62,7 +62,7 @@ build, inspect or list names the internal command a failure ran)";
 fn main() -> ExitCode {
     let mut args: Vec<String> = std::env::args().skip(1).collect();
     // `cargo fmu …` runs `cargo-fmu fmu …`; fmu-check's isolated fuzzing re-runs this program
-    // as `cargo-fmu --fuzz-child FMU …`
+    // as `cargo-fmu --fuzz-child KIND FMU …`
     if args.first().map(String::as_str) == Some("fmu") {
         args.remove(0);
     }
