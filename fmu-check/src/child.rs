@@ -164,15 +164,14 @@ pub(crate) fn fuzz_in_child(
         if trace {
             c.env("FMU_CHECK_TRACE", "1");
         }
-        c.output()
-            .map_err(|e| format!("cannot run {}: {e}", exe.display()))
+        watched(c).map_err(|e| format!("cannot run {}: {e}", exe.display()))
     };
     let mut failures = Failures::default();
     let (mut next, end) = (o.seed, o.seed + o.sequences);
     let mut ran = 0u64;
     while next < end {
         let out = child(next, end - next, false)?;
-        let stdout = String::from_utf8_lossy(&out.stdout);
+        let stdout = out.stdout.clone();
         let mut last_seq = None;
         let mut done = false;
         for line in stdout.lines() {
@@ -195,21 +194,33 @@ pub(crate) fn fuzz_in_child(
         if done {
             break;
         }
-        // no DONE: the FMU took the child down in sequence `last_seq`
-        let how = match out.status.code() {
-            Some(c) => format!("exit code {c}"),
-            None => {
-                use std::os::unix::process::ExitStatusExt;
-                format!("signal {}", out.status.signal().unwrap_or(0))
+        // no DONE: the FMU took the child down in sequence `last_seq`, or it hung there
+        let how = if out.hung {
+            format!(
+                "no progress for {} s: the checker stopped it",
+                hang_limit().as_secs()
+            )
+        } else {
+            match out.status.code() {
+                Some(c) => format!("exit code {c}"),
+                None => {
+                    use std::os::unix::process::ExitStatusExt;
+                    format!("signal {}", out.status.signal().unwrap_or(0))
+                }
             }
+        };
+        let what = if out.hung {
+            "hung in"
+        } else {
+            "crashed the process"
         };
         let Some(seed) = last_seq else {
             return Err(format!(
-                "the FMU crashed the checking process ({how}) before a sequence ran"
+                "the FMU {what} the checking process ({how}) before a sequence ran"
             ));
         };
         let traced = child(seed, 1, true)?;
-        let stderr = String::from_utf8_lossy(&traced.stderr);
+        let stderr = traced.stderr.clone();
         let calls: Vec<&str> = stderr
             .lines()
             .filter_map(|l| l.strip_prefix("CALL "))
@@ -223,7 +234,7 @@ pub(crate) fn fuzz_in_child(
             None => l.to_string(),
         };
         let m = format!(
-            "the FMU crashed the process ({how}) at {} (the calls before it: {})",
+            "the FMU {what} ({how}) at {} (the calls before it: {})",
             call(last),
             if before.is_empty() {
                 "none".to_string()
@@ -242,11 +253,97 @@ pub(crate) fn fuzz_in_child(
             ""
         };
         let name = last.split_once(": ").map_or(last, |(_, n)| n);
-        let key = failure_key(&format!("{mark}crash at {name}"));
+        let key = failure_key(&format!("{mark}{what} at {name}"));
         failures.add(seed, &key, || format!("{mark}seed {seed}: {m}"));
         next = seed + 1;
     }
     failures.outcome(ran, o.sequences, fuzzer.pass(o.sequences))
+}
+
+/// A child's run: what it printed, how it ended, and whether the checker stopped it.
+struct Watched {
+    stdout: String,
+    stderr: String,
+    status: std::process::ExitStatus,
+    hung: bool,
+}
+
+/// How long a child may print nothing before it counts as hung (`FMU_CHECK_HANG_SECONDS`,
+/// default 120 s: a sequence of this project's robot takes milliseconds).
+fn hang_limit() -> std::time::Duration {
+    let s = std::env::var("FMU_CHECK_HANG_SECONDS")
+        .ok()
+        .and_then(|v| v.parse::<u64>().ok())
+        .unwrap_or(120);
+    std::time::Duration::from_secs(s.max(1))
+}
+
+/// Runs `c` to its end, or kills it when it prints nothing on stdout or stderr for
+/// [`hang_limit`] (an FMU caught in a loop must not hang the checker).
+fn watched(mut c: std::process::Command) -> std::io::Result<Watched> {
+    use std::io::BufRead;
+    use std::process::Stdio;
+    use std::sync::mpsc;
+    let mut proc = c.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn()?;
+    let (tx, rx) = mpsc::channel::<(bool, String)>();
+    let readers: Vec<_> = [
+        proc.stdout
+            .take()
+            .map(|r| Box::new(r) as Box<dyn std::io::Read + Send>),
+        proc.stderr
+            .take()
+            .map(|r| Box::new(r) as Box<dyn std::io::Read + Send>),
+    ]
+    .into_iter()
+    .enumerate()
+    .filter_map(|(k, r)| r.map(|r| (k == 0, r)))
+    .map(|(is_out, r)| {
+        let tx = tx.clone();
+        std::thread::spawn(move || {
+            for line in std::io::BufReader::new(r).lines().map_while(Result::ok) {
+                if tx.send((is_out, line)).is_err() {
+                    break;
+                }
+            }
+        })
+    })
+    .collect();
+    drop(tx);
+    let (mut stdout, mut stderr, mut hung) = (String::new(), String::new(), false);
+    loop {
+        match rx.recv_timeout(hang_limit()) {
+            Ok((true, l)) => {
+                stdout.push_str(&l);
+                stdout.push('\n');
+            }
+            Ok((false, l)) => {
+                stderr.push_str(&l);
+                stderr.push('\n');
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                hung = true;
+                let _ = proc.kill();
+                break;
+            }
+            Err(mpsc::RecvTimeoutError::Disconnected) => break,
+        }
+    }
+    let status = proc.wait()?;
+    for r in readers {
+        let _ = r.join();
+    }
+    // what the readers had left after the kill
+    while let Ok((is_out, l)) = rx.try_recv() {
+        let s = if is_out { &mut stdout } else { &mut stderr };
+        s.push_str(&l);
+        s.push('\n');
+    }
+    Ok(Watched {
+        stdout,
+        stderr,
+        status,
+        hung,
+    })
 }
 
 /// The sequences of `fuzzer` in this process (a crash of the FMU ends it).

@@ -258,6 +258,35 @@ fn a_crashing_fmu_is_a_finding_and_every_sequence_runs() {
     assert!(leftovers.is_empty(), "left behind: {leftovers:?}");
 }
 
+/// An FMU that never returns from a call: the child running the sequence is stopped after
+/// the limit without progress, the call is named, and the sequences after it still run.
+#[test]
+fn a_hanging_fmu_is_a_finding_and_the_checker_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = build(dir.path());
+    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    // SAFETY: as above (the checker reads the limit before it starts a child).
+    unsafe {
+        std::env::set_var("BROKEN_BUG", "hang");
+        std::env::set_var("FMU_CHECK_HANG_SECONDS", "1");
+    }
+    let r = check(&fmu, &isolated(6));
+    unsafe { std::env::remove_var("FMU_CHECK_HANG_SECONDS") };
+    let f = r
+        .findings
+        .iter()
+        .find(|f| f.check == "random call sequences")
+        .unwrap();
+    assert_eq!(f.class, fmu_check::check::Class::Deviation, "{}", r.text());
+    assert!(
+        f.detail.contains("hung in (no progress for 1 s")
+            && f.detail.contains("fmi2SetupExperiment")
+            && f.detail.contains(" of 6 sequences failed"),
+        "{}",
+        f.detail
+    );
+}
+
 /// The FMI 3.0 fixture: legal readings pass clean, each bug is found in its class.
 #[test]
 fn fmi3_fixture_legal_readings_pass_and_bugs_are_found() {
