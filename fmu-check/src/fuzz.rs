@@ -594,11 +594,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
             .iter()
             .map(|l| l.3.clone())
             .collect();
-        let said = if said.is_empty() {
-            "nothing".to_string()
-        } else {
-            format!("'{}'", said.join("' / '"))
-        };
+        let said = crate::report::said_text(&said);
         let fail = |message: String, trace: Vec<String>| Failure {
             step,
             message,

@@ -621,29 +621,23 @@ fn run3(
                 next.push(e);
             }
         }
-        let states = |cs: &[Cfg3]| {
-            let mut names: Vec<&str> = Vec::new();
-            for c in cs {
-                if !names.contains(&c.ls.name()) {
-                    names.push(c.ls.name());
-                }
-            }
-            names.join(" or ")
-        };
-        // the FMU refuses the call as out of sequence after the reference ruled out, on an
-        // earlier call it accepted, that the FMU had gone to Terminated after an error: it
-        // had, and that earlier call was accepted in Terminated
-        let out_of_sequence = {
+        let states = |cs: &[Cfg3]| crate::report::either(cs.iter().map(|c| c.ls.name()));
+        // a refusal as out of sequence, after the reference ruled out (on an earlier call
+        // the FMU accepted, `narrowed`) that an error had put the FMU in Terminated: it had,
+        // and that earlier call was accepted in Terminated
+        let out_of_sequence = status == ERROR && {
             let m = inst.log.since(logged).join(" / ");
             m.contains("Illegal call sequence") || m.contains("not supported in")
         };
-        if status == ERROR && out_of_sequence && next.iter().all(|c| c.ls != Ls3::Error) {
+        let taken_in_terminated = |n: &str| {
+            format!(
+                "{}: {n} returned fmi3OK, but the FMU was in Terminated after an earlier fmi3Error (its later answer to {what}: {said}) (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)",
+                kind.name()
+            )
+        };
+        if out_of_sequence && next.iter().all(|c| c.ls != Ls3::Error) {
             if let Some(n) = &narrowed {
-                let m = format!(
-                    "{}: {n} returned fmi3OK, but the FMU was in Terminated after an earlier fmi3Error (its later answer to {what}: {said}) (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)",
-                    kind.name()
-                );
-                return Err((step, m, trace));
+                return Err((step, taken_in_terminated(n), trace));
             }
         }
         if next.is_empty() {
@@ -702,19 +696,21 @@ fn run3(
         // a call FMI 3.0 allows in every state the instance may be in must not be refused
         // as out of sequence (the model may still refuse it for its own reasons)
         if status == ERROR {
-            let f3 = called;
-            let m = inst.log.since(logged).join(" / ");
-            let sequence = m.contains("Illegal call sequence") || m.contains("not supported in");
             // (judged in the states before the call: the reference's error state after it
             // allows less)
-            if sequence && before.iter().all(|c| allowed3(f3, c.ls, me, event_mode)) {
+            if out_of_sequence
+                && before
+                    .iter()
+                    .all(|c| allowed3(called, c.ls, me, event_mode))
+            {
                 let m = match &narrowed {
                     // the FMU is in Terminated after all: the call that said otherwise was
                     // taken in a state that does not allow it
-                    Some(n) => format!(
-                        "{n} returned fmi3OK, but the FMU was in Terminated after an earlier fmi3Error (its later answer to {what}: {said}) (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)"
+                    Some(n) => taken_in_terminated(n),
+                    None => format!(
+                        "{what} refused as out of sequence in {}, which allows it: {said}",
+                        states(&before)
                     ),
-                    None => format!("{what} refused as out of sequence in {}, which allows it: {said}", states(&before)),
                 };
                 let robust = errored && f.keeps_state_after_error;
                 return Err((step, if robust { robustness(m) } else { m }, trace));

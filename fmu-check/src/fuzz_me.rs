@@ -494,16 +494,10 @@ fn run_me(
         }
         if next.is_empty() {
             let expected: Vec<Status> = predicted.iter().map(|(s, _)| *s).collect();
-            let mut names: Vec<&str> = Vec::new();
-            for c in &cfgs {
-                if !names.contains(&c.ls.name()) {
-                    names.push(c.ls.name());
-                }
-            }
             let m = format!(
                 "{what} returned {} in state {}, where the reference allows {}; the FMU said {said}",
                 status_name(status, false),
-                names.join(" or "),
+                crate::report::either(cfgs.iter().map(|c| c.ls.name())),
                 status_names(&expected, false)
             );
             let robust =

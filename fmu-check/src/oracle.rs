@@ -396,13 +396,10 @@ impl Ls {
 
 /// The states the configurations `cfgs` may be in, by name ("instantiated or error").
 pub fn states(cfgs: &[Cfg]) -> String {
-    let mut names: Vec<&str> = Vec::new();
-    for c in cfgs {
-        if !names.contains(&c.ls.name()) {
-            names.push(c.ls.name());
-        }
-    }
-    format!("state {}", names.join(" or "))
+    format!(
+        "state {}",
+        crate::report::either(cfgs.iter().map(|c| c.ls.name()))
+    )
 }
 
 impl Call {

@@ -328,6 +328,17 @@ impl Fuzzer {
 /// Calls per random sequence.
 pub const CALLS: usize = 40;
 
+/// Names, each once in its first place, joined by "or" (the states a reference allows).
+pub(crate) fn either<'a>(names: impl IntoIterator<Item = &'a str>) -> String {
+    let mut seen: Vec<&str> = Vec::new();
+    for n in names {
+        if !seen.contains(&n) {
+            seen.push(n);
+        }
+    }
+    seen.join(" or ")
+}
+
 /// What an FMU logged, quoted, or "nothing".
 pub(crate) fn said_text(said: &[String]) -> String {
     if said.is_empty() {
