@@ -89,7 +89,7 @@ demo-fmu:
 studies-quick: fmu-host venv
 	$(VENV)/bin/leachate-studies table7 --workers 2 --no-progress
 
-## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8 in both presets, the error budget, clog coupling + SSP)
+## studies: every study at full size (Table 7, Monte Carlo 1000, calibration/temperature, Table 8 in both presets, the error budget, the identification in both presets, clog coupling + SSP)
 studies: fmu-host venv
 	$(VENV)/bin/leachate-studies table7 --workers 2
 	$(VENV)/bin/leachate-studies montecarlo --workers 2 --samples 1000
@@ -99,6 +99,8 @@ studies: fmu-host venv
 	$(VENV)/bin/leachate-studies table8 --workers 2
 	$(VENV)/bin/leachate-studies table8 --workers 2 --preset realistic
 	$(VENV)/bin/leachate-studies error-budget --workers 2
+	$(VENV)/bin/leachate-studies identify --workers 2 --seeds 20
+	$(VENV)/bin/leachate-studies identify --workers 2 --preset realistic --out target/studies/realistic
 	$(VENV)/bin/leachate-studies clog --ssp
 
 lint:

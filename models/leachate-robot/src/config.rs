@@ -85,6 +85,28 @@ pub struct Config {
     /// Compensator's belief of the reducers' backlash relative to the truth (0: it ignores the backlash, as the paper's does; 1: it adds half the play in the direction of each joint's gravity torque)
     #[fmu(vr = 60, name = "comp.lash_scale", tunable, min = 0.0, max = 2.0)]
     pub comp_lash_scale: f64,
+    /// Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it
+    #[fmu(
+        vr = 1190,
+        stride = 100,
+        name = "comp.stiffness[{}]",
+        unit = "N.m/rad",
+        tunable,
+        min = 0.0
+    )]
+    pub comp_stiffness: [f64; 5],
+    /// Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)
+    #[fmu(
+        vr = 1191,
+        stride = 100,
+        name = "comp.lash[{}]",
+        unit = "rad",
+        display = "deg",
+        tunable,
+        min = -1.0,
+        max = 0.1
+    )]
+    pub comp_lash: [f64; 5],
     #[fmu(group, vr = 0, prefix = "traj.")]
     pub line: PaperLine,
     /// Values of the effect parameters left negative: 0 paper (no motor or joint friction beyond the reducers' efficiency, no backlash, no underlap, ideal encoder, exact deadband belief), 1 realistic (every effect at its documented value)
@@ -345,6 +367,8 @@ impl Default for Config {
             comp_mass_scale: 1.0,
             comp_length_scale: 1.0,
             comp_lash_scale: 0.0,
+            comp_stiffness: [0.0; 5],
+            comp_lash: [-1.0; 5],
             max_step: 0.0,
             tolerance: 0.0,
             atol_angle: DEFAULT_ATOL_ANGLE,

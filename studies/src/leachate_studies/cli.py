@@ -8,6 +8,7 @@ STUDIES = {
     "calibration": ("calibration", "teach-in residuals and structure temperature"),
     "table8": ("table8", "Table 8: velocity ripple, tool-force step and pulse (--preset realistic: with every effect)"),
     "error-budget": ("error_budget", "the paper line's max |e| with each realistic effect alone and all together"),
+    "identify": ("identification", "in-situ identification of the joint stiffnesses (and backlash), then compensation with them"),
     "clog": ("clog_coupling", "robot + ClogContact co-simulation, and the same system as an SSP"),
 }
 

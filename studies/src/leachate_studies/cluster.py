@@ -240,15 +240,30 @@ def _batches(cases, size):
     return [cases[i:i + size] for i in range(0, len(cases), size)]
 
 
+def connect(workers: int = 2, scheduler: str | None = None):
+    """A Dask client and the LocalCluster it runs on (None for an existing ``scheduler``):
+    ``workers`` single-threaded processes on this machine, loopback only."""
+    from dask.distributed import Client, LocalCluster
+    if scheduler is None:
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, host="127.0.0.1")
+        return Client(cluster), cluster
+    if os.path.exists(str(scheduler)):
+        return Client(scheduler_file=str(scheduler)), None
+    return Client(scheduler), None
+
+
 def run_cases(cases: list[dict], workers: int = 2, scheduler: str | None = None, progress: bool = True,
-              fmu=None, results=None, resume: bool = False, batch_size: int | None = None) -> Results:
+              fmu=None, results=None, resume: bool = False, batch_size: int | None = None,
+              client=None) -> Results:
     """Runs every case and returns the results in the order of ``cases``.
 
     ``scheduler=None`` starts a LocalCluster of ``workers`` single-threaded processes on this
     machine (loopback only); ``workers=0`` runs in this process; a ``tcp://host:port`` address
     (or a scheduler file's path) uses an existing cluster, whose workers need fmpy and dask
     only. ``results`` is a JSON-lines file written as batches arrive; ``resume=True`` keeps
-    the cases already in it and computes the rest.
+    the cases already in it and computes the rest. ``client``: a Dask client to use (and leave
+    open) instead of connecting one, for a study that runs many rounds of cases.
     """
     ids = [c["id"] for c in cases]
     if len(set(ids)) != len(ids):
@@ -284,21 +299,15 @@ def run_cases(cases: list[dict], workers: int = 2, scheduler: str | None = None,
 
     t0 = _time.perf_counter()
     nworkers, startup = 1, 0.0
-    if pending and scheduler is None and workers == 0:
+    if pending and client is None and scheduler is None and workers == 0:
         for batch in _batches(pending, batch_size or 10):
             take(batch, run_batch(pkg.key, pkg.data, pkg.name, batch))
     elif pending:
-        from dask.distributed import Client, LocalCluster, as_completed
+        from dask.distributed import as_completed
         import cloudpickle
-        cluster = None
-        if scheduler is None:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, host="127.0.0.1")
-            client = Client(cluster)
-        elif os.path.exists(str(scheduler)):
-            client = Client(scheduler_file=str(scheduler))
-        else:
-            client = Client(scheduler)
+        cluster, own = None, client is None
+        if own:
+            client, cluster = connect(workers, scheduler)
         try:
             startup = _time.perf_counter() - t0
             t0 = _time.perf_counter()
@@ -321,7 +330,8 @@ def run_cases(cases: list[dict], workers: int = 2, scheduler: str | None = None,
                 take(batch, records)
                 f.release()
         finally:
-            client.close()
+            if own:
+                client.close()
             if cluster is not None:
                 cluster.close()
     wall = _time.perf_counter() - t0
