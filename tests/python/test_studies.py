@@ -236,3 +236,35 @@ def test_the_error_budget_switches_every_effect_parameter_and_its_rows_are_the_p
     plain, comp = np.array(res["backlash/2"]), np.array(res["backlash told"])
     assert comp[0] < 0.2 * plain[0] and comp[2] < 0.2 * plain[2], (plain, comp)
     assert comp[1] > 0.5 * plain[1], (plain, comp)
+
+
+def test_an_fmu_that_logs_after_a_runner_is_gone_does_not_crash_the_process(tmp_path, robot_fmu, clog_fmu):
+    """fmpy's logger proxy keeps one logger per process, the last registered: a Runner's own
+    callback, freed with the Runner, made the next FMU that logged a segmentation fault (the
+    clog test of test_interpolation.py after test_identification.py). In a child process, since
+    that failure kills it."""
+    import subprocess
+    import sys
+    script = tmp_path / "after_runner.py"
+    script.write_text(f"""
+import gc
+from leachate_studies.runner import Runner
+r = Runner({str(robot_fmu)!r}); r.run({{"stop": 0.02, "step": 0.01}}); r.close(); del r; gc.collect()
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+md = read_model_description({str(clog_fmu)!r})
+f = FMU2Slave(guid=md.guid, unzipDirectory=extract({str(clog_fmu)!r}),
+              modelIdentifier=md.coSimulation.modelIdentifier, instanceName="clog")
+f.instantiate(loggingOn=True)
+f.setDebugLogging(True, [])
+f.setupExperiment(startTime=0.0)
+f.enterInitializationMode()
+f.exitInitializationMode()
+try:
+    f.setRealInputDerivatives([999999], [1], [1.0])
+except Exception:
+    print("refused, process alive")
+""")
+    p = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, (p.returncode, p.stderr[-2000:])
+    assert "unknown value reference 999999" in p.stdout and "refused, process alive" in p.stdout, p.stdout

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{5445163b-3c09-5198-a724-f01328031eec}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{6e5c56df-f3d3-f76e-6586-50a29c5e5556}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="LeachateRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -167,6 +167,36 @@
     </ScalarVariable>
     <ScalarVariable name="comp.lash_scale" valueReference="60" description="Compensator's belief of the reducers' backlash relative to the truth (0: it ignores the backlash, as the paper's does; 1: it adds half the play in the direction of each joint's gravity torque)" causality="parameter" variability="tunable">
       <Real min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness[1]" valueReference="1190" description="Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness[2]" valueReference="1290" description="Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness[3]" valueReference="1390" description="Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness[4]" valueReference="1490" description="Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.stiffness[5]" valueReference="1590" description="Compensator's belief of the joint's stiffness at 20 °C, in place of the truth's × comp.stiffness_scale (0: that product); what an identification of the real arm gives it" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash[1]" valueReference="1191" description="Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash[2]" valueReference="1291" description="Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash[3]" valueReference="1391" description="Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash[4]" valueReference="1491" description="Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comp.lash[5]" valueReference="1591" description="Compensator's belief of the play of the joint's reducer, in place of comp.lash_scale × the truth's (negative: that product)" causality="parameter" variability="tunable">
+      <Real unit="rad" displayUnit="deg" min="-1" max="0.1" start="-1"/>
     </ScalarVariable>
     <ScalarVariable name="traj.ripple_amplitude" valueReference="8" description="Scenario A: velocity ripple amplitude A added to the ripple joint, ω + A·sin(2πft)" causality="parameter" variability="tunable">
       <Real unit="rad/s" displayUnit="deg/s" min="0" max="1" start="0"/>
@@ -1258,473 +1288,463 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="371"/>
+      <Real unit="rad/s" derivative="381"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="373"/>
+      <Real unit="rad/s" derivative="383"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="375"/>
+      <Real unit="rad/s" derivative="385"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="377"/>
+      <Real unit="rad/s" derivative="387"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="379"/>
+      <Real unit="rad/s" derivative="389"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="381"/>
+      <Real unit="rad/s2" derivative="391"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="383"/>
+      <Real unit="rad/s2" derivative="393"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="385"/>
+      <Real unit="rad/s2" derivative="395"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="387"/>
+      <Real unit="rad/s2" derivative="397"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="389"/>
+      <Real unit="rad/s2" derivative="399"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="391"/>
+      <Real unit="1/s" derivative="401"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="393"/>
+      <Real unit="Pa/s" derivative="403"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="395"/>
+      <Real unit="Pa/s" derivative="405"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="397"/>
+      <Real unit="rad/s2" derivative="407"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="399"/>
+      <Real unit="rad/s" derivative="409"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="401"/>
+      <Real derivative="411"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="403"/>
+      <Real unit="1/s" derivative="413"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="405"/>
+      <Real unit="Pa/s" derivative="415"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="407"/>
+      <Real unit="Pa/s" derivative="417"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="409"/>
+      <Real unit="rad/s2" derivative="419"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="411"/>
+      <Real unit="rad/s" derivative="421"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="413"/>
+      <Real derivative="423"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="415"/>
+      <Real unit="1/s" derivative="425"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="417"/>
+      <Real unit="Pa/s" derivative="427"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="419"/>
+      <Real unit="Pa/s" derivative="429"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="421"/>
+      <Real unit="rad/s2" derivative="431"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="423"/>
+      <Real unit="rad/s" derivative="433"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="425"/>
+      <Real derivative="435"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="427"/>
+      <Real unit="1/s" derivative="437"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="429"/>
+      <Real unit="Pa/s" derivative="439"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="431"/>
+      <Real unit="Pa/s" derivative="441"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="433"/>
+      <Real unit="rad/s2" derivative="443"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="435"/>
+      <Real unit="rad/s" derivative="445"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="437"/>
+      <Real derivative="447"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="439"/>
+      <Real unit="1/s" derivative="449"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="441"/>
+      <Real unit="Pa/s" derivative="451"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="443"/>
+      <Real unit="Pa/s" derivative="453"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="445"/>
+      <Real unit="rad/s2" derivative="455"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="447"/>
+      <Real unit="rad/s" derivative="457"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="449"/>
+      <Real derivative="459"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="451"/>
+      <Real unit="W" derivative="461"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="453"/>
+      <Real unit="W" derivative="463"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="455"/>
+      <Real unit="W" derivative="465"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="457"/>
+      <Real unit="W" derivative="467"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="459"/>
+      <Real unit="W" derivative="469"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="461"/>
+      <Real unit="W" derivative="471"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="463"/>
+      <Real unit="W" derivative="473"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="465"/>
+      <Real unit="W" derivative="475"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="467"/>
+      <Real unit="W" derivative="477"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="469"/>
+      <Real unit="W" derivative="479"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="471"/>
+      <Real unit="W" derivative="481"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="274" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="275" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="276" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="277" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="278" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="279" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="280" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="281" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="282" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="283" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="284" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="285" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="286" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="287" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="288" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="289" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="290" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="291" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="292" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="293" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="294" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="295" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="296" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="297" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="298" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="299" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="300" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="301" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="302" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="303" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="304" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="305" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="306" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="307" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="308" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="309" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="310" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="311" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="312" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="313" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="314" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="315" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="316" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="317" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="318" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="319" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="320" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="321" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="322" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="323" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="324" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="325" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="326" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="327" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="328" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="329" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="330" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="331" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="332" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="333" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="334" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="335" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="336" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="337" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="338" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="339" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="340" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="341" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="342" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="343" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="344" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="345" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
-      <Unknown index="346" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="347" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="348" dependencies="451"/>
-      <Unknown index="349" dependencies="453"/>
-      <Unknown index="350" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="351" dependencies="455"/>
-      <Unknown index="352" dependencies="457"/>
-      <Unknown index="353" dependencies="459"/>
-      <Unknown index="354" dependencies="461"/>
-      <Unknown index="355" dependencies="463"/>
-      <Unknown index="356" dependencies="465"/>
-      <Unknown index="357" dependencies="467"/>
-      <Unknown index="358" dependencies="469"/>
-      <Unknown index="359" dependencies="471"/>
-      <Unknown index="360" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="361" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="362" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="363" dependencies="371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="364" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471"/>
-      <Unknown index="365" dependencies=""/>
-      <Unknown index="366" dependencies=""/>
-      <Unknown index="367" dependencies=""/>
-      <Unknown index="368" dependencies=""/>
-      <Unknown index="369" dependencies=""/>
-      <Unknown index="370" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273"/>
+      <Unknown index="284" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="285" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="286" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="287" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="288" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="289" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="290" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="291" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="292" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="293" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="294" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="295" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="296" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="297" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="298" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="299" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="300" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="301" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="302" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="303" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="304" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="305" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="306" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="307" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="308" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="309" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="310" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="311" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="312" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="313" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="314" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="315" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="316" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="317" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="318" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="319" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="320" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="321" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="322" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="323" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="324" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="325" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="326" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="327" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="328" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="329" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="330" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="331" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="332" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="333" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="334" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="335" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="336" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="337" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="338" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="339" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="340" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="341" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="342" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="343" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="344" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="345" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="346" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="347" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="348" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="349" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="350" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="351" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="352" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="353" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="354" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="355" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="356" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="357" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="358" dependencies="461"/>
+      <Unknown index="359" dependencies="463"/>
+      <Unknown index="360" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="361" dependencies="465"/>
+      <Unknown index="362" dependencies="467"/>
+      <Unknown index="363" dependencies="469"/>
+      <Unknown index="364" dependencies="471"/>
+      <Unknown index="365" dependencies="473"/>
+      <Unknown index="366" dependencies="475"/>
+      <Unknown index="367" dependencies="477"/>
+      <Unknown index="368" dependencies="479"/>
+      <Unknown index="369" dependencies="481"/>
+      <Unknown index="370" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="371" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="372" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="373" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="374" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481"/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="372" dependencies="381"/>
-      <Unknown index="374" dependencies="383"/>
-      <Unknown index="376" dependencies="385"/>
-      <Unknown index="378" dependencies="387"/>
-      <Unknown index="380" dependencies="389"/>
-      <Unknown index="382" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
-      <Unknown index="384" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
-      <Unknown index="386" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
-      <Unknown index="388" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
-      <Unknown index="390" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 397 399 409 411 421 423 433 435 445 447"/>
-      <Unknown index="392" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="394" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="396" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="398" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="400" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="402" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 381 391 393 395 397 399 401"/>
-      <Unknown index="404" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="406" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="408" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="410" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="412" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="414" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 373 383 403 405 407 409 411 413"/>
-      <Unknown index="416" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="418" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="420" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="422" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="424" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="426" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 375 385 415 417 419 421 423 425"/>
-      <Unknown index="428" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="430" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="432" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="434" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="436" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="438" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 377 387 427 429 431 433 435 437"/>
-      <Unknown index="440" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="442" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="444" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="446" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="448" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="450" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 379 389 439 441 443 445 447 449"/>
-      <Unknown index="452" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="454" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="456" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="458" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="460" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="462" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="464" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="466" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="468" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="470" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
-      <Unknown index="472" dependencies="259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449"/>
+      <Unknown index="382" dependencies="391"/>
+      <Unknown index="384" dependencies="393"/>
+      <Unknown index="386" dependencies="395"/>
+      <Unknown index="388" dependencies="397"/>
+      <Unknown index="390" dependencies="399"/>
+      <Unknown index="392" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
+      <Unknown index="394" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
+      <Unknown index="396" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
+      <Unknown index="398" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
+      <Unknown index="400" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
+      <Unknown index="402" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="404" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="406" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="408" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="410" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="412" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
+      <Unknown index="414" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="416" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="418" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="420" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="422" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="424" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
+      <Unknown index="426" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="428" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="430" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="432" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="434" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="436" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
+      <Unknown index="438" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="440" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="442" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="444" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="446" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="448" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
+      <Unknown index="450" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="452" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="454" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="456" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="458" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="460" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
+      <Unknown index="462" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="464" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="466" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="468" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="470" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="472" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="474" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="476" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="478" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="480" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="482" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="274"/>
-      <Unknown index="275"/>
-      <Unknown index="276"/>
-      <Unknown index="277"/>
-      <Unknown index="278"/>
-      <Unknown index="279"/>
-      <Unknown index="280"/>
-      <Unknown index="281"/>
-      <Unknown index="282"/>
-      <Unknown index="283"/>
       <Unknown index="284"/>
       <Unknown index="285"/>
       <Unknown index="286"/>
@@ -1914,6 +1934,16 @@
       <Unknown index="470"/>
       <Unknown index="471"/>
       <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,6 +10,7 @@
 #![forbid(unsafe_code)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod belief;
 pub mod config;
 pub mod fmu;
 pub mod plant;

@@ -30,8 +30,12 @@ instead of raising, and the next case gets a fresh instance.
 from __future__ import annotations
 
 import ctypes
+import itertools
 import os
+import sys
 import time as _time
+import types
+import weakref
 
 import numpy as np
 import fmpy.fmi2 as fmi2  # by module: its ctypes types cannot be pickled by value with the runner
@@ -89,6 +93,36 @@ def reduce_trace(time: np.ndarray, rec: np.ndarray, names: list[str], case: dict
     return out
 
 
+def _log_hub():
+    """The process's one FMU logger and the Runners it serves, kept in sys.modules.
+
+    fmpy's logger proxy (which formats the FMU's printf-style messages) keeps ONE logger per
+    process, the last one registered, and calls it for every FMU that logs through the proxy,
+    fmpy's own default callbacks included. A logger per Runner would leave the proxy calling a
+    freed callback once its Runner is gone (a segmentation fault in the next FMU that logs), so
+    there is one logger for the process, never freed, which hands each message to the Runner
+    whose instance sent it and prints the others as fmpy does. Created where it is first used
+    (this module travels to Dask workers by value, and neither a ctypes callback nor a weak
+    dictionary can be pickled)."""
+    name = "_leachate_studies_logger"
+    hub = sys.modules.get(name)
+    if hub is None:
+        fresh = types.ModuleType(name)
+        fresh.runners = weakref.WeakValueDictionary()
+        fresh.count = itertools.count()
+
+        def dispatch(env, instance, status, category, message):
+            runner = fresh.runners.get(instance.decode("utf-8", "replace") if instance else "")
+            if runner is not None:
+                runner._logger(status, category, message)
+            else:
+                fmi2.printLogMessage(env, instance, status, category, message)
+
+        fresh.logger = fmi2.fmi2CallbackLoggerTYPE(dispatch)
+        hub = sys.modules.setdefault(name, fresh)
+    return hub
+
+
 class Runner:
     """One extracted FMU and one instance, reset and re-initialised for every case.
 
@@ -101,14 +135,16 @@ class Runner:
         self.md = read_model_description(self.path)
         self.unzipdir = unzipdir or extract(str(fmu_path))
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.name = f"{name}-{os.getpid()}"
+        hub = _log_hub()
+        self.name = f"{name}-{os.getpid()}-{next(hub.count)}"  # unique: the logger finds the Runner by it
+        hub.runners[self.name] = self
         self.log: list[str] = []
         self._grid = (0, 0.0, [])
         self._instantiate()
 
     # -- instance life cycle -------------------------------------------------------------
 
-    def _logger(self, _env, _instance, status, category, message):
+    def _logger(self, status, category, message):
         text = message.decode("utf-8", "replace") if message else ""
         cat = category.decode("utf-8", "replace") if category else ""
         self.log.append(f"[{STATUS[status] if 0 <= status < len(STATUS) else status}] {cat}: {text}")
@@ -117,7 +153,7 @@ class Runner:
     def _instantiate(self):
         from fmpy import calloc, free
         cb = fmi2.fmi2CallbackFunctions()
-        cb.logger = fmi2.fmi2CallbackLoggerTYPE(self._logger)
+        cb.logger = _log_hub().logger
         cb.allocateMemory = fmi2.fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2.fmi2CallbackFreeMemoryTYPE(free)
         try:  # fmpy's C proxy formats the FMU's printf-style messages before they reach Python
