@@ -14,7 +14,7 @@ PYTHON ?= python3
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
-.PHONY: all fmu fmu-host cross-tools doc-tools demo demo-fmu test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants
+.PHONY: all fmu fmu-host cross-tools doc-tools demo demo-fmu test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants paper
 
 all: fmu
 
@@ -109,12 +109,16 @@ lint:
 
 # The unit, integration and doc tests. The examples are not all built here: clippy
 # --all-targets has compiled them in lint; the one a test loads (probe_fmu) is built first,
-# and two more are built and run after the tests
+# and long_run (which asserts) is run after the tests. paper_statics only draws the paper's
+# figures (its numbers are checked by manipulator's paper tests): `make paper`
 rust-test: fmu
 	$(CARGO) build --release -q -p fmu-src --example probe_fmu
 	$(CARGO) test --workspace --release --no-fail-fast --lib --bins --tests
 	$(CARGO) test --workspace --release --no-fail-fast --doc
 	$(CARGO) run --release -q -p integration-tests --example long_run
+
+## paper: the paper's static Table 6 and its Fig 11 / Fig 13 curves from the compliant statics → target/paper
+paper:
 	$(CARGO) run --release -q -p manipulator --example paper_statics target/paper
 
 ## memcheck: valgrind over 1000 instantiate/step/serialise/free cycles per FMU (~1 min)

@@ -205,7 +205,18 @@ def test_the_coupled_run_converges_to_the_monolithic_reference():
         assert abs(broke_at - ref["breakthrough_time"]) <= 2 * h, (h, broke_at)
         assert np.abs(f - hist[before, 3]).max() < df, h
         assert np.abs(x - hist[before, 1]).max() < dx, h
-    assert ref["peak_force"] == pytest.approx(200.0, abs=1e-6)
+    # the stored reference obeys the documented contact law, written here apart from the
+    # Rust models (the monolithic test checks the same in Rust): the force of every stored
+    # row from its tip position and velocity, intact up to the break, sliding after it
+    # (x_clog as the monolithic set-up has it: the coupling study's face)
+    p, intact, sliding = _clog_law()
+    assert p["x_clog"] == 2.70
+    t, x, v, force = hist[:, 0], hist[:, 1], hist[:, 2], hist[:, 3]
+    upto = t <= ref["breakthrough_time"]
+    # (the JSON keeps x to 10 nm: k·10 nm = 2 mN)
+    np.testing.assert_allclose(-force[upto], intact(x[upto], v[upto]), rtol=1e-6, atol=5e-3)
+    np.testing.assert_allclose(-force[~upto], sliding(x[~upto], v[~upto]), rtol=1e-6, atol=5e-3)
+    assert upto.sum() > 40 and (~upto).sum() > 10 and (force[upto] < 0).sum() > 10
 
 
 def test_the_error_budget_switches_every_effect_parameter_and_its_rows_are_the_presets(robot_fmu):

@@ -98,20 +98,9 @@ fn every_scenario_is_within_a_micrometre_of_its_rk4_reference_at_every_communica
                 let Some(sc) = jobs.lock().unwrap().next() else {
                     break;
                 };
-                let (r, conv) = reference(sc.name);
-                // a limit cycle's phase follows the rounding: its reference converges only to
-                // a few hundredths of a µm (its amplitude, which the next test checks, to far
-                // better than that)
-                let bound = if sc.name.starts_with("kv") {
-                    0.1e-6
-                } else {
-                    0.01e-6
-                };
-                assert!(
-                    conv < bound,
-                    "{}: reference converged only to {conv:e} m",
-                    sc.name
-                );
+                // the reference's own convergence (RK4 at h against h/2) is checked where it
+                // is made: the `reference` example refuses to write one that has not converged
+                let (r, _) = reference(sc.name);
                 for comm in [1e-4, 1e-3, 1e-2, 1e-1] {
                     let got = simulate(&u, &api, sc, comm, None, &[]);
                     let d = deviation(&got, comm, &r);
@@ -230,18 +219,28 @@ fn the_solver_reports_its_work_and_logs_it_when_asked() {
         assert_eq!(unsafe { (api.get_integer)(i.c, &vr, 1, &mut n) }, OK);
         n
     };
-    let mut sum = 0;
+    let (mut sum, mut checked) = (0, 0);
     for k in 0..100 {
         assert_eq!(i.step(k as f64 * 0.01, 0.01), OK);
         // a doStep inside an internal step already taken reports 0 steps
-        sum += get(steps);
+        let n = get(steps);
+        sum += n;
+        if n > 0 {
+            // its smallest accepted step: a real step of this doStep
+            let min = i.get_real(u.vr("solver.min_step"));
+            assert!(
+                min > 0.0 && min.is_finite(),
+                "solver.min_step = {min} after {n} steps"
+            );
+            checked += 1;
+        }
     }
+    assert!(checked >= 1);
     assert!(
         sum >= 1 && sum == get(total),
         "{sum} steps vs total {}",
         get(total)
     );
-    assert!(i.get_real(u.vr("solver.min_step")) >= 0.0);
     assert!(i.get_real(u.vr("solver.step_size")) > 0.0);
     let lines: Vec<_> = i
         .log

@@ -3,7 +3,8 @@
 //! (tcp_error every 10 ms, µm). It shares no code with the production integrator:
 //! only the model (right-hand side, command, outputs) and the initial equilibrium.
 //! Each scenario is run at h and h/2; the file keeps the h/2 solution and records the
-//! largest difference between the two as its convergence bound.
+//! largest difference between the two as its convergence bound; a scenario whose two
+//! solutions differ by more than 0.01 µm (0.1 µm for the K_v limit cycles) is not written.
 //!
 //! `cargo run --release -p leachate-robot --example reference [h_s] [scenario ...]` (without
 //! h_s, each scenario's [`default_step`])
@@ -97,6 +98,18 @@ fn main() {
                     .zip(&fine)
                     .map(|(a, b)| (0..3).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max))
                     .fold(0.0, f64::max);
+                // a limit cycle's phase follows the rounding: its reference converges only to
+                // a few hundredths of a µm (its amplitude to far better than that)
+                let bound = if sc.name.starts_with("kv") { 0.1e-6 } else { 0.01e-6 };
+                assert!(
+                    diff < bound,
+                    "{}: RK4 at {h:e} s and {:e} s differ by {:.4} um (more than {:.2} um): not written; \
+                     give a smaller step",
+                    sc.name,
+                    0.5 * h,
+                    diff * 1e6,
+                    bound * 1e6
+                );
                 let mut text = format!(
                     "# {}: {}\n# RK4 at {:e} s; max |difference| to the RK4 solution at {:e} s: {:.6} um\n# t_s,ex_um,ey_um,ez_um\n",
                     sc.name,
