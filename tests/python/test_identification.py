@@ -31,9 +31,14 @@ def test_every_estimate_is_within_5_percent_and_inside_its_interval(paper):
     assert np.all((ci[:, 0] <= TRUTH) & (TRUTH <= ci[:, 1])), (ci, TRUTH)
     every = np.array(r["estimates"])[:, :5]
     assert np.all(np.abs(every / TRUTH - 1.0) < 0.05), every
-    # what the command wrote is what it returned
-    on_disk = json.loads((out / "identification.json").read_text())
-    assert on_disk["stiffness_scale"] == r["stiffness_scale"]
+    # the file is strict JSON (no NaN or infinity) with the fields the issue names
+    def refuse(word):
+        raise ValueError(f"{word} in identification.json")
+    on_disk = json.loads((out / "identification.json").read_text(), parse_constant=refuse)
+    for key in ("stiffness_scale", "stiffness_scale_ci99", "line_max_e_identified_mm", "line_max_e_truth_mm",
+                "line_max_e_nominal_mm", "plan", "noise_m"):
+        assert key in on_disk, key
+    assert not any(r["at_bound"]), r["at_bound"]
     assert (out / "identification.png").stat().st_size > 10_000
 
 
@@ -41,7 +46,8 @@ def test_the_identified_belief_compensates_as_well_as_the_truth(paper):
     r, _ = paper
     ident_mm, truth_mm, nominal_mm = (r["line_max_e_identified_mm"], r["line_max_e_truth_mm"],
                                       r["line_max_e_nominal_mm"])
-    assert abs(ident_mm - truth_mm) < 0.02, (ident_mm, truth_mm)
+    # (the issue asks 0.02 mm; the estimates are good to well under 1 %, and so is the line)
+    assert abs(ident_mm - truth_mm) < 0.002, (ident_mm, truth_mm)
     # the beliefs reach the compensator: the nominal one, 15 % off at J1..J5, is visibly worse
     assert nominal_mm > truth_mm + 0.05, (nominal_mm, truth_mm)
 
@@ -52,7 +58,7 @@ def test_the_intervals_cover_at_their_rate_and_match_the_scatter_of_the_estimate
     every = np.array(r["estimates"])[:, :5]
     # the interval's half-width / t is the predicted σ of an estimate: the 20 seeds' spread agrees
     from scipy.stats import t
-    dof = 3 * r["readings"] - len(r["parameters"])
+    dof = 3 * r["observations"] - len(r["parameters"])
     predicted = np.mean(np.array(r["ci99_half_width"])[:, :5], axis=0) / t.ppf(0.995, dof)
     spread = every.std(axis=0, ddof=1)
     assert np.all((0.5 * predicted < spread) & (spread < 2.0 * predicted)), (spread, predicted)
@@ -68,7 +74,8 @@ def test_the_truths_long_settle_reaches_the_twins_statics_and_the_plan_beats_ran
     assert r["twin_vs_truth_max_m"] < 1e-6, r["twin_vs_truth_max_m"]
     plan = r["plan"]
     assert plan["chosen"]["log_det"] > plan["random"]["log_det"], plan
-    assert len(plan["poses_rad"]) == 8 and r["readings"] == 8 * len(ident.LOADS) == r["observations"]
+    assert len(plan["poses_rad"]) == 8 and r["readings"] == 8 * len(ident.LOADS)
+    assert r["observations"] == r["readings"], "the paper preset's plan uses every reading"
 
 
 def test_the_twins_sensitivities_are_the_fmus_deflections_along_its_kinematics():
@@ -110,11 +117,18 @@ def test_the_twins_sensitivities_are_the_fmus_deflections_along_its_kinematics()
     assert checked >= 20, checked
 
 
-def test_bad_truths_are_refused_with_a_message(tmp_path, capsys):
+def test_bad_options_are_refused_with_a_message_before_any_work(tmp_path, capsys):
     for argv, words in [(["--truth-stiffness-scale", "1,2"], "5 positive numbers"),
                         (["--truth-stiffness-scale", "1,1,1,-1,1"], "5 positive numbers"),
                         (["--truth-lash", "0,0,0,0,0.5"], "--truth-lash"),
-                        (["--noise", "0"], "--noise")]:
+                        (["--noise", "0"], "--noise"),
+                        (["--truth-lash", "0,0,0,0,1e-3"], "J5 is a direct drive"),
+                        (["--truth-lash", "a,b"], "comma-separated numbers"),
+                        (["--truth-stiffness-scale", "20,1,1,1,1"], "must be in"),
+                        (["--seeds", "0"], "--seeds must be at least 1"),
+                        (["--poses", "0"], "--poses must be at least 1"),
+                        (["--poses", "9", "--candidates", "8"], "cannot exceed"),
+                        (["--resume"], "do not apply")]:
         a = ident.parser().parse_args(argv + ["--workers", "0", "--out", str(tmp_path)])
         with pytest.raises(SystemExit, match=words.replace("-", r"\-")):
             ident.run(a)
@@ -127,14 +141,15 @@ def test_with_the_realistic_preset_both_sided_readings_find_the_stiffnesses_and_
     r = ident.run(a)
     assert r["approach"] == "both" and len(r["parameters"]) == 9
     est, truth = np.array(r["estimates"][0]), np.array(r["truth"])
-    half = np.array(r["ci99_half_width"][0])
-    assert np.all(np.abs(est - truth) <= half), (est, truth, half)
+    # (the intervals are printed but not relied on: the twin leaves friction and the servo's
+    # effects out, so the residuals are not noise and σ²(JᵀJ)⁻¹ promises nothing; the study
+    # warns, below)
     # J4 is the weak one (its wrist torques are small); the others within 5 %, the backlash too
     strong = [0, 1, 2, 4, 5, 6, 7]
     assert np.all(np.abs(est[strong] / truth[strong] - 1.0) < 0.05), est
     # readings where friction can hold a joint on either flank are left out by the plan
     usable = np.array(r["plan"]["usable"])
-    assert 0 < r["observations"] == usable.sum() < usable.size
+    assert 0 < usable.sum() < usable.size
     # the identified belief (stiffness and play) compensates as the truth does, and far
     # better than the nominal belief, which knows no play
     assert abs(r["line_max_e_identified_mm"] - r["line_max_e_truth_mm"]) < 0.02, r

@@ -30,7 +30,7 @@ Finally the paper line (``trajectory = 2``, compensation 2) is run on the truth 
 compensator given the nominal belief, the identified one and the truth.
 
 Writes ``identification.json`` (estimates, 99 % intervals, the plan, the noise, the lines'
-max |e|), ``identification.png`` and the twin and truth cases' results.
+max |e|), ``identification.png`` and the truth's and the lines' case results (JSON lines).
 """
 from __future__ import annotations
 
@@ -53,7 +53,7 @@ def loads(f: float) -> list[tuple]:
 
 
 LOADS = loads(LOAD_N)
-SETTLE_S = 20.0  # s at rest before a reading: the hydraulic arm settles to 0.3 µm of its statics (8 s leave up to 32 µm)
+SETTLE_S = 20.0  # s at rest before a reading: the hydraulic arm comes within 0.7 µm of its statics (8 s leave 32 µm)
 AVERAGE_S = 0.5  # s over which the tracker averages a reading
 APPROACH_RAD = np.radians(0.2)  # the offset every joint approaches a pose from (beyond the 0.05° backlash)
 APPROACH_S = 0.5  # s spent at the approach offset before moving to the pose
@@ -64,6 +64,7 @@ H_SCALE = 1e-4  # finite-difference step of a stiffness scale
 H_LASH = 1e-3  # mrad, of a backlash (the estimator's unit of backlash: mrad, so that both kinds of
 # parameter are of order 1 and the Fisher information's condition number means something)
 STEP = 0.01
+SCALE_RANGE = (0.1, 10.0)  # the stiffness scales searched
 # the realistic preset's backlash (models/leachate-robot/src/config.rs, presets::JOINT_LASH):
 # 0.05° for the worm gears of J1-J4, none for J5's direct drive
 PRESET_LASH = np.array([np.radians(0.05)] * 4 + [0.0])
@@ -101,11 +102,16 @@ class Spec:
         self.steps = np.array([H_SCALE] * 5 + ([H_LASH] * len(LASH_JOINTS) if lash else []))
         self.nominal = np.array([1.0] * 5 + ([0.0] * len(LASH_JOINTS) if lash else []))
 
+    def bounds(self):
+        """The search range: stiffness scales in SCALE_RANGE (the study's choice, ten times
+        either way), the backlash in [0, 100] mrad (what the FMU accepts)."""
+        lo = np.array([SCALE_RANGE[0]] * 5 + [0.0] * (len(self.nominal) - 5))
+        hi = np.array([SCALE_RANGE[1]] * 5 + [100.0] * (len(self.nominal) - 5))
+        return lo, hi
+
     def project(self, theta):
-        """Hypotheses inside the bounds the FMU accepts: stiffness scales in [0.1, 10], the
-        backlash in [0, 100] mrad."""
-        lo = np.array([0.1] * 5 + [0.0] * (len(self.nominal) - 5))
-        hi = np.array([10.0] * 5 + [100.0] * (len(self.nominal) - 5))
+        """Hypotheses inside the search range."""
+        lo, hi = self.bounds()
         return np.clip(theta, lo, hi)
 
     def robot(self, theta) -> dict:
@@ -170,12 +176,16 @@ class Twin:
         (hypotheses, poses·loads·3) and (hypotheses, poses·loads·3, parameters)."""
         thetas = np.atleast_2d(thetas)
         p = thetas.shape[1]
+        _, hi = self.spec.bounds()
+        # forward differences, backward at the upper end of the range (where the FMU's
+        # parameter would be clipped and the column lost)
+        steps = np.where(thetas + self.spec.steps > hi, -1.0, 1.0) * self.spec.steps
         every = []
-        for t in thetas:
+        for t, h in zip(thetas, steps):
             every.append(t)
-            every += [t + self.spec.steps[k] * np.eye(p)[k] for k in range(p)]
+            every += [t + h[k] * np.eye(p)[k] for k in range(p)]
         y = self.predict(np.array(every), poses).reshape(len(thetas), p + 1, -1)
-        jac = (y[:, 1:, :] - y[:, :1, :]) / self.spec.steps[None, :, None]
+        jac = (y[:, 1:, :] - y[:, :1, :]) / steps[:, :, None]
         return y[:, 0, :], np.transpose(jac, (0, 2, 1))
 
 
@@ -219,12 +229,15 @@ def plan_quality(jac: np.ndarray, noise: float) -> dict:
     """Condition number of the Fisher information JᵀJ/σ² and the predicted σ of each parameter."""
     fisher = jac.T @ jac / noise**2
     w = np.linalg.eigvalsh(fisher)
+    if not w[0] > 1e-12 * w[-1]:  # some parameter (combination) the plan cannot see
+        return {"condition": float("inf"), "sigma": [float("inf")] * len(w), "log_det": float("-inf")}
     cov = np.linalg.inv(fisher)
     return {"condition": float(w[-1] / w[0]), "sigma": np.sqrt(np.diag(cov)).tolist(),
             "log_det": float(np.linalg.slogdet(fisher)[1])}
 
 
-def choose_plan(spec: Spec, twin: Twin, n_poses: int, candidates: int, seed: int, noise: float, sides: int):
+def choose_plan(spec: Spec, twin: Twin, n_poses: int, candidates: int, seed: int, noise: float, sides: int,
+                friction: bool = True):
     """Greedy D-optimal choice of ``n_poses`` of ``candidates`` drawn poses (each with every
     load, its observation the mean of ``sides`` readings): maximise log det of the Fisher information at the nominal
     robot, one pose at a time."""
@@ -234,8 +247,10 @@ def choose_plan(spec: Spec, twin: Twin, n_poses: int, candidates: int, seed: int
     usable = np.ones(torque.shape[:2], dtype=bool)
     if spec.lash:
         lashed = torque[:, :, LASH_JOINTS]
-        margin = LASH_MARGIN * PRESET_BREAKAWAY[LASH_JOINTS]
-        usable = np.all((lashed >= margin) | (lashed < 1e-3), axis=2)
+        # (without friction in the truth a joint with any torque lies on its flank, as in the
+        # twin; "not at all": below what the FMU's backlash law itself counts as zero torque)
+        margin = LASH_MARGIN * PRESET_BREAKAWAY[LASH_JOINTS] * friction
+        usable = np.all((lashed >= margin) | (lashed < 1e-6), axis=2)
     rows = jac[0].reshape(candidates, len(spec.loads), 3, -1) * usable[:, :, None, None]
     rows = rows.reshape(candidates, len(spec.loads) * 3, -1)
     noise = noise / np.sqrt(sides)  # an observation is the mean of a pose's readings from each side
@@ -260,7 +275,8 @@ def choose_plan(spec: Spec, twin: Twin, n_poses: int, candidates: int, seed: int
         "loads_N": [list(f) for f in spec.loads],
         "usable": usable[chosen].tolist(),
         "rule": (f"a reading is used when each of J{', J'.join(str(j + 1) for j in LASH_JOINTS)} is loaded by at least "
-                 f"{LASH_MARGIN:g} × its breakaway torque or not at all" if spec.lash else "every reading is used"),
+                 f"{LASH_MARGIN:g} × its breakaway torque or not at all" if spec.lash and friction
+                 else "every reading is used"),
         "chosen": plan_quality(rows[chosen].reshape(-1, p), noise),
         "random": plan_quality(rows[rand].reshape(-1, p), noise),
     }
@@ -299,7 +315,9 @@ def estimate(spec: Spec, twin: Twin, poses, observed: np.ndarray, usable=None, e
             if c <= cost[s] * (1.0 + 1e-12):  # accepted: the next step from here
                 theta[s], cost[s], jac_at[s], resid[s], frac[s] = trial[s], c, jac[s], r, 1.0
                 step[s] = np.linalg.lstsq(jac[s], r, rcond=None)[0]
-                done[s] = np.max(np.abs(step[s]) / spec.steps) < 1e-3  # a thousandth of the difference step
+                # what of the step the range lets it take: a thousandth of the difference step
+                moved = spec.project(theta[s] + step[s]) - theta[s]
+                done[s] = np.max(np.abs(moved) / spec.steps) < 1e-3
             else:  # the full step overshot: half of it from the accepted estimate
                 frac[s] *= 0.5
                 done[s] = frac[s] < 1e-6
@@ -308,9 +326,12 @@ def estimate(spec: Spec, twin: Twin, poses, observed: np.ndarray, usable=None, e
     n = observed.shape[1]
     sigma = np.sqrt(np.sum(resid**2, axis=1) / (n - p))
     tq = t_quantile(0.995, n - p)
-    half = np.array([tq * sigma[s] * np.sqrt(np.diag(np.linalg.inv(jac_at[s].T @ jac_at[s]))) for s in range(n_seeds)])
-    converged = np.array([np.max(np.abs(step[s]) / spec.steps) < 1e-3 for s in range(n_seeds)])
-    return theta, half, sigma, taken, converged
+    half = np.array([tq * sigma[s] * np.sqrt(np.diag(np.linalg.pinv(jac_at[s].T @ jac_at[s]))) for s in range(n_seeds)])
+    converged = np.array([np.max(np.abs(spec.project(theta[s] + step[s]) - theta[s]) / spec.steps) < 1e-3
+                          for s in range(n_seeds)])
+    lo, hi = spec.bounds()
+    at_bound = (theta <= lo) | (theta >= hi)
+    return theta, half, sigma, taken, converged, at_bound
 
 
 # -- the paper line with three beliefs --------------------------------------------------------
@@ -326,8 +347,15 @@ def line_cases(spec: Spec, truth: dict, preset: int, beliefs: dict) -> list[dict
     return cases
 
 
+def parse_values(text: str, what: str) -> np.ndarray:
+    try:
+        return np.array([float(x) for x in text.split(",")])
+    except ValueError:
+        raise SystemExit(f"leachate-studies identify: {what} needs comma-separated numbers, got '{text}'") from None
+
+
 def parse_scales(text: str, n: int, what: str) -> np.ndarray:
-    v = np.array([float(x) for x in text.split(",")])
+    v = parse_values(text, what)
     if len(v) != n or not np.all(np.isfinite(v)) or np.any(v <= 0):
         raise SystemExit(f"leachate-studies identify: {what} needs {n} positive numbers, got '{text}'")
     return v
@@ -340,6 +368,19 @@ def run(a) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     preset = {"paper": 0, "realistic": 1}[a.preset]
     truth_scale = parse_scales(a.truth_stiffness_scale, 5, "--truth-stiffness-scale")
+    lo, hi = SCALE_RANGE
+    if not np.all((lo <= truth_scale) & (truth_scale <= hi)):
+        raise SystemExit(f"leachate-studies identify: --truth-stiffness-scale values must be in [{lo:g}, {hi:g}] "
+                         f"(the range the estimator searches)")
+    for name, value, least in (("--seeds", a.seeds, 1), ("--seed", a.seed, 0), ("--candidates", a.candidates, 1),
+                               ("--poses", a.poses, 1)):
+        if value < least:
+            raise SystemExit(f"leachate-studies identify: {name} must be at least {least}, got {value}")
+    if a.poses > a.candidates:
+        raise SystemExit(f"leachate-studies identify: --poses ({a.poses}) cannot exceed --candidates ({a.candidates})")
+    if a.resume or a.step is not None or a.batch is not None:
+        raise SystemExit("leachate-studies identify: --resume, --step and --batch do not apply to this study "
+                         "(its rounds of twin runs depend on each other; its rests and readings set their own steps)")
     lash = a.lash if a.lash is not None else (a.preset == "realistic" or a.truth_lash is not None)
     if a.noise <= 0 or not np.isfinite(a.noise):
         raise SystemExit("leachate-studies identify: --noise must be positive (the intervals need a noise)")
@@ -348,9 +389,12 @@ def run(a) -> dict:
     spec = Spec(a.fmu, lash, a.load)
     truth = {n: float(k * s) for n, k, s in zip(NOMINAL_NAMES, spec.k_nominal, truth_scale)}
     if a.truth_lash is not None:
-        tl = np.array([float(x) for x in a.truth_lash.split(",")])
+        tl = parse_values(a.truth_lash, "--truth-lash")
         if len(tl) != 5 or not np.all((tl >= 0) & (tl <= 0.1)):
             raise SystemExit("leachate-studies identify: --truth-lash needs 5 values in [0, 0.1] rad")
+        if tl[4] != 0.0:
+            raise SystemExit("leachate-studies identify: --truth-lash: J5 is a direct drive without a reducer, "
+                             "so the twin has no play there to estimate; give it 0")
         truth.update({f"joint[{i + 1}].lash": float(tl[i]) for i in range(5)})
     else:
         tl = _preset_lash(preset)
@@ -365,7 +409,12 @@ def run(a) -> dict:
     try:
         twin = Twin(spec, a, client)
         t0 = time.perf_counter()
-        poses, usable, plan = choose_plan(spec, twin, a.poses, a.candidates, a.plan_seed, a.noise, sides)
+        poses, usable, plan = choose_plan(spec, twin, a.poses, a.candidates, a.plan_seed, a.noise, sides,
+                                          friction=preset == 1)
+        n_obs, p = 3 * int(usable.sum()), len(spec.nominal)
+        if n_obs <= p or plan["chosen"]["condition"] > 1e12:
+            raise SystemExit(f"leachate-studies identify: the plan's {n_obs} observations cannot determine the {p} "
+                             f"parameters (condition {plan['chosen']['condition']:.3g}): take more --poses")
         plan_s = time.perf_counter() - t0
         t0 = time.perf_counter()
         clean, truth_run, _ = measure(spec, truth, poses, both, preset, a, client, out / "identify-truth.jsonl")
@@ -376,7 +425,7 @@ def run(a) -> dict:
                           .reshape(-1) for s in seeds])
         runs0, twin0 = twin.runs, twin.wall
         t0 = time.perf_counter()
-        theta, half, sigma, iters, converged = estimate(spec, twin, poses, noisy, usable)
+        theta, half, sigma, iters, converged, at_bound = estimate(spec, twin, poses, noisy, usable)
         estimate_s = time.perf_counter() - t0
         est_runs = twin.runs - runs0
         # the truth's own readings vs the twin at the truth: what the twin cannot explain
@@ -416,6 +465,8 @@ def run(a) -> dict:
         "estimates": theta.tolist(), "ci99_half_width": half.tolist(), "sigma_hat_m": sigma.tolist(),
         "coverage": float(cover.mean()), "covered": cover.tolist(),
         "evaluations": iters, "converged": converged.tolist(),
+        # an estimate on the edge of the search range: its interval is not a valid one
+        "at_bound": [[spec.names[i] for i in np.flatnonzero(row)] for row in at_bound],
         # an observation's noise is the tracker's over √(readings averaged); a σ̂ far above it
         # says the twin does not explain the readings (what a commissioning engineer can see)
         "sigma_expected_m": a.noise / np.sqrt(sides),
@@ -519,6 +570,9 @@ def main(argv=None):
         print(f"  WARNING: the residuals' σ̂ ({max(r['sigma_hat_m']) * 1e6:.1f} µm) is more than {EXPLAINED:g} × the "
               f"observations' noise ({r['sigma_expected_m'] * 1e6:.1f} µm): the twin does not explain the readings "
               f"(friction, backlash, loads the servos cannot hold); the estimates are biased by what it leaves out")
+    if any(r["at_bound"]):
+        print(f"  WARNING: estimates on the edge of the search range (their intervals mean nothing): "
+              f"{sorted({n for row in r['at_bound'] for n in row})}")
     if not all(r["converged"]):
         print(f"  WARNING: {len(r['converged']) - sum(r['converged'])} estimate(s) did not converge in "
               f"{r['evaluations']} evaluations")
