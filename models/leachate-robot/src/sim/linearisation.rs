@@ -1,7 +1,9 @@
 //! The linearisation the integrator steps with: the anchor of the Jacobian, its cached
-//! factorisation, the eigen-analysis of unstable servo modes, and the stored-energy cache.
+//! factorisation, the eigen-analysis of unstable servo modes (at once, or in pieces over the
+//! steps), the first of them primed at initialisation, and the stored-energy cache.
 use super::eigen::Eigen;
-use crate::plant::{Command, Inputs, Jmat, Stored, EN, Y};
+use super::{Simulator, Stepper};
+use crate::plant::{Command, InputRates, Inputs, Jmat, Stored, EN, Y};
 use crate::solver::Factored;
 use manipulator::Vec5;
 use serde::{Deserialize, Serialize};
@@ -140,5 +142,168 @@ impl std::fmt::Debug for StoredCache {
 impl PartialEq for StoredCache {
     fn eq(&self, _: &Self) -> bool {
         true
+    }
+}
+
+impl Stepper<'_> {
+    /// The anchor and its Jacobian at (t, y) when asked for or missing, with the
+    /// eigen-analysis it is due: at once for the first after a full restart, in pieces for a
+    /// periodic one (a pending analysis of the anchor it replaces is finished first).
+    pub(super) fn linearise(&mut self, t: f64, y: &Y, refresh: bool) -> Result<(), String> {
+        let mut analyse = false;
+        if refresh || self.anchor.is_none() {
+            self.finish_analysis();
+            // the last analysis carries over while it is recent: across the state's motion
+            // and the input changes small enough to carry the step over (a larger one
+            // restarts fully and drops the anchor); when it is due, the new anchor's own
+            // begins, and the last limit holds until it ends
+            let (step_limit, since_analysis, pending) = match self.anchor.as_ref() {
+                None => {
+                    analyse = true;
+                    (None, 0, None)
+                }
+                Some(a) if a.since_analysis + 1 < ANALYSIS_EVERY => {
+                    (a.step_limit, a.since_analysis + 1, None)
+                }
+                Some(a) => (a.step_limit, 0, Some(0)),
+            };
+            *self.anchor = Some(Anchor {
+                y: *y,
+                cmd: self.command(t)?,
+                inputs: *self.inp,
+                step_limit,
+                since_analysis,
+                pending,
+            });
+            self.lu.jac = None;
+        }
+        if self.lu.jac.is_none() {
+            // deterministic: from the anchor alone, so a restored state continues
+            // bit-identically
+            let a = self.anchor.as_mut().expect("anchor set above");
+            let k = self.plant.stiffness(a.inputs.temperature);
+            let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+            if let Some(i) = jac.iter().position(|x| !x.is_finite()) {
+                // no anchor without its analysis: the next attempt starts afresh
+                *self.anchor = None;
+                return Err(format!(
+                    "the Jacobian is not finite at t = {t} s (entry ({}, {}) = {}): the state is far outside the physical range",
+                    i % jac.nrows(),
+                    i / jac.nrows(),
+                    jac[i]
+                ));
+            }
+            if analyse {
+                let limit = unstable_step_limit(&jac);
+                a.step_limit = limit.is_finite().then_some(limit);
+            }
+            self.lu.analysis = a.pending.map(|_| Arc::new(Analysis::of(&jac)));
+            self.lu.jac = Some(Arc::new(jac));
+            self.lu.lu = None;
+            if let Some(e) = self.lu.analysis.as_mut() {
+                // a restored state's analysis in progress: done again as far as it had got
+                Arc::make_mut(e).advance(self.anchor.as_ref().and_then(|a| a.pending).unwrap_or(0));
+            }
+        }
+        Ok(())
+    }
+
+    /// The anchor's analysis in progress, rebuilt where the cache lost it (a restored
+    /// state): from the anchor's Jacobian, done again as far as it had got.
+    pub(super) fn analysis_in_progress(&mut self) {
+        let Some(a) = self.anchor.as_ref() else {
+            return;
+        };
+        let Some(done) = a.pending else {
+            return;
+        };
+        if self.lu.analysis.is_some() {
+            return;
+        }
+        let jac = match &self.lu.jac {
+            Some(j) => j.clone(),
+            None => {
+                let k = self.plant.stiffness(a.inputs.temperature);
+                Arc::new(self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k))
+            }
+        };
+        let mut e = Analysis::of(&jac);
+        e.advance(done);
+        self.lu.analysis = Some(Arc::new(e));
+    }
+
+    /// Advances the anchor's analysis in progress by `pieces`; at its end, its limit.
+    pub(super) fn advance_analysis(&mut self, pieces: u32) {
+        self.analysis_in_progress();
+        let Some(a) = self.anchor.as_mut() else {
+            return;
+        };
+        let (Some(done), Some(e)) = (a.pending, self.lu.analysis.as_mut()) else {
+            return;
+        };
+        let e = Arc::make_mut(e);
+        let before = e.pieces();
+        let finished = e.advance(pieces);
+        if finished {
+            let limit = e.limit();
+            a.step_limit = limit.is_finite().then_some(limit);
+            a.pending = None;
+            self.lu.analysis = None;
+        } else {
+            a.pending = Some(done + (e.pieces() - before));
+        }
+    }
+
+    /// The anchor's analysis in progress, to its end (before the anchor is replaced).
+    pub(super) fn finish_analysis(&mut self) {
+        if self.anchor.as_ref().is_some_and(|a| a.pending.is_some()) {
+            self.advance_analysis(u32::MAX);
+        }
+    }
+}
+
+impl Simulator {
+    /// The first anchor, its Jacobian and eigen-analysis at the start, made at
+    /// initialisation rather than in the first doStep (the analysis is the costliest piece
+    /// of work a step can meet). The first doStep keeps them while the state and the inputs
+    /// are still those of the start. A start where the Jacobian cannot be made leaves no
+    /// anchor: the first doStep meets the failure and reports it.
+    pub(super) fn prime(&mut self, inputs: &Inputs) {
+        let plant = self.plant.clone();
+        let mut stepper = Stepper {
+            plant: &plant,
+            inp: inputs,
+            rates: InputRates::default(),
+            t0: self.time,
+            held: &self.held,
+            k: plant.stiffness(inputs.temperature),
+            cmds: [(u64::MAX, Command::default()); 8],
+            next: 0,
+            anchor: &mut self.anchor,
+            lu: &mut self.lu,
+            sampler: None,
+            stops: 0,
+        };
+        let (t, y) = (self.time, self.y);
+        if stepper.linearise(t, &y, true).is_err() {
+            self.anchor = None;
+            self.lu = LuCache::default();
+        }
+    }
+
+    /// Whether the anchor is exactly the one a full restart at (t, inputs) would make first:
+    /// made at this state with these inputs and this command, with its own analysis.
+    pub(super) fn anchor_is_fresh_at(&self, t: f64, inp: &Inputs) -> bool {
+        self.anchor.as_ref().is_some_and(|a| {
+            a.y == self.y
+                && a.inputs == *inp
+                && a.since_analysis == 0
+                && a.pending.is_none()
+                && self.lu.jac.is_some()
+                && self
+                    .plant
+                    .command(t, &self.held, inp)
+                    .is_ok_and(|c| c == a.cmd)
+        })
     }
 }
