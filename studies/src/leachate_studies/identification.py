@@ -363,7 +363,7 @@ def parse_scales(text: str, n: int, what: str) -> np.ndarray:
 
 def run(a) -> dict:
     """The whole study for the parsed options ``a``; returns what identification.json holds."""
-    from .cluster import connect, describe_run, run_cases
+    from .cluster import connect, run_cases
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     preset = {"paper": 0, "realistic": 1}[a.preset]
@@ -487,7 +487,7 @@ def run(a) -> dict:
         result["lash_rad"] = (1e-3 * theta[0, 5:]).tolist()
         result["lash_ci99"] = [[1e-3 * float(lo[0, 5 + i]), 1e-3 * float(hi[0, 5 + i])] for i in range(len(LASH_JOINTS))]
     (out / "identification.json").write_text(json.dumps(result, indent=1))
-    _plot(out / "identification.png", result, lines, spec)
+    _plot(out / "identification.png", result, lines)
     return result
 
 
@@ -497,7 +497,7 @@ def _preset_lash(preset: int) -> np.ndarray:
     return PRESET_LASH.copy() if preset == 1 else np.zeros(5)
 
 
-def _plot(path, result, lines, spec):
+def _plot(path, result, lines):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
