@@ -156,3 +156,20 @@ def test_with_the_realistic_preset_both_sided_readings_find_the_stiffnesses_and_
     assert r["line_max_e_nominal_mm"] > r["line_max_e_truth_mm"] + 0.5, r
     # what the twin leaves out (friction, encoders, the servo) shows in σ̂, and the study says so
     assert not r["explained"] and all(r["converged"])
+
+
+def test_the_studys_preset_constants_are_the_models():
+    """The study sets the realistic truth's backlash itself and drops readings by the joints'
+    breakaway torques: both copied from the model's presets (config.rs), read here from it."""
+    import math
+    import re
+    from conftest import ROOT
+    text = (ROOT / "models" / "leachate-robot" / "src" / "config.rs").read_text()
+
+    def const(name):
+        body = re.search(rf"pub const {name}: [^=]+= (.*?);", text, re.S).group(1)
+        return eval(body.replace("[", "(").replace("]", ")"), {"PI": math.pi})
+
+    np.testing.assert_allclose(ident.PRESET_LASH, const("JOINT_LASH"), rtol=1e-15)
+    np.testing.assert_allclose(ident.PRESET_BREAKAWAY,
+                               np.array(const("JOINT_FRICTION")) * const("JOINT_BREAKAWAY_RATIO"), rtol=1e-15)
