@@ -27,8 +27,8 @@ mod sampling;
 use changes::Change;
 pub use changes::{ABSORB, CARRY_OVER};
 pub use linearisation::{
-    unstable_step_limit, Anchor, ANALYSIS_EVERY, ANALYSIS_PIECES, MAX_ANALYSIS_PIECES,
-    UNSTABLE_RATE,
+    unstable_step_limit, Anchor, WholeAnalyses, ANALYSIS_EVERY, ANALYSIS_PIECES,
+    MAX_ANALYSIS_PIECES, UNSTABLE_RATE,
 };
 use linearisation::{LuCache, StoredCache};
 pub use sampling::Ahead;
@@ -106,6 +106,9 @@ pub struct Simulator {
     lu: LuCache,
     #[serde(skip)]
     stored_cache: StoredCache,
+    /// Eigen-analyses made at once by this instance (a diagnostic, not state).
+    #[serde(skip)]
+    pub whole_analyses: WholeAnalyses,
 }
 
 /// Internal steps one doStep may take before it is discarded (≈ 2 s of compute): a
@@ -244,6 +247,8 @@ struct Stepper<'a> {
     sampler: Option<Sampler>,
     /// End stops touched at the ends of the steps taken (bits as [`Simulator::stops_hit`]).
     stops: u16,
+    /// Eigen-analyses made at once in this doStep.
+    analysed: u32,
 }
 
 impl Stepper<'_> {
@@ -411,6 +416,7 @@ impl Simulator {
             sample_period: config.error_sample_period,
             lu: LuCache::default(),
             stored_cache: StoredCache::default(),
+            whole_analyses: WholeAnalyses::default(),
         };
         s.track_error();
         s.prime(inputs);
@@ -967,6 +973,7 @@ impl Simulator {
             lu: &mut self.lu,
             sampler,
             stops: 0,
+            analysed: 0,
         };
         let fail = |s: &mut Self, f: Failure, st: Stats| {
             s.last = st;
@@ -1015,6 +1022,7 @@ impl Simulator {
             };
             let sampled = stepper.sampler.map(|s| s.max);
             self.stops_hit |= stepper.stops;
+            self.whole_analyses.0 += u64::from(stepper.analysed);
             self.ahead = ahead;
             self.last_inputs = Some((*inp, self.held));
             return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp_end);
@@ -1029,6 +1037,7 @@ impl Simulator {
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
         let sampled = stepper.sampler.map(|s| s.max);
         self.stops_hit |= stepper.stops;
+        self.whole_analyses.0 += u64::from(stepper.analysed);
         self.last_inputs = Some((*inp, self.held));
         self.finish(y, cmd, (None, sampled), t1, stats, inp_end)
     }

@@ -75,3 +75,31 @@ fn a_pieced_analysis_gives_the_whole_ones_limit_and_survives_a_restore() {
     assert!(finite >= 1, "no analysis found the unstable loop");
     eprintln!("{pending_seen} steps with an analysis in progress, {finished_checked} analyses ended ({finite} with a limit), {restores} restores, t = {t:.3} s");
 }
+
+#[test]
+fn the_first_analysis_is_made_at_initialisation_and_kept_by_the_first_step() {
+    let m = leachate_robot::scenarios::all()
+        .into_iter()
+        .find(|s| s.name == "kv50_j3")
+        .expect("the scenario")
+        .model()
+        .expect("its start values");
+    let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).expect("initialisation");
+    let a0 = sim.anchor.expect("primed at initialisation");
+    let k = sim.plant.stiffness(m.inputs.temperature);
+    let whole = unstable_step_limit(&sim.plant.jacobian(&a0.y, &a0.cmd, &a0.inputs, &k));
+    assert_eq!((a0.y, a0.since_analysis), (sim.y, 0));
+    assert_eq!(a0.step_limit, whole.is_finite().then_some(whole));
+    assert_eq!(sim.whole_analyses.0, 1);
+    // the first doStep with the inputs unchanged keeps it: no analysis of its own (a second
+    // would give the same limit; only its cost would show)
+    sim.step(0.0, 0.001, &m.inputs).expect("step");
+    assert_eq!(sim.whole_analyses.0, 1, "{:?}", sim.anchor);
+    assert_eq!(sim.anchor.expect("an anchor").step_limit, a0.step_limit);
+    // changed inputs are a restart: an analysis of its own
+    let mut other = Simulator::new(&m.config, &m.inputs, 0.0).expect("initialisation");
+    let mut inp = m.inputs;
+    inp.p_supply *= 0.9;
+    other.step(0.0, 0.001, &inp).expect("step");
+    assert_eq!(other.whole_analyses.0, 2);
+}

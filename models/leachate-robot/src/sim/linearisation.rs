@@ -44,6 +44,18 @@ pub const MAX_ANALYSIS_PIECES: u32 = 100_000;
 /// control alone limits the step.
 pub const ANALYSIS_EVERY: u32 = 8;
 
+/// How many eigen-analyses an instance made at once (the costly kind, on the first
+/// Jacobian after a full restart or at initialisation): a diagnostic for tests and
+/// benchmarks, not state (not serialised, ignored by equality).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WholeAnalyses(pub u64);
+
+impl PartialEq for WholeAnalyses {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// The Jacobian and its factorisation, shared between clones (a cache: not part of the
 /// serialised state, rebuilt from the anchor when missing).
 #[derive(Clone, Default)]
@@ -196,14 +208,12 @@ impl Stepper<'_> {
             if analyse {
                 let limit = unstable_step_limit(&jac);
                 a.step_limit = limit.is_finite().then_some(limit);
+                self.analysed += 1;
             }
-            self.lu.analysis = a.pending.map(|_| Arc::new(Analysis::of(&jac)));
             self.lu.jac = Some(Arc::new(jac));
             self.lu.lu = None;
-            if let Some(e) = self.lu.analysis.as_mut() {
-                // a restored state's analysis in progress: done again as far as it had got
-                Arc::make_mut(e).advance(self.anchor.as_ref().and_then(|a| a.pending).unwrap_or(0));
-            }
+            // a pending analysis is (re)built from this Jacobian when it is next advanced
+            self.lu.analysis = None;
         }
         Ok(())
     }
@@ -283,9 +293,12 @@ impl Simulator {
             lu: &mut self.lu,
             sampler: None,
             stops: 0,
+            analysed: 0,
         };
         let (t, y) = (self.time, self.y);
-        if stepper.linearise(t, &y, true).is_err() {
+        let primed = stepper.linearise(t, &y, true);
+        self.whole_analyses.0 += u64::from(stepper.analysed);
+        if primed.is_err() {
             self.anchor = None;
             self.lu = LuCache::default();
         }
