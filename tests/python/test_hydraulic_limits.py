@@ -12,6 +12,8 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 from fmpy.logging import addLoggerProxy
 
+from oracles.energy import Books, Params
+
 _KEEP_ALIVE = []
 
 
@@ -147,21 +149,39 @@ LOSSES = ["throttling", "leakage", "relief", "makeup", "reducer_friction", "moto
 ])
 def test_the_energy_books_close_and_no_loss_is_ever_negative(robot_fmu, case, stop, events, preset):
     f, vr, log = _robot(robot_fmu, {"preset": preset})
-    rec = _run(f, vr, stop, events, [f"energy.{n}" for n in ENERGY])
+    books = Books(Params(f, vr), preset)
+    states = [f"x.{n}[{j}]" for n in ("q", "qd", "theta", "omega", "p_A", "p_B")
+              for j in range(1, 6)]
+    record = [f"energy.{n}" for n in ENERGY] + states
+
+    def stored(row):
+        q, qd, theta, omega, p_a, p_b = (np.array(row[k * 5:(k + 1) * 5]) for k in range(6))
+        return books.stored(q, qd, theta, omega, p_a, p_b)
+
+    start = stored(f.getReal([vr[n] for n in states]))
+    rec = _run(f, vr, stop, events, record)
     f.terminate()
     f.freeInstance()
     col = {n: rec[:, i] for i, n in enumerate(ENERGY)}
     supplied = col["supplied"][-1]
     assert supplied > 100.0, supplied
-    # the books: sources − losses − Δstored, reported by the FMU and recomputed here
-    stored = col["kinetic"] + col["potential"] + col["elastic"] + col["oil"]
+    # the stored energy recomputed here from the states (the documented formulas and
+    # Pinocchio's mass matrix and potential), never the FMU's own: each part agrees with the
+    # FMU's report, and the books close with it
+    mine = [stored(row[len(ENERGY):]) for row in rec]
+    for part in ("kinetic", "potential", "elastic", "oil"):
+        got = np.array([m[part] for m in mine])
+        assert np.abs(got - col[part]).max() <= 1e-9 * supplied, (part, case)
+    stored_now = np.array([sum(m.values()) for m in mine])
     losses = sum(col[n] for n in LOSSES)
-    # the first row is after one step; the start's stored energy is what balance refers to
-    start = stored[0] - (col["supplied"][0] + col["external"][0] + col["input_steps"][0] - losses[0]
-                         - col["balance"][0])
-    mine = col["supplied"] + col["external"] + col["input_steps"] - losses - (stored - start)
-    assert np.abs(mine - col["balance"]).max() <= 1e-9 * supplied
-    assert abs(col["balance"][-1]) <= 1e-6 * supplied, (case, col["balance"][-1], supplied)
+    closure = (col["supplied"] + col["external"] + col["input_steps"] - losses
+               - (stored_now - sum(start.values())))
+    print(f"{case}, preset {preset}: books closed to {abs(closure[-1]) / supplied:.1e} of the "
+          f"supplied energy at the end, {np.abs(closure).max() / supplied:.1e} at worst")
+    assert abs(closure[-1]) <= 1e-6 * supplied, (case, closure[-1], supplied)
+    assert np.abs(closure).max() <= 1e-5 * supplied, (case, np.abs(closure).max(), supplied)
+    # and the FMU's own balance says the same
+    assert np.abs(closure - col["balance"]).max() <= 1e-9 * supplied
     # every loss integral starts at 0 and never falls (beyond the interpolation's rounding)
     for n in LOSSES:
         assert col[n].min() >= -1e-9, (n, col[n].min())
