@@ -144,8 +144,11 @@ pub fn check(path: &Path, o: &Options) -> Report {
     let e = experiment(&md);
     let findings = &mut report.findings;
 
+    let xml = u.xml();
     run(findings, "description rules", || {
-        let problems = model_description::rules::check(&md);
+        // the exporter's rules, and the schema's nesting read from the standard here
+        let mut problems = crate::schema::misplaced_elements(&xml);
+        problems.extend(model_description::rules::check(&md));
         if problems.is_empty() {
             Ok(format!(
                 "{} variables, no rule violated",

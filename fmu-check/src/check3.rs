@@ -227,7 +227,7 @@ pub fn check3(path: &Path, o: &Options, findings: &mut Vec<Finding>) -> (String,
             return (String::new(), String::new());
         }
     };
-    f.keeps_state_after_error = o.strict;
+    f.strict = o.strict;
     let md = &f.u.md;
     let kinds = f.kinds();
     run(findings, "FMI 3.0 description", || {

@@ -50,12 +50,12 @@ impl Loaded {
         Ok(match fuzzer {
             Fuzzer::Cs => {
                 let mut f = Fmu::new(u2()?);
-                f.keeps_state_after_error = strict;
+                f.strict = strict;
                 Loaded::Cs(f)
             }
             Fuzzer::Me => {
                 let mut f = MeFmu::new(u2()?).ok_or("the FMU has no Model Exchange interface")?;
-                f.keeps_state_after_error = strict;
+                f.strict = strict;
                 Loaded::Me(f)
             }
             Fuzzer::Fmi3 => {
@@ -64,7 +64,7 @@ impl Loaded {
                     None => crate::host3::Unpacked3::open(path)?,
                 };
                 let mut f = Fmu3::from_unpacked(u)?;
-                f.keeps_state_after_error = strict;
+                f.strict = strict;
                 Loaded::Fmi3(f)
             }
         })

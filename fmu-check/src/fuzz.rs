@@ -4,8 +4,9 @@
 //! trips with corrupted blobs), each status checked against [`crate::oracle`]; a
 //! failing sequence is shrunk to a minimal reproducer.
 use crate::host::*;
-use crate::oracle::{Call, Cfg, Oracle};
+use crate::oracle::{Call, Cfg, Oracle, SetVerdict, Settable};
 use crate::report::{robustness, unexpected_is_robustness};
+use std::collections::HashMap;
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::{null, null_mut};
 
@@ -96,10 +97,16 @@ pub struct Fmu {
     pub output_derivatives: bool,
     /// The names of `<LogCategories>` (fmi2SetDebugLogging accepts those only: FMI 2.0.4 §2.1.5).
     pub categories: Vec<String>,
-    /// A refused call leaves the instance as it was (this project's contract, the default
-    /// here). `false` lets the reference also move the instance to its error state after
-    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
-    pub keeps_state_after_error: bool,
+    /// When each Real, Integer, Boolean and String variable may be set and to what (by the
+    /// type's letter r, i, b, s and the value reference).
+    pub settable: HashMap<(char, u32), Settable>,
+    /// This project's contract (`--strict`, the default here): a refused call leaves the
+    /// instance as it was, and a call the reference holds valid (it predicts success for
+    /// it) succeeds, or the FMU says why it refused it (a message from that call; see
+    /// `oracle::unexplained_refusal`). `false` is the standard's reading: the reference may
+    /// also move the instance to its error state after any refusal it predicts, and a valid call
+    /// may be refused silently.
+    pub strict: bool,
 }
 
 impl Fmu {
@@ -138,8 +145,39 @@ impl Fmu {
             .as_ref()
             .map(|l| l.categories.iter().map(|c| c.name.clone()).collect())
             .unwrap_or_default();
+        let settable = md
+            .model_variables
+            .variables
+            .iter()
+            .filter_map(|v| {
+                use model_description::VariableKind as K;
+                let (letter, min, max, typed) = match &v.kind {
+                    K::Real(r) => (
+                        'r',
+                        r.min.map(|x| x.0),
+                        r.max.map(|x| x.0),
+                        r.declared_type.is_some(),
+                    ),
+                    K::Integer(i) => ('i', i.min.map(f64::from), i.max.map(f64::from), false),
+                    K::Boolean(_) => ('b', Some(0.0), Some(1.0), false),
+                    K::String(_) => ('s', None, None, false),
+                    _ => return None,
+                };
+                let mut rule = Settable::new(
+                    v.causality().as_str(),
+                    v.variability().as_str(),
+                    v.initial.map(|i| i.as_str()),
+                    min,
+                    max,
+                );
+                rule.range_known = !typed;
+                rule.boolean = letter == 'b';
+                Some(((letter, v.value_reference), rule))
+            })
+            .collect();
         Fmu {
             categories,
+            settable,
             u,
             api,
             reals,
@@ -151,8 +189,22 @@ impl Fmu {
             derivatives,
             interpolates,
             output_derivatives,
-            keeps_state_after_error: true,
+            strict: true,
         }
+    }
+}
+
+impl Fmu {
+    /// What setting the references of type `letter` to `values` is in Instantiated, Init and
+    /// StepComplete ([`Settable`]); open for a reference the description does not hold.
+    pub fn verdict(&self, letter: char, vrs: &[u32], values: &[f64]) -> [SetVerdict; 3] {
+        std::array::from_fn(|k| {
+            SetVerdict::all(vrs.iter().zip(values).map(|(vr, &x)| {
+                self.settable
+                    .get(&(letter, *vr))
+                    .map_or(SetVerdict::Open, |rule| rule.verdict(k, x))
+            }))
+        })
     }
 }
 
@@ -193,7 +245,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
     let mut logging: Option<bool> = Some(seed.is_multiple_of(2));
     let mut trace: Vec<String> = Vec::new();
     let mut oracle = Oracle::new();
-    oracle.keeps_state_after_error = f.keeps_state_after_error;
+    oracle.strict = f.strict;
     let mut states: Vec<(FmuState, Vec<Cfg>)> = vec![];
     let api = &f.api;
     let vr_of = |r: &mut Rng, own: &[u32], all: &[&[u32]]| -> u32 {
@@ -329,7 +381,15 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                         if null_arrays { null() } else { vals.as_ptr() },
                     );
                     let args_ok = !null_arrays && valid_vrs(&vrs, &f.reals);
-                    (s, Call::Set { n, args_ok })
+                    let verdict = f.verdict('r', &vrs, &vals);
+                    (
+                        s,
+                        Call::Set {
+                            n,
+                            args_ok,
+                            verdict,
+                        },
+                    )
                 }
                 10 => {
                     let vrs: Vec<u32> = (0..n).map(|_| vr_of(&mut r, &f.ints, &all)).collect();
@@ -339,7 +399,16 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                     let args_ok = valid_vrs(&vrs, &f.ints);
                     if r.below(2) == 0 {
                         let s = (api.set_integer)(inst.c, vrs.as_ptr(), n, vals.as_ptr());
-                        (s, Call::Set { n, args_ok })
+                        let as_real: Vec<f64> = vals.iter().map(|&v| f64::from(v)).collect();
+                        let verdict = f.verdict('i', &vrs, &as_real);
+                        (
+                            s,
+                            Call::Set {
+                                n,
+                                args_ok,
+                                verdict,
+                            },
+                        )
                     } else {
                         let mut out = vec![0; n];
                         let s = (api.get_integer)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr());
@@ -352,7 +421,17 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                     let args_ok = valid_vrs(&vrs, &f.bools);
                     if r.below(2) == 0 {
                         let s = (api.set_boolean)(inst.c, vrs.as_ptr(), n, vals.as_ptr());
-                        (s, Call::Set { n, args_ok })
+                        // fmi2True and fmi2False only (7 is neither)
+                        let as_real: Vec<f64> = vals.iter().map(|&v| f64::from(v)).collect();
+                        let verdict = f.verdict('b', &vrs, &as_real);
+                        (
+                            s,
+                            Call::Set {
+                                n,
+                                args_ok,
+                                verdict,
+                            },
+                        )
                     } else {
                         let mut out = vec![0; n];
                         let s = (api.get_boolean)(inst.c, vrs.as_ptr(), n, out.as_mut_ptr());
@@ -381,6 +460,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                             Call::Set {
                                 n,
                                 args_ok: args_ok && !null_text,
+                                verdict: f.verdict('s', &vrs, &vec![0.0; n]),
                             },
                         )
                     } else {
@@ -449,7 +529,9 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                         let mut size = 0usize;
                         let st = (api.serialized_fmu_state_size)(inst.c, s, &mut size);
                         if st != OK {
-                            (st, Call::SerialRoundTrip { intact: false })
+                            // the size of a state the FMU made: valid (this project's
+                            // contract holds it to that; the standard's reading lets it fail)
+                            (st, Call::SerialRoundTrip { intact: f.strict })
                         } else {
                             let mut buf = vec![0u8; size];
                             let full = r.below(5) != 0;
@@ -610,10 +692,11 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
             ));
         }
         let logged = inst.log.messages.all().len() > before;
-        if let Err((m, expected)) = oracle.observe(&call, status) {
+        if let Err((m, expected)) = oracle.observe(&call, status, logged) {
             let m = format!("{name}{} {m}; the FMU said {said}", call.args());
-            let robust =
-                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
+            // a silent refusal of a valid call breaks this project's contract, not the standard
+            let robust = m.contains(crate::oracle::REFUSAL_RULE)
+                || unexpected_is_robustness(status, &expected, errored && f.strict);
             return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
         if status >= WARNING && !logged && logging == Some(true) {

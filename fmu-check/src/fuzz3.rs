@@ -11,7 +11,7 @@
 //! name an FMI 2.0 function.
 use crate::fuzz::{call_rng, Failure};
 use crate::host3::*;
-use crate::oracle::{allowed3, cp_matches, Func3, Ls3};
+use crate::oracle::{allowed3, cp_matches, unexplained_refusal, Func3, Ls3, REFUSAL_RULE};
 use crate::report::{robustness, said_text, status_name, status_names, unexpected_is_robustness};
 
 /// One configuration of the FMI 3.0 life cycle.
@@ -32,12 +32,17 @@ pub struct Fmu3 {
     pub api: Api3,
     /// (value reference, number of values) of every Float64 variable.
     pub floats: Vec<(u32, usize)>,
-    /// The same for the continuous Float64 inputs.
+    /// The same for the continuous Float64 inputs, with whether a value is one the
+    /// description says the input takes ([`crate::host3::Float64::admits`]).
     pub inputs: Vec<(u32, usize)>,
-    /// A refused call leaves the instance as it was (this project's contract, the default
-    /// here). `false` lets the reference also move the instance to its Terminated state (FMI 3.0 §2.3.1) after
-    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
-    pub keeps_state_after_error: bool,
+    pub input_vars: Vec<crate::host3::Float64>,
+    /// This project's contract (`--strict`, the default here): a refused call leaves the
+    /// instance as it was, and a call the reference holds valid (it predicts success for
+    /// it) succeeds, or the FMU says why it refused it (a message from that call; see
+    /// `oracle::unexplained_refusal`). `false` is the standard's reading: the reference may
+    /// also move the instance to its Terminated state (FMI 3.0 §2.3.1) after any refusal it predicts, and a valid call
+    /// may be refused silently.
+    pub strict: bool,
 }
 
 impl Fmu3 {
@@ -62,18 +67,20 @@ impl Fmu3 {
         };
         let api = Api3::load(&u.library(&id))?;
         let floats = u.md.floats.iter().map(|f| (f.vr, f.n)).collect();
-        let inputs =
+        let input_vars: Vec<crate::host3::Float64> =
             u.md.floats
                 .iter()
                 .filter(|f| f.causality == "input")
-                .map(|f| (f.vr, f.n))
+                .cloned()
                 .collect();
+        let inputs = input_vars.iter().map(|f| (f.vr, f.n)).collect();
         Ok(Fmu3 {
             u,
             api,
             floats,
             inputs,
-            keeps_state_after_error: true,
+            input_vars,
+            strict: true,
         })
     }
 
@@ -239,6 +246,9 @@ fn run3(
             eprintln!("CALL {}", CALL_NAMES[k as usize]);
         }
         let mut predicted: Vec<(Status, Cfg3)> = Vec::new();
+        // a call whose validity the standard and the description leave open (an input set to
+        // a value its range does not settle): its refusal needs no reason
+        let mut open_call = false;
         let status: Status;
         let what: String;
         // predicted outcomes for every configuration the instance may be in: refused
@@ -463,7 +473,8 @@ fn run3(
                 each!(Func3::GetFloat64, |_c: Cfg3| !wrong, same, true);
             }
             14 if !f.inputs.is_empty() => {
-                let (vr, n) = f.inputs[rng.below(f.inputs.len() as u64) as usize];
+                let pick = rng.below(f.inputs.len() as u64) as usize;
+                let (vr, n) = f.inputs[pick];
                 // the early-return sequences push inputs far half the time, so that a model
                 // meets its events (a clog pushed in, a limit crossed) inside their steps
                 let x = if early && rng.below(2) == 0 {
@@ -473,13 +484,20 @@ fn run3(
                 };
                 what = format!("fmi3SetFloat64({vr} = {x} ×{n})");
                 status = inst.set_float64(&[vr], &vec![x; n]);
-                // range and finiteness: the description decides (nothing changes if refused)
+                // range and finiteness: the description decides (nothing changes if refused);
+                // under this project's contract an input set to a value its description
+                // admits, where FMI 3.0 allows the call, must be taken
                 called = Func3::SetFloat64;
+                let admitted = f.strict && f.input_vars[pick].admits(x);
+                open_call = !admitted;
                 for &c in &cfgs {
-                    if allowed3(Func3::SetFloat64, c.ls, me, event_mode) {
+                    let allowed = allowed3(Func3::SetFloat64, c.ls, me, event_mode);
+                    if allowed {
                         predicted.push((OK, c));
                     }
-                    predicted.push((ERROR, c));
+                    if !(allowed && admitted) {
+                        predicted.push((ERROR, c));
+                    }
                 }
             }
             15 => {
@@ -614,7 +632,7 @@ fn run3(
                 ..*c
             };
             if status == ERROR
-                && !f.keeps_state_after_error
+                && !f.strict
                 && !matches!(c.ls, Ls3::Error | Ls3::Fatal)
                 && !next.contains(&e)
             {
@@ -657,12 +675,28 @@ fn run3(
                 let m = format!("{m} (FMI 3.0.1 §2.2.4: a function called in a state where it is not allowed must return fmi3Error)");
                 return Err((step, m, trace));
             }
-            let robust =
-                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
+            let robust = unexpected_is_robustness(status, &expected, errored && f.strict);
             return Err((step, if robust { robustness(m) } else { m }, trace));
         }
         if let Some(b) = bad_flags.take() {
             return Err((step, b, trace));
+        }
+        // this project's contract: a valid call succeeds, or the FMU says why it refuses it
+        // (a Discard with logging off cannot say it: FMI 3.0 §2.3.1 keeps it silent)
+        let valid = !open_call
+            && predicted.iter().any(|(s, _)| *s == OK)
+            && cfgs
+                .iter()
+                .all(|c| !matches!(c.ls, Ls3::Error | Ls3::Fatal));
+        let explained = inst.log.len() > logged || (status == DISCARD && logging != Some(true));
+        if f.strict && unexplained_refusal(valid, status, explained) {
+            let m = format!(
+                "{}: {what} returned {} in {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",
+                kind.name(),
+                status_name(status, true),
+                states(&cfgs)
+            );
+            return Err((step, robustness(m), trace));
         }
         // with debug logging off, FMI 3.0 lets the FMU log errors only (§2.3.1, as 3.0.2
         // words it; 3.0.1 allows no message at all)
@@ -677,7 +711,7 @@ fn run3(
             ));
         }
         // an accepted call that rules out the Terminated an earlier refusal may have led to
-        if !f.keeps_state_after_error
+        if !f.strict
             && cfgs.iter().any(|c| c.ls == Ls3::Error)
             && !next.iter().any(|c| c.ls == Ls3::Error)
         {
@@ -712,7 +746,7 @@ fn run3(
                         states(&before)
                     ),
                 };
-                let robust = errored && f.keeps_state_after_error;
+                let robust = errored && f.strict;
                 return Err((step, if robust { robustness(m) } else { m }, trace));
             }
             errored = true;

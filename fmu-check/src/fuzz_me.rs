@@ -7,7 +7,7 @@
 //! outcome is allowed and the one observed is followed.
 use crate::fuzz::{call_rng, Failure};
 use crate::host::*;
-use crate::oracle::{allowed_me, MeFunc, MeLs};
+use crate::oracle::{allowed_me, unexplained_refusal, MeFunc, MeLs, Settable, REFUSAL_RULE};
 use crate::report::{robustness, status_name, status_names, unexpected_is_robustness};
 use std::ptr::{null, null_mut};
 
@@ -27,10 +27,15 @@ pub struct MeFmu {
     pub nz: usize,
     pub reals: Vec<u32>,
     pub inputs: Vec<u32>,
-    /// A refused call leaves the instance as it was (this project's contract, the default
-    /// here). `false` lets the reference also move the instance to its error state after
-    /// any refusal it predicts, as the standard allows (`fmu-check` without `--strict`).
-    pub keeps_state_after_error: bool,
+    /// The inputs' ranges as the description states them ([`Settable::admits`]).
+    pub input_rules: std::collections::HashMap<u32, Settable>,
+    /// This project's contract (`--strict`, the default here): a refused call leaves the
+    /// instance as it was, and a call the reference holds valid (it predicts success for
+    /// it) succeeds, or the FMU says why it refused it (a message from that call; see
+    /// `oracle::unexplained_refusal`). `false` is the standard's reading: the reference may
+    /// also move the instance to its error state after any refusal it predicts, and a valid call
+    /// may be refused silently.
+    pub strict: bool,
 }
 
 impl MeFmu {
@@ -54,11 +59,32 @@ impl MeFmu {
             .filter(real)
             .map(|v| v.value_reference)
             .collect();
-        let inputs = vars
+        let inputs: Vec<u32> = vars
             .iter()
             .filter(real)
             .filter(|v| v.causality() == model_description::Causality::Input)
             .map(|v| v.value_reference)
+            .collect();
+        // the inputs' ranges, where the variable states them in full (no declared type)
+        let input_rules = vars
+            .iter()
+            .filter_map(|v| match &v.kind {
+                model_description::VariableKind::Real(r)
+                    if r.declared_type.is_none() && inputs.contains(&v.value_reference) =>
+                {
+                    Some((
+                        v.value_reference,
+                        Settable::new(
+                            "input",
+                            v.variability().as_str(),
+                            None,
+                            r.min.map(|x| x.0),
+                            r.max.map(|x| x.0),
+                        ),
+                    ))
+                }
+                _ => None,
+            })
             .collect();
         Some(MeFmu {
             u,
@@ -67,7 +93,8 @@ impl MeFmu {
             nz,
             reals,
             inputs,
-            keeps_state_after_error: true,
+            input_rules,
+            strict: true,
         })
     }
 }
@@ -182,6 +209,9 @@ fn run_me(
             eprintln!("CALL {step}: {}", ME_CALLS[k as usize]);
         }
         let mut predicted: Vec<(Status, MeCfg)> = Vec::new();
+        // a call whose validity the standard and the description leave open (an input set to
+        // a value its range does not settle): its refusal needs no reason
+        let mut open_call = false;
         let status: Status;
         let what: String;
         macro_rules! each {
@@ -384,11 +414,16 @@ fn run_me(
                 let x = rng.real();
                 what = format!("fmi2SetReal({vr} = {x})");
                 status = inst.set_real(vr, x);
-                // range and finiteness: the table decides (no effect when refused)
+                // range and finiteness: the table decides (no effect when refused); under
+                // this project's contract a value the description admits must be taken
+                let admitted = f.strict && f.input_rules.get(&vr).is_some_and(|r| r.admits(x));
+                open_call = !admitted;
                 for &c in &cfgs {
                     if allowed_me(MeFunc::SetReal, c.ls) {
                         predicted.push((OK, c));
-                        predicted.push((ERROR, c));
+                        if !admitted {
+                            predicted.push((ERROR, c));
+                        }
                     } else {
                         predicted.push((ERROR, c));
                     }
@@ -481,7 +516,7 @@ fn run_me(
             .map(|(_, c)| *c)
             .collect();
         // a predicted refusal may also leave the instance in its error state (the standard)
-        if status == ERROR && !f.keeps_state_after_error {
+        if status == ERROR && !f.strict {
             let errs: Vec<MeCfg> = next
                 .iter()
                 .filter(|c| !matches!(c.ls, MeLs::Error | MeLs::Fatal))
@@ -500,9 +535,23 @@ fn run_me(
                 crate::report::either(cfgs.iter().map(|c| c.ls.name())),
                 status_names(&expected, false)
             );
-            let robust =
-                unexpected_is_robustness(status, &expected, errored && f.keeps_state_after_error);
+            let robust = unexpected_is_robustness(status, &expected, errored && f.strict);
             return Err((step, if robust { robustness(m) } else { m }, trace));
+        }
+        // this project's contract: a valid call succeeds, or the FMU says why it refuses it
+        let valid = !open_call
+            && predicted.iter().any(|(s, _)| *s == OK)
+            && cfgs
+                .iter()
+                .all(|c| !matches!(c.ls, MeLs::Error | MeLs::Fatal));
+        let explained = inst.log.messages.all().len() > logged;
+        if f.strict && unexplained_refusal(valid, status, explained) {
+            let m = format!(
+                "{what} returned {} in state {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",
+                status_name(status, false),
+                crate::report::either(cfgs.iter().map(|c| c.ls.name())),
+            );
+            return Err((step, robustness(m), trace));
         }
         let mut dedup: Vec<MeCfg> = Vec::new();
         for c in next {

@@ -26,6 +26,32 @@ pub struct Float64 {
     pub variability: String,
     /// Its number of values (1 for a scalar, the product of fixed dimensions for an array).
     pub n: usize,
+    /// Its range as the variable states it (`min`, `max`), and whether it names a declared
+    /// type (which may state a range fmu-check does not read).
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub typed: bool,
+}
+
+impl Float64 {
+    /// Whether the description alone says that `x` is a value this variable takes: finite,
+    /// inside the range the variable states, with no declared type that could narrow it.
+    pub fn admits(&self, x: f64) -> bool {
+        !self.typed
+            && x.is_finite()
+            && self.min.is_none_or(|m| x >= m)
+            && self.max.is_none_or(|m| x <= m)
+    }
+}
+
+/// An xs:double attribute (FMI 3.0 writes INF, -INF and NaN as XML Schema does).
+fn xs_double(s: &str) -> Option<f64> {
+    match s.trim() {
+        "INF" | "+INF" => Some(f64::INFINITY),
+        "-INF" => Some(f64::NEG_INFINITY),
+        "NaN" => Some(f64::NAN),
+        t => t.parse().ok(),
+    }
 }
 
 /// What fmu-check reads from an FMI 3.0 description.
@@ -124,6 +150,9 @@ impl Description3 {
                         causality: attr("causality").unwrap_or_else(|| "local".into()),
                         variability: attr("variability").unwrap_or_else(|| "continuous".into()),
                         n: 1,
+                        min: attr("min").and_then(|s| xs_double(&s)),
+                        max: attr("max").and_then(|s| xs_double(&s)),
+                        typed: attr("declaredType").is_some(),
                     };
                     if empty {
                         d.floats.push(f);

@@ -15,6 +15,8 @@
 //!   cycle ([`oracle::allowed_me`]);
 //! * [`host3`], [`fuzz3`]: an FMI 3.0 host and random FMI 3.0 sequences against FMI 3.0's
 //!   table of allowed calls ([`oracle::allowed3`]); [`check3`] the FMI 3.0 battery;
+//! * [`schema`]: where the FMI 2.0 schema allows each element of a description, written from
+//!   the standard (the description rules' own types ignore elements they do not know);
 //! * [`check`]: the whole battery (description rules, life-cycle, wrong GUID, bad
 //!   arguments, state save/restore and serialisation round trips, reset and rerun, two
 //!   interleaved instances, one instance per thread, the fuzzer); [`child`] runs the
@@ -24,7 +26,8 @@
 //!   use), a robustness finding (a bad answer to wrong use, which the standard leaves
 //!   open), or not checked. By default the reference lets an instance enter its error state
 //!   after a refusal, as the standard does; `Options::strict` (`--strict`) holds it to this
-//!   project's contract that a refusal changes nothing.
+//!   project's contract that a refusal changes nothing and that a valid call succeeds or
+//!   is refused with a reason ([`oracle::unexplained_refusal`]).
 //!
 //! `cargo run --release -p fmu-check -- some.fmu [--sequences N] [--json report.json]`
 #![allow(clippy::missing_safety_doc, clippy::not_unsafe_ptr_arg_deref)]
@@ -40,3 +43,4 @@ pub mod host;
 pub mod host3;
 pub mod oracle;
 pub mod report;
+pub mod schema;

@@ -170,9 +170,12 @@ pub enum Call {
         n: usize,
         args_ok: bool,
     },
+    /// `verdict`: what the standard and the description say of the whole call in
+    /// `Instantiated`, `Init` and `StepComplete` ([`Settable`]).
     Set {
         n: usize,
         args_ok: bool,
+        verdict: [SetVerdict; 3],
     },
     DoStep {
         cp: f64,
@@ -213,6 +216,17 @@ pub enum Call {
 }
 
 impl Call {
+    /// Whether the standard and the description leave open if the call is valid in `ls` (a
+    /// set whose [`SetVerdict`] there is not `Valid`): its refusal needs no reason.
+    pub fn open_in(&self, ls: Ls) -> bool {
+        match self {
+            Call::Set { verdict, .. } => {
+                settable_state(ls).is_none_or(|k| verdict[k] != SetVerdict::Valid)
+            }
+            _ => false,
+        }
+    }
+
     fn func(&self) -> Func {
         match self {
             Call::SetDebugLogging { .. } => Func::SetDebugLogging,
@@ -245,7 +259,10 @@ pub(crate) fn cp_matches(cp: f64, t: f64, h: f64) -> bool {
 
 /// Every (status, next configuration) the standard and the documented behaviour allow
 /// for `call` in `c`.
-pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
+///
+/// `strict` (this project's contract): a set the standard or the description rules out must be
+/// refused; without it the model decides.
+pub fn outcomes(c: Cfg, call: &Call, strict: bool) -> Vec<(Status, Cfg)> {
     let same = |s: Status| (s, c);
     let with = |s: Status, ls: Ls| (s, Cfg { ls, ..c });
     if !allowed(call.func(), c.ls) {
@@ -297,10 +314,21 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
             _ => vec![same(OK)],
         },
         Call::HugeCount => vec![same(ERROR)],
-        Call::Set { n, args_ok } => match (n, args_ok) {
+        Call::Set {
+            n,
+            args_ok,
+            verdict,
+        } => match (n, args_ok) {
             (0, _) => vec![same(OK)],
             (_, false) => vec![same(ERROR)],
-            // causality, variability, range: the model's table decides
+            // this project's contract: a variable the state does not let be set, a value
+            // outside its range or not finite, is refused
+            _ if strict
+                && settable_state(c.ls).is_some_and(|k| verdict[k] == SetVerdict::Invalid) =>
+            {
+                vec![same(ERROR)]
+            }
+            // otherwise the model's table decides (a refusal of a valid set must say why)
             _ => vec![same(OK), same(ERROR)],
         },
         Call::DoStep { cp, h } => {
@@ -379,6 +407,143 @@ pub fn outcomes(c: Cfg, call: &Call) -> Vec<(Status, Cfg)> {
     }
 }
 
+/// The rule of this project's contract (`--strict`), in the words findings cite.
+pub const REFUSAL_RULE: &str =
+    "this project's contract, --strict: a valid call succeeds, or the FMU says why it refuses it";
+
+/// The strict oracle: a call the reference holds `valid` (it predicts success for it in every
+/// working state the instance may be in, from the call and the state alone, never from the
+/// FMU's answer) must succeed. A model may still refuse one for reasons of its own (a step it
+/// discards, parameters that contradict each other at initialisation, an evaluation that
+/// fails), but it must say why: a refusal of a valid call without a message of its own is a
+/// finding, whatever the debug logging (FMI 3.0 Discards with logging off excepted, which
+/// the standard keeps silent: the caller judges those as unexplainable and passes
+/// `explained = true`).
+pub fn unexplained_refusal(valid: bool, status: Status, explained: bool) -> bool {
+    valid && status != OK && !explained
+}
+
+/// What the description and the standard say of setting a variable to a value in one state.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SetVerdict {
+    /// Allowed, and the value is one the variable takes: under this project's contract the
+    /// set succeeds, or the model says why it refuses it (a combination of parameters).
+    Valid,
+    /// Not allowed in the state, or a finite value outside the declared range: under this
+    /// project's contract the set is refused (docs/bad-input.md); the standard's reading
+    /// leaves it to the model.
+    Invalid,
+    /// The standard's text leaves it open (an input before initialisation: FMI 2.0.4's
+    /// table leaves inputs out of Instantiated, where hosts set them and FMI 3.0 allows it),
+    /// or the description does not state the range in full (a declared type, whose range
+    /// fmu-check does not read), a value that is not finite (the standard does not forbid
+    /// one where no range is declared), or a Boolean that is neither fmi2True nor fmi2False.
+    Open,
+}
+
+impl SetVerdict {
+    /// The verdict on a call that sets several variables: invalid if one is, else open if one
+    /// is, else valid.
+    pub fn all(verdicts: impl IntoIterator<Item = SetVerdict>) -> SetVerdict {
+        verdicts
+            .into_iter()
+            .fold(SetVerdict::Valid, |a, b| match (a, b) {
+                (SetVerdict::Invalid, _) | (_, SetVerdict::Invalid) => SetVerdict::Invalid,
+                (SetVerdict::Open, _) | (_, SetVerdict::Open) => SetVerdict::Open,
+                _ => SetVerdict::Valid,
+            })
+    }
+}
+
+/// When FMI 2.0 lets a variable be set (FMI 2.0.4 §4.2.4, the table of the Co-Simulation
+/// state machine, and the defaults of `initial` in §2.2.7), written from the standard's text,
+/// not from the exporter's rules: in Instantiated a variable that is not a constant and has
+/// initial = exact or approx; in Initialization Mode one that is not a constant and has
+/// initial = exact, or an input; in Step Complete an input or a tunable parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settable {
+    /// In Instantiated, Init and StepComplete ([`settable_state`]).
+    pub in_state: [SetVerdict; 3],
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// The description states the variable's range in full (no declared type).
+    pub range_known: bool,
+    pub boolean: bool,
+}
+
+/// The index of `ls` in [`Settable::in_state`] (none for the states that set nothing).
+pub fn settable_state(ls: Ls) -> Option<usize> {
+    match ls {
+        Ls::Instantiated => Some(0),
+        Ls::Init => Some(1),
+        Ls::StepComplete => Some(2),
+        _ => None,
+    }
+}
+
+impl Settable {
+    /// From the attributes as the description writes them (`initial` as given, or None).
+    pub fn new(
+        causality: &str,
+        variability: &str,
+        initial: Option<&str>,
+        min: Option<f64>,
+        max: Option<f64>,
+    ) -> Settable {
+        use SetVerdict::*;
+        // the default of initial (FMI 2.0.4 §2.2.7, the table of causality × variability)
+        let initial = initial.unwrap_or(match (causality, variability) {
+            ("parameter", _) => "exact",
+            ("output" | "local", "constant") => "exact",
+            ("input" | "independent", _) => "",
+            _ => "calculated",
+        });
+        let constant = variability == "constant";
+        let input = causality == "input";
+        let yes = |b: bool| if b { Valid } else { Invalid };
+        Settable {
+            in_state: [
+                if input {
+                    Open
+                } else {
+                    yes(!constant && matches!(initial, "exact" | "approx"))
+                },
+                yes(!constant && initial == "exact" || input),
+                yes(input || (causality == "parameter" && variability == "tunable")),
+            ],
+            min,
+            max,
+            range_known: true,
+            boolean: false,
+        }
+    }
+
+    /// What setting the variable to `value` in state `k` ([`settable_state`]) is.
+    pub fn verdict(&self, k: usize, value: f64) -> SetVerdict {
+        let in_range = self.min.is_none_or(|m| value >= m) && self.max.is_none_or(|m| value <= m);
+        let value_verdict = if self.boolean {
+            if value == 0.0 || value == 1.0 {
+                SetVerdict::Valid
+            } else {
+                SetVerdict::Open
+            }
+        } else if !value.is_finite() || !self.range_known {
+            SetVerdict::Open
+        } else if in_range {
+            SetVerdict::Valid
+        } else {
+            SetVerdict::Invalid
+        };
+        SetVerdict::all([self.in_state[k], value_verdict])
+    }
+
+    /// Whether `value` is finite and inside the declared range (an input's value that the
+    /// description admits, for the Model Exchange sequences).
+    pub fn admits(&self, value: f64) -> bool {
+        self.range_known && value.is_finite() && self.verdict(2, value) == SetVerdict::Valid
+    }
+}
+
 impl Ls {
     /// The state's name in FMI 2.0.4 §4.2.4.
     pub fn name(self) -> &'static str {
@@ -420,7 +585,7 @@ impl Call {
                 opt(tolerance),
                 opt(stop)
             ),
-            Call::Get { n, args_ok } | Call::Set { n, args_ok } => format!(
+            Call::Get { n, args_ok } | Call::Set { n, args_ok, .. } => format!(
                 "({n} values{})",
                 if *args_ok || *n == 0 {
                     ""
@@ -453,10 +618,12 @@ impl Call {
 /// The oracle: the set of configurations the instance may be in.
 pub struct Oracle {
     pub now: Vec<Cfg>,
-    /// A refused call leaves the instance as it was (this project's contract). Without it,
-    /// the instance may also enter the error state after any fmi2Error, as the standard
-    /// lets it (only the error state's calls are then allowed: reads, FMU states, Reset).
-    pub keeps_state_after_error: bool,
+    /// This project's contract (`--strict`): a refused call leaves the instance as it was,
+    /// and a valid call succeeds or is refused with a reason ([`unexplained_refusal`]).
+    /// Without it, the instance may also enter the error state after any fmi2Error, as the
+    /// standard lets it (only the error state's calls are then allowed: reads, FMU states,
+    /// Reset).
+    pub strict: bool,
 }
 
 impl Default for Oracle {
@@ -468,7 +635,7 @@ impl Default for Oracle {
                 t: 0.0,
                 stop: None,
             }],
-            keeps_state_after_error: true,
+            strict: true,
         }
     }
 }
@@ -481,11 +648,27 @@ impl Oracle {
     /// Takes the observed status of `call`; `Err` when no configuration allows it.
     /// Moves the reference on by `call`'s `status`; if no configuration allows it, the
     /// message and the statuses that were allowed.
-    pub fn observe(&mut self, call: &Call, status: Status) -> Result<(), (String, Vec<Status>)> {
+    ///
+    /// `explained`: the FMU logged a message during the call. Under `strict` a refusal of a
+    /// call the reference holds valid needs one ([`unexplained_refusal`]).
+    pub fn observe(
+        &mut self,
+        call: &Call,
+        status: Status,
+        explained: bool,
+    ) -> Result<(), (String, Vec<Status>)> {
+        // valid: every configuration the instance may be in is a working one (not the error
+        // or fatal state) and predicts success
+        let valid = !matches!(call, Call::Status { .. })
+            && self.now.iter().all(|c| {
+                !matches!(c.ls, Ls::Error | Ls::Fatal)
+                    && !call.open_in(c.ls)
+                    && outcomes(*c, call, self.strict).iter().any(|o| o.0 == OK)
+            });
         let mut next: Vec<Cfg> = Vec::new();
         let mut predicted: Vec<Status> = Vec::new();
         for c in &self.now {
-            for (s, n) in outcomes(*c, call) {
+            for (s, n) in outcomes(*c, call, self.strict) {
                 if !predicted.contains(&s) {
                     predicted.push(s);
                 }
@@ -497,7 +680,7 @@ impl Oracle {
                 let e = Cfg { ls: Ls::Error, ..n };
                 if s == status
                     && s == ERROR
-                    && !self.keeps_state_after_error
+                    && !self.strict
                     && !matches!(n.ls, Ls::Error | Ls::Fatal)
                     && !next.contains(&e)
                 {
@@ -512,6 +695,16 @@ impl Oracle {
                     crate::report::status_name(status, false),
                     states(&self.now),
                     crate::report::status_names(&predicted, false)
+                ),
+                predicted,
+            ));
+        }
+        if self.strict && unexplained_refusal(valid, status, explained) {
+            return Err((
+                format!(
+                    "refused with {} in {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",
+                    crate::report::status_name(status, false),
+                    states(&self.now),
                 ),
                 predicted,
             ));

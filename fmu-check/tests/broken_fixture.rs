@@ -165,6 +165,62 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
     assert_eq!(strict.deviations(), 0, "{}", strict.text());
 }
 
+/// The strict oracle (this project's contract, `--strict`): a valid call succeeds or the FMU
+/// says why it refuses it, and a set the standard rules out is refused. Two fixtures whose
+/// random sequences the standard's reading passes break it: one that, with logging off,
+/// refuses valid steps with fmi2Discard and says nothing; one that takes its output y after
+/// initialisation (which the battery's own "outputs set" check also catches, in both modes).
+#[test]
+fn the_strict_oracle_holds_valid_calls_to_success() {
+    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = build(dir.path());
+    let o = Options {
+        sequences: 300,
+        ..Options::default()
+    };
+    let sequences = |r: &fmu_check::check::Report| {
+        r.findings
+            .iter()
+            .find(|f| f.check == "random call sequences")
+            .unwrap()
+            .clone()
+    };
+    for (bug, said) in [
+        ("silent-refusal", "where the reference holds the call valid"),
+        ("takes-output", "returned fmi2OK"),
+    ] {
+        // SAFETY: the tests of this binary that change the environment hold ENV; the
+        // fixture reads it in fmi2Instantiate.
+        unsafe { std::env::set_var("BROKEN_BUG", bug) };
+        let lenient = check(&fmu, &o);
+        let seq = sequences(&lenient);
+        assert!(
+            seq.passed,
+            "'{bug}', the standard's reading: {}",
+            seq.detail
+        );
+        if bug == "silent-refusal" {
+            assert_eq!(lenient.problems(), 0, "{}", lenient.text());
+        }
+        let strict = check(
+            &fmu,
+            &Options {
+                strict: true,
+                ..o.clone()
+            },
+        );
+        let f = sequences(&strict);
+        assert!(
+            !f.passed,
+            "'{bug}' passes the strict oracle:\n{}",
+            strict.text()
+        );
+        assert!(f.detail.contains(said), "'{bug}': {}", f.detail);
+        assert_eq!(f.class, fmu_check::check::Class::Robustness, "{}", f.detail);
+    }
+}
+
 /// Readings of FMI 2.0.4 that a checker must accept (each once a false finding of this one,
 /// on the Reference FMUs): the run ended by the FMU (Stair), status getters that answer
 /// fmi2Discard, an output that is its input (Feedthrough, NaN included), only the
