@@ -61,7 +61,9 @@ fn rk4(sc: &Scenario, h: f64) -> Vec<[f64; 3]> {
 
 /// The coarser of the two RK4 steps for a scenario (s): 20 µs, less where the solution
 /// converges more slowly (the random inputs switch relief, make-up valves and friction bands;
-/// the J3 limit cycle's phase is sensitive), so that every reference converges to 0.003 µm.
+/// the J3 limit cycle's phase is sensitive), so that halving it moves each reference by less
+/// than the bound `main` asserts (the stored headers record at most 0.002 µm, the two limit
+/// cycles 0.0044 and 0.017 µm).
 fn default_step(name: &str) -> f64 {
     match name {
         "random_inputs" => 5e-6,
