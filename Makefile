@@ -14,7 +14,7 @@ PYTHON ?= python3
 # panic firewall of the zig-linked binary; its native build is the glibc test's control.
 HOST_CRATES := -p glue-probe -p fmu-check -p cargo-fmu
 
-.PHONY: all fmu fmu-host cross-tools doc-tools demo demo-fmu test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants paper
+.PHONY: all fmu fmu-host cross-tools doc-tools demo demo-fmu test lint rust-test py-test venv clean studies studies-quick memcheck bench forged-states conformance-full check-fmus mutants mutants-diff paper
 
 all: fmu
 
@@ -131,12 +131,27 @@ check-fmus: fmu-host
 	  [ "$$role" = shipped ] || continue; target/release/fmu-check target/fmu/$$id.fmu --sequences 2000 --strict < /dev/null; \
 	done
 
-## mutants: cargo-mutants on model-description and fmu-src (installs cargo-mutants 27.1.0 if missing), reports in target/mutants/<crate>
+## mutants: cargo-mutants on the glue and the physics (MUTANT_CRATES; installs cargo-mutants 27.1.0 if missing); fails when a mutant survives that .cargo/mutants.toml does not list with its reason (timeouts count as caught; cargo-mutants' exit code alone does not say: it is 3 when there are timeouts, survivors or not); reports in target/mutants/<crate>
+MUTANT_CRATES ?= model-description integrator hydraulics manipulator fmu-src
 mutants:
 	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
-	$(CARGO) mutants -p model-description --output target/mutants/model-description --timeout 20; \
-	a=$$?; $(CARGO) mutants -p fmu-src --output target/mutants/fmu-src --timeout 60; \
-	b=$$?; test $$a -le 3 -a $$b -le 3  # 2: missed, 3: timeouts (both reported); 4: the tests fail unmutated
+	@fail=""; for p in $(MUTANT_CRATES); do \
+	  mkdir -p target/mutants/$$p; \
+	  $(CARGO) mutants -p $$p --output target/mutants/$$p --timeout 60; rc=$$?; \
+	  case $$rc in 0|2|3) ;; *) fail="$$fail $$p(exit $$rc)";; esac; \
+	  if [ -s target/mutants/$$p/mutants.out/missed.txt ]; then fail="$$fail $$p(missed: target/mutants/$$p/mutants.out/missed.txt)"; fi; \
+	done; \
+	if [ -n "$$fail" ]; then echo "make mutants: survivors not listed in .cargo/mutants.toml, or a failure:$$fail"; exit 1; fi
+
+## mutants-diff: cargo-mutants on the lines changed since BASE (default main's merge base with HEAD; run it before stopping), same gate
+BASE ?= $(shell git merge-base HEAD main 2>/dev/null || echo HEAD)
+mutants-diff:
+	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
+	@mkdir -p target/mutants/diff && git diff $(BASE) -- $(addsuffix /src,$(MUTANT_CRATES)) > target/mutants/diff/changes.diff
+	@if [ ! -s target/mutants/diff/changes.diff ]; then echo "make mutants-diff: no change under $(MUTANT_CRATES) since $(BASE)"; exit 0; fi; \
+	$(CARGO) mutants --in-diff target/mutants/diff/changes.diff $(addprefix -p ,$(MUTANT_CRATES)) --output target/mutants/diff --timeout 60; rc=$$?; \
+	case $$rc in 0|2|3) ;; *) echo "make mutants-diff: cargo-mutants exit $$rc"; exit 1;; esac; \
+	if [ -s target/mutants/diff/mutants.out/missed.txt ]; then echo "make mutants-diff: survivors in target/mutants/diff/mutants.out/missed.txt"; exit 1; fi
 
 ## conformance-full: 100 000 oracle-checked random call sequences (~15 min)
 conformance-full: fmu-host
