@@ -355,3 +355,119 @@ fn the_jacobian_is_refreshed_after_its_step_budget() {
     assert_eq!(once.jacobians, 1 + once.rejected, "{once:?}");
     assert!(every3.jacobians >= every3.accepted / 3, "{every3:?}");
 }
+
+#[test]
+fn the_methods_name_themselves_and_their_order() {
+    assert_eq!(Method::Ros34pw2.name(), "ROS34PW2");
+    assert_eq!(Method::Ros2.name(), "ROS2");
+    assert_eq!(Method::Ros34pw2.order(), 3);
+    assert_eq!(Method::Ros2.order(), 2);
+}
+
+#[test]
+fn every_bound_of_the_settings_is_checked_at_its_edge() {
+    let ok = Settings::new(1e-6, V1::new(1e-6));
+    let refused = |f: &dyn Fn(&mut Settings<1>), says: &str| {
+        let mut s = ok.clone();
+        f(&mut s);
+        let e = s.validate().expect_err(says);
+        assert!(e.contains(says), "{e}");
+    };
+    refused(&|s| s.rtol = 1.0, "relative tolerance 1");
+    refused(&|s| s.atol[0] = 0.0, "state 0 = 0");
+    refused(&|s| s.atol[0] = f64::INFINITY, "state 0 = inf");
+    refused(&|s| s.max_step = 0.0, "largest step 0");
+    refused(&|s| s.max_step = f64::NAN, "largest step NaN");
+    refused(&|s| s.jacobian_max_age = 0.0, "Jacobian age limit 0");
+    refused(&|s| s.jacobian_max_age = f64::NAN, "Jacobian age limit NaN");
+    let mut edge = ok.clone();
+    edge.rtol = 0.999;
+    edge.max_step = f64::INFINITY;
+    assert_eq!(edge.validate(), Ok(()));
+}
+
+#[test]
+fn settings_saved_before_the_jacobian_step_budget_existed_read_as_unlimited() {
+    let mut saved = Settings::new(1e-6, V1::new(1e-6));
+    (saved.max_step, saved.jacobian_max_age) = (1.0, 1.0); // JSON has no infinity
+    let mut v = serde_json::to_value(saved).unwrap();
+    v.as_object_mut().unwrap().remove("jacobian_max_steps");
+    let s: Settings<1> = serde_json::from_value(v).unwrap();
+    assert_eq!(s.jacobian_max_steps, u64::MAX);
+}
+
+#[test]
+fn failures_say_where_and_why() {
+    let cases = [
+        (
+            Failure::Problem {
+                t: 0.25,
+                message: "the target left the workspace".into(),
+            },
+            "at t = 0.25 s: the target left the workspace",
+        ),
+        (
+            Failure::StepCollapse {
+                t: 1.0,
+                h: 1e-14,
+                err: 3.0,
+            },
+            "at t = 1 s the step size collapsed to 1e-14 s",
+        ),
+        (
+            Failure::TooManySteps { t: 0.5, steps: 10 },
+            "10 steps were not enough",
+        ),
+    ];
+    for (f, says) in cases {
+        assert!(f.to_string().contains(says), "{f}");
+    }
+}
+
+#[test]
+fn without_a_step_limit_a_smooth_problem_takes_long_steps() {
+    // y' = −0.01·y over 1000 s: the default step limit is none, so steps grow past 1 s
+    let mut p = DenseProblem::new(|_, y: &V1| V1::new(-0.01 * y[0]), |_, _| M1::new(-0.01));
+    let s = Settings::new(1e-4, V1::new(1e-6));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, 0.0, 1000.0, &mut y).unwrap();
+    assert!(st.h_max > 10.0, "{st:?}");
+    // the smallest accepted step is reported, not left at 0
+    assert!(st.h_min > 0.0 && st.h_min <= st.h_max, "{st:?}");
+    assert!((y[0] - (-10.0f64).exp()).abs() < 1e-4 * 10.0, "{}", y[0]);
+}
+
+#[test]
+fn an_interval_across_zero_starts_from_a_step_of_its_own_scale() {
+    // the span of [−1, 1] is 2 (not t0 + t1 = 0): the first step is sized from it
+    let mut p = DenseProblem::new(|_, y: &V1| V1::new(-y[0]), |_, _| M1::new(-1.0));
+    let s = Settings::new(1e-6, V1::new(1e-9));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, -1.0, 1.0, &mut y).unwrap();
+    assert!(st.h_min > 1e-6, "{st:?}");
+    assert!((y[0] - (-2.0f64).exp()).abs() < 1e-5, "{}", y[0]);
+}
+
+#[test]
+fn a_blow_up_far_from_zero_collapses_at_the_resolution_of_t() {
+    // y' = y², y(t0) = 1 blows up at t0 + 1; at t0 = 10⁶ a step below 16 ε·10⁶ (3.6 ns)
+    // cannot move t, so the integration must stop as a collapse, not count steps
+    let t0 = 1e6;
+    let mut p = DenseProblem::new(
+        |_, y: &V1| V1::new(y[0] * y[0]),
+        |_, y: &V1| M1::new(2.0 * y[0]),
+    );
+    let mut s = Settings::new(1e-6, V1::new(1e-6));
+    s.max_steps = 200_000;
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    match it.advance(&mut p, &s, t0, t0 + 2.0, &mut y) {
+        Err((Failure::StepCollapse { t, h, .. }, _)) => {
+            assert!(t > t0 + 0.9 && t < t0 + 1.01, "stopped at {t}");
+            assert!(h > 1e-10, "collapsed only at h = {h:e}");
+        }
+        other => panic!("expected a step collapse, got {other:?}"),
+    }
+}

@@ -69,10 +69,22 @@ fn a_description_with_a_state_passes() {
         ),
     ]);
     assert_eq!(rules::check(&approx), Vec::<String>::new());
+    // an output may also depend on a local variable that is not a state (the rule takes
+    // locals as knowns of the continuous phase)
+    let on_local = edited(&[(
+        r#"<Unknown index="5" dependencies="1"/>
+    </Outputs>"#,
+        r#"<Unknown index="5" dependencies="1 2"/>
+    </Outputs>"#,
+    )]);
+    assert_eq!(rules::check(&on_local), Vec::<String>::new());
 }
 
+/// Text replaced once, and its replacement.
+type Edits = &'static [(&'static str, &'static str)];
+
 /// (case, edits, expected message fragment)
-const BROKEN: &[(&str, &[(&str, &str)], &str)] = &[
+const BROKEN: &[(&str, Edits, &str)] = &[
     (
         "derivative of a discrete variable",
         &[(
@@ -178,4 +190,3 @@ fn integer_range_reads_integers_and_enumerations_only() {
     });
     assert_eq!(e.integer_range(), Some((Some(1), Some(4), Some(2))));
 }
-
