@@ -279,6 +279,9 @@ impl<P: Problem<1>> Problem<1> for Watched<P> {
     fn solve(&self, b: &V1) -> V1 {
         self.inner.solve(b)
     }
+    fn step_limit(&self) -> f64 {
+        self.inner.step_limit()
+    }
     fn accepted(&mut self, t0: f64, y0: &V1, t1: f64, y1: &V1) -> Result<(), String> {
         if self.refuse_after.is_some_and(|t| t1 > t) {
             return Err(format!("refused the step ending at {t1}"));
@@ -469,5 +472,109 @@ fn a_blow_up_far_from_zero_collapses_at_the_resolution_of_t() {
             assert!(h > 1e-10, "collapsed only at h = {h:e}");
         }
         other => panic!("expected a step collapse, got {other:?}"),
+    }
+}
+
+/// A problem whose step limit falls when a Jacobian is prepared after `at` (an unstable
+/// mode appearing): the limit is known only after `prepare`, so a step already sized must be
+/// retaken shorter.
+struct LimitAfter<P> {
+    inner: P,
+    at: f64,
+    limit: f64,
+    now: f64,
+}
+
+impl<P: Problem<1>> Problem<1> for LimitAfter<P> {
+    fn rhs(&mut self, t: f64, y: &V1) -> Result<V1, String> {
+        self.inner.rhs(t, y)
+    }
+    fn prepare(&mut self, t: f64, y: &V1, hg: f64, refresh: bool) -> Result<bool, String> {
+        if refresh && t >= self.at {
+            self.now = self.limit;
+        }
+        self.inner.prepare(t, y, hg, refresh)
+    }
+    fn solve(&self, b: &V1) -> V1 {
+        self.inner.solve(b)
+    }
+    fn step_limit(&self) -> f64 {
+        self.now
+    }
+}
+
+#[test]
+fn a_step_limit_that_falls_with_a_fresh_jacobian_retakes_the_step() {
+    let mut p = Watched {
+        inner: LimitAfter {
+            inner: DenseProblem::new(|_, y: &V1| V1::new(-0.1 * y[0]), |_, _| M1::new(-0.1)),
+            at: 0.5,
+            limit: 0.01,
+            now: f64::INFINITY,
+        },
+        steps: vec![],
+        refuse_after: None,
+    };
+    let mut s = Settings::new(1e-3, V1::new(1e-3));
+    s.max_step = 0.1;
+    s.jacobian_max_age = 0.3;
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    it.advance(&mut p, &s, 0.0, 2.0, &mut y).unwrap();
+    // once the limit has fallen (at the first fresh Jacobian after 0.5 s), no accepted step
+    // is longer than it
+    let fell = p
+        .steps
+        .iter()
+        .position(|s| s.2 - s.0 <= 0.01 * (1.0 + 1e-9))
+        .unwrap();
+    assert!(
+        p.steps[fell].0 >= 0.5 && p.steps[fell].0 < 0.9,
+        "{:?}",
+        p.steps[fell]
+    );
+    for st in &p.steps[fell..] {
+        assert!(st.2 - st.0 <= 0.01 * (1.0 + 1e-9), "{st:?}");
+    }
+    assert!(
+        p.steps[..fell].iter().any(|st| st.2 - st.0 > 0.05),
+        "{:?}",
+        p.steps
+    );
+}
+
+#[test]
+fn the_jacobian_ages_by_simulated_time() {
+    // fixed steps of 1/8 s, no rejection: with an age limit of 1/4 s a Jacobian made at t is
+    // stale once t' − t > 1/4, so they are made at 0, 3/8 and 6/8
+    let mut p = DenseProblem::new(|_, y: &V1| V1::new(-0.01 * y[0]), |_, _| M1::new(-0.01));
+    let mut s = Settings::new(0.5, V1::new(1e9));
+    s.max_step = 0.125;
+    s.jacobian_max_age = 0.25;
+    let mut it = Integrator::new();
+    it.h_next = Some(0.125);
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+    assert_eq!((st.accepted, st.rejected), (8, 0), "{st:?}");
+    assert_eq!(st.jacobians, 3, "{st:?}");
+    assert!(st.factorizations >= st.jacobians, "{st:?}");
+}
+
+#[test]
+fn the_step_budget_stops_the_integration_and_counts_every_step() {
+    let mut p = DenseProblem::new(|_, y: &V1| V1::new(-0.01 * y[0]), |_, _| M1::new(-0.01));
+    let mut s = Settings::new(0.5, V1::new(1e9));
+    s.max_step = 0.125;
+    s.max_steps = 5;
+    let mut it = Integrator::new();
+    it.h_next = Some(0.125);
+    let mut y = V1::new(1.0);
+    match it.advance(&mut p, &s, 0.0, 1.0, &mut y) {
+        Err((Failure::TooManySteps { t, steps }, st)) => {
+            assert_eq!(steps, 5);
+            assert_eq!(st.accepted + st.rejected, 5);
+            assert!((t - 0.625).abs() < 1e-12, "{t}");
+        }
+        other => panic!("expected the step budget to stop it, got {other:?}"),
     }
 }
