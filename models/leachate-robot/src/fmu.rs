@@ -93,8 +93,6 @@ pub mod vr {
     pub const DERIVATIVES: u32 = 3100;
 }
 
-pub use vr::{DERIVATIVES as VR_DERIVATIVES, STATES as VR_STATES};
-
 /// The continuous states: name, unit and display unit, in state-vector order.
 pub fn state_names() -> Vec<(String, Option<&'static str>, Option<&'static str>)> {
     use crate::plant::{act, energy as e, slot, EN, NY};
@@ -147,7 +145,7 @@ fn input_vrs() -> Vec<u32> {
 /// checks that nothing outside this structure is ever non-zero.
 pub fn derivative_dependencies(i: usize) -> Vec<u32> {
     use crate::plant::{act, slot, BLOCK, EN};
-    let x = |k: usize| VR_STATES + k as u32;
+    let x = |k: usize| vr::STATES + k as u32;
     let mut d: Vec<u32> = if i < 5 {
         vec![x(5 + i)]
     } else if i < 10 {
@@ -352,7 +350,7 @@ fn table() -> VariableTable<LeachateRobot> {
     // feedthrough, none)
     let inputs = input_vrs();
     let non_energy: Vec<u32> = (0..crate::plant::EN)
-        .map(|k| VR_STATES + k as u32)
+        .map(|k| vr::STATES + k as u32)
         .collect();
     let me = |d: MeDeps| -> Vec<u32> {
         match d {
@@ -361,10 +359,10 @@ fn table() -> VariableTable<LeachateRobot> {
             MeDeps::State => non_energy.clone(),
             MeDeps::StateAndInputs => non_energy.iter().chain(&inputs).copied().collect(),
             MeDeps::Everything => (0..crate::plant::NY as u32)
-                .map(|k| VR_STATES + k)
+                .map(|k| vr::STATES + k)
                 .chain(inputs.iter().copied())
                 .collect(),
-            MeDeps::Integral(e) => vec![VR_STATES + (crate::plant::EN + e) as u32],
+            MeDeps::Integral(e) => vec![vr::STATES + (crate::plant::EN + e) as u32],
         }
     };
     use MeDeps::{Everything, Integral, Nothing, State, StateAndInputs};
@@ -652,18 +650,18 @@ fn table() -> VariableTable<LeachateRobot> {
     let y_of = |m: &LeachateRobot, i: usize| m.sim.as_ref().map_or(0.0, |s| s.y[i]);
     let names = state_names();
     for (i, (name, unit, display)) in names.iter().enumerate() {
-        let mut st = V::real(VR_STATES + i as u32, name, move |m| y_of(m, i))
+        let mut st = V::real(vr::STATES + i as u32, name, move |m| y_of(m, i))
             .state()
             .describe(
                 "Continuous state of Model Exchange (the host sets it through SetContinuousStates)",
             );
         let mut der = V::real(
-            VR_DERIVATIVES + i as u32,
+            vr::DERIVATIVES + i as u32,
             &format!("der({name})"),
             move |m| m.derivative_at(i),
         )
         .local()
-        .derivative_of(VR_STATES + i as u32)
+        .derivative_of(vr::STATES + i as u32)
         .depends_on(&derivative_dependencies(i))
         .describe("Its time derivative");
         if let Some(u) = unit {

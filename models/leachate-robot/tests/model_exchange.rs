@@ -3,7 +3,7 @@
 //! ModelStructure/Derivatives against every dependence those differences find (states and
 //! inputs, both presets, ideal and hydraulic actuators), and the time events of the line.
 use fmu_src::FmuModel;
-use leachate_robot::fmu::{derivative_dependencies, VR_STATES};
+use leachate_robot::fmu::{derivative_dependencies, vr};
 use leachate_robot::plant::{slot, Inputs, BLOCK, EN, NY, Y};
 use leachate_robot::{LeachateRobot, Simulator};
 
@@ -102,7 +102,7 @@ fn the_declared_derivative_structure_covers_every_dependence() {
                 for r in 0..NY {
                     if fd[r] != 0.0 && fd[r].abs() > 1e-9 * f0[r].abs().max(1e-12) {
                         assert!(
-                            deps[r].contains(&(VR_STATES + c as u32)),
+                            deps[r].contains(&(vr::STATES + c as u32)),
                             "preset {preset}, hydraulics {hydraulics}, state {n}: der {r} depends on state {c} ({:e}) but does not declare it",
                             fd[r]
                         );
@@ -112,7 +112,7 @@ fn the_declared_derivative_structure_covers_every_dependence() {
         }
         // the inputs: every derivative but the angles' (q̇ is a state) declares them all
         let inputs_only: Vec<u32> = deps[0].clone();
-        assert_eq!(inputs_only, [VR_STATES + 5]);
+        assert_eq!(inputs_only, [vr::STATES + 5]);
         let mut bumped = inp;
         bumped.force[0] += 50.0;
         bumped.p_supply *= 0.9;
