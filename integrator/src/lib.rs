@@ -385,7 +385,7 @@ impl Integrator {
             } else {
                 remaining / n
             };
-            if hs < h_floor {
+            if cannot_move_t(hs, h_floor) {
                 return Err((
                     Failure::StepCollapse {
                         t,
@@ -566,6 +566,12 @@ fn attempt<const N: usize, const S: usize, P: Problem<N>>(
         return Ok((*y, f64::INFINITY));
     }
     Ok((y1, error_norm(s, &e, y, &y1)))
+}
+
+/// Whether a step `h` is too short to move t, below `floor` (a step exactly at the floor
+/// still moves it; which side the boundary falls on is not observable).
+fn cannot_move_t(h: f64, floor: f64) -> bool {
+    h < floor
 }
 
 /// Starting step (Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.4): from the sizes of

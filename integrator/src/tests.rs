@@ -578,3 +578,38 @@ fn the_step_budget_stops_the_integration_and_counts_every_step() {
         other => panic!("expected the step budget to stop it, got {other:?}"),
     }
 }
+
+#[test]
+fn the_stats_name_the_smallest_and_largest_step_and_count_rejections_in_the_budget() {
+    // steps that grow from a small start: h_min is the smallest, not the last
+    let mut p = Watched {
+        inner: DenseProblem::new(|_, y: &V1| V1::new(-0.01 * y[0]), |_, _| M1::new(-0.01)),
+        steps: vec![],
+        refuse_after: None,
+    };
+    let s = Settings::new(1e-4, V1::new(1e-6));
+    let mut it = Integrator::new();
+    let mut y = V1::new(1.0);
+    let st = it.advance(&mut p, &s, 0.0, 1000.0, &mut y).unwrap();
+    let lengths: Vec<f64> = p.steps.iter().map(|s| s.2 - s.0).collect();
+    let (lo, hi) = lengths
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &h| (a.min(h), b.max(h)));
+    assert_eq!((st.h_min, st.h_max), (lo, hi), "{lengths:?}");
+    assert!(lo < 0.5 * lengths[lengths.len() - 2], "{lengths:?}");
+    // a first step far too long is rejected; the budget counts rejected steps too
+    let mut q = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+    let mut s = Settings::new(1e-8, V1::new(1e-8));
+    s.max_steps = 6;
+    let mut it = Integrator::new();
+    it.h_next = Some(1.0);
+    let mut y = V1::new(1.0);
+    match it.advance(&mut q, &s, 0.0, 2.0, &mut y) {
+        Err((Failure::TooManySteps { steps, .. }, st)) => {
+            assert!(st.rejected > 0, "{st:?}");
+            assert_eq!(steps, 6);
+            assert_eq!(st.accepted + st.rejected, 6, "{st:?}");
+        }
+        other => panic!("expected the step budget to stop it, got {other:?}"),
+    }
+}
