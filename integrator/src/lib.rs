@@ -424,7 +424,7 @@ impl Integrator {
             }
             refresh = false;
             let limit = p.step_limit();
-            if hs > limit * (1.0 + 1e-9) {
+            if exceeds_limit(hs, limit) {
                 // the fresh Jacobian asks for shorter steps: retake this one shorter
                 h = quantize(limit).min(limit);
                 continue;
@@ -440,9 +440,7 @@ impl Integrator {
                 t = t_new;
                 self.jacobian_steps += 1;
                 st.record_accept(hs);
-                let mut fac =
-                    SAFETY * libm::pow(err.max(1e-10), -1.0 / (tab.embedded_order as f64 + 1.0));
-                fac = fac.clamp(FAC_MIN, if just_rejected { 1.0 } else { FAC_MAX });
+                let fac = growth_factor(err, tab.embedded_order, just_rejected);
                 let proposal = quantize(hs * fac);
                 // Inside an interval, growth below 20 % is not taken (the even division
                 // then repeats the same step and W's factorisation is reused). The last
@@ -456,23 +454,15 @@ impl Integrator {
                     } else {
                         proposal
                     }
-                } else if proposal < hs || proposal >= GROWTH_DEADBAND * hs {
-                    proposal
                 } else {
-                    h
+                    inside_interval(h, hs, proposal)
                 };
                 h = h.min(s.max_step).min(p.step_limit());
                 just_rejected = false;
             } else {
                 st.rejected += 1;
                 last_failed_err = err;
-                let fac = if err.is_finite() {
-                    (SAFETY * libm::pow(err, -1.0 / (tab.embedded_order as f64 + 1.0)))
-                        .clamp(FAC_MIN, 0.9)
-                } else {
-                    0.25
-                };
-                h = quantize(hs * fac);
+                h = quantize(hs * shrink_factor(err, tab.embedded_order));
                 // a stale Jacobian may be the reason: take a fresh one for the retry
                 if self.jacobian_time != Some(t) {
                     refresh = true;
@@ -566,6 +556,41 @@ fn attempt<const N: usize, const S: usize, P: Problem<N>>(
         return Ok((*y, f64::INFINITY));
     }
     Ok((y1, error_norm(s, &e, y, &y1)))
+}
+
+/// Whether a step `hs` is longer than the problem's step limit (beyond rounding).
+fn exceeds_limit(hs: f64, limit: f64) -> bool {
+    hs > limit * (1.0 + 1e-9)
+}
+
+/// The factor on an accepted step of error `err` (in units of the tolerance) for the next:
+/// the elementary controller 0.9·err^(−1/(q+1)) of an embedded method of order q, at least
+/// 0.2, at most 5 — or 1 right after a rejection, so a step that just failed does not grow.
+fn growth_factor(err: f64, embedded_order: u32, just_rejected: bool) -> f64 {
+    let fac = SAFETY * libm::pow(err.max(1e-10), -1.0 / (embedded_order as f64 + 1.0));
+    fac.clamp(FAC_MIN, if just_rejected { 1.0 } else { FAC_MAX })
+}
+
+/// The factor on a rejected step of error `err` for its retry: the same controller, at
+/// least 0.2 and at most 0.9 (a retry is always shorter); 0.25 when the error is not finite.
+fn shrink_factor(err: f64, embedded_order: u32) -> f64 {
+    if err.is_finite() {
+        (SAFETY * libm::pow(err, -1.0 / (embedded_order as f64 + 1.0))).clamp(FAC_MIN, 0.9)
+    } else {
+        0.25
+    }
+}
+
+/// The next step inside an interval after an accepted step `hs` whose controller proposes
+/// `proposal`, the carried step being `h`: a shorter proposal is taken, a longer one only if
+/// it grows by at least 20 % (below that the even division repeats the same step and W's
+/// factorisation is reused).
+fn inside_interval(h: f64, hs: f64, proposal: f64) -> f64 {
+    if proposal < hs || proposal >= GROWTH_DEADBAND * hs {
+        proposal
+    } else {
+        h
+    }
 }
 
 /// Whether a step `h` is too short to move t, below `floor` (a step exactly at the floor

@@ -613,3 +613,50 @@ fn the_stats_name_the_smallest_and_largest_step_and_count_rejections_in_the_budg
         other => panic!("expected the step budget to stop it, got {other:?}"),
     }
 }
+
+#[test]
+fn the_step_controller_follows_its_formula_at_every_bound() {
+    // accepted: 0.9·err^(−1/(q+1)), clamped to [0.2, 5], no growth right after a rejection
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    assert!(close(
+        growth_factor(0.5, 2, false),
+        0.9 * 0.5f64.powf(-1.0 / 3.0)
+    ));
+    assert!(close(
+        growth_factor(0.5, 3, false),
+        0.9 * 0.5f64.powf(-0.25)
+    ));
+    assert_eq!(growth_factor(1e-12, 2, false), 5.0);
+    assert_eq!(growth_factor(0.5, 2, true), 1.0);
+    assert_eq!(growth_factor(1e3, 2, false), 0.2);
+    // rejected: the same formula in [0.2, 0.9]; 0.25 for a non-finite error
+    assert!(close(shrink_factor(2.0, 2), 0.9 * 2.0f64.powf(-1.0 / 3.0)));
+    assert!(close(shrink_factor(2.0, 3), 0.9 * 2.0f64.powf(-0.25)));
+    assert_eq!(shrink_factor(0.5, 2), 0.9);
+    assert_eq!(shrink_factor(1e6, 2), 0.2);
+    assert_eq!(shrink_factor(f64::NAN, 2), 0.25);
+    assert_eq!(shrink_factor(f64::INFINITY, 2), 0.25);
+    // inside an interval: shrink at once, grow only by 20 % or more
+    assert_eq!(inside_interval(1.0, 1.0, 0.9), 0.9);
+    assert_eq!(inside_interval(1.0, 1.0, 1.1), 1.0);
+    assert_eq!(inside_interval(1.0, 1.0, 1.2), 1.2);
+    assert_eq!(inside_interval(0.7, 1.0, 1.0), 0.7);
+    // the step limit, beyond rounding
+    assert!(exceeds_limit(0.1, 0.01));
+    assert!(!exceeds_limit(0.01 * (1.0 + 5e-10), 0.01));
+    assert!(exceeds_limit(0.01 * (1.0 + 2e-9), 0.01));
+    assert!(!exceeds_limit(0.005, 0.01));
+}
+
+#[test]
+fn quantize_keeps_the_grid_and_leaves_what_is_not_a_step() {
+    for k in -8..=8 {
+        let g = (k as f64 / 4.0).exp2();
+        assert_eq!(quantize(g), g, "grid point 2^({k}/4)");
+        assert_eq!(quantize(g * 1.1), g);
+    }
+    assert_eq!(quantize(1.0), 1.0);
+    assert_eq!(quantize(-1.0), -1.0);
+    assert!(quantize(f64::NAN).is_nan());
+    assert_eq!(quantize(f64::INFINITY), f64::INFINITY);
+}
