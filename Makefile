@@ -137,19 +137,20 @@ mutants:
 	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
 	@fail=""; for p in $(MUTANT_CRATES); do \
 	  mkdir -p target/mutants/$$p; \
-	  $(CARGO) mutants -p $$p --output target/mutants/$$p --timeout 60; rc=$$?; \
+	  $(CARGO) mutants -p $$p --output target/mutants/$$p; rc=$$?; \
 	  case $$rc in 0|2|3) ;; *) fail="$$fail $$p(exit $$rc)";; esac; \
 	  if [ -s target/mutants/$$p/mutants.out/missed.txt ]; then fail="$$fail $$p(missed: target/mutants/$$p/mutants.out/missed.txt)"; fi; \
 	done; \
 	if [ -n "$$fail" ]; then echo "make mutants: survivors not listed in .cargo/mutants.toml, or a failure:$$fail"; exit 1; fi
 
-## mutants-diff: cargo-mutants on the lines changed since BASE (default main's merge base with HEAD; run it before stopping), same gate
-BASE ?= $(shell git merge-base HEAD main 2>/dev/null || echo HEAD)
+## mutants-diff BASE=<commit>: cargo-mutants on the lines of MUTANT_CRATES changed since BASE (the commit your work started from, e.g. the last one that landed; on a branch, its merge base with main), committed or not; same gate. Run it before stopping.
 mutants-diff:
+	@if [ -z "$(BASE)" ] || [ "$$(git rev-parse $(BASE))" = "$$(git rev-parse HEAD)" -a -z "$$(git status --porcelain -- $(addsuffix /src,$(MUTANT_CRATES)))" ]; then \
+	  echo "make mutants-diff: say where your work started, BASE=<commit> (not HEAD, unless the change is uncommitted)"; exit 2; fi
 	@command -v cargo-mutants >/dev/null || $(CARGO) install cargo-mutants --version 27.1.0 --locked
 	@mkdir -p target/mutants/diff && git diff $(BASE) -- $(addsuffix /src,$(MUTANT_CRATES)) > target/mutants/diff/changes.diff
 	@if [ ! -s target/mutants/diff/changes.diff ]; then echo "make mutants-diff: no change under $(MUTANT_CRATES) since $(BASE)"; exit 0; fi; \
-	$(CARGO) mutants --in-diff target/mutants/diff/changes.diff $(addprefix -p ,$(MUTANT_CRATES)) --output target/mutants/diff --timeout 60; rc=$$?; \
+	$(CARGO) mutants --in-diff target/mutants/diff/changes.diff $(addprefix -p ,$(MUTANT_CRATES)) --output target/mutants/diff; rc=$$?; \
 	case $$rc in 0|2|3) ;; *) echo "make mutants-diff: cargo-mutants exit $$rc"; exit 1;; esac; \
 	if [ -s target/mutants/diff/mutants.out/missed.txt ]; then echo "make mutants-diff: survivors in target/mutants/diff/mutants.out/missed.txt"; exit 1; fi
 

@@ -158,7 +158,12 @@ impl Fmu {
                         r.max.map(|x| x.0),
                         r.declared_type.is_some(),
                     ),
-                    K::Integer(i) => ('i', i.min.map(f64::from), i.max.map(f64::from), false),
+                    K::Integer(i) => (
+                        'i',
+                        i.min.map(f64::from),
+                        i.max.map(f64::from),
+                        i.declared_type.is_some(),
+                    ),
                     K::Boolean(_) => ('b', Some(0.0), Some(1.0), false),
                     K::String(_) => ('s', None, None, false),
                     _ => return None,
@@ -174,7 +179,24 @@ impl Fmu {
                 rule.boolean = letter == 'b';
                 Some(((letter, v.value_reference), rule))
             })
-            .collect();
+            .fold(
+                HashMap::new(),
+                |mut m: HashMap<(char, u32), Settable>, (k, rule)| {
+                    // aliases share a reference: where their verdicts differ, it is left open
+                    m.entry(k)
+                        .and_modify(|r| {
+                            for s in 0..3 {
+                                if r.in_state[s] != rule.in_state[s] {
+                                    r.in_state[s] = SetVerdict::Open;
+                                }
+                            }
+                            r.range_known &=
+                                rule.range_known && (r.min, r.max) == (rule.min, rule.max);
+                        })
+                        .or_insert(rule);
+                    m
+                },
+            );
         Fmu {
             categories,
             settable,
@@ -523,7 +545,13 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                     if states.is_empty() {
                         let mut size = 0usize;
                         let st = (api.serialized_fmu_state_size)(inst.c, null_mut(), &mut size);
-                        (st, Call::SerialRoundTrip { intact: false })
+                        (
+                            st,
+                            Call::SerialRoundTrip {
+                                intact: false,
+                                size_refused: false,
+                            },
+                        )
                     } else {
                         let (s, cfgs) = states[r.below(states.len() as u64) as usize].clone();
                         let mut size = 0usize;
@@ -531,7 +559,13 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                         if st != OK {
                             // the size of a state the FMU made: valid (this project's
                             // contract holds it to that; the standard's reading lets it fail)
-                            (st, Call::SerialRoundTrip { intact: f.strict })
+                            (
+                                st,
+                                Call::SerialRoundTrip {
+                                    intact: false,
+                                    size_refused: true,
+                                },
+                            )
                         } else {
                             let mut buf = vec![0u8; size];
                             let full = r.below(5) != 0;
@@ -566,6 +600,7 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
                                 st.max(st2),
                                 Call::SerialRoundTrip {
                                     intact: full && !flipped,
+                                    size_refused: false,
                                 },
                             )
                         }
@@ -692,11 +727,15 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
             ));
         }
         let logged = inst.log.messages.all().len() > before;
-        if let Err((m, expected)) = oracle.observe(&call, status, logged) {
-            let m = format!("{name}{} {m}; the FMU said {said}", call.args());
+        // a reason is a message of status Warning or worse from the call
+        let explained = inst.log.messages.all()[before..]
+            .iter()
+            .any(|l| l.1 >= WARNING);
+        if let Err((m, expected)) = oracle.observe(&call, status, explained) {
             // a silent refusal of a valid call breaks this project's contract, not the standard
             let robust = m.contains(crate::oracle::REFUSAL_RULE)
                 || unexpected_is_robustness(status, &expected, errored && f.strict);
+            let m = format!("{name}{} {m}; the FMU said {said}", call.args());
             return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
         if status >= WARNING && !logged && logging == Some(true) {

@@ -11,7 +11,9 @@
 //! name an FMI 2.0 function.
 use crate::fuzz::{call_rng, Failure};
 use crate::host3::*;
-use crate::oracle::{allowed3, cp_matches, unexplained_refusal, Func3, Ls3, REFUSAL_RULE};
+use crate::oracle::{
+    allowed3, cp_matches, unexplained_refusal, Func3, Ls3, SetVerdict, REFUSAL_RULE,
+};
 use crate::report::{robustness, said_text, status_name, status_names, unexpected_is_robustness};
 
 /// One configuration of the FMI 3.0 life cycle.
@@ -484,20 +486,27 @@ fn run3(
                 };
                 what = format!("fmi3SetFloat64({vr} = {x} ×{n})");
                 status = inst.set_float64(&[vr], &vec![x; n]);
-                // range and finiteness: the description decides (nothing changes if refused);
-                // under this project's contract an input set to a value its description
-                // admits, where FMI 3.0 allows the call, must be taken
+                // range and finiteness: the description decides (nothing changes if refused).
+                // Under this project's contract a finite value outside the declared range is
+                // refused, and a refusal of a value the description admits must say why; a
+                // discrete input in Continuous-Time Mode is left open
                 called = Func3::SetFloat64;
-                let admitted = f.strict && f.input_vars[pick].admits(x);
-                open_call = !admitted;
+                let var = &f.input_vars[pick];
+                let verdict = |ls: Ls3| {
+                    if !f.strict || (ls == Ls3::Continuous && var.variability == "discrete") {
+                        SetVerdict::Open
+                    } else {
+                        var.verdict(x)
+                    }
+                };
+                open_call = cfgs.iter().any(|c| verdict(c.ls) != SetVerdict::Valid);
                 for &c in &cfgs {
-                    let allowed = allowed3(Func3::SetFloat64, c.ls, me, event_mode);
-                    if allowed {
+                    if allowed3(Func3::SetFloat64, c.ls, me, event_mode)
+                        && verdict(c.ls) != SetVerdict::Invalid
+                    {
                         predicted.push((OK, c));
                     }
-                    if !(allowed && admitted) {
-                        predicted.push((ERROR, c));
-                    }
+                    predicted.push((ERROR, c));
                 }
             }
             15 => {
@@ -688,7 +697,11 @@ fn run3(
             && cfgs
                 .iter()
                 .all(|c| !matches!(c.ls, Ls3::Error | Ls3::Fatal));
-        let explained = inst.log.len() > logged || (status == DISCARD && logging != Some(true));
+        // a reason is a message of status Warning or worse from the call; a Discard is
+        // judged only with logging on, and a step's Discard never (a partial step, or the
+        // end of the run, is the standard's own answer)
+        let explained = inst.log.since_status(logged, WARNING)
+            || (status == DISCARD && (logging != Some(true) || called == Func3::DoStep));
         if f.strict && unexplained_refusal(valid, status, explained) {
             let m = format!(
                 "{}: {what} returned {} in {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",

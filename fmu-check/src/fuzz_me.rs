@@ -7,7 +7,9 @@
 //! outcome is allowed and the one observed is followed.
 use crate::fuzz::{call_rng, Failure};
 use crate::host::*;
-use crate::oracle::{allowed_me, unexplained_refusal, MeFunc, MeLs, Settable, REFUSAL_RULE};
+use crate::oracle::{
+    allowed_me, unexplained_refusal, MeFunc, MeLs, SetVerdict, Settable, REFUSAL_RULE,
+};
 use crate::report::{robustness, status_name, status_names, unexpected_is_robustness};
 use std::ptr::{null, null_mut};
 
@@ -27,8 +29,9 @@ pub struct MeFmu {
     pub nz: usize,
     pub reals: Vec<u32>,
     pub inputs: Vec<u32>,
-    /// The inputs' ranges as the description states them ([`Settable::admits`]).
-    pub input_rules: std::collections::HashMap<u32, Settable>,
+    /// The inputs' ranges as the description states them ([`Settable`]), and whether each
+    /// is discrete.
+    pub input_rules: std::collections::HashMap<u32, (Settable, bool)>,
     /// This project's contract (`--strict`, the default here): a refused call leaves the
     /// instance as it was, and a call the reference holds valid (it predicts success for
     /// it) succeeds, or the FMU says why it refused it (a message from that call; see
@@ -74,12 +77,15 @@ impl MeFmu {
                 {
                     Some((
                         v.value_reference,
-                        Settable::new(
-                            "input",
-                            v.variability().as_str(),
-                            None,
-                            r.min.map(|x| x.0),
-                            r.max.map(|x| x.0),
+                        (
+                            Settable::new(
+                                "input",
+                                v.variability().as_str(),
+                                None,
+                                r.min.map(|x| x.0),
+                                r.max.map(|x| x.0),
+                            ),
+                            v.variability() == model_description::Variability::Discrete,
                         ),
                     ))
                 }
@@ -414,19 +420,24 @@ fn run_me(
                 let x = rng.real();
                 what = format!("fmi2SetReal({vr} = {x})");
                 status = inst.set_real(vr, x);
-                // range and finiteness: the table decides (no effect when refused); under
-                // this project's contract a value the description admits must be taken
-                let admitted = f.strict && f.input_rules.get(&vr).is_some_and(|r| r.admits(x));
-                open_call = !admitted;
+                // range and finiteness: the table decides (no effect when refused). Under this
+                // project's contract a finite value outside the declared range is refused, and
+                // a refusal of a value the description admits must say why; an input before
+                // initialisation, or a discrete one in Continuous-Time Mode, is left open
+                let verdict = |ls: MeLs| match f.input_rules.get(&vr) {
+                    Some((rule, discrete)) if f.strict => match ls {
+                        MeLs::Instantiated => SetVerdict::Open,
+                        MeLs::Continuous if *discrete => SetVerdict::Open,
+                        _ => rule.verdict(2, x),
+                    },
+                    _ => SetVerdict::Open,
+                };
+                open_call = cfgs.iter().any(|c| verdict(c.ls) != SetVerdict::Valid);
                 for &c in &cfgs {
-                    if allowed_me(MeFunc::SetReal, c.ls) {
+                    if allowed_me(MeFunc::SetReal, c.ls) && verdict(c.ls) != SetVerdict::Invalid {
                         predicted.push((OK, c));
-                        if !admitted {
-                            predicted.push((ERROR, c));
-                        }
-                    } else {
-                        predicted.push((ERROR, c));
                     }
+                    predicted.push((ERROR, c));
                 }
             }
             15 => {
@@ -544,7 +555,10 @@ fn run_me(
             && cfgs
                 .iter()
                 .all(|c| !matches!(c.ls, MeLs::Error | MeLs::Fatal));
-        let explained = inst.log.messages.all().len() > logged;
+        // a reason is a message of status Warning or worse from the call
+        let explained = inst.log.messages.all()[logged..]
+            .iter()
+            .any(|l| l.1 >= WARNING);
         if f.strict && unexplained_refusal(valid, status, explained) {
             let m = format!(
                 "{what} returned {} in state {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",

@@ -34,13 +34,18 @@ pub struct Float64 {
 }
 
 impl Float64 {
-    /// Whether the description alone says that `x` is a value this variable takes: finite,
-    /// inside the range the variable states, with no declared type that could narrow it.
-    pub fn admits(&self, x: f64) -> bool {
-        !self.typed
-            && x.is_finite()
-            && self.min.is_none_or(|m| x >= m)
-            && self.max.is_none_or(|m| x <= m)
+    /// What the description says of setting this variable to `x` ([`SetVerdict`]): open for a
+    /// value that is not finite or a variable with a declared type (whose range fmu-check
+    /// does not read), invalid outside the range the variable states, valid inside it.
+    pub fn verdict(&self, x: f64) -> crate::oracle::SetVerdict {
+        use crate::oracle::SetVerdict;
+        if self.typed || !x.is_finite() {
+            SetVerdict::Open
+        } else if self.min.is_none_or(|m| x >= m) && self.max.is_none_or(|m| x <= m) {
+            SetVerdict::Valid
+        } else {
+            SetVerdict::Invalid
+        }
     }
 }
 
@@ -359,6 +364,13 @@ impl Log3 {
             .lock()
             .map(|m| m.iter().skip(n).map(|(_, s)| s.clone()).collect())
             .unwrap_or_default()
+    }
+    /// Whether a message of status `at_least` or worse was logged after the first `n`.
+    pub fn since_status(&self, n: usize, at_least: Status) -> bool {
+        self.0
+            .lock()
+            .map(|m| m.iter().skip(n).any(|(st, _)| *st >= at_least))
+            .unwrap_or(false)
     }
     pub fn last(&self) -> String {
         self.0

@@ -191,9 +191,12 @@ pub enum Call {
     },
     FreeState,
     /// SerializedFMUstateSize + SerializeFMUstate + DeSerializeFMUstate of one state;
-    /// `intact`: a state exists, the buffer has its full size and no byte was flipped.
+    /// `intact`: a state exists, the buffer has its full size and no byte was flipped;
+    /// `size_refused`: the FMU refused the size of a state it made (the round trip stopped
+    /// there), a valid call under this project's contract.
     SerialRoundTrip {
         intact: bool,
+        size_refused: bool,
     },
     DirectionalDerivative {
         args_ok: bool,
@@ -373,7 +376,10 @@ pub fn outcomes(c: Cfg, call: &Call, strict: bool) -> Vec<(Status, Cfg)> {
             Some(cfgs) => cfgs.iter().map(|k| (OK, *k)).collect(),
         },
         Call::FreeState => vec![same(OK)],
-        Call::SerialRoundTrip { intact } => vec![same(if *intact { OK } else { ERROR })],
+        Call::SerialRoundTrip {
+            size_refused: true, ..
+        } if strict => vec![same(OK), same(ERROR)],
+        Call::SerialRoundTrip { intact, .. } => vec![same(if *intact { OK } else { ERROR })],
         Call::DirectionalDerivative { args_ok } => {
             if *args_ok {
                 vec![same(OK), same(ERROR)]
@@ -597,7 +603,7 @@ impl Call {
             Call::GetState { null: true } => "(a NULL FMUstate pointer)".into(),
             Call::SetState { from: None } => "(a NULL FMUstate)".into(),
             Call::SetState { from: Some(_) } => "(a state saved before)".into(),
-            Call::SerialRoundTrip { intact: false } => {
+            Call::SerialRoundTrip { intact: false, .. } => {
                 "(no state, a short buffer or a flipped byte)".into()
             }
             Call::DirectionalDerivative { args_ok: false }
@@ -659,7 +665,11 @@ impl Oracle {
     ) -> Result<(), (String, Vec<Status>)> {
         // valid: every configuration the instance may be in is a working one (not the error
         // or fatal state) and predicts success
-        let valid = !matches!(call, Call::Status { .. })
+        // a status query's Discard ("not available") and a step's Discard (a partial step,
+        // or the model ending the run, FMI 2.0.4 §4.2.3) are answers, not refusals
+        let answer = matches!(call, Call::Status { .. })
+            || (matches!(call, Call::DoStep { .. }) && status == DISCARD);
+        let valid = !answer
             && self.now.iter().all(|c| {
                 !matches!(c.ls, Ls::Error | Ls::Fatal)
                     && !call.open_in(c.ls)

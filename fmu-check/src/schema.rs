@@ -96,7 +96,7 @@ pub fn misplaced_elements(xml: &str) -> Vec<String> {
                     line()
                 ));
             }
-            if name == "Tool" {
+            if name == "Tool" && !empty {
                 open_from = Some(path.len() + 1);
             }
         }
@@ -135,6 +135,12 @@ mod tests {
             "{p:?}"
         );
         assert!(p[1].starts_with("<Item> inside <Real>"), "{p:?}");
+        // an empty <Tool/> opens nothing: what follows it is checked
+        let after_tool = ok.replace(
+            "<VendorAnnotations><Tool name=\"t\"><Anything><Goes/></Anything></Tool>",
+            "<VendorAnnotations><Tool name=\"t\"/><Bogus/>",
+        );
+        assert_eq!(misplaced_elements(&after_tool).len(), 1, "{after_tool}");
         // an enumeration's items belong to its type, not to a variable
         let item = ok.replace(
             "<Real/>",

@@ -168,7 +168,7 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
 /// The strict oracle (this project's contract, `--strict`): a valid call succeeds or the FMU
 /// says why it refuses it, and a set the standard rules out is refused. Two fixtures whose
 /// random sequences the standard's reading passes break it: one that, with logging off,
-/// refuses valid steps with fmi2Discard and says nothing; one that takes its output y after
+/// refuses valid steps with fmi2Error and says nothing; one that takes its output y after
 /// initialisation (which the battery's own "outputs set" check also catches, in both modes).
 #[test]
 fn the_strict_oracle_holds_valid_calls_to_success() {

@@ -342,6 +342,7 @@ fn scalar_variable<M>(v: &Variable<M>, fresh: &M, with_start: bool) -> ScalarVar
             derivative: None,
         }),
         Access::Integer(get, _) => VariableKind::Integer(IntegerVariable {
+            declared_type: None,
             quantity: None,
             min: v.min.map(|x| x as i32),
             max: v.max.map(|x| x as i32),

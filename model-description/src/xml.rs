@@ -478,6 +478,13 @@ pub struct RealVariable {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 pub struct IntegerVariable {
+    /// Read from descriptions of other tools (this crate's exporter writes none).
+    #[serde(
+        rename = "@declaredType",
+        default,
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub declared_type: Option<String>,
     #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
     pub quantity: Option<String>,
     #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]

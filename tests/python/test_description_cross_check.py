@@ -1,7 +1,7 @@
 """fmu-check's description rules against a validator that shares none of their code: fmpy's
 (its bundled XSD schemas of FMI 2.0 and its own rules on names, ModelStructure, start
 values, causality × variability and units). ClogContact's description is broken one way at a
-time; whatever fmpy finds, fmu-check must find too (its rules are the exporter's own
+time; whatever fmpy finds, fmu-check must find and name too (its rules are the exporter's own
 `model_description::rules`, so an exporter bug there would otherwise go unnoticed by both),
 and the unbroken description must pass both."""
 import json
@@ -26,28 +26,40 @@ def _sub(pattern, repl, count=1):
     return apply
 
 
-# (what is broken, how): each one a rule of FMI 2.0 §2.2 that fmpy checks
+# (what is broken): (how, what fmu-check's finding must say); each one a rule of FMI 2.0 §2.2
+# that fmpy checks
 MUTATIONS = {
-    "no guid": _sub(r' guid="[^"]*"', ""),
-    "a variable name twice": _sub(r'name="damping"', 'name="stiffness"'),
-    "an element the schema does not know": _sub(r"<ModelVariables>", "<ModelVariables><Bogus/>"),
-    "a value reference that is not a number": _sub(r'valueReference="7"', 'valueReference="seven"'),
+    "no guid": (_sub(r' guid="[^"]*"', ""), "guid"),
+    "a variable name twice":
+        (_sub(r'name="damping"', 'name="stiffness"'), "'stiffness': the name is used twice"),
+    "an element the schema does not know":
+        (_sub(r"<ModelVariables>", "<ModelVariables><Bogus/>"), "<Bogus> inside <ModelVariables>"),
+    "a value reference that is not a number":
+        (_sub(r'valueReference="7"', 'valueReference="seven"'), "seven"),
     "parameter with continuous variability":
-        _sub(r'(name="x_clog"[^>]*)variability="fixed"', r'\1variability="continuous"'),
+        (_sub(r'(name="x_clog"[^>]*)variability="fixed"', r'\1variability="continuous"'),
+         "'x_clog': causality parameter with variability continuous is illegal"),
     "calculated output with a start value":
-        _sub(r'(name="penetration"[^>]*>\s*<Real)', r'\1 start="0.5"'),
+        (_sub(r'(name="penetration"[^>]*>\s*<Real)', r'\1 start="0.5"'),
+         "'penetration': initial=calculated must not have a start value"),
     "an input without a start value":
-        _sub(r'(name="x_tip"[^>]*>\s*<Real[^>]*?) start="[^"]*"', r"\1"),
-    "an undefined unit": _sub(r'unit="N.s/m"', 'unit="furlong/fortnight"'),
-    "an undefined display unit": _sub(r'displayUnit="N/mm"', 'displayUnit="N/furlong"'),
-    "an output missing from ModelStructure": _sub(r'\s*<Unknown index="26" dependencies=""/>\s*</Outputs>',
-                                                  "\n    </Outputs>"),
+        (_sub(r'(name="x_tip"[^>]*>\s*<Real[^>]*?) start="[^"]*"', r"\1"),
+         "'x_tip': needs a start value"),
+    "an undefined unit":
+        (_sub(r'unit="N.s/m"', 'unit="furlong/fortnight"'), "'furlong/fortnight' is not in UnitDefinitions"),
+    "an undefined display unit":
+        (_sub(r'displayUnit="N/mm"', 'displayUnit="N/furlong"'), "'N/furlong' is not defined"),
+    "an output missing from ModelStructure":
+        (_sub(r'\s*<Unknown index="26" dependencies=""/>\s*</Outputs>', "\n    </Outputs>"),
+         "ModelStructure/Outputs lists [14, 15, 16, 17, 18, 19, 20, 21, 22], the outputs are"),
     "a dependency on an index that does not exist":
-        _sub(r'<Unknown index="15" dependencies="12"/>', '<Unknown index="15" dependencies="12 99"/>'),
+        (_sub(r'<Unknown index="15" dependencies="12"/>', '<Unknown index="15" dependencies="12 99"/>'),
+         "dependency 99 is not a variable"),
     "a ModelStructure output that is not an output":
-        _sub(r'<Unknown index="14" dependencies="11 12 13"/>',
-             '<Unknown index="1" dependencies=""/><Unknown index="14" dependencies="11 12 13"/>'),
-    "an illegal variable name": _sub(r'name="label"', 'name="2label"'),
+        (_sub(r'<Unknown index="14" dependencies="11 12 13"/>',
+              '<Unknown index="1" dependencies=""/><Unknown index="14" dependencies="11 12 13"/>'),
+         "ModelStructure/Outputs lists [1, 14,"),
+    "an illegal variable name": (_sub(r'name="label"', 'name="2label"'), "'2label': not a structured name"),
 }
 
 
@@ -87,14 +99,15 @@ def test_the_unbroken_description_passes_both(clog, tmp_path):
 @pytest.mark.parametrize("broken", sorted(MUTATIONS))
 def test_what_fmpy_finds_in_a_description_fmu_check_finds_too(clog, tmp_path, broken):
     fmu = tmp_path / "ClogContact.fmu"
-    _with_description(clog, fmu, MUTATIONS[broken])
+    mutate, says = MUTATIONS[broken]
+    _with_description(clog, fmu, mutate)
     fmpy_problems = validate_fmu(str(fmu))
     # the corpus is of breakages fmpy sees: a mutation it does not see judges nothing here
     assert fmpy_problems, f"fmpy finds nothing wrong with '{broken}'"
     failed, out = _fmu_check_findings(fmu, tmp_path)
+    # the same problem, named: not just any description finding
     about_description = [f for f in failed
-                         if f["check"] in ("description rules", "unpack", "description")
-                         or "modelDescription" in f.get("detail", "")]
+                         if f["check"] in ("description rules", "unpack") and says in f["detail"]]
     assert about_description, (
         f"'{broken}': fmpy reports {fmpy_problems[:3]}, fmu-check no description finding; "
         f"its failed findings: {[(f['check'], f.get('detail', '')[:200]) for f in failed]}")

@@ -80,6 +80,9 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
     # the realistic case with cold oil and a warm structure: the viscosity, bulk-modulus and
     # stiffness laws are judged too
     start = {"oil_temperature": 283.15, "temperature": 318.15} if preset else {}
+    # a Coulomb friction set by hand, whose breakaway the preset derives (1.5 times), in
+    # both presets: the paper preset's motor J2 and joint J3 get dry friction this way
+    start.update({"actuator[2].tau_coulomb": 0.8, "joint[3].friction": 7.0})
     me = robot(robot_fmu, unzipped, preset, **start)
     joints = hy.read_joints(me, preset)
     p_init = me.real("p_supply")

@@ -86,6 +86,10 @@ def read_joints(me, preset: int) -> list:
             "tau_v", "deadband", "Q_N", "dp_N", "p_tank", "V_t", "beta", "C_tm", "D_m", "J_m",
             "b_m", "N", "eta", "p_relief", "dp_relief", "dp_makeup", "omega_s", "tau_coulomb",
             "tau_stiction", "omega_stribeck", "omega_stick", "seal_friction", "underlap")}
+        # a breakaway left to the preset follows a Coulomb friction set by hand, at the
+        # preset's ratio 1.5 (the README's preset table)
+        if a["tau_stiction"] < 0 and a["tau_coulomb"] >= 0:
+            a["tau_stiction"] = 1.5 * a["tau_coulomb"]
         for name, value in REALISTIC.items():
             if a[name] < 0:
                 a[name] = value(a) if preset == 1 else 0.0
@@ -105,6 +109,8 @@ def read_joints(me, preset: int) -> list:
         friction = me.real(f"joint[{i}].friction")
         stiction = me.real(f"joint[{i}].stiction")
         lash = me.real(f"joint[{i}].lash")
+        if stiction < 0 and friction >= 0:
+            stiction = 1.5 * friction
         if friction < 0:
             friction = JOINT_FRICTION[i - 1] if preset == 1 else 0.0
         if stiction < 0:
