@@ -660,3 +660,38 @@ fn quantize_keeps_the_grid_and_leaves_what_is_not_a_step() {
     assert!(quantize(f64::NAN).is_nan());
     assert_eq!(quantize(f64::INFINITY), f64::INFINITY);
 }
+
+#[test]
+fn the_error_norm_is_the_rms_over_the_states_of_each_error_in_its_own_scale() {
+    type V2 = SVector<f64, 2>;
+    let mut s = Settings::new(0.1, V2::new(1.0, 1.0));
+    s.atol = V2::new(1.0, 2.0);
+    // scales atol + rtol·max(|y0|, |y1|): 1 + 0.1·10 = 2 and 2 + 0.1·20 = 4
+    let (y0, y1) = (V2::new(10.0, -5.0), V2::new(-4.0, 20.0));
+    let e = V2::new(2.0, 12.0);
+    let v = error_norm(&s, &e, &y0, &y1);
+    let want = ((1.0f64 + 9.0) / 2.0).sqrt();
+    assert!((v - want).abs() < 1e-15, "{v} vs {want}");
+    assert_eq!(
+        error_norm(&s, &V2::new(f64::NAN, 0.0), &y0, &y1),
+        f64::INFINITY
+    );
+}
+
+#[test]
+fn every_stage_is_one_right_hand_side() {
+    // fixed steps from a given size: no starting-step estimate, no rejection; ROS34PW2 has
+    // four stages, ROS2 two, each one evaluation of f
+    for (method, stages) in [(Method::Ros34pw2, 4), (Method::Ros2, 2)] {
+        let mut p = DenseProblem::new(pr(-5.0), |_, _| M1::new(-5.0));
+        let mut s = Settings::new(0.5, V1::new(1e9));
+        s.method = method;
+        s.max_step = 0.125;
+        let mut it = Integrator::new();
+        it.h_next = Some(0.125);
+        let mut y = V1::new(1.0);
+        let st = it.advance(&mut p, &s, 0.0, 1.0, &mut y).unwrap();
+        assert_eq!((st.accepted, st.rejected), (8, 0));
+        assert_eq!(st.rhs_evaluations, 8 * stages, "{method:?}: {st:?}");
+    }
+}
