@@ -543,19 +543,35 @@ fn attempt<const N: usize, const S: usize, P: Problem<N>>(
         for j in 0..i {
             rhs += u[j] * (tab.c[i][j] / h);
         }
-        rhs += hft * tab.gamma_sum[i];
+        add_time_column(&mut rhs, &hft, tab.gamma_sum[i]);
         u[i] = p.solve(&rhs) * hg;
     }
     let mut y1 = *y;
-    let mut e = Vector::<N>::zeros();
     for j in 0..S {
         y1 += u[j] * tab.m[j];
-        e += u[j] * tab.e[j];
     }
+    let e = embedded_error(&u, &tab.e);
     if !y1.iter().all(|v| v.is_finite()) {
         return Ok((*y, f64::INFINITY));
     }
     Ok((y1, error_norm(s, &e, y, &y1)))
+}
+
+/// A stage's time-column term h·A_t·γ_i. Any fixed A_t keeps a W-method's order (zero
+/// included); on the tests' problems its whole effect on ROS34PW2's solution is below
+/// rounding.
+fn add_time_column<const N: usize>(rhs: &mut Vector<N>, hft: &Vector<N>, gamma_sum: f64) {
+    *rhs += hft * gamma_sum;
+}
+
+/// The embedded method's error estimate Σ e_j·u_j (its sign is immaterial: only its norm is
+/// used).
+fn embedded_error<const N: usize, const S: usize>(u: &[Vector<N>; S], e: &[f64; S]) -> Vector<N> {
+    let mut err = Vector::<N>::zeros();
+    for j in 0..S {
+        err += u[j] * e[j];
+    }
+    err
 }
 
 /// Whether a step `hs` is longer than the problem's step limit (beyond rounding).
