@@ -695,3 +695,85 @@ fn every_stage_is_one_right_hand_side() {
         assert_eq!(st.rhs_evaluations, 8 * stages, "{method:?}: {st:?}");
     }
 }
+
+#[test]
+fn dense_lu_agrees_with_nalgebras_lu_and_refuses_a_singular_matrix() {
+    type M3 = SMatrix<f64, 3, 3>;
+    type V3 = SVector<f64, 3>;
+    // a pivot must move (a zero in the corner), and every elimination loop runs
+    let a = M3::new(0.0, 2.0, 1.0, 4.0, -1.0, 3.0, 2.0, 5.0, -2.0);
+    let b = V3::new(1.0, -2.0, 3.0);
+    let mine = DenseLu::new(a).unwrap().solve(&b);
+    let theirs = a.lu().solve(&b).unwrap();
+    assert!((mine - theirs).norm() < 1e-13, "{mine} vs {theirs}");
+    assert!((a * mine - b).norm() < 1e-13);
+    let singular = M3::new(1.0, 2.0, 3.0, 2.0, 4.0, 6.0, 0.0, 1.0, 1.0);
+    assert!(DenseLu::new(singular).is_none());
+    assert!(DenseLu::new(M3::from_element(f64::NAN)).is_none());
+}
+
+#[test]
+fn the_starting_step_follows_hairer_norsett_wanner() {
+    // §II.4 of Solving ODEs I: d0 = ‖y‖, d1 = ‖f(t, y)‖ in the error scale; h0 = 0.01·d0/d1
+    // (1e-6 when either is below 1e-5), one explicit Euler step to estimate d2 = ‖f′‖, and
+    // h1 = (0.01 / max(d1, d2))^(1/(q+1)); the start is min(100·h0, h1), capped by the span
+    // and the largest step
+    type V2 = SVector<f64, 2>;
+    type M2 = SMatrix<f64, 2, 2>;
+    let expected =
+        |f: &dyn Fn(f64, &V2) -> V2, s: &Settings<2>, q: u32, t: f64, span: f64, y: V2| {
+            let sc = V2::new(
+                s.atol[0] + s.rtol * y[0].abs(),
+                s.atol[1] + s.rtol * y[1].abs(),
+            );
+            let norm = |v: V2| (((v[0] / sc[0]).powi(2) + (v[1] / sc[1]).powi(2)) / 2.0).sqrt();
+            let f0 = f(t, &y);
+            let (d0, d1) = (norm(y), norm(f0));
+            let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+                1e-6
+            } else {
+                0.01 * d0 / d1
+            };
+            let h0 = h0.min(span).min(s.max_step);
+            let d2 = norm(f(t + h0, &(y + f0 * h0)) - f0) / h0;
+            let dm = d1.max(d2);
+            let h1 = if dm <= 1e-15 {
+                (h0 * 1e-3).max(1e-6)
+            } else {
+                (0.01 / dm).powf(1.0 / (q as f64 + 1.0))
+            };
+            (100.0 * h0).min(h1).min(span).min(s.max_step).max(1e-12)
+        };
+    let mut s = Settings::new(1e-3, V2::new(1e-6, 1e-4));
+    let f = |t: f64, y: &V2| V2::new(-2.0 * y[0] + t, -0.5 * y[1] * y[1]);
+    for (y, span, max_step, q) in [
+        (V2::new(1.0, 4.0), 10.0, f64::INFINITY, 2), // h1 decides
+        (V2::new(1.0, 4.0), 1e-4, f64::INFINITY, 3), // the span caps it
+        (V2::new(1.0, 4.0), 10.0, 2e-3, 2),          // the largest step caps it
+        (V2::new(0.0, 0.0), 10.0, f64::INFINITY, 2), // y = 0: h0 = 1e-6, then 100·h0
+    ] {
+        s.max_step = max_step;
+        let mut p = DenseProblem::new(f, |_, _| M2::zeros());
+        let mut st = Stats::default();
+        let got = initial_step(&mut p, &s, q, 0.5, span, &y, &mut st).unwrap();
+        let want = expected(&f, &s, q, 0.5, span, y);
+        assert!(
+            (got - want).abs() <= 1e-14 * want,
+            "{y} {span} {max_step}: {got} vs {want}"
+        );
+        assert_eq!(st.rhs_evaluations, 2);
+    }
+    // f = 0: no rate to go by, the start is max(h0·1e-3, 1e-6)
+    s.max_step = f64::INFINITY;
+    let mut still = DenseProblem::new(|_, _: &V2| V2::zeros(), |_, _| M2::zeros());
+    let h = initial_step(
+        &mut still,
+        &s,
+        2,
+        0.0,
+        10.0,
+        &V2::new(1.0, 1.0),
+        &mut Stats::default(),
+    );
+    assert_eq!(h.unwrap(), 1e-6);
+}
