@@ -176,6 +176,12 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_embedded_method_is_one_order_lower() {
+        assert_eq!(ROS34PW2.transformed().embedded_order, 2);
+        assert_eq!(ROS2.transformed().embedded_order, 1);
+    }
+
+    #[test]
     fn gamma_inverse_is_an_inverse() {
         let t = ROS34PW2;
         let gi = t.gamma_inverse();
