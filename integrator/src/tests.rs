@@ -763,6 +763,18 @@ fn the_starting_step_follows_hairer_norsett_wanner() {
         );
         assert_eq!(st.rhs_evaluations, 2);
     }
+    // f not finite (y = 0 in f = 1/y): h0 = 1e-6, and no rate to trust: the start is h0·1e-3
+    let mut pole = DenseProblem::new(|_, y: &V2| V2::new(1.0 / y[0], 0.0), |_, _| M2::zeros());
+    let h = initial_step(
+        &mut pole,
+        &s,
+        2,
+        0.0,
+        10.0,
+        &V2::zeros(),
+        &mut Stats::default(),
+    );
+    assert_eq!(h.unwrap(), 1e-9);
     // f = 0: no rate to go by, the start is max(h0·1e-3, 1e-6)
     s.max_step = f64::INFINITY;
     let mut still = DenseProblem::new(|_, _: &V2| V2::zeros(), |_, _| M2::zeros());
