@@ -731,11 +731,11 @@ pub fn sequence(f: &Fmu, seed: u64, calls: usize, skip: &[bool]) -> Result<(), F
         let explained = inst.log.messages.all()[before..]
             .iter()
             .any(|l| l.1 >= WARNING);
-        if let Err((m, expected)) = oracle.observe(&call, status, explained) {
+        if let Err(u) = oracle.observe(&call, status, explained) {
             // a silent refusal of a valid call breaks this project's contract, not the standard
-            let robust = m.contains(crate::oracle::REFUSAL_RULE)
-                || unexpected_is_robustness(status, &expected, errored && f.strict);
-            let m = format!("{name}{} {m}; the FMU said {said}", call.args());
+            let robust = u.silent_refusal
+                || unexpected_is_robustness(status, &u.predicted, errored && f.strict);
+            let m = format!("{name}{} {}; the FMU said {said}", call.args(), u.message);
             return Err(fail(if robust { robustness(m) } else { m }, trace));
         }
         if status >= WARNING && !logged && logging == Some(true) {

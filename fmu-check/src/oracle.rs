@@ -651,18 +651,17 @@ impl Oracle {
         Self::default()
     }
 
-    /// Takes the observed status of `call`; `Err` when no configuration allows it.
-    /// Moves the reference on by `call`'s `status`; if no configuration allows it, the
-    /// message and the statuses that were allowed.
+    /// Moves the reference on by `call`'s observed `status`; when no configuration allows
+    /// it, or under `strict` a call the reference holds valid is refused without a reason
+    /// ([`unexplained_refusal`]), says so ([`Unexpected`]) and stays where it was.
     ///
-    /// `explained`: the FMU logged a message during the call. Under `strict` a refusal of a
-    /// call the reference holds valid needs one ([`unexplained_refusal`]).
+    /// `explained`: the FMU logged a message of status Warning or worse during the call.
     pub fn observe(
         &mut self,
         call: &Call,
         status: Status,
         explained: bool,
-    ) -> Result<(), (String, Vec<Status>)> {
+    ) -> Result<(), Unexpected> {
         // valid: every configuration the instance may be in is a working one (not the error
         // or fatal state) and predicts success
         // a status query's Discard ("not available") and a step's Discard (a partial step,
@@ -699,25 +698,27 @@ impl Oracle {
             }
         }
         if next.is_empty() {
-            return Err((
-                format!(
+            return Err(Unexpected {
+                message: format!(
                     "returned {} in {}, where the reference allows {}",
                     crate::report::status_name(status, false),
                     states(&self.now),
                     crate::report::status_names(&predicted, false)
                 ),
                 predicted,
-            ));
+                silent_refusal: false,
+            });
         }
         if self.strict && unexplained_refusal(valid, status, explained) {
-            return Err((
-                format!(
+            return Err(Unexpected {
+                message: format!(
                     "refused with {} in {}, where the reference holds the call valid, and the FMU did not say why ({REFUSAL_RULE})",
                     crate::report::status_name(status, false),
                     states(&self.now),
                 ),
                 predicted,
-            ));
+                silent_refusal: true,
+            });
         }
         self.now = next;
         Ok(())
@@ -728,6 +729,18 @@ impl Oracle {
     pub fn time(&self) -> f64 {
         self.now[0].t
     }
+}
+
+/// An answer the reference does not allow ([`Oracle::observe`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Unexpected {
+    /// What was answered, in which states, and what the reference allows there.
+    pub message: String,
+    /// The statuses the reference predicted for the call.
+    pub predicted: Vec<Status>,
+    /// The answer was allowed, but refuses a valid call without a reason: it breaks this
+    /// project's contract (`strict`), not the standard.
+    pub silent_refusal: bool,
 }
 
 /// The FMI 3.0 states an instance of an FMU without clocks or configuration mode can be

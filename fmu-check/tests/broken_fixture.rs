@@ -71,7 +71,7 @@ fn problems(r: &fmu_check::check::Report) -> Vec<String> {
 
 #[test]
 fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
-    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    let env = env();
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
     let o = Options {
@@ -97,9 +97,7 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
         ("null-state-ok", "random call sequences", Robustness),
     ];
     for (bug, caught_by, class) in cases {
-        // SAFETY: the tests of this binary that change the environment hold ENV; the
-        // fixture reads it in fmi2Instantiate.
-        unsafe { std::env::set_var("BROKEN_BUG", bug) };
+        plant(&env, "BROKEN_BUG", bug);
         let r = check(&fmu, &o);
         let failed: Vec<&str> = r
             .findings
@@ -145,8 +143,7 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
     // Not a bug: an instance that keeps its error state after a refusal, as FMI 2.0 lets
     // it. The standard's reading passes it whole; this project's contract (--strict: a
     // refusal changes nothing) catches it, as robustness.
-    // SAFETY: as above.
-    unsafe { std::env::set_var("BROKEN_BUG", "error-state") };
+    plant(&env, "BROKEN_BUG", "error-state");
     let r = check(&fmu, &o);
     assert_eq!(r.problems(), 0, "{}", r.text());
     let strict = check(
@@ -172,7 +169,7 @@ fn every_deliberate_bug_is_caught_and_the_correct_fmu_passes() {
 /// initialisation (which the battery's own "outputs set" check also catches, in both modes).
 #[test]
 fn the_strict_oracle_holds_valid_calls_to_success() {
-    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    let env = env();
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
     let o = Options {
@@ -190,9 +187,7 @@ fn the_strict_oracle_holds_valid_calls_to_success() {
         ("silent-refusal", "where the reference holds the call valid"),
         ("takes-output", "returned fmi2OK"),
     ] {
-        // SAFETY: the tests of this binary that change the environment hold ENV; the
-        // fixture reads it in fmi2Instantiate.
-        unsafe { std::env::set_var("BROKEN_BUG", bug) };
+        plant(&env, "BROKEN_BUG", bug);
         let lenient = check(&fmu, &o);
         let seq = sequences(&lenient);
         assert!(
@@ -245,10 +240,8 @@ fn legal_readings_of_fmi2_pass_clean() {
     ];
     for (reading, xml) in cases {
         let fmu = build_fmu(dir.path(), "broken.c", xml, "Broken", "linux64");
-        // SAFETY: the tests of this binary that change the environment run one at a time
-        // (ENV); the fixture reads it in fmi2Instantiate, in this process or a child.
-        let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
-        unsafe { std::env::set_var("BROKEN_BUG", reading) };
+        let env = env();
+        plant(&env, "BROKEN_BUG", reading);
         for strict in [false, true] {
             let r = check(
                 &fmu,
@@ -269,6 +262,20 @@ fn legal_readings_of_fmi2_pass_clean() {
 /// One test at a time changes the fixture's environment variables.
 static ENV: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// Takes ENV for the rest of the caller's scope.
+fn env() -> std::sync::MutexGuard<'static, ()> {
+    ENV.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Sets an environment variable the fixtures read when they are instantiated (BROKEN_BUG,
+/// BROKEN3: the bug they plant) or the checker reads before it starts a child, in this
+/// process and the children it starts. `_held` is ENV's guard.
+fn plant(_held: &std::sync::MutexGuard<'static, ()>, var: &str, value: &str) {
+    // SAFETY: every test of this binary that reads or writes the environment holds ENV
+    // (`_held`), so no other thread touches it meanwhile.
+    unsafe { std::env::set_var(var, value) };
+}
+
 /// An FMU that crashes the process on a NULL the standard forbids: the checker reports it
 /// with the call, as robustness, and runs every sequence asked (a new child after each
 /// crash), never crashing itself; no unpacked folder is left behind.
@@ -276,9 +283,8 @@ static ENV: std::sync::Mutex<()> = std::sync::Mutex::new(());
 fn a_crashing_fmu_is_a_finding_and_every_sequence_runs() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
-    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
-    // SAFETY: as above.
-    unsafe { std::env::set_var("BROKEN_BUG", "crash-null") };
+    let env = env();
+    plant(&env, "BROKEN_BUG", "crash-null");
     let r = check(&fmu, &isolated(200));
     let f = r
         .findings
@@ -320,14 +326,11 @@ fn a_crashing_fmu_is_a_finding_and_every_sequence_runs() {
 fn a_hanging_fmu_is_a_finding_and_the_checker_goes_on() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = build(dir.path());
-    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
-    // SAFETY: as above (the checker reads the limit before it starts a child).
-    unsafe {
-        std::env::set_var("BROKEN_BUG", "hang");
-        std::env::set_var("FMU_CHECK_HANG_SECONDS", "1");
-    }
+    let env = env();
+    plant(&env, "BROKEN_BUG", "hang");
+    plant(&env, "FMU_CHECK_HANG_SECONDS", "1");
     let r = check(&fmu, &isolated(6));
-    unsafe { std::env::remove_var("FMU_CHECK_HANG_SECONDS") };
+    plant(&env, "FMU_CHECK_HANG_SECONDS", "");
     let f = r
         .findings
         .iter()
@@ -350,10 +353,9 @@ fn fmi3_fixture_legal_readings_pass_and_bugs_are_found() {
     let dir = tempfile::tempdir().unwrap();
     let xml = fixture_xml("modelDescription3.xml");
     let fmu = build_fmu(dir.path(), "broken3.c", &xml, "Broken3", "x86_64-linux");
-    let _env = ENV.lock().unwrap_or_else(|e| e.into_inner());
+    let env = env();
     for reading in ["", "late-time", "quiet", "terminate-on-error"] {
-        // SAFETY: as above.
-        unsafe { std::env::set_var("BROKEN3", reading) };
+        plant(&env, "BROKEN3", reading);
         let r = check(&fmu, &isolated(300));
         assert!(
             problems(&r).is_empty(),
@@ -389,8 +391,7 @@ fn fmi3_fixture_legal_readings_pass_and_bugs_are_found() {
         ),
     ];
     for (bug, caught_by, says) in bugs {
-        // SAFETY: as above.
-        unsafe { std::env::set_var("BROKEN3", bug) };
+        plant(&env, "BROKEN3", bug);
         let r = check(&fmu, &isolated(300));
         let f = r
             .findings

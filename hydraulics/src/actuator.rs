@@ -316,9 +316,6 @@ pub struct Actuator {
 /// instead of sticking, which keeps the right-hand side Lipschitz for the error-controlled
 /// integrator. Its power F·v is never negative.
 pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64) -> (f64, f64) {
-    if coulomb == 0.0 && breakaway == 0.0 {
-        return (0.0, 0.0);
-    }
     let decay = libm::exp(-(v / v_st).powi(2));
     let level = coulomb + (breakaway - coulomb) * decay;
     let dlevel = -(breakaway - coulomb) * decay * 2.0 * v / (v_st * v_st);
@@ -516,13 +513,11 @@ impl Actuator {
             if x + xu >= 0.0 { 1.0 } else { 0.0 },
             if xu - x > 0.0 { -1.0 } else { 0.0 },
         );
-        // a land that is shut and stays shut under a small move contributes nothing
-        let (open1, open2) = (o1 > 0.0 || g1 != 0.0, o2 > 0.0 || g2 != 0.0);
-        let shut = (0.0, 0.0);
-        let (r_pa, s_pa) = if open1 { land(ps - s.p_a) } else { shut };
-        let (r_bt, s_bt) = if open1 { land(s.p_b - pt) } else { shut };
-        let (r_pb, s_pb) = if open2 { land(ps - s.p_b) } else { shut };
-        let (r_at, s_at) = if open2 { land(s.p_a - pt) } else { shut };
+        // a shut land (o = 0, and g = 0 unless a small move opens it) contributes nothing
+        let (r_pa, s_pa) = land(ps - s.p_a);
+        let (r_bt, s_bt) = land(s.p_b - pt);
+        let (r_pb, s_pb) = land(ps - s.p_b);
+        let (r_at, s_at) = land(s.p_a - pt);
         let q_pa = k * o1 * r_pa;
         let q_bt = k * o1 * r_bt;
         let q_pb = k * o2 * r_pb;

@@ -558,3 +558,97 @@ fn holding_4000_newton_metres_needs_about_7_9_mpa() {
     let s = ActuatorState::with_load(p, PS, a.params.tank_pressure);
     assert!(a.derivative(&s, &input(0.0, 4000.0))[3].abs() < 1e-9);
 }
+
+/// Every limit `validate` states, at its boundary: the value on the boundary's legal side
+/// passes, the first one past it (and NaN, ±∞ where they are not excluded by a range
+/// anyway) is refused, naming the parameter, the value and the rule.
+#[test]
+fn parameters_are_refused_past_each_limit_and_named() {
+    type Set = fn(&mut ActuatorParams, f64);
+    let cases: &[(&str, Set, &[f64], &[f64])] = &[
+        (
+            "displacement",
+            |p, x| p.displacement = x,
+            &[1e-9],
+            &[0.0, -1e-6, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "leakage",
+            |p, x| p.leakage = x,
+            &[0.0, 1e-12],
+            &[-1e-20, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "deadband",
+            |p, x| p.deadband = x,
+            &[0.0, 0.499],
+            &[0.5, 0.6, -1e-9, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "underlap",
+            |p, x| p.underlap = x,
+            &[0.0, 0.2],
+            &[0.2000001, 1.0, -1e-9, f64::INFINITY],
+        ),
+        (
+            "seal_friction",
+            |p, x| p.seal_friction = x,
+            &[0.0, 0.5],
+            &[0.5000001, 2.0, f64::INFINITY],
+        ),
+        (
+            "efficiency",
+            |p, x| p.efficiency = x,
+            &[1e-3, 1.0],
+            &[0.0, -0.5, 1.0000001, 1.5, f64::NAN, f64::INFINITY],
+        ),
+    ];
+    for (name, set, good, bad) in cases {
+        for &x in *good {
+            let mut p = defaults::joint(2);
+            set(&mut p, x);
+            assert_eq!(p.validate(), Ok(()), "{name} = {x} is legal");
+        }
+        for &x in *bad {
+            let mut p = defaults::joint(2);
+            set(&mut p, x);
+            let e = p.validate().expect_err(&format!("{name} = {x} passed"));
+            assert_eq!(e.name, *name, "{name} = {x}: {e}");
+            assert!(e.value == x || x.is_nan() && e.value.is_nan());
+        }
+    }
+    // breakaway at least Coulomb: equal passes, below is refused
+    let mut p = defaults::realistic(2);
+    p.stiction_torque = p.coulomb_torque;
+    assert_eq!(p.validate(), Ok(()));
+    p.stiction_torque = 0.99 * p.coulomb_torque;
+    assert_eq!(p.validate().unwrap_err().name, "stiction_torque");
+    // the message a user reads
+    let mut p = defaults::joint(2);
+    p.efficiency = 1.5;
+    let e = Actuator::new(p).unwrap_err();
+    assert_eq!(e.to_string(), "efficiency = 1.5: must be in (0, 1]");
+}
+
+/// A critical-centre valve at its null (x = 0, no underlap) belongs to its P→A side: the
+/// spool column of the Jacobian is the one-sided slope towards positive openings, not the
+/// sum of both sides' slopes.
+#[test]
+fn a_critical_centre_at_its_null_takes_the_p_to_a_slope() {
+    let a = j2();
+    assert_eq!(a.params.underlap, 0.0);
+    let s = state(0.0, 12e6, 8e6, 0.0);
+    let inp = input(0.0, 0.0);
+    let (d0, jac) = a.derivative_and_jacobian(&s, &inp);
+    let h = 1e-9;
+    let dp = a.derivative(&ActuatorState { spool: h, ..s }, &inp);
+    for r in [1, 2] {
+        let fd = (dp[r] - d0[r]) / h;
+        let an = jac.d_state[r][0];
+        assert!(fd.abs() > 1e9, "row {r}: the P→A land moves the pressure");
+        assert!(
+            (fd - an).abs() <= 1e-5 * fd.abs(),
+            "row {r}: FD {fd} vs {an}"
+        );
+    }
+}
