@@ -123,6 +123,23 @@ def _log_hub():
     return hub
 
 
+def set_values(fmu, variables: dict, values: dict):
+    """Sets `values` (name → value) on an fmpy FMI 2.0 instance (FMU2Slave or FMU2Model) by the
+    type each variable has in `variables` (name → fmpy ScalarVariable)."""
+    for name, value in values.items():
+        if name not in variables:
+            raise CaseError(f"the FMU has no variable '{name}'")
+        v = variables[name]
+        if v.type == "Real":
+            fmu.setReal([v.valueReference], [float(value)])
+        elif v.type == "Integer":
+            fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            fmu.setString([v.valueReference], [str(value)])
+
+
 class Runner:
     """One extracted FMU and one instance, reset and re-initialised for every case.
 
@@ -195,18 +212,7 @@ class Runner:
             raise CaseError(f"the FMU has no variable '{name}'") from None
 
     def set(self, values: dict):
-        for name, value in values.items():
-            if name not in self.vars:
-                raise CaseError(f"the FMU has no variable '{name}'")
-            v = self.vars[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setString([v.valueReference], [str(value)])
+        set_values(self.fmu, self.vars, values)
 
     def get(self, names):
         return self.fmu.getReal([self.vr(n) for n in names])

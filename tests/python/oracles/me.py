@@ -1,11 +1,13 @@
 """LeachateRobot as a Model Exchange FMU in fmpy: set a state, read the derivatives.
 
-Only the FMI 2.0 calls a Model Exchange host makes; nothing of the model is imported."""
+Only the FMI 2.0 calls a Model Exchange host makes; nothing of the model is imported (the
+setter is the studies' host-side one)."""
 import ctypes
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model
+from leachate_studies.runner import set_values
 
 
 def _ptr(a):
@@ -34,14 +36,7 @@ class RobotME:
         self.fmu.enterContinuousTimeMode()
 
     def set(self, values: dict):
-        for name, value in values.items():
-            v = self.var[name]
-            if v.type == "Real":
-                self.fmu.setReal([v.valueReference], [float(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setInteger([v.valueReference], [int(value)])
+        set_values(self.fmu, self.var, values)
 
     def real(self, name: str) -> float:
         return self.fmu.getReal([self.vr[name]])[0]
