@@ -543,7 +543,7 @@ impl Actuator {
         let dsw = ws * ws / (root * root * root);
         let loss = 1.0 - p.efficiency;
         let (big, dbig_dpl, dbig_dtau) = if tm.abs() >= to.abs() {
-            (tm.abs(), p.displacement * tm.signum(), 0.0)
+            (tm.abs(), p.displacement.copysign(tm), 0.0)
         } else {
             (to.abs(), 0.0, to.signum() / p.ratio)
         };
@@ -556,8 +556,9 @@ impl Actuator {
             p.stribeck_velocity,
             wd,
         );
-        let (seal, dseal) = if s.p_a + s.p_b > 0.0 && p.seal_friction > 0.0 {
-            let f = p.seal_friction * p.displacement;
+        // (with no seal friction f = 0: nothing either way)
+        let f = p.seal_friction * p.displacement;
+        let (seal, dseal) = if s.p_a + s.p_b > 0.0 {
             (f * (s.p_a + s.p_b), f)
         } else {
             (0.0, 0.0)

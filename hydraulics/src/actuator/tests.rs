@@ -44,6 +44,8 @@ fn branch_states() -> Vec<(ActuatorState, ActuatorInput)> {
         (state(-0.1, 0.15e6, 24.9e6, 0.01), input(0.0, -4000.0)),
         (state(1e-3, 11e6, 10e6, 5e-4), input(0.0, 300.0)),
         (state(-0.4, 0.1e6, 0.12e6, -3e-4), input(-0.2, 10.0)),
+        // back-driven: the load's torque at the motor exceeds the pressure's
+        (state(0.1, 10e6, 10.2e6, 0.03), input(0.1, 2000.0)),
         // inside the dry friction's regularisation (ω_d = 1e-4 rad/s), either way
         (state(0.05, 12e6, 9e6, 3e-5), input(0.1, 1500.0)),
         (state(-0.02, 8e6, 11e6, -6e-5), input(-0.1, -800.0)),
@@ -368,20 +370,23 @@ fn dry_friction_peaks_at_breakaway_and_always_opposes_the_motion() {
 fn motor_friction_costs_the_torque_it_states() {
     // at a steady speed well past the Stribeck velocity, ω̇ = 0 needs the pressure torque
     // to cover F_c + f_s·D·(p_A + p_B) more than without it
+    // (either chamber the higher one: the seals feel the sum)
     let (a, r) = (j2(), j2_realistic());
     let p = &r.params;
-    let w = 50.0 * p.stribeck_velocity;
-    let s = ActuatorState {
-        omega: w,
-        ..ActuatorState::with_load(8e6, PS, p.tank_pressure)
-    };
-    let d0 = a.derivative(&s, &input(0.0, 3000.0))[3];
-    let d1 = r.derivative(&s, &input(0.0, 3000.0))[3];
-    let sw = w / (w * w + p.stick_velocity.powi(2)).sqrt();
-    let want = (p.coulomb_torque + p.seal_friction * p.displacement * (s.p_a + s.p_b)) * sw;
-    let got = (d0 - d1) * p.motor_inertia * p.ratio;
-    assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
-    assert!(r.power(&s, &input(0.0, 3000.0)).friction > 0.0);
+    for (load, tau, w) in [(8e6, 3000.0, 50.0), (-6e6, -2000.0, -50.0)] {
+        let w = w * p.stribeck_velocity;
+        let s = ActuatorState {
+            omega: w,
+            ..ActuatorState::with_load(load, PS, p.tank_pressure)
+        };
+        let d0 = a.derivative(&s, &input(0.0, tau))[3];
+        let d1 = r.derivative(&s, &input(0.0, tau))[3];
+        let sw = w / (w * w + p.stick_velocity.powi(2)).sqrt();
+        let want = (p.coulomb_torque + p.seal_friction * p.displacement * (s.p_a + s.p_b)) * sw;
+        let got = (d0 - d1) * p.motor_inertia * p.ratio;
+        assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
+        assert!(r.power(&s, &input(0.0, tau)).friction > 0.0);
+    }
 }
 
 #[test]
