@@ -126,5 +126,43 @@ mod tests {
         assert!(
             (Actuator::new(joint(2)).unwrap().hydraulic_stiffness() / 2.9e6 - 1.0).abs() < 0.02
         );
+        // J5's leakage is a large motor's
+        for j in 1..=5 {
+            let want = if j == 5 { 1e-12 } else { 5e-13 };
+            assert_eq!(joint(j).leakage, want, "J{j}");
+        }
+    }
+
+    /// The realistic preset's motor friction as documented: Coulomb D_m·0.2 MPa, breakaway
+    /// D_m·0.3 MPa (J2: 1.02 and 1.53 N·m at the motor), seal friction 1 %, underlap 1 %; the
+    /// rest is the paper's actuator.
+    #[test]
+    fn the_realistic_effects_are_the_documented_ones() {
+        for j in 1..=5 {
+            let (p, r) = (joint(j), realistic(j));
+            assert!((r.coulomb_torque / (p.displacement * 0.2e6) - 1.0).abs() < 1e-15);
+            assert!((r.stiction_torque / (p.displacement * 0.3e6) - 1.0).abs() < 1e-15);
+            assert_eq!((r.seal_friction, r.underlap), (0.01, 0.01));
+            let paper = ActuatorParams {
+                coulomb_torque: p.coulomb_torque,
+                stiction_torque: p.stiction_torque,
+                seal_friction: p.seal_friction,
+                underlap: p.underlap,
+                ..r.clone()
+            };
+            assert_eq!(paper, p, "J{j}: only the four effects differ");
+            Actuator::new(r).unwrap();
+        }
+        let j2 = realistic(2);
+        assert!(
+            (j2.coulomb_torque - 1.02).abs() < 5e-3,
+            "{}",
+            j2.coulomb_torque
+        );
+        assert!(
+            (j2.stiction_torque - 1.53).abs() < 5e-3,
+            "{}",
+            j2.stiction_torque
+        );
     }
 }

@@ -81,6 +81,24 @@ mod tests {
         println!("ν(20 °C) = {nu20:.1} mm²/s, ν(0 °C) = {nu0:.1} mm²/s");
     }
 
+    /// The laws as hydraulics/README.md states them: μ/μ₄₀ = (ν/ν₄₀)·(1 − α(T − T₄₀)) with
+    /// α = 6.5·10⁻⁴ /K, leakage ÷ μ/μ₄₀, viscous friction × μ/μ₄₀, β × exp(−0.005 (T − T₄₀)).
+    #[test]
+    fn the_parameters_move_by_the_documented_laws() {
+        let p = crate::defaults::joint(3);
+        for t in [263.15, 293.15, 353.15] {
+            let dt = t - 313.15;
+            let mu = kinematic_viscosity(t) / 46.0 * (1.0 - 6.5e-4 * dt);
+            assert!((viscosity_ratio(t) / mu - 1.0).abs() < 1e-14, "{t}");
+            let q = at(&p, t);
+            assert!((q.leakage * mu / p.leakage - 1.0).abs() < 1e-14);
+            assert!((q.motor_viscous / (p.motor_viscous * mu) - 1.0).abs() < 1e-14);
+            let beta = p.bulk_modulus * (-0.005 * dt).exp();
+            assert!((q.bulk_modulus / beta - 1.0).abs() < 1e-14);
+            assert_eq!((q.displacement, q.volume), (p.displacement, p.volume));
+        }
+    }
+
     #[test]
     fn cold_oil_leaks_less_rubs_more_and_is_stiffer() {
         let p = crate::defaults::joint(2);

@@ -118,22 +118,31 @@ impl Rig {
             let (d, u) = self.deriv(t, &RigState::from_array(y), drive);
             (d.to_array(), u)
         };
-        let axpy = |a: &[f64; 8], b: &[f64; 8], k: f64| -> [f64; 8] {
-            std::array::from_fn(|i| a[i] + k * b[i])
-        };
         for i in 0..n {
             let t = t0 + i as f64 * h;
-            let (k1, u) = f(t, &y);
-            let (k2, _) = f(t + h / 2.0, &axpy(&y, &k1, h / 2.0));
-            let (k3, _) = f(t + h / 2.0, &axpy(&y, &k2, h / 2.0));
-            let (k4, _) = f(t + h, &axpy(&y, &k3, h));
-            y = std::array::from_fn(|j| {
-                y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j])
-            });
+            let u;
+            (y, u) = rk4_step(&f, t, &y, h);
             probe(t + h, &RigState::from_array(&y), u);
         }
         RigState::from_array(&y)
     }
+}
+
+/// One classical Runge–Kutta step of `y' = f(t, y)` from `t` by `h`, with the side value
+/// `f` returns at the step's start (the rig's valve command).
+fn rk4_step<const N: usize, S>(
+    f: &impl Fn(f64, &[f64; N]) -> ([f64; N], S),
+    t: f64,
+    y: &[f64; N],
+    h: f64,
+) -> ([f64; N], S) {
+    let axpy = |b: &[f64; N], k: f64| -> [f64; N] { std::array::from_fn(|i| y[i] + k * b[i]) };
+    let (k1, side) = f(t, y);
+    let (k2, _) = f(t + h / 2.0, &axpy(&k1, h / 2.0));
+    let (k3, _) = f(t + h / 2.0, &axpy(&k2, h / 2.0));
+    let (k4, _) = f(t + h, &axpy(&k3, h));
+    let y1 = std::array::from_fn(|j| y[j] + h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]));
+    (y1, side)
 }
 
 impl RigState {
@@ -256,5 +265,121 @@ mod tests {
         let rig = j2_rig(ServoParams::default(), tau);
         let (_, worst) = settle(&rig, 0.6, 8.0);
         assert!(worst <= 1e-6, "PI steady-state error {worst:e} rad");
+    }
+
+    /// The rig's equations as the module states them, at a moving state.
+    #[test]
+    fn the_rig_is_its_documented_equations() {
+        let rig = j2_rig(ServoParams::default(), 973.0);
+        let s = RigState {
+            act: ActuatorState {
+                spool: 0.1,
+                p_a: 12e6,
+                p_b: 7e6,
+                omega: 0.03,
+                theta: 0.6,
+            },
+            servo: ServoState { integral: 1e-4 },
+            q: 0.6 - 6e-4,
+            qd: 0.02,
+        };
+        let drive = |t: f64| (0.6 + 0.01 * t, 0.01);
+        let (d, u) = rig.deriv(0.5, &s, &Drive::Position(&drive));
+        let tau_s = 2.0e6 * (0.6 - s.q) + 2000.0 * (0.03 - 0.02);
+        assert!(
+            (d.qd - (tau_s - 973.0) / 183.0).abs() < 1e-9 * d.qd.abs(),
+            "{}",
+            d.qd
+        );
+        assert_eq!(d.q, 0.02);
+        let (u_want, dz) = rig.servo.command(&s.servo, 0.605, 0.01, &s.act);
+        assert_eq!((u, d.servo.integral), (u_want, dz));
+        let da = rig.actuator.derivative(
+            &s.act,
+            &ActuatorInput {
+                command: u_want,
+                p_supply: SUPPLY_PRESSURE,
+                tau_load: tau_s,
+            },
+        );
+        let got = [d.act.spool, d.act.p_a, d.act.p_b, d.act.omega, d.act.theta];
+        for k in 0..5 {
+            assert!(
+                (got[k] - da[k]).abs() <= 1e-9 * da[k].abs().max(1e-9),
+                "{k}"
+            );
+        }
+        // open loop: the command is the drive's, the integrator holds
+        let (d, u) = rig.deriv(0.0, &s, &Drive::OpenLoop(0.4));
+        assert_eq!((u, d.servo.integral), (0.4, 0.0));
+    }
+
+    /// `at_rest` is a rest: the spring carries the gravity torque and the pressure the
+    /// spring, nothing accelerates.
+    #[test]
+    fn at_rest_is_at_rest() {
+        let rig = j2_rig(ServoParams::default(), 973.0);
+        let s = rig.at_rest(0.6);
+        assert_eq!(s.act.theta, 0.6);
+        assert!((rig.stiffness * (s.act.theta - s.q) - 973.0).abs() < 1e-9);
+        let (d, _) = rig.deriv(0.0, &s, &Drive::OpenLoop(0.0));
+        assert!(d.qd.abs() < 1e-9, "{}", d.qd);
+        // the motor sees the spring's torque through the reducer and its efficiency
+        assert!(
+            (d.act.omega).abs() * rig.actuator.params.motor_inertia < 1e-3,
+            "{}",
+            d.act.omega
+        );
+    }
+
+    /// `rk4_step` is classical RK4: on a forced oscillator y₀' = y₁, y₁' = −y₀ + cos 2t
+    /// (solution A cos t + B sin t − cos(2t)/3), the error of one step against the closed
+    /// form falls as h⁵ (a wrong weight, stage time or increment leaves a lower order).
+    #[test]
+    fn rk4_step_is_fifth_order_locally() {
+        let f = |t: f64, y: &[f64; 2]| ([y[1], -y[0] + (2.0 * t).cos()], t);
+        let (a, b, t0) = (0.7, -0.2, 0.3);
+        let exact = |t: f64| {
+            [
+                a * t.cos() + b * t.sin() - (2.0 * t).cos() / 3.0,
+                -a * t.sin() + b * t.cos() + 2.0 * (2.0 * t).sin() / 3.0,
+            ]
+        };
+        let err = |h: f64| {
+            let (y, side) = rk4_step(&f, t0, &exact(t0), h);
+            assert_eq!(side, t0, "the side value is the step start's");
+            let e = exact(t0 + h);
+            (y[0] - e[0]).abs().max((y[1] - e[1]).abs())
+        };
+        let ratio = err(0.1) / err(0.05);
+        assert!((26.0..38.0).contains(&ratio), "local error ratio {ratio}");
+    }
+
+    /// `run` steps from t0 at h, calls the probe at every step's end, and ends at the
+    /// RK4 solution of the rig.
+    #[test]
+    fn run_steps_from_its_start_and_probes_every_step() {
+        let rig = j2_rig(ServoParams::default(), 973.0);
+        let drive = |t: f64| (0.6 + 0.05 * (3.0 * t).sin(), 0.15 * (3.0 * t).cos());
+        let s0 = rig.at_rest(0.6);
+        let mut times = Vec::new();
+        let end = rig.run(s0, 0.1, 1e-4, 2e-5, &Drive::Position(&drive), |t, _, _| {
+            times.push(t)
+        });
+        let want: Vec<f64> = (1..=5).map(|i| 0.1 + i as f64 * 2e-5).collect();
+        assert_eq!(times.len(), 5);
+        for (t, w) in times.iter().zip(&want) {
+            assert!((t - w).abs() < 1e-15, "{t} vs {w}");
+        }
+        // by hand: five rk4_steps of the same right-hand side
+        let f = |t: f64, y: &[f64; 8]| {
+            let (d, u) = rig.deriv(t, &RigState::from_array(y), &Drive::Position(&drive));
+            (d.to_array(), u)
+        };
+        let mut y = s0.to_array();
+        for i in 0..5 {
+            y = rk4_step(&f, 0.1 + i as f64 * 2e-5, &y, 2e-5).0;
+        }
+        assert_eq!(end.to_array(), y);
     }
 }

@@ -121,6 +121,23 @@ pub struct ServoState {
     pub integral: f64,
 }
 
+/// Anti-windup: whether integrating the error `e` would push `level` (the valve command, or
+/// the integral's share of it) further past its limit ±1. At `e = 0` or `|level| = 1` exactly
+/// either answer is right: ż = e is 0 there, and only the Jacobian's one-sided slope differs.
+fn winds_up(level: f64, e: f64) -> bool {
+    (level >= 1.0 && e > 0.0) || (level <= -1.0 && e < 0.0)
+}
+
+/// d/dz of clamp(ki·z, ±1) at `raw` = ki·z: ki inside, 0 outside (at |raw| = 1 exactly
+/// either one-sided slope is right).
+fn clamp_slope(raw: f64, ki: f64) -> f64 {
+    if raw.abs() < 1.0 {
+        ki
+    } else {
+        0.0
+    }
+}
+
 /// A servo bound to its actuator's nominal flow gain.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Servo {
@@ -208,16 +225,14 @@ impl Servo {
         } else {
             0.0
         };
-        let saturated = (u >= 1.0 && e > 0.0) || (u <= -1.0 && e < 0.0);
-        let at_clamp = (raw >= 1.0 && e > 0.0) || (raw <= -1.0 && e < 0.0);
-        let integrating = !(self.ki == 0.0 || saturated || at_clamp);
+        let integrating = !(self.ki == 0.0 || winds_up(u, e) || winds_up(raw, e));
         ServoOutput {
             u: u.clamp(-1.0, 1.0),
             u0,
             dz: if integrating { e } else { 0.0 },
             du0_dtheta: -self.kp,
             du0_domega: -self.kd,
-            du0_dz: if raw.abs() < 1.0 { self.ki } else { 0.0 },
+            du0_dz: clamp_slope(raw, self.ki),
             integrating,
         }
     }
@@ -392,6 +407,193 @@ mod tests {
                     slope, 0.0,
                     "inside the uncompensated band the valve is flat"
                 );
+            }
+        }
+    }
+
+    /// The servo with velocity damping, on J1.
+    fn damped(comp: bool) -> Servo {
+        let a = Actuator::new(defaults::joint(1)).unwrap();
+        Servo::new(
+            ServoParams {
+                velocity_damping: 0.05,
+                deadband_compensation: comp,
+                ..ServoParams::default()
+            },
+            &a,
+            21e6,
+        )
+    }
+
+    fn at(theta: f64, omega: f64) -> ActuatorState {
+        ActuatorState {
+            theta,
+            omega,
+            ..Default::default()
+        }
+    }
+
+    /// The law as the module documents it, term by term, against the servo's value:
+    /// u₀ = kp·e + clamp(ki·z, ±1) + kff·ω_cmd + kd·(ω_cmd − ω), and the compensation
+    /// u = sgn(u₀)(|u₀|(1 − db̂) + db̂), 0 at u₀ = 0.
+    #[test]
+    fn the_law_is_the_documented_sum_and_compensation() {
+        let sv = damped(true);
+        let db = sv.deadband;
+        assert!(sv.kd > 0.0 && sv.ki > 0.0 && db > 0.0);
+        for (theta, omega, z, th_cmd, w_cmd) in [
+            (0.30, 0.01, 1e-3, 0.3004, 0.02),
+            (0.31, -0.02, -2e-3, 0.3095, -0.01),
+            (0.0, 0.05, 0.0, 0.0, 0.0),
+            (0.2, 0.0, 5.0 / sv.ki, 0.2, 0.0),
+        ] {
+            let out = sv.command_with_slope(
+                &ServoState { integral: z },
+                th_cmd,
+                w_cmd,
+                &at(theta, omega),
+            );
+            let e = th_cmd - theta;
+            let u0 =
+                sv.kp * e + (sv.ki * z).clamp(-1.0, 1.0) + sv.kff * w_cmd + sv.kd * (w_cmd - omega);
+            assert!(
+                (out.u0 - u0).abs() <= 1e-12 * u0.abs().max(1e-3),
+                "{} vs {u0}",
+                out.u0
+            );
+            let u = u0.signum() * (u0.abs() * (1.0 - db) + db);
+            assert!(
+                (out.u - u.clamp(-1.0, 1.0)).abs() <= 1e-12,
+                "{} vs {u}",
+                out.u
+            );
+            // the slopes in ω and z against differences of the law
+            let law = |omega: f64, z: f64| {
+                sv.command_with_slope(
+                    &ServoState { integral: z },
+                    th_cmd,
+                    w_cmd,
+                    &at(theta, omega),
+                )
+                .u0
+            };
+            let h = 1e-6;
+            let fw = (law(omega + h, z) - law(omega - h, z)) / (2.0 * h);
+            assert!(
+                (fw - out.du0_domega).abs() <= 1e-8 * fw.abs(),
+                "∂u0/∂ω: {fw} vs {}",
+                out.du0_domega
+            );
+            let hz = 1e-9 / sv.ki;
+            let fz = (law(omega, z + hz) - law(omega, z - hz)) / (2.0 * hz);
+            assert!(
+                (fz - out.du0_dz).abs() <= 1e-5 * sv.ki,
+                "∂u0/∂z: {fz} vs {}",
+                out.du0_dz
+            );
+        }
+        // a law exactly at zero commands a centred spool, with or without compensation
+        for comp in [true, false] {
+            let sv = damped(comp);
+            let out = sv.command_with_slope(&ServoState { integral: 0.0 }, 0.3, 0.0, &at(0.3, 0.0));
+            assert_eq!((out.u0, out.u), (0.0, 0.0), "comp {comp}");
+        }
+    }
+
+    /// Conditional integration: the integrator runs on the error, and stops when the valve
+    /// is saturated in the error's direction or the integral's share sits at its clamp with
+    /// the error pushing it further (but runs back off the clamp).
+    #[test]
+    fn the_integrator_stops_at_saturation_and_at_its_clamp_only() {
+        let sv = damped(true);
+        // (ω_cmd = w: the feed-forward moves the command off saturation independently)
+        let run3 = |z: f64, e: f64, w: f64| {
+            sv.command_with_slope(&ServoState { integral: z }, 0.3 + e, w, &at(0.3, w))
+        };
+        let run = |z: f64, e: f64| run3(z, e, 0.0);
+        let small = 1e-5;
+        let free = run(0.0, small);
+        assert!(free.integrating && (free.dz - small).abs() < 1e-15 && free.u.abs() < 1.0);
+        // at the clamp (ki·z = 1.2), the feed-forward holding the valve at half opening (a
+        // positive error would push the integral further: it stops; a negative one pulls it
+        // back: it integrates)
+        let z = 1.2 / sv.ki;
+        let w = -0.5 / sv.kff;
+        let pushed = run3(z, 1e-7, w);
+        assert!(pushed.u < 1.0, "{pushed:?}");
+        assert!(!pushed.integrating && pushed.dz == 0.0, "{pushed:?}");
+        assert_eq!(pushed.du0_dz, 0.0);
+        let back = run3(z, -1e-4, w);
+        assert!(
+            back.integrating && (back.dz + 1e-4).abs() < 1e-15,
+            "{back:?}"
+        );
+        let pushed = run3(-z, -1e-7, -w);
+        assert!(pushed.u > -1.0 && !pushed.integrating, "{pushed:?}");
+        let back = run3(-z, 1e-4, -w);
+        assert!(back.integrating, "{back:?}");
+        // saturated by a large error, the integral well inside its clamp
+        let sat = run(0.0, 1.0);
+        assert_eq!(sat.u, 1.0);
+        assert!(!sat.integrating && sat.dz == 0.0);
+        let sat_back = run(0.0, -1.0);
+        assert_eq!(sat_back.u, -1.0);
+        assert!(!sat_back.integrating);
+    }
+
+    /// The encoder rounds to the nearest count; 0 is an ideal sensor.
+    #[test]
+    fn the_encoder_rounds_to_the_nearest_count() {
+        let a = Actuator::new(defaults::joint(2)).unwrap();
+        let r = 1e-4;
+        let enc = Servo::new(
+            ServoParams {
+                encoder_resolution: r,
+                ..ServoParams::default()
+            },
+            &a,
+            21e6,
+        );
+        for (theta, counts) in [(2.6, 3.0), (-2.4, -2.0), (0.49, 0.0), (1234.51, 1235.0)] {
+            assert!(
+                (enc.measure(theta * r) - counts * r).abs() < 1e-15,
+                "{theta}"
+            );
+        }
+        let ideal = Servo::new(ServoParams::default(), &a, 21e6);
+        assert_eq!(ideal.measure(0.123456789), 0.123456789);
+    }
+
+    /// The limits of the sensing and design parameters, at their boundaries.
+    #[test]
+    fn sensing_and_design_limits_hold_at_their_boundaries() {
+        let ok = ServoParams::default();
+        let with = |f: fn(&mut ServoParams, f64), x: f64| {
+            let mut p = ok.clone();
+            f(&mut p, x);
+            p.validate(0.3e6)
+        };
+        let enc = |p: &mut ServoParams, x: f64| p.encoder_resolution = x;
+        let belief = |p: &mut ServoParams, x: f64| p.deadband_belief = x;
+        let supply = |p: &mut ServoParams, x: f64| p.design_supply = x;
+        for (f, good, bad) in [
+            (
+                enc as fn(&mut ServoParams, f64),
+                &[0.0, 0.01][..],
+                &[0.0100001, f64::INFINITY][..],
+            ),
+            (belief, &[0.0, 3.0], &[3.0000001, -1e-9, f64::INFINITY]),
+            (
+                supply,
+                &[0.0, 0.3e6 + 1.0],
+                &[0.3e6, f64::INFINITY, f64::NAN],
+            ),
+        ] {
+            for &x in good {
+                assert_eq!(with(f, x), Ok(()), "{x}");
+            }
+            for &x in bad {
+                assert!(with(f, x).is_err(), "{x}");
             }
         }
     }
