@@ -256,7 +256,7 @@ impl Servo {
             } else {
                 0.0
             }
-        } else if out.u.abs() <= valve_deadband && valve_deadband > 0.0 {
+        } else if out.u.abs() <= valve_deadband {
             0.0
         } else {
             outside
@@ -596,5 +596,49 @@ mod tests {
                 assert!(with(f, x).is_err(), "{x}");
             }
         }
+    }
+
+    /// The steady states the model starts from: with the integral `integral_for(u)` at zero
+    /// error and speed the PI servo outputs u; a P-only servo outputs u at the error
+    /// `droop_for(u)`; each is 0 for the other kind of servo.
+    #[test]
+    fn steady_states_output_the_command_asked_for() {
+        let a = Actuator::new(defaults::joint(2)).unwrap();
+        let pi = Servo::new(ServoParams::default(), &a, 21e6);
+        let p_only = Servo::new(
+            ServoParams {
+                integral_time: 0.0,
+                ..ServoParams::default()
+            },
+            &a,
+            21e6,
+        );
+        let rest = at(0.3, 0.0);
+        for u in [0.02, -0.3, 0.6, 0.0151, -0.9] {
+            let z = pi.integral_for(u);
+            let out = pi.command_with_slope(&ServoState { integral: z }, 0.3, 0.0, &rest);
+            assert!((out.u - u).abs() < 1e-12, "PI: {} vs {u}", out.u);
+            assert_eq!(pi.droop_for(u), 0.0);
+            let e = p_only.droop_for(u);
+            assert!(e != 0.0);
+            let out =
+                p_only.command_with_slope(&ServoState::default(), 0.3 + e, 0.0, &at(0.3, 0.0));
+            assert!((out.u - u).abs() < 1e-12, "P: {} vs {u}", out.u);
+            assert_eq!(p_only.integral_for(u), 0.0);
+        }
+        let no_gain = Servo::new(
+            ServoParams {
+                velocity_gain: 0.0,
+                integral_time: 0.0,
+                ..ServoParams::default()
+            },
+            &a,
+            21e6,
+        );
+        assert_eq!(
+            no_gain.droop_for(0.5),
+            0.0,
+            "no finite error makes a zero gain open"
+        );
     }
 }

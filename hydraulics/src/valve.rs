@@ -226,4 +226,42 @@ mod tests {
         assert_eq!(deadband(-1.0, 0.015), -1.0);
         assert!((deadband(0.5075, 0.015) - 0.5).abs() < 1e-12);
     }
+
+    /// The ramp's value, slope, curvature and integral are each other's derivatives on
+    /// every branch, all continuous at 0 and ε (the curvature excepted), and the integral
+    /// starts at 0; `ramp_inverse` undoes the value.
+    #[test]
+    fn ramp_terms_are_derivatives_of_each_other_and_continuous() {
+        let eps = 1e4;
+        for x in [-3e3, 2e3, 7e3, 1.5e4, 4e4] {
+            let r = ramp(x, eps);
+            let h = 1e-3;
+            let (p, m) = (ramp(x + h, eps), ramp(x - h, eps));
+            let d = |a: f64, b: f64| (a - b) / (2.0 * h);
+            assert!(
+                (d(p.integral, m.integral) - r.value).abs() < 1e-6 * r.value.max(1.0),
+                "{x}"
+            );
+            assert!((d(p.value, m.value) - r.slope).abs() < 1e-6, "{x}");
+            assert!((d(p.slope, m.slope) - r.curvature).abs() < 1e-9, "{x}");
+        }
+        for edge in [0.0, eps] {
+            let (a, b) = (ramp(edge - 1e-9, eps), ramp(edge + 1e-9, eps));
+            assert!((a.value - b.value).abs() < 1e-8);
+            assert!((a.slope - b.slope).abs() < 1e-9);
+            assert!(
+                (a.integral - b.integral).abs() < 1e-4,
+                "{edge}: {} vs {}",
+                a.integral,
+                b.integral
+            );
+        }
+        assert_eq!(ramp(0.0, eps).integral, 0.0);
+        for y in [10.0, 4e3, 5e3, 2e4] {
+            assert!(
+                (ramp(ramp_inverse(y, eps), eps).value - y).abs() < 1e-9 * y,
+                "{y}"
+            );
+        }
+    }
 }
