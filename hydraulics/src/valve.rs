@@ -120,7 +120,7 @@ pub fn orifice_flow_partials(
     let slope = regularized_sqrt_slope(dp, delta);
     (
         k * regularized_sqrt(dp, delta),
-        -k * x * s * slope,
+        -k * x.abs() * slope,
         k * x * slope,
     )
 }
