@@ -750,8 +750,13 @@ const PANIC_CHILD: &str = "PROBE_PANIC_CHILD";
 /// Runs `test` of this binary alone in a child process with `flag` set in its
 /// environment; asserts it passed and ran to its end ("child done"); returns its stderr.
 fn in_child(test: &str, flag: &str) -> String {
+    // the test's name in its binary: this module's path there, crate name left off
+    let test = match module_path!().split_once("::") {
+        Some((_, module)) => format!("{module}::{test}"),
+        None => test.to_string(),
+    };
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", test, "--nocapture", "--test-threads=1"])
+        .args(["--exact", &test, "--nocapture", "--test-threads=1"])
         .env(flag, "1")
         .output()
         .unwrap();
