@@ -3,8 +3,7 @@
 //! fmi2Discard, then fmi2Terminated), and that state can be saved and restored; a discarded
 //! step leaves the FMU "in the same state as before the call", Step Mode, and the next step
 //! goes on (FMI 2.0: StepFailed, no further step).
-#[path = "common/probe.rs"]
-mod probe;
+use crate::probe;
 
 use fmu_src::lifecycle::Interface;
 use fmu_src::{describe, FmiState, Instance, Status};

@@ -2,30 +2,34 @@
 //! instead of one per file, which is most of what a change to the glue costs to test (and
 //! what makes `make mutants` on fmu-src affordable).
 #[path = "derive.rs"]
-mod derive;
+pub mod derive;
 #[path = "fmi3_rules.rs"]
-mod fmi3_rules;
+pub mod fmi3_rules;
 #[path = "me_attributes.rs"]
-mod me_attributes;
+pub mod me_attributes;
 #[path = "model_exchange.rs"]
-mod model_exchange;
+pub mod model_exchange;
 #[path = "own_units.rs"]
-mod own_units;
+pub mod own_units;
 #[path = "packaging_checks.rs"]
-mod packaging_checks;
+pub mod packaging_checks;
+#[path = "common/probe.rs"]
+pub mod probe;
 #[path = "probe_description.rs"]
-mod probe_description;
+pub mod probe_description;
 #[path = "probe_fmu.rs"]
-mod probe_fmu;
+pub mod probe_fmu;
 #[path = "probe_snapshots.rs"]
-mod probe_snapshots;
+pub mod probe_snapshots;
 #[path = "reference_results.rs"]
-mod reference_results;
+pub mod reference_results;
 #[path = "room.rs"]
-mod room;
+pub mod room;
 #[path = "snapshot_checks.rs"]
-mod snapshot_checks;
+pub mod snapshot_checks;
 #[path = "state_table.rs"]
-mod state_table;
+pub mod state_table;
 #[path = "table_reject.rs"]
-mod table_reject;
+pub mod table_reject;
+#[path = "common/test_model.rs"]
+pub mod test_model;

@@ -3,8 +3,7 @@
 //! written: an oscillator x'' = −ω²x whose state is an array, integrated by a host loop
 //! here (classical Runge–Kutta through the glue's Model Exchange calls) against its closed
 //! form.
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::test_model;
 use fmu_src::describe::describe;
 use fmu_src::lifecycle::FmiState;
 use fmu_src::{

@@ -3,8 +3,7 @@
 //! with their exponents, factors and display units, in a stable order after the
 //! catalogue's; malformed ones are packaging errors, and without them the unit grammar
 //! reads the same names to the same definitions.
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::test_model;
 use fmu_src::describe::describe;
 use fmu_src::model_description::units::{BaseUnit, DisplayUnitDef, UnitDef};
 use fmu_src::model_description::{rules, ModelDescription};

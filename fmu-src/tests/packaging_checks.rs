@@ -1,10 +1,8 @@
 //! `fmu_package::check_initialisation`, which the packager runs before it writes an FMU:
 //! a value declared `exact` that initialisation changes, or a model that does not
 //! initialise from its own start values, is a packaging error naming the variable.
-#[path = "common/probe.rs"]
-mod probe;
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::probe;
+use crate::test_model;
 
 use fmu_package::check_initialisation;
 use fmu_src::describe::describe;

@@ -2,8 +2,7 @@
 //! hand: the GUID recomputed from the XML bytes, units in catalogue order with offsets
 //! only where they exist, one SimpleType per quantity, the model structure's outputs and
 //! initial unknowns, descriptions, and the generated documentation page.
-#[path = "common/probe.rs"]
-mod probe;
+use crate::probe;
 
 use fmu_package::docpage::documentation_html;
 use fmu_src::describe::{describe, guid};

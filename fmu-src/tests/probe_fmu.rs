@@ -4,8 +4,7 @@
 //! check each behaviour of the glue the battery cannot know about: ranges, causality and
 //! variability rules, validate-then-commit, logging categories, discarded and terminated
 //! steps, derivatives, strings, states. They are what `make mutants` runs on `fmu-src`.
-#[path = "common/probe.rs"]
-mod probe;
+use crate::probe;
 
 use fmu_check::host::{Api, Inst, DISCARD, ERROR, OK};
 use fmu_src::FmuModel;

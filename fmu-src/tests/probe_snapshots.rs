@@ -2,8 +2,7 @@
 //! values (settable ones as a set checks them, the others for finiteness once
 //! initialised), the clock's tolerances at their edges, the model's default check
 //! (`parameters_changed` on a copy), and the tag that ties a snapshot to its model.
-#[path = "common/probe.rs"]
-mod probe;
+use crate::probe;
 
 use fmu_src::state::{tag_of, Snapshot};
 use fmu_src::{describe, FmiState, Instance, Status};

@@ -2,10 +2,8 @@
 //! as the FMI cross-check's files: the probe's tank level and feed-through output against the
 //! recurrence its step is (explicit Euler of level' = u/volume, y = gain·u), recorded in fmpy's
 //! order; and the clean errors for experiments that cannot be recorded.
-#[path = "common/probe.rs"]
-mod probe;
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::probe;
+use crate::test_model;
 
 use fmu_package::reference_results;
 use fmu_src::describe::describe;

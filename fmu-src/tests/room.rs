@@ -3,8 +3,7 @@
 //! grammar, and a Model Exchange interface declared on the struct. Its description carries
 //! the units' SI definitions, and its Model Exchange run (explicit Euler through the glue's
 //! calls at 1 s) meets the closed form of C·T' = P − G·(T − T_out).
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::test_model;
 use fmu_src::describe::describe;
 use fmu_src::{
     Block, FmuModel, Instance, Log, ModelError, ModelInfo, Parameters, Status, StepEnd, TableCache,

@@ -2,8 +2,7 @@
 //! [`VariableTable::new`] must refuse, and tables it accepts but [`describe::describe`]
 //! must refuse (unknown units, ranges that exclude the start value, illegal
 //! combinations, dependencies on nothing), each with the message a model author sees.
-#[path = "common/test_model.rs"]
-mod test_model;
+use crate::test_model;
 use fmu_src::model_description::{Initial, Variability};
 use fmu_src::{
     describe, FmuModel, Log, ModelError, ModelInfo, StepEnd, TableCache, Variable, VariableTable,
