@@ -325,6 +325,15 @@ pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64
     (level * sw, dlevel * sw + level * dsw)
 }
 
+/// max(x, 0) and its slope (at x = 0 exactly either one-sided slope is right).
+fn positive_part(x: f64) -> (f64, f64) {
+    if x > 0.0 {
+        (x, 1.0)
+    } else {
+        (0.0, 0.0)
+    }
+}
+
 /// Everything the right-hand side, its Jacobian and the power books share.
 struct Terms {
     u: f64,
@@ -556,13 +565,11 @@ impl Actuator {
             p.stribeck_velocity,
             wd,
         );
-        // (with no seal friction f = 0: nothing either way)
+        // the seals feel the chambers' pressure sum, never a negative one (with no seal
+        // friction f = 0: nothing either way)
         let f = p.seal_friction * p.displacement;
-        let (seal, dseal) = if s.p_a + s.p_b > 0.0 {
-            (f * (s.p_a + s.p_b), f)
-        } else {
-            (0.0, 0.0)
-        };
+        let (sum, dsum) = positive_part(s.p_a + s.p_b);
+        let (seal, dseal) = (f * sum, f * dsum);
         let root_d = (s.omega * s.omega + wd * wd).sqrt();
         let (sw_d, dsw_d) = (s.omega / root_d, wd * wd / (root_d * root_d * root_d));
         Terms {

@@ -387,6 +387,14 @@ fn motor_friction_costs_the_torque_it_states() {
         assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
         assert!(r.power(&s, &input(0.0, tau)).friction > 0.0);
     }
+    // a (non-physical) negative pressure sum loads no seal: Coulomb friction alone
+    let w = 50.0 * p.stribeck_velocity;
+    let s = state(0.0, -2e5, 1e5, w);
+    let got = (a.derivative(&s, &input(0.0, 0.0))[3] - r.derivative(&s, &input(0.0, 0.0))[3])
+        * p.motor_inertia
+        * p.ratio;
+    let want = p.coulomb_torque * w / (w * w + p.stick_velocity.powi(2)).sqrt();
+    assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
 }
 
 #[test]
