@@ -90,10 +90,7 @@ pub fn lumped_gravity(m: &Model, q: &Vec5) -> Vec5 {
     let r = &m.robot;
     let g = r.gravity;
     let radial = Vec3::new(libm::cos(q[0]), libm::sin(q[0]), 0.0);
-    let (c2, c3) = (
-        libm::cos(q[1]),
-        libm::cos(q[1] + q[2] - std::f64::consts::PI),
-    );
+    let (c2, c3) = (libm::cos(q[1]), -libm::cos(q[1] + q[2]));
     // horizontal distance from J2 of each lumped mass
     let mut tau2 = 0.0;
     let mut tau3 = 0.0;
@@ -169,6 +166,19 @@ mod tests {
     use crate::dynamics::generalized_gravity;
     use crate::kinematics::inverse;
     use crate::statics::compliant_equilibrium;
+
+    /// The FMU's compensation codes, and nothing else.
+    #[test]
+    fn compensation_codes_are_the_documented_four() {
+        use Compensation::*;
+        let want = [(0, Off), (1, PaperLumped), (2, Full), (3, FullToolForce)];
+        for (c, w) in want {
+            assert_eq!(Compensation::from_code(c), Some(w));
+        }
+        for c in [-1, 4, i32::MAX] {
+            assert_eq!(Compensation::from_code(c), None);
+        }
+    }
 
     #[test]
     fn lumped_model_equals_the_full_model_on_joints_2_and_3() {

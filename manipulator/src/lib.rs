@@ -77,3 +77,26 @@ pub(crate) fn random_configs(m: &robot::Model, n: usize, seed: u64, limit: f64) 
 
 /// Standard gravity (m/s²), acting along −Z.
 pub const G0: f64 = 9.81;
+
+#[cfg(test)]
+mod tests {
+    use super::lcg;
+
+    /// The sequence is uniform on [0, 1): 20 000 draws fill ten bins evenly and have the
+    /// mean and variance of U(0, 1); a seed gives the same sequence again.
+    #[test]
+    fn lcg_draws_uniformly_and_reproducibly() {
+        let mut s = 7u64;
+        let x: Vec<f64> = (0..20_000).map(|_| lcg(&mut s)).collect();
+        assert!(x.iter().all(|v| (0.0..1.0).contains(v)));
+        let mean = x.iter().sum::<f64>() / x.len() as f64;
+        let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / x.len() as f64;
+        assert!((mean - 0.5).abs() < 0.01, "{mean}");
+        assert!((var - 1.0 / 12.0).abs() < 0.003, "{var}");
+        let mut bins = [0usize; 10];
+        x.iter().for_each(|v| bins[(v * 10.0) as usize] += 1);
+        assert!(bins.iter().all(|&b| (1800..2200).contains(&b)), "{bins:?}");
+        let mut again = 7u64;
+        assert_eq!(lcg(&mut again), x[0]);
+    }
+}
