@@ -167,6 +167,27 @@ mod tests {
     use crate::kinematics::inverse;
     use crate::statics::compliant_equilibrium;
 
+    /// `needs_forward_pass` says which compensators read a forward pass handed to
+    /// `compensation_angles_from`: given a pass of another pose, those give another answer,
+    /// the others the answer without one.
+    #[test]
+    fn the_forward_pass_is_needed_exactly_where_it_is_read() {
+        let belief = CompensatorBelief::exact(&Robot::reference()).unwrap();
+        let q = Vec5::new(0.1, 0.5, 2.2, 0.2, -0.3);
+        let other = forward(&belief.model, &Vec5::new(0.4, 0.9, 1.9, -0.2, 0.3));
+        let f = Vec3::new(30.0, -20.0, 80.0);
+        for c in [
+            Compensation::Off,
+            Compensation::PaperLumped,
+            Compensation::Full,
+            Compensation::FullToolForce,
+        ] {
+            let plain = compensation_angles(c, &belief, &q, &f);
+            let fed = compensation_angles_from(c, &belief, &q, Some(&other), &f);
+            assert_eq!(needs_forward_pass(c), plain != fed, "{c:?}");
+        }
+    }
+
     /// The FMU's compensation codes, and nothing else.
     #[test]
     fn compensation_codes_are_the_documented_four() {
