@@ -251,6 +251,34 @@ mod tests {
         }
     }
 
+    /// Lagrange's equations from the mass matrix alone: the velocity terms C(q, q̇)·q̇ that
+    /// RNEA's recursion gives equal Ṁ·q̇ − ½·∂(q̇ᵀMq̇)/∂q, both by central differences of the
+    /// mass matrix (which is built from the Jacobian columns, not from RNEA's recursion).
+    /// The energy test above cannot see a wrong gyroscopic term (ωᵀ(ω × Iω) = 0); this one
+    /// does.
+    #[test]
+    fn velocity_terms_follow_from_the_mass_matrix() {
+        let m = Model::reference();
+        let z = Vec5::zeros();
+        for (n, q) in random_configs(&m, 10).into_iter().enumerate() {
+            let qd = Vec5::new(0.3, -0.2, 0.4, 0.5, -0.6) * (1.0 + 0.2 * n as f64);
+            let h = 1e-6;
+            let mdot =
+                (mass_matrix(&m, &(q + qd * h)) - mass_matrix(&m, &(q - qd * h))) / (2.0 * h);
+            let grad = Vec5::from_fn(|i, _| {
+                let e = Vec5::from_fn(|r, _| if r == i { h } else { 0.0 });
+                let t = |q: Vec5| qd.dot(&(mass_matrix(&m, &q) * qd));
+                (t(q + e) - t(q - e)) / (2.0 * h)
+            });
+            let want = mdot * qd - grad * 0.5;
+            let got = rnea(&m, &q, &qd, &z, false);
+            assert!(
+                (got - want).norm() < 1e-6 * want.norm().max(1.0),
+                "{got} vs {want}"
+            );
+        }
+    }
+
     #[test]
     fn tool_force_torque_is_the_virtual_work_of_the_force() {
         // τ_i = f · ∂p_tcp/∂q_i, the derivative by central differences of the forward
