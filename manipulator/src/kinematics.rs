@@ -225,6 +225,37 @@ pub fn inverse_rate(k: &Kinematics, v: &Vec3) -> Option<Vec5> {
 
 #[cfg(test)]
 mod tests {
+
+    /// A model scaled in masses or stiffnesses has the same geometry, and its forward pass
+    /// is the same; changing any one of the five lengths makes it another.
+    #[test]
+    fn same_geometry_is_what_forward_reads() {
+        use crate::robot::Robot;
+        let truth = Model::reference();
+        let heavy = Model::new(Robot::reference().scaled(1.3, 1.0, 0.7)).unwrap();
+        assert!(same_geometry(&truth, &heavy));
+        let q = Vec5::new(0.2, 0.6, 2.1, -0.3, 0.4);
+        assert_eq!(forward(&truth, &q).tcp, forward(&heavy, &q).tcp);
+        type Length = fn(&mut Robot) -> &mut f64;
+        let lengths: [Length; 5] = [
+            |r| &mut r.a1,
+            |r| &mut r.h1,
+            |r| &mut r.l2,
+            |r| &mut r.l3,
+            |r| &mut r.l5,
+        ];
+        for (k, length) in lengths.iter().enumerate() {
+            let mut r = Robot::reference();
+            *length(&mut r) *= 1.01;
+            let other = Model::new(r).unwrap();
+            assert!(!same_geometry(&truth, &other), "length {k}");
+            assert!(
+                forward(&truth, &q).tcp != forward(&other, &q).tcp,
+                "length {k}"
+            );
+        }
+    }
+
     use super::*;
 
     const DEG: f64 = std::f64::consts::PI / 180.0;

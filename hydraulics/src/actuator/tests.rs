@@ -395,6 +395,24 @@ fn motor_friction_costs_the_torque_it_states() {
         * p.ratio;
     let want = p.coulomb_torque * w / (w * w + p.stick_velocity.powi(2)).sqrt();
     assert!((got / want - 1.0).abs() < 1e-6, "{got} vs {want}");
+    // and no seal slope there either: ∂ω̇/∂p_A is the pressure torque's alone
+    let (_, jac) = r.derivative_and_jacobian(&s, &input(0.0, 0.0));
+    let h = 1.0;
+    let bump = |e: f64| {
+        r.derivative(
+            &ActuatorState {
+                p_a: s.p_a + e,
+                ..s
+            },
+            &input(0.0, 0.0),
+        )[3]
+    };
+    let fd = (bump(h) - bump(-h)) / (2.0 * h);
+    assert!(
+        (jac.d_state[3][1] - fd).abs() <= 1e-6 * fd.abs(),
+        "{} vs {fd}",
+        jac.d_state[3][1]
+    );
 }
 
 #[test]
