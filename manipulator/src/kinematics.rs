@@ -325,6 +325,39 @@ mod tests {
         assert!(inverse(&r, &Vec3::new(f64::NAN, 0.0, 0.0)).is_err());
     }
 
+    /// The reach of links 2 and 3 is |l2 − l3| … l2 + l3 from J2, at its ends: a wrist just
+    /// past either end is refused with both limits named, one just inside is not refused
+    /// for reach (a joint range may still refuse it).
+    #[test]
+    fn the_reach_is_refused_exactly_past_its_ends() {
+        let m = Model::reference();
+        let r = &m.robot;
+        let (lo, hi) = ((r.l2 - r.l3).abs(), r.l2 + r.l3);
+        assert!(lo > 0.0);
+        // a wrist at distance d from J2, horizontally ahead of it
+        let at = |d: f64| inverse(&m, &Vec3::new(r.a1 + d + r.l5, 0.0, r.h1));
+        for d in [hi * (1.0 + 1e-9), lo * (1.0 - 1e-9), 0.5 * lo] {
+            match at(d) {
+                Err(IkError::Unreachable {
+                    distance, min, max, ..
+                }) => {
+                    assert!(
+                        (distance - d).abs() < 1e-12 && min == lo && max == hi,
+                        "{d}"
+                    );
+                }
+                other => panic!("d = {d}: {other:?}"),
+            }
+        }
+        for d in [hi * (1.0 - 1e-9), lo * (1.0 + 1e-9)] {
+            assert!(
+                !matches!(at(d), Err(IkError::Unreachable { .. })),
+                "{d}: {:?}",
+                at(d)
+            );
+        }
+    }
+
     #[test]
     fn inverse_rate_matches_differentiated_ik() {
         let r = Model::reference();
