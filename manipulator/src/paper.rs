@@ -5,7 +5,7 @@
 //! e = FK(q) − p. Teach-in calibration at pose A records the joint offsets that put the
 //! loaded TCP exactly on A and applies them along the whole line.
 use crate::compensator::{compensation_angles, Compensation, CompensatorBelief};
-use crate::dynamics::{gravity_from, tool_force_torque};
+use crate::dynamics::gravity_from;
 use crate::kinematics::{forward, inverse};
 use crate::robot::Model;
 use crate::statics::compliant_equilibrium;
@@ -42,9 +42,8 @@ pub fn teach_in_offsets(
 ) -> Result<Vec5, String> {
     let qa = inverse(m, &pose_a()).map_err(|e| e.to_string())?;
     let theta_a = qa + compensation_angles(comp, belief, &qa, &Vec3::zeros());
-    let kin = forward(m, &qa);
-    let needed =
-        qa + (gravity_from(m, &kin) - tool_force_torque(&kin, &Vec3::zeros())).component_div(k);
+    // with no tool force the loaded TCP is on A when the springs carry gravity there
+    let needed = qa + gravity_from(m, &forward(m, &qa)).component_div(k);
     Ok(needed - theta_a)
 }
 
@@ -133,7 +132,8 @@ pub fn torque_map(m: &Model, n2: usize, n3: usize) -> Vec<[f64; 4]> {
         let t2 = j2.min + (j2.max - j2.min) * i as f64 / (n2 - 1).max(1) as f64;
         for j in 0..n3 {
             let t3 = j3.min + (j3.max - j3.min) * j as f64 / (n3 - 1).max(1) as f64;
-            let phi3 = t2 + t3 - std::f64::consts::PI;
+            // the drill level: J5 = θ2 + θ3 − π
+            let phi3 = t2 - (std::f64::consts::PI - t3);
             let q = Vec5::new(0.0, t2, t3, 0.0, phi3);
             let g = gravity_from(m, &forward(m, &q));
             out.push([t2, t3, g[1], g[2]]);
@@ -145,6 +145,62 @@ pub fn torque_map(m: &Model, n2: usize, n3: usize) -> Vec<[f64; 4]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The reduction of each axis, and 0 where there was nothing to reduce.
+    #[test]
+    fn reduction_is_the_share_of_the_error_removed() {
+        let r = reduction([2.0, 0.5, 0.0], [0.5, 0.75, 0.3]);
+        assert_eq!(r, [75.0, -50.0, 0.0]);
+    }
+
+    /// The teach-in offsets put the loaded TCP on A (by the compliant statics, which share
+    /// nothing with the offsets' formula); with the exact full compensator they vanish.
+    #[test]
+    fn teach_in_offsets_put_the_tcp_on_a() {
+        let m = Model::reference();
+        let belief = CompensatorBelief::exact(&m.robot).unwrap();
+        let k = m.robot.stiffness_nominal();
+        let qa = inverse(&m, &pose_a()).unwrap();
+        for comp in [Compensation::Off, Compensation::PaperLumped] {
+            let off = teach_in_offsets(&m, comp, &belief, &k).unwrap();
+            let theta = qa + compensation_angles(comp, &belief, &qa, &Vec3::zeros()) + off;
+            let q = compliant_equilibrium(&m, &theta, &Vec3::zeros(), &k).unwrap();
+            let e = (forward(&m, &q).tcp - pose_a()).norm();
+            assert!(e < 1e-9, "{comp:?}: {e:e} m off A");
+            assert!(off.norm() > 1e-6, "{comp:?}");
+        }
+        let full = teach_in_offsets(&m, Compensation::Full, &belief, &k).unwrap();
+        assert!(full.norm() < 1e-12, "{full}");
+    }
+
+    /// Fig 11's grid: n2 × n3 points from each joint's lower limit to its upper, J2 the
+    /// slow index, and at each the gravity torques of the pose with the drill level.
+    #[test]
+    fn torque_map_spans_the_ranges_with_the_drill_level() {
+        let m = Model::reference();
+        let (j2, j3) = (&m.robot.joints[1], &m.robot.joints[2]);
+        let map = torque_map(&m, 4, 3);
+        assert_eq!(map.len(), 12);
+        assert_eq!((map[0][0], map[0][1]), (j2.min, j3.min));
+        assert!((map[11][0] - j2.max).abs() < 1e-15 && (map[11][1] - j3.max).abs() < 1e-15);
+        assert!((map[1][1] - 0.5 * (j3.min + j3.max)).abs() < 1e-12);
+        assert!((map[3][0] - (j2.min + (j2.max - j2.min) / 3.0)).abs() < 1e-12);
+        for row in &map {
+            let q = Vec5::new(
+                0.0,
+                row[0],
+                row[1],
+                0.0,
+                row[0] + row[1] - std::f64::consts::PI,
+            );
+            let k = forward(&m, &q);
+            // the drill (the TCP frame's x axis) stays horizontal
+            assert!(k.rot[4].column(0).z.abs() < 1e-12, "{row:?}");
+            let g = gravity_from(&m, &k);
+            assert!((row[2] - g[1]).abs() < 1e-9 && (row[3] - g[2]).abs() < 1e-9);
+        }
+        assert_eq!(torque_map(&m, 1, 1).len(), 1);
+    }
 
     #[test]
     fn table6_reproduces_the_quoted_and_the_papers_figures() {
