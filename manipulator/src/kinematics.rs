@@ -145,6 +145,11 @@ impl fmt::Display for IkError {
 
 impl std::error::Error for IkError {}
 
+/// Whether `x` lies outside [lo, hi] (NaN does).
+fn outside(x: f64, lo: f64, hi: f64) -> bool {
+    !(lo..=hi).contains(&x)
+}
+
 /// Inverse kinematics: the configuration that puts the TCP at `tcp` with the drill
 /// along +X, elbow up. Fails with the target named when it is out of reach or needs a
 /// joint outside its range.
@@ -162,7 +167,7 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     let z = w.z - r.h1;
     let d = (rad * rad + z * z).sqrt();
     let (dmin, dmax) = ((r.l2 - r.l3).abs(), r.l2 + r.l3);
-    if d > dmax || d < dmin || d == 0.0 {
+    if outside(d, dmin, dmax) || d == 0.0 {
         return Err(IkError::Unreachable {
             target,
             distance: d,
@@ -191,9 +196,10 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     let v = Vec3::new(c1 * cp, -s1, -c1 * sp);
     let vx = v.x.clamp(-1.0, 1.0);
     let th5 = -libm::acos(vx);
-    // sin θ5 = −sqrt(1 − vx²) ≤ 0: dividing (v.y, −v.z) by it only flips both signs
-    let s5 = -(1.0 - vx * vx).sqrt();
-    let th4 = if s5.abs() < 1e-12 {
+    // |sin θ5| = sqrt(1 − vx²) (sin θ5 ≤ 0: dividing (v.y, −v.z) by it only flips both
+    // signs, so atan2 needs neither); at the singularity J4 takes 0
+    let s5 = (1.0 - vx * vx).sqrt();
+    let th4 = if s5 < 1e-12 {
         0.0
     } else {
         libm::atan2(-v.y, v.z)
@@ -201,7 +207,7 @@ pub fn inverse(m: &Model, tcp: &Vec3) -> Result<Vec5, IkError> {
     let q = Vec5::new(th1, th2, th3, th4, th5);
     for i in 0..5 {
         let j = &r.joints[i];
-        if q[i] < j.min || q[i] > j.max {
+        if outside(q[i], j.min, j.max) {
             return Err(IkError::JointRange {
                 target,
                 joint: i + 1,
@@ -323,6 +329,84 @@ mod tests {
         let e = inverse(&r, &Vec3::new(0.9, 0.0, 3.5)).unwrap_err();
         assert!(matches!(e, IkError::JointRange { .. }), "{e}");
         assert!(inverse(&r, &Vec3::new(f64::NAN, 0.0, 0.0)).is_err());
+    }
+
+    /// At the wrist's singularity (forearm level, θ5 = 0, where J4 and the drill's roll are
+    /// one axis) the solution takes θ4 = 0, and it is the pose the target came from.
+    #[test]
+    fn the_straight_wrist_takes_j4_at_zero() {
+        let m = Model::reference();
+        for t2 in [0.5, 0.8, 1.1] {
+            let q0 = Vec5::new(0.0, t2, std::f64::consts::PI - t2, 0.0, 0.0);
+            let q = inverse(&m, &forward(&m, &q0).tcp).unwrap();
+            assert_eq!(q[3], 0.0, "{q}");
+            assert!((q - q0).amax() < 1e-7, "{q} vs {q0}");
+        }
+    }
+
+    /// A wrist on J1's axis (reachable only with wider joint ranges than the reference's)
+    /// leaves θ1 free: the solution takes θ1 = 0 and puts the TCP on the target.
+    #[test]
+    fn a_wrist_on_the_base_axis_is_solved_with_j1_at_zero() {
+        let mut r = crate::robot::Robot::reference();
+        for j in r.joints.iter_mut() {
+            (j.min, j.max) = (-3.2, 3.2);
+        }
+        let m = Model::new(r).unwrap();
+        let tcp = Vec3::new(m.robot.l5, 0.0, m.robot.h1 + 1.5);
+        let q = inverse(&m, &tcp).unwrap();
+        assert_eq!(q[0], 0.0);
+        assert!((forward(&m, &q).tcp - tcp).norm() < 1e-9, "{q}");
+    }
+
+    /// Over a grid of targets around the workspace, every joint-range refusal names a joint
+    /// whose range its value lies outside, with that joint's limits; some are below a lower
+    /// limit, some above an upper one, and every solution found is inside every range.
+    #[test]
+    fn joint_range_refusals_name_the_joint_and_its_limits() {
+        let m = Model::reference();
+        let (mut below, mut above, mut solved) = (0, 0, 0);
+        for ix in 0..=12 {
+            for iz in 0..=12 {
+                for iy in [-1.0, 0.0, 0.7] {
+                    let p = Vec3::new(0.3 + 0.25 * ix as f64, iy, -1.5 + 0.35 * iz as f64);
+                    match inverse(&m, &p) {
+                        Ok(q) => {
+                            solved += 1;
+                            for (i, j) in m.robot.joints.iter().enumerate() {
+                                assert!(
+                                    (j.min..=j.max).contains(&q[i]),
+                                    "{p}: q{} = {}",
+                                    i + 1,
+                                    q[i]
+                                );
+                            }
+                        }
+                        Err(IkError::JointRange {
+                            joint,
+                            value,
+                            min,
+                            max,
+                            ..
+                        }) => {
+                            let j = &m.robot.joints[joint - 1];
+                            assert_eq!((min, max), (j.min, j.max), "{p}");
+                            if value < min {
+                                below += 1;
+                            } else {
+                                assert!(value > max, "{p}: joint {joint} at {value} is inside");
+                                above += 1;
+                            }
+                        }
+                        Err(_) => {}
+                    }
+                }
+            }
+        }
+        assert!(
+            below > 0 && above > 0 && solved > 0,
+            "{below} {above} {solved}"
+        );
     }
 
     /// The reach of links 2 and 3 is |l2 − l3| … l2 + l3 from J2, at its ends: a wrist just
