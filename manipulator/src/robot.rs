@@ -41,8 +41,6 @@ pub struct StopForce {
     pub loss: f64,
     /// Elastic energy stored in the stop (J).
     pub energy: f64,
-    /// Penetration beyond the limit (rad, 0 inside the range); negative torque: the upper stop.
-    pub penetration: f64,
 }
 
 impl Joint {
@@ -69,7 +67,6 @@ impl Joint {
             return StopForce {
                 loss: -k * delta * rate,
                 energy,
-                penetration: delta,
                 ..StopForce::default()
             };
         }
@@ -80,7 +77,6 @@ impl Joint {
             d_qd: -k * delta * a,
             loss: k * a * delta * rate * rate,
             energy,
-            penetration: delta,
         }
     }
 }
