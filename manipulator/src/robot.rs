@@ -479,6 +479,61 @@ mod tests {
 
     use super::*;
 
+    /// `scaled` multiplies every length (the five link lengths, the mass elements' positions
+    /// and rod lengths), every mass and every joint stiffness by its factor, and nothing else.
+    #[test]
+    fn scaled_scales_every_length_mass_and_stiffness() {
+        let r = Robot::reference();
+        let s = r.scaled(2.0, 3.0, 5.0);
+        for (a, b) in [
+            (r.a1, s.a1),
+            (r.h1, s.h1),
+            (r.l2, s.l2),
+            (r.l3, s.l3),
+            (r.l5, s.l5),
+        ] {
+            assert_eq!(b, 3.0 * a);
+        }
+        for (m, n) in r.masses.iter().zip(&s.masses) {
+            assert_eq!(n.mass, 2.0 * m.mass);
+            assert_eq!(n.rod_length, 3.0 * m.rod_length);
+            for k in 0..3 {
+                assert_eq!(n.position[k], 3.0 * m.position[k]);
+            }
+            assert_eq!((&n.name, n.body), (&m.name, m.body));
+        }
+        for (j, k) in r.joints.iter().zip(&s.joints) {
+            assert_eq!(k.stiffness, 5.0 * j.stiffness);
+            assert_eq!((k.min, k.max, k.armature), (j.min, j.max, j.armature));
+        }
+        assert_eq!(s.gravity, r.gravity);
+        assert!(
+            r.masses.iter().any(|m| m.rod_length > 0.0),
+            "a rod to scale"
+        );
+    }
+
+    /// Non-finite armature, stop damping and rod length are refused, by name.
+    #[test]
+    fn infinite_parameters_are_refused_by_name() {
+        type Set = fn(&mut Robot);
+        let cases: [(&str, Set); 3] = [
+            ("joints[2].armature", |r| {
+                r.joints[1].armature = f64::INFINITY
+            }),
+            ("joints[3].stop_damping", |r| {
+                r.joints[2].stop_damping = f64::INFINITY
+            }),
+            ("rod_length of", |r| r.masses[0].rod_length = f64::INFINITY),
+        ];
+        for (name, set) in cases {
+            let mut r = Robot::reference();
+            set(&mut r);
+            let e = r.validate().unwrap_err().to_string();
+            assert!(e.contains(name), "{name}: {e}");
+        }
+    }
+
     /// The numbers that stand just before `unit` in the `row` of the robot table of
     /// docs/paper.md, in order ("18 kg" → 18 for " kg").
     fn documented(row: &str, unit: &str) -> Vec<f64> {
