@@ -479,6 +479,56 @@ mod tests {
 
     use super::*;
 
+    /// Each body's inertia about its centre of mass, against the perpendicular-distance form
+    /// nᵀIn = Σ m·|r × n|² + Σ (m L²/12)·|x × n|² (rods along the body's x axis) for a few
+    /// axes n; the masses and centres against their sums.
+    #[test]
+    fn body_inertias_are_the_sum_of_their_elements() {
+        let r = Robot::reference();
+        let bodies = r.bodies();
+        let axes = [
+            Vec3::x(),
+            Vec3::y(),
+            Vec3::z(),
+            Vec3::new(1.0, 2.0, -0.5).normalize(),
+        ];
+        for (b, body) in bodies.iter().enumerate() {
+            let elems: Vec<&MassElement> = r.masses.iter().filter(|m| m.body == b + 1).collect();
+            let mass: f64 = elems.iter().map(|m| m.mass).sum();
+            assert!((body.mass - mass).abs() < 1e-12);
+            if mass == 0.0 {
+                continue;
+            }
+            let com = elems
+                .iter()
+                .map(|m| Vec3::from(m.position) * m.mass)
+                .sum::<Vec3>()
+                / mass;
+            assert!((body.com - com).norm() < 1e-12);
+            for n in axes {
+                let want: f64 = elems
+                    .iter()
+                    .map(|m| {
+                        let d = (Vec3::from(m.position) - com).cross(&n).norm_squared();
+                        m.mass * d
+                            + m.mass * m.rod_length.powi(2) / 12.0
+                                * Vec3::x().cross(&n).norm_squared()
+                    })
+                    .sum();
+                let got = n.dot(&(body.inertia * n));
+                assert!(
+                    (got - want).abs() <= 1e-12 * want.max(1.0),
+                    "body {}: {got} vs {want}",
+                    b + 1
+                );
+            }
+        }
+        let (lo, hi) = r.limits();
+        for i in 0..5 {
+            assert_eq!((lo[i], hi[i]), (r.joints[i].min, r.joints[i].max));
+        }
+    }
+
     /// `scaled` multiplies every length (the five link lengths, the mass elements' positions
     /// and rod lengths), every mass and every joint stiffness by its factor, and nothing else.
     #[test]

@@ -101,9 +101,17 @@ mod tests {
         let m = Model::reference();
         let theta = inverse(&m, &Vec3::new(2.756, 0.15, 0.389)).unwrap();
         let k = Vec5::repeat(100.0);
-        assert!(matches!(
-            compliant_equilibrium(&m, &theta, &Vec3::zeros(), &k),
-            Err(StaticsError::NoConvergence { .. })
-        ));
+        let e = compliant_equilibrium(&m, &theta, &Vec3::zeros(), &k).unwrap_err();
+        assert!(matches!(e, StaticsError::NoConvergence { .. }));
+        assert!(
+            e.to_string()
+                .contains("the joints are too soft for the load"),
+            "{e}"
+        );
+        let nan = compliant_equilibrium(&m, &theta, &Vec3::new(f64::NAN, 0.0, 0.0), &k);
+        assert_eq!(
+            nan.unwrap_err().to_string(),
+            "compliant statics: non-finite input"
+        );
     }
 }
