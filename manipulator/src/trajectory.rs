@@ -167,4 +167,32 @@ mod tests {
             assert!((l.distance(t - 1e-9) - l.distance(t + 1e-9)).abs() < 1e-10);
         }
     }
+
+    /// At every time, in both ramps and the cruise, with and without ramps, the distance is
+    /// the integral of the speed up to then (midpoint rule), and the speed is the derivative
+    /// of the distance; before the start and after the end both are clamped.
+    #[test]
+    fn distance_is_the_integral_of_speed_everywhere() {
+        for ramp in [1.0, 0.0, 3.0] {
+            let l = PaperLine {
+                ramp,
+                ..PaperLine::default()
+            };
+            for t in [0.3, 0.9, 1.0, 2.5, 5.0, 20.0, 37.5, 38.2, 39.2, 39.9] {
+                let n = 100_000;
+                let h = t / n as f64;
+                let integral: f64 = (0..n).map(|i| l.speed((i as f64 + 0.5) * h) * h).sum();
+                assert!(
+                    (l.distance(t) - integral).abs() < 1e-10,
+                    "ramp {ramp}, t {t}: {} vs {integral}",
+                    l.distance(t)
+                );
+                let d = 1e-6;
+                let rate = (l.distance(t + d) - l.distance(t - d)) / (2.0 * d);
+                assert!((rate - l.speed(t)).abs() < 1e-9, "ramp {ramp}, t {t}");
+            }
+            assert_eq!(l.distance(-1.0), 0.0);
+            assert_eq!(l.distance(41.0), l.length());
+        }
+    }
 }
