@@ -72,7 +72,8 @@ impl PaperLine {
         self.length() / (self.duration - self.ramp)
     }
 
-    /// Distance travelled at time t (m), clamped to [0, L].
+    /// Distance travelled at time t (m), clamped to [0, L]. (With no ramp, t < T_r and
+    /// t > T − T_r cannot hold inside (0, T).)
     pub fn distance(&self, t: f64) -> f64 {
         let (tr, tt) = (self.ramp.max(0.0), self.duration);
         let v = self.cruise_speed();
@@ -80,10 +81,10 @@ impl PaperLine {
             0.0
         } else if t >= tt {
             self.length()
-        } else if tr > 0.0 && t < tr {
+        } else if t < tr {
             // ∫ v (1 − cos(π τ/T_r))/2 dτ
             v * 0.5 * (t - tr / PI * libm::sin(PI * t / tr))
-        } else if tr > 0.0 && t > tt - tr {
+        } else if t > tt - tr {
             self.length() - self.distance(tt - t)
         } else {
             v * (t - 0.5 * tr)
@@ -96,9 +97,9 @@ impl PaperLine {
         let v = self.cruise_speed();
         if t <= 0.0 || t >= tt {
             0.0
-        } else if tr > 0.0 && t < tr {
+        } else if t < tr {
             v * 0.5 * (1.0 - libm::cos(PI * t / tr))
-        } else if tr > 0.0 && t > tt - tr {
+        } else if t > tt - tr {
             self.speed(tt - t)
         } else {
             v
