@@ -169,6 +169,69 @@ mod tests {
         }
     }
 
+    /// The TCP target and its velocity: along the line by the distance, the velocity the
+    /// position's derivative; a line of zero length stays at its start, at rest.
+    #[test]
+    fn position_and_velocity_follow_the_line() {
+        let l = PaperLine::default();
+        let dir = (l.end - l.start) / l.length();
+        for t in [0.5, 1.0, 7.0, 39.5] {
+            assert!((l.position(t) - (l.start + dir * l.distance(t))).norm() < 1e-15);
+            let d = 1e-6;
+            let fd = (l.position(t + d) - l.position(t - d)) / (2.0 * d);
+            assert!(
+                (fd - l.velocity(t)).norm() < 1e-9,
+                "t {t}: {fd} vs {}",
+                l.velocity(t)
+            );
+            assert!((l.velocity(t).norm() - l.speed(t)).abs() < 1e-15);
+        }
+        let still = PaperLine { end: l.start, ..l };
+        assert_eq!(still.position(3.0), l.start);
+        assert_eq!(still.velocity(3.0), Vec3::zeros());
+    }
+
+    /// Scenario A's ripple: A·sin(2πf t) from t = 0 on, none without an amplitude or a
+    /// frequency; its angle is the integral of its rate.
+    #[test]
+    fn the_ripple_is_a_sine_and_its_angle_its_integral() {
+        let l = PaperLine {
+            ripple_amplitude: 0.02,
+            ripple_frequency: 3.0,
+            ..PaperLine::default()
+        };
+        for t in [0.01, 0.1, 0.37, 1.0] {
+            let want = 0.02 * (2.0 * PI * 3.0 * t).sin();
+            assert!((l.ripple_rate(t) - want).abs() < 1e-15, "{t}");
+            let n = 100_000;
+            let h = t / n as f64;
+            let integral: f64 = (0..n)
+                .map(|i| l.ripple_rate((i as f64 + 0.5) * h) * h)
+                .sum();
+            assert!((l.ripple_angle(t) - integral).abs() < 1e-12, "{t}");
+        }
+        assert!(l.ripple_angle(0.1) > 0.0);
+        for t in [0.0, -0.5] {
+            assert_eq!((l.ripple_rate(t), l.ripple_angle(t)), (0.0, 0.0));
+        }
+        for off in [
+            PaperLine {
+                ripple_amplitude: 0.0,
+                ..l.clone()
+            },
+            PaperLine {
+                ripple_frequency: 0.0,
+                ..l.clone()
+            },
+            PaperLine {
+                ripple_frequency: -1.0,
+                ..l.clone()
+            },
+        ] {
+            assert_eq!((off.ripple_rate(0.1), off.ripple_angle(0.1)), (0.0, 0.0));
+        }
+    }
+
     /// At every time, in both ramps and the cruise, with and without ramps, the distance is
     /// the integral of the speed up to then (midpoint rule), and the speed is the derivative
     /// of the distance; before the start and after the end both are clamped.
