@@ -96,6 +96,31 @@ mod tests {
         assert!(q[1] < theta[1]);
     }
 
+    /// Where the fixed-point iteration stops contracting by half per step, it gives up at
+    /// its fourth iteration (the first it judges) instead of running on; just stiffer, it
+    /// converges to the spring balance. (At pose A, 0.13 % and 0.15 % of the nominal
+    /// stiffnesses.)
+    #[test]
+    fn the_iteration_gives_up_at_the_first_step_that_does_not_halve() {
+        let m = Model::reference();
+        let theta = inverse(&m, &Vec3::new(2.756, 0.15, 0.389)).unwrap();
+        let soft = m.robot.stiffness_nominal() * 0.0013;
+        match compliant_equilibrium(&m, &theta, &Vec3::zeros(), &soft) {
+            Err(StaticsError::NoConvergence {
+                iterations,
+                residual,
+            }) => {
+                assert_eq!(iterations, 4);
+                assert!(residual > 1e-3, "{residual}");
+            }
+            other => panic!("{other:?}"),
+        }
+        let k = m.robot.stiffness_nominal() * 0.0015;
+        let q = compliant_equilibrium(&m, &theta, &Vec3::zeros(), &k).unwrap();
+        let resid = (theta - q).component_mul(&k) - generalized_gravity(&m, &q);
+        assert!(resid.amax() < 1e-8, "{resid}");
+    }
+
     #[test]
     fn too_soft_joints_are_reported() {
         let m = Model::reference();
