@@ -471,10 +471,13 @@ mod tests {
                 );
             }
         }
-        // the static stop is a spring of the joint's stiffness
+        // the static stop is a spring of the joint's stiffness, at either end
         let f = j.end_stop(j.min - 1e-3, 0.0);
         assert!((f.torque / (j.stop_stiffness * 1e-3) - 1.0).abs() < 1e-12);
         assert_eq!(f.loss, 0.0);
+        let f = j.end_stop(j.max + 1e-3, 0.0);
+        assert!((f.torque / (-j.stop_stiffness * 1e-3) - 1.0).abs() < 1e-12);
+        assert!((f.energy - 0.5 * j.stop_stiffness * 1e-6).abs() < 1e-9 * f.energy);
     }
 
     use super::*;

@@ -257,6 +257,7 @@ mod tests {
             }
             assert_eq!(l.distance(-1.0), 0.0);
             assert_eq!(l.distance(41.0), l.length());
+            assert_eq!((l.speed(-0.5), l.speed(40.5)), (0.0, 0.0));
         }
     }
 }
