@@ -411,17 +411,20 @@ mod tests {
         }
     }
 
+    /// A servo with `params` on joint `j`'s default actuator, designed for 21 MPa.
+    fn servo_on(j: usize, params: ServoParams) -> Servo {
+        Servo::new(params, &Actuator::new(defaults::joint(j)).unwrap(), 21e6)
+    }
+
     /// The servo with velocity damping, on J1.
     fn damped(comp: bool) -> Servo {
-        let a = Actuator::new(defaults::joint(1)).unwrap();
-        Servo::new(
+        servo_on(
+            1,
             ServoParams {
                 velocity_damping: 0.05,
                 deadband_compensation: comp,
                 ..ServoParams::default()
             },
-            &a,
-            21e6,
         )
     }
 
@@ -544,15 +547,13 @@ mod tests {
     /// The encoder rounds to the nearest count; 0 is an ideal sensor.
     #[test]
     fn the_encoder_rounds_to_the_nearest_count() {
-        let a = Actuator::new(defaults::joint(2)).unwrap();
         let r = 1e-4;
-        let enc = Servo::new(
+        let enc = servo_on(
+            2,
             ServoParams {
                 encoder_resolution: r,
                 ..ServoParams::default()
             },
-            &a,
-            21e6,
         );
         for (theta, counts) in [(2.6, 3.0), (-2.4, -2.0), (0.49, 0.0), (1234.51, 1235.0)] {
             assert!(
@@ -560,7 +561,7 @@ mod tests {
                 "{theta}"
             );
         }
-        let ideal = Servo::new(ServoParams::default(), &a, 21e6);
+        let ideal = servo_on(2, ServoParams::default());
         assert_eq!(ideal.measure(0.123456789), 0.123456789);
     }
 
@@ -603,15 +604,13 @@ mod tests {
     /// `droop_for(u)`; each is 0 for the other kind of servo.
     #[test]
     fn steady_states_output_the_command_asked_for() {
-        let a = Actuator::new(defaults::joint(2)).unwrap();
-        let pi = Servo::new(ServoParams::default(), &a, 21e6);
-        let p_only = Servo::new(
+        let pi = servo_on(2, ServoParams::default());
+        let p_only = servo_on(
+            2,
             ServoParams {
                 integral_time: 0.0,
                 ..ServoParams::default()
             },
-            &a,
-            21e6,
         );
         let rest = at(0.3, 0.0);
         for u in [0.02, -0.3, 0.6, 0.0151, -0.9] {
@@ -626,14 +625,13 @@ mod tests {
             assert!((out.u - u).abs() < 1e-12, "P: {} vs {u}", out.u);
             assert_eq!(p_only.integral_for(u), 0.0);
         }
-        let no_gain = Servo::new(
+        let no_gain = servo_on(
+            2,
             ServoParams {
                 velocity_gain: 0.0,
                 integral_time: 0.0,
                 ..ServoParams::default()
             },
-            &a,
-            21e6,
         );
         assert_eq!(
             no_gain.droop_for(0.5),
