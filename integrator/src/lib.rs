@@ -82,6 +82,85 @@ pub trait Problem<const N: usize> {
     ) -> Result<(), String> {
         Ok(())
     }
+
+    /// A state event inside a step that passed the error test, from (t0, y0) to (t1, y1):
+    /// the first instant in (t0, t1] at which the problem's mode must change, and the state
+    /// there (from the problem's dense output, e.g. [`hermite`] located by
+    /// [`first_crossing`]). The integrator then ends the step there, reports it to
+    /// [`Problem::accepted`] as the step taken, and returns ([`Stats::event`]) so the caller
+    /// can change the mode before it goes on. Default: none.
+    fn event(
+        &mut self,
+        _t0: f64,
+        _y0: &Vector<N>,
+        _t1: f64,
+        _y1: &Vector<N>,
+    ) -> Result<Option<(f64, Vector<N>)>, String> {
+        Ok(None)
+    }
+}
+
+/// The cubic Hermite interpolant of a step from (t0, y0, f0) to (t1, y1, f1) at t, clamped to
+/// the step: third order, like the default method, from the values and derivatives at the
+/// step's ends.
+pub fn hermite<const N: usize>(
+    (t0, y0, f0): (f64, &Vector<N>, &Vector<N>),
+    (t1, y1, f1): (f64, &Vector<N>, &Vector<N>),
+    t: f64,
+) -> Vector<N> {
+    if t >= t1 {
+        return *y1;
+    }
+    let h = t1 - t0;
+    let s = ((t - t0) / h).clamp(0.0, 1.0);
+    let (s2, s3) = (s * s, s * s * s);
+    y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
+        + f0 * (h * (s3 - 2.0 * s2 + s))
+        + y1 * (3.0 * s2 - 2.0 * s3)
+        + f1 * (h * (s3 - s2))
+}
+
+/// The first zero of a switching function over a step, located: `g` is positive while a
+/// mode holds, `g(t0) = g0 > 0` and `g(t1) = g1 ≤ 0`. Returns an instant t_e in (t0, t1] with
+/// g(t_e) ≤ 0 and no more than `tol` after the last instant found with g > 0, by the Illinois
+/// variant of regula falsi (superlinear, and never slower than bisection by much: a side
+/// kept twice has its value halved; Dahlquist & Björck, *Numerical Methods*, §6.2.3). A
+/// function that is not finite somewhere counts as crossed there.
+pub fn first_crossing(
+    mut g: impl FnMut(f64) -> f64,
+    (t0, g0): (f64, f64),
+    (t1, g1): (f64, f64),
+    tol: f64,
+) -> f64 {
+    let (mut a, mut ga, mut b, mut gb) = (t0, g0, t1, g1);
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if b - a <= tol {
+            break;
+        }
+        let secant = b - gb * (b - a) / (gb - ga);
+        // stay strictly inside, by at least a tenth of the tolerance
+        let m = if secant.is_finite() {
+            secant.clamp(a + 0.1 * tol, b - 0.1 * tol)
+        } else {
+            0.5 * (a + b)
+        };
+        let gm = g(m);
+        if gm > 0.0 {
+            (a, ga) = (m, gm);
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            (b, gb) = (m, if gm.is_nan() { -ga } else { gm });
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
 }
 
 /// The methods on offer.
@@ -182,6 +261,9 @@ pub struct Stats {
     pub factorizations: u64,
     /// Whether the call started from an estimated step (a restart).
     pub restarted: bool,
+    /// Where the call stopped at a state event ([`Problem::event`]) short of its end.
+    #[serde(default)]
+    pub event: Option<f64>,
 }
 
 impl Default for Stats {
@@ -195,6 +277,7 @@ impl Default for Stats {
             jacobians: 0,
             factorizations: 0,
             restarted: false,
+            event: None,
         }
     }
 }
@@ -432,7 +515,14 @@ impl Integrator {
             let (y1, err) = attempt(tab, p, s, t, hs, y, &mut st)
                 .map_err(|m| (Failure::Problem { t, message: m }, st))?;
             if err <= 1.0 {
-                let t_new = if last { t1 } else { t + hs };
+                let mut t_new = if last { t1 } else { t + hs };
+                let mut y1 = y1;
+                let event = p
+                    .event(t, y, t_new, &y1)
+                    .map_err(|m| (Failure::Problem { t, message: m }, st))?;
+                if let Some((te, ye)) = event {
+                    (t_new, y1) = (te, ye);
+                }
                 p.accepted(t, y, t_new, &y1)
                     .map_err(|m| (Failure::Problem { t, message: m }, st))?;
                 *last_start = (t, *y);
@@ -459,6 +549,10 @@ impl Integrator {
                 };
                 h = h.min(s.max_step).min(p.step_limit());
                 just_rejected = false;
+                if event.is_some() {
+                    st.event = Some(t);
+                    break;
+                }
             } else {
                 st.rejected += 1;
                 last_failed_err = err;

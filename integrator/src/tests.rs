@@ -789,3 +789,130 @@ fn the_starting_step_follows_hairer_norsett_wanner() {
     );
     assert_eq!(h.unwrap(), 1e-6);
 }
+
+/// A ball dropped from height 1 m under g = 9.81 m/s², bouncing with restitution e: its
+/// flight is a parabola, so the cubic Hermite interpolant is exact and the located bounces
+/// must agree with the closed form t_k = t₀·(1 + 2e(1 − e^(k−1))/(1 − e)), t₀ = sqrt(2/g).
+struct Ball {
+    e: f64,
+    lu: Option<DenseLu<2>>,
+}
+
+impl Problem<2> for Ball {
+    fn rhs(&mut self, _t: f64, y: &SVector<f64, 2>) -> Result<SVector<f64, 2>, String> {
+        Ok(SVector::<f64, 2>::new(y[1], -9.81))
+    }
+    fn prepare(
+        &mut self,
+        _t: f64,
+        _y: &SVector<f64, 2>,
+        hg: f64,
+        _refresh: bool,
+    ) -> Result<bool, String> {
+        self.lu = DenseLu::new(SMatrix::<f64, 2, 2>::new(1.0, -hg, 0.0, 1.0));
+        Ok(true)
+    }
+    fn solve(&self, b: &SVector<f64, 2>) -> SVector<f64, 2> {
+        self.lu.as_ref().unwrap().solve(b)
+    }
+    fn event(
+        &mut self,
+        t0: f64,
+        y0: &SVector<f64, 2>,
+        t1: f64,
+        y1: &SVector<f64, 2>,
+    ) -> Result<Option<(f64, SVector<f64, 2>)>, String> {
+        // the height, positive in flight (a ball just bounced starts at 0 and rises)
+        if !(y1[0] <= 0.0 && y0[0] >= 0.0 && y1[1] < 0.0) {
+            return Ok(None);
+        }
+        let (f0, f1) = (self.rhs(t0, y0)?, self.rhs(t1, y1)?);
+        let at = |t: f64| hermite((t0, y0, &f0), (t1, y1, &f1), t);
+        let g0 = if y0[0] > 0.0 {
+            y0[0]
+        } else {
+            f64::MIN_POSITIVE
+        };
+        let te = first_crossing(|t| at(t)[0], (t0, g0), (t1, y1[0]), 1e-13);
+        Ok(Some((te, at(te))))
+    }
+}
+
+#[test]
+fn located_events_stop_the_step_where_the_closed_form_puts_them() {
+    let e = 0.8;
+    let mut p = Ball { e, lu: None };
+    let s = Settings::new(1e-6, SVector::<f64, 2>::repeat(1e-6));
+    let mut it = Integrator::new();
+    let mut y = SVector::<f64, 2>::new(1.0, 0.0);
+    let mut t = 0.0;
+    let t0 = (2.0 / 9.81f64).sqrt();
+    let mut bounces = vec![];
+    while t < 3.0 && bounces.len() < 6 {
+        let st = it.advance(&mut p, &s, t, 3.0, &mut y).unwrap();
+        match st.event {
+            Some(te) => {
+                assert!(te > t && te < 3.0, "event at {te} inside ({t}, 3)");
+                t = te;
+                bounces.push(te);
+                // the new mode: the ball leaves the floor at e times its speed
+                y = SVector::<f64, 2>::new(0.0, -p.e * y[1]);
+                it.restart();
+            }
+            None => t = 3.0,
+        }
+    }
+    assert!(bounces.len() >= 5, "bounces {bounces:?}");
+    for (k, tb) in bounces.iter().enumerate() {
+        let want = t0 * (1.0 + 2.0 * e * (1.0 - e.powi(k as i32)) / (1.0 - e));
+        assert!(
+            (tb - want).abs() < 1e-9,
+            "bounce {k}: at {tb}, closed form {want}"
+        );
+    }
+}
+
+#[test]
+fn the_crossing_is_found_on_the_far_side_within_the_tolerance() {
+    // cos t − 0.5 crosses at π/3; a cubic, a function flat at its root, a jump
+    type Case<'a> = (&'a dyn Fn(f64) -> f64, f64, f64, f64);
+    let cases: [Case; 4] = [
+        (
+            &|t: f64| t.cos() - 0.5,
+            0.0,
+            2.0,
+            std::f64::consts::FRAC_PI_3,
+        ),
+        (&|t: f64| 0.3 - t * t * t, 0.0, 1.0, 0.3f64.cbrt()),
+        (&|t: f64| -(t - 0.7).powi(3), 0.0, 1.0, 0.7),
+        (&|t: f64| if t < 0.25 { 1.0 } else { -1.0 }, 0.0, 1.0, 0.25),
+    ];
+    for (g, a, b, root) in cases {
+        let mut calls = 0;
+        let te = first_crossing(
+            |t| {
+                calls += 1;
+                g(t)
+            },
+            (a, g(a)),
+            (b, g(b)),
+            1e-12,
+        );
+        assert!(g(te) <= 0.0, "far side: g({te}) = {}", g(te));
+        assert!(te - root < 1e-11 && te >= root - 1e-11, "{te} vs {root}");
+        assert!(calls < 120, "{calls} evaluations");
+    }
+}
+
+#[test]
+fn no_event_leaves_the_integration_unchanged() {
+    // the default hook: the same steps and result as before events existed
+    let mut p = DenseProblem::new(pr(-50.0), |_, _| M1::new(-50.0));
+    let s = Settings::new(1e-6, V1::new(1e-6));
+    let mut y = V1::new(1.0);
+    let st = Integrator::new()
+        .advance(&mut p, &s, 0.0, 2.0, &mut y)
+        .unwrap();
+    assert_eq!(st.event, None);
+    assert!((y[0] - 2f64.cos()).abs() < 1e-4);
+}

@@ -31,19 +31,9 @@ impl Ahead {
 }
 
 /// The cubic Hermite interpolant of a step from (t0, y0, f0) to (t1, y1, f1) at t
-/// (clamped to the step).
+/// (clamped to the step; [`integrator::hermite`]).
 pub(super) fn hermite(a: (f64, &Y, &Y), b: (f64, &Y, &Y), t: f64) -> Y {
-    let ((t0, y0, f0), (t1, y1, f1)) = (a, b);
-    if t >= t1 {
-        return *y1;
-    }
-    let h = t1 - t0;
-    let s = ((t - t0) / h).clamp(0.0, 1.0);
-    let (s2, s3) = (s * s, s * s * s);
-    y0 * (2.0 * s3 - 3.0 * s2 + 1.0)
-        + f0 * (h * (s3 - 2.0 * s2 + s))
-        + y1 * (3.0 * s2 - 2.0 * s3)
-        + f1 * (h * (s3 - s2))
+    integrator::hermite(a, b, t)
 }
 
 /// Error samples one doStep may take ([`Config::error_sample_period`]); a longer
