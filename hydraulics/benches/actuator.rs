@@ -1,6 +1,6 @@
 //! One actuator right-hand side, and right-hand side plus analytic Jacobian.
 use criterion::{criterion_group, criterion_main, Criterion};
-use hydraulics::{defaults, Actuator, ActuatorInput, ActuatorState};
+use hydraulics::{defaults, Actuator, ActuatorInput, ActuatorState, Friction};
 use std::hint::black_box;
 
 fn bench(c: &mut Criterion) {
@@ -16,6 +16,7 @@ fn bench(c: &mut Criterion) {
         command: 0.3,
         p_supply: 21e6,
         tau_load: 973.0,
+        friction: Friction::Regularised,
     };
     c.bench_function("actuator rhs", |b| {
         b.iter(|| a.derivative(black_box(&s), black_box(&i)))

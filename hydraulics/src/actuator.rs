@@ -223,6 +223,64 @@ pub struct ActuatorInput {
     pub p_supply: f64,
     /// Torque of the joint spring on the reducer output (N·m).
     pub tau_load: f64,
+    /// The mode of the motor's dry friction.
+    pub friction: Friction,
+}
+
+/// The motor's dry friction (Coulomb, breakaway and seal) as a mode, after Karnopp
+/// ("Computer simulation of stick-slip friction in mechanical dynamic systems", ASME J.
+/// Dyn. Syst. Meas. Control 107, 1985) written as a hybrid automaton: while the motor
+/// slides, the friction opposes the direction of the mode with the full Stribeck curve
+/// (no regularisation); while it sticks, the motor stands still (ω = 0, ω̇ = 0, θ̇ = 0: a
+/// constraint, not a slow creep) whatever the drive torque τ_d = D_m·p_L − τ_load/N, until
+/// |τ_d| reaches the breakaway level F_s + f_s·D_m·(p_A + p_B). The instants where a mode
+/// ends are zeros of [`Actuator::switching`], to be located by the integration; the next
+/// mode is [`Actuator::next_friction`]. [`Friction::Regularised`] is the smooth law over
+/// ω_d, for integrations that cannot locate events (and the only law of a motor without
+/// dry friction, where every mode is the same).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum Friction {
+    /// `[F_c + (F_s − F_c)·exp(−(ω/ω_st)²) + f_s·D_m·(p_A + p_B)]·ω/sqrt(ω² + ω_d²)`.
+    #[default]
+    Regularised,
+    /// Stuck: the motor stands still.
+    Stick,
+    /// Sliding forward (ω ≥ 0): the friction is the Stribeck level, against.
+    Forward,
+    /// Sliding backward (ω ≤ 0).
+    Backward,
+}
+
+impl Friction {
+    /// The direction of sliding: +1, −1, 0 (stuck or regularised).
+    pub fn direction(self) -> f64 {
+        match self {
+            Friction::Forward => 1.0,
+            Friction::Backward => -1.0,
+            Friction::Stick | Friction::Regularised => 0.0,
+        }
+    }
+
+    /// As an integer for an FMU variable: 0 regularised, 1 stuck, 2 forward, 3 backward.
+    pub fn code(self) -> i32 {
+        match self {
+            Friction::Regularised => 0,
+            Friction::Stick => 1,
+            Friction::Forward => 2,
+            Friction::Backward => 3,
+        }
+    }
+
+    /// The mode of [`Friction::code`].
+    pub fn from_code(c: i32) -> Option<Friction> {
+        Some(match c {
+            0 => Friction::Regularised,
+            1 => Friction::Stick,
+            2 => Friction::Forward,
+            3 => Friction::Backward,
+            _ => return None,
+        })
+    }
 }
 
 /// Number of actuator states.
@@ -316,13 +374,21 @@ pub struct Actuator {
 /// instead of sticking, which keeps the right-hand side Lipschitz for the error-controlled
 /// integrator. Its power F·v is never negative.
 pub fn friction_torque(v: f64, coulomb: f64, breakaway: f64, v_st: f64, v_s: f64) -> (f64, f64) {
-    let decay = libm::exp(-(v / v_st).powi(2));
-    let level = coulomb + (breakaway - coulomb) * decay;
-    let dlevel = -(breakaway - coulomb) * decay * 2.0 * v / (v_st * v_st);
+    let (level, dlevel) = stribeck_level(v, coulomb, breakaway, v_st);
     let root = (v * v + v_s * v_s).sqrt();
     let sw = v / root;
     let dsw = v_s * v_s / (root * root * root);
     (level * sw, dlevel * sw + level * dsw)
+}
+
+/// The Stribeck curve `F_c + (F_s − F_c)·exp(−(v/v_st)²)` at velocity `v` and its slope in v:
+/// the breakaway level at rest, decaying to the Coulomb level.
+pub fn stribeck_level(v: f64, coulomb: f64, breakaway: f64, v_st: f64) -> (f64, f64) {
+    let decay = libm::exp(-(v / v_st).powi(2));
+    (
+        coulomb + (breakaway - coulomb) * decay,
+        -(breakaway - coulomb) * decay * 2.0 * v / (v_st * v_st),
+    )
 }
 
 /// max(x, 0) and its slope (at x = 0 exactly either one-sided slope is right).
@@ -558,20 +624,41 @@ impl Actuator {
         };
         // motor friction: [τ_c + (τ_st − τ_c)·exp(−(ω/ω_st)²) + f_s·D·(p_A + p_B)]·sw_d(ω)
         let wd = p.stick_velocity;
-        let (dry, ddry) = friction_torque(
-            s.omega,
-            p.coulomb_torque,
-            p.stiction_torque,
-            p.stribeck_velocity,
-            wd,
-        );
         // the seals feel the chambers' pressure sum, never a negative one (with no seal
         // friction f = 0: nothing either way)
         let f = p.seal_friction * p.displacement;
         let (sum, dsum) = positive_part(s.p_a + s.p_b);
         let (seal, dseal) = (f * sum, f * dsum);
-        let root_d = (s.omega * s.omega + wd * wd).sqrt();
-        let (sw_d, dsw_d) = (s.omega / root_d, wd * wd / (root_d * root_d * root_d));
+        let (dry, ddry, sw_d, dsw_d) = match i.friction {
+            Friction::Regularised => {
+                let (dry, ddry) = friction_torque(
+                    s.omega,
+                    p.coulomb_torque,
+                    p.stiction_torque,
+                    p.stribeck_velocity,
+                    wd,
+                );
+                let root_d = (s.omega * s.omega + wd * wd).sqrt();
+                (
+                    dry,
+                    ddry,
+                    s.omega / root_d,
+                    wd * wd / (root_d * root_d * root_d),
+                )
+            }
+            mode => {
+                // sliding: the Stribeck level against the mode's direction; stuck: the
+                // motor's equation is replaced by ω̇ = 0 (the friction is the reaction)
+                let dir = mode.direction();
+                let (level, dlevel) = stribeck_level(
+                    s.omega,
+                    p.coulomb_torque,
+                    p.stiction_torque,
+                    p.stribeck_velocity,
+                );
+                (dir * level, dir * dlevel, dir, 0.0)
+            }
+        };
         Terms {
             u,
             q_pa,
@@ -603,6 +690,16 @@ impl Actuator {
         let pl = s.p_load();
         let motor = p.displacement * n * s.omega;
         let leak = p.leakage * pl;
+        if i.friction == Friction::Stick {
+            // held by its friction: the motor neither turns nor accelerates
+            return [
+                (t.u - s.spool) / p.spool_time_constant,
+                c * (t.into_a - motor - leak - t.relief + t.makeup[0]),
+                c * (-t.out_of_b + motor + leak + t.relief + t.makeup[1]),
+                0.0,
+                0.0,
+            ];
+        }
         [
             (t.u - s.spool) / p.spool_time_constant,
             c * (t.into_a - motor - leak - t.relief + t.makeup[0]),
@@ -650,6 +747,7 @@ impl Actuator {
                 command: 0.0,
                 p_supply,
                 tau_load: 0.0,
+                friction: Friction::Regularised,
             },
         )
         .load
@@ -739,6 +837,52 @@ impl Actuator {
             .sqrt()
     }
 
+    /// Whether the motor has dry friction (a breakaway or a seal friction): without, every
+    /// friction mode is the same and none is tracked ([`Friction::Regularised`]).
+    pub fn has_dry_friction(&self) -> bool {
+        self.params.stiction_torque > 0.0 || self.params.seal_friction > 0.0
+    }
+
+    /// The torque driving the motor at rest, D_m·p_L − τ_load/N (N·m at the shaft; the mesh
+    /// friction and the viscous loss vanish at rest).
+    pub fn drive_at_rest(&self, s: &ActuatorState, tau_load: f64) -> f64 {
+        self.params.displacement * s.p_load() - tau_load / self.params.ratio
+    }
+
+    /// The breakaway level in state `s`, F_s + f_s·D_m·max(p_A + p_B, 0) (N·m at the shaft).
+    pub fn breakaway(&self, s: &ActuatorState) -> f64 {
+        let p = &self.params;
+        p.stiction_torque + p.seal_friction * p.displacement * positive_part(s.p_a + s.p_b).0
+    }
+
+    /// The switching function of the friction mode in `i`: positive while the mode holds, its
+    /// zero the instant it ends. Sliding: ω in the mode's direction (the motor stops);
+    /// stuck: the breakaway level less |τ_d| (the drive breaks it loose). Regularised: 1.
+    pub fn switching(&self, s: &ActuatorState, i: &ActuatorInput) -> f64 {
+        match i.friction {
+            Friction::Regularised => 1.0,
+            Friction::Stick => self.breakaway(s) - self.drive_at_rest(s, i.tau_load).abs(),
+            mode => mode.direction() * s.omega,
+        }
+    }
+
+    /// The friction mode the motor enters in state `s` (Karnopp's rule): sliding in the
+    /// direction of ω if it turns; at rest, stuck while |τ_d| is below breakaway, else
+    /// sliding the way τ_d drives it. A motor without dry friction is always regularised.
+    pub fn next_friction(&self, s: &ActuatorState, tau_load: f64) -> Friction {
+        if !self.has_dry_friction() {
+            return Friction::Regularised;
+        }
+        let drive = self.drive_at_rest(s, tau_load);
+        if s.omega > 0.0 || (s.omega == 0.0 && drive > self.breakaway(s)) {
+            Friction::Forward
+        } else if s.omega < 0.0 || drive < -self.breakaway(s) {
+            Friction::Backward
+        } else {
+            Friction::Stick
+        }
+    }
+
     /// The right-hand side.
     pub fn derivative(&self, s: &ActuatorState, i: &ActuatorInput) -> Derivative {
         let t = self.terms(s, i);
@@ -794,6 +938,12 @@ impl Actuator {
             ],
             d_tau_load: [0.0, 0.0, 0.0, (-t.dtf_dtau - 1.0 / n) / jm, 0.0],
         };
+        let mut j = j;
+        if i.friction == Friction::Stick {
+            j.d_state[3] = [0.0; NS];
+            j.d_state[4] = [0.0; NS];
+            j.d_tau_load[3] = 0.0;
+        }
         (d, j)
     }
 }

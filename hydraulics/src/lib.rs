@@ -24,7 +24,7 @@ pub mod servo;
 pub mod valve;
 
 pub use actuator::{
-    Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Flows, Jacobian,
+    Actuator, ActuatorInput, ActuatorParams, ActuatorState, Derivative, Flows, Friction, Jacobian,
     ParamError, Power,
 };
 pub use servo::{Servo, ServoOutput, ServoParams, ServoState};

@@ -5,7 +5,7 @@
 //! ```text
 //! τ_s = k(θ − q) + d(ω − q̇),   I·q̈ = τ_s − τ_g,   actuator driven by τ_load = τ_s
 //! ```
-use crate::actuator::{Actuator, ActuatorInput, ActuatorState};
+use crate::actuator::{Actuator, ActuatorInput, ActuatorState, Friction};
 use crate::servo::{Servo, ServoState};
 
 #[derive(Debug, Clone)]
@@ -84,6 +84,7 @@ impl Rig {
                 command: u,
                 p_supply: self.p_supply,
                 tau_load: tau_s,
+                friction: Friction::Regularised,
             },
         );
         let ds = RigState {
@@ -300,6 +301,7 @@ mod tests {
                 command: u_want,
                 p_supply: SUPPLY_PRESSURE,
                 tau_load: tau_s,
+                friction: Friction::Regularised,
             },
         );
         let got = [d.act.spool, d.act.p_a, d.act.p_b, d.act.omega, d.act.theta];

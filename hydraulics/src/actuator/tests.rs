@@ -29,6 +29,7 @@ fn input(command: f64, tau_load: f64) -> ActuatorInput {
         command,
         p_supply: PS,
         tau_load,
+        friction: Friction::Regularised,
     }
 }
 
@@ -50,6 +51,31 @@ fn branch_states() -> Vec<(ActuatorState, ActuatorInput)> {
         (state(0.05, 12e6, 9e6, 3e-5), input(0.1, 1500.0)),
         (state(-0.02, 8e6, 11e6, -6e-5), input(-0.1, -800.0)),
     ]
+}
+
+/// Each case in every friction mode its state allows: regularised, sliding in the direction
+/// of ω (both at ω = 0), and stuck with ω = 0.
+fn in_every_mode(
+    cases: Vec<(ActuatorState, ActuatorInput)>,
+) -> Vec<(ActuatorState, ActuatorInput)> {
+    let mut out = vec![];
+    for (s, i) in cases {
+        let with = |friction| ActuatorInput { friction, ..i };
+        out.push((s, with(Friction::Regularised)));
+        out.push((
+            s,
+            with(if s.omega >= 0.0 {
+                Friction::Forward
+            } else {
+                Friction::Backward
+            }),
+        ));
+        let rest = ActuatorState { omega: 0.0, ..s };
+        for m in [Friction::Stick, Friction::Forward, Friction::Backward] {
+            out.push((rest, with(m)));
+        }
+    }
+    out
 }
 
 #[test]
@@ -86,7 +112,7 @@ fn jacobian_matches_finite_differences_on_every_branch() {
 
 fn jacobian_matches_finite_differences(a: &Actuator) {
     let scale = [1e-7, 1.0, 1.0, 1e-8, 1e-6];
-    for (s, inp) in branch_states() {
+    for (s, inp) in in_every_mode(branch_states()) {
         let (d0, jac) = a.derivative_and_jacobian(&s, &inp);
         assert_eq!(d0, a.derivative(&s, &inp));
         for k in 0..NS {
@@ -166,10 +192,11 @@ fn power_books_balance(a: &Actuator) {
             command: 2.0 * next() - 1.0,
             p_supply: 25e6 * next(),
             tau_load: 8000.0 * (next() - 0.5),
+            friction: Friction::Regularised,
         };
         cases.push((s, inp));
     }
-    for (s, inp) in cases {
+    for (s, inp) in in_every_mode(cases) {
         let w = a.power(&s, &inp);
         let rest = w.losses() + w.to_load + w.oil_rate + w.kinetic_rate;
         let size = w.supply.abs() + w.losses() + w.to_load.abs() + w.oil_rate.abs();
@@ -469,6 +496,7 @@ fn a_failed_supply_leaves_the_ports_at_tank_pressure() {
             command: x,
             p_supply: 0.0,
             tau_load: 0.0,
+            friction: Friction::Regularised,
         };
         let f = a.flows(&s, &inp);
         assert_eq!((f.supply, f.tank), (0.0, 0.0), "{f:?}");
@@ -682,4 +710,109 @@ fn a_critical_centre_at_its_null_takes_the_p_to_a_slope() {
             "row {r}: FD {fd} vs {an}"
         );
     }
+}
+
+#[test]
+fn a_sliding_motor_feels_the_stribeck_level_against_its_mode() {
+    // Forward and backward: F_c + (F_s − F_c)·exp(−(ω/ω_st)²) + f_s·D_m·(p_A + p_B), with the
+    // mode's sign and no regularisation, read through ω̇ against the frictionless motor
+    let a = j2_realistic();
+    let p = &a.params;
+    for (w, mode) in [
+        (0.0, Friction::Forward),
+        (0.0, Friction::Backward),
+        (3e-5, Friction::Forward),
+        (0.02, Friction::Forward),
+        (-0.01, Friction::Backward),
+    ] {
+        let s = state(0.1, 12e6, 9e6, w);
+        let i = ActuatorInput {
+            friction: mode,
+            ..input(0.1, 800.0)
+        };
+        let mut bare = a.clone();
+        bare.params.coulomb_torque = 0.0;
+        bare.params.stiction_torque = 0.0;
+        bare.params.seal_friction = 0.0;
+        let jm = p.motor_inertia * p.ratio;
+        let felt = (bare.derivative(&s, &i)[3] - a.derivative(&s, &i)[3]) * jm;
+        let level = p.coulomb_torque
+            + (p.stiction_torque - p.coulomb_torque) * (-(w / p.stribeck_velocity).powi(2)).exp()
+            + p.seal_friction * p.displacement * (s.p_a + s.p_b);
+        let want = mode.direction() * level;
+        assert!(
+            (felt - want).abs() <= 1e-9 * level,
+            "ω {w} {mode:?}: {felt} N·m vs {want}"
+        );
+    }
+}
+
+#[test]
+fn a_stuck_motor_stands_still_and_its_pressures_move_on() {
+    let a = j2_realistic();
+    let s = state(0.3, 14e6, 7e6, 0.0);
+    let stuck = ActuatorInput {
+        friction: Friction::Stick,
+        ..input(0.4, 2500.0)
+    };
+    let d = a.derivative(&s, &stuck);
+    assert_eq!((d[3], d[4]), (0.0, 0.0));
+    // the valve and the chambers as for any motor at rest
+    let free = a.derivative(
+        &s,
+        &ActuatorInput {
+            friction: Friction::Forward,
+            ..stuck
+        },
+    );
+    assert_eq!(d[..3], free[..3]);
+    assert!(free[3] != 0.0);
+}
+
+#[test]
+fn karnopps_rule_sticks_below_breakaway_and_slides_the_way_the_drive_pushes() {
+    let a = j2_realistic();
+    let p = a.params.clone();
+    let s = state(0.0, 12e6, 9e6, 0.0);
+    let cap = a.breakaway(&s);
+    let want_cap = p.stiction_torque + p.seal_friction * p.displacement * 21e6;
+    assert!((cap - want_cap).abs() <= 1e-12 * cap, "{cap} vs {want_cap}");
+    // the load torque at which the drive D_m·p_L − τ/N is ±cap
+    let tau_at = |drive: f64| p.ratio * (p.displacement * s.p_load() - drive);
+    let rule = |tau: f64, omega: f64| a.next_friction(&ActuatorState { omega, ..s }, tau);
+    assert_eq!(rule(tau_at(0.0), 0.0), Friction::Stick);
+    assert_eq!(rule(tau_at(0.999 * cap), 0.0), Friction::Stick);
+    assert_eq!(rule(tau_at(-0.999 * cap), 0.0), Friction::Stick);
+    assert_eq!(rule(tau_at(1.001 * cap), 0.0), Friction::Forward);
+    assert_eq!(rule(tau_at(-1.001 * cap), 0.0), Friction::Backward);
+    // a turning motor slides its own way, whatever drives it
+    assert_eq!(rule(tau_at(0.0), 1e-9), Friction::Forward);
+    assert_eq!(rule(tau_at(2.0 * cap), -1e-9), Friction::Backward);
+    // the switching functions: positive while the mode holds, zero where it ends
+    let at = |tau: f64, omega: f64, friction| {
+        a.switching(
+            &ActuatorState { omega, ..s },
+            &ActuatorInput {
+                friction,
+                ..input(0.0, tau)
+            },
+        )
+    };
+    assert!((at(tau_at(cap), 0.0, Friction::Stick)).abs() <= 1e-9 * cap);
+    assert!(at(tau_at(0.5 * cap), 0.0, Friction::Stick) > 0.0);
+    assert!(at(tau_at(-1.5 * cap), 0.0, Friction::Stick) < 0.0);
+    assert_eq!(at(0.0, 0.02, Friction::Forward), 0.02);
+    assert_eq!(at(0.0, 0.02, Friction::Backward), -0.02);
+    assert_eq!(at(0.0, 0.02, Friction::Regularised), 1.0);
+    // no dry friction: no modes
+    assert_eq!(j2().next_friction(&s, tau_at(0.0)), Friction::Regularised);
+    for m in [
+        Friction::Regularised,
+        Friction::Stick,
+        Friction::Forward,
+        Friction::Backward,
+    ] {
+        assert_eq!(Friction::from_code(m.code()), Some(m));
+    }
+    assert_eq!(Friction::from_code(4), None);
 }
