@@ -45,12 +45,11 @@
 //! With an underlap x_u the lands P→A and B→T open by max(x + x_u, 0) and P→B and A→T by
 //! max(x_u − x, 0): at the null all four pass oil (the valve's null leakage, P→T through
 //! both chambers) and the flow gain about the null doubles. x_u = 0 is the critical centre.
-//! The dry friction is regularised over ω_d ([`friction_torque`]): an error-controlled
-//! integrator can follow it, and at rest it holds nothing (the servo's integrator holds
-//! the joint instead). A load τ below breakaway does not stick but creeps, where the
-//! friction F_s·ω/sqrt(ω² + ω_d²) carries it: at ω_d·s/sqrt(1 − s²) with s = τ/F_s, below
-//! ω_d (10⁻⁴ rad/s by default, 0.34 °/min) for loads up to 70 % of breakaway; a smaller ω_d
-//! creeps less and costs more integration steps at every reversal.
+//! The dry friction is a mode ([`Friction`]): stuck (ω = 0 held while the drive is within
+//! breakaway) or sliding either way with the full Stribeck level, switched at located events
+//! (Karnopp's rule, [`Actuator::next_friction`]). [`Friction::Regularised`] is the smooth law
+//! over ω_d ([`friction_torque`]) for integrations that cannot locate events: there a load τ
+//! below breakaway creeps at ω_d·s/sqrt(1 − s²) with s = τ/F_s.
 //! `ramp` is the C¹ ramp (0 below 0, x²/2ε up to ε = δ, x − ε/2 above). The mesh friction is
 //! four-quadrant: when the motor drives the load (motoring) the larger torque is the
 //! motor's and the load receives η·D_m·p_L; when the load drives the motor (lowering, or
@@ -148,7 +147,7 @@ pub struct ActuatorParams {
         min = 1e-9
     )]
     pub stribeck_velocity: f64,
-    /// Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate
+    /// Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there
     #[fmu(
         vr = 55,
         name = "omega_stick",

@@ -191,6 +191,19 @@ impl Servo {
         }
     }
 
+    /// [`Servo::command`] with the encoder's reading given (a count the caller tracks).
+    pub fn command_read(
+        &self,
+        z: &ServoState,
+        theta_cmd: f64,
+        omega_cmd: f64,
+        act: &ActuatorState,
+        reading: f64,
+    ) -> (f64, f64) {
+        let c = self.command_read_with_slope(z, theta_cmd, omega_cmd, act, reading);
+        (c.u, c.dz)
+    }
+
     /// Valve command and the integrator's derivative.
     pub fn command(
         &self,
@@ -212,7 +225,20 @@ impl Servo {
         omega_cmd: f64,
         act: &ActuatorState,
     ) -> ServoOutput {
-        let e = theta_cmd - self.measure(act.theta);
+        self.command_read_with_slope(z, theta_cmd, omega_cmd, act, self.measure(act.theta))
+    }
+
+    /// [`Servo::command_with_slope`] with the encoder's reading given. The slope ∂u0/∂θ is
+    /// −kp whatever the reading: the encoder's staircase stands in for the angle it follows.
+    pub fn command_read_with_slope(
+        &self,
+        z: &ServoState,
+        theta_cmd: f64,
+        omega_cmd: f64,
+        act: &ActuatorState,
+        reading: f64,
+    ) -> ServoOutput {
+        let e = theta_cmd - reading;
         let raw = self.ki * z.integral;
         let integral = raw.clamp(-1.0, 1.0);
         let u0 = self.kp * e + integral + self.kff * omega_cmd + self.kd * (omega_cmd - act.omega);

@@ -118,10 +118,9 @@ def test_a_supply_failure_lands_the_arm_on_its_end_stops(robot_fmu, preset):
     # at rest, inside the range up to the stops' compression
     slack = math.radians(0.5)
     assert np.all(q >= lo - slack) and np.all(q <= hi + slack), np.degrees(q)
-    # paper preset: at rest. Realistic: held by dry friction, which, regularised over
-    # omega_stick = 1e-4 rad/s, lets a joint loaded below breakaway creep at about that rate
-    # (J3 and J5 here: about 0.1 mm/s at the tool) instead of sticking
-    creep = 1e-5 if preset == 0 else 3e-4
+    # paper preset: at rest. Realistic: held by its motors' and bearings' stuck modes (a
+    # regularised dry friction let J3 and J5 creep at about 0.1 mm/s at the tool here)
+    creep = 1e-5 if preset == 0 else 1e-6
     assert np.abs(rec[-100:, 5:8]).max() < creep, ("still moving", np.abs(rec[-100:, 5:8]).max())
     # J2 rests on its lower stop
     assert abs(q[1] - lo[1]) < slack, math.degrees(q[1])

@@ -92,7 +92,8 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
     idx = {name: me.index(name) for name in me.states}
     worst = {}
     seen = dict.fromkeys(("relief", "makeup", "integrating", "integrator held", "saturated",
-                          "linear", "play", "flank", "motor friction", "reverse flow"), 0)
+                          "linear", "play", "flank", "motor friction", "reverse flow",
+                          "stuck"), 0)
     kinds = ["generic", "relief", "cavitation", "failed supply"]
     for n in range(N_STATES):
         kind = kinds[n % len(kinds)]
@@ -114,7 +115,20 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
             target[i] = np.clip(b[4] + log_uniform(rng, 1e-6, 0.3), lo[i], hi[i])
             for name, v in zip(("spool", "p_A", "p_B", "omega", "theta", "servo_integral"), b):
                 x[idx[f"x.{name}[{i + 1}]"]] = v
+        at_rest = n % 5 == 4
+        if at_rest:  # motors at rest: Karnopp's rule sticks some, breaks others loose
+            for i in range(5):
+                x[idx[f"x.omega[{i + 1}]"]] = 0.0
+                blocks[i][3] = 0.0
+                if n % 10 == 9:  # chambers near holding the spring: most motors stick
+                    j, b = joints[i], blocks[i]
+                    tau, _ = hy.spring(j, b[4] - q[i], -qd[i])
+                    b[1] = b[2] + tau / (j.a["N"] * j.a["D_m"]) + rng.normal(0.0, 2e5)
+                    x[idx[f"x.p_A[{i + 1}]"]] = b[1]
         me.set({"p_supply": p_s, **{f"q_target[{i + 1}]": target[i] for i in range(5)}})
+        # the discrete state follows the state set at an event: the friction modes and the
+        # encoder counts; nothing continuous changes (no motor is stopping)
+        assert np.array_equal(me.adopt(x), x)
         dx = me.derivatives(x)
         books = dict.fromkeys(("supplied", "throttling", "leakage", "relief", "makeup",
                                "reducer_friction", "motor_viscous", "friction",
@@ -123,8 +137,17 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
             xv, p_a, p_b, omega, theta, z = b
             assert me.real(f"theta_cmd[{i + 1}]") == pytest.approx(target[i], abs=1e-15)
             tau, damping = hy.spring(j, theta - q[i], omega - qd[i])
+            mode = me.integer(f"friction_mode[{i + 1}]")
+            dry = j.a["tau_stiction"] > 0 or j.a["seal_friction"] > 0
+            want_mode = hy.karnopp(j.a, p_a, p_b, omega, tau) if dry else hy.REGULARISED
+            assert mode == want_mode, (kind, i + 1, mode, want_mode)
+            seen["stuck"] += mode == hy.STUCK
+            r = j.s["encoder_resolution"]
+            if r > 0:
+                assert me.integer(f"encoder_count[{i + 1}]") * r == pytest.approx(
+                    hy.servo_reading(j, theta), abs=1e-15)
             u, dz = hy.servo(j, theta, omega, z, target[i], 0.0, p_init)
-            (dxv, dpa, dpb, domega), w = hy.actuator(j.a, xv, p_a, p_b, omega, u, p_s, tau)
+            (dxv, dpa, dpb, domega), w = hy.actuator(j.a, xv, p_a, p_b, omega, u, p_s, tau, mode)
             a = j.a
             c = 2 * a["beta"] / a["V_t"]
             scales = {"spool": 1 / a["tau_v"], "p_A": c * a["Q_N"], "p_B": c * a["Q_N"],
@@ -134,7 +157,7 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
                 err = abs(got - want) / scales[name]
                 worst[name] = max(worst.get(name, 0.0), err)
                 assert err <= 1e-9, (kind, i + 1, name, got, want, b)
-            assert dx[idx[f"x.theta[{i + 1}]"]] == omega
+            assert dx[idx[f"x.theta[{i + 1}]"]] == (0.0 if mode == hy.STUCK else omega)
             assert dx[idx[f"x.servo_integral[{i + 1}]"]] == pytest.approx(dz, abs=1e-15), (kind, i + 1)
             # the documented books balance with the documented stored energies
             losses = sum(w[k] for k in ("throttling", "leakage", "relief", "makeup",
@@ -155,8 +178,11 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
             seen["motor friction"] += w["friction"] > 0
             seen["reverse flow"] += w["supplied"] < 0
             books["joint_damping"] += damping
-            books["friction"] += hy.dry_friction(qd[i], j.friction, j.stiction,
-                                                 a["omega_stribeck"], a["omega_stick"]) * qd[i]
+            bearing = me.integer(f"bearing_mode[{i + 1}]")
+            assert bearing == (hy.REGULARISED if j.stiction == j.friction == 0 else
+                               hy.FORWARD if qd[i] > 0 else hy.BACKWARD), (i + 1, bearing)
+            books["friction"] += hy.bearing_friction(bearing, qd[i], j.friction, j.stiction,
+                                                     a["omega_stribeck"], a["omega_stick"]) * qd[i]
         for k, want in books.items():
             got = dx[idx[f"x.energy.{k}"]]
             worst[k] = max(worst.get(k, 0.0), abs(got - want) / (abs(want) + 1.0))
@@ -167,7 +193,7 @@ def test_the_actuators_follow_their_documented_equations(robot_fmu, unzipped, pr
     wanted = ["relief", "makeup", "integrating", "integrator held", "saturated", "linear",
               "reverse flow"]
     if preset == 1:
-        wanted += ["play", "flank", "motor friction"]
+        wanted += ["play", "flank", "motor friction", "stuck"]
     assert all(seen[k] >= 5 for k in wanted), seen
 
 
@@ -198,6 +224,8 @@ def test_the_arm_agrees_with_pinocchio(robot_fmu, unzipped):
         for i in range(5):
             x[idx[f"x.q[{i + 1}]"]], x[idx[f"x.qd[{i + 1}]"]] = q[i], qd[i]
             x[idx[f"x.theta[{i + 1}]"]], x[idx[f"x.omega[{i + 1}]"]] = theta[i], omega[i]
+        # the bearings' modes follow the state at an event: each slides the way it turns
+        assert np.array_equal(me.adopt(x), x)
         dx = me.derivatives(x)
         p, jac = arm.tcp_and_jacobian(model, data, tcp, q)
         got_tcp = np.array([me.real(f"tcp.{c}") for c in "xyz"])
@@ -215,8 +243,12 @@ def test_the_arm_agrees_with_pinocchio(robot_fmu, unzipped):
         for i, j in enumerate(joints):
             tau[i] += hy.spring(j, theta[i] - q[i], omega[i] - qd[i])[0]
             torque, loss = arm.end_stop(q[i], qd[i], lo[i], hi[i], *stops[i])
-            tau[i] += torque - hy.dry_friction(qd[i], j.friction, j.stiction,
-                                               j.a["omega_stribeck"], j.a["omega_stick"])
+            mode = me.integer(f"bearing_mode[{i + 1}]")
+            want = hy.REGULARISED if j.stiction == j.friction == 0 else (
+                hy.FORWARD if qd[i] > 0 else hy.BACKWARD)
+            assert mode == want, (i + 1, mode, want)
+            tau[i] += torque - hy.bearing_friction(mode, qd[i], j.friction, j.stiction,
+                                                   j.a["omega_stribeck"], j.a["omega_stick"])
             stop_loss += loss
         qdd = pin.aba(model, data, q, qd, tau)
         got = np.array([dx[idx[f"x.qd[{i + 1}]"]] for i in range(5)])

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="LeachateRobot" instantiationToken="{bb6f6eee-7fe8-a3b3-af45-a086da354502}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI exporter)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="LeachateRobot" instantiationToken="{601ea346-b157-bd92-447d-1bfa496b8415}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI exporter)" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="LeachateRobot" needsCompletedIntegratorStep="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="true" providesAdjointDerivatives="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="LeachateRobot" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivative="false" providesAdjointDerivatives="false" maxOutputDerivativeOrder="1" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true" hasEventMode="true" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -158,7 +158,7 @@
     <Float64 name="calibration.residual.x" valueReference="22" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
     <Float64 name="calibration.residual.y" valueReference="23" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
     <Float64 name="calibration.residual.z" valueReference="24" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
-    <Float64 name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = no limit (the error control alone decides)" causality="parameter" variability="tunable" unit="s" displayUnit="ms" min="0" max="1" start="0"/>
+    <Float64 name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = 1 s or the communication step if longer (outputs inside a step are its cubic interpolant, which over longer steps at rest strays from the state; the error control decides below it)" causality="parameter" variability="tunable" unit="s" displayUnit="ms" min="0" max="1" start="0"/>
     <Float64 name="solver.tolerance" valueReference="25" description="Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none" causality="parameter" variability="tunable" min="0" max="0.1" start="0"/>
     <Float64 name="solver.atol_angle" valueReference="26" description="Absolute tolerance of the link and motor angles (and of the servo integrators, in rad·s)" causality="parameter" variability="tunable" unit="rad" min="1e-15" max="1" start="1e-9"/>
     <Float64 name="solver.atol_rate" valueReference="27" description="Absolute tolerance of the link and motor angular rates" causality="parameter" variability="tunable" unit="rad/s" min="1e-15" max="1" start="1e-7"/>
@@ -245,7 +245,7 @@
     <Float64 name="actuator[1].tau_coulomb" valueReference="1160" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[1].tau_stiction" valueReference="1161" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[1].omega_stribeck" valueReference="1162" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
-    <Float64 name="actuator[1].omega_stick" valueReference="1165" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    <Float64 name="actuator[1].omega_stick" valueReference="1165" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     <Float64 name="actuator[1].seal_friction" valueReference="1163" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     <Float64 name="actuator[1].underlap" valueReference="1164" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
     <Float64 name="actuator[2].tau_v" valueReference="1210" description="Spool time constant" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -268,7 +268,7 @@
     <Float64 name="actuator[2].tau_coulomb" valueReference="1260" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[2].tau_stiction" valueReference="1261" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[2].omega_stribeck" valueReference="1262" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
-    <Float64 name="actuator[2].omega_stick" valueReference="1265" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    <Float64 name="actuator[2].omega_stick" valueReference="1265" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     <Float64 name="actuator[2].seal_friction" valueReference="1263" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     <Float64 name="actuator[2].underlap" valueReference="1264" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
     <Float64 name="actuator[3].tau_v" valueReference="1310" description="Spool time constant" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -291,7 +291,7 @@
     <Float64 name="actuator[3].tau_coulomb" valueReference="1360" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[3].tau_stiction" valueReference="1361" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[3].omega_stribeck" valueReference="1362" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
-    <Float64 name="actuator[3].omega_stick" valueReference="1365" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    <Float64 name="actuator[3].omega_stick" valueReference="1365" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     <Float64 name="actuator[3].seal_friction" valueReference="1363" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     <Float64 name="actuator[3].underlap" valueReference="1364" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
     <Float64 name="actuator[4].tau_v" valueReference="1410" description="Spool time constant" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -314,7 +314,7 @@
     <Float64 name="actuator[4].tau_coulomb" valueReference="1460" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[4].tau_stiction" valueReference="1461" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[4].omega_stribeck" valueReference="1462" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
-    <Float64 name="actuator[4].omega_stick" valueReference="1465" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    <Float64 name="actuator[4].omega_stick" valueReference="1465" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     <Float64 name="actuator[4].seal_friction" valueReference="1463" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     <Float64 name="actuator[4].underlap" valueReference="1464" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
     <Float64 name="actuator[5].tau_v" valueReference="1510" description="Spool time constant" causality="parameter" variability="fixed" unit="s" displayUnit="ms" min="1e-6" start="0.01"/>
@@ -337,7 +337,7 @@
     <Float64 name="actuator[5].tau_coulomb" valueReference="1560" description="Coulomb friction of the motor at its shaft (0: none; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[5].tau_stiction" valueReference="1561" description="Breakaway (static) friction of the motor at its shaft, at least the Coulomb friction (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="N.m" min="-1" start="-1"/>
     <Float64 name="actuator[5].omega_stribeck" valueReference="1562" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
-    <Float64 name="actuator[5].omega_stick" valueReference="1565" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
+    <Float64 name="actuator[5].omega_stick" valueReference="1565" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed" unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     <Float64 name="actuator[5].seal_friction" valueReference="1563" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.5" start="-1"/>
     <Float64 name="actuator[5].underlap" valueReference="1564" description="Spool underlap: every land is open by this much at the null (fraction of full opening; 0: critical centre; negative: the value of `preset`)" causality="parameter" variability="fixed" unit="1" displayUnit="%" min="-1" max="0.2" start="-1"/>
     <Float64 name="servo[1].K_v" valueReference="1130" description="Position-loop velocity gain" causality="parameter" variability="tunable" unit="1/s" min="0" max="1000" start="8"/>
@@ -450,6 +450,32 @@
     <Float64 name="energy.elastic" valueReference="473" description="Energy in the joint springs and end stops" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Energy" unit="J" displayUnit="kJ"/>
     <Float64 name="energy.oil" valueReference="474" description="Compression energy of the oil" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Energy" unit="J" displayUnit="kJ"/>
     <Float64 name="energy.balance" valueReference="475" description="supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Energy" unit="J" displayUnit="kJ"/>
+    <Int32 name="friction_mode[1]" valueReference="431" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"/>
+    <Int32 name="encoder_count[1]" valueReference="481" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete"/>
+    <Int32 name="friction_mode[2]" valueReference="432" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"/>
+    <Int32 name="encoder_count[2]" valueReference="482" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete"/>
+    <Int32 name="friction_mode[3]" valueReference="433" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"/>
+    <Int32 name="encoder_count[3]" valueReference="483" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete"/>
+    <Int32 name="friction_mode[4]" valueReference="434" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"/>
+    <Int32 name="encoder_count[4]" valueReference="484" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete"/>
+    <Int32 name="friction_mode[5]" valueReference="435" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"/>
+    <Int32 name="encoder_count[5]" valueReference="485" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete"/>
+    <Int32 name="bearing_mode" valueReference="1073742335" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete"><Dimension start="5"/></Int32>
+    <Float64 name="event.J1.friction" valueReference="491" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J2.friction" valueReference="492" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J3.friction" valueReference="493" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J4.friction" valueReference="494" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J5.friction" valueReference="495" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J1.encoder" valueReference="496" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="event.J2.encoder" valueReference="497" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="event.J3.encoder" valueReference="498" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="event.J4.encoder" valueReference="499" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="event.J5.encoder" valueReference="500" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="event.J1.bearing" valueReference="501" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J2.bearing" valueReference="502" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J3.bearing" valueReference="503" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J4.bearing" valueReference="504" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous"/>
+    <Float64 name="event.J5.bearing" valueReference="505" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous"/>
     <Int32 name="solver.steps" valueReference="420" description="Integration steps accepted in the last doStep" causality="output" variability="discrete"/>
     <Int32 name="solver.rejected" valueReference="421" description="Integration steps rejected by the error control in the last doStep" causality="output" variability="discrete"/>
     <Float64 name="solver.min_step" valueReference="422" description="Smallest accepted integration step in the last doStep (0 before the first)" causality="output" variability="continuous" intermediateUpdate="true" unit="s" displayUnit="ms"/>
@@ -607,6 +633,17 @@
     <Output valueReference="473" dependencies="200 201 202 220 221 222 230 231 240 241 3000 3001 3002 3003 3004 3005 3006 3007 3008 3009 3010 3011 3012 3013 3014 3015 3016 3017 3018 3019 3020 3021 3022 3023 3024 3025 3026 3027 3028 3029 3030 3031 3032 3033 3034 3035 3036 3037 3038 3039 1073742034"/>
     <Output valueReference="474" dependencies="3000 3001 3002 3003 3004 3005 3006 3007 3008 3009 3010 3011 3012 3013 3014 3015 3016 3017 3018 3019 3020 3021 3022 3023 3024 3025 3026 3027 3028 3029 3030 3031 3032 3033 3034 3035 3036 3037 3038 3039"/>
     <Output valueReference="475" dependencies="200 201 202 220 221 222 230 231 240 241 3000 3001 3002 3003 3004 3005 3006 3007 3008 3009 3010 3011 3012 3013 3014 3015 3016 3017 3018 3019 3020 3021 3022 3023 3024 3025 3026 3027 3028 3029 3030 3031 3032 3033 3034 3035 3036 3037 3038 3039 3040 3041 3042 3043 3044 3045 3046 3047 3048 3049 3050 1073742034"/>
+    <Output valueReference="431" dependencies=""/>
+    <Output valueReference="481" dependencies=""/>
+    <Output valueReference="432" dependencies=""/>
+    <Output valueReference="482" dependencies=""/>
+    <Output valueReference="433" dependencies=""/>
+    <Output valueReference="483" dependencies=""/>
+    <Output valueReference="434" dependencies=""/>
+    <Output valueReference="484" dependencies=""/>
+    <Output valueReference="435" dependencies=""/>
+    <Output valueReference="485" dependencies=""/>
+    <Output valueReference="1073742335" dependencies=""/>
     <Output valueReference="420" dependencies=""/>
     <Output valueReference="421" dependencies=""/>
     <Output valueReference="422" dependencies=""/>
@@ -711,6 +748,17 @@
     <InitialUnknown valueReference="473"/>
     <InitialUnknown valueReference="474"/>
     <InitialUnknown valueReference="475"/>
+    <InitialUnknown valueReference="431"/>
+    <InitialUnknown valueReference="481"/>
+    <InitialUnknown valueReference="432"/>
+    <InitialUnknown valueReference="482"/>
+    <InitialUnknown valueReference="433"/>
+    <InitialUnknown valueReference="483"/>
+    <InitialUnknown valueReference="434"/>
+    <InitialUnknown valueReference="484"/>
+    <InitialUnknown valueReference="435"/>
+    <InitialUnknown valueReference="485"/>
+    <InitialUnknown valueReference="1073742335"/>
     <InitialUnknown valueReference="420"/>
     <InitialUnknown valueReference="421"/>
     <InitialUnknown valueReference="422"/>
@@ -819,5 +867,20 @@
     <InitialUnknown valueReference="3149"/>
     <InitialUnknown valueReference="3050"/>
     <InitialUnknown valueReference="3150"/>
+    <EventIndicator valueReference="491"/>
+    <EventIndicator valueReference="492"/>
+    <EventIndicator valueReference="493"/>
+    <EventIndicator valueReference="494"/>
+    <EventIndicator valueReference="495"/>
+    <EventIndicator valueReference="496"/>
+    <EventIndicator valueReference="497"/>
+    <EventIndicator valueReference="498"/>
+    <EventIndicator valueReference="499"/>
+    <EventIndicator valueReference="500"/>
+    <EventIndicator valueReference="501"/>
+    <EventIndicator valueReference="502"/>
+    <EventIndicator valueReference="503"/>
+    <EventIndicator valueReference="504"/>
+    <EventIndicator valueReference="505"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{6e5c56df-f3d3-f76e-6586-50a29c5e5556}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{50eb68bf-698b-a989-8a66-c60a159dc5e8}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="15">
   <ModelExchange modelIdentifier="LeachateRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -246,7 +246,7 @@
     <ScalarVariable name="calibration.residual.z" valueReference="24" description="TCP error the teach-in at A leaves (0: perfect calibration)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" min="-0.01" max="0.01" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = no limit (the error control alone decides)" causality="parameter" variability="tunable">
+    <ScalarVariable name="solver.max_step" valueReference="19" description="Largest internal step of the integrator; 0 = 1 s or the communication step if longer (outputs inside a step are its cubic interpolant, which over longer steps at rest strays from the state; the error control decides below it)" causality="parameter" variability="tunable">
       <Real unit="s" displayUnit="ms" min="0" max="1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="solver.tolerance" valueReference="25" description="Relative tolerance of the integrator (1e-12 at the least); 0 = the host's fmi2SetupExperiment tolerance, or the DefaultExperiment's 1e-6 when the host defines none" causality="parameter" variability="tunable">
@@ -507,7 +507,7 @@
     <ScalarVariable name="actuator[1].omega_stribeck" valueReference="1162" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[1].omega_stick" valueReference="1165" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[1].omega_stick" valueReference="1165" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[1].seal_friction" valueReference="1163" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -576,7 +576,7 @@
     <ScalarVariable name="actuator[2].omega_stribeck" valueReference="1262" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[2].omega_stick" valueReference="1265" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[2].omega_stick" valueReference="1265" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[2].seal_friction" valueReference="1263" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -645,7 +645,7 @@
     <ScalarVariable name="actuator[3].omega_stribeck" valueReference="1362" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[3].omega_stick" valueReference="1365" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[3].omega_stick" valueReference="1365" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[3].seal_friction" valueReference="1363" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -714,7 +714,7 @@
     <ScalarVariable name="actuator[4].omega_stribeck" valueReference="1462" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[4].omega_stick" valueReference="1465" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[4].omega_stick" valueReference="1465" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[4].seal_friction" valueReference="1463" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -783,7 +783,7 @@
     <ScalarVariable name="actuator[5].omega_stribeck" valueReference="1562" description="Stribeck velocity: the breakaway friction decays to the Coulomb level over it (link-referred)" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="actuator[5].omega_stick" valueReference="1565" description="Velocity over which the dry (Coulomb, breakaway, seal) friction of the motor and of the joint is regularised (link-referred): a load just below breakaway creeps at about this rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="actuator[5].omega_stick" valueReference="1565" description="Velocity over which the dry friction of the motor and of the joint is regularised where it is not a stick/slip mode (an integration that cannot locate events; link-referred): a load just below breakaway creeps at about this rate there" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="1e-9" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="actuator[5].seal_friction" valueReference="1563" description="Seal friction: the motor's friction torque per unit of pressure torque D_m·(p_A + p_B) (negative: the value of `preset`)" causality="parameter" variability="fixed">
@@ -1266,6 +1266,96 @@
     <ScalarVariable name="energy.balance" valueReference="475" description="supplied + external + input_steps − losses − (stored − stored at the start): zero up to the integration's accuracy" causality="output" variability="continuous">
       <Real declaredType="Energy" unit="J" displayUnit="kJ"/>
     </ScalarVariable>
+    <ScalarVariable name="friction_mode[1]" valueReference="431" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="encoder_count[1]" valueReference="481" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_mode[2]" valueReference="432" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="encoder_count[2]" valueReference="482" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_mode[3]" valueReference="433" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="encoder_count[3]" valueReference="483" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_mode[4]" valueReference="434" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="encoder_count[4]" valueReference="484" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="friction_mode[5]" valueReference="435" description="The motor's dry-friction mode: 0 none (no dry friction, or hydraulics off), 1 stuck, 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="encoder_count[5]" valueReference="485" description="The count the servo's encoder reads (its angle is this times servo.encoder_resolution; 0 with an ideal encoder)" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing_mode[1]" valueReference="511" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing_mode[2]" valueReference="512" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing_mode[3]" valueReference="513" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing_mode[4]" valueReference="514" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="bearing_mode[5]" valueReference="515" description="The joint bearing's dry-friction mode: 0 none (no bearing friction), 1 stuck (the link held), 2 sliding forward, 3 sliding backward" causality="output" variability="discrete">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J1.friction" valueReference="491" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J2.friction" valueReference="492" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J3.friction" valueReference="493" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J4.friction" valueReference="494" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J5.friction" valueReference="495" description="Event indicator of the motor's friction mode: sliding, its speed in the mode's direction (rad/s); stuck, the breakaway level less |drive| (N.m at the motor); 1 without dry friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J1.encoder" valueReference="496" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J2.encoder" valueReference="497" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J3.encoder" valueReference="498" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J4.encoder" valueReference="499" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J5.encoder" valueReference="500" description="Event indicator of the encoder's count: the distance of the motor-side angle to the nearer edge of the count it reads; 1 with an ideal encoder" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J1.bearing" valueReference="501" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J2.bearing" valueReference="502" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J3.bearing" valueReference="503" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J4.bearing" valueReference="504" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="event.J5.bearing" valueReference="505" description="Event indicator of the joint bearing's friction mode: sliding, the link's rate in the mode's direction (rad/s); stuck, the breakaway level less the torque it holds (N.m); 1 without bearing friction" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
     <ScalarVariable name="solver.steps" valueReference="420" description="Integration steps accepted in the last doStep" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
@@ -1288,373 +1378,373 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="381"/>
+      <Real unit="rad/s" derivative="411"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="383"/>
+      <Real unit="rad/s" derivative="413"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="385"/>
+      <Real unit="rad/s" derivative="415"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="387"/>
+      <Real unit="rad/s" derivative="417"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="389"/>
+      <Real unit="rad/s" derivative="419"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="391"/>
+      <Real unit="rad/s2" derivative="421"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="393"/>
+      <Real unit="rad/s2" derivative="423"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="395"/>
+      <Real unit="rad/s2" derivative="425"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="397"/>
+      <Real unit="rad/s2" derivative="427"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="399"/>
+      <Real unit="rad/s2" derivative="429"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="401"/>
+      <Real unit="1/s" derivative="431"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="403"/>
+      <Real unit="Pa/s" derivative="433"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="405"/>
+      <Real unit="Pa/s" derivative="435"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="407"/>
+      <Real unit="rad/s2" derivative="437"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="409"/>
+      <Real unit="rad/s" derivative="439"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="411"/>
+      <Real derivative="441"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="413"/>
+      <Real unit="1/s" derivative="443"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="415"/>
+      <Real unit="Pa/s" derivative="445"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="417"/>
+      <Real unit="Pa/s" derivative="447"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="419"/>
+      <Real unit="rad/s2" derivative="449"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="421"/>
+      <Real unit="rad/s" derivative="451"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="423"/>
+      <Real derivative="453"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="425"/>
+      <Real unit="1/s" derivative="455"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="427"/>
+      <Real unit="Pa/s" derivative="457"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="429"/>
+      <Real unit="Pa/s" derivative="459"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="431"/>
+      <Real unit="rad/s2" derivative="461"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="433"/>
+      <Real unit="rad/s" derivative="463"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="435"/>
+      <Real derivative="465"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="437"/>
+      <Real unit="1/s" derivative="467"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="439"/>
+      <Real unit="Pa/s" derivative="469"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="441"/>
+      <Real unit="Pa/s" derivative="471"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="443"/>
+      <Real unit="rad/s2" derivative="473"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="445"/>
+      <Real unit="rad/s" derivative="475"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="447"/>
+      <Real derivative="477"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="449"/>
+      <Real unit="1/s" derivative="479"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="451"/>
+      <Real unit="Pa/s" derivative="481"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="453"/>
+      <Real unit="Pa/s" derivative="483"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="455"/>
+      <Real unit="rad/s2" derivative="485"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="457"/>
+      <Real unit="rad/s" derivative="487"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="459"/>
+      <Real derivative="489"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="461"/>
+      <Real unit="W" derivative="491"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="463"/>
+      <Real unit="W" derivative="493"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="465"/>
+      <Real unit="W" derivative="495"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="467"/>
+      <Real unit="W" derivative="497"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="469"/>
+      <Real unit="W" derivative="499"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="471"/>
+      <Real unit="W" derivative="501"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="473"/>
+      <Real unit="W" derivative="503"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="475"/>
+      <Real unit="W" derivative="505"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="477"/>
+      <Real unit="W" derivative="507"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="479"/>
+      <Real unit="W" derivative="509"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="481"/>
+      <Real unit="W" derivative="511"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="284" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="285" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="286" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="287" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="288" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="289" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="290" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="291" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="292" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="293" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="294" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="295" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="296" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="297" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="298" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="299" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="300" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="301" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="302" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="303" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="304" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="305" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="306" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="307" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="308" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="309" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="310" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="311" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="312" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="313" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="314" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="315" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="316" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="317" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="318" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="319" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="320" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="284" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="285" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="286" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="287" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="288" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="289" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="290" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="291" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="292" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="293" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="294" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="295" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="296" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="297" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="298" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="299" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="300" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="301" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="302" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="303" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="304" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="305" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="306" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="307" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="308" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="309" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="310" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="311" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="312" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="313" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="314" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="315" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="316" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="317" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="318" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="319" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="320" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
       <Unknown index="321" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="322" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="323" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="324" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="325" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="326" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="327" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="328" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="329" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="330" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="331" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="332" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="333" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="334" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="335" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="336" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="337" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="338" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="339" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="340" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="341" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="342" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="343" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="344" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="345" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="326" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="327" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="328" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="329" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="330" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="331" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="332" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="333" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="334" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="335" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="336" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="337" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="338" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="339" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="340" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="341" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="342" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="343" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="344" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="345" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
       <Unknown index="346" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="347" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="348" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
@@ -1665,84 +1755,99 @@
       <Unknown index="353" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="354" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
       <Unknown index="355" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="356" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="357" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="358" dependencies="461"/>
-      <Unknown index="359" dependencies="463"/>
-      <Unknown index="360" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="361" dependencies="465"/>
-      <Unknown index="362" dependencies="467"/>
-      <Unknown index="363" dependencies="469"/>
-      <Unknown index="364" dependencies="471"/>
-      <Unknown index="365" dependencies="473"/>
-      <Unknown index="366" dependencies="475"/>
-      <Unknown index="367" dependencies="477"/>
-      <Unknown index="368" dependencies="479"/>
-      <Unknown index="369" dependencies="481"/>
-      <Unknown index="370" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="371" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="372" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="373" dependencies="381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="374" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481"/>
+      <Unknown index="356" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="357" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="358" dependencies="491"/>
+      <Unknown index="359" dependencies="493"/>
+      <Unknown index="360" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="361" dependencies="495"/>
+      <Unknown index="362" dependencies="497"/>
+      <Unknown index="363" dependencies="499"/>
+      <Unknown index="364" dependencies="501"/>
+      <Unknown index="365" dependencies="503"/>
+      <Unknown index="366" dependencies="505"/>
+      <Unknown index="367" dependencies="507"/>
+      <Unknown index="368" dependencies="509"/>
+      <Unknown index="369" dependencies="511"/>
+      <Unknown index="370" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="371" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="372" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="373" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="374" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511"/>
       <Unknown index="375" dependencies=""/>
       <Unknown index="376" dependencies=""/>
       <Unknown index="377" dependencies=""/>
       <Unknown index="378" dependencies=""/>
       <Unknown index="379" dependencies=""/>
-      <Unknown index="380" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="382" dependencies="391"/>
-      <Unknown index="384" dependencies="393"/>
-      <Unknown index="386" dependencies="395"/>
-      <Unknown index="388" dependencies="397"/>
-      <Unknown index="390" dependencies="399"/>
-      <Unknown index="392" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
-      <Unknown index="394" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
-      <Unknown index="396" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
-      <Unknown index="398" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
-      <Unknown index="400" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 407 409 419 421 431 433 443 445 455 457"/>
-      <Unknown index="402" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="404" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="406" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="408" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="410" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="412" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 391 401 403 405 407 409 411"/>
-      <Unknown index="414" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="416" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="418" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="420" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="422" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="424" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 383 393 413 415 417 419 421 423"/>
-      <Unknown index="426" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="428" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="430" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="432" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="434" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="436" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 385 395 425 427 429 431 433 435"/>
-      <Unknown index="438" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="440" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="442" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="444" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="446" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="448" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 387 397 437 439 441 443 445 447"/>
-      <Unknown index="450" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="452" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="454" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="456" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="458" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="460" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 389 399 449 451 453 455 457 459"/>
-      <Unknown index="462" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="464" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="466" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="468" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="470" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="472" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="474" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="476" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="478" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="480" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
-      <Unknown index="482" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459"/>
+      <Unknown index="412" dependencies="421"/>
+      <Unknown index="414" dependencies="423"/>
+      <Unknown index="416" dependencies="425"/>
+      <Unknown index="418" dependencies="427"/>
+      <Unknown index="420" dependencies="429"/>
+      <Unknown index="422" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
+      <Unknown index="424" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
+      <Unknown index="426" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
+      <Unknown index="428" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
+      <Unknown index="430" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
+      <Unknown index="432" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="434" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="436" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="438" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="440" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="442" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
+      <Unknown index="444" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="446" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="448" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="450" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="452" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="454" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
+      <Unknown index="456" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="458" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="460" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="462" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="464" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="466" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
+      <Unknown index="468" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="470" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="472" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="474" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="476" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="478" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
+      <Unknown index="480" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="482" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="484" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="486" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="488" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="490" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
+      <Unknown index="492" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="494" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="496" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="498" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="500" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="502" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="504" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="506" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="508" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="510" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="512" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="284"/>
@@ -1851,21 +1956,6 @@
       <Unknown index="387"/>
       <Unknown index="388"/>
       <Unknown index="389"/>
-      <Unknown index="390"/>
-      <Unknown index="391"/>
-      <Unknown index="392"/>
-      <Unknown index="393"/>
-      <Unknown index="394"/>
-      <Unknown index="395"/>
-      <Unknown index="396"/>
-      <Unknown index="397"/>
-      <Unknown index="398"/>
-      <Unknown index="399"/>
-      <Unknown index="400"/>
-      <Unknown index="401"/>
-      <Unknown index="402"/>
-      <Unknown index="403"/>
-      <Unknown index="404"/>
       <Unknown index="405"/>
       <Unknown index="406"/>
       <Unknown index="407"/>
@@ -1944,6 +2034,36 @@
       <Unknown index="480"/>
       <Unknown index="481"/>
       <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -61,7 +61,8 @@ impl System {
         let mut inp = self.inputs;
         inp.force.x = f;
         let cmd = self.plant.command(t, &self.held, &inp).expect("command");
-        self.plant.rhs(y, &cmd, &inp, &self.k)
+        self.plant
+            .rhs(y, &cmd, &inp, &self.k, &leachate_robot::plant::REGULARISED)
     }
 
     fn rk4(&self, t: f64, y: &Y, h: f64, broken: bool) -> Y {

@@ -28,15 +28,20 @@ fn bench(c: &mut Criterion) {
     let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
     let k = sim.plant.stiffness(m.inputs.temperature);
     c.bench_function("plant rhs (40 states)", |b| {
-        b.iter(|| sim.plant.rhs(black_box(&sim.y), &sim.cmd, &m.inputs, &k))
+        b.iter(|| {
+            sim.plant
+                .rhs(black_box(&sim.y), &sim.cmd, &m.inputs, &k, &sim.modes)
+        })
     });
     c.bench_function("plant jacobian", |b| {
         b.iter(|| {
             sim.plant
-                .jacobian(black_box(&sim.y), &sim.cmd, &m.inputs, &k)
+                .jacobian(black_box(&sim.y), &sim.cmd, &m.inputs, &k, &sim.modes)
         })
     });
-    let a = sim.plant.jacobian(&sim.y, &sim.cmd, &m.inputs, &k);
+    let a = sim
+        .plant
+        .jacobian(&sim.y, &sim.cmd, &m.inputs, &k, &sim.modes);
     c.bench_function("LU of W (40x40, block)", |b| {
         b.iter(|| Factored::new(black_box(&a), 4e-3))
     });

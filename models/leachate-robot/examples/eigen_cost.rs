@@ -29,7 +29,7 @@ fn main() {
             .plant
             .command(sim.time, &sim.held, &m.inputs)
             .expect("command");
-        let jac = sim.plant.jacobian(&sim.y, &cmd, &m.inputs, &k);
+        let jac = sim.plant.jacobian(&sim.y, &cmd, &m.inputs, &k, &sim.modes);
         let dynamic = jac.fixed_view::<EN, EN>(0, 0).into_owned();
         let reps = 200;
         let mut schur = Vec::new();

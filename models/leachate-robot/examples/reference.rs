@@ -39,10 +39,28 @@ fn rk4(sc: &Scenario, h: f64) -> Vec<[f64; 3]> {
         let ca = c0.unwrap_or_else(|| cmd(t));
         let cm = cmd(t + 0.5 * h);
         let cb = cmd(t + h);
-        let k1 = plant.rhs(&y, &ca, &inp, &k);
-        let k2 = plant.rhs(&(y + k1 * (0.5 * h)), &cm, &inp, &k);
-        let k3 = plant.rhs(&(y + k2 * (0.5 * h)), &cm, &inp, &k);
-        let k4 = plant.rhs(&(y + k3 * h), &cb, &inp, &k);
+        let k1 = plant.rhs(&y, &ca, &inp, &k, &leachate_robot::plant::REGULARISED);
+        let k2 = plant.rhs(
+            &(y + k1 * (0.5 * h)),
+            &cm,
+            &inp,
+            &k,
+            &leachate_robot::plant::REGULARISED,
+        );
+        let k3 = plant.rhs(
+            &(y + k2 * (0.5 * h)),
+            &cm,
+            &inp,
+            &k,
+            &leachate_robot::plant::REGULARISED,
+        );
+        let k4 = plant.rhs(
+            &(y + k3 * h),
+            &cb,
+            &inp,
+            &k,
+            &leachate_robot::plant::REGULARISED,
+        );
         y += (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
         assert!(
             y.iter().all(|v| v.is_finite()),

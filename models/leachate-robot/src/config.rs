@@ -120,7 +120,7 @@ pub struct Config {
     // ±0.02/0.05/0.10 mm study)
     #[fmu(vr = 22, name = "calibration.residual.{xyz}", unit = "m", display = "mm", min = -0.01, max = 0.01)]
     pub calibration_residual: [f64; 3],
-    /// Largest internal step of the integrator; 0 = no limit (the error control alone decides)
+    /// Largest internal step of the integrator; 0 = 1 s or the communication step if longer (outputs inside a step are its cubic interpolant, which over longer steps at rest strays from the state; the error control decides below it)
     #[fmu(
         vr = 19,
         name = "solver.max_step",

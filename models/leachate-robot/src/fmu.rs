@@ -62,6 +62,14 @@ pub mod vr {
     pub const COMMAND_VALID: u32 = 391;
     pub const Q_RETURN: u32 = 392;
     pub const THETA_CMD: u32 = 400;
+    /// `friction_mode[j]` (431–435), `encoder_count[j]` (481–485), `bearing_mode[j]`
+    /// (511–515) and the event indicators `event.Jj.friction` (491–495), `event.Jj.encoder`
+    /// (496–500) and `event.Jj.bearing` (501–505), scalars (FMI 3.0 lists each as an
+    /// `<EventIndicator>`).
+    pub const FRICTION_MODE: u32 = 430;
+    pub const ENCODER_COUNT: u32 = 480;
+    pub const EVENT_INDICATORS: u32 = 490;
+    pub const BEARING_MODE: u32 = 510;
     pub const THETA_D: u32 = 410;
     pub const SOLVER_STEPS: u32 = 420;
     pub const SOLVER_REJECTED: u32 = 421;
@@ -252,6 +260,8 @@ fn default_inputs() -> Inputs {
 }
 
 type V = Variable<LeachateRobot>;
+
+mod modes;
 
 /// The TypeDefinitions quantity of an output unit.
 fn quantity_of(unit: &str) -> &'static str {
@@ -591,6 +601,7 @@ fn table() -> VariableTable<LeachateRobot> {
             .describe(desc),
         );
     }
+    v.extend(modes::variables());
     let last = |m: &LeachateRobot| m.sim.as_ref().map(|s| s.last).unwrap_or_default();
     v.push(
         V::integer(vr::SOLVER_STEPS, "solver.steps", move |m| {
@@ -948,7 +959,9 @@ impl FmuModel for LeachateRobot {
         // the state derivative under the full command (the cached one may hold a reported
         // command, without the set-point's rate, which the servo rows feel)
         let cmd = sim.plant.command(sim.time, &sim.held, &self.inputs)?;
-        let d = sim.plant.rhs(&sim.y, &cmd, &self.inputs, &sim.k_used);
+        let d = sim
+            .plant
+            .rhs(&sim.y, &cmd, &self.inputs, &sim.k_used, &sim.modes);
         const EPS: f64 = 1e-6;
         let at = |e: f64| -> Result<f64, String> {
             let mut m = self.clone();
@@ -967,6 +980,29 @@ impl FmuModel for LeachateRobot {
 
     const MODEL_EXCHANGE: bool = true;
     const PROVIDES_STATE_JACOBIAN: bool = true;
+    const EVENT_INDICATORS: usize = crate::plant::SWITCHES;
+
+    fn event_indicator_vrs() -> &'static [u32] {
+        const VRS: [u32; crate::plant::SWITCHES] = {
+            let mut v = [0; crate::plant::SWITCHES];
+            let mut k = 0;
+            while k < v.len() {
+                v[k] = vr::EVENT_INDICATORS + k as u32 + 1;
+                k += 1;
+            }
+            v
+        };
+        &VRS
+    }
+
+    /// The switching functions of the friction modes and encoder counts
+    /// ([`crate::plant::Plant::switching`]).
+    fn event_indicators(&self, z: &mut [f64]) {
+        match &self.sim {
+            Some(s) => z.copy_from_slice(&s.me_indicators(&self.inputs)),
+            None => z.fill(1.0),
+        }
+    }
 
     fn continuous_states(&self, x: &mut [f64]) {
         if let Some(s) = &self.sim {
@@ -1037,8 +1073,10 @@ impl FmuModel for LeachateRobot {
         for w in sim.me_completed_step(&inputs) {
             log.warn(w);
         }
+        let jumped = sim.me_event_update(&inputs);
         Ok(fmu_src::EventUpdate {
             next_event_time: sim.next_time_event(t),
+            values_of_continuous_states_changed: jumped,
             ..Default::default()
         })
     }

@@ -12,7 +12,7 @@
 //! the energy integrals at 40–49 ([`energy`]).
 use crate::config::{Config, TrajectoryMode};
 use hydraulics::valve::{ramp, ramp_inverse};
-use hydraulics::{Actuator, ActuatorInput, ActuatorState, Servo, ServoState};
+use hydraulics::{Actuator, ActuatorInput, ActuatorState, Friction, Servo, ServoState};
 use manipulator::compensator::{
     compensation_angles, compensation_angles_from, needs_forward_pass, Compensation,
     CompensatorBelief,
@@ -35,6 +35,9 @@ pub const EN: usize = 10 + 5 * BLOCK;
 pub const NY: usize = EN + energy::N;
 pub type Y = nalgebra::SVector<f64, NY>;
 pub type Jmat = nalgebra::SMatrix<f64, NY, NY>;
+
+mod modes;
+pub use modes::{next_count, regularised, Modes, REGULARISED, SWITCHES};
 
 /// Offset of joint j's actuator states.
 pub const fn act(j: usize) -> usize {
@@ -340,6 +343,8 @@ pub const LASH_TORQUE: f64 = 20.0;
 pub struct ArmTerms {
     pub q: Vec5,
     pub qd: Vec5,
+    /// The mass matrix M(q).
+    pub mm: manipulator::Mat5,
     pub chol: Option<nalgebra::Cholesky<f64, nalgebra::Const<5>>>,
     /// Jᵀ·F − (C q̇ + g) (N·m).
     pub load: Vec5,
@@ -610,6 +615,7 @@ impl Plant {
         ArmTerms {
             q,
             qd,
+            mm,
             chol: mm.cholesky(),
             load: jtf - bias,
             jtf,
@@ -636,14 +642,6 @@ impl Plant {
         })
     }
 
-    /// Joint j's bearing friction at link rate q̇ (the torque opposing it, N·m) and its slope,
-    /// with the Stribeck and dry-friction regularisation velocities of the joint's actuator.
-    pub fn bearing_friction(&self, j: usize, qd: f64) -> (f64, f64) {
-        let (fc, fs) = self.bearing[j];
-        let a = &self.actuators[j].params;
-        hydraulics::actuator::friction_torque(qd, fc, fs, a.stribeck_velocity, a.stick_velocity)
-    }
-
     /// What each joint's end stops do at (q, q̇): torque, partials, loss and stored energy
     /// (all zero inside the joint ranges).
     pub fn stops(&self, q: &Vec5, qd: &Vec5) -> [StopForce; 5] {
@@ -651,8 +649,8 @@ impl Plant {
     }
 
     /// The right-hand side.
-    pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Y {
-        self.rhs_with(&self.arm_terms(y, inp), y, cmd, inp, k_spring)
+    pub fn rhs(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5, modes: &Modes) -> Y {
+        self.rhs_with(&self.arm_terms(y, inp), y, cmd, inp, k_spring, modes)
     }
 
     /// The right-hand side from precomputed arm terms of the same `y`.
@@ -663,19 +661,16 @@ impl Plant {
         cmd: &Command,
         inp: &Inputs,
         k_spring: &Vec5,
+        modes: &Modes,
     ) -> Y {
         let (q, qd) = (arm.q, arm.qd);
         let (theta, omega) = self.motor_side(y, cmd);
         let springs = self.springs(&q, &qd, &theta, &omega, k_spring);
         let tau_s = Vec5::from_fn(|j, _| springs[j].torque);
         let stops = self.stops(&q, &qd);
-        let bearing: [(f64, f64); 5] = std::array::from_fn(|j| self.bearing_friction(j, qd[j]));
+        let bearing: [(f64, f64); 5] = std::array::from_fn(|j| self.bearing_in(j, qd[j], modes));
         let rhs = tau_s + arm.load + Vec5::from_fn(|j, _| stops[j].torque - bearing[j].0);
-        let qdd = arm
-            .chol
-            .as_ref()
-            .map(|c| c.solve(&rhs))
-            .unwrap_or_else(|| Vec5::repeat(f64::NAN));
+        let qdd = self.link_accelerations(arm, &rhs, modes).0;
         let mut dy = Y::zeros();
         for i in 0..5 {
             dy[i] = qd[i];
@@ -694,13 +689,21 @@ impl Plant {
                 let z = ServoState {
                     integral: y[act(j) + slot::INTEGRAL],
                 };
-                let (u, dz) = self.servos[j].command(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
+                let reading = self.reading(j, s.theta, modes);
+                let (u, dz) = self.servos[j].command_read(
+                    &z,
+                    cmd.theta_cmd[j],
+                    cmd.omega_cmd[j],
+                    &s,
+                    reading,
+                );
                 let (d, w) = self.actuators[j].derivative_and_power(
                     &s,
                     &ActuatorInput {
                         command: u,
                         p_supply: inp.p_supply,
                         tau_load: tau_s[j],
+                        friction: self.friction_of(j, modes),
                     },
                 );
                 let o = act(j);
@@ -724,17 +727,26 @@ impl Plant {
     /// An approximate Jacobian ∂f/∂y: the springs, dampers, inertia and every actuator
     /// term; gravity's and Coriolis' state dependence are left out (small next to K,
     /// and the W-method integrator keeps order 2 with any approximation).
-    pub fn jacobian(&self, y: &Y, cmd: &Command, inp: &Inputs, k_spring: &Vec5) -> Jmat {
+    pub fn jacobian(
+        &self,
+        y: &Y,
+        cmd: &Command,
+        inp: &Inputs,
+        k_spring: &Vec5,
+        modes: &Modes,
+    ) -> Jmat {
         let q = Vec5::from_fn(|i, _| y[i]);
         let qd = Vec5::from_fn(|i, _| y[5 + i]);
         let (theta, omega) = self.motor_side(y, cmd);
         let kin = forward(&self.model, &q);
         let mm = mass_matrix_from(&self.model, &kin);
-        let minv = mm.try_inverse().unwrap_or_else(manipulator::Mat5::zeros);
+        let minv = self
+            .held_mass_inverse(&mm, modes)
+            .unwrap_or_else(manipulator::Mat5::zeros);
         let mut jm = Jmat::zeros();
         let stops = self.stops(&q, &qd);
         let springs = self.springs(&q, &qd, &theta, &omega, k_spring);
-        let d_bearing: [f64; 5] = std::array::from_fn(|j| self.bearing_friction(j, qd[j]).1);
+        let d_bearing: [f64; 5] = std::array::from_fn(|j| self.bearing_in(j, qd[j], modes).1);
         for i in 0..5 {
             jm[(i, 5 + i)] = 1.0;
             for j in 0..5 {
@@ -766,13 +778,21 @@ impl Plant {
             }
             let s = Self::actuator_state(y, j);
             let z = ServoState { integral: y[zi] };
-            let sv = self.servos[j].command_with_slope(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
+            let reading = self.reading(j, s.theta, modes);
+            let sv = self.servos[j].command_read_with_slope(
+                &z,
+                cmd.theta_cmd[j],
+                cmd.omega_cmd[j],
+                &s,
+                reading,
+            );
             let (_, aj) = self.actuators[j].derivative_and_jacobian(
                 &s,
                 &ActuatorInput {
                     command: sv.u,
                     p_supply: inp.p_supply,
                     tau_load: springs[j].torque,
+                    friction: self.friction_of(j, modes),
                 },
             );
             for r in 0..hydraulics::actuator::NS {
@@ -998,6 +1018,7 @@ impl Plant {
                         command: 0.0,
                         p_supply: inp.p_supply,
                         tau_load: 0.0,
+                        friction: Friction::Regularised,
                     },
                 );
                 o.q_supply += f.supply;

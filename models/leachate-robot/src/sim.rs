@@ -11,7 +11,9 @@
 //! the change is large (`Simulator::input_change`). A parameter change restarts fully
 //! (fresh Jacobian, step estimated anew).
 use crate::config::{Config, TrajectoryMode};
-use crate::plant::{Command, InputRates, Inputs, Jmat, Outputs, Plant, Stored, EN, Y};
+use crate::plant::{
+    regularised, Command, InputRates, Inputs, Jmat, Modes, Outputs, Plant, Stored, EN, Y,
+};
 use crate::solver::Factored;
 use integrator::{Failure, Integrator, Method, Problem, Settings, Stats};
 use manipulator::kinematics::inverse;
@@ -21,6 +23,9 @@ use std::sync::Arc;
 
 mod changes;
 pub mod eigen;
+mod events;
+mod restore;
+use events::merged;
 mod linearisation;
 mod sampling;
 
@@ -44,6 +49,15 @@ pub struct Simulator {
     /// Tolerances, method and limits of the integrator.
     pub settings: Settings<NY>,
     pub y: Y,
+    /// The motors' friction modes (a discrete state: each changes at a located zero of its
+    /// switching function, [`Plant::switching`]). With the interpolation on, the modes the
+    /// next internal step starts with: a change located inside the step already taken past
+    /// the current time (`ahead`) is in force from its end.
+    #[serde(default = "regularised")]
+    pub modes: Modes,
+    /// Friction mode changes since the start (located events).
+    #[serde(default)]
+    pub mode_changes: u64,
     /// Desired configuration for external trajectories (last valid one).
     pub held: Vec5,
     /// Whether the last external target was valid.
@@ -116,6 +130,15 @@ pub struct Simulator {
 pub const MAX_STEPS: u64 = 100_000;
 
 pub use crate::config::{MAX_TOLERANCE, MIN_TOLERANCE};
+
+/// The largest internal step when `solver.max_step` is 0, unless the doStep is longer (s).
+/// Outputs at communication points inside a step are its cubic Hermite interpolant; over the
+/// steps of tens of seconds the error control allows an arm at rest (its motors stuck), the
+/// interpolant's end slopes put 1.2 mm/s of velocity at the tool that is not there (the
+/// supply failure of `test_hydraulic_limits.py`); steps of 1 s keep it at the state's own
+/// 1.4 µm/s. A doStep longer than this reads no point inside its steps: its steps may be as
+/// long as it is.
+pub const DEFAULT_MAX_STEP: f64 = 1.0;
 
 /// Simulated time after which the integration Jacobian is re-evaluated (s).
 pub const JACOBIAN_REFRESH: f64 = 1.0;
@@ -249,6 +272,10 @@ struct Stepper<'a> {
     stops: u16,
     /// Eigen-analyses made at once in this doStep.
     analysed: u32,
+    /// The friction modes of this integration (changed between calls at its events).
+    modes: Modes,
+    /// Mode changes made by this integration.
+    changes: u64,
 }
 
 impl Stepper<'_> {
@@ -272,7 +299,9 @@ impl Stepper<'_> {
 impl Problem<NY> for Stepper<'_> {
     fn rhs(&mut self, t: f64, y: &Y) -> Result<Y, String> {
         let c = self.command(t)?;
-        Ok(self.plant.rhs(y, &c, &self.inputs_at(t), &self.k))
+        Ok(self
+            .plant
+            .rhs(y, &c, &self.inputs_at(t), &self.k, &self.modes))
     }
 
     /// f(t, y) and h·A_t = f(t + h, y) − f(t, y) with y held: the command's motion over
@@ -284,13 +313,17 @@ impl Problem<NY> for Stepper<'_> {
         if !self.rates.is_zero() {
             // interpolated inputs: the tool force moves the arm terms too
             let (u0, u1) = (self.inputs_at(t), self.inputs_at(t + h));
-            let f0 = self.plant.rhs(y, &c0, &u0, &self.k);
-            let f1 = self.plant.rhs(y, &c1, &u1, &self.k);
+            let f0 = self.plant.rhs(y, &c0, &u0, &self.k, &self.modes);
+            let f1 = self.plant.rhs(y, &c1, &u1, &self.k, &self.modes);
             return Ok((f0, f1 - f0));
         }
         let arm = self.plant.arm_terms(y, self.inp);
-        let f0 = self.plant.rhs_with(&arm, y, &c0, self.inp, &self.k);
-        let f1 = self.plant.rhs_with(&arm, y, &c1, self.inp, &self.k);
+        let f0 = self
+            .plant
+            .rhs_with(&arm, y, &c0, self.inp, &self.k, &self.modes);
+        let f1 = self
+            .plant
+            .rhs_with(&arm, y, &c1, self.inp, &self.k, &self.modes);
         Ok((f0, f1 - f0))
     }
 
@@ -324,6 +357,11 @@ impl Problem<NY> for Stepper<'_> {
             Some((_, f)) => f.solve(b),
             None => Y::repeat(f64::NAN),
         }
+    }
+
+    /// The first zero of a mode's switching function inside the step ([`Stepper::locate`]).
+    fn event(&mut self, t0: f64, y0: &Y, t1: f64, y1: &Y) -> Result<Option<(f64, Y)>, String> {
+        self.locate(t0, y0, t1, y1)
     }
 
     fn accepted(&mut self, t0: f64, y0: &Y, t1: f64, y1: &Y) -> Result<(), String> {
@@ -385,10 +423,13 @@ impl Simulator {
         let out = plant.outputs(&y, &cmd, inputs);
         let k_used = plant.stiffness(inputs.temperature);
         let stored0 = plant.stored(&y, &cmd, &k_used).total();
+        let modes = plant.modes_at(&y, &cmd, &k_used, inputs);
         let mut s = Simulator {
             plant: Arc::new(plant),
             settings,
             y,
+            modes,
+            mode_changes: 0,
             held,
             target_valid,
             cmd,
@@ -433,109 +474,10 @@ impl Simulator {
     /// Replaces the plant (after a tunable parameter changed): cached work derived from
     /// the old one is dropped and the integration restarts.
     pub fn set_plant(&mut self, plant: Plant) {
+        // the modes stay: what they track (dry friction, encoders) is fixed, not tunable
         self.plant = Arc::new(plant);
         self.stored_cache = StoredCache::default();
         self.restart();
-    }
-
-    /// Checks a restored simulator (from an FMU state anyone can forge) against the
-    /// parameters it must follow from, before it replaces a live one: the plant is the
-    /// one `config` builds for its tuned supply, the settings and interpolation flag
-    /// those `config` asks for, the step-size control, clock and interpolation window
-    /// consistent with `time` (the instance's). Finiteness of every number is checked
-    /// by the caller.
-    pub fn check_restored(
-        &self,
-        config: &Config,
-        experiment_tolerance: Option<f64>,
-        time: f64,
-    ) -> Result<(), String> {
-        let p = &self.plant;
-        let (lo, hi) = crate::config::SUPPLY_RANGE;
-        if !(lo..=hi).contains(&p.tuned_supply) {
-            return Err(format!(
-                "the servo gains are tuned for a supply of {} Pa, outside [{lo}, {hi}]",
-                p.tuned_supply
-            ));
-        }
-        let max = crate::config::MAX_TEACH_IN_OFFSET;
-        if !config.calibration && p.offsets != Vec5::zeros() {
-            return Err("teach-in offsets without calibration".into());
-        }
-        if let Some(o) = p.offsets.iter().find(|o| o.abs() > max) {
-            return Err(format!("a teach-in offset of {o} rad (at most {max} rad)"));
-        }
-        let mut rebuilt = Plant::new(config, p.tuned_supply)?;
-        rebuilt.offsets = p.offsets;
-        if rebuilt != **p {
-            return Err(
-                "the plant's derived data (gains, beliefs, geometry) do not follow from its parameters"
-                    .into(),
-            );
-        }
-        if self.settings != settings_of(config, experiment_tolerance)? {
-            return Err("the integrator settings do not follow from the solver parameters".into());
-        }
-        if self.sample_period != config.error_sample_period {
-            return Err("the error sample period differs from tcp_error.sample_period".into());
-        }
-        if self.interpolate != config.interpolate {
-            return Err("the interpolation flag differs from solver.interpolate".into());
-        }
-        if (self.time - time).abs() > 1e-9 * time.abs().max(1.0) {
-            return Err(format!(
-                "the simulator's time {} differs from the instance's {time}",
-                self.time
-            ));
-        }
-        if let Some(h) = self.integrator.h_next {
-            if h <= 0.0 {
-                return Err(format!("a proposed integration step of {h} s"));
-            }
-        }
-        if let Some(a) = &self.ahead {
-            if !(a.t0 < a.t1 && a.t0 <= self.time && self.time <= a.t1) {
-                return Err(format!(
-                    "an interpolation window [{}, {}] that does not hold the time {}",
-                    a.t0, a.t1, self.time
-                ));
-            }
-        }
-        if self.max_error.iter().any(|e| *e < 0.0) {
-            return Err("a negative running maximum of the TCP error".into());
-        }
-        if !(self.stored0.is_finite() && self.input_work.is_finite())
-            || self.k_used.iter().any(|k| !(k.is_finite() && *k > 0.0))
-        {
-            return Err("energy books that are not finite, or a non-positive stiffness".into());
-        }
-        if (self.stops_hit | self.stops_warned) >> 10 != 0 {
-            return Err(format!(
-                "end-stop flags {:#x}/{:#x} name joints that do not exist",
-                self.stops_hit, self.stops_warned
-            ));
-        }
-        if let Some(a) = &self.anchor {
-            if a.since_analysis >= ANALYSIS_EVERY {
-                return Err(format!(
-                    "{} Jacobians since the last eigen-analysis (at most {})",
-                    a.since_analysis,
-                    ANALYSIS_EVERY - 1
-                ));
-            }
-            if a.pending.is_some_and(|p| p > MAX_ANALYSIS_PIECES) {
-                return Err(format!(
-                    "an eigen-analysis {} pieces into its work (at most {MAX_ANALYSIS_PIECES})",
-                    a.pending.unwrap_or(0)
-                ));
-            }
-            if let Some(l) = a.step_limit {
-                if l <= 0.0 {
-                    return Err(format!("an unstable-mode step limit of {l} s"));
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Replaces the integrator settings (tolerances, method, step limit).
@@ -699,14 +641,15 @@ impl Simulator {
         self.cmd = cmd;
         self.time = t;
         self.out = p.outputs(&self.y, &cmd, inp);
-        Ok(p.rhs(&self.y, &cmd, inp, &k_new))
+        Ok(p.rhs(&self.y, &cmd, inp, &k_new, &self.modes))
     }
 
     /// The state derivative at the current state, command and inputs (the command of a
     /// communication point inside an integration step is the reported one, without the
     /// set-point's rate).
     pub fn derivative_now(&self, inp: &Inputs) -> Y {
-        self.plant.rhs(&self.y, &self.cmd, inp, &self.k_used)
+        self.plant
+            .rhs(&self.y, &self.cmd, inp, &self.k_used, &self.modes)
     }
 
     /// Model Exchange: ∂ẏ/∂y at the last [`Simulator::me_evaluate`]. The analytic
@@ -716,15 +659,15 @@ impl Simulator {
     /// taken by central differences over the states they depend on.
     pub fn me_jacobian(&self, inp: &Inputs) -> Jmat {
         let p = &self.plant;
-        let mut jm = p.jacobian(&self.y, &self.cmd, inp, &self.k_used);
+        let mut jm = p.jacobian(&self.y, &self.cmd, inp, &self.k_used, &self.modes);
         let nominal = nominals();
         for c in 0..EN {
             let h = 1e-7 * self.y[c].abs().max(nominal[c]);
             let (mut up, mut down) = (self.y, self.y);
             up[c] += h;
             down[c] -= h;
-            let fu = p.rhs(&up, &self.cmd, inp, &self.k_used);
-            let fd = p.rhs(&down, &self.cmd, inp, &self.k_used);
+            let fu = p.rhs(&up, &self.cmd, inp, &self.k_used, &self.modes);
+            let fd = p.rhs(&down, &self.cmd, inp, &self.k_used, &self.modes);
             for r in (5..10).chain(EN..NY) {
                 jm[(r, c)] = (fu[r] - fd[r]) / (2.0 * h);
             }
@@ -960,6 +903,16 @@ impl Simulator {
             }
         };
         let k = plant.stiffness(inp.temperature);
+        let capped;
+        let settings = if self.settings.max_step.is_infinite() {
+            capped = Settings {
+                max_step: DEFAULT_MAX_STEP.max(h),
+                ..self.settings.clone()
+            };
+            &capped
+        } else {
+            &self.settings
+        };
         let mut stepper = Stepper {
             plant: &plant,
             inp,
@@ -974,6 +927,12 @@ impl Simulator {
             sampler,
             stops: 0,
             analysed: 0,
+            // from the end of the step already taken: its modes there
+            modes: match (&self.ahead, self.interpolate) {
+                (Some(a), true) => a.modes1.unwrap_or(self.modes),
+                _ => self.modes,
+            },
+            changes: 0,
         };
         let fail = |s: &mut Self, f: Failure, st: Stats| {
             s.last = st;
@@ -991,16 +950,55 @@ impl Simulator {
         // at the next one too: end the steps there (a step past it would be thrown away,
         // and the next would start from an interpolated state)
         if self.interpolate && (past || self.pieces) {
-            let r = self
-                .integrator
-                .advance_past(&mut stepper, &self.settings, t_start, t1, &mut y);
-            let (t_end, (t_last, y_last), stats) = match r {
-                Ok(v) => (v.t_end, v.last_start, v.stats),
-                Err((f, st)) => return Err(fail(self, f, st)),
+            // through the events before t1; one at or after it ends the step taken past it
+            let mut from = t_start;
+            let mut total = Stats::default();
+            let (t_end, (t_last, y_last), stats) = loop {
+                let r = self
+                    .integrator
+                    .advance_past(&mut stepper, settings, from, t1, &mut y);
+                let (t_end, last, st) = match r {
+                    Ok(v) => (v.t_end, v.last_start, v.stats),
+                    Err((f, st)) => return Err(fail(self, f, merged(total, st))),
+                };
+                total = merged(total, st);
+                match st.event {
+                    Some(te) if te < t1 => {
+                        stepper
+                            .switch_modes(te, &mut y)
+                            .map_err(StepError::Failed)?;
+                        self.integrator.jacobian_time = None;
+                        if total.accepted + total.rejected >= self.settings.max_steps {
+                            return Err(fail(
+                                self,
+                                Failure::TooManySteps {
+                                    t: te,
+                                    steps: total.accepted + total.rejected,
+                                },
+                                total,
+                            ));
+                        }
+                        from = te;
+                    }
+                    _ => break (t_end, last, total),
+                }
             };
+            let event_past = stats.event.is_some_and(|te| te >= t1);
             let (y_now, (cmd, tcp_ref), ahead) = if t_end > t1 {
                 let f0 = stepper.rhs(t_last, &y_last).map_err(StepError::Failed)?;
                 let f1 = stepper.rhs(t_end, &y).map_err(StepError::Failed)?;
+                // the next step starts from the step's end in the new modes; until it does,
+                // the points inside the step are in the old ones
+                let mut modes1 = None;
+                if event_past {
+                    let before = stepper.modes;
+                    stepper
+                        .switch_modes(t_end, &mut y)
+                        .map_err(StepError::Failed)?;
+                    modes1 = Some(stepper.modes);
+                    stepper.modes = before;
+                    self.integrator.jacobian_time = None;
+                }
                 let a = Ahead {
                     t0: t_last,
                     y0: y_last,
@@ -1009,6 +1007,7 @@ impl Simulator {
                     y1: y,
                     f1,
                     cmd1: stepper.command(t_end).map_err(StepError::Failed)?,
+                    modes1,
                 };
                 // t1 lies inside the step just taken: the next step starts from its end
                 // (`ahead`), so the outputs need only the reported command
@@ -1017,9 +1016,17 @@ impl Simulator {
                     .map_err(StepError::Failed)?;
                 (a.at(t1), (reported.0, Some(reported.1)), Some(a))
             } else {
+                if event_past {
+                    stepper
+                        .switch_modes(t1, &mut y)
+                        .map_err(StepError::Failed)?;
+                    self.integrator.jacobian_time = None;
+                }
                 let cmd = stepper.command(t1).map_err(StepError::Failed)?;
                 (y, (cmd, None), None)
             };
+            self.mode_changes += stepper.changes;
+            self.modes = stepper.modes;
             let sampled = stepper.sampler.map(|s| s.max);
             self.stops_hit |= stepper.stops;
             self.whole_analyses.0 += u64::from(stepper.analysed);
@@ -1027,13 +1034,33 @@ impl Simulator {
             self.last_inputs = Some((*inp, self.held));
             return self.finish(y_now, cmd, (tcp_ref, sampled), t1, stats, inp_end);
         }
-        let r = self
-            .integrator
-            .advance(&mut stepper, &self.settings, t_start, t1, &mut y);
-        let stats = match r {
-            Ok(st) => st,
-            Err((f, st)) => return Err(fail(self, f, st)),
-        };
+        let mut from = t_start;
+        let mut stats = Stats::default();
+        loop {
+            let r = self
+                .integrator
+                .advance(&mut stepper, settings, from, t1, &mut y);
+            let st = match r {
+                Ok(st) => st,
+                Err((f, st)) => return Err(fail(self, f, merged(stats, st))),
+            };
+            stats = merged(stats, st);
+            let Some(te) = st.event else { break };
+            stepper
+                .switch_modes(te, &mut y)
+                .map_err(StepError::Failed)?;
+            self.integrator.jacobian_time = None;
+            if stats.accepted + stats.rejected >= self.settings.max_steps {
+                let steps = stats.accepted + stats.rejected;
+                return Err(fail(self, Failure::TooManySteps { t: te, steps }, stats));
+            }
+            if te >= t1 {
+                break;
+            }
+            from = te;
+        }
+        self.mode_changes += stepper.changes;
+        self.modes = stepper.modes;
         let cmd = stepper.command(t1).map_err(StepError::Failed)?;
         let sampled = stepper.sampler.map(|s| s.max);
         self.stops_hit |= stepper.stops;

@@ -13,7 +13,9 @@ fn rates(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs) -> (f64, f
     let p = &sim.plant;
     let k = p.stiffness(inp.temperature);
     let cmd = p.command(sim.time, &sim.held, inp).unwrap();
-    let f = p.rhs(y, &cmd, inp, &k);
+    // the friction modes the state is in (Karnopp's rule: a turning motor slides)
+    let modes = p.modes_at(y, &cmd, &k, inp);
+    let f = p.rhs(y, &cmd, inp, &k, &modes);
     let h = 1e-7;
     let (yp, ym) = (y + f * h, y - f * h);
     // the command moves with time too (ideal actuators): evaluate it at t ± h
@@ -26,12 +28,12 @@ fn rates(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs) -> (f64, f
 
 fn check(sim: &Simulator, y: &Y, inp: &leachate_robot::plant::Inputs, label: &str) {
     let (ds, net) = rates(sim, y, inp);
-    let f = sim.plant.rhs(
-        y,
-        &sim.plant.command(sim.time, &sim.held, inp).unwrap(),
-        inp,
-        &sim.plant.stiffness(inp.temperature),
+    let (cmd, k) = (
+        sim.plant.command(sim.time, &sim.held, inp).unwrap(),
+        sim.plant.stiffness(inp.temperature),
     );
+    let modes = sim.plant.modes_at(y, &cmd, &k, inp);
+    let f = sim.plant.rhs(y, &cmd, inp, &k, &modes);
     let scale = (0..e::N).map(|i| f[EN + i].abs()).fold(ds.abs(), f64::max);
     assert!(
         (ds - net).abs() <= 1e-5 * scale + 1e-6,

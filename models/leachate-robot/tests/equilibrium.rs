@@ -20,7 +20,7 @@ fn initial_state_is_stationary() {
             }
             let sim = Simulator::new(&m.config, &m.inputs, 0.0).unwrap();
             let k = sim.plant.stiffness(m.inputs.temperature);
-            let d = sim.plant.rhs(&sim.y, &sim.cmd, &m.inputs, &k);
+            let d = sim.plant.rhs(&sim.y, &sim.cmd, &m.inputs, &k, &sim.modes);
             for (i, v) in d.iter().enumerate().take(EN) {
                 let pressure = i >= 10 && matches!((i - 10) % BLOCK, slot::P_A | slot::P_B);
                 let scale = if pressure { 1e-3 } else { 1e-6 };

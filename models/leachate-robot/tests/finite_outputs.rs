@@ -6,14 +6,21 @@
 use fmu_src::{Access, FmuModel, Log};
 use leachate_robot::{LeachateRobot, Simulator};
 
-fn stepped() -> LeachateRobot {
+/// 50 steps of 10 ms in `preset` (the realistic one tracks friction modes and encoder
+/// counts, whose event indicators read the state).
+fn stepped_in(preset: i32) -> LeachateRobot {
     let mut m = LeachateRobot::new();
+    m.config.preset = preset;
     let mut log = Log::default();
     m.initialize(0.0, &mut log).unwrap();
     for k in 0..50 {
         m.do_step(k as f64 * 0.01, 0.01, &mut log).unwrap();
     }
     m
+}
+
+fn stepped() -> LeachateRobot {
+    stepped_in(0)
 }
 
 /// The names of the computed Reals whose getter is not finite in `m`.
@@ -110,7 +117,30 @@ fn the_promise_holds_on_a_run_and_agrees_with_the_walk() {
 
 #[test]
 fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
-    let base = stepped();
+    let mut covered = std::collections::BTreeSet::new();
+    for preset in [1, 0] {
+        covered.extend(covered_in(preset));
+    }
+    let all: Vec<String> = LeachateRobot::build_table()
+        .computed_reals()
+        .map(|v| v.name.clone())
+        .collect();
+    let missed: Vec<&String> = all.iter().filter(|n| !covered.contains(*n)).collect();
+    assert!(
+        missed.is_empty(),
+        "outputs the promise does not look at (add their fields to computed_reals_finite): {missed:?}"
+    );
+    assert_eq!(
+        all.len(),
+        108 + 2 * leachate_robot::plant::NY,
+        "the table's computed Reals changed: review computed_reals_finite"
+    );
+}
+
+/// The computed Reals that go non-finite under some poisoning of a field the promise reads,
+/// each of which must break the promise, in `preset`.
+fn covered_in(preset: i32) -> std::collections::BTreeSet<String> {
+    let base = stepped_in(preset);
     let mut covered = std::collections::BTreeSet::new();
     for (field, poison, n) in POISONS {
         for i in 0..*n {
@@ -136,18 +166,5 @@ fn every_field_it_reads_breaks_it_and_every_output_is_covered() {
     m.port_wave = Some(f64::NAN);
     assert_eq!(m.computed_reals_finite(), Some(false), "port_wave");
     assert_eq!(walk(&m), ["tlm.wave"]);
-    let all: Vec<String> = LeachateRobot::build_table()
-        .computed_reals()
-        .map(|v| v.name.clone())
-        .collect();
-    let missed: Vec<&String> = all.iter().filter(|n| !covered.contains(*n)).collect();
-    assert!(
-        missed.is_empty(),
-        "outputs the promise does not look at (add their fields to computed_reals_finite): {missed:?}"
-    );
-    assert_eq!(
-        all.len(),
-        93 + 2 * leachate_robot::plant::NY,
-        "the table's computed Reals changed: review computed_reals_finite"
-    );
+    covered
 }

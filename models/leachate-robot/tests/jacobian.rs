@@ -35,7 +35,7 @@ fn check_with(sim: &Simulator, y: &Y, label: &str, configuration: bool) {
     let plant = &sim.plant;
     let inp = LeachateRobot::new().inputs;
     let k = plant.stiffness(inp.temperature);
-    let jac = plant.jacobian(y, &sim.cmd, &inp, &k);
+    let jac = plant.jacobian(y, &sim.cmd, &inp, &k, &sim.modes);
     for r in 0..NY {
         for c in EN..NY {
             assert_eq!(
@@ -45,13 +45,13 @@ fn check_with(sim: &Simulator, y: &Y, label: &str, configuration: bool) {
             );
         }
     }
-    let f = plant.rhs(y, &sim.cmd, &inp, &k);
+    let f = plant.rhs(y, &sim.cmd, &inp, &k, &sim.modes);
     let mut shifted = *y;
     for c in EN..NY {
         shifted[c] += 1e3;
     }
     assert_eq!(
-        plant.rhs(&shifted, &sim.cmd, &inp, &k),
+        plant.rhs(&shifted, &sim.cmd, &inp, &k, &sim.modes),
         f,
         "{label}: the dynamics read an energy integral"
     );
@@ -60,8 +60,9 @@ fn check_with(sim: &Simulator, y: &Y, label: &str, configuration: bool) {
         let (mut yp, mut ym) = (*y, *y);
         yp[c] += h;
         ym[c] -= h;
-        let fd =
-            (plant.rhs(&yp, &sim.cmd, &inp, &k) - plant.rhs(&ym, &sim.cmd, &inp, &k)) / (2.0 * h);
+        let fd = (plant.rhs(&yp, &sim.cmd, &inp, &k, &sim.modes)
+            - plant.rhs(&ym, &sim.cmd, &inp, &k, &sim.modes))
+            / (2.0 * h);
         // the energy integrals' rows are left out of the Jacobian (documented): nothing
         // depends on them, so the W-method needs no more
         for r in 0..EN {
@@ -198,7 +199,7 @@ fn the_jacobian_keeps_the_servo_loops_at_exactly_zero_command() {
     // and the valve rows are not empty there: J1's loop is in the matrix
     let inp = m.inputs;
     let k = sim.plant.stiffness(inp.temperature);
-    let jac = sim.plant.jacobian(&y, &sim.cmd, &inp, &k);
+    let jac = sim.plant.jacobian(&y, &sim.cmd, &inp, &k, &sim.modes);
     for j in 0..5 {
         let o = act(j);
         assert!(
@@ -229,7 +230,8 @@ fn the_tlm_ports_damping_in_the_jacobian_matches_finite_differences() {
     for i in 5..10 {
         y[i] += 0.02 * lcg(&mut seed);
     }
-    let d_jac = plant.jacobian(&y, &sim.cmd, &on, &k) - plant.jacobian(&y, &sim.cmd, &off, &k);
+    let d_jac = plant.jacobian(&y, &sim.cmd, &on, &k, &sim.modes)
+        - plant.jacobian(&y, &sim.cmd, &off, &k, &sim.modes);
     let mut largest = 0.0f64;
     for c in 5..10 {
         let h = 1e-7;
@@ -237,7 +239,9 @@ fn the_tlm_ports_damping_in_the_jacobian_matches_finite_differences() {
         yp[c] += h;
         ym[c] -= h;
         let fd = |inp| {
-            (plant.rhs(&yp, &sim.cmd, inp, &k) - plant.rhs(&ym, &sim.cmd, inp, &k)) / (2.0 * h)
+            (plant.rhs(&yp, &sim.cmd, inp, &k, &sim.modes)
+                - plant.rhs(&ym, &sim.cmd, inp, &k, &sim.modes))
+                / (2.0 * h)
         };
         let d_fd = fd(&on) - fd(&off);
         for r in 5..10 {
@@ -266,8 +270,8 @@ fn the_tlm_ports_damping_in_the_jacobian_matches_finite_differences() {
         rest[i] = 0.0;
     }
     let (a, b) = (
-        plant.rhs(&rest, &sim.cmd, &on, &k),
-        plant.rhs(&rest, &sim.cmd, &plain, &k),
+        plant.rhs(&rest, &sim.cmd, &on, &k, &sim.modes),
+        plant.rhs(&rest, &sim.cmd, &plain, &k, &sim.modes),
     );
     for r in 5..10 {
         assert!(

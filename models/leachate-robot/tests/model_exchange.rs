@@ -47,7 +47,7 @@ fn five_point(sim: &Simulator, inp: &Inputs, c: usize, h: f64) -> Y {
     let f = |d: f64| {
         let mut y = sim.y;
         y[c] += d;
-        p.rhs(&y, &sim.cmd, inp, &sim.k_used)
+        p.rhs(&y, &sim.cmd, inp, &sim.k_used, &sim.modes)
     };
     (f(-2.0 * h) - f(2.0 * h) + (f(h) - f(-h)) * 8.0) / (12.0 * h)
 }
@@ -122,6 +122,7 @@ fn the_declared_derivative_structure_covers_every_dependence() {
             &sim.plant.command(5.0, &sim.held, &bumped).unwrap(),
             &bumped,
             &sim.plant.stiffness(bumped.temperature),
+            &sim.modes,
         );
         let f0 = sim.derivative_now(&inp);
         for r in 0..5 {

@@ -56,7 +56,7 @@ fn a_pieced_analysis_gives_the_whole_ones_limit_and_survives_a_restore() {
         if let (Some(b), Some(a)) = (before, sim.anchor) {
             if b.pending.is_some() && a.pending.is_none() && a.y == b.y {
                 let k = sim.plant.stiffness(a.inputs.temperature);
-                let jac = sim.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+                let jac = sim.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k, &a.modes);
                 let whole = unstable_step_limit(&jac);
                 assert_eq!(a.step_limit, whole.is_finite().then_some(whole), "t = {t}");
                 finished_checked += 1;
@@ -87,7 +87,10 @@ fn the_first_analysis_is_made_at_initialisation_and_kept_by_the_first_step() {
     let mut sim = Simulator::new(&m.config, &m.inputs, 0.0).expect("initialisation");
     let a0 = sim.anchor.expect("primed at initialisation");
     let k = sim.plant.stiffness(m.inputs.temperature);
-    let whole = unstable_step_limit(&sim.plant.jacobian(&a0.y, &a0.cmd, &a0.inputs, &k));
+    let whole = unstable_step_limit(
+        &sim.plant
+            .jacobian(&a0.y, &a0.cmd, &a0.inputs, &k, &a0.modes),
+    );
     assert_eq!((a0.y, a0.since_analysis), (sim.y, 0));
     assert_eq!(a0.step_limit, whole.is_finite().then_some(whole));
     assert_eq!(sim.whole_analyses.0, 1);

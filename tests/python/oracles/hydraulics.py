@@ -127,6 +127,17 @@ def dry_friction(v, fc, fs, v_st, v_d):
     return (fc + (fs - fc) * math.exp(-((v / v_st) ** 2))) * v / math.sqrt(v * v + v_d * v_d)
 
 
+def bearing_friction(mode, v, fc, fs, v_st, v_d):
+    """A joint bearing's friction torque in `mode` (bearing_mode[j]): regularised, or sliding
+    with the Stribeck level against the mode's direction (a stuck bearing holds what its link
+    needs, which only the whole arm's equations say)."""
+    if mode == REGULARISED:
+        return dry_friction(v, fc, fs, v_st, v_d)
+    assert mode in (FORWARD, BACKWARD), mode
+    level = fc + (fs - fc) * math.exp(-((v / v_st) ** 2))
+    return level if mode == FORWARD else -level
+
+
 def spring(j: Joint, delta: float, slip: float):
     """The joint spring's torque on the link and its damper's loss."""
     if j.lash <= 0.0:
@@ -137,12 +148,16 @@ def spring(j: Joint, delta: float, slip: float):
     return j.k * dz + j.d * slope * slip, j.d * slope * slip * slip
 
 
+def servo_reading(j: Joint, theta):
+    """What the encoder reads: the nearest count (round half away from zero)."""
+    r = j.s["encoder_resolution"]
+    return r * math.copysign(math.floor(abs(theta / r) + 0.5), theta) if r > 0 else theta
+
+
 def servo(j: Joint, theta, omega, z, theta_cmd, omega_cmd, p_supply_init):
     """The valve command u and ż."""
     a, s = j.a, j.s
-    r = s["encoder_resolution"]
-    # round half away from zero
-    meas = r * math.copysign(math.floor(abs(theta / r) + 0.5), theta) if r > 0 else theta
+    meas = servo_reading(j, theta)
     p_d = s["design_supply"] if s["design_supply"] > 0 else p_supply_init
     w_max = a["Q_N"] * math.sqrt(max(p_d - a["p_tank"], 1.0) / a["dp_N"]) / (a["N"] * a["D_m"])
     kp = s["K_v"] / w_max
@@ -159,8 +174,29 @@ def servo(j: Joint, theta, omega, z, theta_cmd, omega_cmd, p_supply_init):
     return u, 0.0 if stop else e
 
 
-def actuator(a: dict, x, p_a, p_b, omega, u, p_s, tau):
-    """ẋ_v, ṗ_A, ṗ_B, ω̇ and the power flows of hydraulics/README.md."""
+# the motor's dry-friction modes (hydraulics/README.md): as friction_mode[j] numbers them
+REGULARISED, STUCK, FORWARD, BACKWARD = 0, 1, 2, 3
+
+
+def breakaway(a: dict, p_a, p_b):
+    """F_s + f_s·D_m·max(p_A + p_B, 0): what a stuck motor holds (N·m at its shaft)."""
+    return a["tau_stiction"] + a["seal_friction"] * a["D_m"] * max(p_a + p_b, 0.0)
+
+
+def karnopp(a: dict, p_a, p_b, omega, tau):
+    """The mode a motor with dry friction takes: sliding the way it turns; at rest stuck while
+    |D_m·p_L − τ/N| is within breakaway, else sliding the way that drive pushes."""
+    drive = a["D_m"] * (p_a - p_b) - tau / a["N"]
+    if omega > 0 or (omega == 0 and drive > breakaway(a, p_a, p_b)):
+        return FORWARD
+    if omega < 0 or drive < -breakaway(a, p_a, p_b):
+        return BACKWARD
+    return STUCK
+
+
+def actuator(a: dict, x, p_a, p_b, omega, u, p_s, tau, mode=REGULARISED):
+    """ẋ_v, ṗ_A, ṗ_B, ω̇ and the power flows of hydraulics/README.md, the motor's dry
+    friction in `mode`."""
     p_t = a["p_tank"]
     ps = max(p_s, p_t)
     k = a["Q_N"] * math.sqrt(2.0 / a["dp_N"])
@@ -181,10 +217,15 @@ def actuator(a: dict, x, p_a, p_b, omega, u, p_s, tau):
     dpa = c * (q_a - motor - leak - q_r + q_ma)
     dpb = c * (-q_b + motor + leak + q_r + q_mb)
     tau_f = (1 - a["eta"]) * max(abs(dm * p_l), abs(tau / n)) * omega / math.hypot(omega, a["omega_s"])
-    tau_c = (a["tau_coulomb"] + (a["tau_stiction"] - a["tau_coulomb"])
+    level = (a["tau_coulomb"] + (a["tau_stiction"] - a["tau_coulomb"])
              * math.exp(-((omega / a["omega_stribeck"]) ** 2))
-             + a["seal_friction"] * dm * max(p_a + p_b, 0.0)) * omega / math.hypot(omega, a["omega_stick"])
+             + a["seal_friction"] * dm * max(p_a + p_b, 0.0))
+    sign = {REGULARISED: omega / math.hypot(omega, a["omega_stick"]), STUCK: 0.0,
+            FORWARD: 1.0, BACKWARD: -1.0}[mode]
+    tau_c = level * sign
     domega = (dm * p_l - tau_f - tau_c - a["b_m"] * n * omega - tau / n) / (a["J_m"] * n)
+    if mode == STUCK:
+        domega = 0.0
     dx = (deadband(u, a["deadband"]) - x) / a["tau_v"]
     q_supply = q_pa + q_pb
     q_return = q_at + q_bt - q_ma - q_mb

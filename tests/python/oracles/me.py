@@ -61,6 +61,18 @@ class RobotME:
         self.fmu.getDerivatives(_ptr(dx), self.n)
         return dx
 
+    def adopt(self, x: np.ndarray, t: float = 0.5) -> np.ndarray:
+        """Sets the state x at time t and lets the FMU update its discrete state at an event
+        (a mode the state contradicts changes); returns the state after it."""
+        self.fmu.setTime(t)
+        x = np.ascontiguousarray(x, dtype=float)
+        self.fmu.setContinuousStates(_ptr(x), self.n)
+        self.fmu.enterEventMode()
+        while self.fmu.newDiscreteStates()[0]:
+            pass
+        self.fmu.enterContinuousTimeMode()
+        return self.state()
+
     def index(self, state_name: str) -> int:
         return self.states.index(state_name)
 

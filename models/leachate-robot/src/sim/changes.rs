@@ -68,8 +68,8 @@ impl Simulator {
         };
         let c1v = c1.unwrap_or(c0);
         let k1 = p.stiffness(inp.temperature);
-        let f0 = p.rhs(&self.y, &c0, &before, &self.k_used);
-        let f1 = p.rhs(&self.y, &c1v, inp, &k1);
+        let f0 = p.rhs(&self.y, &c0, &before, &self.k_used, &self.modes);
+        let f1 = p.rhs(&self.y, &c1v, inp, &k1, &self.modes);
         let s = &self.settings;
         let mut sum = 0.0;
         for i in 0..NY {

@@ -3,7 +3,7 @@
 //! steps), the first of them primed at initialisation, and the stored-energy cache.
 use super::eigen::Eigen;
 use super::{Simulator, Stepper};
-use crate::plant::{Command, InputRates, Inputs, Jmat, Stored, EN, Y};
+use crate::plant::{regularised, Command, InputRates, Inputs, Jmat, Modes, Stored, EN, Y};
 use crate::solver::Factored;
 use manipulator::Vec5;
 use serde::{Deserialize, Serialize};
@@ -16,6 +16,9 @@ pub struct Anchor {
     pub y: Y,
     pub cmd: Command,
     pub inputs: Inputs,
+    /// The friction modes the Jacobian was evaluated in.
+    #[serde(default = "regularised")]
+    pub modes: Modes,
     /// The step limit unstable eigenvalues set (s); `None`: no unstable mode.
     pub step_limit: Option<f64>,
     /// Jacobians evaluated since the eigen-analysis (0: this anchor's own).
@@ -183,6 +186,7 @@ impl Stepper<'_> {
                 y: *y,
                 cmd: self.command(t)?,
                 inputs: *self.inp,
+                modes: self.modes,
                 step_limit,
                 since_analysis,
                 pending,
@@ -194,7 +198,7 @@ impl Stepper<'_> {
             // bit-identically
             let a = self.anchor.as_mut().expect("anchor set above");
             let k = self.plant.stiffness(a.inputs.temperature);
-            let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k);
+            let jac = self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k, &a.modes);
             if let Some(i) = jac.iter().position(|x| !x.is_finite()) {
                 // no anchor without its analysis: the next attempt starts afresh
                 *self.anchor = None;
@@ -234,7 +238,7 @@ impl Stepper<'_> {
             Some(j) => j.clone(),
             None => {
                 let k = self.plant.stiffness(a.inputs.temperature);
-                Arc::new(self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k))
+                Arc::new(self.plant.jacobian(&a.y, &a.cmd, &a.inputs, &k, &a.modes))
             }
         };
         let mut e = Analysis::of(&jac);
@@ -294,6 +298,8 @@ impl Simulator {
             sampler: None,
             stops: 0,
             analysed: 0,
+            modes: self.modes,
+            changes: 0,
         };
         let (t, y) = (self.time, self.y);
         let primed = stepper.linearise(t, &y, true);
@@ -310,6 +316,7 @@ impl Simulator {
         self.anchor.as_ref().is_some_and(|a| {
             a.y == self.y
                 && a.inputs == *inp
+                && a.modes == self.modes
                 && a.since_analysis == 0
                 && a.pending.is_none()
                 && self.lu.jac.is_some()

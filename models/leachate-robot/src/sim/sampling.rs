@@ -1,6 +1,6 @@
 //! Interpolation inside an internal step that passes a communication point, and the
 //! error samples of one doStep.
-use crate::plant::{Command, Plant, Y};
+use crate::plant::{Command, Modes, Plant, Y};
 use manipulator::{Vec3, Vec5};
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +17,10 @@ pub struct Ahead {
     pub f1: Y,
     /// The command at t1 (the next step starts there).
     pub cmd1: Command,
+    /// The modes the next step starts with when a mode changes at t1 (an event located at
+    /// the step's end); until then the simulator's are in force.
+    #[serde(default)]
+    pub modes1: Option<Modes>,
 }
 
 impl Ahead {
