@@ -50,6 +50,10 @@ pub struct ServoParams {
     /// Supply pressure the gains are designed for (0: the supply at initialisation)
     #[fmu(vr = 7, unit = "Pa", display = "MPa", min = 0.0, max = 1e8)]
     pub design_supply: f64,
+    /// Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)
+    #[fmu(vr = 8, unit = "s", display = "ms", min = 0.0, max = 0.1)]
+    #[serde(default)]
+    pub sample_period: f64,
 }
 
 impl Default for ServoParams {
@@ -63,6 +67,7 @@ impl Default for ServoParams {
             encoder_resolution: 0.0,
             deadband_belief: 1.0,
             design_supply: crate::defaults::SUPPLY_PRESSURE,
+            sample_period: 0.0,
         }
     }
 }
@@ -82,6 +87,10 @@ impl ServoParams {
         let r = self.encoder_resolution;
         if !(r.is_finite() && (0.0..=0.01).contains(&r)) {
             return bad("encoder_resolution", r, "must be in [0, 0.01] rad");
+        }
+        let ts = self.sample_period;
+        if !(ts.is_finite() && (0.0..=0.1).contains(&ts)) {
+            return bad("sample_period", ts, "must be in [0, 0.1] s");
         }
         let b = self.deadband_belief;
         if !(b.is_finite() && (0.0..=3.0).contains(&b)) {
@@ -294,6 +303,20 @@ impl Servo {
         crate::valve::deadband(u, self.deadband)
     }
 
+    /// One sample of the digital servo (`sample_period` T > 0) in state `act` with integral
+    /// `z`: the valve command it holds until the next sample, from the encoder read now, and
+    /// the integral after it, z + T·ż (ż the continuous law's, its anti-windup included).
+    pub fn sample(
+        &self,
+        z: &ServoState,
+        theta_cmd: f64,
+        omega_cmd: f64,
+        act: &ActuatorState,
+    ) -> (f64, f64) {
+        let (u, dz) = self.command(z, theta_cmd, omega_cmd, act);
+        (u, z.integral + self.params.sample_period * dz)
+    }
+
     /// The integrator value that makes the servo output `u` at zero error and speed
     /// (the steady state holding a load).
     pub fn integral_for(&self, u: f64) -> f64 {
@@ -326,6 +349,30 @@ mod tests {
     }
 
     #[test]
+    fn a_sample_holds_the_laws_command_and_steps_the_integral_by_the_period() {
+        let a = Actuator::new(defaults::joint(2)).unwrap();
+        let sv = Servo::new(
+            ServoParams {
+                sample_period: 2e-3,
+                ..ServoParams::default()
+            },
+            &a,
+            21e6,
+        );
+        let s = ActuatorState {
+            theta: 0.1,
+            omega: 0.01,
+            ..Default::default()
+        };
+        let z = ServoState { integral: 0.003 };
+        let (u, z1) = sv.sample(&z, 0.1004, 0.02, &s);
+        let (u_law, dz) = sv.command(&z, 0.1004, 0.02, &s);
+        assert_eq!(u, u_law);
+        assert!((dz - 4e-4).abs() < 1e-15, "ż = e = {dz}");
+        assert_eq!(z1, 0.003 + 2e-3 * dz);
+    }
+
+    #[test]
     fn bad_sensing_and_design_parameters_are_named() {
         let ok = ServoParams::default();
         assert_eq!(ok.validate(0.3e6), Ok(()));
@@ -348,6 +395,20 @@ mod tests {
                 "design_supply",
                 ServoParams {
                     design_supply: 0.2e6,
+                    ..ok.clone()
+                },
+            ),
+            (
+                "sample_period",
+                ServoParams {
+                    sample_period: -1e-3,
+                    ..ok.clone()
+                },
+            ),
+            (
+                "sample_period",
+                ServoParams {
+                    sample_period: 0.2,
                     ..ok.clone()
                 },
             ),

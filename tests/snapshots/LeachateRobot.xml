@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{50eb68bf-698b-a989-8a66-c60a159dc5e8}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="15">
+<fmiModelDescription fmiVersion="2.0" modelName="LeachateRobot" guid="{0df3fd36-6a46-363e-dac6-e53af0bcc7cb}" description="Hydraulically driven, compliant 5-DOF leachate-grid cleaning robot with feedforward gravity compensation (controller + plant)" author="leachate-robot project" version="0.1.0" license="MIT OR Apache-2.0" generationTool="fmu-src 0.2.0 (Rust FMI 2.0 exporter)" variableNamingConvention="structured" numberOfEventIndicators="15">
   <ModelExchange modelIdentifier="LeachateRobot" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="LeachateRobot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -816,6 +816,9 @@
     <ScalarVariable name="servo[1].design_supply" valueReference="1137" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
+    <ScalarVariable name="servo[1].sample_period" valueReference="1138" description="Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="0.1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="servo[2].K_v" valueReference="1230" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
     </ScalarVariable>
@@ -839,6 +842,9 @@
     </ScalarVariable>
     <ScalarVariable name="servo[2].design_supply" valueReference="1237" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[2].sample_period" valueReference="1238" description="Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="servo[3].K_v" valueReference="1330" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
@@ -864,6 +870,9 @@
     <ScalarVariable name="servo[3].design_supply" valueReference="1337" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
+    <ScalarVariable name="servo[3].sample_period" valueReference="1338" description="Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="0.1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="servo[4].K_v" valueReference="1430" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
     </ScalarVariable>
@@ -888,6 +897,9 @@
     <ScalarVariable name="servo[4].design_supply" valueReference="1437" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
     </ScalarVariable>
+    <ScalarVariable name="servo[4].sample_period" valueReference="1438" description="Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="0.1" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="servo[5].K_v" valueReference="1530" description="Position-loop velocity gain" causality="parameter" variability="tunable">
       <Real unit="1/s" min="0" max="1000" start="8"/>
     </ScalarVariable>
@@ -911,6 +923,9 @@
     </ScalarVariable>
     <ScalarVariable name="servo[5].design_supply" valueReference="1537" description="Supply pressure the gains are designed for (0: the supply at initialisation)" causality="parameter" variability="fixed">
       <Real unit="Pa" displayUnit="MPa" min="0" max="100000000" start="21000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="servo[5].sample_period" valueReference="1538" description="Sample period of the digital servo: it reads the encoder and computes the valve command at the multiples of this period and holds the command between them (zero-order hold), its integrator advancing by period × error at each sample (0: a continuous servo, in either preset)" causality="parameter" variability="fixed">
+      <Real unit="s" displayUnit="ms" min="0" max="0.1" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="robot.mass.link2" valueReference="40" description="Mass of the element" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="18"/>
@@ -1378,407 +1393,402 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[1])" valueReference="3100" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="411"/>
+      <Real unit="rad/s" derivative="416"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[2]" valueReference="3001" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[2])" valueReference="3101" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="413"/>
+      <Real unit="rad/s" derivative="418"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[3]" valueReference="3002" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[3])" valueReference="3102" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="415"/>
+      <Real unit="rad/s" derivative="420"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[4]" valueReference="3003" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[4])" valueReference="3103" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="417"/>
+      <Real unit="rad/s" derivative="422"/>
     </ScalarVariable>
     <ScalarVariable name="x.q[5]" valueReference="3004" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.q[5])" valueReference="3104" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="419"/>
+      <Real unit="rad/s" derivative="424"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[1]" valueReference="3005" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[1])" valueReference="3105" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="421"/>
+      <Real unit="rad/s2" derivative="426"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[2]" valueReference="3006" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[2])" valueReference="3106" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="423"/>
+      <Real unit="rad/s2" derivative="428"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[3]" valueReference="3007" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[3])" valueReference="3107" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="425"/>
+      <Real unit="rad/s2" derivative="430"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[4]" valueReference="3008" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[4])" valueReference="3108" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="427"/>
+      <Real unit="rad/s2" derivative="432"/>
     </ScalarVariable>
     <ScalarVariable name="x.qd[5]" valueReference="3009" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.qd[5])" valueReference="3109" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="429"/>
+      <Real unit="rad/s2" derivative="434"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[1]" valueReference="3010" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[1])" valueReference="3110" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="431"/>
+      <Real unit="1/s" derivative="436"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[1]" valueReference="3011" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[1])" valueReference="3111" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="433"/>
+      <Real unit="Pa/s" derivative="438"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[1]" valueReference="3012" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[1])" valueReference="3112" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="435"/>
+      <Real unit="Pa/s" derivative="440"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[1]" valueReference="3013" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[1])" valueReference="3113" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="437"/>
+      <Real unit="rad/s2" derivative="442"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[1]" valueReference="3014" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[1])" valueReference="3114" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="439"/>
+      <Real unit="rad/s" derivative="444"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[1]" valueReference="3015" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[1])" valueReference="3115" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="441"/>
+      <Real derivative="446"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[2]" valueReference="3016" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[2])" valueReference="3116" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="443"/>
+      <Real unit="1/s" derivative="448"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[2]" valueReference="3017" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[2])" valueReference="3117" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="445"/>
+      <Real unit="Pa/s" derivative="450"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[2]" valueReference="3018" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[2])" valueReference="3118" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="447"/>
+      <Real unit="Pa/s" derivative="452"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[2]" valueReference="3019" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[2])" valueReference="3119" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="449"/>
+      <Real unit="rad/s2" derivative="454"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[2]" valueReference="3020" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[2])" valueReference="3120" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="451"/>
+      <Real unit="rad/s" derivative="456"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[2]" valueReference="3021" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[2])" valueReference="3121" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="453"/>
+      <Real derivative="458"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[3]" valueReference="3022" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[3])" valueReference="3122" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="455"/>
+      <Real unit="1/s" derivative="460"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[3]" valueReference="3023" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[3])" valueReference="3123" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="457"/>
+      <Real unit="Pa/s" derivative="462"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[3]" valueReference="3024" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[3])" valueReference="3124" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="459"/>
+      <Real unit="Pa/s" derivative="464"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[3]" valueReference="3025" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[3])" valueReference="3125" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="461"/>
+      <Real unit="rad/s2" derivative="466"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[3]" valueReference="3026" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[3])" valueReference="3126" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="463"/>
+      <Real unit="rad/s" derivative="468"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[3]" valueReference="3027" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[3])" valueReference="3127" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="465"/>
+      <Real derivative="470"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[4]" valueReference="3028" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[4])" valueReference="3128" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="467"/>
+      <Real unit="1/s" derivative="472"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[4]" valueReference="3029" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[4])" valueReference="3129" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="469"/>
+      <Real unit="Pa/s" derivative="474"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[4]" valueReference="3030" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[4])" valueReference="3130" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="471"/>
+      <Real unit="Pa/s" derivative="476"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[4]" valueReference="3031" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[4])" valueReference="3131" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="473"/>
+      <Real unit="rad/s2" derivative="478"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[4]" valueReference="3032" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[4])" valueReference="3132" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="475"/>
+      <Real unit="rad/s" derivative="480"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[4]" valueReference="3033" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[4])" valueReference="3133" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="477"/>
+      <Real derivative="482"/>
     </ScalarVariable>
     <ScalarVariable name="x.spool[5]" valueReference="3034" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="1" displayUnit="%"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.spool[5])" valueReference="3134" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="1/s" derivative="479"/>
+      <Real unit="1/s" derivative="484"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_A[5]" valueReference="3035" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_A[5])" valueReference="3135" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="481"/>
+      <Real unit="Pa/s" derivative="486"/>
     </ScalarVariable>
     <ScalarVariable name="x.p_B[5]" valueReference="3036" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="Pa" displayUnit="MPa"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.p_B[5])" valueReference="3136" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="Pa/s" derivative="483"/>
+      <Real unit="Pa/s" derivative="488"/>
     </ScalarVariable>
     <ScalarVariable name="x.omega[5]" valueReference="3037" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.omega[5])" valueReference="3137" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="485"/>
+      <Real unit="rad/s2" derivative="490"/>
     </ScalarVariable>
     <ScalarVariable name="x.theta[5]" valueReference="3038" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.theta[5])" valueReference="3138" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="487"/>
+      <Real unit="rad/s" derivative="492"/>
     </ScalarVariable>
     <ScalarVariable name="x.servo_integral[5]" valueReference="3039" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="der(x.servo_integral[5])" valueReference="3139" description="Its time derivative" causality="local" variability="continuous">
-      <Real derivative="489"/>
+      <Real derivative="494"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.supplied" valueReference="3040" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.supplied)" valueReference="3140" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="491"/>
+      <Real unit="W" derivative="496"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.external" valueReference="3041" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.external)" valueReference="3141" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="493"/>
+      <Real unit="W" derivative="498"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.throttling" valueReference="3042" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.throttling)" valueReference="3142" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="495"/>
+      <Real unit="W" derivative="500"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.leakage" valueReference="3043" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.leakage)" valueReference="3143" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="497"/>
+      <Real unit="W" derivative="502"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.relief" valueReference="3044" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.relief)" valueReference="3144" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="499"/>
+      <Real unit="W" derivative="504"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.makeup" valueReference="3045" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.makeup)" valueReference="3145" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="501"/>
+      <Real unit="W" derivative="506"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.reducer_friction" valueReference="3046" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.reducer_friction)" valueReference="3146" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="503"/>
+      <Real unit="W" derivative="508"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.motor_viscous" valueReference="3047" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.motor_viscous)" valueReference="3147" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="505"/>
+      <Real unit="W" derivative="510"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.joint_damping" valueReference="3048" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.joint_damping)" valueReference="3148" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="507"/>
+      <Real unit="W" derivative="512"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.end_stops" valueReference="3049" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.end_stops)" valueReference="3149" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="509"/>
+      <Real unit="W" derivative="514"/>
     </ScalarVariable>
     <ScalarVariable name="x.energy.friction" valueReference="3050" description="Continuous state of Model Exchange (the host sets it through SetContinuousStates)" causality="local" variability="continuous">
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <ScalarVariable name="der(x.energy.friction)" valueReference="3150" description="Its time derivative" causality="local" variability="continuous">
-      <Real unit="W" derivative="511"/>
+      <Real unit="W" derivative="516"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="284" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="285" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="286" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="287" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="288" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="289" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="290" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="291" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="292" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="293" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="294" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="295" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="296" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="297" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="298" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="299" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="300" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="301" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="302" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="303" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="304" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="305" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="306" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="307" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="308" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="309" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="310" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="311" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="312" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="313" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="314" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="315" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="316" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="317" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="318" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="319" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="320" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="321" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="322" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="323" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="324" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="325" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="326" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="327" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="328" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="329" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="330" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="331" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="332" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="333" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="334" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="335" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="336" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="337" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="338" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="339" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="340" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="341" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="342" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="343" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="344" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="345" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="346" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="347" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="348" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="349" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="350" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="351" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="352" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="353" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="354" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="355" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
-      <Unknown index="356" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="357" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="358" dependencies="491"/>
-      <Unknown index="359" dependencies="493"/>
-      <Unknown index="360" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="361" dependencies="495"/>
-      <Unknown index="362" dependencies="497"/>
-      <Unknown index="363" dependencies="499"/>
-      <Unknown index="364" dependencies="501"/>
-      <Unknown index="365" dependencies="503"/>
-      <Unknown index="366" dependencies="505"/>
-      <Unknown index="367" dependencies="507"/>
-      <Unknown index="368" dependencies="509"/>
-      <Unknown index="369" dependencies="511"/>
-      <Unknown index="370" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="371" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="372" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="373" dependencies="411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="374" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511"/>
-      <Unknown index="375" dependencies=""/>
-      <Unknown index="376" dependencies=""/>
-      <Unknown index="377" dependencies=""/>
-      <Unknown index="378" dependencies=""/>
-      <Unknown index="379" dependencies=""/>
+      <Unknown index="289" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="290" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="291" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="292" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="293" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="294" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="295" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="296" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="297" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="298" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="299" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="300" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="301" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="302" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="303" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="304" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="305" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="306" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="307" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="308" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="309" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="310" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="311" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="312" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="313" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="314" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="315" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="316" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="317" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="318" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="319" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="320" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="321" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="322" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="323" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="324" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="325" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="326" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="327" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="328" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="329" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="330" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="331" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="332" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="333" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="334" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="335" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="336" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="337" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="338" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="339" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="340" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="341" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="342" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="343" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="344" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="345" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="346" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="347" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="348" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="349" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="350" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="351" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="352" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="353" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="354" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="355" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="356" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="357" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="358" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="359" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="360" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
+      <Unknown index="361" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="362" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="363" dependencies="496"/>
+      <Unknown index="364" dependencies="498"/>
+      <Unknown index="365" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="366" dependencies="500"/>
+      <Unknown index="367" dependencies="502"/>
+      <Unknown index="368" dependencies="504"/>
+      <Unknown index="369" dependencies="506"/>
+      <Unknown index="370" dependencies="508"/>
+      <Unknown index="371" dependencies="510"/>
+      <Unknown index="372" dependencies="512"/>
+      <Unknown index="373" dependencies="514"/>
+      <Unknown index="374" dependencies="516"/>
+      <Unknown index="375" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="376" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="377" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="378" dependencies="416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="379" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494 496 498 500 502 504 506 508 510 512 514 516"/>
       <Unknown index="380" dependencies=""/>
       <Unknown index="381" dependencies=""/>
       <Unknown index="382" dependencies=""/>
@@ -1789,72 +1799,72 @@
       <Unknown index="387" dependencies=""/>
       <Unknown index="388" dependencies=""/>
       <Unknown index="389" dependencies=""/>
-      <Unknown index="405" dependencies=""/>
-      <Unknown index="406" dependencies=""/>
-      <Unknown index="407" dependencies=""/>
-      <Unknown index="408" dependencies=""/>
-      <Unknown index="409" dependencies=""/>
-      <Unknown index="410" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283"/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="412" dependencies="421"/>
-      <Unknown index="414" dependencies="423"/>
-      <Unknown index="416" dependencies="425"/>
-      <Unknown index="418" dependencies="427"/>
-      <Unknown index="420" dependencies="429"/>
-      <Unknown index="422" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
-      <Unknown index="424" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
-      <Unknown index="426" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
-      <Unknown index="428" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
-      <Unknown index="430" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 437 439 449 451 461 463 473 475 485 487"/>
-      <Unknown index="432" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="434" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="436" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="438" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="440" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="442" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 421 431 433 435 437 439 441"/>
-      <Unknown index="444" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="446" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="448" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="450" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="452" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="454" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 413 423 443 445 447 449 451 453"/>
-      <Unknown index="456" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="458" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="460" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="462" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="464" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="466" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 415 425 455 457 459 461 463 465"/>
-      <Unknown index="468" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="470" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="472" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="474" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="476" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="478" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 417 427 467 469 471 473 475 477"/>
-      <Unknown index="480" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="482" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="484" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="486" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="488" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="490" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 419 429 479 481 483 485 487 489"/>
-      <Unknown index="492" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="494" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="496" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="498" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="500" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="502" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="504" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="506" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="508" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="510" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
-      <Unknown index="512" dependencies="269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 489"/>
+      <Unknown index="417" dependencies="426"/>
+      <Unknown index="419" dependencies="428"/>
+      <Unknown index="421" dependencies="430"/>
+      <Unknown index="423" dependencies="432"/>
+      <Unknown index="425" dependencies="434"/>
+      <Unknown index="427" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 442 444 454 456 466 468 478 480 490 492"/>
+      <Unknown index="429" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 442 444 454 456 466 468 478 480 490 492"/>
+      <Unknown index="431" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 442 444 454 456 466 468 478 480 490 492"/>
+      <Unknown index="433" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 442 444 454 456 466 468 478 480 490 492"/>
+      <Unknown index="435" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 442 444 454 456 466 468 478 480 490 492"/>
+      <Unknown index="437" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="439" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="441" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="443" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="445" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="447" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 426 436 438 440 442 444 446"/>
+      <Unknown index="449" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="451" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="453" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="455" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="457" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="459" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 418 428 448 450 452 454 456 458"/>
+      <Unknown index="461" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="463" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="465" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="467" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="469" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="471" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 420 430 460 462 464 466 468 470"/>
+      <Unknown index="473" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="475" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="477" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="479" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="481" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="483" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 422 432 472 474 476 478 480 482"/>
+      <Unknown index="485" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="487" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="489" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="491" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="493" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="495" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 424 434 484 486 488 490 492 494"/>
+      <Unknown index="497" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="499" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="501" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="503" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="505" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="507" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="509" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="511" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="513" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="515" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
+      <Unknown index="517" dependencies="274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 416 418 420 422 424 426 428 430 432 434 436 438 440 442 444 446 448 450 452 454 456 458 460 462 464 466 468 470 472 474 476 478 480 482 484 486 488 490 492 494"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="284"/>
-      <Unknown index="285"/>
-      <Unknown index="286"/>
-      <Unknown index="287"/>
-      <Unknown index="288"/>
       <Unknown index="289"/>
       <Unknown index="290"/>
       <Unknown index="291"/>
@@ -1956,11 +1966,11 @@
       <Unknown index="387"/>
       <Unknown index="388"/>
       <Unknown index="389"/>
-      <Unknown index="405"/>
-      <Unknown index="406"/>
-      <Unknown index="407"/>
-      <Unknown index="408"/>
-      <Unknown index="409"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
       <Unknown index="410"/>
       <Unknown index="411"/>
       <Unknown index="412"/>
@@ -2064,6 +2074,11 @@
       <Unknown index="510"/>
       <Unknown index="511"/>
       <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

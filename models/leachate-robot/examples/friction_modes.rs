@@ -26,6 +26,12 @@ fn main() {
                         Scenario::set(m, &n, Value::Real(b.parse().unwrap())).unwrap();
                     }
                 }
+                if let Ok(ts) = std::env::var("SAMPLE") {
+                    for j in 1..=5 {
+                        let n = format!("servo[{j}].sample_period");
+                        Scenario::set(m, &n, Value::Real(ts.parse().unwrap())).unwrap();
+                    }
+                }
                 if std::env::var("NOFRICTION").is_ok() {
                     for j in 1..=5 {
                         for n in ["tau_coulomb", "tau_stiction", "seal_friction"] {

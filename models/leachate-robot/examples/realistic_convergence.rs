@@ -3,7 +3,8 @@
 //! (communication step 1 ms, tolerance 1e-9, `solver.max_step` 1e-4 s) and of a tighter one
 //! (1e-10, 5e-5 s), compared every 10 ms over the first `SECONDS` (default 12) s: the largest
 //! distance default–tight and tight–tighter. Scenarios: the paper line and a 300 N step on
-//! `F_tool.x` at 6 s (`SCENARIO=line|step300|step2000|supply`).
+//! `F_tool.x` at 6 s (`SCENARIO=line|step300|step2000|supply`); `SAMPLE=T` samples the servos
+//! every T s.
 //! `cargo run --release -p leachate-robot --example realistic_convergence`
 use leachate_robot::scenarios::{self, Scenario, Value};
 use manipulator::Vec3;
@@ -21,6 +22,12 @@ fn run(sc: &Scenario, comm: f64, tight: Option<(f64, f64)>) -> (Vec<Vec3>, u64, 
             comm,
             |m| {
                 Scenario::set(m, "preset", Value::Integer(1)).unwrap();
+                if let Ok(ts) = std::env::var("SAMPLE") {
+                    for j in 1..=5 {
+                        let n = format!("servo[{j}].sample_period");
+                        Scenario::set(m, &n, Value::Real(ts.parse().unwrap())).unwrap();
+                    }
+                }
                 if let Some((tol, h)) = tight {
                     m.config.tolerance = tol;
                     m.config.max_step = h;

@@ -689,14 +689,13 @@ impl Plant {
                 let z = ServoState {
                     integral: y[act(j) + slot::INTEGRAL],
                 };
-                let reading = self.reading(j, s.theta, modes);
-                let (u, dz) = self.servos[j].command_read(
-                    &z,
-                    cmd.theta_cmd[j],
-                    cmd.omega_cmd[j],
-                    &s,
-                    reading,
-                );
+                let (u, dz) = if modes.tracked && self.sampled(j) {
+                    // the digital servo's command, held since its last sample
+                    (modes.held[j], 0.0)
+                } else {
+                    let reading = self.reading(j, s.theta, modes);
+                    self.servos[j].command_read(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s, reading)
+                };
                 let (d, w) = self.actuators[j].derivative_and_power(
                     &s,
                     &ActuatorInput {
@@ -808,6 +807,10 @@ impl Plant {
             // the valve row: ∂ẋ_v/∂(θ, ω, z) through the servo law, its deadband
             // compensation and the valve's own deadband (slope 1 at zero command when
             // they match: the loop of an unloaded joint such as J1 stays in A)
+            if modes.tracked && self.sampled(j) {
+                // a held command: no slope in the states, the integral moves at the samples
+                continue;
+            }
             let a = &self.actuators[j].params;
             let dx = self.servos[j].spool_target_slope(&sv, a.deadband) / a.spool_time_constant;
             jm[(o, th)] += dx * sv.du0_dtheta;

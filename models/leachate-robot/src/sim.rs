@@ -423,7 +423,8 @@ impl Simulator {
         let out = plant.outputs(&y, &cmd, inputs);
         let k_used = plant.stiffness(inputs.temperature);
         let stored0 = plant.stored(&y, &cmd, &k_used).total();
-        let modes = plant.modes_at(&y, &cmd, &k_used, inputs);
+        let mut modes = plant.modes_at(&y, &cmd, &k_used, inputs);
+        modes.sampled_at = plant.samples_before(start_time);
         let mut s = Simulator {
             plant: Arc::new(plant),
             settings,
@@ -687,10 +688,20 @@ impl Simulator {
         w
     }
 
-    /// Model Exchange: the next instant after `t` where the paper line's profile changes
-    /// piece (start, end of the first ramp, start of the last, end), a time event at which
-    /// the host restarts its integrator; none for external targets.
+    /// Model Exchange: the next time event after `t`, at which the host restarts its
+    /// integrator: where the paper line's profile changes piece (start, end of the first ramp,
+    /// start of the last, end; none for external targets), or a digital servo samples.
     pub fn next_time_event(&self, t: f64) -> Option<f64> {
+        let sample = self.plant.next_sample(&self.modes).map(|(ts, _)| ts.max(t));
+        let line = self.next_line_event(t);
+        match (sample, line) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// The next piece of the paper line's profile after `t` ([`Simulator::next_time_event`]).
+    fn next_line_event(&self, t: f64) -> Option<f64> {
         if self.plant.mode != TrajectoryMode::PaperLine {
             return None;
         }
@@ -887,7 +898,7 @@ impl Simulator {
                 if same {
                     cmds[0] = (a.t1.to_bits(), a.cmd1);
                 }
-                (a.t1, a.y1)
+                (a.t1, a.next.map_or(a.y1, |(_, y)| y))
             }
             _ => {
                 // the previous step ended with the command at this time (the host's t
@@ -929,7 +940,7 @@ impl Simulator {
             analysed: 0,
             // from the end of the step already taken: its modes there
             modes: match (&self.ahead, self.interpolate) {
-                (Some(a), true) => a.modes1.unwrap_or(self.modes),
+                (Some(a), true) => a.next.map_or(self.modes, |(m, _)| m),
                 _ => self.modes,
             },
             changes: 0,
@@ -964,10 +975,12 @@ impl Simulator {
                 total = merged(total, st);
                 match st.event {
                     Some(te) if te < t1 => {
-                        stepper
+                        if stepper
                             .switch_modes(te, &mut y)
-                            .map_err(StepError::Failed)?;
-                        self.integrator.jacobian_time = None;
+                            .map_err(StepError::Failed)?
+                        {
+                            self.integrator.jacobian_time = None;
+                        }
                         if total.accepted + total.rejected >= self.settings.max_steps {
                             return Err(fail(
                                 self,
@@ -987,17 +1000,19 @@ impl Simulator {
             let (y_now, (cmd, tcp_ref), ahead) = if t_end > t1 {
                 let f0 = stepper.rhs(t_last, &y_last).map_err(StepError::Failed)?;
                 let f1 = stepper.rhs(t_end, &y).map_err(StepError::Failed)?;
-                // the next step starts from the step's end in the new modes; until it does,
-                // the points inside the step are in the old ones
-                let mut modes1 = None;
+                // the next step starts from the step's end in the new modes (and the state
+                // they set); until it does, the points inside the step are the old ones'
+                let mut next = None;
                 if event_past {
-                    let before = stepper.modes;
-                    stepper
-                        .switch_modes(t_end, &mut y)
-                        .map_err(StepError::Failed)?;
-                    modes1 = Some(stepper.modes);
+                    let (before, mut y_next) = (stepper.modes, y);
+                    if stepper
+                        .switch_modes(t_end, &mut y_next)
+                        .map_err(StepError::Failed)?
+                    {
+                        self.integrator.jacobian_time = None;
+                    }
+                    next = Some((stepper.modes, y_next));
                     stepper.modes = before;
-                    self.integrator.jacobian_time = None;
                 }
                 let a = Ahead {
                     t0: t_last,
@@ -1007,7 +1022,7 @@ impl Simulator {
                     y1: y,
                     f1,
                     cmd1: stepper.command(t_end).map_err(StepError::Failed)?,
-                    modes1,
+                    next,
                 };
                 // t1 lies inside the step just taken: the next step starts from its end
                 // (`ahead`), so the outputs need only the reported command
@@ -1016,10 +1031,11 @@ impl Simulator {
                     .map_err(StepError::Failed)?;
                 (a.at(t1), (reported.0, Some(reported.1)), Some(a))
             } else {
-                if event_past {
-                    stepper
+                if event_past
+                    && stepper
                         .switch_modes(t1, &mut y)
-                        .map_err(StepError::Failed)?;
+                        .map_err(StepError::Failed)?
+                {
                     self.integrator.jacobian_time = None;
                 }
                 let cmd = stepper.command(t1).map_err(StepError::Failed)?;
@@ -1046,10 +1062,12 @@ impl Simulator {
             };
             stats = merged(stats, st);
             let Some(te) = st.event else { break };
-            stepper
+            if stepper
                 .switch_modes(te, &mut y)
-                .map_err(StepError::Failed)?;
-            self.integrator.jacobian_time = None;
+                .map_err(StepError::Failed)?
+            {
+                self.integrator.jacobian_time = None;
+            }
             if stats.accepted + stats.rejected >= self.settings.max_steps {
                 let steps = stats.accepted + stats.rejected;
                 return Err(fail(self, Failure::TooManySteps { t: te, steps }, stats));

@@ -123,3 +123,49 @@ fn the_books_stay_closed_through_every_mode_change() {
         e.balance
     );
 }
+
+#[test]
+fn a_digital_servo_holds_its_command_between_samples() {
+    // sampled every 4 ms, watched every 1 ms: the held command and the integral change at the
+    // samples only, and each sample holds the law's command for the state it read
+    let mut sc = scenarios::by_name("paper_line").unwrap();
+    sc.duration = 2.0;
+    let mut held = vec![];
+    sc.simulate(
+        1e-3,
+        |m| {
+            realistic(m);
+            for j in 1..=5 {
+                let n = format!("servo[{j}].sample_period");
+                Scenario::set(m, &n, Value::Real(4e-3)).unwrap();
+            }
+        },
+        |k, s| {
+            let z: Vec<f64> = (0..5).map(|j| s.y[act(j) + slot::INTEGRAL]).collect();
+            held.push((k + 1, s.modes.held, z));
+        },
+    )
+    .unwrap();
+    let mut changed = 0;
+    for w in held.windows(2) {
+        let ((_, u0, z0), (k1, u1, z1)) = (&w[0], &w[1]);
+        // (k1 − 1, k1] ms holds a sample when 4 divides k1, or k1 − 1 (a sample at a
+        // communication point may fall either side of it by a rounding of its time)
+        if k1 % 4 != 0 && (k1 - 1) % 4 != 0 {
+            assert_eq!(u0, u1, "the command moved between samples at {k1} ms");
+            // (to rounding: the integral's row solves through the block factorisation)
+            for (a, b) in z0.iter().zip(z1) {
+                assert!(
+                    (a - b).abs() <= 1e-12 * a.abs(),
+                    "the integral moved between samples at {k1} ms: {a} → {b}"
+                );
+            }
+        } else {
+            changed += usize::from(u0 != u1);
+        }
+    }
+    assert!(
+        changed > 400,
+        "{changed} of 500 samples changed the command"
+    );
+}

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// count each servo's encoder reads. Untracked (`tracked = false`, [`REGULARISED`]): the motors on the regularised
 /// friction law and the encoders read at every evaluation, for integrations that cannot
 /// locate events (a fixed-step reference).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Modes {
     pub tracked: bool,
     /// Each motor's dry-friction mode ([`Friction::Regularised`] for a motor without).
@@ -23,6 +23,15 @@ pub struct Modes {
     /// without): a stuck bearing holds its link still (q̇ = 0, q̈ = 0).
     #[serde(default = "no_bearing_modes")]
     pub bearing: [Friction; 5],
+    /// The valve command each sampled servo holds since its last sample (0 for a continuous
+    /// servo).
+    #[serde(default)]
+    pub held: [f64; 5],
+    /// The index k of each sampled servo's last sample, at k·`sample_period` (its next is
+    /// k + 1: counted, so that a sample at a communication point is taken once, whatever the
+    /// rounding of the two times).
+    #[serde(default)]
+    pub sampled_at: [i64; 5],
 }
 
 fn no_bearing_modes() -> [Friction; 5] {
@@ -41,6 +50,8 @@ pub const REGULARISED: Modes = Modes {
     friction: [Friction::Regularised; 5],
     counts: [0; 5],
     bearing: [Friction::Regularised; 5],
+    held: [0.0; 5],
+    sampled_at: [0; 5],
 };
 
 /// [`REGULARISED`], for serde defaults.
@@ -140,9 +151,63 @@ impl Plant {
             + Vec5::from_fn(|j, _| stops[j].torque - self.bearing_in(j, arm.qd[j], modes).0)
     }
 
-    /// Whether joint j's encoder count is tracked (hydraulics, a finite resolution).
+    /// Whether joint j's encoder count is tracked (hydraulics, a finite resolution, a
+    /// continuous servo: a sampled one reads its encoder at its samples only).
     fn encoder_tracked(&self, j: usize) -> bool {
-        self.hydraulics && self.servos[j].params.encoder_resolution > 0.0
+        self.hydraulics && self.servos[j].params.encoder_resolution > 0.0 && !self.sampled(j)
+    }
+
+    /// Whether joint j's servo is sampled (hydraulics, a positive sample period).
+    pub fn sampled(&self, j: usize) -> bool {
+        self.hydraulics && self.servos[j].params.sample_period > 0.0
+    }
+
+    /// The next sample of the sampled servos under `modes`: its instant and which servos
+    /// sample then (each at (k + 1)·period after its last, k).
+    pub fn next_sample(&self, modes: &Modes) -> Option<(f64, [bool; 5])> {
+        let at: [f64; 5] = std::array::from_fn(|j| {
+            if self.sampled(j) {
+                (modes.sampled_at[j] + 1) as f64 * self.servos[j].params.sample_period
+            } else {
+                f64::INFINITY
+            }
+        });
+        let first = at.iter().copied().fold(f64::INFINITY, f64::min);
+        first.is_finite().then(|| {
+            (
+                first,
+                std::array::from_fn(|j| at[j] <= first * (1.0 + 1e-12)),
+            )
+        })
+    }
+
+    /// The index of the last sample at or before `t` of each sampled servo (at start).
+    pub fn samples_before(&self, t: f64) -> [i64; 5] {
+        std::array::from_fn(|j| {
+            if self.sampled(j) {
+                let ts = self.servos[j].params.sample_period;
+                (t / ts + 1e-9).floor() as i64
+            } else {
+                0
+            }
+        })
+    }
+
+    /// The samples of the servos `which` at time t in state `y`: each holds the command its
+    /// law gives for the encoder read now and advances its integral in `y` by period × error.
+    pub fn sample(&self, y: &mut Y, cmd: &Command, modes: &mut Modes, which: &[bool; 5]) {
+        for j in 0..5 {
+            if !which[j] {
+                continue;
+            }
+            let s = Self::actuator_state(y, j);
+            let zi = act(j) + slot::INTEGRAL;
+            let z = hydraulics::ServoState { integral: y[zi] };
+            let (u, z1) = self.servos[j].sample(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s);
+            modes.held[j] = u;
+            modes.sampled_at[j] += 1;
+            y[zi] = z1;
+        }
     }
 
     /// The modes of state `y`, tracked: each motor's by Karnopp's rule
@@ -187,6 +252,16 @@ impl Plant {
             if self.encoder_tracked(j) {
                 let r = self.servos[j].params.encoder_resolution;
                 m.counts[j] = (y[act(j) + slot::THETA] / r).round() as i64;
+            }
+            if self.sampled(j) {
+                // what a sample now would hold
+                let z = hydraulics::ServoState {
+                    integral: y[act(j) + slot::INTEGRAL],
+                };
+                let s = Self::actuator_state(y, j);
+                m.held[j] = self.servos[j]
+                    .command(&z, cmd.theta_cmd[j], cmd.omega_cmd[j], &s)
+                    .0;
             }
         }
         m

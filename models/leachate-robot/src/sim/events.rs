@@ -38,10 +38,16 @@ impl Stepper<'_> {
         if !self.modes.tracked {
             return Ok(None);
         }
+        // a sample of a digital servo inside the step: a time event, at its instant
+        let sample = self
+            .plant
+            .next_sample(&self.modes)
+            .map(|(ts, _)| ts.max(t0))
+            .filter(|ts| *ts <= t1);
         let (c0, c1) = (self.command(t0)?, self.command(t1)?);
         let (i0, i1) = (self.inputs_at(t0), self.inputs_at(t1));
         let g1 = self.plant.switching(y1, &c1, &self.k, &i1, &self.modes);
-        if g1.iter().all(|g| *g > 0.0) {
+        if g1.iter().all(|g| *g > 0.0) && sample.is_none() {
             return Ok(None);
         }
         let g0 = self.plant.switching(y0, &c0, &self.k, &i0, &self.modes);
@@ -50,7 +56,7 @@ impl Stepper<'_> {
         let tol = 1e-12 * t1.abs().max(1.0);
         let (plant, k, modes, held) = (self.plant, self.k, self.modes, *self.held);
         let (rates, inp0, from) = (self.rates, *self.inp, self.t0);
-        let mut first: Option<f64> = None;
+        let mut first: Option<f64> = sample;
         for j in 0..crate::plant::SWITCHES {
             // a mode entered at its switching function's zero (a motor that has just
             // broken loose) ends only when the function turns negative
@@ -82,15 +88,25 @@ impl Stepper<'_> {
     /// At an event located at `te` (state `y` there): each mode whose switching function is
     /// not positive changes ([`Plant::next_modes`]); a motor or a link that stops has its
     /// speed, zero to the location's accuracy, set to 0.
-    pub(super) fn switch_modes(&mut self, te: f64, y: &mut Y) -> Result<(), String> {
+    /// Returns whether a friction mode changed (the Jacobian then changes with it). A digital
+    /// servo whose sample falls at `te` samples there.
+    pub(super) fn switch_modes(&mut self, te: f64, y: &mut Y) -> Result<bool, String> {
         let c = self.command(te)?;
         let inp = self.inputs_at(te);
         let g = self.plant.switching(y, &c, &self.k, &inp, &self.modes);
         stop_what_stopped(y, &self.modes, &g, |_| true);
-        let next = self.plant.next_modes(y, &c, &self.k, &inp, &self.modes, &g);
+        let mut next = self.plant.next_modes(y, &c, &self.k, &inp, &self.modes, &g);
+        // samples due at te (the sample located this event, or one at the same instant)
+        let eps = 1e-9 * te.abs().max(1.0);
+        if let Some((ts, which)) = self.plant.next_sample(&self.modes) {
+            if ts <= te + eps {
+                self.plant.sample(y, &c, &mut next, &which);
+            }
+        }
+        let structural = next.friction != self.modes.friction || next.bearing != self.modes.bearing;
         self.changes += changes(&self.modes, &next);
         self.modes = next;
-        Ok(())
+        Ok(structural)
     }
 }
 
@@ -165,6 +181,13 @@ impl Simulator {
             let r = p.servos[j].params.encoder_resolution;
             if r > 0.0 && g[5 + j] < -r {
                 next.counts[j] = at.counts[j];
+            }
+        }
+        // the digital servos due to sample now (a time event)
+        let eps = 1e-9 * self.time.abs().max(1.0);
+        if let Some((ts, which)) = p.next_sample(&self.modes) {
+            if ts <= self.time + eps {
+                p.sample(&mut self.y, &self.cmd, &mut next, &which);
             }
         }
         self.mode_changes += changes(&self.modes, &next);

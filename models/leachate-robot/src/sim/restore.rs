@@ -85,6 +85,23 @@ impl Simulator {
         if !self.modes.tracked {
             return Err("untracked friction modes and encoder counts".into());
         }
+        for (j, u) in self.modes.held.iter().enumerate() {
+            let sampled = p.hydraulics && p.servos[j].params.sample_period > 0.0;
+            if u.is_nan() || u.abs() > 1.0 || (!sampled && *u != 0.0) {
+                return Err(format!("J{}'s servo holds a valve command of {u}", j + 1));
+            }
+            if sampled {
+                let ts = p.servos[j].params.sample_period;
+                let next = (self.modes.sampled_at[j] + 1) as f64 * ts;
+                let eps = 1e-9 * time.abs().max(1.0);
+                if !(next >= time - eps && next <= time + ts + eps) {
+                    return Err(format!(
+                        "J{}'s servo's next sample at {next} s is not the one after {time} s",
+                        j + 1
+                    ));
+                }
+            }
+        }
         for (j, m) in self.modes.bearing.iter().enumerate() {
             let (fc, fs) = p.bearing[j];
             if (fc > 0.0 || fs > 0.0) == (*m == hydraulics::Friction::Regularised) {

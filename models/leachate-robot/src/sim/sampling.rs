@@ -17,10 +17,11 @@ pub struct Ahead {
     pub f1: Y,
     /// The command at t1 (the next step starts there).
     pub cmd1: Command,
-    /// The modes the next step starts with when a mode changes at t1 (an event located at
-    /// the step's end); until then the simulator's are in force.
+    /// The modes the next step starts with, and the state it starts from, when a mode changes
+    /// at t1 (an event located at the step's end: a stopped motor's speed set to 0, a sample's
+    /// integral); until then the simulator's modes and this step's own end are in force.
     #[serde(default)]
-    pub modes1: Option<Modes>,
+    pub next: Option<(Modes, Y)>,
 }
 
 impl Ahead {
