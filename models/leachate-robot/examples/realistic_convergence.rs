@@ -4,7 +4,8 @@
 //! (1e-10, 5e-5 s), compared every 10 ms over the first `SECONDS` (default 12) s: the largest
 //! distance default–tight and tight–tighter. Scenarios: the paper line and a 300 N step on
 //! `F_tool.x` at 6 s (`SCENARIO=line|step300|step2000|supply`); `SAMPLE=T` samples the servos
-//! every T s.
+//! every T s; `HOLD=1` holds the start pose instead of running the line; `TIGHTER_TOL`, `TIGHTER_STEP` replace the tighter run's tolerance and step limit
+//! (the same as the tight run's but for a rounding, the sensitivity of the answer itself).
 //! `cargo run --release -p leachate-robot --example realistic_convergence`
 use leachate_robot::scenarios::{self, Scenario, Value};
 use manipulator::Vec3;
@@ -22,6 +23,10 @@ fn run(sc: &Scenario, comm: f64, tight: Option<(f64, f64)>) -> (Vec<Vec3>, u64, 
             comm,
             |m| {
                 Scenario::set(m, "preset", Value::Integer(1)).unwrap();
+                if std::env::var("HOLD").is_ok() {
+                    // the start pose held (trajectory 0) instead of the line
+                    Scenario::set(m, "trajectory", Value::Integer(0)).unwrap();
+                }
                 if let Ok(ts) = std::env::var("SAMPLE") {
                     for j in 1..=5 {
                         let n = format!("servo[{j}].sample_period");
@@ -49,9 +54,9 @@ fn main() {
     let which = std::env::var("SCENARIO").unwrap_or_else(|_| "line".into());
     let events = match which.as_str() {
         "line" => vec![],
-        "step300" => vec![(6.0, "F_tool.x", 300.0)],
-        "step2000" => vec![(6.0, "F_tool.x", 2000.0)],
-        "supply" => vec![(6.0, "p_supply", 0.0)],
+        "step300" => vec![(env("AT", 6.0), "F_tool.x", 300.0)],
+        "step2000" => vec![(env("AT", 6.0), "F_tool.x", 2000.0)],
+        "supply" => vec![(env("AT", 6.0), "p_supply", 0.0)],
         w => panic!("unknown scenario {w}"),
     };
     let mut sc = scenarios::by_name("paper_line").unwrap();
@@ -60,7 +65,14 @@ fn main() {
     let runs = [
         ("default", run(&sc, comm, None)),
         ("tight", run(&sc, 1e-3, Some((1e-9, 1e-4)))),
-        ("tighter", run(&sc, 1e-3, Some((1e-10, 5e-5)))),
+        (
+            "tighter",
+            run(
+                &sc,
+                1e-3,
+                Some((env("TIGHTER_TOL", 1e-10), env("TIGHTER_STEP", 5e-5))),
+            ),
+        ),
     ];
     for (name, (_, steps, changes, secs)) in &runs {
         println!("{name:8} {steps:8} steps {changes:6} mode changes {secs:8.2} s");

@@ -30,8 +30,9 @@ impl Simulator {
     /// weighted RMS norm (over atol + rtol·|y|, the energy books included). H is the rest
     /// of the step already taken past `t` (`ahead`), else the carried step size:
     ///
-    /// * d ≤ [`ABSORB`], with hydraulics on and the temperature and target unchanged (no
-    ///   work on the springs: `p_supply`, `F_tool`): the change moves the state by less
+    /// * d ≤ [`ABSORB`], with hydraulics on, the temperature and target unchanged (no work on
+    ///   the springs: `p_supply`, `F_tool`) and no mode's switching function moved by the
+    ///   change ([`crate::plant::Plant::switching`]): the change moves the state by less
     ///   than the error tolerance before the next internal step, so it is taken there —
     ///   the step already taken stands, the next runs with the inputs then current, and
     ///   steps after a restart may again run past communication points;
@@ -81,8 +82,14 @@ impl Simulator {
             return Change::Restart(c1);
         }
         // absorbable: no work on the springs (stiffness and, with hydraulics, the motor
-        // side are continuous), no jump of the target
-        let absorbable = p.hydraulics && k1 == self.k_used && held == self.held;
+        // side are continuous), no jump of the target, and no switching function moved (a
+        // tool force changes what a stuck bearing holds though no stuck link's acceleration,
+        // and may break it loose before the next internal step: a 300 N step on an arm at
+        // rest, absorbed into its 1 s steps, was taken up to a second late)
+        let switches_moved = self.modes.tracked
+            && p.switching(&self.y, &c0, &self.k_used, &before, &self.modes)
+                != p.switching(&self.y, &c1v, &k1, inp, &self.modes);
+        let absorbable = p.hydraulics && k1 == self.k_used && held == self.held && !switches_moved;
         if d <= ABSORB && absorbable && ahead.is_some() {
             Change::Absorb
         } else if d <= CARRY_OVER {
