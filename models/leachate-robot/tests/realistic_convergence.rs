@@ -57,7 +57,10 @@ fn the_held_pose_converges_through_steps_and_a_supply_failure() {
         };
         let (tight, changes) = tcp(&sc, 1e-3, Some((1e-9, 1e-4)));
         let (tighter, _) = tcp(&sc, 1e-3, Some((1e-10, 5e-5)));
-        assert!(changes >= min_changes, "{input} = {value}: {changes} mode changes");
+        assert!(
+            changes >= min_changes,
+            "{input} = {value}: {changes} mode changes"
+        );
         let reference = gap(&tight, &tighter);
         assert!(
             reference <= 1e-7,
