@@ -281,13 +281,6 @@ impl Plant {
         g: &[f64; SWITCHES],
     ) -> Modes {
         let at = self.modes_at(y, cmd, k_spring, inp);
-        let held = if modes.bearing.contains(&Friction::Stick) {
-            let arm = self.arm_terms(y, inp);
-            let rhs = self.link_torques(&arm, y, cmd, k_spring, modes);
-            self.link_accelerations(&arm, &rhs, modes).1
-        } else {
-            Vec5::zeros()
-        };
         let tau = self.spring_torques(y, cmd, k_spring);
         let mut m = *modes;
         for j in 0..5 {
@@ -309,12 +302,41 @@ impl Plant {
                 let r = self.servos[j].params.encoder_resolution;
                 m.counts[j] = next_count(y[act(j) + slot::THETA], m.counts[j], r);
             }
-            if g[BEARINGS + j] <= 0.0 {
-                m.bearing[j] = match modes.bearing[j] {
-                    Friction::Stick if held[j] >= 0.0 => Friction::Forward,
-                    Friction::Stick => Friction::Backward,
-                    _ => at.bearing[j],
-                };
+            if g[BEARINGS + j] <= 0.0 && modes.bearing[j] != Friction::Stick {
+                m.bearing[j] = at.bearing[j];
+            }
+        }
+        // stuck bearings at their breakaway break loose one at a time, the one furthest past
+        // it first, each then sliding with its breakaway level against its motion: the links
+        // are coupled through M, so one that slides changes what the others must hold (two
+        // joints breaking loose at once at the torques they held together would be the
+        // wrong answer where one's release unloads the other). At least the one whose event
+        // this is changes.
+        let candidates: Vec<usize> = (0..5)
+            .filter(|&j| g[BEARINGS + j] <= 0.0 && modes.bearing[j] == Friction::Stick)
+            .collect();
+        if !candidates.is_empty() {
+            let arm = self.arm_terms(y, inp);
+            let mut first = true;
+            loop {
+                let rhs = self.link_torques(&arm, y, cmd, k_spring, &m);
+                let (_, held) = self.link_accelerations(&arm, &rhs, &m);
+                let worst = candidates
+                    .iter()
+                    .filter(|&&j| m.bearing[j] == Friction::Stick)
+                    .map(|&j| (j, held[j].abs() - self.bearing[j].1))
+                    .max_by(|a, b| a.1.total_cmp(&b.1));
+                match worst {
+                    Some((j, excess)) if excess >= 0.0 || first => {
+                        m.bearing[j] = if held[j] >= 0.0 {
+                            Friction::Forward
+                        } else {
+                            Friction::Backward
+                        };
+                        first = false;
+                    }
+                    _ => break,
+                }
             }
         }
         m

@@ -112,10 +112,39 @@ impl Stepper<'_> {
 
 impl Simulator {
     /// Model Exchange: the event indicators at the last [`Simulator::me_evaluate`], the
-    /// switching functions of the modes ([`Plant::switching`]).
+    /// switching functions of the modes ([`Plant::switching`]) raised by a hair
+    /// ([`Simulator::hairs`]): a mode entered at its function's zero (a motor or link just
+    /// broken loose starts sliding at zero speed, a count just entered at its edge) shows a
+    /// host a positive indicator, whose crossing it can detect, not a zero it cannot.
     pub fn me_indicators(&self, inp: &Inputs) -> [f64; SWITCHES] {
-        self.plant
-            .switching(&self.y, &self.cmd, &self.k_used, inp, &self.modes)
+        let g = self
+            .plant
+            .switching(&self.y, &self.cmd, &self.k_used, inp, &self.modes);
+        let h = self.hairs();
+        std::array::from_fn(|k| g[k] + h[k])
+    }
+
+    /// How far below zero a switching function may be found at a host's located event, and
+    /// above it still count as crossed (10⁻⁹ of its scale: the breakaway level, the encoder
+    /// step, 1 rad/s); 0 for what is not tracked.
+    fn hairs(&self) -> [f64; SWITCHES] {
+        let p = &self.plant;
+        let mut h = [0.0; SWITCHES];
+        for j in 0..5 {
+            let s = Plant::actuator_state(&self.y, j);
+            h[j] = match self.modes.friction[j] {
+                Friction::Stick => 1e-9 * p.actuators[j].breakaway(&s),
+                Friction::Regularised => 0.0,
+                _ => 1e-9,
+            };
+            h[5 + j] = 1e-9 * p.servos[j].params.encoder_resolution;
+            h[10 + j] = match self.modes.bearing[j] {
+                Friction::Stick => 1e-9 * p.bearing[j].1,
+                Friction::Regularised => 0.0,
+                _ => 1e-9,
+            };
+        }
+        h
     }
 
     /// Model Exchange, at an event: the modes whose switching function the host's located
@@ -129,7 +158,8 @@ impl Simulator {
             return false;
         }
         let p = self.plant.clone();
-        let mut g = self.me_indicators(inp);
+        let mut g = p.switching(&self.y, &self.cmd, &self.k_used, inp, &self.modes);
+        let hair = self.hairs();
         let contradicted = |m: Friction, v: f64| match m {
             Friction::Stick => v != 0.0,
             Friction::Regularised => false,
@@ -138,27 +168,18 @@ impl Simulator {
         let mut reset = self.modes;
         for j in 0..5 {
             let s = Plant::actuator_state(&self.y, j);
-            let hair = match self.modes.friction[j] {
-                Friction::Stick => 1e-9 * p.actuators[j].breakaway(&s),
-                _ => 1e-9,
-            };
-            if g[j] <= hair {
+            if g[j] <= hair[j] {
                 g[j] = 0.0;
             }
             if contradicted(self.modes.friction[j], s.omega) {
                 g[j] = 1.0;
                 reset.friction[j] = Friction::Regularised;
             }
-            let r = p.servos[j].params.encoder_resolution;
-            if g[5 + j] <= 1e-9 * r {
+            if g[5 + j] <= hair[5 + j] {
                 g[5 + j] = 0.0;
             }
             let b = 10 + j;
-            let hair = match self.modes.bearing[j] {
-                Friction::Stick => 1e-9 * p.bearing[j].1,
-                _ => 1e-9,
-            };
-            if g[b] <= hair {
+            if g[b] <= hair[b] {
                 g[b] = 0.0;
             }
             if contradicted(self.modes.bearing[j], self.y[5 + j]) {
