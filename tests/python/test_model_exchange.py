@@ -133,3 +133,19 @@ def test_the_coupling_outputs_depend_on_states_only(robot_fmu):
     assert fmu.getReal([vr["tcp.x"], vr["tcp_velocity.x"]]) == before
     fmu.terminate()
     fmu.freeInstance()
+
+
+@pytest.mark.parametrize("event, bound", [
+    ((1.0, "p_supply", 0.0), 1e-6),
+    # the open gap (models/leachate-robot/README.md): the modes part at a force step
+    ((1.0, "F_tool.x", 300.0), 1e-4),
+])
+def test_the_realistic_modes_are_located_by_cvode_too(robot_fmu, event, bound):
+    # the realistic preset holding its pose: CVODE locates the FMU's 15 event indicators
+    # (stick/slip of motors and bearings, encoder counts) and the FMU switches at its events;
+    # a host that met a mode entered at its indicator's zero and chattered would never finish
+    sv = {"preset": 1, "trajectory": 0}
+    me = run("ModelExchange", sv, events=[event], stop=3.0, fmu=robot_fmu)
+    cs = run("CoSimulation", sv, events=[event], stop=3.0, fmu=robot_fmu)
+    assert me.cvode["steps"] > 1000
+    assert compare(cs, me) <= bound, f"{event}: {compare(cs, me) * 1e6:.3f} µm"

@@ -163,7 +163,7 @@ impl Simulator {
         let contradicted = |m: Friction, v: f64| match m {
             Friction::Stick => v != 0.0,
             Friction::Regularised => false,
-            sliding => sliding.direction() * v < -1e-9,
+            sliding => sliding.direction() * v < -1e-8,
         };
         let mut reset = self.modes;
         for j in 0..5 {
@@ -188,7 +188,7 @@ impl Simulator {
             }
         }
         let before = self.y;
-        stop_what_stopped(&mut self.y, &self.modes, &g, |v| v.abs() <= 1e-9);
+        stop_what_stopped(&mut self.y, &self.modes, &g, |v| v.abs() <= 1e-8);
         let at = p.modes_at(&self.y, &self.cmd, &self.k_used, inp);
         let mut next = p.next_modes(&self.y, &self.cmd, &self.k_used, inp, &self.modes, &g);
         for j in 0..5 {
