@@ -151,8 +151,11 @@ impl Simulator {
     /// zero left at or below a hair above zero (10⁻⁹ of its scale: the breakaway level, the
     /// encoder step, 10⁻⁹ rad/s) change, as at a located event of Co-Simulation, and so do
     /// modes the state the host set contradicts (a stuck motor or bearing turning, a sliding
-    /// one turning against its mode): those take the rule at the state. A motor or link that
-    /// stops has its speed set to 0. Returns whether a continuous state changed.
+    /// one turning against its mode by more than 10⁻⁸ rad/s): those take the rule at the
+    /// state. A motor or link that stops (within 10⁻⁸ rad/s, ten hairs: a host locates a stop
+    /// at minus a hair, and a threshold at the hair itself let a stop on its border chatter
+    /// between the two directions for ever) has its speed set to 0. Returns whether a
+    /// continuous state changed.
     pub fn me_event_update(&mut self, inp: &Inputs) -> bool {
         if !self.modes.tracked {
             return false;
