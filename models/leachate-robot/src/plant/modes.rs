@@ -79,6 +79,17 @@ impl Plant {
         self.hydraulics && self.actuators[j].has_dry_friction()
     }
 
+    /// Whether anything switches: a motor or bearing with dry friction, an encoder read in
+    /// counts, a sampled servo (the paper preset has none, and its steps look for no event).
+    pub fn has_modes(&self) -> bool {
+        (0..5).any(|j| {
+            self.friction_tracked(j)
+                || self.bearing_tracked(j)
+                || self.encoder_tracked(j)
+                || self.sampled(j)
+        })
+    }
+
     /// Whether joint j's bearing friction is a tracked mode (a Coulomb or breakaway level).
     fn bearing_tracked(&self, j: usize) -> bool {
         let (fc, fs) = self.bearing[j];

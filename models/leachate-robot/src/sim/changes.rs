@@ -87,6 +87,7 @@ impl Simulator {
         // and may break it loose before the next internal step: a 300 N step on an arm at
         // rest, absorbed into its 1 s steps, was taken up to a second late)
         let switches_moved = self.modes.tracked
+            && p.has_modes()
             && p.switching(&self.y, &c0, &self.k_used, &before, &self.modes)
                 != p.switching(&self.y, &c1v, &k1, inp, &self.modes);
         let absorbable = p.hydraulics && k1 == self.k_used && held == self.held && !switches_moved;

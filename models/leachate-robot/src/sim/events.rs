@@ -35,7 +35,7 @@ impl Stepper<'_> {
         t1: f64,
         y1: &Y,
     ) -> Result<Option<(f64, Y)>, String> {
-        if !self.modes.tracked {
+        if !self.modes.tracked || !self.plant.has_modes() {
             return Ok(None);
         }
         // a sample of a digital servo inside the step: a time event, at its instant
